@@ -12,6 +12,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/inspection/weld_profile.h"
+#include "algorithms/segmentation/ransac_rng.h"
 
 namespace wb {
 
@@ -195,8 +196,7 @@ double quantile(std::vector<double> v, double q) {
 // re-scored on all points, then least-squares refits on the inliers.
 class SampleRansac {
  public:
-  SampleRansac(const std::vector<Eigen::Vector3d>& pts, std::uint64_t seed)
-      : pts_(pts), state_(seed * 0x9E3779B97F4A7C15ull + 1) {}
+  SampleRansac(const std::vector<Eigen::Vector3d>& pts, std::uint64_t seed) : pts_(pts), rng_(seed) {}
 
   Plane fit(const std::vector<int>& idx, double t) {
     const std::size_t n = idx.size();
@@ -257,15 +257,9 @@ class SampleRansac {
   }
 
  private:
-  std::size_t below(std::size_t n) {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return std::size_t(((z >> 32) * std::uint64_t(n)) >> 32);
-  }
+  std::size_t below(std::size_t n) { return rng_.below(std::uint32_t(n)); }
   const std::vector<Eigen::Vector3d>& pts_;
-  std::uint64_t state_;
+  RansacRng rng_;
 };
 
 // A plane found by RANSAC on the detection sample, with its inliers.
