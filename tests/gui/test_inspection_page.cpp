@@ -29,6 +29,7 @@
 #include "app/gui/gui_setup.h"
 #include "app/gui/language.h"
 #include "app/gui/main_window.h"
+#include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
 #include "widgets/cloud_view.h"
 #include "widgets/inspection_page.h"
@@ -84,9 +85,7 @@ class InspectionPageTest : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
-    QSettings().clear();
-    QVERIFY(wb::Language::apply(QStringLiteral("en")));
+    QVERIFY(wb::test::useTemporarySettings(dir_.path(), /*firstStartDone=*/false));
 
     // Legs varying along the weld: h 5 -> 6.5 mm, b 6 -> 5 mm, slight convexity.
     // Every ISO 5817 level passes, by hand from the truth: asymmetry |h - b| <= 1.5 mm

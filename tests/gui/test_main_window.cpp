@@ -23,6 +23,7 @@
 #include "app/gui/gui_setup.h"
 #include "app/gui/language.h"
 #include "app/gui/main_window.h"
+#include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
 #include "widgets/cloud_view.h"
 
@@ -48,10 +49,7 @@ class MainWindowTest : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    // Settings of this run go to the temporary folder, never to the user's.
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
-    QSettings().clear();
-    QVERIFY(wb::Language::apply(QStringLiteral("en")));
+    QVERIFY(wb::test::useTemporarySettings(dir_.path(), /*firstStartDone=*/false));
 
     tjoint_ = dir_.filePath(QStringLiteral("tjoint.pcd"));
     metres_ = dir_.filePath(QStringLiteral("tjoint_metres.pcd"));

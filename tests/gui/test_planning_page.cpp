@@ -26,6 +26,7 @@
 #include "app/gui/gui_setup.h"
 #include "app/gui/language.h"
 #include "app/gui/main_window.h"
+#include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
 #include "widgets/cloud_view.h"
 #include "widgets/export_dialog.h"
@@ -71,10 +72,7 @@ class PlanningPageTest : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    // Settings of this run go to the temporary folder, never to the user's.
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
-    QSettings().clear();
-    QVERIFY(wb::Language::apply(QStringLiteral("en")));
+    QVERIFY(wb::test::useTemporarySettings(dir_.path(), /*firstStartDone=*/false));
     sim_ = wb::simulate("mesh", {{"seed", 5}, {"gaps_mm", "1.2,2.6,3.4,0.8"}, {"spacing_mm", 0.4}, {"noise_mm", 0.1}});
     scanPath_ = dir_.filePath(QStringLiteral("mesh.pcd"));
     wb::writePcd(*sim_.cloud, scanPath_.toStdString());

@@ -38,6 +38,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/session.h"
 #include "app/gui/workbench.h"
+#include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
 #include "widgets/cloud_view.h"
 #include "widgets/stage_panel.h"
@@ -103,9 +104,7 @@ class SessionTest : public QObject {
   void initTestCase() {
     // Never the user's files: QSettings in a temporary folder, autosaves in Qt's test location.
     QVERIFY(dir_.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
-    QSettings().clear();
-    QSettings().setValue("firstStartDone", true);
+    QVERIFY(wb::test::useTemporarySettings(dir_.path(), /*firstStartDone=*/true));
     QStandardPaths::setTestModeEnabled(true);
     QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
     QVERIFY(wb::Language::apply(QStringLiteral("en")));

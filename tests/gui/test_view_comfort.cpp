@@ -28,6 +28,7 @@
 #include "app/gui/language.h"
 #include "app/gui/main_window.h"
 #include "app/gui/workbench.h"
+#include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
 #include "widgets/cloud_view.h"
 #include "widgets/crop_box_widget.h"
@@ -132,10 +133,7 @@ class ViewComfortTest : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
-    QSettings().clear();
-    QSettings().setValue("firstStartDone", true);
-    QVERIFY(wb::Language::apply(QStringLiteral("en")));
+    QVERIFY(wb::test::useTemporarySettings(dir_.path(), /*firstStartDone=*/true));
     grid_ = dir_.filePath(QStringLiteral("grid.pcd"));
     wb::writePcd(*wb::test::makeGrid(kNx, kNy, 1.0f, 0.2f), grid_.toStdString());
 

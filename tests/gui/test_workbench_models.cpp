@@ -26,6 +26,7 @@
 #include "app/gui/language.h"
 #include "app/gui/main_window.h"
 #include "app/gui/workbench.h"
+#include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
 #include "widgets/cloud_view.h"
 #include "widgets/cluster_table.h"
@@ -98,10 +99,7 @@ class WorkbenchModelsTest : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
-    QSettings().clear();
-    QSettings().setValue("firstStartDone", true);
-    QVERIFY(wb::Language::apply(QStringLiteral("en")));
+    QVERIFY(wb::test::useTemporarySettings(dir_.path(), /*firstStartDone=*/true));
 
     // Seed 000's mesh at 0.5 mm spacing (about 135 k points).
     const wb::SimulatedScan scan = wb::simulate("mesh", {{"spacing_mm", 0.5}, {"seed", 3}});
