@@ -36,6 +36,8 @@ add_library(weldbench_widgets STATIC
   stage_presets.h
   crop_box_widget.cpp
   crop_box_widget.h
+  message_label.cpp
+  message_label.h
 )
 set_target_properties(weldbench_widgets PROPERTIES AUTOMOC ON)
 target_link_libraries(weldbench_widgets

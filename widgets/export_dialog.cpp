@@ -1,4 +1,5 @@
 #include "widgets/export_dialog.h"
+#include "widgets/message_label.h"
 
 #include <QComboBox>
 #include <QEvent>
@@ -67,9 +68,7 @@ ExportDialog::ExportDialog(QWidget* parent) : QDialog(parent) {
   split->addWidget(right);
   split->setStretchFactor(1, 1);
 
-  status_ = new QLabel(this);
-  status_->setObjectName(QStringLiteral("exportStatus"));
-  status_->setWordWrap(true);
+  status_ = makeMessageLabel(QStringLiteral("exportStatus"), this);
   saveButton_ = new QPushButton(this);
   saveButton_->setObjectName(QStringLiteral("saveProgramButton"));
   closeButton_ = new QPushButton(this);
@@ -91,7 +90,7 @@ ExportDialog::ExportDialog(QWidget* parent) : QDialog(parent) {
   connect(formatCombo_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &ExportDialog::regenerate);
   connect(options_, &StagePanel::paramsChanged, this, &ExportDialog::regenerate);
   connect(options_, &StagePanel::paramsInvalid, this, [this](const QString& why) {
-    status_->setText(why);
+    setMessage(status_, why, MessageTone::Error);
     saveButton_->setEnabled(false);
   });
   connect(saveButton_, &QPushButton::clicked, this, &ExportDialog::save);
@@ -126,7 +125,7 @@ void ExportDialog::setPlanPath(const QString& path) {
     try {
       plan_ = std::make_unique<Plan>(loadPlan(path.toStdString()));
     } catch (const InputError& e) {
-      status_->setText(QString::fromUtf8(e.what()));
+      setMessage(status_, QString::fromUtf8(e.what()), MessageTone::Error);
     }
   }
   regenerate();
@@ -148,7 +147,7 @@ void ExportDialog::regenerate() {
   preview_->clear();
   warningList_->clear();
   if (!plan_) {
-    if (planEdit_->text().isEmpty()) status_->setText(tr("Choose a plan to see its program."));
+    if (planEdit_->text().isEmpty()) setMessage(status_, tr("Choose a plan to see its program."), MessageTone::Plain);
     // else: the load error stays shown
     saveButton_->setEnabled(false);
     return;
@@ -162,7 +161,7 @@ void ExportDialog::regenerate() {
     program_ = exporter.write(*plan_, exportOptionsFromJson(options_->params()));
     haveProgram_ = true;
   } catch (const InputError& e) {
-    status_->setText(tr("Refused: %1").arg(QString::fromUtf8(e.what())));
+    setMessage(status_, tr("Refused: %1").arg(QString::fromUtf8(e.what())), MessageTone::Error);
     saveButton_->setEnabled(false);
     return;
   }
@@ -176,11 +175,13 @@ void ExportDialog::regenerate() {
     preview_->addTab(text, QString::fromStdString(program_.name + f.extension));
   }
   for (const auto& w : program_.warnings) warningList_->addItem(QString::fromStdString(w));
-  status_->setText(tr("%1: %2 moves in %3 file(s), %4 warning(s).")
-                       .arg(QString::fromStdString(program_.name))
-                       .arg(program_.moves)
-                       .arg(program_.files.size())
-                       .arg(program_.warnings.size()));
+  setMessage(status_,
+             tr("%1: %2 moves in %3 file(s), %4 warning(s).")
+                 .arg(QString::fromStdString(program_.name))
+                 .arg(program_.moves)
+                 .arg(program_.files.size())
+                 .arg(program_.warnings.size()),
+             MessageTone::Plain);
   saveButton_->setEnabled(true);
 }
 
@@ -198,18 +199,21 @@ bool ExportDialog::saveTo(const QString& mainFile) {
   if (exporter.fileNameIsProgramName() &&
       info.completeBaseName().compare(QString::fromStdString(program_.name), Qt::CaseInsensitive) != 0) {
     // KRL loads a program only from a file of its own name.
-    status_->setText(tr("%1: the file name must be the program name %2 for this controller")
-                         .arg(mainFile, QString::fromStdString(program_.name)));
+    setMessage(status_,
+               tr("%1: the file name must be the program name %2 for this controller")
+                   .arg(mainFile, QString::fromStdString(program_.name)),
+               MessageTone::Error);
     return false;
   }
   try {
     for (const auto& f : program_.files)
       writeFileAtomically((base + QString::fromStdString(f.extension)).toStdString(), f.text);
   } catch (const InputError& e) {
-    status_->setText(QString::fromUtf8(e.what()));
+    setMessage(status_, QString::fromUtf8(e.what()), MessageTone::Error);
     return false;
   }
-  status_->setText(tr("Saved %1.").arg(base + QString::fromStdString(program_.files.front().extension)));
+  setMessage(status_, tr("Saved %1.").arg(base + QString::fromStdString(program_.files.front().extension)),
+             MessageTone::Plain);
   return true;
 }
 

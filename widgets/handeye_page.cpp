@@ -1,4 +1,5 @@
 #include "widgets/handeye_page.h"
+#include "widgets/message_label.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkAxesActor.h>
@@ -270,14 +271,8 @@ void HandEyePage::buildUi() {
     buttons->addWidget(w);
   buttons->addWidget(progress_, 1);
 
-  summaryLabel_ = new QLabel(this);
-  summaryLabel_->setObjectName(QStringLiteral("summaryLabel"));
-  summaryLabel_->setWordWrap(true);
-  summaryLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  warningsLabel_ = new QLabel(this);
-  warningsLabel_->setObjectName(QStringLiteral("warningsLabel"));
-  warningsLabel_->setWordWrap(true);
-  warningsLabel_->setStyleSheet(QStringLiteral("color: #b35c00"));
+  summaryLabel_ = makeMessageLabel(QStringLiteral("summaryLabel"), this);
+  warningsLabel_ = makeMessageLabel(QStringLiteral("warningsLabel"), this, MessageTone::Warning);
 
   table_ = new QTableWidget(0, 5, this);
   table_->setObjectName(QStringLiteral("residualTable"));
@@ -378,7 +373,7 @@ void HandEyePage::updatePreview() {
     const Eigen::Vector3d t = p.translation(), z = p.linear().col(2);
     const auto rpy = poseToValues(p, PoseConvention::Rpy);
     const auto q = poseToValues(p, PoseConvention::Quaternion);
-    previewLabel_->setStyleSheet(QString());
+    setMessageTone(previewLabel_, MessageTone::Plain);
     previewLabel_->setText(
         tr("%1 poses read as %2. Pose 1 (line %3): position (%4, %5, %6) mm; flange z axis in the base (%7, %8, %9); "
            "quaternion (%10, %11, %12, %13); W, P, R (%14, %15, %16) deg.")
@@ -390,8 +385,7 @@ void HandEyePage::updatePreview() {
             .arg(num(q[3], 4), num(q[4], 4), num(q[5], 4), num(q[6], 4))
             .arg(num(rpy[3], 2), num(rpy[4], 2), num(rpy[5], 2)));
   } catch (const std::exception& e) {
-    previewLabel_->setStyleSheet(QStringLiteral("color: #c0392b"));
-    previewLabel_->setText(QString::fromStdString(e.what()));
+    setMessage(previewLabel_, QString::fromStdString(e.what()), MessageTone::Error);
   }
 }
 

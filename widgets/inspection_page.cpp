@@ -1,4 +1,5 @@
 #include "widgets/inspection_page.h"
+#include "widgets/message_label.h"
 
 #include <QComboBox>
 #include <QCoreApplication>
@@ -255,10 +256,7 @@ void InspectionPage::buildUi() {
   grid->addLayout(buttons, 2, 4, 1, 5);
   grid->setColumnStretch(8, 1);
 
-  statusLabel_ = new QLabel(this);
-  statusLabel_->setObjectName(QStringLiteral("statusLabel"));
-  statusLabel_->setWordWrap(true);
-  statusLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  statusLabel_ = makeMessageLabel(QStringLiteral("statusLabel"), this);
 
   // The 3D view and the cross-section with its values.
   view_ = new CloudView(this);
@@ -366,10 +364,7 @@ void InspectionPage::buildUi() {
   angleLabel_ = new QLabel(verdicts);
   angleLabel_->setObjectName(QStringLiteral("angleLabel"));
   angleLabel_->setWordWrap(true);
-  warningsLabel_ = new QLabel(verdicts);
-  warningsLabel_->setObjectName(QStringLiteral("warningsLabel"));
-  warningsLabel_->setWordWrap(true);
-  warningsLabel_->setStyleSheet(QStringLiteral("color: #b35c00"));
+  warningsLabel_ = makeMessageLabel(QStringLiteral("warningsLabel"), verdicts, MessageTone::Warning);
   vl->addWidget(notesLabel_, 4, 0, 1, 2);
   vl->addWidget(angleLabel_, 5, 0, 1, 2);
   vl->addWidget(warningsLabel_, 6, 0, 1, 2);
@@ -442,8 +437,7 @@ QString InspectionPage::statusText() const { return statusLabel_->text(); }
 std::vector<ChartLimit> InspectionPage::chartLimits() const { return chart_->limits(); }
 
 void InspectionPage::setStatus(const QString& text, bool error) {
-  statusLabel_->setStyleSheet(error ? QStringLiteral("color: #c0392b; font-weight: bold") : QString());
-  statusLabel_->setText(text);
+  setMessage(statusLabel_, text, error ? MessageTone::Error : MessageTone::Plain);
 }
 
 void InspectionPage::setScan(CloudPtr cloud, const QString& name) {

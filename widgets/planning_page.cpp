@@ -1,4 +1,5 @@
 #include "widgets/planning_page.h"
+#include "widgets/message_label.h"
 
 #include <QFileDialog>
 #include <QFileInfo>
@@ -184,14 +185,8 @@ void PlanningPage::buildUi() {
   outputRow->addWidget(exportButton_);
   outputRow->addStretch(1);
 
-  status_ = new QLabel(this);
-  status_->setObjectName(QStringLiteral("planningStatus"));
-  status_->setWordWrap(true);
-  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  warnings_ = new QLabel(this);
-  warnings_->setObjectName(QStringLiteral("planningWarnings"));
-  warnings_->setWordWrap(true);
-  warnings_->setStyleSheet(QStringLiteral("color: #b35c00"));
+  status_ = makeMessageLabel(QStringLiteral("planningStatus"), this);
+  warnings_ = makeMessageLabel(QStringLiteral("planningWarnings"), this, MessageTone::Warning);
 
   auto* left = new QWidget(this);
   auto* leftLayout = new QVBoxLayout(left);
@@ -276,8 +271,7 @@ QString PlanningPage::statusText() const { return status_->text(); }
 
 void PlanningPage::setStatus(const QString& text, bool error) {
   statusIsError_ = error;
-  status_->setStyleSheet(error ? QStringLiteral("color: #c0392b") : QString());
-  status_->setText(text);
+  setMessage(status_, text, error ? MessageTone::Error : MessageTone::Plain);
   // The splitter above does not pass height-for-width on: reserve the wrapped lines.
   status_->setMinimumHeight(status_->heightForWidth(std::max(status_->width(), 400)));
 }

@@ -1,4 +1,5 @@
 #include "widgets/stage_panel.h"
+#include "widgets/message_label.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -335,7 +336,7 @@ void StagePanel::setStatus(const QString& text, bool error) {
   statusLabel_->setText(text);
   statusLabel_->setProperty("error", error);
   setProperty("statusIsError", error);
-  statusLabel_->setStyleSheet(error ? QStringLiteral("color: #c62828;") : QString());
+  setMessageTone(statusLabel_, error ? MessageTone::Error : MessageTone::Plain);
 }
 
 QString StagePanel::statusText() const { return statusLabel_->text(); }

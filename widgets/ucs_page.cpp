@@ -1,4 +1,5 @@
 #include "widgets/ucs_page.h"
+#include "widgets/message_label.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -221,21 +222,10 @@ void UcsPage::buildUi() {
   buttons->addWidget(progress_, 1);
   buttons->addWidget(stepLabel_);
 
-  statusLabel_ = new QLabel(this);
-  statusLabel_->setObjectName(QStringLiteral("statusLabel"));
-  statusLabel_->setWordWrap(true);
-  statusLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  errorLabel_ = new QLabel(this);
-  errorLabel_->setObjectName(QStringLiteral("errorLabel"));
-  errorLabel_->setWordWrap(true);
-  errorLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  errorLabel_->setStyleSheet(QStringLiteral("color: #c0392b; font-weight: bold"));
+  statusLabel_ = makeMessageLabel(QStringLiteral("statusLabel"), this);
+  errorLabel_ = makeMessageLabel(QStringLiteral("errorLabel"), this, MessageTone::Error);
   errorLabel_->hide();
-  warningsLabel_ = new QLabel(this);
-  warningsLabel_->setObjectName(QStringLiteral("warningsLabel"));
-  warningsLabel_->setWordWrap(true);
-  warningsLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  warningsLabel_->setStyleSheet(QStringLiteral("color: #b35c00"));
+  warningsLabel_ = makeMessageLabel(QStringLiteral("warningsLabel"), this, MessageTone::Warning);
   warningsLabel_->hide();
 
   transforms_ = new QPlainTextEdit(this);
@@ -427,7 +417,7 @@ QString UcsPage::taughtPreview() const { return taughtPreview_->text(); }
 // missing row shows before the calibration runs.
 void UcsPage::updateTaughtPreview() {
   const QString path = taughtEdit_->text().trimmed();
-  taughtPreview_->setStyleSheet(QString());
+  setMessageTone(taughtPreview_, MessageTone::Plain);
   if (path.isEmpty()) {
     taughtPreview_->setText(tr("(no taught points: the user frame in the camera only)"));
     return;
@@ -443,13 +433,12 @@ void UcsPage::updateTaughtPreview() {
     taughtPreview_->setText(tr("%n point(s) read from %1:", "", int(points.size())).arg(QFileInfo(path).fileName()) +
                             QStringLiteral("\n") + rows.join(QStringLiteral("\n")));
     if (points.size() < 3) {
-      taughtPreview_->setStyleSheet(QStringLiteral("color: #c0392b"));
-      taughtPreview_->setText(taughtPreview_->text() + QStringLiteral("\n") +
-                              tr("At least 3 (PA, PB, PC) are needed."));
+      setMessage(taughtPreview_,
+                 taughtPreview_->text() + QStringLiteral("\n") + tr("At least 3 (PA, PB, PC) are needed."),
+                 MessageTone::Error);
     }
   } catch (const std::exception& e) {
-    taughtPreview_->setStyleSheet(QStringLiteral("color: #c0392b"));
-    taughtPreview_->setText(QString::fromStdString(e.what()));
+    setMessage(taughtPreview_, QString::fromStdString(e.what()), MessageTone::Error);
   }
 }
 
