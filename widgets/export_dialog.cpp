@@ -1,5 +1,4 @@
 #include "widgets/export_dialog.h"
-#include "widgets/message_label.h"
 
 #include <QComboBox>
 #include <QEvent>
@@ -20,6 +19,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "widgets/message_label.h"
 #include "widgets/stage_panel.h"
 
 namespace wb {

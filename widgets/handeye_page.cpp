@@ -1,5 +1,4 @@
 #include "widgets/handeye_page.h"
-#include "widgets/message_label.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkAxesActor.h>
@@ -37,6 +36,7 @@
 #include "calibration/handeye/handeye_io.h"
 #include "calibration/handeye/handeye_points.h"
 #include "calibration/pose/pose_csv.h"
+#include "widgets/message_label.h"
 
 namespace wb {
 

@@ -1,5 +1,4 @@
 #include "widgets/inspection_page.h"
-#include "widgets/message_label.h"
 
 #include <QComboBox>
 #include <QCoreApplication>
@@ -30,6 +29,7 @@
 #include "algorithms/inspection/weld_standards.h"
 #include "algorithms/io/cloud_io.h"
 #include "widgets/cloud_view.h"
+#include "widgets/message_label.h"
 #include "widgets/tjoint_drawing.h"
 #include "widgets/tjoint_pdf.h"
 

@@ -1,5 +1,4 @@
 #include "widgets/planning_page.h"
-#include "widgets/message_label.h"
 
 #include <QFileDialog>
 #include <QFileInfo>
@@ -24,6 +23,7 @@
 #include "widgets/cloud_colours.h"
 #include "widgets/cloud_view.h"
 #include "widgets/export_dialog.h"
+#include "widgets/message_label.h"
 #include "widgets/stage_panel.h"
 
 namespace wb {

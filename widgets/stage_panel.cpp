@@ -1,8 +1,9 @@
 #include "widgets/stage_panel.h"
-#include "widgets/message_label.h"
 
+#include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCompleter>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QEvent>
@@ -10,15 +11,22 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
+#include <QPainter>
+#include <QPixmap>
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
 #include <QStringList>
+#include <QStringListModel>
+#include <QStyle>
+#include <QStyleOption>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
 #include "algorithms/core/error.h"
+#include "widgets/message_label.h"
 #include "widgets/stage_presets.h"
 
 namespace wb {
@@ -317,6 +325,50 @@ void StagePanel::setSliderRange(const std::string& key, double lo, double hi) {
     row.sliderLo = lo;
     row.sliderHi = hi;
     syncSlider(row);
+  }
+}
+
+void StagePanel::setSuggestions(const std::string& key, const QStringList& values) {
+  for (Row& row : rows_) {
+    if (row.decl->key != key || row.decl->type != ParamType::Text) continue;
+    auto* edit = static_cast<QLineEdit*>(row.editor);
+    if (!row.completer) {
+      // Typing completes inline; the arrow at the end opens the whole list.
+      row.completer = new QCompleter(new QStringListModel(edit), edit);
+      row.completer->setCaseSensitivity(Qt::CaseInsensitive);
+      row.completer->setCompletionMode(QCompleter::InlineCompletion);
+      edit->setCompleter(row.completer);
+      // The arrow of a combo box, drawn by the style, so that it reads as "a list".
+      QPixmap arrow(16, 16);
+      arrow.fill(Qt::transparent);
+      {
+        QPainter painter(&arrow);
+        QStyleOption option;
+        option.initFrom(edit);
+        option.rect = arrow.rect();
+        style()->drawPrimitive(QStyle::PE_IndicatorArrowDown, &option, &painter, edit);
+      }
+      QAction* open = edit->addAction(QIcon(arrow), QLineEdit::TrailingPosition);
+      open->setObjectName(QStringLiteral("suggestions_") + QString::fromStdString(key));
+      open->setToolTip(tr("Choose from the list"));
+      QCompleter* completer = row.completer;
+      connect(open, &QAction::triggered, edit, [this, edit, completer] {
+        auto* menu = new QMenu(edit);
+        menu->setObjectName(QStringLiteral("suggestionsMenu"));
+        menu->setAttribute(Qt::WA_DeleteOnClose);
+        for (const QString& v : static_cast<QStringListModel*>(completer->model())->stringList()) {
+          QAction* pick = menu->addAction(v);
+          pick->setCheckable(true);
+          pick->setChecked(v == edit->text());
+          connect(pick, &QAction::triggered, this, [this, edit, v] {
+            edit->setText(v);
+            onEdited();
+          });
+        }
+        menu->popup(edit->mapToGlobal(QPoint(0, edit->height())));
+      });
+    }
+    static_cast<QStringListModel*>(row.completer->model())->setStringList(values);
   }
 }
 

@@ -12,7 +12,9 @@
 
 #include "algorithms/core/params.h"
 
+class QCompleter;
 class QLabel;
+class QStringList;
 class QSlider;
 
 namespace wb {
@@ -40,6 +42,10 @@ class StagePanel : public QWidget {
   // The slider of a Real/Integer parameter spans [lo, hi] (e.g. the cloud's
   // extent for pass-through limits, whose declared range is ±1e6 mm).
   void setSliderRange(const std::string& key, double lo, double hi);
+  // A Text parameter's editor offers these values in a drop-down (the arrow
+  // at its end, or typing), e.g. the cloud's fields for pass-through; any
+  // text may still be typed and is validated as before.
+  void setSuggestions(const std::string& key, const QStringList& values);
   // The editor of `key` (QDoubleSpinBox, QSpinBox, QCheckBox, QComboBox or QLineEdit).
   QWidget* editor(const std::string& key) const;
   QSlider* slider(const std::string& key) const;
@@ -64,6 +70,7 @@ class StagePanel : public QWidget {
     QWidget* editor = nullptr;
     QSlider* slider = nullptr;
     double sliderLo = 0, sliderHi = 1;
+    QCompleter* completer = nullptr;
   };
   void buildRow(const ParamDecl& p, int row);
   nlohmann::json editorValue(const Row& row) const;

@@ -1,5 +1,4 @@
 #include "widgets/ucs_page.h"
-#include "widgets/message_label.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -31,6 +30,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/io/cloud_io.h"
 #include "widgets/cloud_view.h"
+#include "widgets/message_label.h"
 
 namespace wb {
 

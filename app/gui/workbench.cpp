@@ -421,6 +421,9 @@ void Workbench::updateHistogramValues() {
   histogramField_.clear();
   if (!cloud || !(pass || ransac)) return;
   if (pass) {
+    QStringList fields;
+    for (const std::string& name : cloud->fieldNames()) fields << QString::fromStdString(name);
+    panel->setSuggestions("field", fields);
     const std::string field = panel->params()["field"].get<std::string>();
     std::vector<float> values;
     if (cloud->hasField(field)) {

@@ -6,12 +6,14 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QCompleter>
 #include <QDoubleSpinBox>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
 #include <QMessageBox>
 #include <QProcess>
 #include <QPushButton>
@@ -178,6 +180,40 @@ class WorkbenchTest : public QObject {
     // The points were not re-uploaded: the same cloud is shown.
     QCOMPARE(window_->view()->pointCount(), std::size_t(kNx * kNy));
     wb::test::saveScreenshot(window_->grabWindowImage(), QStringLiteral("workbench_histogram.png"));
+  }
+
+  void fieldIsPickedFromTheCloudsFields() {
+    open(grid_);
+    wb::Workbench* bench = window_->workbench();
+    QVERIFY(bench->selectStage("pass_through"));
+    wb::StagePanel* panel = bench->currentPanel();
+    panel->setValue("field", "z");
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kTimeoutMs);
+    const qulonglong keptOnZ = counts(*window_)->property("kept").toULongLong();
+    auto* edit = qobject_cast<QLineEdit*>(panel->editor("field"));
+    QVERIFY(edit && edit->completer());
+    // The drop-down lists the cloud's own fields (the grid has x, y, z only).
+    QStringList offered;
+    for (int i = 0; i < edit->completer()->model()->rowCount(); ++i)
+      offered << edit->completer()->model()->index(i, 0).data().toString();
+    QCOMPARE(offered, QStringList({QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")}));
+    // Open the list with the arrow and take "y" with the keyboard.
+    edit->findChild<QAction*>(QStringLiteral("suggestions_field"))->trigger();
+    QMenu* menu = nullptr;
+    QTRY_VERIFY((menu = edit->findChild<QMenu*>(QStringLiteral("suggestionsMenu"))) && menu->isVisible());
+    QCOMPARE(menu->actions().size(), 3);
+    QVERIFY(menu->actions().at(2)->isChecked());  // the current field, z
+    QTest::keyClick(menu, Qt::Key_Down);
+    QTest::keyClick(menu, Qt::Key_Down);
+    QTest::keyClick(menu, Qt::Key_Return);
+    QTRY_COMPARE(QString::fromStdString(panel->params()["field"].get<std::string>()), QStringLiteral("y"));
+    // The histogram now shows y: the grid's y runs over 0 .. kNy - 1 = 50 mm, the axis
+    // 5 % beyond (z would end at 0.2 (kNx - 1) = 20 mm).
+    QTRY_VERIFY(bench->histogram()->axisMax() >= kNy - 1 && bench->histogram()->axisMax() <= 1.1 * (kNy - 1));
+    // Back to z for the tests after this one, with its preview shown.
+    panel->setValue("field", "z");
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy() && bench->histogram()->axisMax() < 0.3 * kNx, kTimeoutMs);
+    QTRY_COMPARE_WITH_TIMEOUT(counts(*window_)->property("kept").toULongLong(), keptOnZ, kTimeoutMs);
   }
 
   void applyUndoRedoAndRecipeRoundTrip() {
