@@ -14,26 +14,17 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/segmentation/cone_geometry.h"
+
 namespace wb::ucs {
 
 using Points3d = std::vector<Eigen::Vector3d>;
 
-struct Cone {
-  Eigen::Vector3d apex = Eigen::Vector3d::Zero();
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, from the apex towards the opening
-  double half_angle_deg = 45;
-};
-
-// Where a point lies relative to a cone, in the half-plane through the axis:
-// h along the axis from the apex, rho from the axis.
-struct ConePointCoordinates {
-  double distance_mm = 0;  // signed orthogonal distance to the surface: > 0 away from the axis (into the block)
-  double slant_mm = 0;     // distance from the apex to the foot of the perpendicular, along the surface
-};
-// Exact orthogonal distance to the nappe on the axis' positive side; behind
-// the apex (slant < 0) the distance is the one to the apex, with the sign of
-// the in-plane expression.
-ConePointCoordinates coneCoordinates(const Cone& cone, const Eigen::Vector3d& p);
+// The cone and its exact point-to-cone distance are the algorithms' own
+// (algorithms/segmentation/cone_geometry.h, shared with the ransac_cone stage).
+using wb::Cone;
+using wb::coneCoordinates;
+using wb::ConePointCoordinates;
 
 struct ConeFitOptions {
   std::string source = "cone fit";  // names the data in messages (file, cluster)

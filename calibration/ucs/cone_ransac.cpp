@@ -18,7 +18,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 double toRad(double deg) { return deg * kPi / 180.0; }
-double toDeg(double rad) { return rad * 180.0 / kPi; }
 
 // Our own uniform index so that a seed means the same samples with any
 // standard library (std::uniform_int_distribution is implementation-defined).
@@ -75,37 +74,6 @@ OrientedSample orientedSample(const Points3d& points, const Eigen::Vector3d& ori
     s.n.push_back(es.eigenvectors().col(0));
   }
   return s;
-}
-
-// The cone through three oriented points, or false when they do not define one.
-bool coneFromOrientedTriple(const Eigen::Vector3d* p, const Eigen::Vector3d* n, Cone& cone) {
-  Eigen::Matrix3d N;
-  Eigen::Vector3d b;
-  for (int i = 0; i < 3; ++i) {
-    N.row(i) = n[i].transpose();
-    b(i) = n[i].dot(p[i]);
-  }
-  // Nearly coplanar normals (a plane, a cylinder-like patch) leave the apex undefined.
-  if (std::abs(N.determinant()) < 1e-3) return false;
-  const Eigen::Vector3d apex = N.inverse() * b;
-  Eigen::Vector3d e[3];
-  for (int i = 0; i < 3; ++i) {
-    const Eigen::Vector3d v = p[i] - apex;
-    const double len = v.norm();
-    if (len < 1e-6) return false;
-    e[i] = v / len;
-  }
-  Eigen::Vector3d u = (e[1] - e[0]).cross(e[2] - e[0]);
-  const double un = u.norm();
-  if (un < 1e-9) return false;
-  u /= un;
-  if (u.dot(e[0]) < 0) u = -u;
-  double a = 0;
-  for (int i = 0; i < 3; ++i) a += std::acos(std::clamp(u.dot(e[i]), -1.0, 1.0));
-  cone.apex = apex;
-  cone.axis = u;
-  cone.half_angle_deg = toDeg(a / 3);
-  return true;
 }
 
 // Leaves out the sample points of the dominant plane (a block's flat top
@@ -166,24 +134,6 @@ std::optional<Eigen::Vector3d> removeDominantPlane(OrientedSample& s, double tau
 }
 
 }  // namespace
-
-ConePointCoordinates coneCoordinates(const Cone& cone, const Eigen::Vector3d& p) {
-  // Called for every point of a cluster with the same cone: sin and cos once.
-  thread_local double last_deg = std::numeric_limits<double>::quiet_NaN(), c = 1, s = 0;
-  if (cone.half_angle_deg != last_deg) {
-    last_deg = cone.half_angle_deg;
-    c = std::cos(toRad(last_deg));
-    s = std::sin(toRad(last_deg));
-  }
-  const Eigen::Vector3d w = p - cone.apex;
-  const double h = w.dot(cone.axis);
-  const double rho = std::sqrt(std::max(0.0, w.squaredNorm() - h * h));
-  ConePointCoordinates r;
-  r.slant_mm = h * c + rho * s;
-  r.distance_mm = rho * c - h * s;
-  if (r.slant_mm < 0) r.distance_mm = (r.distance_mm < 0 ? -1 : 1) * w.norm();
-  return r;
-}
 
 std::optional<Cone> ransacCone(const Points3d& points, const ConeFitOptions& o, std::size_t* inliers_out,
                                int* iterations_out) {
