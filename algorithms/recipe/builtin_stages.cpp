@@ -24,7 +24,7 @@ const StageRegistry& builtinStages() {
     r.add(std::make_unique<RadiusOutlierStage>());
     r.add(std::make_unique<NormalsStage>());
     r.add(std::make_unique<RansacPlaneStage>());
-    for (ShapeKind kind : {ShapeKind::Line, ShapeKind::Circle, ShapeKind::Sphere, ShapeKind::Cylinder})
+    for (ShapeKind kind : {ShapeKind::Line, ShapeKind::Circle, ShapeKind::Sphere, ShapeKind::Cylinder, ShapeKind::Cone})
       r.add(std::make_unique<RansacShapeStage>(kind));
     r.add(std::make_unique<EuclideanClustersStage>());
     r.add(std::make_unique<RegionGrowingStage>());

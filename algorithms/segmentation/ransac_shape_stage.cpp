@@ -12,6 +12,7 @@
 #include <string>
 
 #include "algorithms/filters/stage_support.h"
+#include "algorithms/segmentation/cone_geometry.h"
 #include "algorithms/segmentation/ransac_rng.h"
 
 namespace wb {
@@ -30,19 +31,26 @@ int minimalSample(ShapeKind k) {
       return 4;
     case ShapeKind::Cylinder:
       return 2;
+    case ShapeKind::Cone:
+      return 3;
   }
   return 2;
 }
 
-// Points needed for a determined fit (the stage's "needs at least N points").
-std::size_t minimalPoints(ShapeKind k) { return k == ShapeKind::Cylinder ? 5 : std::size_t(minimalSample(k)); }
+// Points needed for a determined fit (the stage's "needs at least N points"):
+// the model's parameter count where the minimal sample also uses normals.
+std::size_t minimalPoints(ShapeKind k) {
+  return k == ShapeKind::Cylinder ? 5 : k == ShapeKind::Cone ? 6 : std::size_t(minimalSample(k));
+}
 
-bool hasRadius(ShapeKind k) { return k != ShapeKind::Line; }
+bool hasRadius(ShapeKind k) { return k != ShapeKind::Line && k != ShapeKind::Cone; }
+bool needsNormals(ShapeKind k) { return k == ShapeKind::Cylinder || k == ShapeKind::Cone; }
 
 // A model in float, relative to the working origin, for the scoring loops.
 struct Local {
   Eigen::Vector3f c = Eigen::Vector3f::Zero(), a = Eigen::Vector3f::UnitZ();
   float r = 0;
+  float cos_half = 1, sin_half = 0;  // cone
 };
 
 inline float distanceOf(ShapeKind k, const Local& m, const Eigen::Vector3f& p) {
@@ -59,11 +67,21 @@ inline float distanceOf(ShapeKind k, const Local& m, const Eigen::Vector3f& p) {
       const float rho = (w - h * m.a).norm();
       return std::sqrt(h * h + (rho - m.r) * (rho - m.r));
     }
+    case ShapeKind::Cone: {
+      float d = 0, slant = 0;
+      coneDistanceSlant<float>(w, m.a, m.cos_half, m.sin_half, d, slant);
+      return d;
+    }
   }
   return 0;
 }
 
-Local toLocal(const ShapeModel& s) { return {s.centre.cast<float>(), s.axis.cast<float>(), float(s.radius)}; }
+Local toLocal(const ShapeModel& s) {
+  const double half = s.half_angle_deg * kPi / 180.0;
+  return {s.centre.cast<float>(), s.axis.cast<float>(), float(s.radius), float(std::cos(half)), float(std::sin(half))};
+}
+
+Cone coneOf(const ShapeModel& m) { return {m.centre, m.axis, m.half_angle_deg}; }
 
 // Minimal-sample solvers; false for a degenerate sample.
 bool solveLine(const Eigen::Vector3d* p, ShapeModel& m) {
@@ -124,6 +142,15 @@ bool solveCylinder(const Eigen::Vector3d* p, const Eigen::Vector3d* n, ShapeMode
   m.axis = a;
   m.radius = 0.5 * (r0 + r1);
   return m.centre.allFinite() && std::isfinite(m.radius) && std::fabs(r0 - r1) <= 0.1 * m.radius + 1e-9;
+}
+
+bool solveCone(const Eigen::Vector3d* p, const Eigen::Vector3d* n, ShapeModel& m) {
+  Cone c;
+  if (!coneFromOrientedTriple(p, n, c)) return false;
+  m.centre = c.apex;
+  m.axis = c.axis;
+  m.half_angle_deg = c.half_angle_deg;
+  return m.centre.allFinite() && m.axis.allFinite() && std::isfinite(m.half_angle_deg);
 }
 
 // Levenberg-Marquardt on a few parameters with a numeric Jacobian; the
@@ -234,6 +261,30 @@ bool refit(ShapeKind kind, const std::vector<Eigen::Vector3d>& pts, ShapeModel& 
         15);
     model(x, m.centre, m.axis);
     m.radius = std::fabs(x[4]);
+  } else if (kind == ShapeKind::Cone) {
+    // Axis tilt (2), apex shift (3), half-angle change (radians); residual:
+    // the exact orthogonal distance (cone_geometry.h).
+    x = Eigen::VectorXd::Zero(6);
+    const double half0 = m.half_angle_deg * kPi / 180.0;
+    auto model = [&](const Eigen::VectorXd& q, Eigen::Vector3d& c, Eigen::Vector3d& a) {
+      a = (start.axis + q[0] * u + q[1] * v).normalized();
+      c = start.centre + q[2] * u + q[3] * v + q[4] * start.axis;
+    };
+    levenbergMarquardt(
+        x,
+        [&](const Eigen::VectorXd& q) {
+          Eigen::Vector3d c, a;
+          model(q, c, a);
+          const double cs = std::cos(half0 + q[5]), sn = std::sin(half0 + q[5]);
+          Eigen::VectorXd r(n);
+          double slant = 0;
+          for (std::size_t i = 0; i < n; ++i)
+            coneDistanceSlant<double>(pts[i] - c, a, cs, sn, r[Eigen::Index(i)], slant);
+          return r;
+        },
+        15);
+    model(x, m.centre, m.axis);
+    m.half_angle_deg = (half0 + x[5]) * 180.0 / kPi;
   } else {  // circle: normal tilt (2), centre shift (3), radius; residuals out of the plane and in it
     x = Eigen::VectorXd::Zero(6);
     x[5] = m.radius;
@@ -293,10 +344,16 @@ struct Fitter {
   const std::string stage;
   Eigen::Vector3d origin;          // working coordinates are relative to it (float accuracy far from 0)
   std::vector<Eigen::Vector3f> P;  // every input point, relative to origin
-  std::unique_ptr<pcl::KdTreeFLANN<pcl::PointXYZ>> tree;  // cylinder without cloud normals
+  std::unique_ptr<pcl::KdTreeFLANN<pcl::PointXYZ>> tree;  // cylinder, cone without cloud normals
   RansacRng rng;
   // Why hypotheses were rejected, for the message when none is left.
   std::size_t degenerate = 0, out_of_range = 0, no_normal = 0;
+  // Cone: the centre and radius of the scoring subset. A cone whose apex
+  // lies far beyond its points is nearly a plane or a cylinder there (a wide
+  // cone with a distant apex fits a flat ring within any band), so its apex
+  // must lie within twice this radius of the centre.
+  Eigen::Vector3d subset_centre = Eigen::Vector3d::Zero();
+  double subset_reach = 0;
 
   Fitter(ShapeKind k, const InputPoints& in, const ShapeFitOptions& o, Progress& p)
       : kind(k), input(in), opt(o), progress(p), stage(shapeStageType(k)), rng(o.seed) {
@@ -319,11 +376,26 @@ struct Fitter {
   }
 
   bool radiusOk(const ShapeModel& m) const {
+    if (kind == ShapeKind::Cone)
+      return m.half_angle_deg >= opt.min_half_angle_deg && m.half_angle_deg <= opt.max_half_angle_deg &&
+             (m.centre - subset_centre).norm() <= 2 * subset_reach;
     return !hasRadius(kind) || (m.radius >= opt.min_radius_mm && m.radius <= opt.max_radius_mm);
   }
 
   [[noreturn]] void fail() const {
     const Cloud& cloud = input.cloud();
+    if (kind == ShapeKind::Cone) {
+      const std::string range = "a half-angle in [" + fmt(opt.min_half_angle_deg) + ", " + fmt(opt.max_half_angle_deg) +
+                                "] deg and its apex near the points";
+      if (out_of_range > 0 && degenerate == 0 && no_normal == 0)
+        throwInput(cloud.source, stage + ": no cone with " + range + " fits the input points");
+      if (out_of_range > 0)
+        throwInput(cloud.source, stage + ": no cone with " + range + " was found in " +
+                                     std::to_string(opt.max_iterations) + " iterations");
+      throwInput(cloud.source, stage +
+                                   ": the points' normals do not meet in an apex (a plane, a cylinder, a line or "
+                                   "too few neighbours); no cone can be found");
+    }
     if (out_of_range > 0 && degenerate == 0 && no_normal == 0)
       throwInput(cloud.source, stage + ": no " + shapeName(kind) + " with a radius in [" + fmt(opt.min_radius_mm) +
                                    ", " + fmt(opt.max_radius_mm) + "] mm fits the input points");
@@ -345,6 +417,8 @@ struct Fitter {
         throwInput(cloud.source, stage +
                                      ": the points' normals are parallel or undefined (a plane, a line or too few "
                                      "neighbours); no cylinder axis can be found");
+      case ShapeKind::Cone:
+        break;  // above
     }
     throwInput(cloud.source, stage + ": no model found");
   }
@@ -358,7 +432,7 @@ struct Fitter {
     std::vector<std::uint32_t> subset(m);
     for (std::size_t s = 0; s < m; ++s) subset[s] = active[m == na ? s : rng.below(std::uint32_t(na))];
     std::vector<Eigen::Vector3d> subsetNormals;
-    if (kind == ShapeKind::Cylinder) {
+    if (needsNormals(kind)) {
       subsetNormals.resize(m);
       std::vector<int> nb;
       std::vector<float> d2;
@@ -366,6 +440,14 @@ struct Fitter {
         if ((s & 255) == 0) progress.checkCancelled();
         subsetNormals[s] = normalAt(subset[s], nb, d2);
       }
+    }
+    if (kind == ShapeKind::Cone) {
+      subset_centre.setZero();
+      for (std::uint32_t j : subset) subset_centre += P[j].cast<double>();
+      subset_centre /= double(m);
+      subset_reach = 0;
+      for (std::uint32_t j : subset)
+        subset_reach = std::max(subset_reach, (P[j].cast<double>() - subset_centre).norm());
     }
 
     struct Candidate {
@@ -386,7 +468,7 @@ struct Fitter {
         for (int e = 0; e < q; ++e) distinct = distinct && pick[e] != pick[q];
       }
       if (!distinct) continue;
-      Eigen::Vector3d p[4], nrm[2];
+      Eigen::Vector3d p[4], nrm[3];
       for (int q = 0; q < k; ++q) p[q] = P[subset[pick[q]]].cast<double>();
       ShapeModel model;
       model.kind = kind;
@@ -408,6 +490,14 @@ struct Fitter {
             continue;
           }
           ok = solveCylinder(p, nrm, model);
+          break;
+        case ShapeKind::Cone:
+          for (int q = 0; q < 3; ++q) nrm[q] = subsetNormals[pick[q]];
+          if (nrm[0].isZero() || nrm[1].isZero() || nrm[2].isZero()) {
+            ++no_normal;
+            continue;
+          }
+          ok = solveCone(p, nrm, model);
           break;
       }
       if (!ok) {
@@ -487,6 +577,8 @@ struct Fitter {
       const double mid = 0.5 * (tmin + tmax);
       model.centre += mid * model.axis;
       fit.t_min = tmin - mid, fit.t_max = tmax - mid;
+    } else if (kind == ShapeKind::Cone && fit.inliers > 0) {
+      fit.t_min = tmin, fit.t_max = tmax;  // from the apex
     }
     model.centre += origin;
     fit.model = model;
@@ -509,6 +601,8 @@ double ShapeModel::distance(const Eigen::Vector3d& p) const {
       const double h = w.dot(axis), rho = (w - h * axis).norm();
       return std::sqrt(h * h + (rho - radius) * (rho - radius));
     }
+    case ShapeKind::Cone:
+      return coneCoordinates(coneOf(*this), p).distance_mm;
   }
   return 0;
 }
@@ -523,6 +617,8 @@ const char* shapeStageType(ShapeKind kind) {
       return "ransac_sphere";
     case ShapeKind::Cylinder:
       return "ransac_cylinder";
+    case ShapeKind::Cone:
+      return "ransac_cone";
   }
   return "ransac_line";
 }
@@ -537,6 +633,8 @@ const char* shapeName(ShapeKind kind) {
       return "sphere";
     case ShapeKind::Cylinder:
       return "cylinder";
+    case ShapeKind::Cone:
+      return "cone";
   }
   return "line";
 }
@@ -563,6 +661,12 @@ nlohmann::json ShapeFit::toJson() const {
       j["centre"] = toJson(model.centre);
       j["radius_mm"] = model.radius;
       break;
+    case ShapeKind::Cone:
+      j["apex"] = toJson(model.centre);
+      j["axis"] = toJson(model.axis);
+      j["half_angle_deg"] = model.half_angle_deg;
+      j["height_mm"] = t_max;
+      break;
   }
   return j;
 }
@@ -575,6 +679,9 @@ ShapeFits fitShapes(ShapeKind kind, const InputPoints& input, const ShapeFitOpti
   if (hasRadius(kind) && opt.min_radius_mm > opt.max_radius_mm)
     throwInput(input.cloud().source, stage + ": min_radius_mm " + fmt(opt.min_radius_mm) +
                                          " is greater than max_radius_mm " + fmt(opt.max_radius_mm));
+  if (kind == ShapeKind::Cone && opt.min_half_angle_deg > opt.max_half_angle_deg)
+    throwInput(input.cloud().source, stage + ": min_half_angle_deg " + fmt(opt.min_half_angle_deg) +
+                                         " is greater than max_half_angle_deg " + fmt(opt.max_half_angle_deg));
   progress.setStep(stage);
   Fitter fitter(kind, input, opt, progress);
   const std::size_t n = input.size();
@@ -664,6 +771,12 @@ const StageDecl& RansacShapeStage::decl() const {
                                    "Finds cylinders (round bars, pipes) from points and their normals and keeps "
                                    "their points or the other points.");
         break;
+      case ShapeKind::Cone:
+        d.label = QT_TRANSLATE_NOOP("wb::Params", "RANSAC cone");
+        d.help = QT_TRANSLATE_NOOP("wb::Params",
+                                   "Finds cones (calibration blocks' cones, nozzles, countersinks) from points and "
+                                   "their normals and keeps their points or the other points.");
+        break;
     }
     d.params.push_back({"distance_mm", QT_TRANSLATE_NOOP("wb::Params", "Distance threshold"), "mm", ParamType::Real, 0,
                         1000, true, 0.1, kind == ShapeKind::Line ? 10.0 : 1.0,
@@ -701,7 +814,19 @@ const StageDecl& RansacShapeStage::decl() const {
                           1e5, true, 1, 1000.0,
                           QT_TRANSLATE_NOOP("wb::Params", "Models with a larger radius are rejected.")});
     }
-    if (kind == ShapeKind::Cylinder)
+    if (kind == ShapeKind::Cone) {
+      d.params.push_back({"min_half_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Minimum half-angle"), "deg",
+                          ParamType::Real, 0.5, 89.5, false, 1, 5.0,
+                          QT_TRANSLATE_NOOP("wb::Params",
+                                            "Cones with a smaller half-angle are rejected (near 0 a cone is a "
+                                            "cylinder).")});
+      d.params.push_back({"max_half_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Maximum half-angle"), "deg",
+                          ParamType::Real, 0.5, 89.5, false, 1, 80.0,
+                          QT_TRANSLATE_NOOP("wb::Params",
+                                            "Cones with a larger half-angle are rejected (near 90 a cone is a "
+                                            "plane).")});
+    }
+    if (needsNormals(kind))
       d.params.push_back({"normal_neighbours", QT_TRANSLATE_NOOP("wb::Params", "Normal neighbours"), "",
                           ParamType::Integer, 3, 1000, false, 1, 20,
                           QT_TRANSLATE_NOOP("wb::Params",
@@ -713,7 +838,8 @@ const StageDecl& RansacShapeStage::decl() const {
     return d;
   };
   static const StageDecl line = make(ShapeKind::Line), circle = make(ShapeKind::Circle),
-                         sphere = make(ShapeKind::Sphere), cylinder = make(ShapeKind::Cylinder);
+                         sphere = make(ShapeKind::Sphere), cylinder = make(ShapeKind::Cylinder),
+                         cone = make(ShapeKind::Cone);
   switch (kind_) {
     case ShapeKind::Line:
       return line;
@@ -723,6 +849,8 @@ const StageDecl& RansacShapeStage::decl() const {
       return sphere;
     case ShapeKind::Cylinder:
       return cylinder;
+    case ShapeKind::Cone:
+      return cone;
   }
   return line;
 }
@@ -738,7 +866,11 @@ StageResult RansacShapeStage::run(const InputPoints& input, const nlohmann::json
     opt.min_radius_mm = params["min_radius_mm"].get<double>();
     opt.max_radius_mm = params["max_radius_mm"].get<double>();
   }
-  if (kind_ == ShapeKind::Cylinder) opt.normal_neighbours = params["normal_neighbours"].get<int>();
+  if (kind_ == ShapeKind::Cone) {
+    opt.min_half_angle_deg = params["min_half_angle_deg"].get<double>();
+    opt.max_half_angle_deg = params["max_half_angle_deg"].get<double>();
+  }
+  if (needsNormals(kind_)) opt.normal_neighbours = params["normal_neighbours"].get<int>();
   ShapeFits fits = fitShapes(kind_, input, opt, progress);
 
   StageResult r;

@@ -1,16 +1,16 @@
 #pragma once
-// RANSAC for the models beside the plane: line, circle (in 3D), sphere and
-// cylinder, built like ransac_plane (hypotheses scored on a fixed random
+// RANSAC for the models beside the plane: line, circle (in 3D), sphere,
+// cylinder and cone, built like ransac_plane (hypotheses scored on a fixed random
 // subset, adaptive early stop, the best few re-scored on every point, then a
 // least-squares refinement on all inliers). One stage class, one declaration
 // per model type ("ransac_line", "ransac_circle", "ransac_sphere",
-// "ransac_cylinder"); with max_models > 1 it extracts several models in a
+// "ransac_cylinder", "ransac_cone"); with max_models > 1 it extracts several models in a
 // row, each from the points the earlier ones left (seed 000's four bars).
 //
 // Result: kept = the inliers of every model found (or the rest);
 // scalar "distance_mm" = each point's distance to its own model, or to the
-// nearest one when it belongs to none (signed, positive outside, for spheres
-// and cylinders; non-negative for lines and circles); labels = the model id
+// nearest one when it belongs to none (signed, positive outside, for spheres,
+// cylinders and cones; non-negative for lines and circles); labels = the model id
 // of each point (-1 for none) when max_models > 1; model = {"models": [...],
 // "inliers": total} with each entry as ShapeFit::toJson writes it.
 //
@@ -19,7 +19,9 @@
 // sample of 2 instead of the 5 that points alone need. The cloud's normals
 // are used when it has them; otherwise they are estimated (PCA of the
 // normal_neighbours nearest points) for the scoring subset only, which is
-// far cheaper than normals for every point.
+// far cheaper than normals for every point. Cones too: three points with
+// their normals give the apex (where the tangent planes meet) and the axis
+// (cone_geometry.h, shared with the UCS cone fit); 3 instead of 6.
 #include <Eigen/Core>
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -29,17 +31,19 @@
 
 namespace wb {
 
-enum class ShapeKind { Line, Circle, Sphere, Cylinder };
+enum class ShapeKind { Line, Circle, Sphere, Cylinder, Cone };
 
 struct ShapeModel {
   ShapeKind kind = ShapeKind::Line;
   // Line: a point on it; circle, sphere: the centre; cylinder: a point on
   // the axis. For lines and cylinders, fitShapes puts it at the middle of
-  // the inliers' extent along the axis.
+  // the inliers' extent along the axis. Cone: the apex.
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // line, cylinder: direction; circle: plane normal (unit)
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // line, cylinder: direction; circle: plane normal; cone:
+                                                    // from the apex into the opening (unit)
   double radius = 0;                                // circle, sphere, cylinder (mm)
-  // Distance of p to the model (signed for sphere and cylinder: positive outside).
+  double half_angle_deg = 0;                        // cone
+  // Distance of p to the model (signed for sphere, cylinder and cone: positive outside).
   double distance(const Eigen::Vector3d& p) const;
 };
 
@@ -49,7 +53,9 @@ struct ShapeFitOptions {
   std::uint64_t seed = 1;
   double min_radius_mm = 0;  // circle, sphere, cylinder: hypotheses outside are rejected
   double max_radius_mm = 1e6;
-  int normal_neighbours = 20;   // cylinder, when the cloud has no normals
+  double min_half_angle_deg = 5;  // cone: hypotheses outside are rejected
+  double max_half_angle_deg = 80;
+  int normal_neighbours = 20;   // cylinder, cone: when the cloud has no normals
   int max_models = 1;           // extracted one after another
   std::size_t min_inliers = 1;  // a second or later model with fewer inliers ends the search
   double confidence = 0.999;
@@ -63,11 +69,13 @@ struct ShapeFit {
   std::size_t inliers = 0;      // input points within distance_mm of the model (and not taken by an earlier model)
   double rms_mm = 0;            // RMS distance of those inliers
   int iterations = 0;           // hypotheses drawn
-  double t_min = 0, t_max = 0;  // line, cylinder: the inliers' extent along the axis, from model.centre
+  double t_min = 0, t_max = 0;  // line, cylinder, cone: the inliers' extent along the axis, from model.centre
   // {"type": "line", "inliers", "rms_mm", ...}: line "point", "direction",
   // "start", "end", "length_mm"; circle "centre", "normal", "radius_mm";
   // sphere "centre", "radius_mm"; cylinder "point", "direction", "radius_mm",
-  // "start", "end", "length_mm" (start/end: the inliers' extent on the axis).
+  // "start", "end", "length_mm" (start/end: the inliers' extent on the axis);
+  // cone "apex", "axis", "half_angle_deg", "height_mm" (the farthest inlier
+  // from the apex along the axis: where the cone is cut to draw it).
   nlohmann::json toJson() const;
 };
 
@@ -84,7 +92,7 @@ struct ShapeFits {
 // Fits up to options.max_models models in a row. Throws InputError (naming
 // the cloud and `stage`) when the first model cannot be fitted: too few
 // points, degenerate points (coincident, collinear, coplanar), no model
-// within the radius limits. Deterministic for a given seed.
+// within the radius (cone: half-angle) limits. Deterministic for a given seed.
 ShapeFits fitShapes(ShapeKind kind, const InputPoints& input, const ShapeFitOptions& options, Progress& progress);
 
 class RansacShapeStage : public Stage {

@@ -1,7 +1,9 @@
 // RANSAC line, circle, sphere and cylinder against shapes made by hand with
 // Gaussian noise and uniform outliers (the truth is the shape they were made
-// from), several models in a row, and degenerate inputs.
+// from), several models in a row, and degenerate inputs; RANSAC cone
+// against the scan simulator's cone blocks (the truth is the simulator's).
 #include "algorithms/segmentation/ransac_shape_stage.h"
+#include "algorithms/simulation/scan_simulator.h"
 #include "stage_test_util.h"
 
 using namespace wbtest;
@@ -269,6 +271,167 @@ TEST(RansacShapes, DegenerateInputsSayWhy) {
   // A threshold of 0 is out of the declared range (0, 1000].
   try {
     runStage("ransac_line", {{"distance_mm", 0.0}}, *collinear);
+    ADD_FAILURE() << "no error for distance_mm 0";
+  } catch (const wb::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("distance_mm"), std::string::npos) << e.what();
+  }
+}
+
+namespace {
+
+// Three cone blocks from the scan simulator, seen from above at 0.4 mm
+// spacing with 0.03 mm range noise and 1 % outliers; the truth holds each
+// cone's apex, axis (from the apex into the opening) and half-angle.
+constexpr double kConeNoiseMm = 0.03;
+
+struct ConeScan {
+  std::shared_ptr<wb::Cloud> cloud;
+  json truth;
+};
+
+const ConeScan& coneScan() {
+  static const ConeScan scan = [] {
+    wb::SimulatedScan s = wb::simulate(
+        "cones", {{"seed", 4}, {"spacing_mm", 0.4}, {"noise_mm", kConeNoiseMm}, {"outlier_fraction", 0.01}});
+    s.cloud->source = "cones.pcd";
+    return ConeScan{s.cloud, s.truth};
+  }();
+  return scan;
+}
+
+// The crop a person draws around block k: within the block's radius less
+// 1 mm of the true axis, from 2 mm behind the apex to 2 mm above the top
+// face (the cone and the ring of the top face around it). `below_top`
+// counts the points more than 0.1 mm (3 sigma) below the top face: the
+// cone's own (and the odd outlier); `near_rim` those within 0.15 mm of
+// the top face and 0.5 mm of the rim's circle, where the cone meets the face.
+wb::Indices aroundBlock(int k, std::size_t* below_top = nullptr, std::size_t* near_rim = nullptr) {
+  const json& c = coneScan().truth["cones"][std::size_t(k)];
+  const Eigen::Vector3d apex = v3(c["apex"]), axis = v3(c["axis"]);
+  const double r = c["radius_mm"].get<double>() - 1, depth = c["depth_mm"].get<double>();
+  wb::Indices idx;
+  std::size_t below = 0, rim = 0;
+  const auto& pts = *coneScan().cloud->points;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector3d w = pts[i].getVector3fMap().cast<double>() - apex;
+    const double h = w.dot(axis);
+    if (h < -2 || h > depth + 2 || (w - h * axis).norm() > r) continue;
+    idx.push_back(int(i));
+    below += h < depth - 0.1;  // 3 sigma below the top face
+    const double r_open = depth * std::tan(c["half_angle_deg"].get<double>() * M_PI / 180);
+    rim += std::fabs(h - depth) < 0.15 && std::fabs((w - h * axis).norm() - r_open) < 0.5;
+  }
+  if (below_top) *below_top = below;
+  if (near_rim) *near_rim = rim;
+  return idx;
+}
+
+}  // namespace
+
+TEST(RansacCone, ApexAxisAndHalfAngleOfEachSimulatedBlock) {
+  // Bounds from the noise: a single point is off by 0.03 mm (1 sigma); a fit
+  // over thousands of points must place the apex within 3 sigma (0.09 mm),
+  // and tilt the axis and the wall by less than 3 sigma over the cone's
+  // 12 mm opening radius (atan(0.09 / 12) = 0.43 deg).
+  for (int k = 0; k < 3; ++k) {
+    std::size_t cone_points = 0, rim_points = 0;
+    const wb::Indices idx = aroundBlock(k, &cone_points, &rim_points);
+    ASSERT_GT(cone_points, 1000u);
+    const json& t = coneScan().truth["cones"][std::size_t(k)];
+    const auto r = runStage("ransac_cone", {{"distance_mm", 5 * kConeNoiseMm}}, *coneScan().cloud, &idx);
+    ASSERT_EQ(r.model["models"].size(), 1u);
+    const json& m = r.model["models"][0];
+    EXPECT_EQ(m["type"], "cone");
+    EXPECT_LT((v3(m["apex"]) - v3(t["apex"])).norm(), 3 * kConeNoiseMm) << "block " << k;
+    EXPECT_LT(angleDeg(v3(m["axis"]), v3(t["axis"])), 0.43) << "block " << k;  // same sense: into the opening
+    EXPECT_NEAR(m["half_angle_deg"].get<double>(), t["half_angle_deg"].get<double>(), 0.43) << "block " << k;
+    // The cone's points are its inliers: all but the few noisier than 5
+    // sigma, plus at most the points at the rim (the cone's top and the top
+    // face's inner edge lie within the band there).
+    const std::size_t inliers = m["inliers"].get<std::size_t>();
+    EXPECT_GE(inliers, cone_points * 99 / 100) << "block " << k;
+    EXPECT_LE(inliers, cone_points + rim_points) << "block " << k;
+    EXPECT_LT(m["rms_mm"].get<double>(), 2 * kConeNoiseMm);
+    // Cut at the top face: depth_mm above the apex.
+    EXPECT_NEAR(m["height_mm"].get<double>(), t["depth_mm"].get<double>(), 0.5);
+    EXPECT_EQ(r.kept.size(), inliers);
+    EXPECT_EQ(r.model["inliers"].get<std::size_t>(), inliers);
+    EXPECT_EQ(r.scalar.size(), idx.size());
+    EXPECT_EQ(r.scalar_name, "distance_mm");
+  }
+}
+
+TEST(RansacCone, KeepOutliersKeepsTheTopFaceRing) {
+  std::size_t cone_points = 0;
+  const wb::Indices idx = aroundBlock(1, &cone_points);
+  const auto in = runStage("ransac_cone", {{"distance_mm", 0.15}}, *coneScan().cloud, &idx);
+  const auto out = runStage("ransac_cone", {{"distance_mm", 0.15}, {"keep", "outliers"}}, *coneScan().cloud, &idx);
+  EXPECT_EQ(in.kept.size() + out.kept.size(), idx.size());
+  // What is left is mostly the flat ring of the top face (and outliers).
+  EXPECT_GE(out.kept.size(), (idx.size() - cone_points) * 95 / 100);
+  EXPECT_LE(out.kept.size(), idx.size() - cone_points * 97 / 100);
+}
+
+TEST(RansacCone, ThreeBlocksInARowOnceTheTopFacesAreRemoved) {
+  // The three top faces are one plane with more points than any cone (a wide
+  // cone with a distant apex fits it as well as a plane): as with the mesh
+  // bars, a RANSAC plane keeping its outliers removes it first.
+  wb::Indices crops;
+  for (int k = 0; k < 3; ++k) {
+    const wb::Indices one = aroundBlock(k);
+    crops.insert(crops.end(), one.begin(), one.end());
+  }
+  const wb::Indices idx =
+      runStage("ransac_plane", {{"distance_mm", 0.15}, {"keep", "outliers"}}, *coneScan().cloud, &crops).kept;
+  const auto r = runStage("ransac_cone", {{"distance_mm", 0.15}, {"max_models", 3}, {"max_iterations", 5000}},
+                          *coneScan().cloud, &idx);
+  ASSERT_EQ(r.model["models"].size(), 3u);
+  ASSERT_EQ(r.labels.size(), idx.size());
+  std::vector<bool> matched(3, false);
+  for (const json& m : r.model["models"]) {
+    int which = -1;
+    for (int k = 0; k < 3; ++k)
+      if ((v3(m["apex"]) - v3(coneScan().truth["cones"][std::size_t(k)]["apex"])).norm() < 3 * kConeNoiseMm) which = k;
+    ASSERT_GE(which, 0) << m.dump();
+    EXPECT_FALSE(matched[std::size_t(which)]);
+    matched[std::size_t(which)] = true;
+  }
+}
+
+TEST(RansacCone, BadInputSaysWhy) {
+  const auto two = cloudOf({{0, 0, 0}, {1, 0, 0}}, "two.pcd");
+  EXPECT_NE(inputErrorOf("ransac_cone", json::object(), *two)
+                .find("two.pcd: ransac_cone: needs at least 6 points, the input has 2"),
+            std::string::npos);
+  const auto flat = cloudOf(grid(30, 30, 1, 1.0f, Eigen::Vector3f(0, 0, 0)), "flat.pcd");
+  EXPECT_NE(inputErrorOf("ransac_cone", json::object(), *flat)
+                .find("flat.pcd: ransac_cone: the points' normals do not meet in an apex"),
+            std::string::npos);
+  const std::string swapped =
+      inputErrorOf("ransac_cone", {{"min_half_angle_deg", 50.0}, {"max_half_angle_deg", 40.0}}, *flat);
+  EXPECT_NE(swapped.find("min_half_angle_deg 50 is greater than max_half_angle_deg 40"), std::string::npos) << swapped;
+  // A 45 degree cone (apex at the origin, axis +z, 1 mm rings up to 10 mm)
+  // with its exact normals in the cloud: every sample gives 45 degrees,
+  // outside the allowed half-angles.
+  std::vector<Eigen::Vector3f> cone;
+  for (int h = 1; h <= 10; ++h)
+    for (int a = 0; a < 72; ++a)
+      cone.emplace_back(float(h * std::cos(a * 5 * M_PI / 180)), float(h * std::sin(a * 5 * M_PI / 180)), float(h));
+  const auto cone45 = cloudOf(cone, "cone45.pcd");
+  for (const auto& p : cone)
+    cone45->normals.push_back((Eigen::Vector3f(p.x(), p.y(), 0).normalized() - Eigen::Vector3f::UnitZ()).normalized());
+  const std::string narrow = inputErrorOf("ransac_cone", {{"max_half_angle_deg", 20.0}}, *cone45);
+  EXPECT_NE(narrow.find("cone45.pcd: ransac_cone: no cone with a half-angle in [5, 20] deg"), std::string::npos)
+      << narrow;
+  // The same cone within the limits: apex, axis and angle as made.
+  const auto r = runStage("ransac_cone", {{"distance_mm", 0.01}}, *cone45);
+  const json& m = r.model["models"][0];
+  EXPECT_LT(v3(m["apex"]).norm(), 1e-3);
+  EXPECT_LT(angleDeg(v3(m["axis"]), Eigen::Vector3d::UnitZ()), 0.01);
+  EXPECT_NEAR(m["half_angle_deg"].get<double>(), 45.0, 0.01);
+  EXPECT_EQ(m["inliers"], 720);
+  try {
+    runStage("ransac_cone", {{"distance_mm", 0.0}}, *flat);
     ADD_FAILURE() << "no error for distance_mm 0";
   } catch (const wb::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("distance_mm"), std::string::npos) << e.what();
