@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -95,6 +97,56 @@ TEST_F(CliTest, SimulateInfoFilter) {
   auto info2 = json(cli("info " + p("out.pcd") + " --json -"));
   EXPECT_EQ(info2["points"], fj["points_out"]);
   EXPECT_LE(info2["bounds_max"][2].get<double>(), zmid + 2.0);  // voxel centroids of points with z <= zmid
+}
+
+TEST_F(CliTest, FilterFindsASimulatedConeAndReportsIt) {
+  // A cone-block scan (camera above, 0.03 mm noise); the recipe crops around
+  // the first block (a box on its true axis, as a person would draw it) and
+  // runs ransac_cone keeping the cone's points.
+  json(cli("simulate cones --seed 4 --spacing-mm 0.4 -o " + p("cones.pcd") + " --truth " + p("truth.json")));
+  const auto truth = nlohmann::json::parse(slurp(p("truth.json")));
+  const auto& c = truth["cones"][0];
+  auto v3 = [](const nlohmann::json& j) { return std::array<double, 3>{j[0], j[1], j[2]}; };
+  const auto apex = v3(c["apex"]), z = v3(c["axis"]);
+  // x normal to the axis, y = z x x: the box's frame in the scan.
+  std::array<double, 3> x =
+      std::fabs(z[0]) < 0.9 ? std::array<double, 3>{0, -z[2], z[1]} : std::array<double, 3>{-z[2], 0, z[0]};
+  const double xn = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  for (double& e : x) e /= xn;
+  const std::array<double, 3> y = {z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]};
+  nlohmann::json pose = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r) pose.push_back({x[r], y[r], z[r], apex[r]});
+  pose.push_back({0, 0, 0, 1});
+  const double half = c["radius_mm"].get<double>() - 1, top = c["depth_mm"].get<double>() + 2;
+  const nlohmann::json recipe = {
+      {"version", 1},
+      {"stages",
+       {{{"type", "crop_box"}, {"min", {-half, -half, -2.0}}, {"max", {half, half, top}}, {"pose", pose}},
+        {{"type", "ransac_cone"}, {"distance_mm", 0.15}, {"keep", "inliers"}}}}};
+  write("cone.json", recipe.dump());
+  const auto fj =
+      json(cli("filter " + p("cones.pcd") + " --recipe " + p("cone.json") + " -o " + p("cone.pcd") + " --json -"));
+  ASSERT_EQ(fj["stages"].size(), 2u);
+  const auto& st = fj["stages"][1];
+  EXPECT_EQ(st["type"], "ransac_cone");
+  for (const char* k : {"type", "points_out", "ms", "model"}) EXPECT_TRUE(st.contains(k)) << k;
+  ASSERT_EQ(st["model"]["models"].size(), 1u);
+  const auto& m = st["model"]["models"][0];
+  for (const char* k : {"type", "apex", "axis", "half_angle_deg", "height_mm", "inliers", "rms_mm"})
+    EXPECT_TRUE(m.contains(k)) << k;
+  EXPECT_EQ(m["type"], "cone");
+  // Within 3 sigma of the noise (0.03 mm) of the truth; the axis the same way up.
+  double d2 = 0, dot = 0;
+  for (int a = 0; a < 3; ++a) {
+    d2 += std::pow(m["apex"][a].get<double>() - apex[a], 2);
+    dot += m["axis"][a].get<double>() * z[a];
+  }
+  EXPECT_LT(std::sqrt(d2), 0.09);
+  EXPECT_GT(dot, std::cos(0.43 * M_PI / 180));
+  EXPECT_NEAR(m["half_angle_deg"].get<double>(), c["half_angle_deg"].get<double>(), 0.43);
+  EXPECT_EQ(st["points_out"], m["inliers"]);
+  EXPECT_EQ(fj["points_out"], m["inliers"]);
+  EXPECT_EQ(json(cli("info " + p("cone.pcd") + " --json -"))["points"], m["inliers"]);
 }
 
 TEST_F(CliTest, SimulateIsDeterministic) {
