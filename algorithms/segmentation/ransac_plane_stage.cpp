@@ -42,6 +42,12 @@ const StageDecl& RansacPlaneStage::decl() const {
            "inliers",
            QT_TRANSLATE_NOOP("wb::Params", "inliers: keep the plane's points; outliers: remove the plane."),
            {"inliers", "outliers"}},
+          {"max_models", QT_TRANSLATE_NOOP("wb::Params", "Models"), "", ParamType::Integer, 1, 100, false, 1, 1,
+           QT_TRANSLATE_NOOP("wb::Params",
+                             "How many planes to extract one after another, each from the points the earlier ones "
+                             "left; each gets its own id.")},
+          {"min_inliers", QT_TRANSLATE_NOOP("wb::Params", "Minimum inliers"), "", ParamType::Integer, 1, 1e9, false, 10,
+           100, QT_TRANSLATE_NOOP("wb::Params", "A second or later plane with fewer inliers ends the search.")},
           {"method",
            QT_TRANSLATE_NOOP("wb::Params", "Method"),
            "",
@@ -345,33 +351,83 @@ StageResult RansacPlaneStage::run(const InputPoints& input, const nlohmann::json
   opt.seed = params["seed"].get<std::uint64_t>();
   opt.viewpoint = vec3(params["viewpoint"]);
   const bool use_pcl = params["method"] == "pcl";
-  const PlaneFit fit = use_pcl ? fitPlanePcl(input, opt, progress) : fitPlaneFast(input, opt, progress);
+  const int max_models = params["max_models"].get<int>();
+  const std::size_t min_inliers = std::max<std::size_t>(params["min_inliers"].get<std::size_t>(), 3);
+  auto fitOn = [&](const InputPoints& points) {
+    return use_pcl ? fitPlanePcl(points, opt, progress) : fitPlaneFast(points, opt, progress);
+  };
 
-  // Signed distances for the preview and the kept mask, from the final plane.
+  // Planes one after another, each fitted to the points the earlier ones
+  // left (a table, then the faces of the part on it). A point
+  // belongs to the first plane it lies within distance_mm of; its scalar is
+  // the signed distance to that plane, or to the nearest one when it
+  // belongs to none. One plane is the first round alone.
   StageResult r;
   const std::size_t n = input.size();
   const Eigen::Vector3f c0 = (*cloud.points)[input[0]].getVector3fMap();
-  const Eigen::Vector3f nf = fit.plane.head<3>().cast<float>();
-  const float df = float(fit.plane[3] + fit.plane.head<3>().dot(c0.cast<double>()));
+  const float t = float(opt.distance_mm);
+  std::vector<int> labels(n, -1);
+  std::vector<float> d(max_models > 1 ? n : 0);
+  std::vector<PlaneFit> fits;
+  std::vector<std::size_t> counts;
+  Indices active;  // cloud indices of the points no plane has taken yet (from the second round)
   r.scalar.resize(n);
-  forChunks(n, progress, [&](std::size_t, std::size_t b, std::size_t e) {
-    visit(input, c0, b, e,
-          [&](std::size_t j, float x, float y, float z) { r.scalar[j] = nf.x() * x + nf.y() * y + nf.z() * z + df; });
-  });
+  int iterations = 0;
+  for (int q = 0; q < max_models; ++q) {
+    PlaneFit fit;
+    if (q == 0) {
+      fit = fitOn(input);
+    } else {
+      if (active.size() < min_inliers) break;
+      try {
+        fit = fitOn(InputPoints(cloud, &active));
+      } catch (const InputError&) {
+        break;  // the rest holds no further plane
+      }
+      if (fit.inliers < min_inliers) break;
+    }
+    iterations += fit.iterations;
+    // Signed distances of every input point to this plane (the first
+    // plane's straight into the scalar: one plane costs one pass).
+    std::vector<float>& dq = q == 0 ? r.scalar : d;
+    const Eigen::Vector3f nf = fit.plane.head<3>().cast<float>();
+    const float df = float(fit.plane[3] + fit.plane.head<3>().dot(c0.cast<double>()));
+    forChunks(n, progress, [&](std::size_t, std::size_t b, std::size_t e) {
+      visit(input, c0, b, e,
+            [&](std::size_t j, float x, float y, float z) { dq[j] = nf.x() * x + nf.y() * y + nf.z() * z + df; });
+    });
+    std::size_t count = 0;  // counted here so that it matches the mask exactly
+    active.clear();
+    for (std::size_t j = 0; j < n; ++j) {
+      if (labels[j] < 0 && std::fabs(dq[j]) <= t) labels[j] = q, ++count;
+      if (labels[j] < 0 && max_models > 1) active.push_back(input[j]);
+      if (q > 0 && (labels[j] == q || (labels[j] < 0 && std::fabs(d[j]) < std::fabs(r.scalar[j])))) r.scalar[j] = d[j];
+    }
+    fits.push_back(fit);
+    counts.push_back(count);
+    progress.setProgress(double(q + 1) / double(max_models));
+  }
   r.scalar_name = "distance_mm";
   const bool keep_inliers = params["keep"] == "inliers";
-  const float t = float(opt.distance_mm);
-  r.kept.reserve(keep_inliers ? fit.inliers : n - fit.inliers);
-  std::size_t inliers = 0;  // counted here so that it matches the mask exactly
+  std::size_t inliers = 0;
   for (std::size_t j = 0; j < n; ++j) {
-    const bool in = std::fabs(r.scalar[j]) <= t;
+    const bool in = labels[j] >= 0;
     inliers += in;
     if (in == keep_inliers) r.kept.push_back(input[j]);
   }
-  r.model = {{"plane", {fit.plane[0], fit.plane[1], fit.plane[2], fit.plane[3]}},
-             {"inliers", inliers},
-             {"rms_mm", fit.rms_mm}};
-  r.diagnostics = {{"method", use_pcl ? "pcl" : "fast"}, {"iterations", fit.iterations}, {"outliers", n - inliers}};
+  auto planeJson = [](const PlaneFit& f) { return nlohmann::json{f.plane[0], f.plane[1], f.plane[2], f.plane[3]}; };
+  // "plane" and "rms_mm" are the first (dominant) plane's; "inliers" counts
+  // the mask's inliers (every plane's). With several, "planes" lists each.
+  r.model = {{"plane", planeJson(fits[0])}, {"inliers", inliers}, {"rms_mm", fits[0].rms_mm}};
+  r.diagnostics = {{"method", use_pcl ? "pcl" : "fast"}, {"iterations", iterations}, {"outliers", n - inliers}};
+  if (max_models > 1) {
+    nlohmann::json planes = nlohmann::json::array();
+    for (std::size_t q = 0; q < fits.size(); ++q)
+      planes.push_back({{"plane", planeJson(fits[q])}, {"inliers", counts[q]}, {"rms_mm", fits[q].rms_mm}});
+    r.model["planes"] = planes;
+    r.diagnostics["models"] = fits.size();
+    r.labels = std::move(labels);
+  }
   return r;
 }
 

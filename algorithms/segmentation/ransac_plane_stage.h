@@ -10,6 +10,12 @@ namespace wb {
 // model: {"plane": [a, b, c, d] (unit normal, a x + b y + c z + d = 0, the
 // viewpoint on the positive side), "inliers": n, "rms_mm"}; scalar = signed
 // distance of every input point to the plane ("distance_mm").
+// With max_models > 1 it extracts several planes in a row, each from the
+// points the earlier ones left: "plane" and "rms_mm" stay the first
+// (dominant) plane's, "inliers" counts every plane's points (the mask),
+// "planes" lists each as {"plane", "inliers", "rms_mm"}; labels = each
+// point's plane id (-1 for none); the scalar is the distance to a point's
+// own plane, or to the nearest one.
 class RansacPlaneStage : public Stage {
  public:
   const StageDecl& decl() const override;

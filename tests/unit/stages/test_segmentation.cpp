@@ -1,5 +1,7 @@
-// RANSAC plane, Euclidean clusters and region growing with known answers.
+// RANSAC plane (one and several in a row), Euclidean clusters and region
+// growing with known answers.
 #include "algorithms/segmentation/ransac_plane_stage.h"
+#include "algorithms/simulation/scan_simulator.h"
 #include "stage_test_util.h"
 
 using namespace wbtest;
@@ -87,6 +89,68 @@ TEST_P(RansacMethods, WorksOnAnInputSubset) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Both, RansacMethods, ::testing::Values("fast", "pcl"));
+
+TEST(RansacPlane, SeveralPlanesInARowOnASimulatedTJoint) {
+  // A simulated T-joint (0.03 mm range noise, 1 % outliers): the base plate's
+  // top (z = 0), the rib's face (x = 0) and the table (z = -8) are planes of
+  // the truth. Three planes in a row, threshold 0.2 mm (over 6 sigma).
+  const wb::SimulatedScan scan = wb::simulate("tjoint", {{"seed", 7}, {"spacing_mm", 0.5}});
+  const std::size_t n = scan.cloud->size();
+  const json params = {{"distance_mm", 0.2}, {"max_models", 3}};
+  const auto r = runStage("ransac_plane", params, *scan.cloud);
+  ASSERT_TRUE(r.model.contains("planes"));
+  ASSERT_EQ(r.model["planes"].size(), 3u);
+  ASSERT_EQ(r.labels.size(), n);
+  std::vector<bool> matched(3, false);
+  std::size_t sum = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const json& pk = r.model["planes"][k];
+    const auto fit = pk["plane"].get<std::vector<double>>();
+    const Eigen::Vector3d nf(fit[0], fit[1], fit[2]);
+    int which = -1;
+    double offset = 1e9;
+    for (int t = 0; t < 3; ++t) {
+      const auto truth = scan.truth[t == 0   ? "base_plane"
+                                    : t == 1 ? "rib_plane"
+                                             : "table_plane"]
+                             .get<std::vector<double>>();
+      const Eigen::Vector3d nt(truth[0], truth[1], truth[2]);
+      const double sign = nf.dot(nt) < 0 ? -1 : 1;  // either orientation
+      // The base's top and the table are parallel: the nearer in offset.
+      const double off = std::fabs(sign * fit[3] - truth[3]);
+      if (angleDeg(sign * nf, nt) < 0.2 && off < offset) which = t, offset = off;
+    }
+    ASSERT_GE(which, 0) << pk.dump();
+    EXPECT_FALSE(matched[std::size_t(which)]) << pk.dump();
+    matched[std::size_t(which)] = true;
+    EXPECT_LT(offset, 0.03) << pk.dump();  // one sigma of the noise
+    // Each point labelled k lies within the threshold of plane k.
+    std::size_t labelled = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (r.labels[i] != int(k)) continue;
+      ++labelled;
+      EXPECT_LE(std::fabs(nf.dot((*scan.cloud->points)[i].getVector3fMap().cast<double>()) + fit[3]), 0.2 + 1e-4);
+    }
+    EXPECT_EQ(pk["inliers"].get<std::size_t>(), labelled);
+    sum += labelled;
+  }
+  // The mask holds every plane's points; the first plane is the one-plane run's.
+  EXPECT_EQ(r.model["inliers"].get<std::size_t>(), sum);
+  EXPECT_EQ(r.kept.size(), sum);
+  const auto one = runStage("ransac_plane", {{"distance_mm", 0.2}}, *scan.cloud);
+  EXPECT_EQ(planeOf(one), planeOf(r));
+  EXPECT_EQ(r.model["planes"][0]["plane"].get<std::vector<double>>(), planeOf(one));
+  EXPECT_FALSE(one.model.contains("planes"));
+  EXPECT_TRUE(one.labels.empty());
+  // Keeping the outliers leaves what no plane took.
+  json out = params;
+  out["keep"] = "outliers";
+  EXPECT_EQ(runStage("ransac_plane", out, *scan.cloud).kept.size(), n - sum);
+  // min_inliers above the third plane's count stops after two.
+  json two = params;
+  two["min_inliers"] = r.model["planes"][2]["inliers"].get<std::size_t>() + 1;
+  EXPECT_EQ(runStage("ransac_plane", two, *scan.cloud).model["planes"].size(), 2u);
+}
 
 TEST(RansacPlane, BadInputsAreInputErrors) {
   auto two = cloudOf({{0, 0, 0}, {1, 0, 0}}, "two.pcd");
