@@ -24,17 +24,21 @@ double quantile(std::vector<double>& v, double q) {
 
 // The patch of a plane over its inliers: a rectangle along the inliers'
 // principal directions in the plane, spanning the 0.5 .. 99.5 % of their
-// coordinates so that a few stray inliers do not stretch it.
-void addPlanePatch(const Cloud& cloud, const StageResult& r, double t, const Eigen::Vector4d& plane, Overlay& o) {
+// coordinates so that a few stray inliers do not stretch it. With `label`
+// >= 0 (several planes) the inliers are the points labelled so.
+void addPlanePatch(const Cloud& cloud, const StageResult& r, double t, const Eigen::Vector4d& plane, Overlay& o,
+                   int label = -1) {
   const auto& pts = *cloud.points;
   if (r.scalar.size() != pts.size()) return;
+  if (label >= 0 && r.labels.size() != pts.size()) return;
+  auto inlier = [&](std::size_t i) { return label >= 0 ? r.labels[i] == label : std::fabs(r.scalar[i]) <= t; };
   const Eigen::Vector3d n = plane.head<3>().normalized();
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   std::size_t count = 0;
   // A stride keeps this cheap on millions of points; the extent barely moves.
   const std::size_t stride = std::max<std::size_t>(1, pts.size() / 200000);
   for (std::size_t i = 0; i < pts.size(); i += stride)
-    if (std::fabs(r.scalar[i]) <= t) mean += pts[i].getVector3fMap().cast<double>(), ++count;
+    if (inlier(i)) mean += pts[i].getVector3fMap().cast<double>(), ++count;
   if (count < 3) return;
   mean /= double(count);
   const Eigen::Vector3d u0 = n.unitOrthogonal(), v0 = n.cross(u0);
@@ -42,7 +46,7 @@ void addPlanePatch(const Cloud& cloud, const StageResult& r, double t, const Eig
   std::vector<Eigen::Vector2d> uv;
   uv.reserve(count);
   for (std::size_t i = 0; i < pts.size(); i += stride) {
-    if (std::fabs(r.scalar[i]) > t) continue;
+    if (!inlier(i)) continue;
     const Eigen::Vector3d w = pts[i].getVector3fMap().cast<double>() - mean;
     uv.emplace_back(w.dot(u0), w.dot(v0));
     cov += uv.back() * uv.back().transpose();
@@ -72,6 +76,14 @@ void addPlanePatch(const Cloud& cloud, const StageResult& r, double t, const Eig
 Overlay modelOverlay(const Cloud& cloud, const StageResult& r, const nlohmann::json& params) {
   Overlay o;
   const QColor colour = modelOverlayColour();
+  if (r.model.contains("planes") && params.contains("distance_mm")) {
+    int k = 0;
+    for (const auto& m : r.model["planes"]) {
+      const auto& p = m["plane"];
+      addPlanePatch(cloud, r, params["distance_mm"].get<double>(), Eigen::Vector4d(p[0], p[1], p[2], p[3]), o, k++);
+    }
+    return o;
+  }
   if (r.model.contains("plane") && params.contains("distance_mm")) {
     const auto p = r.model["plane"];
     addPlanePatch(cloud, r, params["distance_mm"].get<double>(), Eigen::Vector4d(p[0], p[1], p[2], p[3]), o);
@@ -97,6 +109,20 @@ Overlay modelOverlay(const Cloud& cloud, const StageResult& r, const nlohmann::j
       o.cylinders.push_back(c);
       Overlay::Polyline axis;  // the axis itself, visible through the surface
       axis.points = {c.p0, c.p1};
+      axis.colour = colour;
+      axis.on_top = true;
+      o.polylines.push_back(axis);
+    } else if (type == "cone") {
+      Overlay::Cone c;
+      c.apex = v3(m["apex"]);
+      c.axis = v3(m["axis"]).normalized();
+      c.half_angle_deg = m["half_angle_deg"].get<double>();
+      c.height_mm = m["height_mm"].get<double>();
+      c.colour = colour;
+      c.opacity = 0.45;
+      o.cones.push_back(c);
+      Overlay::Polyline axis;  // the axis from the apex, visible through the surface
+      axis.points = {c.apex, c.apex + c.height_mm * c.axis};
       axis.colour = colour;
       axis.on_top = true;
       o.polylines.push_back(axis);
@@ -142,7 +168,18 @@ QString describeModels(const nlohmann::json& model, int maxLines) {
         .arg(locale.toString(qulonglong(m.value("inliers", std::size_t(0)))), num(m.value("rms_mm", 0.0), 3));
   };
   QStringList lines;
-  if (model.contains("plane")) {
+  if (model.contains("planes")) {
+    int k = 0;
+    for (const auto& m : model["planes"]) {
+      if (k == maxLines) {
+        lines << mtr("… and %1 more").arg(int(model["planes"].size()) - maxLines);
+        break;
+      }
+      const auto& p = m["plane"];
+      lines << mtr("Plane %1: normal %2, offset %3 mm, %4")
+                   .arg(QString::number(++k), vec(p, 4), num(p[3].get<double>(), 3), tail(m));
+    }
+  } else if (model.contains("plane")) {
     const auto& p = model["plane"];
     lines << mtr("Plane: normal %1, offset %2 mm, %3").arg(vec(p, 4), num(p[3].get<double>(), 3), tail(model));
   }
@@ -164,6 +201,10 @@ QString describeModels(const nlohmann::json& model, int maxLines) {
         lines << mtr("Cylinder %1: radius %2 mm, axis %3, through %4, length %5 mm, %6")
                      .arg(id, num(m["radius_mm"].get<double>(), 3), vec(m["direction"], 4), vec(m["point"], 2),
                           num(m["length_mm"].get<double>(), 1), tail(m));
+      else if (type == "cone")
+        lines << mtr("Cone %1: half-angle %2°, apex %3, axis %4, height %5 mm, %6")
+                     .arg(id, num(m["half_angle_deg"].get<double>(), 3), vec(m["apex"], 3), vec(m["axis"], 4),
+                          num(m["height_mm"].get<double>(), 1), tail(m));
       else if (type == "sphere")
         lines << mtr("Sphere %1: radius %2 mm, centre %3, %4")
                      .arg(id, num(m["radius_mm"].get<double>(), 3), vec(m["centre"], 3), tail(m));

@@ -1,9 +1,11 @@
 #pragma once
 // The fitted models of a RANSAC stage's result drawn as a CloudView overlay
-// (cloud_overlay.h): a plane patch over the inliers' extent, a line segment
-// over the inliers, a cylinder over the inliers' length, a sphere as a
-// marker of the fitted radius, a circle as a closed polyline. Plain data, so
-// the workbench builds it on its worker thread with the preview.
+// (cloud_overlay.h): a plane patch over the inliers' extent (one per plane
+// when there are several), a line segment
+// over the inliers, a cylinder over the inliers' length, a cone from its
+// apex to its farthest inlier, a sphere as a marker of the fitted radius, a
+// circle as a closed polyline. Plain data, so the workbench builds it on its
+// worker thread with the preview.
 #include <QColor>
 #include <QString>
 #include <nlohmann/json.hpp>

@@ -2,9 +2,9 @@
 // steel mesh (seed 000's scene: two upper and two lower bars over a table),
 // the table removed by a RANSAC plane, then four RANSAC lines in a row and a
 // RANSAC cylinder, checked against the simulator's truth through the values
-// the panel shows; the model overlay in the rendered pixels; the distance
-// colour bar's range; and the cluster table of Euclidean clustering on five
-// separated plates of known sizes, with a row clicked to highlight a cluster.
+// the panel shows; a RANSAC cone on one simulated cone block, likewise; the model overlay in the rendered pixels; the
+// distance colour bar's range; and the cluster table of Euclidean clustering on five separated plates of known sizes,
+// with a row clicked to highlight a cluster.
 #include <QAction>
 #include <QApplication>
 #include <QLabel>
@@ -120,6 +120,23 @@ class WorkbenchModelsTest : public QObject {
     plates_ = dir_.filePath(QStringLiteral("plates.pcd"));
     wb::writePcd(*plates, plates_.toStdString());
 
+    // One cone block of a simulated cone scan (0.03 mm noise), cut out as a
+    // crop box around it would: the cone and the top face's ring.
+    const wb::SimulatedScan cones = wb::simulate("cones", {{"seed", 4}, {"spacing_mm", 0.4}});
+    coneTruth_ = cones.truth["cones"][0];
+    const Eigen::Vector3d apex = v3(coneTruth_["apex"]), axis = v3(coneTruth_["axis"]);
+    const double reach = coneTruth_["radius_mm"].get<double>() - 1, depth = coneTruth_["depth_mm"].get<double>();
+    auto block = std::make_shared<wb::Cloud>();
+    for (const auto& q : *cones.cloud->points) {
+      const Eigen::Vector3d w = q.getVector3fMap().cast<double>() - apex;
+      const double h = w.dot(axis);
+      if (h >= -2 && h <= depth + 2 && (w - h * axis).norm() <= reach) block->points->push_back(q);
+    }
+    block->points->width = std::uint32_t(block->points->size());
+    block->points->height = 1;
+    cone_ = dir_.filePath(QStringLiteral("cone_block.pcd"));
+    wb::writePcd(*block, cone_.toStdString());
+
     window_ = std::make_unique<MainWindow>();
     window_->setShowErrorDialogs(false);
     window_->resize(1500, 950);
@@ -148,6 +165,35 @@ class WorkbenchModelsTest : public QObject {
     QVERIFY2(std::fabs(lo.y()) <= 1.0 && std::fabs(hi.y() - 50) <= 1.0, qPrintable(QString::number(hi.y())));
     QVERIFY(std::fabs(lo.z()) < 1e-3 && std::fabs(hi.z()) < 1e-3);
     QCOMPARE(o.patches[0].colour, wb::modelOverlayColour());
+  }
+
+  // Two planes in a row (a 101 x 51 grid at z = 0 and a 51 x 31 one at
+  // x = 120, 1 mm steps): one patch over each grid and a line per plane.
+  void twoPlanePatchesAndValues() {
+    auto cloud = std::make_shared<wb::Cloud>();
+    for (int j = 0; j <= 50; ++j)
+      for (int i = 0; i <= 100; ++i) cloud->points->push_back(pcl::PointXYZ(float(i), float(j), 0));
+    for (int k = 0; k <= 30; ++k)
+      for (int j = 0; j <= 50; ++j) cloud->points->push_back(pcl::PointXYZ(120, float(j), float(10 + k)));
+    const wb::Stage* stage = wb::builtinStages().find("ransac_plane");
+    const nlohmann::json params = wb::validateParams(stage->decl(), {{"distance_mm", 0.5}, {"max_models", 2}}, "test");
+    const wb::StageResult r = stage->run(wb::InputPoints(*cloud), params, wb::Progress::none());
+    const wb::Overlay o = wb::modelOverlay(*cloud, r, params);
+    QCOMPARE(int(o.patches.size()), 2);
+    // The larger grid first; each patch within one 1 mm step of its grid.
+    const Eigen::Vector3d expectLo[2] = {{0, 0, 0}, {120, 0, 10}}, expectHi[2] = {{100, 50, 0}, {120, 50, 40}};
+    for (int k = 0; k < 2; ++k) {
+      Eigen::Vector3d lo = o.patches[std::size_t(k)].corners[0], hi = lo;
+      for (const auto& c : o.patches[std::size_t(k)].corners) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+      QVERIFY2((lo - expectLo[k]).cwiseAbs().maxCoeff() <= 1.0 && (hi - expectHi[k]).cwiseAbs().maxCoeff() <= 1.0,
+               qPrintable(QStringLiteral("patch %1").arg(k)));
+    }
+    const QStringList lines = wb::describeModels(r.model).split(QLatin1Char('\n'));
+    QCOMPARE(lines.size(), 2);
+    QVERIFY2(lines[0].startsWith(QStringLiteral("Plane 1: ")) && lines[0].contains(QStringLiteral("5151 inliers")),
+             qPrintable(lines[0]));
+    QVERIFY2(lines[1].startsWith(QStringLiteral("Plane 2: ")) && lines[1].contains(QStringLiteral("1581 inliers")),
+             qPrintable(lines[1]));
   }
 
   // RANSAC sphere on two points: the stage's message in the status line, no model drawn.
@@ -287,6 +333,55 @@ class WorkbenchModelsTest : public QObject {
     QVERIFY(!modelValues(*window_)->isVisible());
   }
 
+  // RANSAC cone on the block: the apex, axis and half-angle shown match the
+  // truth within 3 sigma of the noise (0.09 mm; atan(0.09 / 12 mm opening
+  // radius) = 0.43 deg), signed distances, the cone drawn in white.
+  void coneOnABlock() {
+    open(cone_);
+    wb::Workbench* bench = window_->workbench();
+    QVERIFY(bench->selectStage("ransac_cone"));
+    wb::StagePanel* panel = bench->currentPanel();
+    panel->setValue("distance_mm", 0.15);
+    waitForPreview(panel);
+    const QString text = modelValues(*window_)->text();
+    const auto m =
+        QRegularExpression(
+            QStringLiteral(
+                R"(^Cone 1: half-angle ([0-9.]+)°, apex (\([^)]*\)), axis (\([^)]*\)), height ([0-9.]+) mm)"))
+            .match(text);
+    QVERIFY2(m.hasMatch(), qPrintable(text));
+    QVERIFY2(std::fabs(m.captured(1).toDouble() - coneTruth_["half_angle_deg"].get<double>()) < 0.43, qPrintable(text));
+    QVERIFY2((vecOf(m.captured(2)) - v3(coneTruth_["apex"])).norm() < 0.09, qPrintable(text));
+    const Eigen::Vector3d axis = vecOf(m.captured(3));
+    QVERIFY2(axis.dot(v3(coneTruth_["axis"])) > 0 && angleDeg(axis, v3(coneTruth_["axis"])) < 0.43, qPrintable(text));
+    QVERIFY2(std::fabs(m.captured(4).toDouble() - coneTruth_["depth_mm"].get<double>()) < 0.5, qPrintable(text));
+
+    QVERIFY(bench->colourBar()->isVisible());
+    QCOMPARE(bench->colourBar()->rangeText(), QStringLiteral("-0.450 … 0.450 mm"));
+    QVERIFY(window_->view()->overlayNames().contains(kModel));
+    window_->findChild<QAction*>(QStringLiteral("isometricViewAction"))->trigger();
+    // The cone is a lit, translucent surface (white only where it faces the
+    // light): count the pixels it changes rather than the white ones.
+    const QImage withCone = window_->view()->renderToImage().convertToFormat(QImage::Format_RGB32);
+    window_->view()->setOverlayVisible(kModel, false);
+    const QImage without = window_->view()->renderToImage().convertToFormat(QImage::Format_RGB32);
+    window_->view()->setOverlayVisible(kModel, true);
+    QCOMPARE(withCone.size(), without.size());
+    int changed = 0;
+    for (int y = 0; y < withCone.height(); ++y)
+      for (int x = 0; x < withCone.width(); ++x) {
+        const QRgb a = withCone.pixel(x, y), b = without.pixel(x, y);
+        changed += std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                             std::abs(qBlue(a) - qBlue(b))}) > 40;
+      }
+    if (auto* scroll =
+            qobject_cast<QScrollArea*>(bench->parentWidget() ? bench->parentWidget()->parentWidget() : nullptr))
+      scroll->verticalScrollBar()->setValue(scroll->verticalScrollBar()->maximum());
+    wb::test::saveScreenshot(window_->grabWindowImage(), QStringLiteral("workbench_ransac_cone.png"));
+    // The cone's opening (12 mm radius) spans a large part of the view: tens of thousands of pixels.
+    QVERIFY2(changed > 20000, qPrintable(QString::number(changed)));
+  }
+
   void clusterTableOfSeparatedPlates() {
     open(plates_);
     wb::Workbench* bench = window_->workbench();
@@ -343,8 +438,8 @@ class WorkbenchModelsTest : public QObject {
   }
 
   QTemporaryDir dir_;
-  QString mesh_, plates_;
-  nlohmann::json truth_;
+  QString mesh_, plates_, cone_;
+  nlohmann::json truth_, coneTruth_;
   std::unique_ptr<MainWindow> window_;
 };
 
