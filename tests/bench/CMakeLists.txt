@@ -48,7 +48,7 @@ target_compile_definitions(bench_mesh PRIVATE WB_SOURCE_DIR="${PROJECT_SOURCE_DI
 add_test(NAME bench_mesh COMMAND bench_mesh)
 set_tests_properties(bench_mesh PROPERTIES LABELS bench)
 
-# RANSAC line and cylinder on a simulated mesh without its table: ours against pcl::SACSegmentation.
+# RANSAC line and cylinder on a simulated mesh without its table, cones on simulated cone blocks: ours against PCL.
 add_executable(bench_ransac_shapes bench_ransac_shapes.cpp)
 target_link_libraries(bench_ransac_shapes PRIVATE weldbench_algorithms benchmark::benchmark weldbench_warnings)
 add_test(NAME bench_ransac_shapes COMMAND bench_ransac_shapes)
