@@ -226,6 +226,13 @@ bool refit(ShapeKind kind, const std::vector<Eigen::Vector3d>& pts, ShapeModel& 
   Eigen::Vector3d u, v;
   basisOf(m.axis, u, v);
   const ShapeModel start = m;
+  // Axis tilt (q0, q1), centre shift across the axis (q2, q3) and, but for
+  // the cylinder (whose axis point may slide along it), along it (q4).
+  auto model = [&](const Eigen::VectorXd& q, Eigen::Vector3d& c, Eigen::Vector3d& a) {
+    a = (start.axis + q[0] * u + q[1] * v).normalized();
+    c = start.centre + q[2] * u + q[3] * v;
+    if (kind != ShapeKind::Cylinder) c += q[4] * start.axis;
+  };
   Eigen::VectorXd x;
   if (kind == ShapeKind::Sphere) {
     x.resize(4);
@@ -245,10 +252,6 @@ bool refit(ShapeKind kind, const std::vector<Eigen::Vector3d>& pts, ShapeModel& 
     // Axis tilt (2), axis shift normal to it (2), radius.
     x = Eigen::VectorXd::Zero(5);
     x[4] = m.radius;
-    auto model = [&](const Eigen::VectorXd& q, Eigen::Vector3d& c, Eigen::Vector3d& a) {
-      a = (start.axis + q[0] * u + q[1] * v).normalized();
-      c = start.centre + q[2] * u + q[3] * v;
-    };
     levenbergMarquardt(
         x,
         [&](const Eigen::VectorXd& q) {
@@ -266,10 +269,6 @@ bool refit(ShapeKind kind, const std::vector<Eigen::Vector3d>& pts, ShapeModel& 
     // the exact orthogonal distance (cone_geometry.h).
     x = Eigen::VectorXd::Zero(6);
     const double half0 = m.half_angle_deg * kPi / 180.0;
-    auto model = [&](const Eigen::VectorXd& q, Eigen::Vector3d& c, Eigen::Vector3d& a) {
-      a = (start.axis + q[0] * u + q[1] * v).normalized();
-      c = start.centre + q[2] * u + q[3] * v + q[4] * start.axis;
-    };
     levenbergMarquardt(
         x,
         [&](const Eigen::VectorXd& q) {
@@ -288,10 +287,6 @@ bool refit(ShapeKind kind, const std::vector<Eigen::Vector3d>& pts, ShapeModel& 
   } else {  // circle: normal tilt (2), centre shift (3), radius; residuals out of the plane and in it
     x = Eigen::VectorXd::Zero(6);
     x[5] = m.radius;
-    auto model = [&](const Eigen::VectorXd& q, Eigen::Vector3d& c, Eigen::Vector3d& a) {
-      a = (start.axis + q[0] * u + q[1] * v).normalized();
-      c = start.centre + q[2] * u + q[3] * v + q[4] * start.axis;
-    };
     levenbergMarquardt(
         x,
         [&](const Eigen::VectorXd& q) {
