@@ -1,18 +1,20 @@
 #pragma once
 // RANSAC for the models beside the plane: line, circle (in 3D), sphere,
-// cylinder and cone, built like ransac_plane (hypotheses scored on a fixed random
-// subset, adaptive early stop, the best few re-scored on every point, then a
-// least-squares refinement on all inliers). One stage class, one declaration
-// per model type ("ransac_line", "ransac_circle", "ransac_sphere",
-// "ransac_cylinder", "ransac_cone"); with max_models > 1 it extracts several models in a
-// row, each from the points the earlier ones left (seed 000's four bars).
+// cylinder and cone, built like ransac_plane (hypotheses scored on a fixed
+// random subset, adaptive early stop, the best few re-scored on every point,
+// then a least-squares refinement on all inliers). One stage class, one
+// declaration per model type ("ransac_line", "ransac_circle",
+// "ransac_sphere", "ransac_cylinder", "ransac_cone"); with max_models > 1 it
+// extracts several models in a row, each from the points the earlier ones
+// left (seed 000's four bars).
 //
 // Result: kept = the inliers of every model found (or the rest);
 // scalar "distance_mm" = each point's distance to its own model, or to the
-// nearest one when it belongs to none (signed, positive outside, for spheres,
-// cylinders and cones; non-negative for lines and circles); labels = the model id
-// of each point (-1 for none) when max_models > 1; model = {"models": [...],
-// "inliers": total} with each entry as ShapeFit::toJson writes it.
+// nearest one when it belongs to none (signed, positive outside, for
+// spheres, cylinders and cones; non-negative for lines and circles); labels
+// = the model id of each point (-1 for none) when max_models > 1; model =
+// {"models": [...], "inliers": total} with each entry as ShapeFit::toJson
+// writes it.
 //
 // Cylinders need surface normals: two points with their normals give the
 // axis (n1 x n2) and the centre (where the normal lines cross), a minimal
@@ -21,7 +23,10 @@
 // normal_neighbours nearest points) for the scoring subset only, which is
 // far cheaper than normals for every point. Cones too: three points with
 // their normals give the apex (where the tangent planes meet) and the axis
-// (cone_geometry.h, shared with the UCS cone fit); 3 instead of 6.
+// (cone_geometry.h, shared with the UCS cone fit), 3 instead of 6; the
+// distance is the exact orthogonal one. A cone's apex must lie within twice
+// the points' radius of their centre: a wide cone with a distant apex is
+// locally a plane and would fit any flat face.
 #include <Eigen/Core>
 #include <cstdint>
 #include <nlohmann/json.hpp>
