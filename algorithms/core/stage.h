@@ -24,7 +24,11 @@ struct StageResult {
   // id (-1 = none) and a scalar such as the signed distance to a model.
   std::vector<int> labels;
   std::vector<float> scalar;
-  std::string scalar_name;                                // e.g. "distance_mm"
+  std::string scalar_name;  // e.g. "distance_mm"
+  // Set by a preview of a stage that makes points: `kept` then says which
+  // input points represent the new ones (their count is the count run()
+  // gives) and `produced` is empty; run() makes the points.
+  bool preview_only = false;
   nlohmann::json model = nlohmann::json::object();        // fitted model(s), e.g. {"plane": [a,b,c,d]}
   nlohmann::json diagnostics = nlohmann::json::object();  // counts, iterations, ...
   // Number of points the stage passes on.
@@ -56,6 +60,12 @@ class Stage {
   // problems with this cloud (a field it lacks, too few points) and
   // Cancelled when progress.isCancelled().
   virtual StageResult run(const InputPoints& input, const nlohmann::json& params, Progress& progress) const = 0;
+  // What a live preview needs (counts, masks, labels), for the GUI while a
+  // value is being dragged. Stages that make points may skip making them
+  // (StageResult::preview_only); the others give run()'s result.
+  virtual StageResult preview(const InputPoints& input, const nlohmann::json& params, Progress& progress) const {
+    return run(input, params, progress);
+  }
 };
 
 class StageRegistry {

@@ -5,6 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "algorithms/filters/stage_support.h"
 
@@ -233,6 +238,141 @@ std::shared_ptr<Cloud> voxelGridFast(const InputPoints& input, double leaf_mm, i
         *out);
   }
   return out;
+}
+
+// The preview needs only which voxels are occupied, so this keeps no sums.
+// Each point's voxel is computed in one SSE2 register (x, y, z lanes), then
+// looked up in a small direct-mapped cache of recently seen voxels (32 KB;
+// consecutive points and the neighbouring scan lines cross the same voxels,
+// >90 % hits, a predictable branch, where "same voxel as the previous point"
+// holds for only half the points of this scan) and only on a miss in an
+// open-addressing set of 8-byte keys (2 MB for 100 k voxels, a quarter of
+// voxelGridFast's table; fresh pages cost ~2 ms/MB here). Counts are kept
+// only when min_points > 1. No sort: representatives come in input order.
+Indices voxelGridRepresentatives(const InputPoints& input, double leaf_mm, int min_points, Progress& progress) {
+  using namespace stage_support;
+  const Cloud& cloud = input.cloud();
+  const pcl::PointXYZ* pts = cloud.points->data();
+  const int* idx = input.indices() ? input.indices()->data() : nullptr;
+  const std::size_t n = input.size();
+  const float inv = 1.0f / static_cast<float>(leaf_mm);  // as voxelGridFast and pcl::VoxelGrid
+  constexpr float kLimit = float(kHalfRange - 1);
+  const std::uint32_t need = std::uint32_t(std::max(min_points, 1));
+
+  // Key 0 would be voxel -2^20 on every axis, outside kLimit: it marks an empty slot.
+  constexpr std::uint64_t kFree = 0;
+  int cap_bits = 14;
+  std::vector<std::uint64_t> keys(std::size_t(1) << cap_bits, kFree);
+  std::vector<std::uint32_t> counts(need > 1 ? keys.size() : 0, 0);
+  std::size_t used = 0;
+  auto spread = [](std::uint64_t key) { return key * 0x9E3779B97F4A7C15ull; };  // Fibonacci hashing
+  auto slotOf = [&](std::uint64_t key) {
+    const std::size_t mask = keys.size() - 1;
+    std::size_t h = std::size_t(spread(key) >> (64 - cap_bits));
+    while (keys[h] != kFree && keys[h] != key) h = (h + 1) & mask;
+    return h;
+  };
+  constexpr int kRecentBits = 11;
+  struct Recent {
+    std::uint64_t key = kFree;
+    std::size_t slot = 0;  // in keys/counts
+  };
+  std::vector<Recent> recent(std::size_t(1) << kRecentBits);
+  auto grow = [&] {
+    std::vector<std::uint64_t> old_keys(std::size_t(1) << (++cap_bits), kFree);
+    std::vector<std::uint32_t> old_counts(counts.empty() ? 0 : old_keys.size(), 0);
+    old_keys.swap(keys);
+    old_counts.swap(counts);
+    for (std::size_t h = 0; h < old_keys.size(); ++h) {
+      if (old_keys[h] == kFree) continue;
+      const std::size_t s = slotOf(old_keys[h]);
+      keys[s] = old_keys[h];
+      if (!counts.empty()) counts[s] = old_counts[h];
+    }
+    std::fill(recent.begin(), recent.end(), Recent());  // their slots moved
+  };
+  Indices kept;
+  kept.reserve(std::min<std::size_t>(n, 1u << 14));
+  // Input position k lies in voxel `key`.
+  auto add = [&](std::uint64_t key, std::size_t k) {
+    Recent& r = recent[std::size_t(spread(key) >> (64 - kRecentBits))];
+    if (r.key != key) {
+      std::size_t h = slotOf(key);
+      if (keys[h] == kFree) {
+        if (2 * (used + 1) > keys.size()) {
+          grow();
+          h = slotOf(key);
+        }
+        keys[h] = key;
+        ++used;
+        if (need == 1) kept.push_back(idx ? idx[k] : int(k));
+      }
+      r.key = key;
+      r.slot = h;
+    }
+    // The point that brings its voxel to min_points represents it.
+    if (need > 1 && ++counts[r.slot] == need) kept.push_back(idx ? idx[k] : int(k));
+  };
+  auto keyOf = [](std::int32_t fx, std::int32_t fy, std::int32_t fz) {
+    return (std::uint64_t(fz + kHalfRange) << 42) | (std::uint64_t(fy + kHalfRange) << 21) |
+           std::uint64_t(fx + kHalfRange);
+  };
+  [[maybe_unused]] auto scalarCell = [&](float c, std::int32_t& out) {
+    const float v = c * inv;
+    const float w = std::min(std::max(v, -kLimit), kLimit);  // keeps the conversion defined
+    const std::int32_t t = static_cast<std::int32_t>(w);
+    out = t - std::int32_t(w < float(t));  // floor
+    return std::fabs(v) < kLimit;
+  };
+
+#ifdef __SSE2__
+  const __m128 inv4 = _mm_set1_ps(inv), limit4 = _mm_set1_ps(kLimit), neg_limit4 = _mm_set1_ps(-kLimit);
+  const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+#endif
+  for (std::size_t b = 0; b < n; b += kCheckEvery) {
+    progress.checkCancelled();
+    progress.setProgress(double(b) / double(n));
+    const std::size_t e = std::min(n, b + kCheckEvery);
+    int in_range = 1;
+    for (std::size_t k = b; k < e; ++k) {
+      const pcl::PointXYZ& p = pts[idx ? idx[k] : k];
+#ifdef __SSE2__
+      const __m128 v = _mm_mul_ps(_mm_loadu_ps(p.data), inv4);  // the fourth lane (padding) is ignored
+      in_range &= int((_mm_movemask_ps(_mm_cmplt_ps(_mm_and_ps(v, abs_mask), limit4)) & 7) == 7);
+      const __m128 w = _mm_min_ps(_mm_max_ps(v, neg_limit4), limit4);  // keeps the conversion defined
+      const __m128i t = _mm_cvttps_epi32(w);
+      // floor: the truncation minus one where it rounded up (the compare gives -1 there).
+      const __m128i cell = _mm_add_epi32(t, _mm_castps_si128(_mm_cmplt_ps(w, _mm_cvtepi32_ps(t))));
+      add(keyOf(_mm_cvtsi128_si32(cell), _mm_cvtsi128_si32(_mm_shuffle_epi32(cell, 1)),
+                _mm_cvtsi128_si32(_mm_shuffle_epi32(cell, 2))),
+          k);
+#else
+      std::int32_t fx, fy, fz;
+      in_range &= int(scalarCell(p.x, fx) & scalarCell(p.y, fy) & scalarCell(p.z, fz));
+      add(keyOf(fx, fy, fz), k);
+#endif
+    }
+    if (!in_range) {
+      // Refused after the block (the keys of the clamped points are not used).
+      for (std::size_t k = b; k < e; ++k) {
+        const pcl::PointXYZ& p = pts[idx ? idx[k] : k];
+        const float a = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+        if (!(a * inv < kLimit)) throwLeafTooSmall(cloud, leaf_mm, a);
+      }
+    }
+  }
+  progress.setProgress(1.0);
+  return kept;
+}
+
+StageResult VoxelGridStage::preview(const InputPoints& input, const nlohmann::json& params, Progress& progress) const {
+  stage_support::requirePoints(input, "voxel_grid", 1);
+  if (params["method"] == "pcl") return run(input, params, progress);  // the comparison method stays PCL's
+  StageResult r;
+  r.kept = voxelGridRepresentatives(input, params["leaf_mm"].get<double>(), params["min_points"].get<int>(), progress);
+  r.preview_only = true;
+  r.diagnostics = {{"voxels", r.kept.size()}, {"points_in", input.size()}};
+  return r;
 }
 
 std::shared_ptr<Cloud> voxelGridPcl(const InputPoints& input, double leaf_mm, int min_points, Progress& progress) {

@@ -243,6 +243,22 @@ void BM_VoxelGrid1mm_Pcl(benchmark::State& state) {
   state.counters["voxels"] = double(voxels);
 }
 
+// The live preview of the voxel grid: which voxels are occupied (one
+// representative point each), no centroids. PCL has no such mode: its peer is
+// the whole filter again, measured in the same run.
+void BM_VoxelGrid1mmPreview_Ours(benchmark::State& state) {
+  const auto& s = scene();
+  std::size_t voxels = 0;
+  for (auto _ : state) {
+    const wb::Indices kept = wb::voxelGridRepresentatives(wb::InputPoints(*s.cloud), 1.0, 1, wb::Progress::none());
+    voxels = kept.size();
+    benchmark::DoNotOptimize(kept.data());
+  }
+  state.counters["voxels"] = double(voxels);
+}
+
+void BM_VoxelGrid1mmPreview_Pcl(benchmark::State& state) { BM_VoxelGrid1mm_Pcl(state); }
+
 // The whole stage: fit, signed distance of every point, inlier mask.
 void BM_RansacPlane_FastStage(benchmark::State& state) {
   const auto& s = scene();
@@ -380,6 +396,8 @@ BENCHMARK(BM_CropBox_Ours)->Unit(benchmark::kMillisecond)->Repetitions(5)->Repor
 BENCHMARK(BM_CropBox_Pcl)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_VoxelGrid1mm_Ours)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_VoxelGrid1mm_Pcl)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_VoxelGrid1mmPreview_Ours)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_VoxelGrid1mmPreview_Pcl)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RansacPlane_FastStage)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RansacPlane_FastFit)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RansacPlane_Pcl10000)

@@ -1,6 +1,9 @@
 // Pass-through, crop box, voxel grid and the two outlier filters on small
 // hand-built clouds whose answers are counted by hand in the comments.
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <set>
 
 #include "algorithms/filters/voxel_grid_stage.h"
 #include "stage_test_util.h"
@@ -150,6 +153,97 @@ TEST(VoxelGrid, TooSmallLeafIsInputError) {
   auto c = cloudOf({{0, 0, 0}, {5000, 0, 0}});
   EXPECT_NE(inputErrorOf("voxel_grid", {{"leaf_mm", 0.001}}, *c).find("voxel_grid: leaf_mm 0.001 is too small"),
             std::string::npos);
+}
+
+namespace {
+// The stage's preview, through the registry and the validator as runStage.
+wb::StageResult previewStage(const json& params, const wb::Cloud& cloud, const wb::Indices* idx = nullptr) {
+  const wb::Stage* stage = wb::builtinStages().find("voxel_grid");
+  return stage->preview(wb::InputPoints(cloud, idx), wb::validateParams(stage->decl(), params, "test recipe"),
+                        wb::Progress::none());
+}
+
+// The voxel (PCL's floor(p / leaf)) of a point, for comparing.
+std::array<int, 3> voxelOf(const pcl::PointXYZ& p, float leaf) {
+  return {int(std::floor(p.x / leaf)), int(std::floor(p.y / leaf)), int(std::floor(p.z / leaf))};
+}
+}  // namespace
+
+TEST(VoxelGridPreview, OneRepresentativePerVoxelOfAKnownGrid) {
+  auto c = voxelTestCloud();
+  const auto r = previewStage({{"leaf_mm", 1.0}}, *c);
+  EXPECT_TRUE(r.preview_only);
+  EXPECT_FALSE(r.produced);
+  // 8 voxels (see voxelTestCloud); the first point met in each, in input order.
+  ASSERT_EQ(r.kept.size(), 8u);
+  EXPECT_EQ(r.pointsOut(), 8u);
+  EXPECT_TRUE(std::is_sorted(r.kept.begin(), r.kept.end()));
+  std::set<std::array<int, 3>> voxels;
+  for (int i : r.kept) voxels.insert(voxelOf((*c->points)[i], 1.0f));
+  EXPECT_EQ(voxels.size(), 8u);
+  EXPECT_EQ(r.kept.front(), 0);  // the first point opens the first voxel
+  // The grid is x fastest: point 4 (x = 0.125) is the first of the x in [0, 1) voxel.
+  EXPECT_EQ(r.kept[1], 4);
+  // The z < 1 half: 4 voxels; representatives are cloud indices from the list.
+  wb::Indices upper;
+  for (std::size_t i = 0; i < c->size(); ++i)
+    if ((*c->points)[i].z >= 1) upper.push_back(int(i));
+  const auto r2 = previewStage({{"leaf_mm", 1.0}}, *c, &upper);
+  ASSERT_EQ(r2.kept.size(), 4u);
+  EXPECT_EQ(r2.kept.front(), upper.front());
+  for (int i : r2.kept) EXPECT_GE((*c->points)[i].z, 1.0f);
+  EXPECT_EQ(previewStage({{"leaf_mm", 1.0}, {"min_points", 64}}, *c).kept.size(), 8u);
+  EXPECT_EQ(previewStage({{"leaf_mm", 1.0}, {"min_points", 65}}, *c).kept.size(), 0u);
+}
+
+TEST(VoxelGridPreview, MinPointsPicksThePointThatReachesIt) {
+  // Voxel A = [0,1)^3 gets points 0, 2, 4 (interleaved with B), voxel B = [5,6) x [0,1)^2
+  // gets 1 and 3, voxel C = [9,10) x [0,1)^2 only 5.
+  auto c = cloudOf({{0.1f, 0.1f, 0.1f},
+                    {5.5f, 0.5f, 0.5f},
+                    {0.9f, 0.2f, 0.3f},
+                    {5.1f, 0.9f, 0.1f},
+                    {0.5f, 0.5f, 0.5f},
+                    {9.5f, 0.5f, 0.5f}});
+  EXPECT_EQ(previewStage({{"leaf_mm", 1.0}, {"min_points", 1}}, *c).kept, wb::Indices({0, 1, 5}));
+  EXPECT_EQ(previewStage({{"leaf_mm", 1.0}, {"min_points", 2}}, *c).kept, wb::Indices({2, 3}));
+  EXPECT_EQ(previewStage({{"leaf_mm", 1.0}, {"min_points", 3}}, *c).kept, wb::Indices({4}));
+  EXPECT_EQ(previewStage({{"leaf_mm", 1.0}, {"min_points", 4}}, *c).kept, wb::Indices());
+  // Negative coordinates floor down: -0.5 is in voxel -1, 0.5 in voxel 0.
+  auto d = cloudOf({{-0.5f, 0, 0}, {0.5f, 0, 0}, {-0.25f, 0, 0}});
+  EXPECT_EQ(previewStage({{"leaf_mm", 1.0}}, *d).kept, wb::Indices({0, 1}));
+}
+
+TEST(VoxelGridPreview, SameVoxelsAsPclOnRandomPoints) {
+  // Enough points and voxels (about 27 000) for the preview's tables to grow.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-20.f, 20.f);
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 60000; ++i) pts.emplace_back(u(rng), u(rng), 0.2f * u(rng) - 150);
+  auto c = cloudOf(pts);
+  for (int min_points : {1, 3}) {
+    const auto pcl = runStage("voxel_grid", {{"leaf_mm", 0.5}, {"min_points", min_points}, {"method", "pcl"}}, *c);
+    const auto preview = previewStage({{"leaf_mm", 0.5}, {"min_points", min_points}}, *c);
+    ASSERT_EQ(preview.kept.size(), pcl.produced->size()) << "min_points " << min_points;
+    EXPECT_TRUE(std::is_sorted(preview.kept.begin(), preview.kept.end()));
+    // Every PCL centroid lies in the voxel of exactly one representative.
+    std::set<std::array<int, 3>> voxels;
+    for (int i : preview.kept) voxels.insert(voxelOf((*c->points)[i], 0.5f));
+    EXPECT_EQ(voxels.size(), preview.kept.size());
+    for (const auto& p : *pcl.produced->points) EXPECT_EQ(voxels.count(voxelOf(p, 0.5f)), 1u);
+  }
+}
+
+TEST(VoxelGridPreview, TooSmallLeafIsInputError) {
+  auto c = cloudOf({{0, 0, 0}, {5000, 0, 0}});
+  try {
+    previewStage({{"leaf_mm", 0.001}}, *c);
+    FAIL() << "no error";
+  } catch (const wb::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("test.pcd: voxel_grid: leaf_mm 0.001 is too small for a coordinate of 5000"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 namespace {
