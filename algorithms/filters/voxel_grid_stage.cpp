@@ -112,8 +112,8 @@ std::shared_ptr<Cloud> newCloudLike(const Cloud& in, std::size_t m) {
 
 // One pass: each point's voxel is looked up in an open-addressing hash of the
 // occupied voxels whose entries hold the voxel's running sums, so a new voxel
-// costs one cache miss; the last voxel is cached (scans are spatially
-// coherent). Sums are in voxel units relative to the voxel's corner, so float
+// costs one cache miss; the last voxel and a small cache of recent ones are
+// checked first (scans are spatially coherent). Sums are in voxel units relative to the voxel's corner, so float
 // keeps them exact enough. Memory is proportional to the voxels, not the
 // points, which matters more here than arithmetic (fresh pages are slow).
 std::shared_ptr<Cloud> voxelGridFast(const InputPoints& input, double leaf_mm, int min_points, Progress& progress) {
@@ -163,9 +163,20 @@ std::shared_ptr<Cloud> voxelGridFast(const InputPoints& input, double leaf_mm, i
     return (iz << 42) | (iy << 21) | ix;
   };
 
-  // Blocks of points: first their keys (prefetching each new voxel's entry:
-  // voxel changes are cache misses in a table of a few MB, and this overlaps
-  // them), then the sums.
+  // A direct-mapped cache of recently seen voxels (their table positions):
+  // in this scan only half the points share the previous point's voxel, but
+  // the neighbouring scan lines cross the same voxels, so >90 % of the
+  // lookups stay in these 32 KB instead of missing in the table.
+  constexpr int kRecentBits = 11;
+  struct Recent {
+    std::uint64_t key = kEmpty;
+    std::size_t slot = 0;
+  };
+  std::vector<Recent> recent(std::size_t(1) << kRecentBits);
+  auto recentOf = [&](std::uint64_t key) -> Recent& {
+    return recent[std::size_t((key * 0x9E3779B97F4A7C15ull) >> (64 - kRecentBits))];
+  };
+  // Blocks of points: first their keys, then the sums.
   constexpr std::size_t kBlock = 32;
   std::uint64_t keys[kBlock];
   float us[kBlock][3];
@@ -177,25 +188,26 @@ std::shared_ptr<Cloud> voxelGridFast(const InputPoints& input, double leaf_mm, i
       progress.setProgress(0.9 * double(b) / double(n));
     }
     const std::size_t m = std::min(kBlock, n - b);
-    std::uint64_t prev = last_key;
-    for (std::size_t q = 0; q < m; ++q) {
-      keys[q] = keyOf(pts[input[b + q]], us[q][0], us[q][1], us[q][2]);
-      if (keys[q] != prev) __builtin_prefetch(&table[home(keys[q])]);
-      prev = keys[q];
-    }
+    for (std::size_t q = 0; q < m; ++q) keys[q] = keyOf(pts[input[b + q]], us[q][0], us[q][1], us[q][2]);
     for (std::size_t q = 0; q < m; ++q) {
       const std::uint64_t key = keys[q];
       if (key != last_key) {
-        std::size_t h = find(key);
-        if (table[h].key == kEmpty) {
-          if (2 * (used + 1) > table.size()) {
-            grow();
-            h = find(key);
+        Recent& r = recentOf(key);
+        if (r.key != key) {
+          std::size_t h = find(key);
+          if (table[h].key == kEmpty) {
+            if (2 * (used + 1) > table.size()) {
+              grow();
+              std::fill(recent.begin(), recent.end(), Recent());  // their positions moved
+              h = find(key);
+            }
+            table[h].key = key;
+            ++used;
           }
-          table[h].key = key;
-          ++used;
+          r.key = key;
+          r.slot = h;
         }
-        last = &table[h];
+        last = &table[r.slot];
         last_key = key;
       }
       last->sx += us[q][0];

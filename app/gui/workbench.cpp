@@ -36,6 +36,17 @@ QString paramTr(const char* text) { return QCoreApplication::translate(WB_PARAM_
 
 constexpr std::uint8_t kRemovedGrey = 110;
 
+// A mask preview's classes: 0 removed (grey), 1 kept (its base colour).
+const ClassColours& maskColours() {
+  static const ClassColours colours = [] {
+    ClassColours c;
+    c.rgb[0] = Rgb8{kRemovedGrey, kRemovedGrey, kRemovedGrey};
+    c.base[1] = true;
+    return c;
+  }();
+  return colours;
+}
+
 // Stages that fit a model with an inlier threshold (ransac_plane, ransac_line,
 // ...): the distance histogram, its threshold, the distance colours.
 bool isModelStage(const std::string& type) {
@@ -92,6 +103,10 @@ struct Workbench::Outcome {
   CloudPtr cloud;
   StageResult result;
   std::vector<std::uint8_t> colours;
+  // A mask preview instead: one byte a point (0 removed, 1 kept), coloured by
+  // the view from these base colours (the layer's height colours).
+  std::vector<std::uint8_t> classes;
+  std::shared_ptr<const std::vector<std::uint8_t>> base;
   bool distanceColours = false;  // colours = the distance map over [colourLo, colourHi] mm
   double colourLo = 0, colourHi = 0;
   Overlay overlay;                     // the fitted models
@@ -470,12 +485,12 @@ void Workbench::startPreview() {
     timer.start();
     try {
       const InputPoints input(*outcome->cloud);
-      outcome->result = outcome->stage->run(input, outcome->params, *progress);
+      outcome->result = outcome->stage->preview(input, outcome->params, *progress);
       outcome->ms = double(timer.nsecsElapsed()) * 1e-6;
       const StageResult& r = outcome->result;
       const std::size_t n = outcome->cloud->size();
       std::vector<std::uint8_t>& c = outcome->colours;
-      if (r.produced || !height || height->size() != 3 * n) {
+      if (r.produced || r.preview_only || !height || height->size() != 3 * n) {
         if (height) c = *height;  // new points (voxel centroids): counts only
       } else if (!r.labels.empty() && r.labels.size() == n) {
         c.resize(3 * n);
@@ -503,10 +518,11 @@ void Workbench::startPreview() {
           c[3 * k + 2] = rgb.b;
         }
       } else {
-        c.assign(3 * n, kRemovedGrey);
-        for (int i : r.kept) std::copy_n(height->begin() + 3 * std::ptrdiff_t(i), 3, c.begin() + 3 * std::ptrdiff_t(i));
+        outcome->classes.assign(n, 0);
+        for (int i : r.kept) outcome->classes[std::size_t(i)] = 1;
+        outcome->base = height;
       }
-      if (!r.produced) {
+      if (!r.produced && !r.preview_only) {
         if (isModelStage(outcome->stage->decl().type))
           outcome->overlay = modelOverlay(*outcome->cloud, r, outcome->params);
         if (r.labels.size() == n) outcome->clusters = clusterStats(*outcome->cloud, r.labels);
@@ -516,13 +532,46 @@ void Workbench::startPreview() {
     } catch (const std::exception& e) {
       outcome->error = QString::fromStdString(e.what());
     }
+    if (outcome->cancelled || !outcome->error.isEmpty() || !outcome->result.preview_only) {
+      QMetaObject::invokeMethod(
+          this, [this, outcome] { onPreviewDone(outcome); }, Qt::QueuedConnection);
+      return;
+    }
+    // The counts are shown now; the new points (voxel centroids), which only
+    // apply needs, are made behind them in this job, cancelled by a newer preview.
     QMetaObject::invokeMethod(
-        this, [this, outcome] { onPreviewDone(outcome); }, Qt::QueuedConnection);
+        this, [this, outcome] { onPreviewDone(outcome, true); }, Qt::QueuedConnection);
+    auto made = std::make_shared<StageResult>();
+    QString error;
+    try {
+      *made = outcome->stage->run(InputPoints(*outcome->cloud), outcome->params, *progress);
+    } catch (const Cancelled&) {
+      made.reset();
+    } catch (const std::exception& e) {
+      made.reset();
+      error = QString::fromStdString(e.what());
+    }
+    QMetaObject::invokeMethod(
+        this, [this, outcome, made, error] { onPointsMade(outcome, made, error); }, Qt::QueuedConnection);
   });
 }
 
-void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome) {
+void Workbench::onPointsMade(std::shared_ptr<Outcome> outcome, std::shared_ptr<StageResult> made,
+                             const QString& error) {
   --running_;
+  if (outcome != last_) return;  // a newer preview (or none) is shown
+  if (!error.isEmpty()) {
+    if (StagePanel* panel = currentPanel()) panel->setStatus(error, true);
+    return;
+  }
+  if (!made) return;
+  made->diagnostics["preview_ms"] = outcome->ms;
+  outcome->result = std::move(*made);  // apply now has the points
+  emit previewFinished();
+}
+
+void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome, bool pointsToCome) {
+  if (!pointsToCome) --running_;
   if (outcome->cancelled || outcome->generation != generation_) return;
   StagePanel* panel = currentPanel();
   if (!panel || outcome->stage != currentStage() || outcome->cloud != workingCloud()) return;
@@ -543,7 +592,8 @@ void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome) {
   const QString time = tr("%1 ms").arg(locale.toString(outcome->ms, 'f', 1));
   QString text;
   countsLabel_->setProperty("kept", qulonglong(out));
-  countsLabel_->setProperty("removed", r.produced ? QVariant() : QVariant(qulonglong(n - out)));
+  const bool makesPoints = r.produced || r.preview_only;
+  countsLabel_->setProperty("removed", makesPoints ? QVariant() : QVariant(qulonglong(n - out)));
   countsLabel_->setProperty("inliers", QVariant());
   countsLabel_->setProperty("clusters", QVariant());
   const std::string type = outcome->stage->decl().type;
@@ -561,7 +611,7 @@ void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome) {
     const std::size_t clusters = r.diagnostics["count"].get<std::size_t>();
     countsLabel_->setProperty("clusters", qulonglong(clusters));
     text = tr("%1 clusters, %2 points in them, %3 unassigned").arg(num(clusters), num(out), num(n - out));
-  } else if (r.produced) {
+  } else if (makesPoints) {
     text = tr("%1 points in, %2 out").arg(num(n), num(out));
   } else {
     text = tr("Kept %1, removed %2").arg(num(out), num(n - out));
@@ -573,8 +623,13 @@ void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome) {
   else if (panel->property("statusIsError").toBool() || panel->statusText().isEmpty())
     panel->setStatus(QString());
   const bool previewColours = layers_[std::size_t(shown_)].colouring == LayerColouring::Preview;
-  if (previewColours && view_->cloud() == outcome->cloud && outcome->colours.size() == 3 * view_->pointCount())
-    view_->setPointColours(outcome->colours);
+  if (previewColours && view_->cloud() == outcome->cloud) {
+    if (outcome->base && outcome->classes.size() == view_->pointCount() &&
+        outcome->base->size() == 3 * view_->pointCount())
+      view_->setPointClasses(outcome->classes, maskColours(), *outcome->base);
+    else if (outcome->colours.size() == 3 * view_->pointCount())
+      view_->setPointColours(outcome->colours);
+  }
   showModelDetails();
   if (isModelStage(type)) updateHistogramValues();
   emit previewFinished();
@@ -646,8 +701,8 @@ bool Workbench::apply() {
   StagePanel* panel = currentPanel();
   if (!panel) return false;
   if (!panel->isValid()) return false;  // the status line already says why
-  if (!last_ || previewBusy() || last_->cloud != workingCloud() || last_->stage != currentStage() ||
-      last_->params != panel->params()) {
+  if (!last_ || previewBusy() || last_->result.preview_only || last_->cloud != workingCloud() ||
+      last_->stage != currentStage() || last_->params != panel->params()) {
     panel->setStatus(tr("The preview is not ready yet; apply again when the counts are shown."), true);
     return false;
   }

@@ -121,7 +121,9 @@ class Workbench : public QWidget {
   void onParamsChanged();
   void schedulePreview();
   void startPreview();
-  void onPreviewDone(std::shared_ptr<Outcome> outcome);
+  // pointsToCome: the job goes on making the points of a preview_only result.
+  void onPreviewDone(std::shared_ptr<Outcome> outcome, bool pointsToCome = false);
+  void onPointsMade(std::shared_ptr<Outcome> outcome, std::shared_ptr<StageResult> made, const QString& error);
   void updateHistogramValues();
   void showCropBox();
   void refreshLayerList();

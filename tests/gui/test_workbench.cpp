@@ -299,6 +299,35 @@ class WorkbenchTest : public QObject {
     QCOMPARE(int(bench->layers().size()), 1);
   }
 
+  void voxelPreviewCountsThenApplyMakesCentroids() {
+    open(grid_);
+    wb::Workbench* bench = window_->workbench();
+    QVERIFY(bench->selectStage("voxel_grid"));
+    wb::StagePanel* panel = bench->currentPanel();
+    panel->setValue("leaf_mm", 2.0);
+    // Hand count: the grid's points (i, j, 0.2 i), i < 101, j < 51, in 2 mm voxels: x pairs
+    // i = 2a, 2a + 1 (51 of them), y pairs (26); both points of an x pair share z's
+    // voxel (0.1 i = 0.2a and 0.2a + 0.1 have the same floor): 51 x 26 voxels.
+    const qulonglong voxels = 51 * 26;
+    QTRY_COMPARE_WITH_TIMEOUT(counts(*window_)->property("kept").toULongLong(), voxels, kTimeoutMs);
+    QVERIFY(!counts(*window_)->property("removed").isValid());
+    QVERIFY2(counts(*window_)->text().startsWith(QStringLiteral("5,151 points in, 1,326 out")),
+             qPrintable(counts(*window_)->text()));
+    // The centroids, made behind the counts, are what apply takes.
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kTimeoutMs);
+    QTest::mouseClick(window_->findChild<QPushButton*>(QStringLiteral("applyButton")), Qt::LeftButton);
+    QCOMPARE(int(bench->layers().size()), 2);
+    const wb::Cloud& made = *bench->layers().back().cloud;
+    QCOMPARE(made.size(), std::size_t(voxels));
+    // PCL's order, x fastest: first the voxel of (0, 0, 0), (0, 1, 0), (1, 0, 0.2), (1, 1, 0.2).
+    QVERIFY(std::fabs((*made.points)[0].x - 0.5f) < 1e-4f && std::fabs((*made.points)[0].y - 0.5f) < 1e-4f &&
+            std::fabs((*made.points)[0].z - 0.1f) < 1e-4f);
+    QCOMPARE(window_->view()->pointCount(), std::size_t(voxels));
+    wb::test::saveScreenshot(window_->grabWindowImage(), QStringLiteral("workbench_voxel_applied.png"));
+    window_->undoStack()->undo();
+    QCOMPARE(int(bench->layers().size()), 1);
+  }
+
  private:
   void open(const QString& path) {
     QSignalSpy shown(window_.get(), &MainWindow::cloudShown);
