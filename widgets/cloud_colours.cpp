@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace wb {
 
@@ -69,6 +70,23 @@ std::vector<std::uint8_t> heightColours(const Cloud& cloud, const HeightRange& r
     out[3 * i + 2] = table[k].b;
   }
   return out;
+}
+
+void colourByClass(const std::uint8_t* classes, std::size_t n, const ClassColours& colours,
+                   const std::uint8_t* base_rgb, std::uint8_t* out, const int* gather) {
+  // The table as 3 bytes an entry, so that each point is one 3-byte copy from
+  // either the table or the base colours (a select, no per-class branches).
+  std::uint8_t table[256 * 3];
+  for (std::size_t c = 0; c < 256; ++c) std::memcpy(table + 3 * c, &colours.rgb[c], 3);
+  auto one = [&](std::size_t k, std::size_t i) {
+    const std::uint8_t c = classes[i];
+    const std::uint8_t* src = colours.base[c] ? base_rgb + 3 * i : table + 3 * std::size_t(c);
+    std::memcpy(out + 3 * k, src, 3);
+  };
+  if (gather)
+    for (std::size_t k = 0; k < n; ++k) one(k, std::size_t(gather[k]));
+  else
+    for (std::size_t k = 0; k < n; ++k) one(k, k);
 }
 
 }  // namespace wb

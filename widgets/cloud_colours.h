@@ -2,6 +2,7 @@
 // Per-point colours for the cloud view: 3 bytes (R, G, B) per point. Kept
 // free of VTK so that previews (inlier/outlier, cluster id, distance) can
 // compute colours on a worker thread and hand them to CloudView.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -29,5 +30,18 @@ HeightRange robustHeightRange(const Cloud& cloud, const Indices& sample);
 // Colours every point of the cloud by its z through heightColour; returns
 // 3 * cloud.size() bytes.
 std::vector<std::uint8_t> heightColours(const Cloud& cloud, const HeightRange& range);
+
+// Preview colours by class: one byte a point (e.g. 0 removed, 1 kept) picks
+// its colour from a 256-entry table; a class marked `base` keeps the point's
+// base colour (its height colour) instead. A third of the bytes of RGB per
+// point to compute and pass on, and no per-point decisions beyond a lookup.
+struct ClassColours {
+  std::array<Rgb8, 256> rgb{};
+  std::array<bool, 256> base{};
+};
+// out[3k..3k+2] = the colour of point i = (gather ? gather[k] : k), k < n:
+// colours.rgb[classes[i]], or base_rgb[3i..3i+2] when that class is `base`.
+void colourByClass(const std::uint8_t* classes, std::size_t n, const ClassColours& colours,
+                   const std::uint8_t* base_rgb, std::uint8_t* out, const int* gather = nullptr);
 
 }  // namespace wb

@@ -362,11 +362,33 @@ void CloudView::setPointColours(const std::vector<std::uint8_t>& rgb) {
     throw std::invalid_argument("CloudView::setPointColours: expected 3 bytes per point (" +
                                 std::to_string(3 * pointCount()) + "), got " + std::to_string(rgb.size()));
   copyColours(rgb, geometry_->fullColours);
+  if (geometry_->sampled) gatherColours(rgb, geometry_->sample, geometry_->sampledColours);
+  showNewColours();
+}
+
+void CloudView::setPointClasses(const std::vector<std::uint8_t>& classes, const ClassColours& colours,
+                                const std::vector<std::uint8_t>& base_rgb) {
+  if (!geometry_) throw std::invalid_argument("CloudView::setPointClasses: no cloud is shown");
+  const std::size_t n = pointCount();
+  if (classes.size() != n || base_rgb.size() != 3 * n)
+    throw std::invalid_argument("CloudView::setPointClasses: expected " + std::to_string(n) + " classes and " +
+                                std::to_string(3 * n) + " base colour bytes, got " + std::to_string(classes.size()) +
+                                " and " + std::to_string(base_rgb.size()));
+  colourByClass(classes.data(), n, colours, base_rgb.data(), geometry_->fullColours->GetPointer(0));
+  geometry_->fullColours->Modified();
   if (geometry_->sampled) {
-    // New colours make VTK rebuild the whole cloud's buffers (about 0.3 s for
+    colourByClass(classes.data(), geometry_->sample.size(), colours, base_rgb.data(),
+                  geometry_->sampledColours->GetPointer(0), geometry_->sample.data());
+    geometry_->sampledColours->Modified();
+  }
+  showNewColours();
+}
+
+void CloudView::showNewColours() {
+  if (geometry_ && geometry_->sampled) {
+    // New colours make VTK rebuild the whole cloud's buffers (about 0.6 s for
     // 2.6 M points on Mesa): previews, which come in series while a slider
     // moves, show on the sample at once and on the whole cloud once they stop.
-    gatherColours(rgb, geometry_->sample, geometry_->sampledColours);
     showSample(true);
     render();
     if (!interacting_) fullCloudTimer_.start();

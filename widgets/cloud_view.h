@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "algorithms/core/cloud.h"
+#include "widgets/cloud_colours.h"
 #include "widgets/cloud_overlay.h"
 
 class vtkRenderer;
@@ -69,6 +70,12 @@ class CloudView : public QVTKOpenGLNativeWidget {
   // 3 * pointCount() bytes (std::invalid_argument otherwise). Rewrites only
   // the colour array; the points stay where they are.
   void setPointColours(const std::vector<std::uint8_t>& rgb);
+  // The same by class (a mask, a label): one byte per point, pointCount()
+  // bytes, coloured through `colours` (base classes take `base_rgb`, 3 bytes
+  // per point, e.g. the layer's height colours) straight into VTK's colour
+  // arrays (std::invalid_argument on other sizes).
+  void setPointClasses(const std::vector<std::uint8_t>& classes, const ClassColours& colours,
+                       const std::vector<std::uint8_t>& base_rgb);
   // Back to the height colours computed when the cloud was prepared.
   void colourByHeight();
 
@@ -171,6 +178,7 @@ class CloudView : public QVTKOpenGLNativeWidget {
   void onStartInteraction();
   void onEndInteraction();
   void showSample(bool sample);
+  void showNewColours();  // after the colour arrays changed
   void render();
 
   struct Vtk;

@@ -73,6 +73,43 @@ class CloudViewTest : public QObject {
     QVERIFY_EXCEPTION_THROWN(view_->setPointColours(std::vector<std::uint8_t>(5)), std::invalid_argument);
   }
 
+  void classesRecolour() {
+    // One byte a point through a class table: class 7 red, class 1 the base
+    // colours given (all blue here), other classes unused.
+    const std::size_t n = view_->pointCount();
+    wb::ClassColours colours;
+    colours.rgb[7] = wb::Rgb8{230, 0, 0};
+    colours.rgb[1] = wb::Rgb8{0, 255, 0};  // not shown: class 1 takes the base colours
+    colours.base[1] = true;
+    std::vector<std::uint8_t> blue(3 * n, 0);
+    for (std::size_t i = 0; i < n; ++i) blue[3 * i + 2] = 230;
+    view_->setPointClasses(std::vector<std::uint8_t>(n, 7), colours, blue);
+    auto px = wb::test::countPixels(view_->renderToImage());
+    QVERIFY2(px.blue < 200, qPrintable(QString("blue %1").arg(px.blue)));  // the axes marker's z axis
+    QVERIFY2(px.red > px.total / 10, qPrintable(QString("red %1 of %2").arg(px.red).arg(px.total)));
+    view_->setPointClasses(std::vector<std::uint8_t>(n, 1), colours, blue);
+    px = wb::test::countPixels(view_->renderToImage());
+    QVERIFY2(px.red < 200, qPrintable(QString("red %1").arg(px.red)));
+    QVERIFY2(px.blue > px.total / 10, qPrintable(QString("blue %1 of %2").arg(px.blue).arg(px.total)));
+    // The table itself, point by point: the base colour of its own point, gathered or not.
+    const std::uint8_t classes[3] = {7, 1, 1};
+    const std::uint8_t base[9] = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+    std::uint8_t out[9] = {};
+    wb::colourByClass(classes, 3, colours, base, out);
+    const std::uint8_t expected[9] = {230, 0, 0, 4, 5, 6, 7, 8, 9};
+    QVERIFY(std::equal(out, out + 9, expected));
+    const int gather[2] = {2, 0};
+    wb::colourByClass(classes, 2, colours, base, out, gather);
+    const std::uint8_t gathered[6] = {7, 8, 9, 230, 0, 0};
+    QVERIFY(std::equal(out, out + 6, gathered));
+    QVERIFY_EXCEPTION_THROWN(view_->setPointClasses(std::vector<std::uint8_t>(5), colours, blue),
+                             std::invalid_argument);
+    QVERIFY_EXCEPTION_THROWN(
+        view_->setPointClasses(std::vector<std::uint8_t>(n), colours, std::vector<std::uint8_t>(5)),
+        std::invalid_argument);
+    view_->colourByHeight();
+  }
+
   void topViewSeesThePlate() {
     view_->setViewDirection(CloudView::Direction::Top);
     const QImage image = view_->renderToImage();
