@@ -45,8 +45,11 @@ class CloudView : public QVTKOpenGLNativeWidget {
   Q_OBJECT
 
  public:
-  // Points drawn while the camera moves (at most).
-  static constexpr std::size_t kInteractionSample = 60000;
+  // Points drawn while the camera moves (at most). Measured by gui_frames
+  // (Mesa llvmpipe, 1280x800): a frame costs ~30 ms plus ~0.33 µs a point,
+  // so 60,000 points drew at 55 ms, 25,000 at 36-40 ms; at 25,000 a preview
+  // on the T-joint still reads (kept and removed parts, the bead).
+  static constexpr std::size_t kInteractionSample = 25000;
 
   enum class Direction { Top, Front, Side, Isometric };
 

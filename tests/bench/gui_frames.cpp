@@ -3,7 +3,12 @@
 // real CloudView and Workbench,
 //  - the frame time at rest (the whole cloud) and while the camera moves (the
 //    fixed interaction sample drawn instead),
-//  - a preview's recolouring (new colours to VTK and a frame),
+//  - a preview's recolouring, split: the stage's mask to one byte a point (the
+//    worker's part), the bytes to colours in VTK's colour array for the whole
+//    cloud (CloudView's part, what the issue calls recolouring), and then a
+//    frame of the interaction sample,
+//  - the frame time against the number of points drawn (fixed cost and cost
+//    per point on this renderer, to size the interaction sample),
 //  - a pass-through preview through the Workbench: the stage's compute time on
 //    the worker and the latency from the change to the recoloured view (which
 //    includes the debounce of Workbench::kPreviewDelayMs).
@@ -20,6 +25,7 @@
 #include "algorithms/simulation/scan_simulator.h"
 #include "app/gui/gui_setup.h"
 #include "app/gui/workbench.h"
+#include "widgets/cloud_colours.h"
 #include "widgets/cloud_view.h"
 #include "widgets/stage_panel.h"
 
@@ -54,9 +60,14 @@ int main(int argc, char** argv) {
   view.setViewDirection(wb::CloudView::Direction::Isometric);
 
   QElapsedTimer timer;
-  std::vector<double> rest, moving, recolour, recolourFull, compute, latency;
+  std::vector<double> rest, moving, recolour, recolourFull, compute, latency, maskToClasses, classesToColours,
+      recolourClasses;
   // A frame at rest: the camera turned a little each time, so that VTK and
-  // Qt really draw the whole cloud again (not the last image).
+  // Qt really draw the whole cloud again (not the last image). The first
+  // preview left the sample shown (the switch back waits for the event
+  // loop): renderToImage switches to the whole cloud first.
+  view.renderToImage();
+  const bool restWhole = !view.isShowingSample();
   const wb::CameraState start = view.camera();
   for (int k = 0; k < 5; ++k) {
     wb::CameraState turned = start;
@@ -72,8 +83,10 @@ int main(int argc, char** argv) {
   for (int k = 1; k <= 10; ++k) {
     timer.start();
     send(view, QEvent::MouseMove, centre + QPoint(6 * k, 2 * k), Qt::NoButton, Qt::LeftButton);
-    view.grabFramebuffer();
+    const QImage frame = view.grabFramebuffer();
     moving.push_back(timer.nsecsElapsed() / 1e6);
+    if (k == 10 && !qEnvironmentVariableIsEmpty("WB_BENCH_SCREENSHOTS"))
+      frame.save(qEnvironmentVariable("WB_BENCH_SCREENSHOTS") + QStringLiteral("/moving_sample.png"));
   }
   const bool sampled = view.isShowingSample();
   send(view, QEvent::MouseButtonRelease, centre + QPoint(60, 20), Qt::LeftButton, Qt::NoButton);
@@ -88,6 +101,70 @@ int main(int argc, char** argv) {
     view.renderToImage();  // the whole cloud, as a moment later
     recolourFull.push_back(timer.nsecsElapsed() / 1e6);
   }
+  // The mask path of a preview, on a pass-through's result (z < 10 mm kept).
+  wb::Indices kept;
+  for (std::size_t i = 0; i < scan.cloud->size(); ++i)
+    if ((*scan.cloud->points)[i].z < 10.f) kept.push_back(int(i));
+  wb::ClassColours mask;
+  mask.rgb[0] = wb::Rgb8{110, 110, 110};
+  mask.base[1] = true;
+  const std::vector<std::uint8_t> height =
+      wb::heightColours(*scan.cloud, wb::robustHeightRange(*scan.cloud, wb::Indices()));
+  std::vector<std::uint8_t> out(3 * view.pointCount(), 1);  // touched once, as VTK's array is
+  for (int k = 0; k < 5; ++k) {
+    timer.start();
+    std::vector<std::uint8_t> classes(view.pointCount(), 0);
+    for (int i : kept) classes[std::size_t(i)] = 1;
+    maskToClasses.push_back(timer.nsecsElapsed() / 1e6);
+    timer.start();
+    wb::colourByClass(classes.data(), classes.size(), mask, height.data(), out.data());
+    classesToColours.push_back(timer.nsecsElapsed() / 1e6);
+    if (k % 2) std::fill(classes.begin(), classes.end(), std::uint8_t(0));  // all grey: a frame that differs
+    timer.start();
+    view.setPointClasses(classes, mask, height);  // both arrays, then a frame of the sample
+    view.grabFramebuffer();
+    recolourClasses.push_back(timer.nsecsElapsed() / 1e6);
+  }
+  view.renderToImage();
+
+  // Frames against points drawn: subsets of the scan shown whole (at rest).
+  std::vector<std::pair<std::size_t, double>> bySize;
+  // With WB_BENCH_SCREENSHOTS=DIR, each is also saved there in the pass-through's
+  // colours (z < 10 mm kept), to see how a preview reads on that many points.
+  const QString shots = qEnvironmentVariable("WB_BENCH_SCREENSHOTS");
+  for (std::size_t size :
+       {std::size_t(10000), std::size_t(25000), std::size_t(60000), std::size_t(250000), std::size_t(1000000)}) {
+    wb::Indices every;
+    for (std::size_t i = 0; i < size; ++i) every.push_back(int(i * (scan.cloud->size() / size)));
+    wb::CloudView small;
+    small.resize(1280, 800);
+    small.show();
+    small.setCloud(wb::CloudPtr(scan.cloud->subset(every)));
+    small.grabFramebuffer();  // the first frame uploads the points
+    const wb::CameraState at = small.camera();
+    std::vector<double> frames;
+    for (int k = 0; k < 9; ++k) {
+      wb::CameraState turned = at;
+      turned.position[0] += 0.01 * (k + 1) * (at.position[2] - at.focalPoint[2]);
+      timer.start();
+      small.setCamera(turned);
+      small.grabFramebuffer();
+      frames.push_back(timer.nsecsElapsed() / 1e6);
+    }
+    bySize.emplace_back(size, median(frames));
+    if (!shots.isEmpty()) {
+      std::vector<std::uint8_t> keptMask(size, 0), baseRgb(3 * size);
+      for (std::size_t k = 0; k < size; ++k) {
+        const std::size_t i = std::size_t(every[k]);
+        keptMask[k] = (*scan.cloud->points)[i].z < 10.f ? 1 : 0;
+        std::copy_n(height.begin() + 3 * std::ptrdiff_t(i), 3, baseRgb.begin() + 3 * std::ptrdiff_t(k));
+      }
+      small.setPointClasses(keptMask, mask, baseRgb);
+      small.setCamera(at);
+      small.renderToImage().save(QStringLiteral("%1/points_%2.png").arg(shots).arg(size));
+    }
+  }
+
   bench.selectStage("pass_through");
   wb::StagePanel* panel = bench.currentPanel();
   panel->setValue("field", "z");
@@ -104,10 +181,18 @@ int main(int argc, char** argv) {
   std::printf("GUI benchmark: %zu points, %zu-point interaction sample, view 1280x800 (medians)\n", view.pointCount(),
               view.sampleSize());
   std::printf("| what | ms |\n| --- | --- |\n");
-  std::printf("| frame at rest (whole cloud) | %.1f |\n", median(rest));
+  std::printf("| frame at rest (whole cloud%s) | %.1f |\n", restWhole ? "" : " NOT shown", median(rest));
   std::printf("| frame while the camera moves (sample%s) | %.1f |\n", sampled ? "" : " NOT shown", median(moving));
-  std::printf("| recolour a preview: colours to VTK and a frame of the sample | %.1f |\n", median(recolour));
+  std::printf("| recolour a preview: RGB to VTK (setPointColours) and a frame of the sample | %.1f |\n",
+              median(recolour));
+  std::printf("| mask preview, kept indices to one byte a point (worker, %zu kept) | %.1f |\n", kept.size(),
+              median(maskToClasses));
+  std::printf("| mask preview recolouring: bytes to colours for the whole cloud (colourByClass) | %.1f |\n",
+              median(classesToColours));
+  std::printf("| mask preview: setPointClasses (whole cloud and sample) and a frame of the sample | %.1f |\n",
+              median(recolourClasses));
   std::printf("| the whole cloud in the new colours, once the previews stop | %.1f |\n", median(recolourFull));
+  for (const auto& [size, ms] : bySize) std::printf("| frame of a %zu-point cloud drawn whole | %.1f |\n", size, ms);
   std::printf("| pass-through preview, stage compute on the worker | %.1f |\n", median(compute));
   std::printf("| pass-through preview, change to recoloured view (incl. %d ms debounce) | %.1f |\n",
               wb::Workbench::kPreviewDelayMs, median(latency));
