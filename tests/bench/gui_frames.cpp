@@ -122,8 +122,10 @@ int main(int argc, char** argv) {
     if (k % 2) std::fill(classes.begin(), classes.end(), std::uint8_t(0));  // all grey: a frame that differs
     timer.start();
     view.setPointClasses(classes, mask, height);  // both arrays, then a frame of the sample
-    view.grabFramebuffer();
+    const QImage frame = view.grabFramebuffer();
     recolourClasses.push_back(timer.nsecsElapsed() / 1e6);
+    if (k == 0 && !qEnvironmentVariableIsEmpty("WB_BENCH_SCREENSHOTS"))
+      frame.save(qEnvironmentVariable("WB_BENCH_SCREENSHOTS") + QStringLiteral("/mask_preview_on_sample.png"));
   }
   view.renderToImage();
 
