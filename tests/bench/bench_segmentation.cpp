@@ -1,8 +1,10 @@
 // Segmentation and features on the 2.6 M-point simulated T-joint voxelised at
 // 1 mm (about 60 k points), ours against PCL's classes in the same process
 // (issue 3, "Speed"): region growing with seed 002's parameters, Euclidean
-// clustering, FPFH with r = 10 x the mean spacing. Counters show that the
-// results agree. Run through tests/bench/run (one core, both allocators).
+// clustering, FPFH with r = 10 x the mean spacing and at seed 002's own
+// r = 1.70 mm. Counters show that the results agree. Run through
+// tests/bench/run (one core, both allocators); tests/bench/open3d_peers.py
+// times Open3D's nearest equivalents on the same points.
 #include <benchmark/benchmark.h>
 #include <pcl/PointIndices.h>
 #include <pcl/features/fpfh.h>
@@ -34,6 +36,9 @@ constexpr int kRegionMin = 50;
 constexpr double kToleranceMm = 2.0;
 constexpr int kClusterMin = 100;
 constexpr double kFpfhRadiusFactor = 10.0;
+// Seed 002 states r = 10 d1 and sets r = 1.70 mm (its d1 is the raw scan's
+// spacing, 0.17 mm); on our voxelised scan 10 d1 is 6.4 mm, so both are timed.
+constexpr double kFpfhPaperRadiusMm = 1.70;
 
 struct Scene {
   std::shared_ptr<wb::Cloud> vox;                 // the scan voxelised at 1 mm
@@ -191,23 +196,23 @@ void BM_EuclideanClusters_Pcl(benchmark::State& state) {
   labelCounters(labels, state);
 }
 
-std::vector<pcl::FPFHSignature33> pclFpfh() {
+std::vector<pcl::FPFHSignature33> pclFpfh(double radius_mm) {
   const auto& s = scene();
   pcl::FPFHEstimation<pcl::PointXYZ, pcl::Normal, pcl::FPFHSignature33> fpfh;
   fpfh.setInputCloud(s.vox->points);
   fpfh.setInputNormals(s.pcl_normals);
   fpfh.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>(false)));
-  fpfh.setRadiusSearch(kFpfhRadiusFactor * s.spacing_mm);
+  fpfh.setRadiusSearch(radius_mm);
   pcl::PointCloud<pcl::FPFHSignature33> out;
   fpfh.compute(out);
   return std::vector<pcl::FPFHSignature33>(out.begin(), out.end());
 }
 
 // Both get the same normals; the timing excludes them.
-void BM_Fpfh_Ours(benchmark::State& state) {
+void fpfhOurs(double radius_mm, benchmark::State& state) {
   const auto& s = scene();
   wb::FpfhOptions opt;
-  opt.radius_mm = kFpfhRadiusFactor * s.spacing_mm;
+  opt.radius_mm = radius_mm;
   opt.threads = 1;
   wb::FpfhResult ours;
   for (auto _ : state) {
@@ -215,7 +220,7 @@ void BM_Fpfh_Ours(benchmark::State& state) {
     benchmark::DoNotOptimize(ours.histograms.data());
   }
   // Histogram entries are percentages (each third sums to 100).
-  const auto theirs = pclFpfh();
+  const auto theirs = pclFpfh(radius_mm);
   double max_diff = 0, sum_diff = 0;
   std::size_t bin16_differ = 0;
   for (std::size_t i = 0; i < theirs.size(); ++i) {
@@ -231,16 +236,24 @@ void BM_Fpfh_Ours(benchmark::State& state) {
   state.counters["max_abs_diff"] = max_diff;
   state.counters["mean_abs_diff"] = sum_diff / double(33 * std::max<std::size_t>(1, theirs.size()));
   state.counters["weld_test_differ"] = double(bin16_differ);
+  std::size_t weld = 0;
+  for (const auto& h : ours.histograms) weld += h[16] < 50;
+  state.counters["weld_test_points"] = double(weld);
 }
 
-void BM_Fpfh_Pcl(benchmark::State& state) {
+void fpfhPcl(double radius_mm, benchmark::State& state) {
   std::vector<pcl::FPFHSignature33> out;
   for (auto _ : state) {
-    out = pclFpfh();
+    out = pclFpfh(radius_mm);
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["points"] = double(out.size());
 }
+
+void BM_Fpfh_Ours(benchmark::State& state) { fpfhOurs(kFpfhRadiusFactor * scene().spacing_mm, state); }
+void BM_Fpfh_Pcl(benchmark::State& state) { fpfhPcl(kFpfhRadiusFactor * scene().spacing_mm, state); }
+void BM_FpfhPaperRadius_Ours(benchmark::State& state) { fpfhOurs(kFpfhPaperRadiusMm, state); }
+void BM_FpfhPaperRadius_Pcl(benchmark::State& state) { fpfhPcl(kFpfhPaperRadiusMm, state); }
 
 }  // namespace
 
@@ -252,5 +265,7 @@ BENCHMARK(BM_EuclideanClusters_Ours)->Unit(benchmark::kMillisecond)->Repetitions
 BENCHMARK(BM_EuclideanClusters_Pcl)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Fpfh_Ours)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_Fpfh_Pcl)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_FpfhPaperRadius_Ours)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_FpfhPaperRadius_Pcl)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 BENCHMARK_MAIN();
