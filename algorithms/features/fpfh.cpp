@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "algorithms/filters/parallel_for.h"
 
@@ -114,8 +115,12 @@ struct Grid {
   std::vector<int> input_pos;            // sorted slot -> input position
   std::vector<std::uint64_t> cell_keys;  // occupied cells, ascending
   std::vector<std::size_t> cell_start;   // first slot of each occupied cell (+ end)
-  std::int64_t dim_y = 0, dim_z = 0;
+  std::int64_t dim_x = 0, dim_y = 0, dim_z = 0;
   std::vector<std::int64_t> ix, iy, iz;  // per occupied cell
+  // First occupied cell of each (x, y) column (+ end), when there are not too
+  // many columns: a block's 25 column look-ups then search a column's few
+  // cells instead of all of them (at a small radius the searches dominated).
+  std::vector<std::uint32_t> column_start;
 
   std::uint64_t key(std::int64_t cx, std::int64_t cy, std::int64_t cz) const {
     return std::uint64_t((cx * dim_y + cy) * dim_z + cz);
@@ -132,8 +137,15 @@ struct Grid {
   }
   // Slots [begin, end) of cells (cx, cy, cz0..cz1).
   std::pair<std::size_t, std::size_t> run(std::int64_t cx, std::int64_t cy, std::int64_t cz0, std::int64_t cz1) const {
-    const auto lo = std::lower_bound(cell_keys.begin(), cell_keys.end(), key(cx, cy, cz0));
-    const auto hi = std::upper_bound(lo, cell_keys.end(), key(cx, cy, cz1));
+    auto first = cell_keys.begin(), last = cell_keys.end();
+    if (!column_start.empty()) {
+      const std::size_t col = std::size_t(cx * dim_y + cy);
+      first = cell_keys.begin() + column_start[col];
+      last = cell_keys.begin() + column_start[col + 1];
+      if (first == last) return {0, 0};
+    }
+    const auto lo = std::lower_bound(first, last, key(cx, cy, cz0));
+    const auto hi = std::upper_bound(lo, last, key(cx, cy, cz1));
     return {cell_start[std::size_t(lo - cell_keys.begin())], cell_start[std::size_t(hi - cell_keys.begin())]};
   }
 };
@@ -149,7 +161,7 @@ Grid buildGrid(const InputPoints& input, const std::vector<Eigen::Vector3f>& nor
   }
   // kReach guard cells on each side, so that neighbour columns never wrap.
   const auto dim = [&](int a) { return std::int64_t(std::floor((hi[a] - lo[a]) / cell)) + 2 * kReach + 1; };
-  g.dim_y = dim(1), g.dim_z = dim(2);
+  g.dim_x = dim(0), g.dim_y = dim(1), g.dim_z = dim(2);
   std::vector<std::pair<std::uint64_t, std::uint32_t>> order(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector3f p = pts[std::size_t(input[k])].getVector3fMap();
@@ -175,6 +187,13 @@ Grid buildGrid(const InputPoints& input, const std::vector<Eigen::Vector3f>& nor
     }
   }
   g.cell_start.push_back(n);
+  // The column table costs 4 bytes a column: only when that is of the order of the points' own arrays.
+  const double columns = double(g.dim_x) * double(g.dim_y);
+  if (columns <= 8.0 * double(n) + double(1 << 20) && g.cell_keys.size() < std::numeric_limits<std::uint32_t>::max()) {
+    g.column_start.assign(std::size_t(columns) + 1, 0);
+    for (const std::uint64_t key : g.cell_keys) ++g.column_start[std::size_t(key / std::uint64_t(g.dim_z)) + 1];
+    for (std::size_t c = 1; c < g.column_start.size(); ++c) g.column_start[c] += g.column_start[c - 1];
+  }
   return g;
 }
 
@@ -197,7 +216,10 @@ FpfhResult computeFpfh(const InputPoints& input, const std::vector<Eigen::Vector
   // features are symmetric, see pairBins): bin counts, then PCL's increment
   // of 100 / (neighbours - 1) per pair (as a product: PCL's repeated float sum
   // differs in the last bits). Sequential, as each pair adds to two points.
-  std::vector<std::uint32_t> bins(n * 33, 0);
+  // The counts are kept as floats in the SPFH array itself (exact below 2^24
+  // neighbours): a second 33-bin array and its conversion took a third of the
+  // time at r = 1.7 mm on the voxelised scan, mostly in page faults.
+  std::vector<float> spfh(n * 33, 0.0f);
   std::vector<int> count(n, 1);  // the point itself
   const auto vec = [&](std::size_t s, bool normal) {
     return normal ? Eigen::Vector4f(g.nx[s], g.ny[s], g.nz[s], 0.0f) : Eigen::Vector4f(g.x[s], g.y[s], g.z[s], 1.0f);
@@ -217,10 +239,10 @@ FpfhResult computeFpfh(const InputPoints& input, const std::vector<Eigen::Vector
           bool symmetric;
           const Eigen::Vector4f qp = vec(q, false), qn = vec(q, true);
           pairBins(pp, pn, qp, qn, b1, b2, b3, symmetric);
-          std::uint32_t* h = &bins[p * 33];
+          float* h = &spfh[p * 33];
           ++h[b1], ++h[kBins + b2], ++h[2 * kBins + b3];
           if (!symmetric) pairBins(qp, qn, pp, pn, b1, b2, b3, symmetric);
-          h = &bins[q * 33];
+          h = &spfh[q * 33];
           ++h[b1], ++h[kBins + b2], ++h[2 * kBins + b3];
         }
     }
@@ -229,10 +251,9 @@ FpfhResult computeFpfh(const InputPoints& input, const std::vector<Eigen::Vector
       progress.setProgress(0.05 + 0.55 * double(c) / double(cells));
     }
   }
-  std::vector<float> spfh(n * 33);
   for (std::size_t p = 0; p < n; ++p) {
     const float incr = count[p] > 1 ? 100.0f / float(count[p] - 1) : 0.0f;  // alone: no pair, zeros
-    for (int b = 0; b < 33; ++b) spfh[p * 33 + std::size_t(b)] = float(bins[p * 33 + std::size_t(b)]) * incr;
+    for (int b = 0; b < 33; ++b) spfh[p * 33 + std::size_t(b)] *= incr;
   }
 
   // Pass 2: the neighbours' SPFHs weighted by 1 / d^2, each third scaled to 100.

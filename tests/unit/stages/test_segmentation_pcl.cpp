@@ -110,21 +110,17 @@ TEST(SegmentationAgainstPcl, EuclideanClustersGivesPclsClusters) {
   }
 }
 
-TEST(SegmentationAgainstPcl, FpfhEqualsPcls) {
-  const Scan& s = scan();
-  // Every 4th point, so that PCL's part stays quick; radius 4 mm (about 40 neighbours).
-  wb::Indices subset;
-  for (std::size_t i = 0; i < s.vox->size(); i += 4) subset.push_back(int(i));
-  const auto sub = s.vox->subset(subset);
-  std::vector<Eigen::Vector3f> normals;
+// Our FPFH against pcl::FPFHEstimation on the same points and normals; returns
+// how many entries are nonzero (so that a test can require real histograms).
+std::size_t expectFpfhEqualsPcl(const wb::Cloud& cloud, const std::vector<Eigen::Vector3f>& normals, double radius) {
   pcl::PointCloud<pcl::Normal>::Ptr pn(new pcl::PointCloud<pcl::Normal>);
-  for (const int i : subset) {
-    normals.push_back(s.normals.normals[std::size_t(i)]);
-    pn->push_back((*s.pcl_normals)[std::size_t(i)]);
+  for (const auto& n : normals) {
+    pcl::Normal q;
+    q.getNormalVector3fMap() = n;
+    pn->push_back(q);
   }
-  const double radius = 4.0;
   pcl::FPFHEstimation<pcl::PointXYZ, pcl::Normal, pcl::FPFHSignature33> fpfh;
-  fpfh.setInputCloud(sub->points);
+  fpfh.setInputCloud(cloud.points);
   fpfh.setInputNormals(pn);
   fpfh.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>(false)));
   fpfh.setRadiusSearch(radius);
@@ -132,8 +128,9 @@ TEST(SegmentationAgainstPcl, FpfhEqualsPcls) {
   fpfh.compute(expected);
   wb::FpfhOptions opt;
   opt.radius_mm = radius;
-  const wb::FpfhResult ours = wb::computeFpfh(wb::InputPoints(*sub), normals, opt, wb::Progress::none());
-  ASSERT_EQ(ours.histograms.size(), expected.size());
+  const wb::FpfhResult ours = wb::computeFpfh(wb::InputPoints(cloud), normals, opt, wb::Progress::none());
+  EXPECT_EQ(ours.histograms.size(), expected.size());
+  if (ours.histograms.size() != expected.size()) return 0;
   double max_diff = 0;
   std::size_t nonzero = 0;
   for (std::size_t i = 0; i < expected.size(); ++i)
@@ -141,7 +138,41 @@ TEST(SegmentationAgainstPcl, FpfhEqualsPcls) {
       max_diff = std::max(max_diff, double(std::abs(ours.histograms[i][std::size_t(b)] - expected[i].histogram[b])));
       nonzero += expected[i].histogram[b] != 0;
     }
-  EXPECT_GT(nonzero, expected.size() * 3);
   // Entries are percentages; only the order of the weighted sums differs.
-  EXPECT_LT(max_diff, 1e-3);
+  EXPECT_LT(max_diff, 1e-3) << "radius " << radius;
+  return nonzero;
+}
+
+TEST(SegmentationAgainstPcl, FpfhEqualsPcls) {
+  const Scan& s = scan();
+  // Every 4th point, so that PCL's part stays quick; radius 4 mm (about 40
+  // neighbours) and seed 002's 1.70 mm (a few: most cells of the search grid empty).
+  wb::Indices subset;
+  for (std::size_t i = 0; i < s.vox->size(); i += 4) subset.push_back(int(i));
+  const auto sub = s.vox->subset(subset);
+  std::vector<Eigen::Vector3f> normals;
+  for (const int i : subset) normals.push_back(s.normals.normals[std::size_t(i)]);
+  for (const double radius : {4.0, 1.7}) {
+    const std::size_t nonzero = expectFpfhEqualsPcl(*sub, normals, radius);
+    EXPECT_GT(nonzero, sub->size() * 3) << "radius " << radius;
+  }
+}
+
+// Two small bumpy patches 20 m apart searched with r = 1 mm: too many grid
+// columns for the column table, so the search falls back to looking cells up
+// among all occupied ones; the histograms must not change.
+TEST(SegmentationAgainstPcl, FpfhEqualsPclsOnAWideSparseCloud) {
+  wb::Cloud cloud;
+  std::vector<Eigen::Vector3f> normals;
+  for (const float offset : {0.0f, 20000.0f})
+    for (int i = 0; i < 30; ++i)
+      for (int j = 0; j < 30; ++j) {
+        // z = 0.3 sin(x) cos(y): normal (-dz/dx, -dz/dy, 1), normalised.
+        const float x = 0.3f * float(i), y = 0.3f * float(j);
+        cloud.points->push_back(pcl::PointXYZ(x + offset, y + offset, 0.3f * std::sin(x) * std::cos(y)));
+        normals.push_back(
+            Eigen::Vector3f(-0.3f * std::cos(x) * std::cos(y), 0.3f * std::sin(x) * std::sin(y), 1.0f).normalized());
+      }
+  const std::size_t nonzero = expectFpfhEqualsPcl(cloud, normals, 1.0);
+  EXPECT_GT(nonzero, cloud.size() * 3);
 }
