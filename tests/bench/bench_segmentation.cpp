@@ -1,5 +1,7 @@
 // Segmentation and features on the 2.6 M-point simulated T-joint voxelised at
-// 1 mm (about 60 k points), ours against PCL's classes in the same process
+// 1 mm (106,923 points: the plates lie on voxel boundaries, so the noise puts
+// each in two layers; Open3D's grid, anchored at the cloud's minimum, gives
+// about 68 k, the issue's "about 60 k"), ours against PCL's classes in the same process
 // (issue 3, "Speed"): region growing with seed 002's parameters, Euclidean
 // clustering, FPFH with r = 10 x the mean spacing and at seed 002's own
 // r = 1.70 mm. Counters show that the results agree. Run through
