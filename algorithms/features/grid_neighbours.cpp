@@ -12,6 +12,9 @@
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>  // the AVX2 clone below; its intrinsics are usable inside target("avx2") functions
+#endif
 
 #include "algorithms/filters/parallel_for.h"
 
@@ -23,6 +26,12 @@ using stage_support::workerCount;
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+// The cell edge in k-th neighbour distances. A query computes only the cells
+// its ball can reach, so cells larger than the ball's diameter cost little in
+// distances and share one gathering among more queries (measured on the
+// 2.6 M-point scan: 1.4, 1.8, 2.4; 1.8 was fastest for k = 13, 31 and 51).
+constexpr double kCellPerKth = 1.8;
 
 std::uint32_t floatBits(float f) {
   std::uint32_t u;
@@ -50,71 +59,265 @@ void radixSort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& val
   }
 }
 
-// Candidates gathered from a block of cells, and what one query answers.
+// Candidates gathered from a block of cells, cell by cell: each cell is a
+// segment starting at a multiple of 4 and padded to one with NaN coordinates
+// (their distance is NaN, which passes no threshold), with the bounding box of
+// its points so that a query can skip the cells that cannot hold a neighbour.
 struct Candidates {
   std::vector<float> x, y, z, d2;
   std::vector<int> id;
-  void clear() { x.clear(), y.clear(), z.clear(), id.clear(); }
+  std::vector<std::uint32_t> begin, end;      // per segment: [begin, end) in the arrays above
+  std::vector<float> lx, ly, lz, hx, hy, hz;  // per segment: the box of its points
+  std::size_t points = 0;                     // real candidates (without the padding)
+  void clear() {
+    x.clear(), y.clear(), z.clear(), id.clear(), begin.clear(), end.clear();
+    lx.clear(), ly.clear(), lz.clear(), hx.clear(), hy.clear(), hz.clear();
+    points = 0;
+  }
   std::size_t size() const { return x.size(); }
+  std::size_t segments() const { return begin.size(); }
+  // Pads the segment list to a multiple of 4 with empty segments whose box is
+  // infinitely far, for the four-wide box distances.
+  void seal() {
+    while (begin.size() % 4 != 0) {
+      begin.push_back(0), end.push_back(0);
+      lx.push_back(kInf), ly.push_back(kInf), lz.push_back(kInf);
+      hx.push_back(kInf), hy.push_back(kInf), hz.push_back(kInf);
+    }
+    // Slack for the eight-wide loop's last step over a segment padded to four.
+    for (int i = 0; i < 4; ++i) x.push_back(kNaN), y.push_back(kNaN), z.push_back(kNaN), id.push_back(-1);
+    d2.resize(x.size());
+  }
 };
 
 struct Scratch {
   Candidates block, wide;
-  std::vector<std::uint64_t> sel;  // packed (squared distance bits, slot) of the candidates that passed
-  std::vector<int> cells;          // from the cell kd-tree
+  std::vector<float> boxD2;            // per segment: squared distance from the query to its box
+  std::vector<std::uint8_t> done;      // per segment: distances computed
+  std::vector<std::uint32_t> list;     // segments to compute now
+  std::vector<float> pd, pd2;          // squared distances of the candidates that passed (two buffers)
+  std::vector<std::uint32_t> ps, ps2;  // and their slots
+  std::vector<std::uint64_t> packed;   // for the rare full selection
+  std::vector<float> ox, oy, oz;       // the answer's coordinates
+  std::vector<int> oid;                // and ids
+  std::vector<int> cells;              // from the cell kd-tree
   std::vector<float> cellD2;
+  float* answerD2 = nullptr;  // the last selection: into pd/pd2 and ps/ps2
+  std::uint32_t* answerSlot = nullptr;
   long wideCell = -1;  // the cell whose 5x5x5 block `wide` holds
-  float T = 0;         // the previous query's k-th squared distance, a little more
+  float T = 0;         // the threshold the computed segments were last gathered with
 };
 
-// Squared distances from q to every candidate (into c.d2), and the packed
-// entries of those within T appended to sel; returns how many. SSE2 (every
-// x86-64) compares four at a time and touches only the few that pass.
-std::size_t distancesBelow(const float* q, Candidates& c, float T, std::uint64_t* sel) {
-  const std::size_t m = c.size();
-  c.d2.resize(m + 4);
+// Squared distances from q to the boxes of the segments (four at a time:
+// there are a few dozen). The same float operations as the point distances,
+// in the same order: a point's distance is never below its box's.
+void boxDistances(const float* q, const Candidates& c, float* out) {
+  const std::size_t n = c.segments();
+  std::size_t i = 0;
+#ifdef __SSE2__
+  const __m128 qx = _mm_set1_ps(q[0]), qy = _mm_set1_ps(q[1]), qz = _mm_set1_ps(q[2]), zero = _mm_setzero_ps();
+  for (; i + 4 <= n; i += 4) {
+    const __m128 gx =
+        _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_loadu_ps(&c.lx[i]), qx), _mm_sub_ps(qx, _mm_loadu_ps(&c.hx[i]))), zero);
+    const __m128 gy =
+        _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_loadu_ps(&c.ly[i]), qy), _mm_sub_ps(qy, _mm_loadu_ps(&c.hy[i]))), zero);
+    const __m128 gz =
+        _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_loadu_ps(&c.lz[i]), qz), _mm_sub_ps(qz, _mm_loadu_ps(&c.hz[i]))), zero);
+    _mm_storeu_ps(out + i, _mm_add_ps(_mm_add_ps(_mm_mul_ps(gx, gx), _mm_mul_ps(gy, gy)), _mm_mul_ps(gz, gz)));
+  }
+#endif
+  for (; i < n; ++i) {
+    const float gx = std::max(std::max(c.lx[i] - q[0], q[0] - c.hx[i]), 0.0f);
+    const float gy = std::max(std::max(c.ly[i] - q[1], q[1] - c.hy[i]), 0.0f);
+    const float gz = std::max(std::max(c.lz[i] - q[2], q[2] - c.hz[i]), 0.0f);
+    out[i] = gx * gx + gy * gy + gz * gz;
+  }
+}
+
+// Squared distances from q to the candidates of the listed segments (into
+// c.d2); those within T are appended to (pd, ps). Returns how many. Plain
+// multiplies and adds, never fused: the distances must be the same on every
+// machine and the same as the kd-tree's (FLANN sums the squares in order).
+std::size_t distancesBelowSse(const float* q, Candidates& c, const std::uint32_t* list, std::size_t count, float T,
+                              float* pd, std::uint32_t* ps) {
   const float* __restrict xs = c.x.data();
   const float* __restrict ys = c.y.data();
   const float* __restrict zs = c.z.data();
   float* __restrict d2 = c.d2.data();
-  std::size_t i = 0, passed = 0;
+  std::size_t passed = 0;
+  for (std::size_t l = 0; l < count; ++l) {
+    const std::size_t end = c.end[list[l]];
+    std::size_t i = c.begin[list[l]];
 #ifdef __SSE2__
-  const __m128 qx = _mm_set1_ps(q[0]), qy = _mm_set1_ps(q[1]), qz = _mm_set1_ps(q[2]), t = _mm_set1_ps(T);
-  for (; i + 4 <= m; i += 4) {
-    const __m128 dx = _mm_sub_ps(_mm_loadu_ps(xs + i), qx);
-    const __m128 dy = _mm_sub_ps(_mm_loadu_ps(ys + i), qy);
-    const __m128 dz = _mm_sub_ps(_mm_loadu_ps(zs + i), qz);
-    const __m128 d = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
-    _mm_storeu_ps(d2 + i, d);
-    for (int mask = _mm_movemask_ps(_mm_cmple_ps(d, t)); mask != 0; mask &= mask - 1) {
-      const std::size_t j = i + std::size_t(__builtin_ctz(unsigned(mask)));
-      sel[passed++] = (std::uint64_t(floatBits(d2[j])) << 32) | std::uint64_t(j);
+    const __m128 qx = _mm_set1_ps(q[0]), qy = _mm_set1_ps(q[1]), qz = _mm_set1_ps(q[2]), t = _mm_set1_ps(T);
+    for (; i < end; i += 4) {
+      const __m128 dx = _mm_sub_ps(_mm_loadu_ps(xs + i), qx);
+      const __m128 dy = _mm_sub_ps(_mm_loadu_ps(ys + i), qy);
+      const __m128 dz = _mm_sub_ps(_mm_loadu_ps(zs + i), qz);
+      const __m128 d = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+      _mm_storeu_ps(d2 + i, d);
+      for (int mask = _mm_movemask_ps(_mm_cmple_ps(d, t)); mask != 0; mask &= mask - 1) {
+        const std::size_t j = i + std::size_t(__builtin_ctz(unsigned(mask)));
+        pd[passed] = d2[j];
+        ps[passed++] = std::uint32_t(j);
+      }
     }
-  }
+#else
+    for (; i < end; ++i) {
+      const float dx = xs[i] - q[0], dy = ys[i] - q[1], dz = zs[i] - q[2];
+      d2[i] = dx * dx + dy * dy + dz * dz;
+      if (d2[i] <= T) pd[passed] = d2[i], ps[passed++] = std::uint32_t(i);
+    }
 #endif
-  for (; i < m; ++i) {
-    const float dx = xs[i] - q[0], dy = ys[i] - q[1], dz = zs[i] - q[2];
-    d2[i] = dx * dx + dy * dy + dz * dz;
-    if (d2[i] <= T) sel[passed++] = (std::uint64_t(floatBits(d2[i])) << 32) | std::uint64_t(i);
   }
   return passed;
 }
 
-// The entries of the already computed distances within T.
-std::size_t regather(const Candidates& c, float T, std::uint64_t* sel) {
-  const std::size_t m = c.size();
-  const float* d2 = c.d2.data();
-  std::size_t i = 0, passed = 0;
-#ifdef __SSE2__
-  const __m128 t = _mm_set1_ps(T);
-  for (; i + 4 <= m; i += 4)
-    for (int mask = _mm_movemask_ps(_mm_cmple_ps(_mm_loadu_ps(d2 + i), t)); mask != 0; mask &= mask - 1) {
-      const std::size_t j = i + std::size_t(__builtin_ctz(unsigned(mask)));
-      sel[passed++] = (std::uint64_t(floatBits(d2[j])) << 32) | std::uint64_t(j);
+// The entries of (pd, ps)[0, n) within t, compacted into (outD, outS); returns how many.
+std::size_t keepBelowScalar(const float* pd, const std::uint32_t* ps, std::size_t n, float t, float* outD,
+                            std::uint32_t* outS) {
+  std::size_t kept = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    outD[kept] = pd[j], outS[kept] = ps[j];
+    kept += pd[j] <= t;
+  }
+  return kept;
+}
+
+// The position of the largest of pd[0, n).
+std::size_t largestScalar(const float* pd, std::size_t n) {
+  std::size_t largest = 0;
+  for (std::size_t j = 1; j < n; ++j) largest = pd[j] > pd[largest] ? j : largest;
+  return largest;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// The same eight at a time, for the machines that have AVX2 (chosen at run
+// time: the build itself stays plain x86-64). No "fma" in the target, so that
+// the compiler cannot fuse the multiplies and adds.
+
+// For each 8-bit mask, the lanes whose bit is set, one per byte, first to last:
+// the permutation that packs them to the front.
+struct CompressTable {
+  std::uint64_t lanes[256];
+  CompressTable() {
+    for (unsigned m = 0; m < 256; ++m) {
+      std::uint64_t v = 0;
+      int at = 0;
+      for (unsigned l = 0; l < 8; ++l)
+        if (m & (1u << l)) v |= std::uint64_t(l) << (8 * at++);
+      lanes[m] = v;
     }
+  }
+};
+const CompressTable kCompress;
+
+// Stores the lanes of (d, slots) selected by mask at pd, ps (writing up to 8
+// entries); returns how many were selected.
+__attribute__((target("avx2"))) inline std::size_t compressStore(__m256 d, __m256i slots, unsigned mask, float* pd,
+                                                                 std::uint32_t* ps) {
+  const __m256i perm = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(&kCompress.lanes[mask])));
+  _mm256_storeu_ps(pd, _mm256_permutevar8x32_ps(d, perm));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(ps), _mm256_permutevar8x32_epi32(slots, perm));
+  return std::size_t(__builtin_popcount(mask));
+}
+
+__attribute__((target("avx2"))) std::size_t distancesBelowAvx2(const float* q, Candidates& c, const std::uint32_t* list,
+                                                               std::size_t count, float T, float* pd,
+                                                               std::uint32_t* ps) {
+  const float* __restrict xs = c.x.data();
+  const float* __restrict ys = c.y.data();
+  const float* __restrict zs = c.z.data();
+  float* __restrict d2 = c.d2.data();
+  std::size_t passed = 0;
+  const __m256 qx = _mm256_set1_ps(q[0]), qy = _mm256_set1_ps(q[1]), qz = _mm256_set1_ps(q[2]), t = _mm256_set1_ps(T);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (std::size_t l = 0; l < count; ++l) {
+    const std::size_t end = c.end[list[l]];
+    for (std::size_t i = c.begin[list[l]]; i < end; i += 8) {
+      // Segments are padded to 4: the last step may cover the next segment's
+      // first four, which are then computed (same values) but neither stored nor packed.
+      const __m256 dx = _mm256_sub_ps(_mm256_loadu_ps(xs + i), qx);
+      const __m256 dy = _mm256_sub_ps(_mm256_loadu_ps(ys + i), qy);
+      const __m256 dz = _mm256_sub_ps(_mm256_loadu_ps(zs + i), qz);
+      const __m256 d =
+          _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz));
+      unsigned mask = unsigned(_mm256_movemask_ps(_mm256_cmp_ps(d, t, _CMP_LE_OQ)));
+      if (i + 8 > end) {
+        mask &= 0x0fu;
+        _mm_storeu_ps(d2 + i, _mm256_castps256_ps128(d));
+      } else {
+        _mm256_storeu_ps(d2 + i, d);
+      }
+      passed += compressStore(d, _mm256_add_epi32(_mm256_set1_epi32(int(i)), lane), mask, pd + passed, ps + passed);
+    }
+  }
+  return passed;
+}
+
+// keepBelowScalar eight at a time; reads (not uses) up to 7 entries past n.
+__attribute__((target("avx2"))) std::size_t keepBelowAvx2(const float* pd, const std::uint32_t* ps, std::size_t n,
+                                                          float t, float* outD, std::uint32_t* outS) {
+  const __m256 tv = _mm256_set1_ps(t);
+  std::size_t kept = 0;
+  for (std::size_t j = 0; j < n; j += 8) {
+    const __m256 d = _mm256_loadu_ps(pd + j);
+    unsigned mask = unsigned(_mm256_movemask_ps(_mm256_cmp_ps(d, tv, _CMP_LE_OQ)));
+    if (j + 8 > n) mask &= (1u << (n - j)) - 1;
+    kept +=
+        compressStore(d, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ps + j)), mask, outD + kept, outS + kept);
+  }
+  return kept;
+}
+
+// largestScalar eight at a time; reads (not uses) up to 7 entries past n.
+__attribute__((target("avx2"))) std::size_t largestAvx2(const float* pd, std::size_t n) {
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256 none = _mm256_set1_ps(-kInf);
+  __m256 best = none;
+  for (std::size_t j = 0; j < n; j += 8) {
+    const __m256 valid = _mm256_castsi256_ps(_mm256_cmpgt_epi32(_mm256_set1_epi32(int(n - j)), lane));
+    best = _mm256_max_ps(best, _mm256_blendv_ps(none, _mm256_loadu_ps(pd + j), valid));
+  }
+  __m256 m = _mm256_max_ps(best, _mm256_permute2f128_ps(best, best, 1));
+  m = _mm256_max_ps(m, _mm256_shuffle_ps(m, m, _MM_SHUFFLE(1, 0, 3, 2)));
+  m = _mm256_max_ps(m, _mm256_shuffle_ps(m, m, _MM_SHUFFLE(2, 3, 0, 1)));
+  for (std::size_t j = 0; j < n; j += 8) {
+    unsigned mask = unsigned(_mm256_movemask_ps(_mm256_cmp_ps(_mm256_loadu_ps(pd + j), m, _CMP_EQ_OQ)));
+    if (j + 8 > n) mask &= (1u << (n - j)) - 1;
+    if (mask) return j + std::size_t(__builtin_ctz(mask));
+  }
+  return 0;
+}
 #endif
-  for (; i < m; ++i)
-    if (d2[i] <= T) sel[passed++] = (std::uint64_t(floatBits(d2[i])) << 32) | std::uint64_t(i);
+
+// The kernels of the selection, the AVX2 ones when the machine has it.
+struct Kernels {
+  std::size_t (*distancesBelow)(const float*, Candidates&, const std::uint32_t*, std::size_t, float, float*,
+                                std::uint32_t*) = distancesBelowSse;
+  std::size_t (*keepBelow)(const float*, const std::uint32_t*, std::size_t, float, float*,
+                           std::uint32_t*) = keepBelowScalar;
+  std::size_t (*largest)(const float*, std::size_t) = largestScalar;
+  Kernels() {
+#if defined(__x86_64__) && defined(__GNUC__)
+    __builtin_cpu_init();  // this runs from a static initialiser, perhaps before libgcc's
+    if (__builtin_cpu_supports("avx2"))
+      distancesBelow = distancesBelowAvx2, keepBelow = keepBelowAvx2, largest = largestAvx2;
+#endif
+  }
+};
+const Kernels kKernels;
+
+// The candidates of the listed (already computed) segments whose distance is
+// in (lo, hi], appended to (pd, ps).
+std::size_t regather(const Candidates& c, const std::uint32_t* list, std::size_t count, float lo, float hi, float* pd,
+                     std::uint32_t* ps) {
+  std::size_t passed = 0;
+  for (std::size_t l = 0; l < count; ++l)
+    for (std::size_t i = c.begin[list[l]]; i < c.end[list[l]]; ++i) {
+      const float d = c.d2[i];
+      if (d > lo && d <= hi) pd[passed] = d, ps[passed++] = std::uint32_t(i);
+    }
   return passed;
 }
 
@@ -130,6 +333,13 @@ struct GridNeighbours::Impl {
   std::vector<int> sidx;                 // their positions in the input
   std::vector<std::uint32_t> cellStart;  // cells + 1 entries
   std::vector<std::int32_t> cix, ciy, ciz;
+  std::vector<float> lox, loy, loz, hix, hiy, hiz;  // per cell: the box of its points
+  // The cells of a block are found by column (ix, iy): the cells are sorted by
+  // (ix, iy, iz), so each column's are contiguous and colStart (nx * ny + 1
+  // entries) gives their range; a grid with too many columns for that uses a
+  // hash table of the cells instead.
+  bool dense = false;
+  std::vector<std::uint32_t> colStart;
   std::vector<std::uint64_t> hashKey;
   std::vector<std::uint32_t> hashCell;
   std::uint64_t hashMask = 0;
@@ -153,22 +363,46 @@ struct GridNeighbours::Impl {
   }
 
   void appendCell(long c, Candidates& out) const {
-    for (std::uint32_t s = cellStart[c]; s < cellStart[c + 1]; ++s) {
-      out.x.push_back(sx[s]);
-      out.y.push_back(sy[s]);
-      out.z.push_back(sz[s]);
-      out.id.push_back(sidx[s]);
-    }
+    const std::size_t at = out.x.size(), first = cellStart[c], count = cellStart[c + 1] - first;
+    const std::size_t padded = (count + 3) & ~std::size_t(3);
+    out.begin.push_back(std::uint32_t(at));
+    out.x.resize(at + padded, kNaN), out.y.resize(at + padded, kNaN), out.z.resize(at + padded, kNaN);
+    out.id.resize(at + padded, -1);
+    std::copy_n(&sx[first], count, &out.x[at]);
+    std::copy_n(&sy[first], count, &out.y[at]);
+    std::copy_n(&sz[first], count, &out.z[at]);
+    std::copy_n(&sidx[first], count, &out.id[at]);
+    out.points += count;
+    out.end.push_back(std::uint32_t(at + padded));
+    out.lx.push_back(lox[c]), out.ly.push_back(loy[c]), out.lz.push_back(loz[c]);
+    out.hx.push_back(hix[c]), out.hy.push_back(hiy[c]), out.hz.push_back(hiz[c]);
   }
 
   void gatherBlock(std::int64_t ix, std::int64_t iy, std::int64_t iz, int rho, Candidates& out) const {
     out.clear();
+    if (dense) {
+      for (std::int64_t a = std::max<std::int64_t>(0, ix - rho); a <= std::min<std::int64_t>(nx - 1, ix + rho); ++a)
+        for (std::int64_t b = std::max<std::int64_t>(0, iy - rho); b <= std::min<std::int64_t>(ny - 1, iy + rho); ++b) {
+          const std::size_t column = std::size_t(a) * std::size_t(ny) + std::size_t(b);
+          const std::uint32_t first = colStart[column], last = colStart[column + 1];
+          std::uint32_t c = first;
+          const std::int32_t zlo = std::int32_t(iz - rho), zhi = std::int32_t(iz + rho);
+          if (last - first > 8)
+            c = std::uint32_t(std::lower_bound(ciz.begin() + first, ciz.begin() + last, zlo) - ciz.begin());
+          else
+            while (c < last && ciz[c] < zlo) ++c;
+          for (; c < last && ciz[c] <= zhi; ++c) appendCell(long(c), out);
+        }
+      out.seal();
+      return;
+    }
     for (std::int64_t a = ix - rho; a <= ix + rho; ++a)
       for (std::int64_t b = iy - rho; b <= iy + rho; ++b)
         for (std::int64_t c = iz - rho; c <= iz + rho; ++c) {
           const long id = find(a, b, c);
           if (id >= 0) appendCell(id, out);
         }
+    out.seal();
   }
 
   // Squared distance from q to the nearest face of the block of cells within
@@ -188,59 +422,104 @@ struct GridNeighbours::Impl {
     return bound > 0 ? float(bound * bound) : 0.0f;
   }
 
-  // The k nearest of the candidates to q, packed into s.sel[0, k); returns
+  // The k nearest of the candidates to q, left in s.pd / s.ps [0, k); returns
   // the k-th squared distance (infinite when there are fewer than k
-  // candidates). `adaptive`: only candidates within a threshold from the
-  // previous query's k-th distance (neighbouring queries have similar ones)
-  // are packed and ordered, the threshold corrected by the count (on a
-  // surface the count grows like the squared distance).
-  // `bound`: a known upper bound of the k-th squared distance (from a subset
-  // of these candidates), infinite when none is known.
-  float selectK(const float* q, Candidates& c, Scratch& s, bool adaptive, float bound = kInf) const {
-    const std::size_t m = c.size(), want = std::size_t(k);
-    if (m < want) return kInf;
-    if (s.sel.size() < m) s.sel.resize(m);
-    std::uint64_t* sel = s.sel.data();
-    float T = adaptive ? std::max(s.T, 1e-12f) : bound;
-    std::size_t passed = distancesBelow(q, c, T, sel);
-    // A few more than k pass: the extra ones are dropped by finding the
-    // largest, which (unlike nth_element's partitioning) does not branch on
-    // the data. The count moves like T (a surface), so T is rescaled by it.
-    const std::size_t enough = want + want / 4 + 4;
-    for (int attempt = 0; T < kInf && (passed < want || (adaptive && passed > enough)); ++attempt) {
-      if (attempt == 8)
-        T = kInf;
-      else if (passed < want)
-        T *= passed == 0 ? 4.0f : std::min(4.0f, (float(want) + 1.5f) / float(passed));
-      else
-        T *= std::max(0.3f, (float(want) + 1.0f) / float(passed));
-      passed = regather(c, T, sel);
+  // candidates). T: the first threshold, the previous query's k-th distance
+  // a little enlarged when `adaptive` (neighbouring queries have similar
+  // ones), else a known upper bound of the k-th distance (infinite when none
+  // is known). Only the segments whose box lies within the threshold are
+  // computed; the threshold grows (by the count: on a surface the count grows
+  // like the squared distance) until k pass, then shrinks by interpolation
+  // until exactly k remain, so that nothing is sorted.
+  float selectK(const float* q, Candidates& c, Scratch& s, float T, bool adaptive) const {
+    const std::size_t want = std::size_t(k);
+    if (c.points < want) return kInf;
+    const std::size_t segs = c.segments();
+    if (s.boxD2.size() < segs) s.boxD2.resize(segs), s.list.resize(segs);
+    if (s.pd.size() < c.size() + 8) {
+      for (auto* v : {&s.pd, &s.pd2}) v->resize(c.size() + 8);
+      for (auto* v : {&s.ps, &s.ps2}) v->resize(c.size() + 8);
     }
-    if (passed > want + 8) {
-      std::nth_element(sel, sel + (want - 1), sel + passed);
-    } else {
-      for (; passed > want; --passed) {
-        std::size_t largest = 0;
-        for (std::size_t j = 1; j < passed; ++j) largest = sel[j] > sel[largest] ? j : largest;
-        sel[largest] = sel[passed - 1];
+    boxDistances(q, c, s.boxD2.data());
+    float* pd = s.pd.data();
+    std::uint32_t* ps = s.ps.data();
+    std::uint32_t* list = s.list.data();
+    std::size_t passed = 0, doneCount = 0;
+    if (adaptive) T = std::max(T, 1e-12f);
+    for (int attempt = 0;; ++attempt) {
+      // The segments computed before: those that now pass. Then the segments newly in reach.
+      if (attempt > 0) passed += regather(c, list, doneCount, s.T, T, pd + passed, ps + passed);
+      // (Those within the previous threshold were computed then.)
+      const float before = attempt > 0 ? s.T : -1.0f;
+      std::size_t fresh = 0;
+      for (std::size_t g = 0; g < segs; ++g) {
+        list[doneCount + fresh] = std::uint32_t(g);
+        fresh += s.boxD2[g] > before && s.boxD2[g] <= T;
       }
+      passed += kKernels.distancesBelow(q, c, list + doneCount, fresh, T, pd + passed, ps + passed);
+      doneCount += fresh;
+      s.T = T;  // what regather starts from
+      if (passed >= want || T == kInf) break;
+      T = attempt >= 8 ? kInf : T * (passed == 0 ? 4.0f : std::min(4.0f, (float(want) + 1.5f) / float(passed)));
     }
-    std::uint64_t top = 0;
-    for (std::size_t j = 0; j < want; ++j) top = std::max(top, sel[j] >> 32);
-    float kth;
-    const std::uint32_t bits = std::uint32_t(top);
-    std::memcpy(&kth, &bits, sizeof kth);
-    if (adaptive) s.T = std::max(kth * 1.06f, 1e-12f);
+    if (passed < want) return kInf;
+    // Narrow [lo, hi] (fewer than k within lo, at least k within hi) to k,
+    // interpolating the count linearly in the squared distance.
+    float hi = T, lo = 0;
+    std::size_t below = 0;
+    if (!(hi < kInf)) hi = *std::max_element(pd, pd + passed);
+    for (int step = 0; passed > want + 3 && step < 6; ++step) {
+      const float t = lo + (hi - lo) * (float(want - below) + 0.5f) / float(passed - below);
+      float* pd2 = pd == s.pd.data() ? s.pd2.data() : s.pd.data();
+      std::uint32_t* ps2 = ps == s.ps.data() ? s.ps2.data() : s.ps.data();
+      const std::size_t kept = kKernels.keepBelow(pd, ps, passed, t, pd2, ps2);
+      if (kept >= want)
+        pd = pd2, ps = ps2, passed = kept, hi = t;
+      else
+        lo = t, below = kept;
+    }
+    if (passed > want + 3) {  // ties, or a lopsided distribution: a full selection
+      if (s.packed.size() < passed) s.packed.resize(passed);
+      for (std::size_t j = 0; j < passed; ++j) s.packed[j] = (std::uint64_t(floatBits(pd[j])) << 32) | ps[j];
+      std::nth_element(s.packed.begin(), s.packed.begin() + std::ptrdiff_t(want - 1),
+                       s.packed.begin() + std::ptrdiff_t(passed));
+      for (std::size_t j = 0; j < want; ++j)
+        pd[j] = c.d2[s.packed[j] & 0xffffffffu], ps[j] = std::uint32_t(s.packed[j]);
+      passed = want;
+    }
+    for (; passed > want; --passed) {  // drop the largest few
+      const std::size_t largest = kKernels.largest(pd, passed);
+      pd[largest] = pd[passed - 1], ps[largest] = ps[passed - 1];
+    }
+    const float kth = pd[kKernels.largest(pd, want)];
+    s.answerD2 = pd, s.answerSlot = ps;
     return kth;
   }
 
-  KnnAnswer answer(std::size_t point, const Candidates& c, const Scratch& s) const {
+  // The answer of the last selectK, with what the visitor needs copied out.
+  KnnAnswer answer(std::size_t point, const float* q, const Candidates& c, Scratch& s, unsigned needs) const {
+    const std::size_t padded = (std::size_t(k) + 7) & ~std::size_t(7);
+    float* d2 = s.answerD2;
+    for (std::size_t j = std::size_t(k); j < padded; ++j) d2[j] = 0;  // the buffers hold size() + 8
     KnnAnswer a;
     a.point = point;
     a.found = k;
-    a.sel_ = s.sel.data();
-    a.x_ = c.x.data(), a.y_ = c.y.data(), a.z_ = c.z.data();
-    a.id_ = c.id.data();
+    a.d2_ = d2;
+    if (needs & kKnnCoordinates) {
+      if (s.ox.size() < padded) s.ox.resize(padded), s.oy.resize(padded), s.oz.resize(padded);
+      for (std::size_t j = 0; j < std::size_t(k); ++j) {
+        const std::uint32_t slot = s.answerSlot[j];
+        s.ox[j] = c.x[slot], s.oy[j] = c.y[slot], s.oz[j] = c.z[slot];
+      }
+      for (std::size_t j = std::size_t(k); j < padded; ++j) s.ox[j] = q[0], s.oy[j] = q[1], s.oz[j] = q[2];
+      a.x_ = s.ox.data(), a.y_ = s.oy.data(), a.z_ = s.oz.data();
+    }
+    if (needs & kKnnIds) {
+      if (s.oid.size() < padded) s.oid.resize(padded);
+      for (std::size_t j = 0; j < std::size_t(k); ++j) s.oid[j] = c.id[s.answerSlot[j]];
+      for (std::size_t j = std::size_t(k); j < padded; ++j) s.oid[j] = int(point);
+      a.id_ = s.oid.data();
+    }
     return a;
   }
 
@@ -286,7 +565,28 @@ struct GridNeighbours::Impl {
       }
     }
     g.cellStart.push_back(std::uint32_t(g.n));
+    // The box of each cell's points: a query skips the cells whose box is
+    // farther than its current bound on the k-th distance.
+    const std::size_t cellCount = g.cix.size();
+    for (auto* v : {&g.lox, &g.loy, &g.loz}) v->assign(cellCount, kInf);
+    for (auto* v : {&g.hix, &g.hiy, &g.hiz}) v->assign(cellCount, -kInf);
+    for (std::size_t c = 0; c < cellCount; ++c)
+      for (std::uint32_t p = g.cellStart[c]; p < g.cellStart[c + 1]; ++p) {
+        g.lox[c] = std::min(g.lox[c], g.sx[p]), g.hix[c] = std::max(g.hix[c], g.sx[p]);
+        g.loy[c] = std::min(g.loy[c], g.sy[p]), g.hiy[c] = std::max(g.hiy[c], g.sy[p]);
+        g.loz[c] = std::min(g.loz[c], g.sz[p]), g.hiz[c] = std::max(g.hiz[c], g.sz[p]);
+      }
     const std::size_t cells = g.cix.size();
+    const std::uint64_t columns = std::uint64_t(g.nx) * std::uint64_t(g.ny);
+    g.dense = columns <= 8 * std::uint64_t(g.n) + 65536;
+    g.colStart.clear(), g.hashKey.clear(), g.hashCell.clear();
+    if (g.dense) {
+      g.colStart.assign(std::size_t(columns) + 1, 0);
+      for (std::size_t c = 0; c < cells; ++c)
+        ++g.colStart[std::size_t(g.cix[c]) * std::size_t(g.ny) + std::size_t(g.ciy[c]) + 1];
+      for (std::size_t col = 1; col <= columns; ++col) g.colStart[col] += g.colStart[col - 1];
+      return;
+    }
     std::size_t table = 1;
     while (table < 2 * cells) table <<= 1;
     g.hashMask = table - 1;
@@ -314,12 +614,12 @@ struct GridNeighbours::Impl {
       const auto at = std::upper_bound(cellStart.begin(), cellStart.end(), std::uint32_t(p)) - cellStart.begin() - 1;
       const float q[3] = {sx[p], sy[p], sz[p]};
       gatherBlock(cix[at], ciy[at], ciz[at], 2, s.wide);
-      const float d2 = selectK(q, s.wide, s, false);
+      const float d2 = selectK(q, s.wide, s, kInf, false);
       if (d2 <= blockBound(q, cix[at], ciy[at], ciz[at], 2)) kth.push_back(std::sqrt(d2));
     }
     if (kth.size() < 16) return;
     std::nth_element(kth.begin(), kth.begin() + kth.size() / 2, kth.end());
-    const double ideal = std::max(1.4 * kth[kth.size() / 2], (hi - lo).norm() * std::ldexp(1.0, -20));
+    const double ideal = std::max(kCellPerKth * kth[kth.size() / 2], (hi - lo).norm() * std::ldexp(1.0, -20));
     if (ideal > 0 && std::abs(ideal / cell - 1) > 0.25) build(cloud, subset, ideal, lo, hi);
   }
 
@@ -339,13 +639,15 @@ struct GridNeighbours::Impl {
     std::call_once(treeOnce, [this] { buildCellTree(); });
     const pcl::PointXYZ p(q[0], q[1], q[2]);
     const int cells = int(cix.size());
-    float kth = kInf;
-    for (int want = 8;; want *= 4) {
+    float kth = bound;
+    // Without a bound (fewer than k points in the 5x5x5 block): from the nearest cells.
+    for (int want = 8; !std::isfinite(kth); want *= 4) {
       const int ask = std::min(want, cells);
       cellTree.nearestKSearch(p, ask, s.cells, s.cellD2);
       s.wide.clear();
       for (int c : s.cells) appendCell(c, s.wide);
-      kth = selectK(q, s.wide, s, false, bound);
+      s.wide.seal();
+      kth = selectK(q, s.wide, s, bound, false);
       if (std::isfinite(kth) || ask == cells) break;
     }
     kth = std::min(kth, bound);
@@ -353,7 +655,8 @@ struct GridNeighbours::Impl {
     cellTree.radiusSearch(p, radius, s.cells, s.cellD2);
     s.wide.clear();
     for (int c : s.cells) appendCell(c, s.wide);
-    return selectK(q, s.wide, s, false, kth);
+    s.wide.seal();
+    return selectK(q, s.wide, s, kth, false);
   }
 };
 
@@ -417,8 +720,8 @@ GridNeighbours::GridNeighbours(const pcl::PointCloud<pcl::PointXYZ>& cloud, cons
       if (2 * seen >= coarse.size()) break;
     }
     const double density = double(typical) * double(stride) / (1.2 * c0 * c0);  // points per mm² of surface
-    // 1.4 k-th distances: few queries then need more than their 3x3x3 block.
-    cell = 1.4 * std::sqrt(double(g.k) / (3.14159265358979 * density));
+    // kCellPerKth k-th distances: few queries then need more than their 3x3x3 block.
+    cell = kCellPerKth * std::sqrt(double(g.k) / (3.14159265358979 * density));
     cell = std::clamp(cell, diag * std::ldexp(1.0, -20), diag);
   }
   g.build(cloud, subset, cell, lo, hi);
@@ -431,25 +734,27 @@ std::size_t GridNeighbours::size() const { return impl_->n; }
 float GridNeighbours::cellSize() const { return impl_->cell; }
 std::size_t GridNeighbours::widenedQueries() const { return impl_->widened.load(); }
 
-void GridNeighbours::run(Progress& progress, Callback callback, void* ctx, int threads, double begin,
-                         double end) const {
+void GridNeighbours::run(Progress& progress, Callback callback, void* ctx, int threads, double begin, double end,
+                         unsigned needs) const {
   const Impl& g = *impl_;
   if (g.n == 0) return;
   g.widened = 0;
   std::vector<Scratch> scratch(std::size_t(workerCount(threads)));
-  for (auto& s : scratch) s.T = 0.75f * g.cell * g.cell;
+  std::vector<float> lastKth(scratch.size(), 0.75f * g.cell * g.cell);
   parallelFor(
       g.cix.size(), progress,
       [&](std::size_t c, int w) {
         Scratch& s = scratch[std::size_t(w)];
+        float& guess = lastKth[std::size_t(w)];
         const std::int64_t ix = g.cix[c], iy = g.ciy[c], iz = g.ciz[c];
         g.gatherBlock(ix, iy, iz, 1, s.block);
         s.wideCell = -1;
         for (std::uint32_t p = g.cellStart[c]; p < g.cellStart[c + 1]; ++p) {
           const float q[3] = {g.sx[p], g.sy[p], g.sz[p]};
-          const float kth = g.selectK(q, s.block, s, true);
+          const float kth = g.selectK(q, s.block, s, guess, true);
+          if (std::isfinite(kth)) guess = std::max(kth * 1.06f, 1e-12f);
           if (kth <= g.blockBound(q, ix, iy, iz, 1)) {
-            callback(ctx, g.answer(std::size_t(g.sidx[p]), s.block, s), w);
+            callback(ctx, g.answer(std::size_t(g.sidx[p]), q, s.block, s, needs), w);
             continue;
           }
           // The k-th neighbour may lie outside the block: the cell's 5x5x5
@@ -460,13 +765,14 @@ void GridNeighbours::run(Progress& progress, Callback callback, void* ctx, int t
             g.gatherBlock(ix, iy, iz, 2, s.wide);
             s.wideCell = long(c);
           }
-          if (g.selectK(q, s.wide, s, false, kth) <= g.blockBound(q, ix, iy, iz, 2)) {
-            callback(ctx, g.answer(std::size_t(g.sidx[p]), s.wide, s), w);
+          const float wideKth = g.selectK(q, s.wide, s, kth, false);
+          if (wideKth <= g.blockBound(q, ix, iy, iz, 2)) {
+            callback(ctx, g.answer(std::size_t(g.sidx[p]), q, s.wide, s, needs), w);
             continue;
           }
           s.wideCell = -1;  // farQuery reuses `wide`
-          g.farQuery(q, s, kth);
-          callback(ctx, g.answer(std::size_t(g.sidx[p]), s.wide, s), w);
+          g.farQuery(q, s, std::min(kth, wideKth));
+          callback(ctx, g.answer(std::size_t(g.sidx[p]), q, s.wide, s, needs), w);
         }
       },
       threads, begin, end);

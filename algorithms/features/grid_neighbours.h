@@ -17,7 +17,6 @@
 #include <pcl/point_types.h>
 
 #include <cstdint>
-#include <cstring>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -27,30 +26,34 @@
 
 namespace wb {
 
+// What a visitor reads of an answer; the distances are always there, the
+// rest is copied out only when asked for (SOR needs no coordinates).
+enum KnnNeeds : unsigned {
+  kKnnDistances = 0,
+  kKnnCoordinates = 1,
+  kKnnIds = 2,
+  kKnnAll = kKnnCoordinates | kKnnIds,
+};
+
 // One query's answer, valid during the visitor's call: neighbour q in
 // [0, found) in no particular order.
 struct KnnAnswer {
   std::size_t point = 0;  // the query: its position in the input (0 .. size() - 1)
   int found = 0;          // min(k, size()); the query itself is among them (distance 0), as with PCL
 
-  float d2(int q) const {  // squared distance
-    float f;
-    const std::uint32_t bits = std::uint32_t(sel_[q] >> 32);
-    std::memcpy(&f, &bits, sizeof f);
-    return f;
-  }
-  int neighbour(int q) const { return id_[slot(q)]; }  // its position in the input
-  float x(int q) const { return x_[slot(q)]; }
-  float y(int q) const { return y_[slot(q)]; }
-  float z(int q) const { return z_[slot(q)]; }
+  float d2(int q) const { return d2_[q]; }       // squared distance
+  int neighbour(int q) const { return id_[q]; }  // its position in the input (kKnnIds)
+  float x(int q) const { return x_[q]; }         // its coordinates (kKnnCoordinates)
+  float y(int q) const { return y_[q]; }
+  float z(int q) const { return z_[q]; }
 
-  // Filled by GridNeighbours: packed (squared distance bits, candidate slot) and the candidates.
-  const std::uint64_t* sel_ = nullptr;
+  // Contiguous arrays of `found` entries, padded up to a multiple of 8 with
+  // entries that add nothing to a sum (squared distance 0, the query's own
+  // coordinates), so that SIMD loops over them need no tail. Coordinates and
+  // ids are null unless asked for.
+  const float* d2_ = nullptr;
   const float *x_ = nullptr, *y_ = nullptr, *z_ = nullptr;
   const int* id_ = nullptr;
-
- private:
-  std::size_t slot(int q) const { return std::size_t(sel_[q] & 0xffffffffu); }
 };
 
 class GridNeighbours {
@@ -68,18 +71,21 @@ class GridNeighbours {
   // Calls visit(const KnnAnswer&, int worker) once for every input point, on
   // up to `threads` OpenMP workers (0 = all; worker in [0, that count)).
   // visit must not throw. Cancellable: throws Cancelled after the loop.
-  // Progress covers [begin, end] of the caller's stage.
+  // Progress covers [begin, end] of the caller's stage; `needs` (KnnNeeds)
+  // says what the answers must hold besides the distances.
   template <class Visit>
-  void forEachPoint(Progress& progress, Visit&& visit, int threads = 0, double begin = 0, double end = 1) const {
+  void forEachPoint(Progress& progress, Visit&& visit, int threads = 0, double begin = 0, double end = 1,
+                    unsigned needs = kKnnAll) const {
     using V = std::remove_reference_t<Visit>;
     run(
         progress, [](void* ctx, const KnnAnswer& a, int w) { (*static_cast<V*>(ctx))(a, w); },
-        const_cast<void*>(static_cast<const void*>(&visit)), threads, begin, end);
+        const_cast<void*>(static_cast<const void*>(&visit)), threads, begin, end, needs);
   }
 
  private:
   using Callback = void (*)(void* ctx, const KnnAnswer& answer, int worker);
-  void run(Progress& progress, Callback callback, void* ctx, int threads, double begin, double end) const;
+  void run(Progress& progress, Callback callback, void* ctx, int threads, double begin, double end,
+           unsigned needs) const;
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -5,8 +5,13 @@
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/search/kdtree.h>
 
+#include <Eigen/Eigenvalues>
 #include <atomic>
 #include <cmath>
+
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "algorithms/features/grid_neighbours.h"
 #include "algorithms/filters/parallel_for.h"
@@ -51,6 +56,48 @@ const StageDecl& NormalsStage::decl() const {
   return d;
 }
 
+bool smallestEigenpair(const Eigen::Matrix3d& A, double& value, Eigen::Vector3d& vector) {
+  const double scale = A.cwiseAbs().maxCoeff();
+  if (!(scale > 0) || !std::isfinite(scale)) return false;  // zero (all neighbours alike) or not finite
+  const Eigen::Matrix3d M = A / scale;
+  // The characteristic polynomial l^3 - c2 l^2 + c1 l - c0. Left of its
+  // smallest root it increases and is concave, so Newton's iterates from 0
+  // (the matrix is positive semi-definite) approach that root from the left
+  // without passing it (after one step back when rounding put it below 0).
+  const double c2 = M.trace();
+  const double c1 = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0) + M(0, 0) * M(2, 2) - M(0, 2) * M(2, 0) + M(1, 1) * M(2, 2) -
+                    M(1, 2) * M(2, 1);
+  const double c0 = M.determinant();
+  double l = 0;
+  for (int it = 0; it < 100; ++it) {
+    const double q = ((l - c2) * l + c1) * l - c0;
+    const double dq = (3 * l - 2 * c2) * l + c1;
+    if (!(dq > 0)) break;
+    const double step = q / dq;
+    l -= step;
+    if (std::abs(step) <= 1e-15) break;
+  }
+  // The eigenvector: the longest cross product of two rows of M - l I, as pcl::eigen33 takes it.
+  Eigen::Matrix3d B = M;
+  B.diagonal().array() -= l;
+  const Eigen::Vector3d c[3] = {B.row(0).cross(B.row(1)), B.row(0).cross(B.row(2)), B.row(1).cross(B.row(2))};
+  int best = 0;
+  for (int i = 1; i < 3; ++i) best = c[i].squaredNorm() > c[best].squaredNorm() ? i : best;
+  const double length2 = c[best].squaredNorm();
+  if (!(length2 > 1e-20) || !std::isfinite(l)) {
+    // A double smallest root (a line-like or round neighbourhood): any vector
+    // of its plane is an answer; Eigen's solver picks one.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(A);
+    value = es.eigenvalues()(0);
+    vector = es.eigenvectors().col(0);
+    return vector.allFinite();
+  }
+  value = l * scale;
+  vector = c[best] / std::sqrt(length2);
+  return true;
+}
+
 NormalsResult estimateNormals(const InputPoints& input, const NormalsOptions& opt, Progress& progress) {
   using namespace stage_support;
   const Cloud& cloud = input.cloud();
@@ -89,30 +136,25 @@ NormalsResult estimateNormals(const InputPoints& input, const NormalsOptions& op
   }
 
   // Same maths as NormalEstimationOMP (the covariance of the neighbours, its
-  // smallest eigenvector by pcl::solvePlaneParameters, flipped towards the
-  // viewpoint), but cancellable, without PCL's output cloud, and with the k
-  // nearest from the grid (grid_neighbours.h) instead of one kd-tree query
-  // per point. A radius neighbourhood still asks the kd-tree.
+  // smallest eigenvector as pcl::solvePlaneParameters takes it, flipped
+  // towards the viewpoint), but cancellable, in double, without PCL's output
+  // cloud, and with the k nearest from the grid (grid_neighbours.h) instead
+  // of one kd-tree query per point. A radius neighbourhood still asks the
+  // kd-tree.
   std::atomic<std::size_t> invalid{0};
-  auto finish = [&](std::size_t j, const Eigen::Matrix3d& cov, const Eigen::Vector3d& centroid, int found) {
-    Eigen::Vector4f plane;
-    float curvature = 0;
-    if (found < 3) {
-      invalid.fetch_add(1, std::memory_order_relaxed);
-      return;
-    }
-    pcl::solvePlaneParameters(cov.cast<float>(),
-                              Eigen::Vector4f(float(centroid.x()), float(centroid.y()), float(centroid.z()), 1.0f),
-                              plane, curvature);
-    if (!std::isfinite(plane[0])) {
+  auto finish = [&](std::size_t j, const Eigen::Matrix3d& cov, int found) {
+    double lambda = 0;
+    Eigen::Vector3d normal;
+    if (found < 3 || !smallestEigenpair(cov, lambda, normal)) {
       invalid.fetch_add(1, std::memory_order_relaxed);
       return;
     }
     const auto& p = pts[input[j]];
-    Eigen::Vector3f nrm = plane.head<3>();
+    Eigen::Vector3f nrm = normal.cast<float>();
     if (nrm.dot(vp - p.getVector3fMap()) < 0) nrm = -nrm;
     res.normals[j] = nrm;
-    res.curvature[j] = curvature;
+    const double trace = cov.trace();  // PCL's curvature: lambda0 / (lambda0 + lambda1 + lambda2)
+    res.curvature[j] = trace != 0 ? float(std::abs(lambda / trace)) : 0.0f;
   };
   if (opt.radius_mm <= 0) {
     const GridNeighbours grid(pts, input.indices(), opt.k);
@@ -124,19 +166,46 @@ NormalsResult estimateNormals(const InputPoints& input, const NormalsOptions& op
         [&](const KnnAnswer& a, int) {
           if (opt.neighbours_out)
             for (int q = 0; q < a.found; ++q) (*opt.neighbours_out)[a.point * k + std::size_t(q)] = a.neighbour(q);
-          // Centred on the query point, in double: no cancellation on scans far from the origin.
-          const Eigen::Vector3d o = pts[input[a.point]].getVector3fMap().cast<double>();
-          Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-          Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
-          for (int q = 0; q < a.found; ++q) {
-            const Eigen::Vector3d d(a.x(q) - o.x(), a.y(q) - o.y(), a.z(q) - o.z());
-            sum += d;
-            sq += d * d.transpose();
+          // Centred on the query point (no cancellation on scans far from the
+          // origin): the neighbours lie within a millimetre or so, where float
+          // sums of 30 products lose nothing that moves a normal by 1e-4 deg.
+          // Four at a time; the answer is padded with the query itself.
+          const auto& p = pts[input[a.point]];
+          double m[9];  // sums of dx, dy, dz, dx dx, dx dy, dx dz, dy dy, dy dz, dz dz
+#ifdef __SSE2__
+          // Two at a time in double; the differences are exact in float (nearby coordinates).
+          const __m128 px = _mm_set1_ps(p.x), py = _mm_set1_ps(p.y), pz = _mm_set1_ps(p.z);
+          __m128d acc[9];
+          for (auto& v : acc) v = _mm_setzero_pd();
+          auto add = [&acc](__m128d dx, __m128d dy, __m128d dz) {
+            acc[0] = _mm_add_pd(acc[0], dx), acc[1] = _mm_add_pd(acc[1], dy), acc[2] = _mm_add_pd(acc[2], dz);
+            acc[3] = _mm_add_pd(acc[3], _mm_mul_pd(dx, dx)), acc[4] = _mm_add_pd(acc[4], _mm_mul_pd(dx, dy));
+            acc[5] = _mm_add_pd(acc[5], _mm_mul_pd(dx, dz)), acc[6] = _mm_add_pd(acc[6], _mm_mul_pd(dy, dy));
+            acc[7] = _mm_add_pd(acc[7], _mm_mul_pd(dy, dz)), acc[8] = _mm_add_pd(acc[8], _mm_mul_pd(dz, dz));
+          };
+          for (int q = 0; q < a.found; q += 4) {
+            const __m128 dx = _mm_sub_ps(_mm_loadu_ps(a.x_ + q), px);
+            const __m128 dy = _mm_sub_ps(_mm_loadu_ps(a.y_ + q), py);
+            const __m128 dz = _mm_sub_ps(_mm_loadu_ps(a.z_ + q), pz);
+            add(_mm_cvtps_pd(dx), _mm_cvtps_pd(dy), _mm_cvtps_pd(dz));
+            add(_mm_cvtps_pd(_mm_movehl_ps(dx, dx)), _mm_cvtps_pd(_mm_movehl_ps(dy, dy)),
+                _mm_cvtps_pd(_mm_movehl_ps(dz, dz)));
           }
-          const Eigen::Vector3d mean = sum / a.found;
-          finish(a.point, sq / a.found - mean * mean.transpose(), o + mean, a.found);
+          for (int i = 0; i < 9; ++i) m[i] = _mm_cvtsd_f64(acc[i]) + _mm_cvtsd_f64(_mm_unpackhi_pd(acc[i], acc[i]));
+#else
+          for (double& v : m) v = 0;
+          for (int q = 0; q < a.found; ++q) {
+            const double dx = a.x(q) - p.x, dy = a.y(q) - p.y, dz = a.z(q) - p.z;
+            m[0] += dx, m[1] += dy, m[2] += dz, m[3] += dx * dx, m[4] += dx * dy, m[5] += dx * dz;
+            m[6] += dy * dy, m[7] += dy * dz, m[8] += dz * dz;
+          }
+#endif
+          const Eigen::Vector3d mean = Eigen::Vector3d(m[0], m[1], m[2]) / a.found;
+          Eigen::Matrix3d sq;
+          sq << m[3], m[4], m[5], m[4], m[6], m[7], m[5], m[7], m[8];
+          finish(a.point, sq / a.found - mean * mean.transpose(), a.found);
         },
-        opt.threads, 0.05, 1.0);
+        opt.threads, 0.05, 1.0, opt.neighbours_out ? kKnnAll : kKnnCoordinates);
   } else {
     pcl::KdTreeFLANN<pcl::PointXYZ> tree(false);
     tree.setInputCloud(cloud.points, borrowIndices(input));
@@ -154,7 +223,7 @@ NormalsResult estimateNormals(const InputPoints& input, const NormalsOptions& op
             invalid.fetch_add(1, std::memory_order_relaxed);
             return;
           }
-          finish(j, cov.cast<double>(), centroid.head<3>().cast<double>(), found);
+          finish(j, cov.cast<double>(), found);
         },
         opt.threads, 0.05, 1.0);
   }

@@ -34,6 +34,12 @@ struct NormalsResult {
   std::size_t invalid = 0;               // points with too few neighbours for a normal
 };
 
+// The smallest eigenvalue of a symmetric positive semi-definite 3x3 matrix
+// and a unit eigenvector of it (what pcl::eigen33 gives, in double and by
+// Newton's method on the characteristic polynomial instead of trigonometry).
+// False when the matrix is zero or not finite.
+bool smallestEigenpair(const Eigen::Matrix3d& matrix, double& value, Eigen::Vector3d& vector);
+
 // Neighbours are searched among the input points only.
 NormalsResult estimateNormals(const InputPoints& input, const NormalsOptions& options, Progress& progress);
 

@@ -78,7 +78,7 @@ StageResult RadiusOutlierStage::run(const InputPoints& input, const nlohmann::js
         nth_distance[a.point] = a.found == want ? std::sqrt(d2) : float(1e9);  // finite, for the histogram
         keep[a.point] = d2 <= r2;
       },
-      0, 0.1, 0.95);
+      0, 0.1, 0.95, kKnnDistances);
   r.kept.reserve(n);
   for (std::size_t j = 0; j < n; ++j)
     if (keep[j]) r.kept.push_back(input[j]);

@@ -4,6 +4,10 @@
 
 #include <cmath>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 #include "algorithms/features/grid_neighbours.h"
 #include "algorithms/filters/pcl_peer.h"
 #include "algorithms/filters/stage_support.h"
@@ -66,14 +70,27 @@ StageResult StatisticalOutlierStage::run(const InputPoints& input, const nlohman
   const GridNeighbours grid(*cloud.points, input.indices(), k + 1);
   progress.setProgress(0.1);
   std::vector<float> mean_distance(n);
+  // Only the distances are needed: their square roots in double, as PCL
+  // takes them, two at a time (the answer is padded with zeros).
   grid.forEachPoint(
       progress,
       [&](const KnnAnswer& a, int) {
         double sum = 0;
+#ifdef __SSE2__
+        __m128d lo = _mm_setzero_pd(), hi = _mm_setzero_pd();
+        for (int q = 0; q < a.found; q += 4) {
+          const __m128 d2 = _mm_loadu_ps(a.d2_ + q);
+          lo = _mm_add_pd(lo, _mm_sqrt_pd(_mm_cvtps_pd(d2)));
+          hi = _mm_add_pd(hi, _mm_sqrt_pd(_mm_cvtps_pd(_mm_movehl_ps(d2, d2))));
+        }
+        const __m128d both = _mm_add_pd(lo, hi);
+        sum = _mm_cvtsd_f64(both) + _mm_cvtsd_f64(_mm_unpackhi_pd(both, both));
+#else
         for (int q = 0; q < a.found; ++q) sum += std::sqrt(double(a.d2(q)));
+#endif
         mean_distance[a.point] = static_cast<float>(sum / k);
       },
-      0, 0.1, 0.95);
+      0, 0.1, 0.95, kKnnDistances);
   // Threshold exactly as PCL computes it (float squares summed in double, n - 1).
   double sum = 0, sq_sum = 0;
   for (const float d : mean_distance) {

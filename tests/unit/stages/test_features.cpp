@@ -1,4 +1,7 @@
-// Normals of analytic surfaces: a tilted plane and a sphere.
+// Normals of analytic surfaces (a tilted plane and a sphere) and the eigen solver behind them.
+#include <Eigen/Geometry>
+
+#include "algorithms/features/normals_stage.h"
 #include "stage_test_util.h"
 
 using namespace wbtest;
@@ -97,4 +100,35 @@ TEST(Normals, TooFewPointsIsInputError) {
                 .find("test.pcd: normals: k = 30 needs at least 30 points, the "
                       "input has 16"),
             std::string::npos);
+}
+
+// The eigen solver behind the normals, on matrices built from known
+// eigenpairs: R diag(l) R^T has eigenvalue l0 with eigenvector R e0.
+TEST(Normals, SmallestEigenpairOfKnownMatrices) {
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()) *
+                             Eigen::AngleAxisd(-1.9, Eigen::Vector3d(-2, 0.5, 1).normalized()))
+                                .toRotationMatrix();
+  // A plane's neighbourhood (noise 0.03 mm across a patch 0.5 mm wide), a
+  // curved one (the two smallest close), a spread one and one far from 1 in scale.
+  const Eigen::Vector3d cases[] = {{9e-4, 0.021, 0.025}, {0.020, 0.0201, 0.5}, {0.2, 0.7, 1.0}, {3e-9, 2e-7, 5e-7}};
+  for (const auto& l : cases) {
+    SCOPED_TRACE(l.transpose());
+    const Eigen::Matrix3d A = R * l.asDiagonal() * R.transpose();
+    double value = -1;
+    Eigen::Vector3d v;
+    ASSERT_TRUE(wb::smallestEigenpair(A, value, v));
+    EXPECT_NEAR(value, l[0], 1e-12 * l[2]);
+    EXPECT_NEAR(v.norm(), 1.0, 1e-12);
+    EXPECT_GT(std::abs(v.dot(R.col(0))), std::cos(1e-6));  // within 1e-6 rad, either sign
+  }
+  // A line (two smallest equal, 0): any unit vector across the line answers.
+  const Eigen::Vector3d d = R.col(2);
+  double value = -1;
+  Eigen::Vector3d v;
+  ASSERT_TRUE(wb::smallestEigenpair(d * d.transpose(), value, v));
+  EXPECT_NEAR(value, 0.0, 1e-12);
+  EXPECT_NEAR(v.dot(d), 0.0, 1e-9);
+  EXPECT_NEAR(v.norm(), 1.0, 1e-12);
+  // All neighbours at one place: no normal.
+  EXPECT_FALSE(wb::smallestEigenpair(Eigen::Matrix3d::Zero(), value, v));
 }
