@@ -40,10 +40,11 @@ std::uint32_t floatBits(float f) {
 }
 
 // LSD radix sort of (key, value) pairs on the low `bits` bits of the keys.
-void radixSort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& values, int bits) {
+template <class Key>
+void radixSort(std::vector<Key>& keys, std::vector<std::uint32_t>& values, int bits) {
   constexpr int kDigit = 11;
   const std::size_t n = keys.size();
-  std::vector<std::uint64_t> k2(n);
+  std::vector<Key> k2(n);
   std::vector<std::uint32_t> v2(n);
   for (int shift = 0; shift < bits; shift += kDigit) {
     std::vector<std::size_t> count((1u << kDigit) + 1, 0);
@@ -536,34 +537,44 @@ struct GridNeighbours::Impl {
     g.ny = int((hi.y() - lo.y()) / cell) + 1;
     g.nz = int((hi.z() - lo.z()) / cell) + 1;
 
-    std::vector<std::uint64_t> keys(g.n);
-    std::vector<std::uint32_t> order(g.n);
-    for (std::size_t j = 0; j < g.n; ++j) {
-      const auto& p = pointAt(j);
-      const std::int64_t ix = std::min<std::int64_t>(g.nx - 1, std::int64_t((p.x - g.ox) / cell));
-      const std::int64_t iy = std::min<std::int64_t>(g.ny - 1, std::int64_t((p.y - g.oy) / cell));
-      const std::int64_t iz = std::min<std::int64_t>(g.nz - 1, std::int64_t((p.z - g.oz) / cell));
-      keys[j] = g.key(std::max<std::int64_t>(ix, 0), std::max<std::int64_t>(iy, 0), std::max<std::int64_t>(iz, 0));
-      order[j] = std::uint32_t(j);
-    }
+    // Points sorted by cell key, in 32-bit keys when the grid allows (half
+    // the memory to fill and sort).
     const std::uint64_t cellsTotal = std::uint64_t(g.nx) * std::uint64_t(g.ny) * std::uint64_t(g.nz);
     int bits = 1;
     while (bits < 64 && (std::uint64_t(1) << bits) < cellsTotal) ++bits;
-    radixSort(keys, order, bits);
-
-    g.sx.resize(g.n), g.sy.resize(g.n), g.sz.resize(g.n), g.sidx.resize(g.n);
-    for (std::size_t s = 0; s < g.n; ++s) {
-      const auto& p = pointAt(order[s]);
-      g.sx[s] = p.x, g.sy[s] = p.y, g.sz[s] = p.z;
-      g.sidx[s] = int(order[s]);
-      if (s == 0 || keys[s] != keys[s - 1]) {
-        g.cellStart.push_back(std::uint32_t(s));
-        const std::uint64_t kk = keys[s];
-        g.ciz.push_back(std::int32_t(kk % std::uint64_t(g.nz)));
-        g.ciy.push_back(std::int32_t((kk / std::uint64_t(g.nz)) % std::uint64_t(g.ny)));
-        g.cix.push_back(std::int32_t(kk / std::uint64_t(g.nz) / std::uint64_t(g.ny)));
+    auto binAndSort = [&](auto zero) {
+      using Key = decltype(zero);
+      std::vector<Key> keys(g.n);
+      std::vector<std::uint32_t> order(g.n);
+      for (std::size_t j = 0; j < g.n; ++j) {
+        const auto& p = pointAt(j);
+        const std::int64_t ix = std::min<std::int64_t>(g.nx - 1, std::int64_t((p.x - g.ox) / cell));
+        const std::int64_t iy = std::min<std::int64_t>(g.ny - 1, std::int64_t((p.y - g.oy) / cell));
+        const std::int64_t iz = std::min<std::int64_t>(g.nz - 1, std::int64_t((p.z - g.oz) / cell));
+        keys[j] =
+            Key(g.key(std::max<std::int64_t>(ix, 0), std::max<std::int64_t>(iy, 0), std::max<std::int64_t>(iz, 0)));
+        order[j] = std::uint32_t(j);
       }
-    }
+      radixSort(keys, order, bits);
+
+      g.sx.resize(g.n), g.sy.resize(g.n), g.sz.resize(g.n), g.sidx.resize(g.n);
+      for (std::size_t s = 0; s < g.n; ++s) {
+        const auto& p = pointAt(order[s]);
+        g.sx[s] = p.x, g.sy[s] = p.y, g.sz[s] = p.z;
+        g.sidx[s] = int(order[s]);
+        if (s == 0 || keys[s] != keys[s - 1]) {
+          g.cellStart.push_back(std::uint32_t(s));
+          const std::uint64_t kk = keys[s];
+          g.ciz.push_back(std::int32_t(kk % std::uint64_t(g.nz)));
+          g.ciy.push_back(std::int32_t((kk / std::uint64_t(g.nz)) % std::uint64_t(g.ny)));
+          g.cix.push_back(std::int32_t(kk / std::uint64_t(g.nz) / std::uint64_t(g.ny)));
+        }
+      }
+    };
+    if (bits <= 32)
+      binAndSort(std::uint32_t(0));
+    else
+      binAndSort(std::uint64_t(0));
     g.cellStart.push_back(std::uint32_t(g.n));
     // The box of each cell's points: a query skips the cells whose box is
     // farther than its current bound on the k-th distance.
