@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <mutex>
@@ -302,7 +303,8 @@ struct Kernels {
   Kernels() {
 #if defined(__x86_64__) && defined(__GNUC__)
     __builtin_cpu_init();  // this runs from a static initialiser, perhaps before libgcc's
-    if (__builtin_cpu_supports("avx2"))
+    // WB_NO_AVX2=1 keeps the SSE2 kernels, so that the tests can check them on an AVX2 machine.
+    if (__builtin_cpu_supports("avx2") && !std::getenv("WB_NO_AVX2"))
       distancesBelow = distancesBelowAvx2, keepBelow = keepBelowAvx2, largest = largestAvx2;
 #endif
   }

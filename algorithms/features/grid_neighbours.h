@@ -4,12 +4,15 @@
 //
 // Why not a kd-tree: PCL answers one kd-tree query per point, about 9 µs at
 // k = 50 here, so statistical outlier removal on a 2.6 M-point scan takes
-// 24 s. Here the points are binned in a uniform grid whose cells are about the
-// k-th neighbour distance, and the queries go cell by cell: the candidates of
-// a cell's 3x3x3 block are gathered once and shared by all of the cell's
-// points, the distances come from one vectorisable loop, and the k smallest
-// are picked around the previous query's k-th distance. The answer is exact:
-// a query whose k-th neighbour could lie outside the block (edges, sparse
+// 24 s. Here the points are binned in a uniform grid whose cells are about
+// 1.8 k-th neighbour distances, and the queries go cell by cell: the
+// candidates of a cell's 3x3x3 block are gathered once (found by column) and
+// shared by all of the cell's points. Each query computes only the cells
+// whose bounding box lies within its threshold (the previous query's k-th
+// distance, a little more), eight distances at a time where the machine has
+// AVX2 (chosen at run time; the build stays plain x86-64), and narrows the
+// threshold until exactly k remain, without sorting. The answer is exact: a
+// query whose k-th neighbour could lie outside the block (edges, sparse
 // regions) widens its block, and a far outlier asks a kd-tree built over the
 // occupied cells. tests/unit/stages compares with pcl::KdTreeFLANN;
 // tests/bench/bench_stages measures the stages against PCL's.
