@@ -2636,6 +2636,38 @@
         <source>Points closer than this belong to the same block; 0 = 4.5 x the surfaces&apos; point spacing.</source>
         <translation>Punkte, die näher als dies beieinander liegen, gehören zum selben Block; 0 = 4,5 x der Punktabstand der Flächen.</translation>
     </message>
+    <message>
+        <source>How many planes to extract one after another, each from the points the earlier ones left; each gets its own id.</source>
+        <translation>Wie viele Ebenen nacheinander gesucht werden, jede in den Punkten, die die vorigen übrig ließen; jede erhält eine eigene Nummer.</translation>
+    </message>
+    <message>
+        <source>A second or later plane with fewer inliers ends the search.</source>
+        <translation>Eine zweite oder spätere Ebene mit weniger Inliern beendet die Suche.</translation>
+    </message>
+    <message>
+        <source>RANSAC cone</source>
+        <translation>RANSAC-Kegel</translation>
+    </message>
+    <message>
+        <source>Finds cones (calibration blocks&apos; cones, nozzles, countersinks) from points and their normals and keeps their points or the other points.</source>
+        <translation>Findet Kegel (Kegel von Kalibrierblöcken, Düsen, Senkungen) aus Punkten und ihren Normalen und behält ihre Punkte oder die übrigen.</translation>
+    </message>
+    <message>
+        <source>Minimum half-angle</source>
+        <translation>Minimaler halber Öffnungswinkel</translation>
+    </message>
+    <message>
+        <source>Cones with a smaller half-angle are rejected (near 0 a cone is a cylinder).</source>
+        <translation>Kegel mit kleinerem halben Öffnungswinkel werden verworfen (nahe 0 ist ein Kegel ein Zylinder).</translation>
+    </message>
+    <message>
+        <source>Maximum half-angle</source>
+        <translation>Maximaler halber Öffnungswinkel</translation>
+    </message>
+    <message>
+        <source>Cones with a larger half-angle are rejected (near 90 a cone is a plane).</source>
+        <translation>Kegel mit größerem halben Öffnungswinkel werden verworfen (nahe 90 ist ein Kegel eine Ebene).</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -2972,6 +3004,13 @@
     <message>
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>wb::StagePanel</name>
+    <message>
+        <source>Choose from the list</source>
+        <translation>Aus der Liste wählen</translation>
     </message>
 </context>
 <context>

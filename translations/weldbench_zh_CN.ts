@@ -2635,6 +2635,38 @@
         <source>Points closer than this belong to the same block; 0 = 4.5 x the surfaces&apos; point spacing.</source>
         <translation>距离小于此值的点属于同一块；0 表示各表面点间距的 4.5 倍。</translation>
     </message>
+    <message>
+        <source>How many planes to extract one after another, each from the points the earlier ones left; each gets its own id.</source>
+        <translation>依次提取的平面数量，每个平面都从前面剩下的点中提取；每个平面有自己的编号。</translation>
+    </message>
+    <message>
+        <source>A second or later plane with fewer inliers ends the search.</source>
+        <translation>第二个或之后的平面若内点少于此数，则结束搜索。</translation>
+    </message>
+    <message>
+        <source>RANSAC cone</source>
+        <translation>RANSAC 圆锥</translation>
+    </message>
+    <message>
+        <source>Finds cones (calibration blocks&apos; cones, nozzles, countersinks) from points and their normals and keeps their points or the other points.</source>
+        <translation>根据点及其法线查找圆锥（标定块的圆锥、喷嘴、沉孔），保留其上的点或其余的点。</translation>
+    </message>
+    <message>
+        <source>Minimum half-angle</source>
+        <translation>最小半锥角</translation>
+    </message>
+    <message>
+        <source>Cones with a smaller half-angle are rejected (near 0 a cone is a cylinder).</source>
+        <translation>半锥角更小的圆锥被舍弃（接近 0 时圆锥即圆柱）。</translation>
+    </message>
+    <message>
+        <source>Maximum half-angle</source>
+        <translation>最大半锥角</translation>
+    </message>
+    <message>
+        <source>Cones with a larger half-angle are rejected (near 90 a cone is a plane).</source>
+        <translation>半锥角更大的圆锥被舍弃（接近 90 时圆锥即平面）。</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -2971,6 +3003,13 @@
     <message>
         <source>Autosave failed: %1</source>
         <translation>自动保存失败：%1</translation>
+    </message>
+</context>
+<context>
+    <name>wb::StagePanel</name>
+    <message>
+        <source>Choose from the list</source>
+        <translation>从列表中选择</translation>
     </message>
 </context>
 <context>
