@@ -369,12 +369,13 @@ struct GridNeighbours::Impl {
     const std::size_t at = out.x.size(), first = cellStart[c], count = cellStart[c + 1] - first;
     const std::size_t padded = (count + 3) & ~std::size_t(3);
     out.begin.push_back(std::uint32_t(at));
-    out.x.resize(at + padded, kNaN), out.y.resize(at + padded, kNaN), out.z.resize(at + padded, kNaN);
+    // Appended, then padded: no fill of what is copied over at once.
+    out.x.insert(out.x.end(), &sx[first], &sx[first] + count);
+    out.y.insert(out.y.end(), &sy[first], &sy[first] + count);
+    out.z.insert(out.z.end(), &sz[first], &sz[first] + count);
+    out.id.insert(out.id.end(), &sidx[first], &sidx[first] + count);
+    for (std::size_t j = count; j < padded; ++j) out.x.push_back(kNaN), out.y.push_back(kNaN), out.z.push_back(kNaN);
     out.id.resize(at + padded, -1);
-    std::copy_n(&sx[first], count, &out.x[at]);
-    std::copy_n(&sy[first], count, &out.y[at]);
-    std::copy_n(&sz[first], count, &out.z[at]);
-    std::copy_n(&sidx[first], count, &out.id[at]);
     out.points += count;
     out.end.push_back(std::uint32_t(at + padded));
     out.lx.push_back(lox[c]), out.ly.push_back(loy[c]), out.lz.push_back(loz[c]);
@@ -645,6 +646,15 @@ struct GridNeighbours::Impl {
     cellTree.setInputCloud(centres);
   }
 
+  // Squared distance from q to cell c's box: the same float operations as
+  // boxDistances, so that no point of the cell is nearer.
+  float cellBoxD2(const float* q, std::size_t c) const {
+    const float gx = std::max(std::max(lox[c] - q[0], q[0] - hix[c]), 0.0f);
+    const float gy = std::max(std::max(loy[c] - q[1], q[1] - hiy[c]), 0.0f);
+    const float gz = std::max(std::max(loz[c] - q[2], q[2] - hiz[c]), 0.0f);
+    return gx * gx + gy * gy + gz * gz;
+  }
+
   // Exact answer for a query far from its cell's neighbours: the nearest
   // cells give an upper bound r of the k-th distance; every cell that can
   // hold a point within r has its centre within r + half a cell diagonal.
@@ -653,21 +663,31 @@ struct GridNeighbours::Impl {
     const pcl::PointXYZ p(q[0], q[1], q[2]);
     const int cells = int(cix.size());
     float kth = bound;
-    // Without a bound (fewer than k points in the 5x5x5 block): from the nearest cells.
-    for (int want = 8; !std::isfinite(kth); want *= 4) {
+    // Without a bound (fewer than k points in the 5x5x5 block): from the
+    // nearest cells, as many as the points per cell seen so far say hold k
+    // (counted before anything is copied).
+    for (int want = 8; !std::isfinite(kth);) {
       const int ask = std::min(want, cells);
       cellTree.nearestKSearch(p, ask, s.cells, s.cellD2);
+      std::size_t points = 0;
+      for (int c : s.cells) points += cellStart[std::size_t(c) + 1] - cellStart[std::size_t(c)];
+      if (points < std::size_t(k) && ask < cells) {
+        want = int(std::min<double>(double(cells), std::max(2.0 * ask, 1.25 * ask * double(k) / double(points))));
+        continue;
+      }
       s.wide.clear();
       for (int c : s.cells) appendCell(c, s.wide);
       s.wide.seal();
-      kth = selectK(q, s.wide, s, bound, false);
-      if (std::isfinite(kth) || ask == cells) break;
+      kth = selectK(q, s.wide, s, kInf, false);
     }
     kth = std::min(kth, bound);
     const double radius = std::sqrt(double(kth)) + 0.8661 * cell;
     cellTree.radiusSearch(p, radius, s.cells, s.cellD2);
+    // The centres' ball is loose (a cell diagonal wider): only the cells whose
+    // box lies within the bound are copied.
     s.wide.clear();
-    for (int c : s.cells) appendCell(c, s.wide);
+    for (int c : s.cells)
+      if (cellBoxD2(q, std::size_t(c)) <= kth) appendCell(c, s.wide);
     s.wide.seal();
     return selectK(q, s.wide, s, kth, false);
   }
