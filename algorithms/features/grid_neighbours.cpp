@@ -679,6 +679,10 @@ struct GridNeighbours::Impl {
       for (int c : s.cells) appendCell(c, s.wide);
       s.wide.seal();
       kth = selectK(q, s.wide, s, kInf, false);
+      // Every cell whose centre is nearer than the farthest asked is here: when
+      // those hold every point within the k-th distance, the answer is exact.
+      const float farthest = std::sqrt(*std::max_element(s.cellD2.begin(), s.cellD2.end()));
+      if (ask == cells || std::sqrt(double(kth)) + 0.8661 * cell < 0.999 * double(farthest)) return kth;
     }
     kth = std::min(kth, bound);
     const double radius = std::sqrt(double(kth)) + 0.8661 * cell;
