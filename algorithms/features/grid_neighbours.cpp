@@ -658,7 +658,7 @@ struct GridNeighbours::Impl {
   // Exact answer for a query far from its cell's neighbours: the nearest
   // cells give an upper bound r of the k-th distance; every cell that can
   // hold a point within r has its centre within r + half a cell diagonal.
-  float farQuery(const float* q, Scratch& s, float bound) const {
+  float farQuery(const float* q, Scratch& s, float bound, double perCell) const {
     std::call_once(treeOnce, [this] { buildCellTree(); });
     const pcl::PointXYZ p(q[0], q[1], q[2]);
     const int cells = int(cix.size());
@@ -666,7 +666,7 @@ struct GridNeighbours::Impl {
     // Without a bound (fewer than k points in the 5x5x5 block): from the
     // nearest cells, as many as the points per cell seen so far say hold k
     // (counted before anything is copied).
-    for (int want = 8; !std::isfinite(kth);) {
+    for (int want = int(std::clamp(1.25 * double(k) / perCell, 8.0, 1024.0)); !std::isfinite(kth);) {
       const int ask = std::min(want, cells);
       cellTree.nearestKSearch(p, ask, s.cells, s.cellD2);
       std::size_t points = 0;
@@ -807,8 +807,11 @@ void GridNeighbours::run(Progress& progress, Callback callback, void* ctx, int t
             callback(ctx, g.answer(std::size_t(g.sidx[p]), q, s.wide, s, needs), w);
             continue;
           }
+          // The 5x5x5 block's points per cell: how many cells the tree is first asked for.
+          const std::size_t blockCells = std::max<std::size_t>(1, s.wide.segments());
+          const double perCell = std::max(1.0, double(s.wide.points) / double(blockCells));
           s.wideCell = -1;  // farQuery reuses `wide`
-          g.farQuery(q, s, std::min(kth, wideKth));
+          g.farQuery(q, s, std::min(kth, wideKth), perCell);
           callback(ctx, g.answer(std::size_t(g.sidx[p]), q, s.wide, s, needs), w);
         }
       },
