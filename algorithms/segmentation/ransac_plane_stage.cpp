@@ -366,8 +366,12 @@ StageResult RansacPlaneStage::run(const InputPoints& input, const nlohmann::json
   const std::size_t n = input.size();
   const Eigen::Vector3f c0 = (*cloud.points)[input[0]].getVector3fMap();
   const float t = float(opt.distance_mm);
-  std::vector<int> labels(n, -1);
-  std::vector<float> d(max_models > 1 ? n : 0);
+  // Labels and the second distance array only when there can be several
+  // planes: for one, membership is |scalar| <= t (no 4 bytes a point more to
+  // fault in and walk, which would double the stage's time on a 2.6 M scan).
+  const bool several = max_models > 1;
+  std::vector<int> labels(several ? n : 0, -1);
+  std::vector<float> d(several ? n : 0);
   std::vector<PlaneFit> fits;
   std::vector<std::size_t> counts;
   Indices active;  // cloud indices of the points no plane has taken yet (from the second round)
@@ -397,11 +401,14 @@ StageResult RansacPlaneStage::run(const InputPoints& input, const nlohmann::json
             [&](std::size_t j, float x, float y, float z) { dq[j] = nf.x() * x + nf.y() * y + nf.z() * z + df; });
     });
     std::size_t count = 0;  // counted here so that it matches the mask exactly
-    active.clear();
-    for (std::size_t j = 0; j < n; ++j) {
-      if (labels[j] < 0 && std::fabs(dq[j]) <= t) labels[j] = q, ++count;
-      if (labels[j] < 0 && max_models > 1) active.push_back(input[j]);
-      if (q > 0 && (labels[j] == q || (labels[j] < 0 && std::fabs(d[j]) < std::fabs(r.scalar[j])))) r.scalar[j] = d[j];
+    if (several) {
+      active.clear();
+      for (std::size_t j = 0; j < n; ++j) {
+        if (labels[j] < 0 && std::fabs(dq[j]) <= t) labels[j] = q, ++count;
+        if (labels[j] < 0) active.push_back(input[j]);
+        if (q > 0 && (labels[j] == q || (labels[j] < 0 && std::fabs(d[j]) < std::fabs(r.scalar[j]))))
+          r.scalar[j] = d[j];
+      }
     }
     fits.push_back(fit);
     counts.push_back(count);
@@ -410,8 +417,9 @@ StageResult RansacPlaneStage::run(const InputPoints& input, const nlohmann::json
   r.scalar_name = "distance_mm";
   const bool keep_inliers = params["keep"] == "inliers";
   std::size_t inliers = 0;
+  if (!several) r.kept.reserve(keep_inliers ? fits[0].inliers : n - std::min(n, fits[0].inliers));
   for (std::size_t j = 0; j < n; ++j) {
-    const bool in = labels[j] >= 0;
+    const bool in = several ? labels[j] >= 0 : std::fabs(r.scalar[j]) <= t;
     inliers += in;
     if (in == keep_inliers) r.kept.push_back(input[j]);
   }
@@ -420,7 +428,7 @@ StageResult RansacPlaneStage::run(const InputPoints& input, const nlohmann::json
   // the mask's inliers (every plane's). With several, "planes" lists each.
   r.model = {{"plane", planeJson(fits[0])}, {"inliers", inliers}, {"rms_mm", fits[0].rms_mm}};
   r.diagnostics = {{"method", use_pcl ? "pcl" : "fast"}, {"iterations", iterations}, {"outliers", n - inliers}};
-  if (max_models > 1) {
+  if (several) {
     nlohmann::json planes = nlohmann::json::array();
     for (std::size_t q = 0; q < fits.size(); ++q)
       planes.push_back({{"plane", planeJson(fits[q])}, {"inliers", counts[q]}, {"rms_mm", fits[q].rms_mm}});
