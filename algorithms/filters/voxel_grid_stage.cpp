@@ -108,6 +108,41 @@ std::shared_ptr<Cloud> newCloudLike(const Cloud& in, std::size_t m) {
                                " voxels from the origin per axis)");
 }
 
+// floor() as an integer for |v| < 2^31, cheaper than std::floor without SSE4.1.
+std::int32_t floorInt(float v) {
+  const std::int32_t i = static_cast<std::int32_t>(v);
+  return i - std::int32_t(v < float(i));
+}
+
+// A voxel's key: its indices offset by kHalfRange, 21 bits an axis.
+std::uint64_t voxelKey(std::int32_t fx, std::int32_t fy, std::int32_t fz) {
+  return (std::uint64_t(fz + kHalfRange) << 42) | (std::uint64_t(fy + kHalfRange) << 21) |
+         std::uint64_t(fx + kHalfRange);
+}
+
+// Fibonacci hashing: the top bits of key * 2^64/phi spread neighbouring voxels.
+std::size_t voxelHash(std::uint64_t key, int bits) { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> (64 - bits)); }
+
+// A direct-mapped cache of recently seen voxels and their slots in a hash
+// table (32 KB): in this scan only half the points share the previous
+// point's voxel, but the neighbouring scan lines cross the same voxels, so
+// >90 % of the lookups stay here instead of missing in the table.
+class RecentVoxels {
+ public:
+  struct Entry {
+    std::uint64_t key;
+    std::size_t slot;
+  };
+  explicit RecentVoxels(std::uint64_t empty) : empty_(empty), entries_(std::size_t(1) << kBits, Entry{empty, 0}) {}
+  Entry& of(std::uint64_t key) { return entries_[voxelHash(key, kBits)]; }
+  void clear() { std::fill(entries_.begin(), entries_.end(), Entry{empty_, 0}); }  // the table grew: slots moved
+
+ private:
+  static constexpr int kBits = 11;
+  std::uint64_t empty_;
+  std::vector<Entry> entries_;
+};
+
 }  // namespace
 
 // One pass: each point's voxel is looked up in an open-addressing hash of the
@@ -133,11 +168,9 @@ std::shared_ptr<Cloud> voxelGridFast(const InputPoints& input, double leaf_mm, i
   int cap_bits = 12;
   std::vector<Entry> table(std::size_t(1) << cap_bits);
   std::size_t used = 0;
-  // Fibonacci hashing: the top bits of key * 2^64/phi spread neighbouring voxels.
-  auto home = [&](std::uint64_t key) { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> (64 - cap_bits)); };
   auto find = [&](std::uint64_t key) {
     const std::size_t mask = table.size() - 1;
-    std::size_t h = home(key);
+    std::size_t h = voxelHash(key, cap_bits);
     while (table[h].key != kEmpty && table[h].key != key) h = (h + 1) & mask;
     return h;
   };
@@ -147,35 +180,16 @@ std::shared_ptr<Cloud> voxelGridFast(const InputPoints& input, double leaf_mm, i
     for (const Entry& e : old)
       if (e.key != kEmpty) table[find(e.key)] = e;
   };
-  // floor() as an integer for |v| < 2^31, cheaper than std::floor without SSE4.1.
-  auto floorInt = [](float v) {
-    const std::int32_t i = static_cast<std::int32_t>(v);
-    return i - std::int32_t(v < float(i));
-  };
   auto keyOf = [&](const pcl::PointXYZ& p, float& ux, float& uy, float& uz) {
     const float vx = p.x * inv, vy = p.y * inv, vz = p.z * inv;
     if (!(std::fabs(vx) < kLimit && std::fabs(vy) < kLimit && std::fabs(vz) < kLimit))
       throwLeafTooSmall(cloud, leaf_mm, std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}));
     const std::int32_t fx = floorInt(vx), fy = floorInt(vy), fz = floorInt(vz);
     ux = vx - float(fx), uy = vy - float(fy), uz = vz - float(fz);
-    const std::uint64_t ix = std::uint64_t(fx + kHalfRange), iy = std::uint64_t(fy + kHalfRange),
-                        iz = std::uint64_t(fz + kHalfRange);
-    return (iz << 42) | (iy << 21) | ix;
+    return voxelKey(fx, fy, fz);
   };
 
-  // A direct-mapped cache of recently seen voxels (their table positions):
-  // in this scan only half the points share the previous point's voxel, but
-  // the neighbouring scan lines cross the same voxels, so >90 % of the
-  // lookups stay in these 32 KB instead of missing in the table.
-  constexpr int kRecentBits = 11;
-  struct Recent {
-    std::uint64_t key = kEmpty;
-    std::size_t slot = 0;
-  };
-  std::vector<Recent> recent(std::size_t(1) << kRecentBits);
-  auto recentOf = [&](std::uint64_t key) -> Recent& {
-    return recent[std::size_t((key * 0x9E3779B97F4A7C15ull) >> (64 - kRecentBits))];
-  };
+  RecentVoxels recent(kEmpty);
   // Blocks of points: first their keys, then the sums.
   constexpr std::size_t kBlock = 32;
   std::uint64_t keys[kBlock];
@@ -192,13 +206,13 @@ std::shared_ptr<Cloud> voxelGridFast(const InputPoints& input, double leaf_mm, i
     for (std::size_t q = 0; q < m; ++q) {
       const std::uint64_t key = keys[q];
       if (key != last_key) {
-        Recent& r = recentOf(key);
+        RecentVoxels::Entry& r = recent.of(key);
         if (r.key != key) {
           std::size_t h = find(key);
           if (table[h].key == kEmpty) {
             if (2 * (used + 1) > table.size()) {
               grow();
-              std::fill(recent.begin(), recent.end(), Recent());  // their positions moved
+              recent.clear();
               h = find(key);
             }
             table[h].key = key;
@@ -277,19 +291,13 @@ Indices voxelGridRepresentatives(const InputPoints& input, double leaf_mm, int m
   std::vector<std::uint64_t> keys(std::size_t(1) << cap_bits, kFree);
   std::vector<std::uint32_t> counts(need > 1 ? keys.size() : 0, 0);
   std::size_t used = 0;
-  auto spread = [](std::uint64_t key) { return key * 0x9E3779B97F4A7C15ull; };  // Fibonacci hashing
   auto slotOf = [&](std::uint64_t key) {
     const std::size_t mask = keys.size() - 1;
-    std::size_t h = std::size_t(spread(key) >> (64 - cap_bits));
+    std::size_t h = voxelHash(key, cap_bits);
     while (keys[h] != kFree && keys[h] != key) h = (h + 1) & mask;
     return h;
   };
-  constexpr int kRecentBits = 11;
-  struct Recent {
-    std::uint64_t key = kFree;
-    std::size_t slot = 0;  // in keys/counts
-  };
-  std::vector<Recent> recent(std::size_t(1) << kRecentBits);
+  RecentVoxels recent(kFree);  // slots in keys/counts
   auto grow = [&] {
     std::vector<std::uint64_t> old_keys(std::size_t(1) << (++cap_bits), kFree);
     std::vector<std::uint32_t> old_counts(counts.empty() ? 0 : old_keys.size(), 0);
@@ -301,13 +309,13 @@ Indices voxelGridRepresentatives(const InputPoints& input, double leaf_mm, int m
       keys[s] = old_keys[h];
       if (!counts.empty()) counts[s] = old_counts[h];
     }
-    std::fill(recent.begin(), recent.end(), Recent());  // their slots moved
+    recent.clear();
   };
   Indices kept;
   kept.reserve(std::min<std::size_t>(n, 1u << 14));
   // Input position k lies in voxel `key`.
   auto add = [&](std::uint64_t key, std::size_t k) {
-    Recent& r = recent[std::size_t(spread(key) >> (64 - kRecentBits))];
+    RecentVoxels::Entry& r = recent.of(key);
     if (r.key != key) {
       std::size_t h = slotOf(key);
       if (keys[h] == kFree) {
@@ -325,15 +333,9 @@ Indices voxelGridRepresentatives(const InputPoints& input, double leaf_mm, int m
     // The point that brings its voxel to min_points represents it.
     if (need > 1 && ++counts[r.slot] == need) kept.push_back(idx ? idx[k] : int(k));
   };
-  auto keyOf = [](std::int32_t fx, std::int32_t fy, std::int32_t fz) {
-    return (std::uint64_t(fz + kHalfRange) << 42) | (std::uint64_t(fy + kHalfRange) << 21) |
-           std::uint64_t(fx + kHalfRange);
-  };
   [[maybe_unused]] auto scalarCell = [&](float c, std::int32_t& out) {
     const float v = c * inv;
-    const float w = std::min(std::max(v, -kLimit), kLimit);  // keeps the conversion defined
-    const std::int32_t t = static_cast<std::int32_t>(w);
-    out = t - std::int32_t(w < float(t));  // floor
+    out = floorInt(std::min(std::max(v, -kLimit), kLimit));  // clamped: keeps the conversion defined
     return std::fabs(v) < kLimit;
   };
 
@@ -355,13 +357,13 @@ Indices voxelGridRepresentatives(const InputPoints& input, double leaf_mm, int m
       const __m128i t = _mm_cvttps_epi32(w);
       // floor: the truncation minus one where it rounded up (the compare gives -1 there).
       const __m128i cell = _mm_add_epi32(t, _mm_castps_si128(_mm_cmplt_ps(w, _mm_cvtepi32_ps(t))));
-      add(keyOf(_mm_cvtsi128_si32(cell), _mm_cvtsi128_si32(_mm_shuffle_epi32(cell, 1)),
-                _mm_cvtsi128_si32(_mm_shuffle_epi32(cell, 2))),
+      add(voxelKey(_mm_cvtsi128_si32(cell), _mm_cvtsi128_si32(_mm_shuffle_epi32(cell, 1)),
+                   _mm_cvtsi128_si32(_mm_shuffle_epi32(cell, 2))),
           k);
 #else
       std::int32_t fx, fy, fz;
       in_range &= int(scalarCell(p.x, fx) & scalarCell(p.y, fy) & scalarCell(p.z, fz));
-      add(keyOf(fx, fy, fz), k);
+      add(voxelKey(fx, fy, fz), k);
 #endif
     }
     if (!in_range) {
