@@ -1,7 +1,5 @@
 #include "algorithms/features/grid_neighbours.h"
 
-#include <pcl/kdtree/kdtree_flann.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -38,6 +36,11 @@ std::uint32_t floatBits(float f) {
   std::uint32_t u;
   std::memcpy(&u, &f, sizeof u);
   return u;  // non-negative floats order like their bits
+}
+float bitsFloat(std::uint32_t u) {
+  float f;
+  std::memcpy(&f, &u, sizeof f);
+  return f;
 }
 
 // LSD radix sort of (key, value) pairs on the low `bits` bits of the keys.
@@ -102,8 +105,14 @@ struct Scratch {
   std::vector<std::uint64_t> packed;   // for the rare full selection
   std::vector<float> ox, oy, oz;       // the answer's coordinates
   std::vector<int> oid;                // and ids
-  std::vector<int> cells;              // from the cell kd-tree
-  std::vector<float> cellD2;
+  std::vector<std::uint64_t> farHeap;  // a far query's k nearest so far: (squared distance bits, point)
+  std::vector<std::pair<float, std::uint32_t>> farQueue;  // and the far-tree nodes it has still to walk
+  // The four selection buffers hold n entries and 8 of slack, together.
+  void reserveSelection(std::size_t n) {
+    if (pd.size() >= n + 8) return;
+    for (auto* v : {&pd, &pd2}) v->resize(n + 8);
+    for (auto* v : {&ps, &ps2}) v->resize(n + 8);
+  }
   float* answerD2 = nullptr;  // the last selection: into pd/pd2 and ps/ps2
   std::uint32_t* answerSlot = nullptr;
   long wideCell = -1;  // the cell whose 5x5x5 block `wide` holds
@@ -336,7 +345,12 @@ struct GridNeighbours::Impl {
   std::vector<int> sidx;                 // their positions in the input
   std::vector<std::uint32_t> cellStart;  // cells + 1 entries
   std::vector<std::int32_t> cix, ciy, ciz;
-  std::vector<float> lox, loy, loz, hix, hiy, hiz;  // per cell: the box of its points
+  // Per cell: the box of its points, together (a far query reads a cell's
+  // box at a random place: one cache line, not six).
+  struct CellBox {
+    float lo[3], hi[3];
+  };
+  std::vector<CellBox> box;
   // The cells of a block are found by column (ix, iy): the cells are sorted by
   // (ix, iy, iz), so each column's are contiguous and colStart (nx * ny + 1
   // entries) gives their range; a grid with too many columns for that uses a
@@ -346,9 +360,13 @@ struct GridNeighbours::Impl {
   std::vector<std::uint64_t> hashKey;
   std::vector<std::uint32_t> hashCell;
   std::uint64_t hashMask = 0;
-  // For far outliers: a kd-tree over the occupied cells' centres, built on first need.
-  mutable std::once_flag treeOnce;
-  mutable pcl::KdTreeFLANN<pcl::PointXYZ> cellTree{false};
+  // For far outliers, built on first need (buildFarIndex): the cells in the
+  // order of the far tree's leaves, and its nodes.
+  mutable std::once_flag farOnce;
+  mutable std::vector<std::uint32_t> farCells;
+  mutable std::vector<CellBox> farBoxes;  // their boxes, in the same order (a leaf's are together)
+  struct FarNode;
+  mutable std::vector<FarNode> farNodes;
   mutable std::atomic<std::size_t> widened{0};
 
   std::uint64_t key(std::int64_t ix, std::int64_t iy, std::int64_t iz) const {
@@ -378,8 +396,9 @@ struct GridNeighbours::Impl {
     out.id.resize(at + padded, -1);
     out.points += count;
     out.end.push_back(std::uint32_t(at + padded));
-    out.lx.push_back(lox[c]), out.ly.push_back(loy[c]), out.lz.push_back(loz[c]);
-    out.hx.push_back(hix[c]), out.hy.push_back(hiy[c]), out.hz.push_back(hiz[c]);
+    const CellBox& b = box[std::size_t(c)];
+    out.lx.push_back(b.lo[0]), out.ly.push_back(b.lo[1]), out.lz.push_back(b.lo[2]);
+    out.hx.push_back(b.hi[0]), out.hy.push_back(b.hi[1]), out.hz.push_back(b.hi[2]);
   }
 
   void gatherBlock(std::int64_t ix, std::int64_t iy, std::int64_t iz, int rho, Candidates& out) const {
@@ -440,10 +459,7 @@ struct GridNeighbours::Impl {
     if (c.points < want) return kInf;
     const std::size_t segs = c.segments();
     if (s.boxD2.size() < segs) s.boxD2.resize(segs), s.list.resize(segs);
-    if (s.pd.size() < c.size() + 8) {
-      for (auto* v : {&s.pd, &s.pd2}) v->resize(c.size() + 8);
-      for (auto* v : {&s.ps, &s.ps2}) v->resize(c.size() + 8);
-    }
+    s.reserveSelection(c.size());
     boxDistances(q, c, s.boxD2.data());
     float* pd = s.pd.data();
     std::uint32_t* ps = s.ps.data();
@@ -582,13 +598,13 @@ struct GridNeighbours::Impl {
     // The box of each cell's points: a query skips the cells whose box is
     // farther than its current bound on the k-th distance.
     const std::size_t cellCount = g.cix.size();
-    for (auto* v : {&g.lox, &g.loy, &g.loz}) v->assign(cellCount, kInf);
-    for (auto* v : {&g.hix, &g.hiy, &g.hiz}) v->assign(cellCount, -kInf);
+    g.box.assign(cellCount, CellBox{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}});
     for (std::size_t c = 0; c < cellCount; ++c)
       for (std::uint32_t p = g.cellStart[c]; p < g.cellStart[c + 1]; ++p) {
-        g.lox[c] = std::min(g.lox[c], g.sx[p]), g.hix[c] = std::max(g.hix[c], g.sx[p]);
-        g.loy[c] = std::min(g.loy[c], g.sy[p]), g.hiy[c] = std::max(g.hiy[c], g.sy[p]);
-        g.loz[c] = std::min(g.loz[c], g.sz[p]), g.hiz[c] = std::max(g.hiz[c], g.sz[p]);
+        CellBox& b = g.box[c];
+        b.lo[0] = std::min(b.lo[0], g.sx[p]), b.hi[0] = std::max(b.hi[0], g.sx[p]);
+        b.lo[1] = std::min(b.lo[1], g.sy[p]), b.hi[1] = std::max(b.hi[1], g.sy[p]);
+        b.lo[2] = std::min(b.lo[2], g.sz[p]), b.hi[2] = std::max(b.hi[2], g.sz[p]);
       }
     const std::size_t cells = g.cix.size();
     const std::uint64_t columns = std::uint64_t(g.nx) * std::uint64_t(g.ny);
@@ -637,63 +653,158 @@ struct GridNeighbours::Impl {
     if (ideal > 0 && std::abs(ideal / cell - 1) > 0.25) build(cloud, subset, ideal, lo, hi);
   }
 
-  void buildCellTree() const {
-    auto centres = pcl::PointCloud<pcl::PointXYZ>::Ptr(new pcl::PointCloud<pcl::PointXYZ>);
-    centres->resize(cix.size());
-    for (std::size_t c = 0; c < cix.size(); ++c)
-      (*centres)[c] = pcl::PointXYZ(float(ox + (cix[c] + 0.5) * cell), float(oy + (ciy[c] + 0.5) * cell),
-                                    float(oz + (ciz[c] + 0.5) * cell));
-    cellTree.setInputCloud(centres);
+  // The far-outlier index: a kd-tree whose leaves are runs of up to
+  // kFarLeaf cells and whose nodes carry the box of their cells' points. A far
+  // query's neighbours lie many cells away (a median of 8 on the simulated
+  // scans); FLANN's tree over the cells' centres bounds its branches by the
+  // split planes only and took about 15-20 µs per such query, this one prunes
+  // by true boxes and walks the points in place.
+  static constexpr std::uint32_t kFarLeaf = 8;
+  static constexpr std::uint32_t kInner = ~std::uint32_t(0);
+  struct FarNode {  // 32 bytes
+    CellBox box;
+    // A leaf: farCells[first, last). An inner node (last == kInner): its
+    // children are the next node and node `first`.
+    std::uint32_t first, last;
+    bool leaf() const { return last != kInner; }
+  };
+  void buildFarIndex() const {
+    farCells.resize(cix.size());
+    for (std::size_t c = 0; c < farCells.size(); ++c) farCells[c] = std::uint32_t(c);
+    farBoxes.resize(farCells.size());
+    farNodes.clear();
+    farNodes.reserve(2 * (farCells.size() / kFarLeaf + 1) + 1);
+    buildFarNode(0, std::uint32_t(farCells.size()));
   }
-
-  // Squared distance from q to cell c's box: the same float operations as
-  // boxDistances, so that no point of the cell is nearer.
-  float cellBoxD2(const float* q, std::size_t c) const {
-    const float gx = std::max(std::max(lox[c] - q[0], q[0] - hix[c]), 0.0f);
-    const float gy = std::max(std::max(loy[c] - q[1], q[1] - hiy[c]), 0.0f);
-    const float gz = std::max(std::max(loz[c] - q[2], q[2] - hiz[c]), 0.0f);
+  std::uint32_t buildFarNode(std::uint32_t first, std::uint32_t last) const {
+    const std::uint32_t at = std::uint32_t(farNodes.size());
+    farNodes.push_back(FarNode{});
+    const std::int32_t* axes[3] = {cix.data(), ciy.data(), ciz.data()};
+    if (last - first <= kFarLeaf) {
+      FarNode& node = farNodes[at];
+      node.first = first, node.last = last;
+      node.box = CellBox{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
+      for (std::uint32_t i = first; i < last; ++i) {
+        const CellBox& b = box[farCells[i]];
+        farBoxes[i] = b;
+        for (int d = 0; d < 3; ++d)
+          node.box.lo[d] = std::min(node.box.lo[d], b.lo[d]), node.box.hi[d] = std::max(node.box.hi[d], b.hi[d]);
+      }
+      return at;
+    }
+    // Split the widest extent of the cells' grid positions at the median.
+    int axis = 0;
+    std::int32_t widest = -1;
+    for (int d = 0; d < 3; ++d) {
+      std::int32_t lo = std::numeric_limits<std::int32_t>::max(), hi = std::numeric_limits<std::int32_t>::min();
+      for (std::uint32_t i = first; i < last; ++i)
+        lo = std::min(lo, axes[d][farCells[i]]), hi = std::max(hi, axes[d][farCells[i]]);
+      if (hi - lo > widest) widest = hi - lo, axis = d;
+    }
+    const std::uint32_t mid = first + (last - first) / 2;
+    const std::int32_t* key = axes[axis];
+    std::nth_element(farCells.begin() + first, farCells.begin() + mid, farCells.begin() + last,
+                     [key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+    const std::uint32_t left = buildFarNode(first, mid), right = buildFarNode(mid, last);
+    FarNode& node = farNodes[at];  // after the children: the vector may have moved
+    node.first = right, node.last = kInner;
+    for (int d = 0; d < 3; ++d)
+      node.box.lo[d] = std::min(farNodes[left].box.lo[d], farNodes[right].box.lo[d]),
+      node.box.hi[d] = std::max(farNodes[left].box.hi[d], farNodes[right].box.hi[d]);
+    return at;
+  }
+  // Squared distance from q to a box: the same float operations as
+  // boxDistances, so that no point inside is nearer.
+  static float nodeBoxD2(const float* q, const CellBox& b) {
+    const float gx = std::max(std::max(b.lo[0] - q[0], q[0] - b.hi[0]), 0.0f);
+    const float gy = std::max(std::max(b.lo[1] - q[1], q[1] - b.hi[1]), 0.0f);
+    const float gz = std::max(std::max(b.lo[2] - q[2], q[2] - b.hi[2]), 0.0f);
     return gx * gx + gy * gy + gz * gz;
   }
 
-  // Exact answer for a query far from its cell's neighbours: the nearest
-  // cells give an upper bound r of the k-th distance; every cell that can
-  // hold a point within r has its centre within r + half a cell diagonal.
-  float farQuery(const float* q, Scratch& s, float bound, double perCell) const {
-    std::call_once(treeOnce, [this] { buildCellTree(); });
-    const pcl::PointXYZ p(q[0], q[1], q[2]);
-    const int cells = int(cix.size());
-    float kth = bound;
-    // Without a bound (fewer than k points in the 5x5x5 block): from the
-    // nearest cells, as many as the points per cell seen so far say hold k
-    // (counted before anything is copied).
-    for (int want = int(std::clamp(1.25 * double(k) / perCell, 8.0, 1024.0)); !std::isfinite(kth);) {
-      const int ask = std::min(want, cells);
-      cellTree.nearestKSearch(p, ask, s.cells, s.cellD2);
-      std::size_t points = 0;
-      for (int c : s.cells) points += cellStart[std::size_t(c) + 1] - cellStart[std::size_t(c)];
-      if (points < std::size_t(k) && ask < cells) {
-        want = int(std::min<double>(double(cells), std::max(2.0 * ask, 1.25 * ask * double(k) / double(points))));
+  // Exact answer for a query far from its cell's neighbours: a best-first
+  // walk of the far tree, keeping the k nearest points in a heap and pruning
+  // every node and cell whose box is beyond the k-th of them (or beyond
+  // `bound`, a known upper bound of it). The answer is left as after
+  // selectK, with `wide` holding just the k points.
+  float farQuery(const float* q, Scratch& s, float bound) const {
+    std::call_once(farOnce, [this] { buildFarIndex(); });
+    const std::size_t want = std::size_t(k);
+    // (squared distance bits, point): the k nearest so far, a max-heap.
+    std::vector<std::uint64_t>& heap = s.farHeap;
+    heap.clear();
+    float limit = bound;
+    // Nodes by their box distance, nearest first: the heap fills with the
+    // nearest cells' points, so its k-th bound is soon tight.
+    auto& queue = s.farQueue;  // (box distance, node): a min-heap
+    const auto nearer = [](const std::pair<float, std::uint32_t>& x, const std::pair<float, std::uint32_t>& y) {
+      return x.first > y.first;
+    };
+    queue.clear();
+    queue.emplace_back(0.0f, 0u);
+    while (!queue.empty()) {
+      std::pop_heap(queue.begin(), queue.end(), nearer);
+      const auto [d2Node, at] = queue.back();
+      queue.pop_back();
+      if (d2Node > limit) break;  // and so are all the others
+      const FarNode& node = farNodes[at];
+      if (!node.leaf()) {
+        for (const std::uint32_t child : {at + 1, node.first}) {
+          const float d2 = nodeBoxD2(q, farNodes[child].box);
+          if (d2 > limit) continue;
+          queue.emplace_back(d2, child);
+          std::push_heap(queue.begin(), queue.end(), nearer);
+        }
         continue;
       }
-      s.wide.clear();
-      for (int c : s.cells) appendCell(c, s.wide);
-      s.wide.seal();
-      kth = selectK(q, s.wide, s, kInf, false);
-      // Every cell whose centre is nearer than the farthest asked is here: when
-      // those hold every point within the k-th distance, the answer is exact.
-      const float farthest = std::sqrt(*std::max_element(s.cellD2.begin(), s.cellD2.end()));
-      if (ask == cells || std::sqrt(double(kth)) + 0.8661 * cell < 0.999 * double(farthest)) return kth;
+      for (std::uint32_t i = node.first; i < node.last; ++i) {
+        if (nodeBoxD2(q, farBoxes[i]) > limit) continue;
+        const std::uint32_t c = farCells[i];
+        for (std::uint32_t p = cellStart[c]; p < cellStart[c + 1]; ++p) {
+          // The same float operations as distancesBelow.
+          const float dx = sx[p] - q[0], dy = sy[p] - q[1], dz = sz[p] - q[2];
+          const float d2 = dx * dx + dy * dy + dz * dz;
+          const std::uint64_t entry = (std::uint64_t(floatBits(d2)) << 32) | p;
+          if (heap.size() < want) {
+            heap.push_back(entry);
+            std::push_heap(heap.begin(), heap.end());
+          } else if (entry < heap.front()) {
+            replaceLargest(heap, entry);
+          }
+        }
+        if (heap.size() == want) limit = std::min(limit, bitsFloat(std::uint32_t(heap.front() >> 32)));
+      }
     }
-    kth = std::min(kth, bound);
-    const double radius = std::sqrt(double(kth)) + 0.8661 * cell;
-    cellTree.radiusSearch(p, radius, s.cells, s.cellD2);
-    // The centres' ball is loose (a cell diagonal wider): only the cells whose
-    // box lies within the bound are copied.
-    s.wide.clear();
-    for (int c : s.cells)
-      if (cellBoxD2(q, std::size_t(c)) <= kth) appendCell(c, s.wide);
-    s.wide.seal();
-    return selectK(q, s.wide, s, kth, false);
+    if (heap.size() < want) return kInf;  // not reached: the index holds every point, and n >= k
+    // The answer: the k points as one segment of `wide`, in slots 0 .. k - 1.
+    Candidates& c = s.wide;
+    c.clear();
+    const std::size_t padded = (want + 7) & ~std::size_t(7);
+    s.reserveSelection(padded);
+    for (std::size_t j = 0; j < want; ++j) {
+      const std::uint32_t p = std::uint32_t(heap[j]);
+      c.x.push_back(sx[p]), c.y.push_back(sy[p]), c.z.push_back(sz[p]), c.id.push_back(sidx[p]);
+      s.pd[j] = bitsFloat(std::uint32_t(heap[j] >> 32));
+      s.ps[j] = std::uint32_t(j);
+    }
+    s.answerD2 = s.pd.data(), s.answerSlot = s.ps.data();
+    return bitsFloat(std::uint32_t(heap.front() >> 32));
+  }
+
+  // Replaces the largest entry of a max-heap by a smaller one (one sift down,
+  // where pop_heap and push_heap would take two).
+  static void replaceLargest(std::vector<std::uint64_t>& heap, std::uint64_t entry) {
+    const std::size_t n = heap.size();
+    std::size_t at = 0;
+    for (;;) {
+      std::size_t child = 2 * at + 1;
+      if (child >= n) break;
+      if (child + 1 < n && heap[child + 1] > heap[child]) ++child;
+      if (heap[child] <= entry) break;
+      heap[at] = heap[child];
+      at = child;
+    }
+    heap[at] = entry;
   }
 };
 
@@ -807,11 +918,8 @@ void GridNeighbours::run(Progress& progress, Callback callback, void* ctx, int t
             callback(ctx, g.answer(std::size_t(g.sidx[p]), q, s.wide, s, needs), w);
             continue;
           }
-          // The 5x5x5 block's points per cell: how many cells the tree is first asked for.
-          const std::size_t blockCells = std::max<std::size_t>(1, s.wide.segments());
-          const double perCell = std::max(1.0, double(s.wide.points) / double(blockCells));
           s.wideCell = -1;  // farQuery reuses `wide`
-          g.farQuery(q, s, std::min(kth, wideKth), perCell);
+          g.farQuery(q, s, std::min(kth, wideKth));
           callback(ctx, g.answer(std::size_t(g.sidx[p]), q, s.wide, s, needs), w);
         }
       },

@@ -367,6 +367,7 @@ void BM_NormalsK30_Ours(benchmark::State& state) {
   opt.threads = 1;
   wb::NormalsResult r;
   for (auto _ : state) r = wb::estimateNormals(wb::InputPoints(*s.cloud), opt, wb::Progress::none());
+  if (std::getenv("WB_BENCH_NO_CHECK")) return;  // profiling ours alone: skip the comparison with PCL's normals
   opt.use_pcl = true;
   const wb::NormalsResult peer = wb::estimateNormals(wb::InputPoints(*s.cloud), opt, wb::Progress::none());
   double worst = 0;

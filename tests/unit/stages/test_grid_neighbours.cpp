@@ -83,6 +83,23 @@ TEST(GridNeighbours, DenseSurfaceWithOutliersMatchesKdTree) {
   }
 }
 
+TEST(GridNeighbours, SmallClusterFarFromTheRestTakesTheFarPath) {
+  // 20 points, 50 mm from a 3000-point plate: with k = 31 each of them needs
+  // 11 of the plate's points, far outside its own cells' blocks.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(0, 1);
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 50; ++j) pts.emplace_back(0.2f * i, 0.2f * j, 0.01f * u(rng));
+  for (int i = 0; i < 20; ++i) pts.emplace_back(5 + u(rng), 5 + u(rng), 50 + u(rng));
+  const auto cloud = cloudOf(pts);
+  expectSameAsKdTree(*cloud, nullptr, 31);
+  const wb::GridNeighbours grid(*cloud->points, nullptr, 31);
+  wb::Progress none;
+  grid.forEachPoint(none, [](const wb::KnnAnswer&, int) {});
+  EXPECT_GE(grid.widenedQueries(), 20u);
+}
+
 TEST(GridNeighbours, VolumeSubsetAndDuplicates) {
   std::mt19937 rng(8);
   std::uniform_real_distribution<float> u(-10, 10);
