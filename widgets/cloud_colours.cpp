@@ -89,4 +89,23 @@ void colourByClass(const std::uint8_t* classes, std::size_t n, const ClassColour
     for (std::size_t k = 0; k < n; ++k) one(k, k);
 }
 
+std::vector<std::uint8_t> binClasses(const std::vector<float>& values, double lo, double hi) {
+  std::vector<std::uint8_t> out(values.size());
+  const float base = float(lo), scale = float(256.0 / (hi > lo ? hi - lo : 1e-6));
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const float v = (values[k] - base) * scale;
+    out[k] = !(v > 0) ? 0 : (v >= 255 ? 255 : static_cast<std::uint8_t>(v));  // !(v > 0) also catches NaN
+  }
+  return out;
+}
+
+const ClassColours& heightBinColours() {
+  static const ClassColours colours = [] {
+    ClassColours c;
+    for (int k = 0; k < 256; ++k) c.rgb[std::size_t(k)] = heightColour((float(k) + 0.5f) / 256.0f);
+    return c;
+  }();
+  return colours;
+}
+
 }  // namespace wb

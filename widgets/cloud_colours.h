@@ -44,4 +44,12 @@ struct ClassColours {
 void colourByClass(const std::uint8_t* classes, std::size_t n, const ClassColours& colours,
                    const std::uint8_t* base_rgb, std::uint8_t* out, const int* gather = nullptr);
 
+// A scalar preview (distance to a model) by class: `values` quantised into
+// 256 equal bins over [lo, hi] (below lo, and NaN, in bin 0; above hi in bin
+// 255), one byte a point, so that it goes through the class path too.
+std::vector<std::uint8_t> binClasses(const std::vector<float>& values, double lo, double hi);
+// The table for binClasses: heightColour at the 256 bin centres, (c + 0.5) / 256,
+// so a point's colour is within half a bin of heightColour((v - lo) / (hi - lo)).
+const ClassColours& heightBinColours();
+
 }  // namespace wb

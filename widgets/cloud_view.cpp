@@ -53,7 +53,7 @@ struct CloudGeometry {
   HeightRange heightRange;
   double fitBounds[6] = {0, 0, 0, 0, 0, 0};  // what fitView frames: the bounds without far outliers
   Indices sample;  // ascending indices of the interaction sample; empty = the sample is the whole cloud
-  std::vector<std::uint8_t> heightRgb;
+  std::shared_ptr<const std::vector<std::uint8_t>> heightRgb;
   vtkSmartPointer<vtkPolyData> full;
   vtkSmartPointer<vtkUnsignedCharArray> fullColours;
   vtkSmartPointer<vtkPolyData> sampled;  // null when the cloud is small enough to draw whole
@@ -302,10 +302,10 @@ std::shared_ptr<CloudGeometry> CloudView::prepare(CloudPtr cloud) {
   if (n > kInteractionSample) g->sample = randomSample(n, kInteractionSample);
   g->heightRange = robustHeightRange(*cloud, g->sample);
   robustBounds(*cloud, g->sample, g->fitBounds);
-  g->heightRgb = heightColours(*cloud, g->heightRange);
+  g->heightRgb = std::make_shared<const std::vector<std::uint8_t>>(wb::heightColours(*cloud, g->heightRange));
 
   g->fullColours = makeColourArray(static_cast<vtkIdType>(n));
-  copyColours(g->heightRgb, g->fullColours);
+  copyColours(*g->heightRgb, g->fullColours);
   g->full = makePointPolyData(points, g->fullColours);
 
   if (!g->sample.empty()) {
@@ -319,7 +319,7 @@ std::shared_ptr<CloudGeometry> CloudView::prepare(CloudPtr cloud) {
     for (std::size_t k = 0; k < g->sample.size(); ++k)
       std::memcpy(sxyz + 3 * k, xyz + 3 * std::size_t(g->sample[k]), 12);
     g->sampledColours = makeColourArray(static_cast<vtkIdType>(g->sample.size()));
-    gatherColours(g->heightRgb, g->sample, g->sampledColours);
+    gatherColours(*g->heightRgb, g->sample, g->sampledColours);
     g->sampled = makePointPolyData(samplePoints, g->sampledColours);
   }
   return g;
@@ -338,6 +338,7 @@ void CloudView::setGeometry(std::shared_ptr<CloudGeometry> geometry) {
     vtk_->sampleMapper->RemoveAllInputConnections(0);
   }
   showSample(false);
+  showingHeight_ = geometry_ != nullptr;  // prepare coloured it by height
   vtk_->fullActor->SetVisibility(geometry_ != nullptr);
   if (!picks_.empty()) clearPicks();  // they belonged to the previous cloud
   // A new cloud starts in the isometric view: plates, ribs and beads all show.
@@ -363,6 +364,8 @@ void CloudView::setPointColours(const std::vector<std::uint8_t>& rgb) {
                                 std::to_string(3 * pointCount()) + "), got " + std::to_string(rgb.size()));
   copyColours(rgb, geometry_->fullColours);
   if (geometry_->sampled) gatherColours(rgb, geometry_->sample, geometry_->sampledColours);
+  showingHeight_ = false;
+  ++colourUploads_;
   showNewColours();
 }
 
@@ -370,7 +373,8 @@ void CloudView::setPointClasses(const std::vector<std::uint8_t>& classes, const 
                                 const std::vector<std::uint8_t>& base_rgb) {
   if (!geometry_) throw std::invalid_argument("CloudView::setPointClasses: no cloud is shown");
   const std::size_t n = pointCount();
-  if (classes.size() != n || base_rgb.size() != 3 * n)
+  const bool needsBase = std::find(colours.base.begin(), colours.base.end(), true) != colours.base.end();
+  if (classes.size() != n || (base_rgb.size() != 3 * n && (needsBase || !base_rgb.empty())))
     throw std::invalid_argument("CloudView::setPointClasses: expected " + std::to_string(n) + " classes and " +
                                 std::to_string(3 * n) + " base colour bytes, got " + std::to_string(classes.size()) +
                                 " and " + std::to_string(base_rgb.size()));
@@ -381,6 +385,8 @@ void CloudView::setPointClasses(const std::vector<std::uint8_t>& classes, const 
                   geometry_->sampledColours->GetPointer(0), geometry_->sample.data());
     geometry_->sampledColours->Modified();
   }
+  showingHeight_ = false;
+  ++colourUploads_;
   showNewColours();
 }
 
@@ -398,7 +404,13 @@ void CloudView::showNewColours() {
 }
 
 void CloudView::colourByHeight() {
-  if (geometry_) setPointColours(geometry_->heightRgb);
+  if (!geometry_ || showingHeight_) return;
+  setPointColours(*geometry_->heightRgb);
+  showingHeight_ = true;
+}
+
+std::shared_ptr<const std::vector<std::uint8_t>> CloudView::heightColours() const {
+  return geometry_ ? geometry_->heightRgb : nullptr;
 }
 
 void CloudView::fitView() {

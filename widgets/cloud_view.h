@@ -73,14 +73,23 @@ class CloudView : public QVTKOpenGLNativeWidget {
   // 3 * pointCount() bytes (std::invalid_argument otherwise). Rewrites only
   // the colour array; the points stay where they are.
   void setPointColours(const std::vector<std::uint8_t>& rgb);
-  // The same by class (a mask, a label): one byte per point, pointCount()
-  // bytes, coloured through `colours` (base classes take `base_rgb`, 3 bytes
-  // per point, e.g. the layer's height colours) straight into VTK's colour
-  // arrays (std::invalid_argument on other sizes).
+  // The same by class (a mask, a label, a distance bin): one byte per point,
+  // pointCount() bytes, coloured through `colours` (base classes take
+  // `base_rgb`, 3 bytes per point, e.g. heightColours(); it may be empty when
+  // no class is `base`) straight into VTK's colour arrays
+  // (std::invalid_argument on other sizes).
   void setPointClasses(const std::vector<std::uint8_t>& classes, const ClassColours& colours,
                        const std::vector<std::uint8_t>& base_rgb);
-  // Back to the height colours computed when the cloud was prepared.
+  // Back to the height colours computed when the cloud was prepared; nothing
+  // to do (no upload, no frame) when they are what the view shows.
   void colourByHeight();
+  // The height colours prepare made (3 bytes per point, over the robust z
+  // range of the interaction sample), shared so that a preview's base colours
+  // are these and not a second computation; null without a cloud.
+  std::shared_ptr<const std::vector<std::uint8_t>> heightColours() const;
+  // How many times the colours were written to VTK since the view was made
+  // (setPointColours, setPointClasses, colourByHeight), for tests.
+  int colourUploads() const { return colourUploads_; }
 
   // Resets the camera to frame the cloud (all but the farthest 0.5 % of the
   // points along each axis, so that a few outliers do not shrink the part).
@@ -199,6 +208,8 @@ class CloudView : public QVTKOpenGLNativeWidget {
   QPoint pressPos_;
   bool pressed_ = false;
   double scaleBarMm_ = 0, scaleBarPx_ = 0;
+  bool showingHeight_ = false;  // the colour arrays hold the height colours
+  int colourUploads_ = 0;
 };
 
 }  // namespace wb

@@ -34,7 +34,27 @@ std::vector<ClusterStats> clusterStats(const Cloud& cloud, const std::vector<int
   return out;
 }
 
-QColor clusterColour(int id) { return QColor::fromHsvF(std::fmod(id * 0.618034, 1.0), 0.85, 0.95); }
+QColor clusterColour(int id) {
+  const int k = id >= 0 ? id % kClusterColourCycle : id;
+  return QColor::fromHsvF(std::fmod(k * 0.618034, 1.0), 0.85, 0.95);
+}
+
+std::vector<std::uint8_t> clusterClasses(const std::vector<int>& labels) {
+  std::vector<std::uint8_t> out(labels.size());
+  for (std::size_t k = 0; k < labels.size(); ++k)
+    out[k] = labels[k] < 0 ? 0 : static_cast<std::uint8_t>(1 + labels[k] % kClusterColourCycle);
+  return out;
+}
+
+ClassColours clusterClassColours(Rgb8 unassigned) {
+  ClassColours c;
+  c.rgb[0] = unassigned;
+  for (int j = 0; j < kClusterColourCycle; ++j) {
+    const QColor q = clusterColour(j);
+    c.rgb[std::size_t(1 + j)] = Rgb8{std::uint8_t(q.red()), std::uint8_t(q.green()), std::uint8_t(q.blue())};
+  }
+  return c;
+}
 
 ClusterTable::ClusterTable(QWidget* parent) : QTableWidget(parent) {
   setObjectName(QStringLiteral("clusterTable"));

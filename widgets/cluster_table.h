@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "algorithms/core/cloud.h"
+#include "widgets/cloud_colours.h"
 
 namespace wb {
 
@@ -24,7 +25,18 @@ struct ClusterStats {
 std::vector<ClusterStats> clusterStats(const Cloud& cloud, const std::vector<int>& labels);
 
 // The colour of cluster `id` in the view and the table (golden-ratio hues).
+// The hues repeat every kClusterColourCycle ids, so that a cluster preview
+// fits the one-byte-a-point class path (clusterClasses) and the table's
+// swatch is the view's colour for every id.
+constexpr int kClusterColourCycle = 255;
 QColor clusterColour(int id);
+
+// The cluster preview by class (CloudView::setPointClasses): a point with
+// label < 0 (unassigned) is class 0, one in cluster id is class
+// 1 + id % kClusterColourCycle.
+std::vector<std::uint8_t> clusterClasses(const std::vector<int>& labels);
+// The table for clusterClasses: class 0 `unassigned`, class 1 + j clusterColour(j).
+ClassColours clusterClassColours(Rgb8 unassigned);
 
 class ClusterTable : public QTableWidget {
   Q_OBJECT

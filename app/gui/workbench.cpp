@@ -102,12 +102,14 @@ struct Workbench::Outcome {
   nlohmann::json params;
   CloudPtr cloud;
   StageResult result;
-  std::vector<std::uint8_t> colours;
-  // A mask preview instead: one byte a point (0 removed, 1 kept), coloured by
-  // the view from these base colours (the layer's height colours).
+  // Every preview is one byte a point, coloured by the view through a class
+  // table: a mask (0 removed, 1 kept: its base colour, the layer's height
+  // colours), a cluster id (clusterClasses) or a distance bin (binClasses).
+  // Empty: the height colours (a stage that makes new points shows counts only).
   std::vector<std::uint8_t> classes;
-  std::shared_ptr<const std::vector<std::uint8_t>> base;
-  bool distanceColours = false;  // colours = the distance map over [colourLo, colourHi] mm
+  ClassColours classColours;
+  std::shared_ptr<const std::vector<std::uint8_t>> base;  // null when no class is `base`
+  bool distanceColours = false;                           // classes = distance bins over [colourLo, colourHi] mm
   double colourLo = 0, colourHi = 0;
   Overlay overlay;                     // the fitted models
   std::vector<ClusterStats> clusters;  // when the result has labels
@@ -273,8 +275,9 @@ void Workbench::showLayer(int index) {
   const CloudPtr cloud = layer.cloud;
   if (view_->cloud() != cloud) view_->setCloud(cloud);
   if (view_->pointSize() != layer.pointSize) view_->setPointSize(layer.pointSize);
-  heightColours_ =
-      std::make_shared<const std::vector<std::uint8_t>>(heightColours(*cloud, robustHeightRange(*cloud, Indices())));
+  // The view's own height colours (made once, with the points): the base of
+  // the mask previews and the Height colouring.
+  heightColours_ = view_->heightColours();
   last_.reset();
   countsLabel_->clear();  // the counts were of the layer shown before
   showModelDetails();
@@ -298,9 +301,21 @@ void Workbench::showBaseColours() {
       rgb[k + 2] = std::uint8_t(layer.colour.blue());
     }
     view_->setPointColours(rgb);
-  } else if (heightColours_ && heightColours_->size() == 3 * view_->pointCount()) {
-    view_->setPointColours(*heightColours_);
+  } else {
+    view_->colourByHeight();  // no upload when the view shows them already (a layer just shown)
   }
+}
+
+void Workbench::showPreviewColours(const Outcome& outcome) {
+  const std::size_t n = view_->pointCount();
+  if (outcome.classes.size() != n) {
+    view_->colourByHeight();
+    return;
+  }
+  if (outcome.base && outcome.base->size() == 3 * n)
+    view_->setPointClasses(outcome.classes, outcome.classColours, *outcome.base);
+  else if (!outcome.base)
+    view_->setPointClasses(outcome.classes, outcome.classColours, {});
 }
 
 void Workbench::insertLayers(int at, const std::vector<Layer>& layers) {
@@ -492,18 +507,11 @@ void Workbench::startPreview() {
       outcome->ms = double(timer.nsecsElapsed()) * 1e-6;
       const StageResult& r = outcome->result;
       const std::size_t n = outcome->cloud->size();
-      std::vector<std::uint8_t>& c = outcome->colours;
       if (r.produced || r.preview_only || !height || height->size() != 3 * n) {
-        if (height) c = *height;  // new points (voxel centroids): counts only
+        // New points (voxel centroids): counts only, the height colours stay.
       } else if (!r.labels.empty() && r.labels.size() == n) {
-        c.resize(3 * n);
-        for (std::size_t k = 0; k < n; ++k) {
-          const int label = r.labels[k];
-          QColor colour = label < 0 ? QColor(kRemovedGrey, kRemovedGrey, kRemovedGrey) : clusterColour(label);
-          c[3 * k] = std::uint8_t(colour.red());
-          c[3 * k + 1] = std::uint8_t(colour.green());
-          c[3 * k + 2] = std::uint8_t(colour.blue());
-        }
+        outcome->classes = clusterClasses(r.labels);
+        outcome->classColours = clusterClassColours(Rgb8{kRemovedGrey, kRemovedGrey, kRemovedGrey});
       } else if (isModelStage(outcome->stage->decl().type) && r.scalar.size() == n) {
         // Signed distances over [-3t, 3t] through the height colour map;
         // unsigned ones (lines, circles) over [0, 3t].
@@ -513,16 +521,12 @@ void Workbench::startPreview() {
         outcome->distanceColours = true;
         outcome->colourLo = lo;
         outcome->colourHi = hi;
-        c.resize(3 * n);
-        for (std::size_t k = 0; k < n; ++k) {
-          const Rgb8 rgb = heightColour(float((r.scalar[k] - lo) / (hi - lo)));
-          c[3 * k] = rgb.r;
-          c[3 * k + 1] = rgb.g;
-          c[3 * k + 2] = rgb.b;
-        }
+        outcome->classes = binClasses(r.scalar, lo, hi);
+        outcome->classColours = heightBinColours();
       } else {
         outcome->classes.assign(n, 0);
         for (int i : r.kept) outcome->classes[std::size_t(i)] = 1;
+        outcome->classColours = maskColours();
         outcome->base = height;
       }
       if (!r.produced && !r.preview_only) {
@@ -626,13 +630,7 @@ void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome, bool pointsToCom
   else if (panel->property("statusIsError").toBool() || panel->statusText().isEmpty())
     panel->setStatus(QString());
   const bool previewColours = layers_[std::size_t(shown_)].colouring == LayerColouring::Preview;
-  if (previewColours && view_->cloud() == outcome->cloud) {
-    if (outcome->base && outcome->classes.size() == view_->pointCount() &&
-        outcome->base->size() == 3 * view_->pointCount())
-      view_->setPointClasses(outcome->classes, maskColours(), *outcome->base);
-    else if (outcome->colours.size() == 3 * view_->pointCount())
-      view_->setPointColours(outcome->colours);
-  }
+  if (previewColours && view_->cloud() == outcome->cloud) showPreviewColours(*outcome);
   showModelDetails();
   if (isModelStage(type)) updateHistogramValues();
   emit previewFinished();
@@ -686,18 +684,21 @@ void Workbench::showModelDetails() {
 }
 
 void Workbench::highlightCluster(int id) {
-  if (!last_ || last_->cloud != view_->cloud() || last_->colours.size() != 3 * view_->pointCount()) return;
+  if (!last_ || last_->cloud != view_->cloud() || last_->classes.size() != view_->pointCount()) return;
   const std::vector<int>& labels = last_->result.labels;
   if (id < 0 || labels.size() != view_->pointCount()) {
-    view_->setPointColours(last_->colours);
+    showPreviewColours(*last_);
     return;
   }
-  // The chosen cluster in its colour, everything else a grey darker than the removed points'.
-  std::vector<std::uint8_t> c(last_->colours.size(), 80);
-  for (std::size_t k = 0; k < labels.size(); ++k)
-    if (labels[k] == id)
-      std::copy_n(last_->colours.begin() + 3 * std::ptrdiff_t(k), 3, c.begin() + 3 * std::ptrdiff_t(k));
-  view_->setPointColours(c);
+  // The chosen cluster (class 1) in its colour, everything else (class 0) a
+  // grey darker than the removed points'.
+  std::vector<std::uint8_t> classes(labels.size());
+  for (std::size_t k = 0; k < labels.size(); ++k) classes[k] = labels[k] == id ? 1 : 0;
+  ClassColours colours;
+  colours.rgb[0] = Rgb8{80, 80, 80};
+  const QColor c = clusterColour(id);
+  colours.rgb[1] = Rgb8{std::uint8_t(c.red()), std::uint8_t(c.green()), std::uint8_t(c.blue())};
+  view_->setPointClasses(classes, colours, {});
 }
 
 bool Workbench::apply() {

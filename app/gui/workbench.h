@@ -128,7 +128,8 @@ class Workbench : public QWidget {
   void showCropBox();
   void refreshLayerList();
   void showLayer(int index);
-  void showBaseColours();  // height or single colour of the shown layer, without a preview
+  void showBaseColours();                           // height or single colour of the shown layer, without a preview
+  void showPreviewColours(const Outcome& outcome);  // its classes through their table, else the height colours
   void suggestThreshold();
   void highlightCluster(int id);
   void showModelDetails();
