@@ -72,6 +72,51 @@ int whitePixels(const QImage& source) {
   return n;
 }
 
+// Where `p` appears in `image` (what view.renderToImage() gave), by the
+// pinhole model from the camera's position, focal point, view-up and
+// vertical view angle.
+QPoint imagePoint(const wb::CloudView& view, const QImage& image, const Eigen::Vector3d& p) {
+  const wb::CameraState c = view.camera();
+  const Eigen::Vector3d pos(c.position[0], c.position[1], c.position[2]);
+  const Eigen::Vector3d focal(c.focalPoint[0], c.focalPoint[1], c.focalPoint[2]);
+  const Eigen::Vector3d dir = (focal - pos).normalized();
+  Eigen::Vector3d up(c.viewUp[0], c.viewUp[1], c.viewUp[2]);
+  up = (up - up.dot(dir) * dir).normalized();
+  const Eigen::Vector3d right = dir.cross(up), r = p - pos;
+  const double w = image.width(), h = image.height();
+  const double halfHeight = c.parallel ? c.parallelScale : r.dot(dir) * std::tan(c.viewAngleDeg * M_PI / 360);
+  const double ndcX = r.dot(right) / (halfHeight * w / h), ndcY = r.dot(up) / halfHeight;
+  return QPoint(int(std::lround((ndcX + 1) / 2 * w)), int(std::lround((1 - ndcY) / 2 * h)));
+}
+
+// The point pixels within `radius` of `at`: how many are saturated (points
+// in a preview colour, not the grey-blue background or grey points), and how
+// many of those are within `tol` of `expected` in every channel.
+struct PixelsAround {
+  int saturated = 0, matching = 0;
+};
+PixelsAround pixelsAround(const QImage& source, QPoint at, const QColor& expected, int radius = 10, int tol = 10) {
+  const QImage image = source.convertToFormat(QImage::Format_RGB32);
+  PixelsAround n;
+  for (int y = at.y() - radius; y <= at.y() + radius; ++y)
+    for (int x = at.x() - radius; x <= at.x() + radius; ++x) {
+      if (!image.rect().contains(x, y)) continue;
+      const QRgb p = image.pixel(x, y);
+      if (std::max({qRed(p), qGreen(p), qBlue(p)}) - std::min({qRed(p), qGreen(p), qBlue(p)}) < 60) continue;
+      ++n.saturated;
+      n.matching += std::abs(qRed(p) - expected.red()) <= tol && std::abs(qGreen(p) - expected.green()) <= tol &&
+                    std::abs(qBlue(p) - expected.blue()) <= tol;
+    }
+  return n;
+}
+QString describe(const PixelsAround& n) {
+  return QStringLiteral("%1 of %2 saturated pixels").arg(n.matching).arg(n.saturated);
+}
+QColor mapColour(double t) {
+  const wb::Rgb8 c = wb::heightColour(float(t));
+  return QColor(c.r, c.g, c.b);
+}
+
 // Types `value` into a spin box as a person would: select all, type, Enter.
 void typeInto(QWidget* editor, int value) {
   auto* spin = qobject_cast<QSpinBox*>(editor);
@@ -380,6 +425,83 @@ class WorkbenchModelsTest : public QObject {
     QVERIFY2(changed > 20000, qPrintable(QString::number(changed)));
   }
 
+  // The distance preview's colours: a 101 x 101 plate at z = 0 (1 mm grid,
+  // the fitted plane), and beside it three 10 x 10 mm patches (0.5 mm grid)
+  // at z = +1.5, -1.5 and +6 mm; threshold t = 1 mm, so the colour map spans
+  // -3 .. 3 mm and the signed distances d = +-z (the sign of the fitted
+  // normal's z) map to t = (d + 3) / 6: the plate 0.5, the patches 0.25 or
+  // 0.75, and the far one an end of the map. The patches sit apart in y so
+  // that no tilted plane through two of them holds more points than the
+  // plate. The colour bar shows the same colour at the same distances.
+  void distancePreviewColours() {
+    auto cloud = std::make_shared<wb::Cloud>();
+    for (int j = 0; j <= 100; ++j)
+      for (int i = 0; i <= 100; ++i) cloud->points->push_back(pcl::PointXYZ(float(i), float(j), 0));
+    struct Patch {
+      double x0, y0, z;
+    };
+    const Patch patches[] = {{110, 20, 1.5}, {110, 70, -1.5}, {45, 110, 6.0}};
+    for (const Patch& p : patches)
+      for (int j = 0; j <= 20; ++j)
+        for (int i = 0; i <= 20; ++i)
+          cloud->points->push_back(pcl::PointXYZ(float(p.x0 + 0.5 * i), float(p.y0 + 0.5 * j), float(p.z)));
+    cloud->points->width = std::uint32_t(cloud->points->size());
+    cloud->points->height = 1;
+    const QString path = dir_.filePath(QStringLiteral("plate_and_patches.pcd"));
+    wb::writePcd(*cloud, path.toStdString());
+    open(path);
+
+    wb::Workbench* bench = window_->workbench();
+    QVERIFY(bench->selectStage("ransac_plane"));
+    wb::StagePanel* panel = bench->currentPanel();
+    panel->setValue("distance_mm", 1.0);
+    panel->setValue("max_models", 1);
+    panel->setValue("keep", "inliers");
+    waitForPreview(panel);
+    QCOMPARE(counts(*window_)->property("inliers").toULongLong(), qulonglong(101 * 101));
+    QVERIFY(bench->colourBar()->isVisible());
+    QCOMPARE(bench->colourBar()->rangeText(), QStringLiteral("-3.00 … 3.00 mm"));
+    const auto m =
+        QRegularExpression(QStringLiteral(R"(^Plane: normal (\([^)]*\)))")).match(modelValues(*window_)->text());
+    QVERIFY2(m.hasMatch(), qPrintable(modelValues(*window_)->text()));
+    const Eigen::Vector3d normal = vecOf(m.captured(1));
+    QVERIFY2(std::fabs(std::fabs(normal.z()) - 1) < 1e-3, qPrintable(m.captured(1)));
+    const double sign = normal.z() > 0 ? 1 : -1;
+
+    window_->findChild<QAction*>(QStringLiteral("topViewAction"))->trigger();
+    wb::CloudView* view = window_->view();
+    view->setOverlayVisible(kModel, false);  // the plane's patch would tint the plate
+    const QImage image = view->renderToImage();
+    view->setOverlayVisible(kModel, true);
+    const QImage bar = bench->colourBar()->grab().toImage();
+    const int lineH = bench->colourBar()->fontMetrics().height(), margin = 6;  // ColourBar's layout
+    auto barPixel = [&](double d) {
+      const int x = margin + int(std::lround((d + 3) / 6 * (bar.width() - 2 * margin - 1)));
+      return bar.pixelColor(x, lineH + 2 + lineH / 2);
+    };
+    struct Spot {
+      Eigen::Vector3d at;
+      double d;
+    };
+    std::vector<Spot> spots = {{Eigen::Vector3d(50, 50, 0), 0.0}};
+    for (const Patch& p : patches) spots.push_back({Eigen::Vector3d(p.x0 + 5, p.y0 + 5, p.z), sign * p.z});
+    for (const Spot& s : spots) {
+      const double t = std::clamp((s.d + 3) / 6, 0.0, 1.0);
+      const QColor expected = mapColour(t);
+      // Quantised into 256 bins: at most half a bin (1/512 of the map, 1 colour level) off.
+      const PixelsAround n = pixelsAround(image, imagePoint(*view, image, s.at), expected, 10, 3);
+      QVERIFY2(n.matching >= 10 && n.matching >= 0.9 * n.saturated,
+               qPrintable(QStringLiteral("d = %1 mm (%2): %3").arg(s.d).arg(expected.name(), describe(n))));
+      if (t > 0 && t < 1) {
+        const QColor b = barPixel(s.d);
+        QVERIFY2(std::abs(b.red() - expected.red()) <= 6 && std::abs(b.green() - expected.green()) <= 6 &&
+                     std::abs(b.blue() - expected.blue()) <= 6,
+                 qPrintable(QStringLiteral("bar at %1 mm: %2, map %3").arg(s.d).arg(b.name(), expected.name())));
+      }
+    }
+    wb::test::saveScreenshot(window_->grabWindowImage(), QStringLiteral("workbench_distance_colours.png"));
+  }
+
   void clusterTableOfSeparatedPlates() {
     open(plates_);
     wb::Workbench* bench = window_->workbench();
@@ -404,13 +526,35 @@ class WorkbenchModelsTest : public QObject {
     }
     QVERIFY(!bench->colourBar()->isVisible());
 
-    // Clicking a row highlights that cluster: the others turn dark grey.
+    // Each plate is drawn in the colour of its row's swatch, and the five differ.
     window_->findChild<QAction*>(QStringLiteral("topViewAction"))->trigger();
-    const int colouredBefore = wb::test::countPixels(window_->view()->renderToImage()).coloured;
+    wb::CloudView* view = window_->view();
+    const QImage clustered = view->renderToImage();
+    std::vector<QPoint> centres;
+    std::vector<QColor> swatches;
+    for (int row = 0; row < 5; ++row) {
+      const Plate& p = kPlates[row];
+      centres.push_back(
+          imagePoint(*view, clustered, Eigen::Vector3d(p.x0 + (p.nx - 1) / 2.0, (kPlateNy - 1) / 2.0, 0)));
+      const QIcon icon = table->item(row, wb::ClusterTable::IdColumn)->icon();
+      swatches.push_back(icon.pixmap(icon.availableSizes().value(0, QSize(12, 12))).toImage().pixelColor(2, 2));
+      for (int other = 0; other < row; ++other) QVERIFY(swatches[std::size_t(other)] != swatches.back());
+      const PixelsAround n = pixelsAround(clustered, centres.back(), swatches.back());
+      QVERIFY2(n.matching >= 10 && n.matching >= 0.9 * n.saturated,
+               qPrintable(QStringLiteral("plate %1 (%2): %3").arg(row).arg(swatches.back().name(), describe(n))));
+    }
+
+    // Clicking a row highlights that cluster: the others turn dark grey.
+    const int colouredBefore = wb::test::countPixels(clustered).coloured;
     const QRect cell = table->visualItemRect(table->item(0, wb::ClusterTable::PointsColumn));
     QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell.center());
     QCOMPARE(table->highlighted(), 0);
-    const int colouredAfter = wb::test::countPixels(window_->view()->renderToImage()).coloured;
+    const QImage highlighted = view->renderToImage();
+    const int colouredAfter = wb::test::countPixels(highlighted).coloured;
+    const PixelsAround chosen = pixelsAround(highlighted, centres[0], swatches[0]);
+    QVERIFY2(chosen.matching >= 10 && chosen.matching >= 0.9 * chosen.saturated, qPrintable(describe(chosen)));
+    for (int row = 1; row < 5; ++row)
+      QCOMPARE(pixelsAround(highlighted, centres[std::size_t(row)], swatches[std::size_t(row)]).saturated, 0);
     // Plate 0 holds 600 of the 2000 clustered points.
     QVERIFY2(colouredAfter > 0 && colouredAfter < colouredBefore * 0.6,
              qPrintable(QStringLiteral("%1 -> %2").arg(colouredBefore).arg(colouredAfter)));
