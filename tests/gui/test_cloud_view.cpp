@@ -205,6 +205,49 @@ class CloudViewTest : public QObject {
     QVERIFY2(px.blue < 200, qPrintable(QString("blue %1").arg(px.blue)));  // only the axes marker
   }
 
+  // The height colours are made once, with the points, and shared: on a
+  // 101 x 51 grid with z = 0.2 x (5151 points, all of them the sample) the
+  // robust range is the 1st and 99th percentile of z by hand: 51 points per
+  // column, so the 52nd lowest z is at x = 1 (0.2 mm) and the 52nd highest at
+  // x = 99 (19.8 mm). x = 50 (z = 10) is then the middle of the map, x <= 1
+  // its blue end and x >= 99 its red end. Showing them again uploads nothing.
+  void heightColoursMadeOnceAndShared() {
+    view_->setCloud(wb::test::makeGrid(101, 51, 1.0f, 0.2f));
+    const int uploads = view_->colourUploads();
+    const auto height = view_->heightColours();
+    QVERIFY(height);
+    QCOMPARE(height->size(), 3 * view_->pointCount());
+    const wb::Rgb8 lo = wb::heightColour(0), hi = wb::heightColour(1);
+    const auto& pts = *view_->cloud()->points;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const std::uint8_t* c = height->data() + 3 * i;
+      if (pts[i].x <= 1.0f) QVERIFY(c[0] == lo.r && c[1] == lo.g && c[2] == lo.b);
+      if (pts[i].x >= 99.0f) QVERIFY(c[0] == hi.r && c[1] == hi.g && c[2] == hi.b);
+      // Through the map's 1024-entry table: index floor(0.5 * 1023) = 511 of 1023, i.e. (60, 220, 90).
+      if (pts[i].x == 50.0f) QVERIFY2(c[0] == 60 && c[1] == 220 && c[2] == 90, qPrintable(QString::number(i)));
+    }
+    view_->colourByHeight();  // already shown: nothing to do
+    QCOMPARE(view_->colourUploads(), uploads);
+    // In the view from above, the middle column (x = 50 +- 1 mm, z = 9.8 .. 10.2) is that green.
+    view_->setViewDirection(CloudView::Direction::Top);
+    const QImage image = view_->renderToImage().convertToFormat(QImage::Format_RGB32);
+    int green = 0, other = 0;
+    for (int y = image.height() / 2 - 5; y <= image.height() / 2 + 5; ++y)
+      for (int x = image.width() / 2 - 5; x <= image.width() / 2 + 5; ++x) {
+        const QRgb p = image.pixel(x, y);
+        if (std::max({qRed(p), qGreen(p), qBlue(p)}) - std::min({qRed(p), qGreen(p), qBlue(p)}) < 60) continue;
+        const bool near =
+            std::abs(qRed(p) - 60) <= 12 && std::abs(qGreen(p) - 220) <= 12 && std::abs(qBlue(p) - 90) <= 12;
+        (near ? green : other)++;
+      }
+    QVERIFY2(green >= 5 && other == 0, qPrintable(QStringLiteral("%1 green, %2 other").arg(green).arg(other)));
+    view_->setPointColours(std::vector<std::uint8_t>(3 * view_->pointCount(), 200));
+    QCOMPARE(view_->colourUploads(), uploads + 1);
+    view_->colourByHeight();
+    view_->colourByHeight();
+    QCOMPARE(view_->colourUploads(), uploads + 2);
+  }
+
  private:
   std::unique_ptr<CloudView> view_;
 };

@@ -253,6 +253,17 @@ class SessionTest : public QObject {
     QVERIFY2(bigger > after, qPrintable(QStringLiteral("%1 -> %2").arg(after).arg(bigger)));
     pickFromCombo(window_->findChild<QComboBox*>(QStringLiteral("layerColouring")), QStringLiteral("Height"));
     QVERIFY(pixelsNear(window_->view()->renderToImage(), single, 4) < after / 4);
+    // Shown again in Height colouring, the layer keeps the colours the view
+    // made with its points: no colour upload, neither on showing nor from its preview.
+    clickTreeItem(bench->layerTree()->tree(), bench->layerTree()->itemOf(2));
+    QCOMPARE(bench->shownLayer(), 2);
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kTimeoutMs);
+    const int uploads = window_->view()->colourUploads();
+    clickTreeItem(bench->layerTree()->tree(), bench->layerTree()->itemOf(1));
+    QCOMPARE(bench->shownLayer(), 1);
+    QCOMPARE(window_->view()->pointCount(), bench->layers()[1].cloud->size());
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kTimeoutMs);
+    QCOMPARE(window_->view()->colourUploads(), uploads);
   }
 
   void stagePresetsSavedAndPicked() {
