@@ -7,6 +7,9 @@
 //    worker's part), the bytes to colours in VTK's colour array for the whole
 //    cloud (CloudView's part, what the issue calls recolouring), and then a
 //    frame of the interaction sample,
+//  - the cluster and distance previews the same way (one byte a point
+//    through a class table), beside the former path they replaced (3 bytes
+//    of RGB a point made on the worker and copied into VTK's arrays),
 //  - the frame time against the number of points drawn (fixed cost and cost
 //    per point on this renderer, to size the interaction sample),
 //  - a pass-through preview through the Workbench: the stage's compute time on
@@ -19,14 +22,19 @@
 #include <QSignalSpy>
 #include <QUndoStack>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
+#include "algorithms/core/params.h"
+#include "algorithms/recipe/builtin_stages.h"
 #include "algorithms/simulation/scan_simulator.h"
 #include "app/gui/gui_setup.h"
 #include "app/gui/workbench.h"
 #include "widgets/cloud_colours.h"
 #include "widgets/cloud_view.h"
+#include "widgets/cluster_table.h"
 #include "widgets/stage_panel.h"
 
 namespace {
@@ -129,6 +137,72 @@ int main(int argc, char** argv) {
   }
   view.renderToImage();
 
+  const QString shotsDir = qEnvironmentVariable("WB_BENCH_SCREENSHOTS");
+  // Cluster and distance previews. Labels by construction (5 mm slabs in x,
+  // every 20th point unassigned: the cost does not depend on the values);
+  // distances from the real RANSAC plane preview of the scan.
+  const auto& pts = *scan.cloud->points;
+  const std::size_t n = pts.size();
+  std::vector<int> labels(n);
+  for (std::size_t i = 0; i < n; ++i) labels[i] = i % 20 == 0 ? -1 : int(std::floor((pts[i].x + 200.f) / 5.f));
+  const wb::Stage* ransac = wb::builtinStages().find("ransac_plane");
+  const nlohmann::json ransacParams = wb::validateParams(ransac->decl(), nlohmann::json::object(), "bench");
+  const std::vector<float> distances =
+      ransac->preview(wb::InputPoints(*scan.cloud), ransacParams, wb::Progress::none()).scalar;
+  const double t = ransacParams["distance_mm"].get<double>(), lo = -3 * t, hi = 3 * t;
+  const wb::ClassColours clusterTable = wb::clusterClassColours(wb::Rgb8{110, 110, 110});
+  std::vector<double> clusterRgb, clusterBytes, distanceRgb, distanceBytes, rgbCopy, clusterColouring,
+      distanceColouring, clusterView, distanceView;
+  for (int k = 0; k < 5; ++k) {
+    // The former worker paths (Workbench::startPreview before the class path), fresh buffers as each preview had.
+    timer.start();
+    std::vector<std::uint8_t> c(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const QColor colour = labels[i] < 0 ? QColor(110, 110, 110) : wb::clusterColour(labels[i]);
+      c[3 * i] = std::uint8_t(colour.red());
+      c[3 * i + 1] = std::uint8_t(colour.green());
+      c[3 * i + 2] = std::uint8_t(colour.blue());
+    }
+    clusterRgb.push_back(timer.nsecsElapsed() / 1e6);
+    timer.start();
+    std::vector<std::uint8_t> d(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const wb::Rgb8 rgb = wb::heightColour(float((distances[i] - lo) / (hi - lo)));
+      d[3 * i] = rgb.r;
+      d[3 * i + 1] = rgb.g;
+      d[3 * i + 2] = rgb.b;
+    }
+    distanceRgb.push_back(timer.nsecsElapsed() / 1e6);
+    timer.start();
+    std::memcpy(out.data(), d.data(), out.size());  // what setPointColours copies for the whole cloud
+    rgbCopy.push_back(timer.nsecsElapsed() / 1e6);
+
+    // The class path: one byte a point on the worker, the table in the view.
+    timer.start();
+    const std::vector<std::uint8_t> clusterClasses = wb::clusterClasses(labels);
+    clusterBytes.push_back(timer.nsecsElapsed() / 1e6);
+    timer.start();
+    const std::vector<std::uint8_t> distanceClasses = wb::binClasses(distances, lo, hi);
+    distanceBytes.push_back(timer.nsecsElapsed() / 1e6);
+    timer.start();
+    wb::colourByClass(clusterClasses.data(), n, clusterTable, nullptr, out.data());
+    clusterColouring.push_back(timer.nsecsElapsed() / 1e6);
+    timer.start();
+    wb::colourByClass(distanceClasses.data(), n, wb::heightBinColours(), nullptr, out.data());
+    distanceColouring.push_back(timer.nsecsElapsed() / 1e6);
+    timer.start();
+    view.setPointClasses(clusterClasses, clusterTable, {});
+    QImage frame = view.grabFramebuffer();
+    clusterView.push_back(timer.nsecsElapsed() / 1e6);
+    if (k == 0 && !shotsDir.isEmpty()) frame.save(shotsDir + QStringLiteral("/cluster_preview_on_sample.png"));
+    timer.start();
+    view.setPointClasses(distanceClasses, wb::heightBinColours(), {});
+    frame = view.grabFramebuffer();
+    distanceView.push_back(timer.nsecsElapsed() / 1e6);
+    if (k == 0 && !shotsDir.isEmpty()) frame.save(shotsDir + QStringLiteral("/distance_preview_on_sample.png"));
+  }
+  view.renderToImage();
+
   // Frames against points drawn: subsets of the scan shown whole (at rest).
   std::vector<std::pair<std::size_t, double>> bySize;
   // With WB_BENCH_SCREENSHOTS=DIR, each is also saved there in the pass-through's
@@ -193,6 +267,23 @@ int main(int argc, char** argv) {
               median(classesToColours));
   std::printf("| mask preview: setPointClasses (whole cloud and sample) and a frame of the sample | %.1f |\n",
               median(recolourClasses));
+  std::printf("| cluster preview, worker: labels to RGB, 3 bytes a point (former) | %.1f |\n", median(clusterRgb));
+  std::printf("| cluster preview, worker: labels to one byte a point (clusterClasses) | %.1f |\n",
+              median(clusterBytes));
+  std::printf("| distance preview, worker: distances to RGB through heightColour (former) | %.1f |\n",
+              median(distanceRgb));
+  std::printf("| distance preview, worker: distances to one byte a point (binClasses) | %.1f |\n",
+              median(distanceBytes));
+  std::printf("| former recolouring: the RGB copied into a colour array for the whole cloud (memcpy) | %.1f |\n",
+              median(rgbCopy));
+  std::printf("| cluster preview recolouring: bytes to colours for the whole cloud (colourByClass) | %.1f |\n",
+              median(clusterColouring));
+  std::printf("| distance preview recolouring: bytes to colours for the whole cloud (colourByClass) | %.1f |\n",
+              median(distanceColouring));
+  std::printf("| cluster preview: setPointClasses (whole cloud and sample) and a frame of the sample | %.1f |\n",
+              median(clusterView));
+  std::printf("| distance preview: setPointClasses (whole cloud and sample) and a frame of the sample | %.1f |\n",
+              median(distanceView));
   std::printf("| the whole cloud in the new colours, once the previews stop | %.1f |\n", median(recolourFull));
   for (const auto& [size, ms] : bySize) std::printf("| frame of a %zu-point cloud drawn whole | %.1f |\n", size, ms);
   std::printf("| pass-through preview, stage compute on the worker | %.1f |\n", median(compute));
