@@ -6,11 +6,13 @@
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QtTest>
+#include <cmath>
 
 #include "app/gui/gui_setup.h"
 #include "tests/gui/gui_test_support.h"
 #include "widgets/cloud_colours.h"
 #include "widgets/cloud_view.h"
+#include "widgets/cluster_table.h"
 
 using wb::CloudView;
 
@@ -102,6 +104,19 @@ class CloudViewTest : public QObject {
     wb::colourByClass(classes, 2, colours, base, out, gather);
     const std::uint8_t gathered[6] = {7, 8, 9, 230, 0, 0};
     QVERIFY(std::equal(out, out + 6, gathered));
+    // Distances into 256 bins over [-3, 3] mm (bin width 6 / 256 mm): the ends,
+    // the middle, beyond the ends and NaN by hand.
+    const std::vector<std::uint8_t> bins =
+        wb::binClasses({-3.0f, -2.99f, 0.0f, 0.01f, 2.99f, 3.0f, 7.0f, -7.0f, std::nanf("")}, -3.0, 3.0);
+    QCOMPARE(bins, std::vector<std::uint8_t>({0, 0, 128, 128, 255, 255, 255, 0, 0}));
+    QCOMPARE(int(wb::heightBinColours().rgb[0].b), int(wb::heightColour(0.5f / 256).b));
+    QCOMPARE(int(wb::heightBinColours().rgb[255].r), int(wb::heightColour(255.5f / 256).r));
+    // Cluster ids: unassigned 0, id k 1 + k % 255, so ids 0 and 255 share a colour.
+    QCOMPARE(wb::clusterClasses({-1, 0, 1, 254, 255, 300}), std::vector<std::uint8_t>({0, 1, 2, 255, 1, 46}));
+    QCOMPARE(wb::clusterColour(255).rgb(), wb::clusterColour(0).rgb());
+    const wb::ClassColours clusters = wb::clusterClassColours(wb::Rgb8{110, 110, 110});
+    QCOMPARE(int(clusters.rgb[0].g), 110);
+    QCOMPARE(qRgb(clusters.rgb[46].r, clusters.rgb[46].g, clusters.rgb[46].b), wb::clusterColour(300).rgb());
     QVERIFY_EXCEPTION_THROWN(view_->setPointClasses(std::vector<std::uint8_t>(5), colours, blue),
                              std::invalid_argument);
     QVERIFY_EXCEPTION_THROWN(
