@@ -6,11 +6,13 @@
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QtTest>
+#include <cmath>
 
 #include "app/gui/gui_setup.h"
 #include "tests/gui/gui_test_support.h"
 #include "widgets/cloud_colours.h"
 #include "widgets/cloud_view.h"
+#include "widgets/cluster_table.h"
 
 using wb::CloudView;
 
@@ -102,6 +104,19 @@ class CloudViewTest : public QObject {
     wb::colourByClass(classes, 2, colours, base, out, gather);
     const std::uint8_t gathered[6] = {7, 8, 9, 230, 0, 0};
     QVERIFY(std::equal(out, out + 6, gathered));
+    // Distances into 256 bins over [-3, 3] mm (bin width 6 / 256 mm): the ends,
+    // the middle, beyond the ends and NaN by hand.
+    const std::vector<std::uint8_t> bins =
+        wb::binClasses({-3.0f, -2.99f, 0.0f, 0.01f, 2.99f, 3.0f, 7.0f, -7.0f, std::nanf("")}, -3.0, 3.0);
+    QCOMPARE(bins, std::vector<std::uint8_t>({0, 0, 128, 128, 255, 255, 255, 0, 0}));
+    QCOMPARE(int(wb::heightBinColours().rgb[0].b), int(wb::heightColour(0.5f / 256).b));
+    QCOMPARE(int(wb::heightBinColours().rgb[255].r), int(wb::heightColour(255.5f / 256).r));
+    // Cluster ids: unassigned 0, id k 1 + k % 255, so ids 0 and 255 share a colour.
+    QCOMPARE(wb::clusterClasses({-1, 0, 1, 254, 255, 300}), std::vector<std::uint8_t>({0, 1, 2, 255, 1, 46}));
+    QCOMPARE(wb::clusterColour(255).rgb(), wb::clusterColour(0).rgb());
+    const wb::ClassColours clusters = wb::clusterClassColours(wb::Rgb8{110, 110, 110});
+    QCOMPARE(int(clusters.rgb[0].g), 110);
+    QCOMPARE(qRgb(clusters.rgb[46].r, clusters.rgb[46].g, clusters.rgb[46].b), wb::clusterColour(300).rgb());
     QVERIFY_EXCEPTION_THROWN(view_->setPointClasses(std::vector<std::uint8_t>(5), colours, blue),
                              std::invalid_argument);
     QVERIFY_EXCEPTION_THROWN(
@@ -203,6 +218,49 @@ class CloudViewTest : public QObject {
     QCOMPARE(view_->pointCount(), std::size_t(0));
     const auto px = wb::test::countPixels(view_->renderToImage());
     QVERIFY2(px.blue < 200, qPrintable(QString("blue %1").arg(px.blue)));  // only the axes marker
+  }
+
+  // The height colours are made once, with the points, and shared: on a
+  // 101 x 51 grid with z = 0.2 x (5151 points, all of them the sample) the
+  // robust range is the 1st and 99th percentile of z by hand: 51 points per
+  // column, so the 52nd lowest z is at x = 1 (0.2 mm) and the 52nd highest at
+  // x = 99 (19.8 mm). x = 50 (z = 10) is then the middle of the map, x <= 1
+  // its blue end and x >= 99 its red end. Showing them again uploads nothing.
+  void heightColoursMadeOnceAndShared() {
+    view_->setCloud(wb::test::makeGrid(101, 51, 1.0f, 0.2f));
+    const int uploads = view_->colourUploads();
+    const auto height = view_->heightColours();
+    QVERIFY(height);
+    QCOMPARE(height->size(), 3 * view_->pointCount());
+    const wb::Rgb8 lo = wb::heightColour(0), hi = wb::heightColour(1);
+    const auto& pts = *view_->cloud()->points;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const std::uint8_t* c = height->data() + 3 * i;
+      if (pts[i].x <= 1.0f) QVERIFY(c[0] == lo.r && c[1] == lo.g && c[2] == lo.b);
+      if (pts[i].x >= 99.0f) QVERIFY(c[0] == hi.r && c[1] == hi.g && c[2] == hi.b);
+      // Through the map's 1024-entry table: index floor(0.5 * 1023) = 511 of 1023, i.e. (60, 220, 90).
+      if (pts[i].x == 50.0f) QVERIFY2(c[0] == 60 && c[1] == 220 && c[2] == 90, qPrintable(QString::number(i)));
+    }
+    view_->colourByHeight();  // already shown: nothing to do
+    QCOMPARE(view_->colourUploads(), uploads);
+    // In the view from above, the middle column (x = 50 +- 1 mm, z = 9.8 .. 10.2) is that green.
+    view_->setViewDirection(CloudView::Direction::Top);
+    const QImage image = view_->renderToImage().convertToFormat(QImage::Format_RGB32);
+    int green = 0, other = 0;
+    for (int y = image.height() / 2 - 5; y <= image.height() / 2 + 5; ++y)
+      for (int x = image.width() / 2 - 5; x <= image.width() / 2 + 5; ++x) {
+        const QRgb p = image.pixel(x, y);
+        if (std::max({qRed(p), qGreen(p), qBlue(p)}) - std::min({qRed(p), qGreen(p), qBlue(p)}) < 60) continue;
+        const bool near =
+            std::abs(qRed(p) - 60) <= 12 && std::abs(qGreen(p) - 220) <= 12 && std::abs(qBlue(p) - 90) <= 12;
+        (near ? green : other)++;
+      }
+    QVERIFY2(green >= 5 && other == 0, qPrintable(QStringLiteral("%1 green, %2 other").arg(green).arg(other)));
+    view_->setPointColours(std::vector<std::uint8_t>(3 * view_->pointCount(), 200));
+    QCOMPARE(view_->colourUploads(), uploads + 1);
+    view_->colourByHeight();
+    view_->colourByHeight();
+    QCOMPARE(view_->colourUploads(), uploads + 2);
   }
 
  private:
