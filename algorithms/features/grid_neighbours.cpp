@@ -523,6 +523,7 @@ struct GridNeighbours::Impl {
     for (std::size_t j = std::size_t(k); j < padded; ++j) d2[j] = 0;  // the buffers hold size() + 8
     KnnAnswer a;
     a.point = point;
+    a.qx = q[0], a.qy = q[1], a.qz = q[2];
     a.found = k;
     a.d2_ = d2;
     if (needs & kKnnCoordinates) {
@@ -561,33 +562,91 @@ struct GridNeighbours::Impl {
     const std::uint64_t cellsTotal = std::uint64_t(g.nx) * std::uint64_t(g.ny) * std::uint64_t(g.nz);
     int bits = 1;
     while (bits < 64 && (std::uint64_t(1) << bits) < cellsTotal) ++bits;
+    auto cellKey = [&](const pcl::PointXYZ& p) {
+      const std::int64_t ix = std::min<std::int64_t>(g.nx - 1, std::int64_t((p.x - g.ox) / cell));
+      const std::int64_t iy = std::min<std::int64_t>(g.ny - 1, std::int64_t((p.y - g.oy) / cell));
+      const std::int64_t iz = std::min<std::int64_t>(g.nz - 1, std::int64_t((p.z - g.oz) / cell));
+      return g.key(std::max<std::int64_t>(ix, 0), std::max<std::int64_t>(iy, 0), std::max<std::int64_t>(iz, 0));
+    };
+    auto addCell = [&](std::uint32_t first, std::uint64_t kk) {
+      g.cellStart.push_back(first);
+      g.ciz.push_back(std::int32_t(kk % std::uint64_t(g.nz)));
+      g.ciy.push_back(std::int32_t((kk / std::uint64_t(g.nz)) % std::uint64_t(g.ny)));
+      g.cix.push_back(std::int32_t(kk / std::uint64_t(g.nz) / std::uint64_t(g.ny)));
+    };
+    g.sx.resize(g.n), g.sy.resize(g.n), g.sz.resize(g.n), g.sidx.resize(g.n);
+    // With no more columns (ix, iy) than four per point: the points counted
+    // into columns, then each column sorted by iz. Only the output arrays
+    // and one array of counts are new memory, where the radix sort below
+    // needs four more arrays as long as the cloud: with the default
+    // allocator each new 4 KiB page costs about 11 µs here, and those four
+    // took 110 ms of the 2.6 M-point scan's 200 ms build. The order within a
+    // cell is the input's, as with the stable radix sort.
+    const std::uint64_t columnsTotal = std::uint64_t(g.nx) * std::uint64_t(g.ny);
+    if (columnsTotal <= 4 * std::uint64_t(g.n) + 65536) {
+      auto column = [&](const pcl::PointXYZ& p) {
+        const std::uint64_t kk = cellKey(p);
+        return std::size_t(kk / std::uint64_t(g.nz));
+      };
+      auto iz = [&](float z) {
+        return std::uint32_t(
+            std::max<std::int64_t>(0, std::min<std::int64_t>(g.nz - 1, std::int64_t((z - g.oz) / cell))));
+      };
+      std::vector<std::uint32_t> start(std::size_t(columnsTotal) + 1, 0);
+      for (std::size_t j = 0; j < g.n; ++j) ++start[column(pointAt(j)) + 1];
+      for (std::size_t c = 1; c <= std::size_t(columnsTotal); ++c) start[c] += start[c - 1];
+      std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+      for (std::size_t j = 0; j < g.n; ++j) {
+        const auto& p = pointAt(j);
+        const std::uint32_t at = next[column(p)]++;
+        g.sx[at] = p.x, g.sy[at] = p.y, g.sz[at] = p.z;
+        g.sidx[at] = int(j);
+      }
+      std::vector<std::uint64_t> order;  // one column's (iz, position) pairs
+      std::vector<float> tx, ty, tz;
+      std::vector<int> tid;
+      for (std::size_t c = 0; c < std::size_t(columnsTotal); ++c) {
+        const std::uint32_t first = start[c], last = start[c + 1];
+        if (first == last) continue;
+        order.clear();
+        bool sorted = true;
+        for (std::uint32_t at = first; at < last; ++at) {
+          order.push_back((std::uint64_t(iz(g.sz[at])) << 32) | (at - first));
+          sorted = sorted && (at == first || order[at - first] >= order[at - first - 1]);
+        }
+        if (!sorted) {
+          std::sort(order.begin(), order.end());  // by iz, then by position: stable
+          const std::size_t m = last - first;
+          tx.assign(&g.sx[first], &g.sx[first] + m), ty.assign(&g.sy[first], &g.sy[first] + m);
+          tz.assign(&g.sz[first], &g.sz[first] + m), tid.assign(&g.sidx[first], &g.sidx[first] + m);
+          for (std::size_t i = 0; i < m; ++i) {
+            const std::uint32_t from = std::uint32_t(order[i]);
+            g.sx[first + i] = tx[from], g.sy[first + i] = ty[from], g.sz[first + i] = tz[from];
+            g.sidx[first + i] = tid[from];
+          }
+        }
+        for (std::uint32_t i = 0; i < last - first; ++i)
+          if (i == 0 || (order[i] >> 32) != (order[i - 1] >> 32))
+            addCell(first + i, std::uint64_t(c) * std::uint64_t(g.nz) + (order[i] >> 32));
+      }
+      g.cellStart.push_back(std::uint32_t(g.n));
+      return finishCells();
+    }
     auto binAndSort = [&](auto zero) {
       using Key = decltype(zero);
       std::vector<Key> keys(g.n);
       std::vector<std::uint32_t> order(g.n);
       for (std::size_t j = 0; j < g.n; ++j) {
-        const auto& p = pointAt(j);
-        const std::int64_t ix = std::min<std::int64_t>(g.nx - 1, std::int64_t((p.x - g.ox) / cell));
-        const std::int64_t iy = std::min<std::int64_t>(g.ny - 1, std::int64_t((p.y - g.oy) / cell));
-        const std::int64_t iz = std::min<std::int64_t>(g.nz - 1, std::int64_t((p.z - g.oz) / cell));
-        keys[j] =
-            Key(g.key(std::max<std::int64_t>(ix, 0), std::max<std::int64_t>(iy, 0), std::max<std::int64_t>(iz, 0)));
+        keys[j] = Key(cellKey(pointAt(j)));
         order[j] = std::uint32_t(j);
       }
       radixSort(keys, order, bits);
 
-      g.sx.resize(g.n), g.sy.resize(g.n), g.sz.resize(g.n), g.sidx.resize(g.n);
       for (std::size_t s = 0; s < g.n; ++s) {
         const auto& p = pointAt(order[s]);
         g.sx[s] = p.x, g.sy[s] = p.y, g.sz[s] = p.z;
         g.sidx[s] = int(order[s]);
-        if (s == 0 || keys[s] != keys[s - 1]) {
-          g.cellStart.push_back(std::uint32_t(s));
-          const std::uint64_t kk = keys[s];
-          g.ciz.push_back(std::int32_t(kk % std::uint64_t(g.nz)));
-          g.ciy.push_back(std::int32_t((kk / std::uint64_t(g.nz)) % std::uint64_t(g.ny)));
-          g.cix.push_back(std::int32_t(kk / std::uint64_t(g.nz) / std::uint64_t(g.ny)));
-        }
+        if (s == 0 || keys[s] != keys[s - 1]) addCell(std::uint32_t(s), keys[s]);
       }
     };
     if (bits <= 32)
@@ -595,6 +654,12 @@ struct GridNeighbours::Impl {
     else
       binAndSort(std::uint64_t(0));
     g.cellStart.push_back(std::uint32_t(g.n));
+    finishCells();
+  }
+
+  // After the binning: each cell's box, and the way to find the cells of a column.
+  void finishCells() {
+    Impl& g = *this;
     // The box of each cell's points: a query skips the cells whose box is
     // farther than its current bound on the k-th distance.
     const std::size_t cellCount = g.cix.size();
@@ -659,7 +724,7 @@ struct GridNeighbours::Impl {
   // scans); FLANN's tree over the cells' centres bounds its branches by the
   // split planes only and took about 15-20 µs per such query, this one prunes
   // by true boxes and walks the points in place.
-  static constexpr std::uint32_t kFarLeaf = 8;
+  static constexpr std::uint32_t kFarLeaf = 16;
   static constexpr std::uint32_t kInner = ~std::uint32_t(0);
   struct FarNode {  // 32 bytes
     CellBox box;

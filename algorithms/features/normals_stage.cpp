@@ -56,10 +56,22 @@ const StageDecl& NormalsStage::decl() const {
   return d;
 }
 
+namespace {
+// A double smallest root (a line-like or round neighbourhood): any vector of
+// its plane is an answer; Eigen's solver picks one. Rare: kept out of line.
+__attribute__((noinline)) bool doubleRootEigenpair(const Eigen::Matrix3d& A, double& value, Eigen::Vector3d& vector) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(A);
+  value = es.eigenvalues()(0);
+  vector = es.eigenvectors().col(0);
+  return vector.allFinite();
+}
+}  // namespace
+
 bool smallestEigenpair(const Eigen::Matrix3d& A, double& value, Eigen::Vector3d& vector) {
   const double scale = A.cwiseAbs().maxCoeff();
   if (!(scale > 0) || !std::isfinite(scale)) return false;  // zero (all neighbours alike) or not finite
-  const Eigen::Matrix3d M = A / scale;
+  const Eigen::Matrix3d M = A * (1 / scale);  // one division, not nine
   // The characteristic polynomial l^3 - c2 l^2 + c1 l - c0. Left of its
   // smallest root it increases and is concave, so Newton's iterates from 0
   // (the matrix is positive semi-definite) approach that root from the left
@@ -68,14 +80,19 @@ bool smallestEigenpair(const Eigen::Matrix3d& A, double& value, Eigen::Vector3d&
   const double c1 = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0) + M(0, 0) * M(2, 2) - M(0, 2) * M(2, 0) + M(1, 1) * M(2, 2) -
                     M(1, 2) * M(2, 1);
   const double c0 = M.determinant();
+  // c1 >= l1 l2 >= l1 c2 / 3: two roots at 0 (a line), where Newton creeps.
+  if (!(c1 > 1e-14 * c2 * c2)) return doubleRootEigenpair(A, value, vector);
   double l = 0;
-  for (int it = 0; it < 100; ++it) {
+  bool converged = false;
+  for (int it = 0; it < 100 && !converged; ++it) {
     const double q = ((l - c2) * l + c1) * l - c0;
     const double dq = (3 * l - 2 * c2) * l + c1;
     if (!(dq > 0)) break;
     const double step = q / dq;
     l -= step;
-    if (std::abs(step) <= 1e-15) break;
+    // Quadratic convergence: the error left is about step^2 / (the gap to the
+    // next root), far below 1e-16 of l even for two nearly equal roots.
+    converged = std::abs(step) <= 1e-10 * l || std::abs(step) <= 1e-15;
   }
   // The eigenvector: the longest cross product of two rows of M - l I, as pcl::eigen33 takes it.
   Eigen::Matrix3d B = M;
@@ -84,17 +101,9 @@ bool smallestEigenpair(const Eigen::Matrix3d& A, double& value, Eigen::Vector3d&
   int best = 0;
   for (int i = 1; i < 3; ++i) best = c[i].squaredNorm() > c[best].squaredNorm() ? i : best;
   const double length2 = c[best].squaredNorm();
-  if (!(length2 > 1e-20) || !std::isfinite(l)) {
-    // A double smallest root (a line-like or round neighbourhood): any vector
-    // of its plane is an answer; Eigen's solver picks one.
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-    es.computeDirect(A);
-    value = es.eigenvalues()(0);
-    vector = es.eigenvectors().col(0);
-    return vector.allFinite();
-  }
+  if (!converged || !(length2 > 1e-20) || !std::isfinite(l)) return doubleRootEigenpair(A, value, vector);
   value = l * scale;
-  vector = c[best] / std::sqrt(length2);
+  vector = c[best] * (1 / std::sqrt(length2));
   return true;
 }
 
@@ -142,16 +151,16 @@ NormalsResult estimateNormals(const InputPoints& input, const NormalsOptions& op
   // of one kd-tree query per point. A radius neighbourhood still asks the
   // kd-tree.
   std::atomic<std::size_t> invalid{0};
-  auto finish = [&](std::size_t j, const Eigen::Matrix3d& cov, int found) {
+  // p: the point's coordinates.
+  auto finish = [&](std::size_t j, const Eigen::Vector3f& p, const Eigen::Matrix3d& cov, int found) {
     double lambda = 0;
     Eigen::Vector3d normal;
     if (found < 3 || !smallestEigenpair(cov, lambda, normal)) {
       invalid.fetch_add(1, std::memory_order_relaxed);
       return;
     }
-    const auto& p = pts[input[j]];
     Eigen::Vector3f nrm = normal.cast<float>();
-    if (nrm.dot(vp - p.getVector3fMap()) < 0) nrm = -nrm;
+    if (nrm.dot(vp - p) < 0) nrm = -nrm;
     res.normals[j] = nrm;
     const double trace = cov.trace();  // PCL's curvature: lambda0 / (lambda0 + lambda1 + lambda2)
     res.curvature[j] = trace != 0 ? float(std::abs(lambda / trace)) : 0.0f;
@@ -168,34 +177,33 @@ NormalsResult estimateNormals(const InputPoints& input, const NormalsOptions& op
             for (int q = 0; q < a.found; ++q) (*opt.neighbours_out)[a.point * k + std::size_t(q)] = a.neighbour(q);
           // Centred on the query point (no cancellation on scans far from the
           // origin): the neighbours lie within a millimetre or so, where float
-          // sums of 30 products lose nothing that moves a normal by 1e-4 deg.
-          // Four at a time; the answer is padded with the query itself.
-          const auto& p = pts[input[a.point]];
+          // sums of 30 products lose nothing that moves a normal by 1e-4 deg
+          // (PCL sums in float too). Four at a time; the answer is padded
+          // with the query itself, which adds nothing.
+          const pcl::PointXYZ p(a.qx, a.qy, a.qz);
           double m[9];  // sums of dx, dy, dz, dx dx, dx dy, dx dz, dy dy, dy dz, dz dz
 #ifdef __SSE2__
-          // Two at a time in double; the differences are exact in float (nearby coordinates).
           const __m128 px = _mm_set1_ps(p.x), py = _mm_set1_ps(p.y), pz = _mm_set1_ps(p.z);
-          __m128d acc[9];
-          for (auto& v : acc) v = _mm_setzero_pd();
-          auto add = [&acc](__m128d dx, __m128d dy, __m128d dz) {
-            acc[0] = _mm_add_pd(acc[0], dx), acc[1] = _mm_add_pd(acc[1], dy), acc[2] = _mm_add_pd(acc[2], dz);
-            acc[3] = _mm_add_pd(acc[3], _mm_mul_pd(dx, dx)), acc[4] = _mm_add_pd(acc[4], _mm_mul_pd(dx, dy));
-            acc[5] = _mm_add_pd(acc[5], _mm_mul_pd(dx, dz)), acc[6] = _mm_add_pd(acc[6], _mm_mul_pd(dy, dy));
-            acc[7] = _mm_add_pd(acc[7], _mm_mul_pd(dy, dz)), acc[8] = _mm_add_pd(acc[8], _mm_mul_pd(dz, dz));
-          };
+          __m128 acc[9];
+          for (auto& v : acc) v = _mm_setzero_ps();
           for (int q = 0; q < a.found; q += 4) {
             const __m128 dx = _mm_sub_ps(_mm_loadu_ps(a.x_ + q), px);
             const __m128 dy = _mm_sub_ps(_mm_loadu_ps(a.y_ + q), py);
             const __m128 dz = _mm_sub_ps(_mm_loadu_ps(a.z_ + q), pz);
-            add(_mm_cvtps_pd(dx), _mm_cvtps_pd(dy), _mm_cvtps_pd(dz));
-            add(_mm_cvtps_pd(_mm_movehl_ps(dx, dx)), _mm_cvtps_pd(_mm_movehl_ps(dy, dy)),
-                _mm_cvtps_pd(_mm_movehl_ps(dz, dz)));
+            acc[0] = _mm_add_ps(acc[0], dx), acc[1] = _mm_add_ps(acc[1], dy), acc[2] = _mm_add_ps(acc[2], dz);
+            acc[3] = _mm_add_ps(acc[3], _mm_mul_ps(dx, dx)), acc[4] = _mm_add_ps(acc[4], _mm_mul_ps(dx, dy));
+            acc[5] = _mm_add_ps(acc[5], _mm_mul_ps(dx, dz)), acc[6] = _mm_add_ps(acc[6], _mm_mul_ps(dy, dy));
+            acc[7] = _mm_add_ps(acc[7], _mm_mul_ps(dy, dz)), acc[8] = _mm_add_ps(acc[8], _mm_mul_ps(dz, dz));
           }
-          for (int i = 0; i < 9; ++i) m[i] = _mm_cvtsd_f64(acc[i]) + _mm_cvtsd_f64(_mm_unpackhi_pd(acc[i], acc[i]));
+          for (int i = 0; i < 9; ++i) {
+            alignas(16) float lanes[4];
+            _mm_store_ps(lanes, acc[i]);
+            m[i] = (double(lanes[0]) + double(lanes[1])) + (double(lanes[2]) + double(lanes[3]));
+          }
 #else
           for (double& v : m) v = 0;
           for (int q = 0; q < a.found; ++q) {
-            const double dx = a.x(q) - p.x, dy = a.y(q) - p.y, dz = a.z(q) - p.z;
+            const float dx = a.x(q) - p.x, dy = a.y(q) - p.y, dz = a.z(q) - p.z;
             m[0] += dx, m[1] += dy, m[2] += dz, m[3] += dx * dx, m[4] += dx * dy, m[5] += dx * dz;
             m[6] += dy * dy, m[7] += dy * dz, m[8] += dz * dz;
           }
@@ -203,7 +211,7 @@ NormalsResult estimateNormals(const InputPoints& input, const NormalsOptions& op
           const Eigen::Vector3d mean = Eigen::Vector3d(m[0], m[1], m[2]) / a.found;
           Eigen::Matrix3d sq;
           sq << m[3], m[4], m[5], m[4], m[6], m[7], m[5], m[7], m[8];
-          finish(a.point, sq / a.found - mean * mean.transpose(), a.found);
+          finish(a.point, p.getVector3fMap(), sq / a.found - mean * mean.transpose(), a.found);
         },
         opt.threads, 0.05, 1.0, opt.neighbours_out ? kKnnAll : kKnnCoordinates);
   } else {
@@ -223,7 +231,7 @@ NormalsResult estimateNormals(const InputPoints& input, const NormalsOptions& op
             invalid.fetch_add(1, std::memory_order_relaxed);
             return;
           }
-          finish(j, cov.cast<double>(), found);
+          finish(j, pts[input[j]].getVector3fMap(), cov.cast<double>(), found);
         },
         opt.threads, 0.05, 1.0);
   }
