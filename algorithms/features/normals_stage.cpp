@@ -71,7 +71,7 @@ __attribute__((noinline)) bool doubleRootEigenpair(const Eigen::Matrix3d& A, dou
 bool smallestEigenpair(const Eigen::Matrix3d& A, double& value, Eigen::Vector3d& vector) {
   const double scale = A.cwiseAbs().maxCoeff();
   if (!(scale > 0) || !std::isfinite(scale)) return false;  // zero (all neighbours alike) or not finite
-  const Eigen::Matrix3d M = A * (1 / scale);  // one division, not nine
+  const Eigen::Matrix3d M = A * (1 / scale);                // one division, not nine
   // The characteristic polynomial l^3 - c2 l^2 + c1 l - c0. Left of its
   // smallest root it increases and is concave, so Newton's iterates from 0
   // (the matrix is positive semi-definite) approach that root from the left
