@@ -281,6 +281,29 @@ __attribute__((target("avx2"))) std::size_t keepBelowAvx2(const float* pd, const
   return kept;
 }
 
+// regather eight at a time, without a branch per candidate: segments are
+// padded to 4 with NaN distances (which pass no test), and a step that would
+// cross into the next segment keeps its first four lanes only.
+__attribute__((target("avx2"))) std::size_t regatherAvx2(const Candidates& c, const std::uint32_t* list,
+                                                         std::size_t count, float lo, float hi, float* pd,
+                                                         std::uint32_t* ps) {
+  const float* __restrict d2 = c.d2.data();
+  const __m256 lov = _mm256_set1_ps(lo), hiv = _mm256_set1_ps(hi);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  std::size_t passed = 0;
+  for (std::size_t l = 0; l < count; ++l) {
+    const std::size_t end = c.end[list[l]];
+    for (std::size_t i = c.begin[list[l]]; i < end; i += 8) {
+      const __m256 d = _mm256_loadu_ps(d2 + i);
+      unsigned mask = unsigned(
+          _mm256_movemask_ps(_mm256_and_ps(_mm256_cmp_ps(d, lov, _CMP_GT_OQ), _mm256_cmp_ps(d, hiv, _CMP_LE_OQ))));
+      if (i + 8 > end) mask &= 0x0fu;
+      passed += compressStore(d, _mm256_add_epi32(_mm256_set1_epi32(int(i)), lane), mask, pd + passed, ps + passed);
+    }
+  }
+  return passed;
+}
+
 // largestScalar eight at a time; reads (not uses) up to 7 entries past n.
 __attribute__((target("avx2"))) std::size_t largestAvx2(const float* pd, std::size_t n) {
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
@@ -302,28 +325,10 @@ __attribute__((target("avx2"))) std::size_t largestAvx2(const float* pd, std::si
 }
 #endif
 
-// The kernels of the selection, the AVX2 ones when the machine has it.
-struct Kernels {
-  std::size_t (*distancesBelow)(const float*, Candidates&, const std::uint32_t*, std::size_t, float, float*,
-                                std::uint32_t*) = distancesBelowSse;
-  std::size_t (*keepBelow)(const float*, const std::uint32_t*, std::size_t, float, float*,
-                           std::uint32_t*) = keepBelowScalar;
-  std::size_t (*largest)(const float*, std::size_t) = largestScalar;
-  Kernels() {
-#if defined(__x86_64__) && defined(__GNUC__)
-    __builtin_cpu_init();  // this runs from a static initialiser, perhaps before libgcc's
-    // WB_NO_AVX2=1 keeps the SSE2 kernels, so that the tests can check them on an AVX2 machine.
-    if (__builtin_cpu_supports("avx2") && !std::getenv("WB_NO_AVX2"))
-      distancesBelow = distancesBelowAvx2, keepBelow = keepBelowAvx2, largest = largestAvx2;
-#endif
-  }
-};
-const Kernels kKernels;
-
 // The candidates of the listed (already computed) segments whose distance is
 // in (lo, hi], appended to (pd, ps).
-std::size_t regather(const Candidates& c, const std::uint32_t* list, std::size_t count, float lo, float hi, float* pd,
-                     std::uint32_t* ps) {
+std::size_t regatherScalar(const Candidates& c, const std::uint32_t* list, std::size_t count, float lo, float hi,
+                           float* pd, std::uint32_t* ps) {
   std::size_t passed = 0;
   for (std::size_t l = 0; l < count; ++l)
     for (std::size_t i = c.begin[list[l]]; i < c.end[list[l]]; ++i) {
@@ -332,6 +337,26 @@ std::size_t regather(const Candidates& c, const std::uint32_t* list, std::size_t
     }
   return passed;
 }
+
+// The kernels of the selection, the AVX2 ones when the machine has it.
+struct Kernels {
+  std::size_t (*distancesBelow)(const float*, Candidates&, const std::uint32_t*, std::size_t, float, float*,
+                                std::uint32_t*) = distancesBelowSse;
+  std::size_t (*keepBelow)(const float*, const std::uint32_t*, std::size_t, float, float*,
+                           std::uint32_t*) = keepBelowScalar;
+  std::size_t (*largest)(const float*, std::size_t) = largestScalar;
+  std::size_t (*regather)(const Candidates&, const std::uint32_t*, std::size_t, float, float, float*,
+                          std::uint32_t*) = regatherScalar;
+  Kernels() {
+#if defined(__x86_64__) && defined(__GNUC__)
+    __builtin_cpu_init();  // this runs from a static initialiser, perhaps before libgcc's
+    // WB_NO_AVX2=1 keeps the SSE2 kernels, so that the tests can check them on an AVX2 machine.
+    if (__builtin_cpu_supports("avx2") && !std::getenv("WB_NO_AVX2"))
+      distancesBelow = distancesBelowAvx2, keepBelow = keepBelowAvx2, largest = largestAvx2, regather = regatherAvx2;
+#endif
+  }
+};
+const Kernels kKernels;
 
 }  // namespace
 
@@ -468,7 +493,7 @@ struct GridNeighbours::Impl {
     if (adaptive) T = std::max(T, 1e-12f);
     for (int attempt = 0;; ++attempt) {
       // The segments computed before: those that now pass. Then the segments newly in reach.
-      if (attempt > 0) passed += regather(c, list, doneCount, s.T, T, pd + passed, ps + passed);
+      if (attempt > 0) passed += kKernels.regather(c, list, doneCount, s.T, T, pd + passed, ps + passed);
       // (Those within the previous threshold were computed then.)
       const float before = attempt > 0 ? s.T : -1.0f;
       std::size_t fresh = 0;
