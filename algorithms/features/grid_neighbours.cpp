@@ -195,6 +195,12 @@ std::size_t keepBelowScalar(const float* pd, const std::uint32_t* ps, std::size_
   return kept;
 }
 
+float maxValueScalar(const float* pd, std::size_t n) {
+  float m = pd[0];
+  for (std::size_t j = 1; j < n; ++j) m = std::max(m, pd[j]);
+  return m;
+}
+
 // The position of the largest of pd[0, n).
 std::size_t largestScalar(const float* pd, std::size_t n) {
   std::size_t largest = 0;
@@ -304,8 +310,8 @@ __attribute__((target("avx2"))) std::size_t regatherAvx2(const Candidates& c, co
   return passed;
 }
 
-// largestScalar eight at a time; reads (not uses) up to 7 entries past n.
-__attribute__((target("avx2"))) std::size_t largestAvx2(const float* pd, std::size_t n) {
+// The largest of pd[0, n) (n >= 1), eight at a time; reads (not uses) up to 7 entries past n.
+__attribute__((target("avx2"))) float maxValueAvx2(const float* pd, std::size_t n) {
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256 none = _mm256_set1_ps(-kInf);
   __m256 best = none;
@@ -316,6 +322,12 @@ __attribute__((target("avx2"))) std::size_t largestAvx2(const float* pd, std::si
   __m256 m = _mm256_max_ps(best, _mm256_permute2f128_ps(best, best, 1));
   m = _mm256_max_ps(m, _mm256_shuffle_ps(m, m, _MM_SHUFFLE(1, 0, 3, 2)));
   m = _mm256_max_ps(m, _mm256_shuffle_ps(m, m, _MM_SHUFFLE(2, 3, 0, 1)));
+  return _mm256_cvtss_f32(m);
+}
+
+// largestScalar eight at a time; reads (not uses) up to 7 entries past n.
+__attribute__((target("avx2"))) std::size_t largestAvx2(const float* pd, std::size_t n) {
+  const __m256 m = _mm256_set1_ps(maxValueAvx2(pd, n));
   for (std::size_t j = 0; j < n; j += 8) {
     unsigned mask = unsigned(_mm256_movemask_ps(_mm256_cmp_ps(_mm256_loadu_ps(pd + j), m, _CMP_EQ_OQ)));
     if (j + 8 > n) mask &= (1u << (n - j)) - 1;
@@ -345,6 +357,7 @@ struct Kernels {
   std::size_t (*keepBelow)(const float*, const std::uint32_t*, std::size_t, float, float*,
                            std::uint32_t*) = keepBelowScalar;
   std::size_t (*largest)(const float*, std::size_t) = largestScalar;
+  float (*maxValue)(const float*, std::size_t) = maxValueScalar;
   std::size_t (*regather)(const Candidates&, const std::uint32_t*, std::size_t, float, float, float*,
                           std::uint32_t*) = regatherScalar;
   Kernels() {
@@ -536,7 +549,7 @@ struct GridNeighbours::Impl {
       const std::size_t largest = kKernels.largest(pd, passed);
       pd[largest] = pd[passed - 1], ps[largest] = ps[passed - 1];
     }
-    const float kth = pd[kKernels.largest(pd, want)];
+    const float kth = kKernels.maxValue(pd, want);
     s.answerD2 = pd, s.answerSlot = ps;
     return kth;
   }
