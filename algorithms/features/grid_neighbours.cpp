@@ -365,7 +365,8 @@ struct Kernels {
     __builtin_cpu_init();  // this runs from a static initialiser, perhaps before libgcc's
     // WB_NO_AVX2=1 keeps the SSE2 kernels, so that the tests can check them on an AVX2 machine.
     if (__builtin_cpu_supports("avx2") && !std::getenv("WB_NO_AVX2"))
-      distancesBelow = distancesBelowAvx2, keepBelow = keepBelowAvx2, largest = largestAvx2, regather = regatherAvx2;
+      distancesBelow = distancesBelowAvx2, keepBelow = keepBelowAvx2, largest = largestAvx2, regather = regatherAvx2,
+      maxValue = maxValueAvx2;
 #endif
   }
 };
