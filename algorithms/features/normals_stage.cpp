@@ -6,6 +6,7 @@
 #include <pcl/search/kdtree.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -69,17 +70,21 @@ __attribute__((noinline)) bool doubleRootEigenpair(const Eigen::Matrix3d& A, dou
 }  // namespace
 
 bool smallestEigenpair(const Eigen::Matrix3d& A, double& value, Eigen::Vector3d& vector) {
-  const double scale = A.cwiseAbs().maxCoeff();
+  // Scalars, not Eigen expressions: a matrix just written entry by entry
+  // and read back in packets stalls on store forwarding.
+  const double scale = std::max({std::abs(A(0, 0)), std::abs(A(0, 1)), std::abs(A(0, 2)), std::abs(A(1, 1)),
+                                 std::abs(A(1, 2)), std::abs(A(2, 2))});
   if (!(scale > 0) || !std::isfinite(scale)) return false;  // zero (all neighbours alike) or not finite
-  const Eigen::Matrix3d M = A * (1 / scale);                // one division, not nine
+  const double inv = 1 / scale;                             // one division, not six
+  const double a00 = A(0, 0) * inv, a01 = A(0, 1) * inv, a02 = A(0, 2) * inv;
+  const double a11 = A(1, 1) * inv, a12 = A(1, 2) * inv, a22 = A(2, 2) * inv;
   // The characteristic polynomial l^3 - c2 l^2 + c1 l - c0. Left of its
   // smallest root it increases and is concave, so Newton's iterates from 0
   // (the matrix is positive semi-definite) approach that root from the left
   // without passing it (after one step back when rounding put it below 0).
-  const double c2 = M.trace();
-  const double c1 = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0) + M(0, 0) * M(2, 2) - M(0, 2) * M(2, 0) + M(1, 1) * M(2, 2) -
-                    M(1, 2) * M(2, 1);
-  const double c0 = M.determinant();
+  const double c2 = a00 + a11 + a22;
+  const double c1 = a00 * a11 - a01 * a01 + a00 * a22 - a02 * a02 + a11 * a22 - a12 * a12;
+  const double c0 = a00 * (a11 * a22 - a12 * a12) - a01 * (a01 * a22 - a12 * a02) + a02 * (a01 * a12 - a11 * a02);
   // c1 >= l1 l2 >= l1 c2 / 3: two roots at 0 (a line), where Newton creeps.
   if (!(c1 > 1e-14 * c2 * c2)) return doubleRootEigenpair(A, value, vector);
   double l = 0;
@@ -94,16 +99,20 @@ bool smallestEigenpair(const Eigen::Matrix3d& A, double& value, Eigen::Vector3d&
     // next root), far below 1e-16 of l even for two nearly equal roots.
     converged = std::abs(step) <= 1e-10 * l || std::abs(step) <= 1e-15;
   }
-  // The eigenvector: the longest cross product of two rows of M - l I, as pcl::eigen33 takes it.
-  Eigen::Matrix3d B = M;
-  B.diagonal().array() -= l;
-  const Eigen::Vector3d c[3] = {B.row(0).cross(B.row(1)), B.row(0).cross(B.row(2)), B.row(1).cross(B.row(2))};
+  // The eigenvector: the longest cross product of two rows of M - l I, as
+  // pcl::eigen33 takes it (rows (b00 a01 a02), (a01 b11 a12), (a02 a12 b22)).
+  const double b00 = a00 - l, b11 = a11 - l, b22 = a22 - l;
+  const double c[3][3] = {{a01 * a12 - a02 * b11, a02 * a01 - b00 * a12, b00 * b11 - a01 * a01},
+                          {a01 * b22 - a02 * a12, a02 * a02 - b00 * b22, b00 * a12 - a01 * a02},
+                          {b11 * b22 - a12 * a12, a12 * a02 - a01 * b22, a01 * a12 - b11 * a02}};
+  double length2[3];
+  for (int i = 0; i < 3; ++i) length2[i] = c[i][0] * c[i][0] + c[i][1] * c[i][1] + c[i][2] * c[i][2];
   int best = 0;
-  for (int i = 1; i < 3; ++i) best = c[i].squaredNorm() > c[best].squaredNorm() ? i : best;
-  const double length2 = c[best].squaredNorm();
-  if (!converged || !(length2 > 1e-20) || !std::isfinite(l)) return doubleRootEigenpair(A, value, vector);
+  for (int i = 1; i < 3; ++i) best = length2[i] > length2[best] ? i : best;
+  if (!converged || !(length2[best] > 1e-20) || !std::isfinite(l)) return doubleRootEigenpair(A, value, vector);
   value = l * scale;
-  vector = c[best] * (1 / std::sqrt(length2));
+  const double norm = 1 / std::sqrt(length2[best]);
+  vector = Eigen::Vector3d(c[best][0] * norm, c[best][1] * norm, c[best][2] * norm);
   return true;
 }
 
@@ -162,7 +171,7 @@ NormalsResult estimateNormals(const InputPoints& input, const NormalsOptions& op
     Eigen::Vector3f nrm = normal.cast<float>();
     if (nrm.dot(vp - p) < 0) nrm = -nrm;
     res.normals[j] = nrm;
-    const double trace = cov.trace();  // PCL's curvature: lambda0 / (lambda0 + lambda1 + lambda2)
+    const double trace = cov(0, 0) + cov(1, 1) + cov(2, 2);  // PCL's curvature: lambda0 / (lambda0 + lambda1 + lambda2)
     res.curvature[j] = trace != 0 ? float(std::abs(lambda / trace)) : 0.0f;
   };
   if (opt.radius_mm <= 0) {
@@ -183,21 +192,22 @@ NormalsResult estimateNormals(const InputPoints& input, const NormalsOptions& op
           const pcl::PointXYZ p(a.qx, a.qy, a.qz);
           double m[9];  // sums of dx, dy, dz, dx dx, dx dy, dx dz, dy dy, dy dz, dz dz
 #ifdef __SSE2__
+          // Named accumulators, not an array: they stay in registers.
           const __m128 px = _mm_set1_ps(p.x), py = _mm_set1_ps(p.y), pz = _mm_set1_ps(p.z);
-          __m128 acc[9];
-          for (auto& v : acc) v = _mm_setzero_ps();
+          __m128 sx = _mm_setzero_ps(), sy = sx, sz = sx, sxx = sx, sxy = sx, sxz = sx, syy = sx, syz = sx, szz = sx;
           for (int q = 0; q < a.found; q += 4) {
             const __m128 dx = _mm_sub_ps(_mm_loadu_ps(a.x_ + q), px);
             const __m128 dy = _mm_sub_ps(_mm_loadu_ps(a.y_ + q), py);
             const __m128 dz = _mm_sub_ps(_mm_loadu_ps(a.z_ + q), pz);
-            acc[0] = _mm_add_ps(acc[0], dx), acc[1] = _mm_add_ps(acc[1], dy), acc[2] = _mm_add_ps(acc[2], dz);
-            acc[3] = _mm_add_ps(acc[3], _mm_mul_ps(dx, dx)), acc[4] = _mm_add_ps(acc[4], _mm_mul_ps(dx, dy));
-            acc[5] = _mm_add_ps(acc[5], _mm_mul_ps(dx, dz)), acc[6] = _mm_add_ps(acc[6], _mm_mul_ps(dy, dy));
-            acc[7] = _mm_add_ps(acc[7], _mm_mul_ps(dy, dz)), acc[8] = _mm_add_ps(acc[8], _mm_mul_ps(dz, dz));
+            sx = _mm_add_ps(sx, dx), sy = _mm_add_ps(sy, dy), sz = _mm_add_ps(sz, dz);
+            sxx = _mm_add_ps(sxx, _mm_mul_ps(dx, dx)), sxy = _mm_add_ps(sxy, _mm_mul_ps(dx, dy));
+            sxz = _mm_add_ps(sxz, _mm_mul_ps(dx, dz)), syy = _mm_add_ps(syy, _mm_mul_ps(dy, dy));
+            syz = _mm_add_ps(syz, _mm_mul_ps(dy, dz)), szz = _mm_add_ps(szz, _mm_mul_ps(dz, dz));
           }
+          const __m128 sums[9] = {sx, sy, sz, sxx, sxy, sxz, syy, syz, szz};
           for (int i = 0; i < 9; ++i) {
             alignas(16) float lanes[4];
-            _mm_store_ps(lanes, acc[i]);
+            _mm_store_ps(lanes, sums[i]);
             m[i] = (double(lanes[0]) + double(lanes[1])) + (double(lanes[2]) + double(lanes[3]));
           }
 #else
@@ -208,10 +218,14 @@ NormalsResult estimateNormals(const InputPoints& input, const NormalsOptions& op
             m[6] += dy * dy, m[7] += dy * dz, m[8] += dz * dz;
           }
 #endif
-          const Eigen::Vector3d mean = Eigen::Vector3d(m[0], m[1], m[2]) / a.found;
-          Eigen::Matrix3d sq;
-          sq << m[3], m[4], m[5], m[4], m[6], m[7], m[5], m[7], m[8];
-          finish(a.point, p.getVector3fMap(), sq / a.found - mean * mean.transpose(), a.found);
+          // The covariance entry by entry (Eigen's packet loads of a matrix
+          // just stored element-wise stall on store forwarding).
+          const double inv = 1.0 / a.found, mx = m[0] * inv, my = m[1] * inv, mz = m[2] * inv;
+          Eigen::Matrix3d cov;
+          cov(0, 0) = m[3] * inv - mx * mx, cov(0, 1) = m[4] * inv - mx * my, cov(0, 2) = m[5] * inv - mx * mz;
+          cov(1, 1) = m[6] * inv - my * my, cov(1, 2) = m[7] * inv - my * mz, cov(2, 2) = m[8] * inv - mz * mz;
+          cov(1, 0) = cov(0, 1), cov(2, 0) = cov(0, 2), cov(2, 1) = cov(1, 2);
+          finish(a.point, p.getVector3fMap(), cov, a.found);
         },
         opt.threads, 0.05, 1.0, opt.neighbours_out ? kKnnAll : kKnnCoordinates);
   } else {
