@@ -39,7 +39,8 @@ target_compile_definitions(test_gui_workbench PRIVATE WB_CLI_PATH="$<TARGET_FILE
 add_dependencies(test_gui_workbench weldbench-cli)
 wb_add_gui_test(gui_workbench $<TARGET_FILE:test_gui_workbench>)
 # RANSAC models (lines in a row, cylinder) on a simulated mesh, the colour bar, the cluster table.
-wb_gui_test_executable(test_gui_workbench_models test_workbench_models.cpp gui_test_support.cpp gui_test_support.h)
+wb_gui_test_executable(test_gui_workbench_models test_workbench_models.cpp gui_test_support.cpp gui_test_support.h
+                       view_projection.h)
 wb_add_gui_test(gui_workbench_models $<TARGET_FILE:test_gui_workbench_models>)
 
 # weldbench --screenshot on a known scan, checked by gui_test_tool.
@@ -77,5 +78,5 @@ wb_gui_test_executable(test_gui_inspection_page test_inspection_page.cpp gui_tes
 wb_add_gui_test(gui_inspection_page $<TARGET_FILE:test_gui_inspection_page>)
 
 # View comfort: point picking and distances, the scale bar (issue 3, item 8).
-wb_gui_test_executable(test_gui_view_comfort test_view_comfort.cpp gui_test_support.cpp gui_test_support.h)
+wb_gui_test_executable(test_gui_view_comfort test_view_comfort.cpp gui_test_support.cpp gui_test_support.h view_projection.h)
 wb_add_gui_test(gui_view_comfort $<TARGET_FILE:test_gui_view_comfort>)

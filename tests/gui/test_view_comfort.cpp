@@ -30,6 +30,7 @@
 #include "app/gui/workbench.h"
 #include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
+#include "tests/gui/view_projection.h"
 #include "widgets/cloud_view.h"
 #include "widgets/crop_box_widget.h"
 #include "widgets/stage_panel.h"
@@ -42,21 +43,9 @@ constexpr int kTimeoutMs = 60000;
 // The grid: x = i (0..100), y = j (0..50), z = 0.2 x, 1 mm spacing.
 constexpr int kNx = 101, kNy = 51;
 
-// Where `p` appears in the view (widget pixels), by the pinhole model from
-// the camera's position, focal point, view-up and vertical view angle.
+// Where `p` appears in the view (widget pixels).
 QPointF project(const wb::CloudView& view, const Eigen::Vector3d& p) {
-  const wb::CameraState c = view.camera();
-  const Eigen::Vector3d pos(c.position[0], c.position[1], c.position[2]);
-  const Eigen::Vector3d focal(c.focalPoint[0], c.focalPoint[1], c.focalPoint[2]);
-  const Eigen::Vector3d dir = (focal - pos).normalized();
-  Eigen::Vector3d up(c.viewUp[0], c.viewUp[1], c.viewUp[2]);
-  up = (up - up.dot(dir) * dir).normalized();
-  const Eigen::Vector3d right = dir.cross(up);
-  const Eigen::Vector3d r = p - pos;
-  const double w = view.width(), h = view.height();
-  const double halfHeight = c.parallel ? c.parallelScale : r.dot(dir) * std::tan(c.viewAngleDeg * M_PI / 360);
-  const double ndcX = r.dot(right) / (halfHeight * w / h), ndcY = r.dot(up) / halfHeight;
-  return QPointF((ndcX + 1) / 2 * w, (1 - ndcY) / 2 * h);
+  return wb::test::projectToView(view, p, view.width(), view.height());
 }
 
 // Millimetres per device pixel at the focal point, from the camera.

@@ -28,6 +28,7 @@
 #include "app/gui/workbench.h"
 #include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
+#include "tests/gui/view_projection.h"
 #include "widgets/cloud_view.h"
 #include "widgets/cluster_table.h"
 #include "widgets/colour_bar.h"
@@ -72,21 +73,9 @@ int whitePixels(const QImage& source) {
   return n;
 }
 
-// Where `p` appears in `image` (what view.renderToImage() gave), by the
-// pinhole model from the camera's position, focal point, view-up and
-// vertical view angle.
+// Where `p` appears in `image` (what view.renderToImage() gave).
 QPoint imagePoint(const wb::CloudView& view, const QImage& image, const Eigen::Vector3d& p) {
-  const wb::CameraState c = view.camera();
-  const Eigen::Vector3d pos(c.position[0], c.position[1], c.position[2]);
-  const Eigen::Vector3d focal(c.focalPoint[0], c.focalPoint[1], c.focalPoint[2]);
-  const Eigen::Vector3d dir = (focal - pos).normalized();
-  Eigen::Vector3d up(c.viewUp[0], c.viewUp[1], c.viewUp[2]);
-  up = (up - up.dot(dir) * dir).normalized();
-  const Eigen::Vector3d right = dir.cross(up), r = p - pos;
-  const double w = image.width(), h = image.height();
-  const double halfHeight = c.parallel ? c.parallelScale : r.dot(dir) * std::tan(c.viewAngleDeg * M_PI / 360);
-  const double ndcX = r.dot(right) / (halfHeight * w / h), ndcY = r.dot(up) / halfHeight;
-  return QPoint(int(std::lround((ndcX + 1) / 2 * w)), int(std::lround((1 - ndcY) / 2 * h)));
+  return wb::test::projectToView(view, p, image.width(), image.height()).toPoint();
 }
 
 // The point pixels within `radius` of `at`: how many are saturated (points
