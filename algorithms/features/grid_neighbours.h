@@ -13,8 +13,9 @@
 // AVX2 (chosen at run time; the build stays plain x86-64), and narrows the
 // threshold until exactly k remain, without sorting. The answer is exact: a
 // query whose k-th neighbour could lie outside the block (edges, sparse
-// regions) widens its block, and a far outlier asks a kd-tree built over
-// blocks of 4x4x4 cells. tests/unit/stages compares with pcl::KdTreeFLANN;
+// regions) widens its block, and a far outlier walks a kd-tree of the grid's
+// cells (true boxes, best first; FLANN's tree over the cells' centres was 4x
+// slower for them). tests/unit/stages compares with pcl::KdTreeFLANN;
 // tests/bench/bench_stages measures the stages against PCL's.
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
