@@ -14,8 +14,8 @@
 // threshold until exactly k remain, without sorting. The answer is exact: a
 // query whose k-th neighbour could lie outside the block (edges, sparse
 // regions) widens its block, and a far outlier walks a kd-tree of the grid's
-// cells (true boxes, best first; FLANN's tree over the cells' centres was 4x
-// slower for them). tests/unit/stages compares with pcl::KdTreeFLANN;
+// cells (true boxes, best first; FLANN's tree over the cells' centres took
+// 1.7-1.9x as long). tests/unit/stages compares with pcl::KdTreeFLANN;
 // tests/bench/bench_stages measures the stages against PCL's.
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
