@@ -762,8 +762,8 @@ struct GridNeighbours::Impl {
   // query's neighbours lie many cells away (a median of 8 on the simulated
   // scans); FLANN's tree over the cells' centres bounds its branches by the
   // split planes only and took 14-23 µs per such query (1.7-1.9x this one's
-  // time on the 2.6 M-point scan); this one prunes
-  // by true boxes and walks the points in place.
+  // time on the 2.6 M-point scan); this one prunes by true boxes and walks
+  // the points in place.
   static constexpr std::uint32_t kFarLeaf = 16;
   static constexpr std::uint32_t kInner = ~std::uint32_t(0);
   struct FarNode {  // 32 bytes
