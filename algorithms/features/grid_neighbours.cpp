@@ -388,6 +388,9 @@ struct GridNeighbours::Impl {
   // box at a random place: one cache line, not six).
   struct CellBox {
     float lo[3], hi[3];
+    void include(const CellBox& o) {
+      for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], o.lo[d]), hi[d] = std::max(hi[d], o.hi[d]);
+    }
   };
   std::vector<CellBox> box;
   // The cells of a block are found by column (ix, iy): the cells are sorted by
@@ -601,11 +604,12 @@ struct GridNeighbours::Impl {
     const std::uint64_t cellsTotal = std::uint64_t(g.nx) * std::uint64_t(g.ny) * std::uint64_t(g.nz);
     int bits = 1;
     while (bits < 64 && (std::uint64_t(1) << bits) < cellsTotal) ++bits;
+    // A coordinate's cell index along one axis (origin o, `count` cells).
+    auto axisIndex = [cell](float v, double o, int count) {
+      return std::max<std::int64_t>(0, std::min<std::int64_t>(count - 1, std::int64_t((v - o) / cell)));
+    };
     auto cellKey = [&](const pcl::PointXYZ& p) {
-      const std::int64_t ix = std::min<std::int64_t>(g.nx - 1, std::int64_t((p.x - g.ox) / cell));
-      const std::int64_t iy = std::min<std::int64_t>(g.ny - 1, std::int64_t((p.y - g.oy) / cell));
-      const std::int64_t iz = std::min<std::int64_t>(g.nz - 1, std::int64_t((p.z - g.oz) / cell));
-      return g.key(std::max<std::int64_t>(ix, 0), std::max<std::int64_t>(iy, 0), std::max<std::int64_t>(iz, 0));
+      return g.key(axisIndex(p.x, g.ox, g.nx), axisIndex(p.y, g.oy, g.ny), axisIndex(p.z, g.oz, g.nz));
     };
     auto addCell = [&](std::uint32_t first, std::uint64_t kk) {
       g.cellStart.push_back(first);
@@ -624,12 +628,7 @@ struct GridNeighbours::Impl {
     const std::uint64_t columnsTotal = std::uint64_t(g.nx) * std::uint64_t(g.ny);
     if (columnsTotal <= 4 * std::uint64_t(g.n) + 65536) {
       auto column = [&](const pcl::PointXYZ& p) {
-        const std::uint64_t kk = cellKey(p);
-        return std::size_t(kk / std::uint64_t(g.nz));
-      };
-      auto iz = [&](float z) {
-        return std::uint32_t(
-            std::max<std::int64_t>(0, std::min<std::int64_t>(g.nz - 1, std::int64_t((z - g.oz) / cell))));
+        return std::size_t(axisIndex(p.x, g.ox, g.nx)) * std::size_t(g.ny) + std::size_t(axisIndex(p.y, g.oy, g.ny));
       };
       std::vector<std::uint32_t> start(std::size_t(columnsTotal) + 1, 0);
       for (std::size_t j = 0; j < g.n; ++j) ++start[column(pointAt(j)) + 1];
@@ -650,7 +649,7 @@ struct GridNeighbours::Impl {
         order.clear();
         bool sorted = true;
         for (std::uint32_t at = first; at < last; ++at) {
-          order.push_back((std::uint64_t(iz(g.sz[at])) << 32) | (at - first));
+          order.push_back((std::uint64_t(axisIndex(g.sz[at], g.oz, g.nz)) << 32) | (at - first));
           sorted = sorted && (at == first || order[at - first] >= order[at - first - 1]);
         }
         if (!sorted) {
@@ -790,10 +789,8 @@ struct GridNeighbours::Impl {
       node.first = first, node.last = last;
       node.box = CellBox{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
       for (std::uint32_t i = first; i < last; ++i) {
-        const CellBox& b = box[farCells[i]];
-        farBoxes[i] = b;
-        for (int d = 0; d < 3; ++d)
-          node.box.lo[d] = std::min(node.box.lo[d], b.lo[d]), node.box.hi[d] = std::max(node.box.hi[d], b.hi[d]);
+        farBoxes[i] = box[farCells[i]];
+        node.box.include(farBoxes[i]);
       }
       return at;
     }
@@ -813,9 +810,8 @@ struct GridNeighbours::Impl {
     const std::uint32_t left = buildFarNode(first, mid), right = buildFarNode(mid, last);
     FarNode& node = farNodes[at];  // after the children: the vector may have moved
     node.first = right, node.last = kInner;
-    for (int d = 0; d < 3; ++d)
-      node.box.lo[d] = std::min(farNodes[left].box.lo[d], farNodes[right].box.lo[d]),
-      node.box.hi[d] = std::max(farNodes[left].box.hi[d], farNodes[right].box.hi[d]);
+    node.box = farNodes[left].box;
+    node.box.include(farNodes[right].box);
     return at;
   }
   // Squared distance from q to a box: the same float operations as

@@ -44,8 +44,9 @@ enum KnnNeeds : unsigned {
 struct KnnAnswer {
   std::size_t point = 0;  // the query: its position in the input (0 .. size() - 1)
   int found = 0;          // min(k, size()); the query itself is among them (distance 0), as with PCL
-  float qx = 0, qy = 0,
-        qz = 0;  // the query's coordinates (read here, not from the cloud: the queries come in cell order)
+  // The query's coordinates: read them here, not from the cloud (the queries
+  // come in cell order, and the cloud's point would miss the cache).
+  float qx = 0, qy = 0, qz = 0;
 
   float d2(int q) const { return d2_[q]; }       // squared distance
   int neighbour(int q) const { return id_[q]; }  // its position in the input (kKnnIds)
