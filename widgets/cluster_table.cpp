@@ -39,6 +39,11 @@ QColor clusterColour(int id) {
   return QColor::fromHsvF(std::fmod(k * 0.618034, 1.0), 0.85, 0.95);
 }
 
+Rgb8 clusterRgb(int id) {
+  const QColor q = clusterColour(id);
+  return Rgb8{std::uint8_t(q.red()), std::uint8_t(q.green()), std::uint8_t(q.blue())};
+}
+
 std::vector<std::uint8_t> clusterClasses(const std::vector<int>& labels) {
   std::vector<std::uint8_t> out(labels.size());
   for (std::size_t k = 0; k < labels.size(); ++k)
@@ -49,10 +54,7 @@ std::vector<std::uint8_t> clusterClasses(const std::vector<int>& labels) {
 ClassColours clusterClassColours(Rgb8 unassigned) {
   ClassColours c;
   c.rgb[0] = unassigned;
-  for (int j = 0; j < kClusterColourCycle; ++j) {
-    const QColor q = clusterColour(j);
-    c.rgb[std::size_t(1 + j)] = Rgb8{std::uint8_t(q.red()), std::uint8_t(q.green()), std::uint8_t(q.blue())};
-  }
+  for (int j = 0; j < kClusterColourCycle; ++j) c.rgb[std::size_t(1 + j)] = clusterRgb(j);
   return c;
 }
 

@@ -30,6 +30,8 @@ std::vector<ClusterStats> clusterStats(const Cloud& cloud, const std::vector<int
 // swatch is the view's colour for every id.
 constexpr int kClusterColourCycle = 255;
 QColor clusterColour(int id);
+// The same as the bytes a class table holds.
+Rgb8 clusterRgb(int id);
 
 // The cluster preview by class (CloudView::setPointClasses): a point with
 // label < 0 (unassigned) is class 0, one in cluster id is class

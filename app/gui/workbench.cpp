@@ -696,8 +696,7 @@ void Workbench::highlightCluster(int id) {
   for (std::size_t k = 0; k < labels.size(); ++k) classes[k] = labels[k] == id ? 1 : 0;
   ClassColours colours;
   colours.rgb[0] = Rgb8{80, 80, 80};
-  const QColor c = clusterColour(id);
-  colours.rgb[1] = Rgb8{std::uint8_t(c.red()), std::uint8_t(c.green()), std::uint8_t(c.blue())};
+  colours.rgb[1] = clusterRgb(id);
   view_->setPointClasses(classes, colours, {});
 }
 
