@@ -20,8 +20,9 @@ add_subdirectory(recipe)
 add_subdirectory(planning)
 add_subdirectory(export)
 add_subdirectory(inspection)
+add_subdirectory(vision)
 
 add_library(weldbench_algorithms INTERFACE)
 target_link_libraries(weldbench_algorithms INTERFACE
   weldbench_core weldbench_io weldbench_stages weldbench_recipe weldbench_simulation
-  weldbench_planning weldbench_export weldbench_inspection)
+  weldbench_planning weldbench_export weldbench_inspection weldbench_vision)

@@ -1,0 +1,9 @@
+# Image work (DESIGN §4.1): camera model, image/depth/frame I/O, and the image
+# stages of the seam pipelines. OpenCV's core, imgproc, imgcodecs, calib3d and
+# dnn only; no Qt, no VTK.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+add_library(weldbench_vision STATIC
+  camera_intrinsics.cpp
+)
+target_link_libraries(weldbench_vision PUBLIC weldbench_core ${OpenCV_LIBS} PRIVATE weldbench_warnings)
+target_include_directories(weldbench_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
