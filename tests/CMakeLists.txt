@@ -1,7 +1,8 @@
 # Test layers (DESIGN §9): ctest labels unit, cli, gui, bench.
 find_package(GTest REQUIRED)
 
-set(WB_SHARED_DATASETS "${PROJECT_SOURCE_DIR}/../shared/datasets" CACHE PATH "The shared real-data folder")
+# The real data the tests read: tests/data, with its README of sources and licences.
+set(WB_SHARED_DATASETS "${PROJECT_SOURCE_DIR}/tests/data")
 
 # wb_unit_test(NAME SOURCES ... LIBS ...): a GoogleTest executable, label "unit".
 function(wb_unit_test name)

@@ -57,7 +57,7 @@ class MainWindowTest : public QObject {
       wb::writePcd(*wb::test::makeTJoint(), tjoint_.toStdString());
       wb::writePcd(*wb::test::makeTJoint(0.001f), metres_.toStdString());
     } catch (const std::exception& e) {
-      QSKIP(qPrintable(QStringLiteral("wb::writePcd is not available yet (algorithms/io): %1").arg(e.what())));
+      QFAIL(qPrintable(QStringLiteral("cannot write the test scans: %1").arg(e.what())));
     }
     // A hand-written ascii PCD with two non-finite points among five.
     nans_ = dir_.filePath(QStringLiteral("nans.pcd"));
@@ -83,7 +83,7 @@ class MainWindowTest : public QObject {
 
   void firstStartOpensTheSample() {
     const QString sample = wb::findSampleScan();
-    if (sample.isEmpty()) QSKIP("resources/samples/tjoint.pcd is not there");
+    QVERIFY2(!sample.isEmpty(), "resources/samples/tjoint.pcd is not there");
     // The expected count from the file's own header ("POINTS n").
     QFile file(sample);
     QVERIFY(file.open(QIODevice::ReadOnly));

@@ -16,8 +16,8 @@ namespace {
 
 std::string dataset(const std::string& name) { return std::string(WB_SHARED_DATASETS) + "/pcl/" + name; }
 
-#define SKIP_WITHOUT(path) \
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no dataset " << path
+// A missing data file fails the test: the data lives in the repository (tests/data).
+#define REQUIRE_DATA(path) ASSERT_TRUE(std::filesystem::exists(path)) << "missing test data " << path
 
 struct Expected {
   const char* file;
@@ -37,7 +37,7 @@ bool finite(const pcl::PointXYZ& p) { return std::isfinite(p.x) && std::isfinite
 TEST(PclFiles, PointsAndDroppedCountsMatchPcl) {
   for (const Expected& e : kFiles) {
     const std::string path = dataset(e.file);
-    SKIP_WITHOUT(path);
+    REQUIRE_DATA(path);
     pcl::PCLPointCloud2 blob;
     ASSERT_EQ(pcl::io::loadPCDFile(path, blob), 0) << path;
     ASSERT_EQ(std::size_t(blob.width) * blob.height, e.headerPoints) << path;
@@ -64,7 +64,7 @@ TEST(PclFiles, PointsAndDroppedCountsMatchPcl) {
 
 TEST(PclFiles, OrganisedSceneWithNaNs) {
   const std::string path = dataset("table_scene_mug_stereo_textured.pcd");
-  SKIP_WITHOUT(path);
+  REQUIRE_DATA(path);
   const auto ours = readCloud(path);
   // An organised stereo scan has holes: some points must be dropped, most kept.
   EXPECT_GT(ours->dropped, 0u);
@@ -77,7 +77,7 @@ TEST(PclFiles, OrganisedSceneWithNaNs) {
 TEST(PclFiles, ColoursMatchPcl) {
   for (const char* name : {"table_scene_mug_stereo_textured.pcd", "milk_cartoon_all_small_clorox.pcd"}) {
     const std::string path = dataset(name);
-    SKIP_WITHOUT(path);
+    REQUIRE_DATA(path);
     pcl::PointCloud<pcl::PointXYZRGBA> theirs;
     ASSERT_EQ(pcl::io::loadPCDFile(path, theirs), 0);
     std::vector<std::uint32_t> colours;
@@ -101,7 +101,7 @@ TEST(PclFiles, ColoursMatchPcl) {
 TEST(PclFiles, NormalsMatchPcl) {
   for (const char* name : {"bun0.pcd", "sac_plane_test.pcd"}) {
     const std::string path = dataset(name);
-    SKIP_WITHOUT(path);
+    REQUIRE_DATA(path);
     pcl::PointCloud<pcl::PointNormal> theirs;
     ASSERT_EQ(pcl::io::loadPCDFile(path, theirs), 0);
     const auto ours = readCloud(path);
@@ -122,7 +122,7 @@ TEST(PclFiles, NormalsMatchPcl) {
 // column layout and the LZF compressor.
 TEST(PclFiles, PclReadsOurPcdAndPlyFiles) {
   const std::string path = dataset("table_scene_mug_stereo_textured.pcd");
-  SKIP_WITHOUT(path);
+  REQUIRE_DATA(path);
   // Every 10th point: PCL's ascii readers are slow, and 17 000 real points are plenty.
   const auto full = readCloud(path);
   Indices every10th;
