@@ -23,7 +23,9 @@ struct Cloud {
   std::vector<std::uint32_t> rgb;              // 0x00RRGGBB; empty or one per point
   std::vector<Eigen::Vector3f> normals;        // empty or one per point
   std::string source;                          // file name or description, for messages
-  std::size_t dropped = 0;                     // non-finite points dropped while reading
+  std::size_t dropped = 0;                     // points dropped while reading: non-finite, far and zero ones
+  std::size_t dropped_far = 0;                 // of those, beyond CloudReadOptions::max_coordinate
+  std::size_t dropped_zero = 0;                // of those, at (0, 0, 0) with CloudReadOptions::drop_zeros
 
   std::size_t size() const { return points->size(); }
   bool empty() const { return points->empty(); }

@@ -1,6 +1,9 @@
 // Format dispatch: by options.format or the file extension.
 #include "algorithms/io/cloud_io.h"
 
+#include <cmath>
+#include <limits>
+
 #include "algorithms/io/io_detail.h"
 
 namespace wb {
@@ -38,14 +41,48 @@ std::string formatFor(const std::string& source, const CloudReadOptions& options
                          " (known: " + knownCloudExtensionList() + ")");
 }
 
+// Drops the points a reader passed on that no stage can use (see
+// CloudReadOptions). One pass that only reads when nothing is dropped.
+std::shared_ptr<Cloud> dropUnusablePoints(std::shared_ptr<Cloud> cloud, const CloudReadOptions& options) {
+  const float limit = float(std::min(options.max_coordinate, double(std::numeric_limits<float>::max())));
+  const auto far = [limit](const pcl::PointXYZ& p) {
+    return !(std::abs(p.x) <= limit && std::abs(p.y) <= limit && std::abs(p.z) <= limit);
+  };
+  const auto zero = [&options](const pcl::PointXYZ& p) {
+    return options.drop_zeros && p.x == 0 && p.y == 0 && p.z == 0;
+  };
+  const auto& pts = cloud->points->points;
+  std::size_t bad = 0;
+  for (const auto& p : pts) bad += far(p) || zero(p);
+  if (bad == 0) return cloud;
+  Indices keep;
+  keep.reserve(pts.size() - bad);
+  std::size_t nFar = 0, nZero = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (far(pts[i]))
+      ++nFar;
+    else if (zero(pts[i]))
+      ++nZero;
+    else
+      keep.push_back(int(i));
+  }
+  std::shared_ptr<Cloud> out = cloud->subset(keep);
+  out->dropped = cloud->dropped + nFar + nZero;
+  out->dropped_far = cloud->dropped_far + nFar;
+  out->dropped_zero = cloud->dropped_zero + nZero;
+  return out;
+}
+
 }  // namespace
 
 std::shared_ptr<Cloud> parseCloud(std::string_view bytes, const std::string& source, const CloudReadOptions& options,
                                   Progress& progress) {
+  if (!(options.max_coordinate > 0)) throwInput(source, "the largest coordinate allowed must be positive");
   const std::string format = formatFor(source, options);
-  if (format == "pcd") return parsePcd(bytes, source, progress);
-  if (format == "ply") return parsePly(bytes, source, progress);
-  return parseTextCloud(bytes, source, options, progress);
+  std::shared_ptr<Cloud> cloud = format == "pcd"   ? parsePcd(bytes, source, progress)
+                                 : format == "ply" ? parsePly(bytes, source, progress)
+                                                   : parseTextCloud(bytes, source, options, progress);
+  return dropUnusablePoints(std::move(cloud), options);
 }
 
 std::shared_ptr<Cloud> readCloud(const std::string& path, const CloudReadOptions& options, Progress& progress) {

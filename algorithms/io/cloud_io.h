@@ -2,7 +2,8 @@
 // Reading and writing point clouds (DESIGN §3). Formats: PCD (ascii, binary,
 // binary_compressed), PLY (ascii, binary little/big endian), text
 // XYZ/ASC/CSV/PTS/TXT (delimiter and column order detected, or given).
-// Non-finite points are dropped and counted in Cloud::dropped. Every error is
+// Non-finite points, points beyond CloudReadOptions::max_coordinate and (when
+// asked) points at the origin are dropped and counted in Cloud::dropped. Every error is
 // an InputError naming the file and, where it helps, the line or byte offset
 // and what was expected.
 //
@@ -28,6 +29,13 @@ struct CloudReadOptions {
   char delimiter = 0;
   // Format override ("pcd", "ply", "xyz", "csv", "asc", "pts", "txt"); empty = by extension.
   std::string format;
+  // Points with a coordinate beyond this magnitude (in the file's units) are
+  // dropped and counted (Cloud::dropped_far), like NaN: no camera sees 10 km,
+  // and values near FLT_MAX abort FLANN's kd-tree and overflow every sum.
+  double max_coordinate = 1e7;
+  // Drop points at exactly (0, 0, 0), the invalid-pixel value many cameras
+  // write instead of NaN (counted in Cloud::dropped_zero).
+  bool drop_zeros = false;
 };
 
 std::shared_ptr<Cloud> readCloud(const std::string& path, const CloudReadOptions& options = {},

@@ -45,7 +45,11 @@ FileBytes::FileBytes(const std::string& path) {
     // One read() into a huge-page buffer. Measured on a 31 MB PCD: faster
     // than mmap (whose 4 KiB page-cache pages the parser then walks), and a
     // file that shrinks while we read cannot kill us with SIGBUS.
-    allocate(expected);
+    try {
+      allocate(expected);
+    } catch (const std::bad_alloc&) {
+      throwInput(path, "the file is " + std::to_string(expected >> 20) + " MiB, more than this machine can hold");
+    }
     std::size_t got = 0;
     while (got < expected) {
       const ssize_t r = ::read(f.fd, buffer_.get() + got, expected - got);
@@ -60,7 +64,9 @@ FileBytes::FileBytes(const std::string& path) {
     return;
   }
 
-  // Pipes and devices: read until the end.
+  // Pipes and devices: read until the end, up to a bound, because a device
+  // such as /dev/zero never ends and would take all memory first.
+  constexpr std::size_t kMaxStreamBytes = std::size_t(1) << 30;
   std::vector<char> acc;
   char chunk[1 << 16];
   while (true) {
@@ -68,6 +74,9 @@ FileBytes::FileBytes(const std::string& path) {
     if (r < 0 && errno == EINTR) continue;
     if (r < 0) throwErrno(path, "read error");
     if (r == 0) break;
+    if (acc.size() + std::size_t(r) > kMaxStreamBytes)
+      throwInput(path, "not a regular file and still sending data after 1 GiB (a device that never ends?): "
+                       "save the cloud to a file first");
     acc.insert(acc.end(), chunk, chunk + r);
   }
   if (acc.empty()) throwInput(path, "file is empty");

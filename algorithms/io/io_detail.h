@@ -112,15 +112,26 @@ std::size_t splitWhitespace(std::string_view line, Container& out) {
 
 // Walks a text one line at a time ('\n', '\r\n' or a lone '\r' end a line);
 // line numbers start at 1.
+// The line terminator of a text: '\r' when its first line ends in a lone CR
+// (classic Mac files), '\n' otherwise (LF and CRLF; the CR is trimmed). Decided
+// once from the first line, so the hot loop stays one memchr a line.
+inline char lineTerminator(std::string_view text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n') return '\n';
+    if (text[i] == '\r') return i + 1 < text.size() && text[i + 1] == '\n' ? '\n' : '\r';
+  }
+  return '\n';
+}
+
 class LineReader {
  public:
   explicit LineReader(std::string_view text, std::size_t firstLineNumber = 1)
-      : text_(text), nextNumber_(firstLineNumber) {}
+      : text_(text), terminator_(lineTerminator(text)), nextNumber_(firstLineNumber) {}
   bool next(std::string_view& line) {
     if (pos_ >= text_.size()) return false;
     const char* begin = text_.data() + pos_;
     const std::size_t rest = text_.size() - pos_;
-    const void* nl = std::memchr(begin, '\n', rest);
+    const void* nl = std::memchr(begin, terminator_, rest);
     std::size_t len = nl ? std::size_t(static_cast<const char*>(nl) - begin) : rest;
     pos_ += nl ? len + 1 : len;
     if (len > 0 && begin[len - 1] == '\r') --len;
@@ -130,9 +141,11 @@ class LineReader {
   }
   std::size_t lineNumber() const { return number_; }  // of the line last returned
   std::size_t offset() const { return pos_; }         // byte offset of the next line
+  char terminator() const { return terminator_; }
 
  private:
   std::string_view text_;
+  char terminator_;
   std::size_t pos_ = 0;
   std::size_t number_ = 0;
   std::size_t nextNumber_;

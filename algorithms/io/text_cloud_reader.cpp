@@ -185,8 +185,9 @@ std::shared_ptr<Cloud> parseTextCloud(std::string_view text, const std::string& 
 
   // Count lines to reserve once, not grow.
   std::size_t lineCount = 1;
+  const char terminator = lineTerminator(text);
   for (const char *p = text.data(), *end = p + text.size();
-       (p = static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p)))) != nullptr; ++p)
+       (p = static_cast<const char*>(std::memchr(p, terminator, std::size_t(end - p)))) != nullptr; ++p)
     ++lineCount;
 
   auto cloud = std::make_shared<Cloud>();

@@ -39,6 +39,22 @@ nlohmann::json Args::declaredValues(const StageDecl& decl) const {
   return out;
 }
 
+bool isFlagOption(std::string key) {
+  std::replace(key.begin(), key.end(), '-', '_');
+  static const std::vector<std::string> flags = {"drop_zeros", "keep_organized"};
+  return std::find(flags.begin(), flags.end(), key) != flags.end();
+}
+
+bool Args::flag(const std::string& key) const {
+  const auto it = options.find(key);
+  if (it == options.end()) return false;
+  if (it->second == "true" || it->second == "1" || it->second == "yes") return true;
+  if (it->second == "false" || it->second == "0" || it->second == "no") return false;
+  std::string dashed = key;
+  std::replace(dashed.begin(), dashed.end(), '_', '-');
+  throwInput(command, "--" + dashed + "=" + it->second + ": expected true or false");
+}
+
 Args parseArgs(int argc, char** argv) {
   Args a;
   if (argc >= 2) a.command = argv[1];
@@ -55,6 +71,8 @@ Args parseArgs(int argc, char** argv) {
       if (eq != std::string::npos) {
         value = key.substr(eq + 1);
         key = key.substr(0, eq);
+      } else if (isFlagOption(key)) {
+        value = "true";
       } else {
         if (i + 1 >= argc) throwInput(a.command, "option " + s + " needs a value");
         value = argv[++i];

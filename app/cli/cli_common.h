@@ -22,6 +22,8 @@ struct Args {
   bool help = false;
 
   bool has(const std::string& key) const { return options.count(key) != 0; }
+  // A flag option (see isFlagOption): "--drop-zeros" or "--drop-zeros=false".
+  bool flag(const std::string& key) const;
   std::string get(const std::string& key, const std::string& fallback = "") const;
   // The one required positional argument (e.g. SCAN); InputError naming `what` when missing.
   std::string requirePositional(std::size_t i, const std::string& what) const;
@@ -30,6 +32,9 @@ struct Args {
   // The options that belong to a declaration, parsed into JSON of the declared types.
   nlohmann::json declaredValues(const StageDecl& decl) const;
 };
+
+// Options that take no value ("--drop-zeros"); "--key=false" still works.
+bool isFlagOption(std::string key);
 
 // Parses argv[2..]. Options are "--key value" or "--key=value"; dashes in
 // keys become underscores. "-o" is "--output". "--help"/"-h" set help.

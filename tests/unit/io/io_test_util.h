@@ -7,11 +7,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "algorithms/core/cloud.h"
 #include "algorithms/core/error.h"
+#include "algorithms/io/cloud_io.h"
 
 namespace wb::test {
 
@@ -72,6 +74,15 @@ std::string inputErrorOf(F&& f) {
 inline pcl::PointXYZ P(float x, float y, float z) { return pcl::PointXYZ(x, y, z); }
 
 // A small cloud with awkward values: negative, tiny, large, many digits.
+// Read options that keep every finite value: makeCloud's extreme coordinates
+// (3.4e37, 1.2e8) test the writers' exactness, and the default read drops them
+// as beyond any camera (CloudReadOptions::max_coordinate).
+inline CloudReadOptions exactReadOptions() {
+  CloudReadOptions o;
+  o.max_coordinate = std::numeric_limits<double>::infinity();
+  return o;
+}
+
 inline Cloud makeCloud(bool intensity, bool rgb, bool normals) {
   Cloud c;
   const float xyz[][3] = {{0.0f, 0.0f, 0.0f},

@@ -26,7 +26,7 @@ TEST(CloudIoRoundTrip, PcdEveryEncodingThroughFiles) {
     for (const auto enc : {PcdEncoding::Ascii, PcdEncoding::Binary, PcdEncoding::BinaryCompressed}) {
       const std::string path = dir.file("c.pcd");
       writePcd(c, path, enc);
-      const auto back = readCloud(path);
+      const auto back = readCloud(path, exactReadOptions());
       expectSameCloud(c, *back, l.name() + " pcd encoding " + std::to_string(int(enc)));
       EXPECT_EQ(back->source, path);
     }
@@ -40,7 +40,7 @@ TEST(CloudIoRoundTrip, PlyBinaryAndAsciiThroughFiles) {
     for (const bool binary : {true, false}) {
       const std::string path = dir.file("c.ply");
       writePly(c, path, binary);
-      expectSameCloud(c, *readCloud(path), l.name() + (binary ? " ply binary" : " ply ascii"));
+      expectSameCloud(c, *readCloud(path, exactReadOptions()), l.name() + (binary ? " ply binary" : " ply ascii"));
     }
   }
 }
@@ -50,8 +50,8 @@ TEST(CloudIoRoundTrip, WriteCloudPicksTheFormatByExtension) {
   const Cloud c = makeCloud(true, true, true);
   writeCloud(c, dir.file("a.PCD"));
   writeCloud(c, dir.file("b.ply"));
-  expectSameCloud(c, *readCloud(dir.file("a.PCD")), "a.PCD");
-  expectSameCloud(c, *readCloud(dir.file("b.ply")), "b.ply");
+  expectSameCloud(c, *readCloud(dir.file("a.PCD"), exactReadOptions()), "a.PCD");
+  expectSameCloud(c, *readCloud(dir.file("b.ply"), exactReadOptions()), "b.ply");
   std::ifstream pcd(dir.file("a.PCD"));
   std::string header((std::istreambuf_iterator<char>(pcd)), {});
   EXPECT_NE(header.find("\nDATA binary\n"), std::string::npos);
@@ -65,7 +65,7 @@ TEST(CloudIoRoundTrip, StreamsAndInMemoryParsers) {
     std::ostringstream out;
     writePcd(c, out, enc);
     expectSameCloud(c, *parsePcd(out.str(), "mem.pcd"), "parsePcd " + std::to_string(int(enc)));
-    expectSameCloud(c, *parseCloud(out.str(), "mem.pcd"), "parseCloud " + std::to_string(int(enc)));
+    expectSameCloud(c, *parseCloud(out.str(), "mem.pcd", exactReadOptions()), "parseCloud " + std::to_string(int(enc)));
   }
   std::ostringstream ply;
   writePly(c, ply, true);
