@@ -75,8 +75,9 @@ FileBytes::FileBytes(const std::string& path) {
     if (r < 0) throwErrno(path, "read error");
     if (r == 0) break;
     if (acc.size() + std::size_t(r) > kMaxStreamBytes)
-      throwInput(path, "not a regular file and still sending data after 1 GiB (a device that never ends?): "
-                       "save the cloud to a file first");
+      throwInput(path,
+                 "not a regular file and still sending data after 1 GiB (a device that never ends?): "
+                 "save the cloud to a file first");
     acc.insert(acc.end(), chunk, chunk + r);
   }
   if (acc.empty()) throwInput(path, "file is empty");
