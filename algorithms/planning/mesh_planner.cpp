@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "algorithms/core/error.h"
@@ -1001,6 +1002,37 @@ MeshResult planMeshDefault(const Cloud& cloud, const json& p, Progress& progress
 
 json jv(const Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
+// In a steel mesh the upper bars rest on the lower ones: a weld bead bridges
+// a gap of a few millimetres, never one wider than the thinner bar. Strips of
+// plates and edges that fit as "bars" (a T-joint's plates do) cross with gaps
+// of tens of millimetres; when no crossing is bridgeable the scan is not a
+// mesh, and planning welds on it would be a silent wrong answer.
+void rejectIfNotAMesh(MeshResult& r, const std::string& source) {
+  const auto diameter = [&r](int id) {
+    for (const auto& b : r.bars)
+      if (b.id == id) return b.diameter_mm;
+    return 0.0;
+  };
+  double smallestExcess = std::numeric_limits<double>::infinity(), gapThere = 0, thinnerThere = 0;
+  for (const auto& c : r.crossings) {
+    const double thinner = std::min(diameter(c.upper), diameter(c.lower));
+    if (c.gap_mm - thinner < smallestExcess) {
+      smallestExcess = c.gap_mm - thinner;
+      gapThere = c.gap_mm;
+      thinnerThere = thinner;
+    }
+    if (c.gap_mm > thinner)
+      r.warnings.push_back("crossing of bars " + std::to_string(c.upper) + " and " + std::to_string(c.lower) +
+                           ": the gap, " + formatNumber(c.gap_mm) + " mm, is wider than the thinner bar (" +
+                           formatNumber(thinner) + " mm); the bars do not rest on each other there");
+  }
+  if (!r.crossings.empty() && smallestExcess > 0)
+    throwInput(source, "mesh: not a steel mesh: the " + std::to_string(r.bars.size()) +
+                           " bar-like strips found do not rest on each other (the smallest gap, " +
+                           formatNumber(gapThere) + " mm, is wider than the thinner bar, " +
+                           formatNumber(thinnerThere) + " mm)");
+}
+
 }  // namespace
 
 MeshResult planMesh(const Cloud& cloud, const json& params, Progress& progress) {
@@ -1009,6 +1041,7 @@ MeshResult planMesh(const Cloud& cloud, const json& params, Progress& progress) 
   MeshResult r = p["method"].get<std::string>() == "paper" ? planMeshPaper(cloud, p, progress)
                                                            : planMeshDefault(cloud, p, progress);
   r.diagnostics["ms_total"] = msSince(t0);
+  rejectIfNotAMesh(r, cloud.source);
   return r;
 }
 

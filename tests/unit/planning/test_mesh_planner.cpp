@@ -196,6 +196,18 @@ TEST(MeshPlanner, PaperChainErrorNextToOurs) {
   }
 }
 
+// A T-joint's plates and edges fit as "bars" that cross 50+ mm apart: the
+// planner must refuse the scan, not plan welds on it (issue 20).
+TEST(MeshPlanner, RefusesAScanThatIsNotAMesh) {
+  const wb::SimulatedScan tj = wb::simulate("tjoint", json{{"seed", 1}});
+  try {
+    const wb::MeshResult r = wb::planMesh(*tj.cloud, json::object());
+    FAIL() << "planned " << r.crossings.size() << " crossings on a T-joint";
+  } catch (const wb::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a steel mesh"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MeshPlanner, WeldPointsByHand) {
   // Upper bar along x, lower along y, r_u = 5, r_l = 6, P = (0, 0, 10).
   wb::MeshCrossing c;

@@ -128,5 +128,6 @@ TEST(MeshPlannerSweep, DISABLED_Sweep) {
         "%s diameters: %d of %d scenes short of the goal; %zu crossings, largest gap error %.3f mm, "
         "largest P error %.3f mm\n",
         given ? "given" : "fitted", failed, n, crossings, worst_gap, worst_p);
+    EXPECT_EQ(failed, 0) << (given ? "given" : "fitted") << " diameters";
   }
 }
