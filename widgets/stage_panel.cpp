@@ -288,12 +288,11 @@ void StagePanel::setValue(const std::string& key, const nlohmann::json& value) {
   for (Row& row : rows_) {
     if (row.decl->key != key) continue;
     updating_ = true;
-    try {
-      showValue(row, value);
-    } catch (const std::exception&) {
-    }
+    QStringList refused;
+    showIfValid(row, value, refused);
     updating_ = false;
     onEdited();
+    reportRefused(refused);
     return;
   }
 }
@@ -308,15 +307,33 @@ void StagePanel::resetToDefaults() {
 
 void StagePanel::setParams(const nlohmann::json& params) {
   updating_ = true;
-  for (Row& row : rows_) {
-    if (!params.contains(row.decl->key)) continue;
-    try {
-      showValue(row, params[row.decl->key]);
-    } catch (const std::exception&) {
-    }
-  }
+  QStringList refused;
+  for (Row& row : rows_)
+    if (params.contains(row.decl->key)) showIfValid(row, params[row.decl->key], refused);
   updating_ = false;
   onEdited();
+  reportRefused(refused);
+}
+
+// A value of the wrong type (a preset, session or recipe saying "abc" for a
+// number) cannot be shown: the editor keeps its value and the reason goes to
+// the status line, so that the value never vanishes without a word. Values of
+// the right type out of range are shown and flagged by onEdited's validation.
+bool StagePanel::showIfValid(Row& row, const nlohmann::json& value, QStringList& refused) {
+  try {
+    showValue(row, value);
+    return true;
+  } catch (const std::exception&) {
+    refused << tr("%1 = %2 is not a %3")
+                   .arg(paramText(row.decl->label), QString::fromStdString(value.dump()),
+                        QString::fromUtf8(paramTypeName(row.decl->type)));
+    return false;
+  }
+}
+
+void StagePanel::reportRefused(const QStringList& refused) {
+  if (!refused.isEmpty())
+    setStatus(tr("Not applied, kept the previous value: %1").arg(refused.join(QStringLiteral("; "))), true);
 }
 
 void StagePanel::setSliderRange(const std::string& key, double lo, double hi) {

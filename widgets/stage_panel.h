@@ -7,6 +7,7 @@
 // invalid one shows its message in the panel's status line (never a dialog).
 #include <QHash>
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 #include <nlohmann/json.hpp>
 
@@ -75,6 +76,8 @@ class StagePanel : public QWidget {
   void buildRow(const ParamDecl& p, int row);
   nlohmann::json editorValue(const Row& row) const;
   void showValue(Row& row, const nlohmann::json& value);
+  bool showIfValid(Row& row, const nlohmann::json& value, QStringList& refused);
+  void reportRefused(const QStringList& refused);
   void syncSlider(Row& row);
   void onEdited();
   void retranslate();

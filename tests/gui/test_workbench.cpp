@@ -135,6 +135,11 @@ class WorkbenchTest : public QObject {
     QVERIFY(!panel.isValid());
     QVERIFY2(panel.statusText().contains(QStringLiteral("distance_mm")), qPrintable(panel.statusText()));
     QCOMPARE(panel.params()["distance_mm"].get<double>(), 2.5);
+    // A value of the wrong type (a hand-edited session) is refused with a message, not dropped silently.
+    panel.setValue("distance_mm", 1.5);
+    panel.setParams({{"distance_mm", "abc"}});
+    QCOMPARE(panel.params()["distance_mm"].get<double>(), 1.5);
+    QVERIFY2(panel.statusText().contains(QStringLiteral("\"abc\"")), qPrintable(panel.statusText()));
   }
 
   void valuesPersist() {
