@@ -410,6 +410,11 @@ struct GridNeighbours::Impl {
   struct FarNode;
   mutable std::vector<FarNode> farNodes;
   mutable std::atomic<std::size_t> widened{0};
+  // Coincident copies beyond k of one position (collapseCoincident): the
+  // input positions answered with the answer of kept slot p are
+  // aliasIds[aliasStart[p], aliasStart[p + 1]). Empty when there are none.
+  std::vector<std::uint32_t> aliasStart;
+  std::vector<int> aliasIds;
 
   std::uint64_t key(std::int64_t ix, std::int64_t iy, std::int64_t iz) const {
     return (std::uint64_t(ix) * std::uint64_t(ny) + std::uint64_t(iy)) * std::uint64_t(nz) + std::uint64_t(iz);
@@ -734,6 +739,69 @@ struct GridNeighbours::Impl {
     }
   }
 
+  // Coincident points (a camera's invalid pixels written as (0, 0, 0), a scan
+  // saved twice into one file): m copies in one cell cost m² distances, 25 s
+  // for 10⁵. No query's k nearest can need more than k copies of a position
+  // (any further copy lies at the same distance), so a cell keeps k copies of
+  // each position and every other copy is answered with the answer of a kept
+  // one: exact distances, as fast as distinct points. Only cells far fuller
+  // than a surface's (about 3k points) are looked at.
+  void collapseCoincident() {
+    const std::size_t cells = cix.size(), big = std::max<std::size_t>(16 * std::size_t(k), 256);
+    std::vector<std::uint8_t> drop;      // per slot, when any cell drops
+    std::vector<std::uint32_t> aliasOf;  // per dropped slot: the kept slot it copies
+    std::vector<std::uint32_t> order;
+    for (std::size_t c = 0; c < cells; ++c) {
+      const std::uint32_t first = cellStart[c], last = cellStart[c + 1];
+      if (last - first < big) continue;
+      order.resize(last - first);
+      for (std::uint32_t i = 0; i < last - first; ++i) order[i] = first + i;
+      // By position, then by input position (the kept copies are the first ones).
+      std::sort(order.begin(), order.end(), [this](std::uint32_t a, std::uint32_t b) {
+        if (sx[a] != sx[b]) return sx[a] < sx[b];
+        if (sy[a] != sy[b]) return sy[a] < sy[b];
+        if (sz[a] != sz[b]) return sz[a] < sz[b];
+        return sidx[a] < sidx[b];
+      });
+      for (std::size_t i = 0; i < order.size();) {
+        std::size_t j = i + 1;
+        const std::uint32_t a = order[i];
+        while (j < order.size() && sx[order[j]] == sx[a] && sy[order[j]] == sy[a] && sz[order[j]] == sz[a]) ++j;
+        if (j - i > std::size_t(k)) {
+          if (drop.empty()) drop.assign(sx.size(), 0), aliasOf.assign(sx.size(), 0);
+          for (std::size_t t = i + std::size_t(k); t < j; ++t) drop[order[t]] = 1, aliasOf[order[t]] = a;
+        }
+        i = j;
+      }
+    }
+    if (drop.empty()) return;
+    // Compact the slots; each dropped copy is listed under its kept slot.
+    std::vector<std::uint32_t> newSlot(sx.size());
+    std::uint32_t kept = 0;
+    for (std::size_t p = 0; p < sx.size(); ++p) newSlot[p] = drop[p] ? 0 : kept++;
+    aliasStart.assign(std::size_t(kept) + 1, 0);
+    for (std::size_t p = 0; p < sx.size(); ++p)
+      if (drop[p]) ++aliasStart[newSlot[aliasOf[p]] + 1];
+    for (std::size_t p = 1; p <= kept; ++p) aliasStart[p] += aliasStart[p - 1];
+    aliasIds.resize(aliasStart[kept]);
+    std::vector<std::uint32_t> next(aliasStart.begin(), aliasStart.end() - 1);
+    for (std::size_t p = 0; p < sx.size(); ++p)
+      if (drop[p]) aliasIds[next[newSlot[aliasOf[p]]]++] = sidx[p];
+    std::vector<std::uint32_t> newStart(cells + 1, 0);
+    for (std::size_t c = 0; c < cells; ++c) {
+      std::uint32_t count = 0;
+      for (std::uint32_t p = cellStart[c]; p < cellStart[c + 1]; ++p) count += !drop[p];
+      newStart[c + 1] = newStart[c] + count;
+    }
+    for (std::size_t p = 0; p < sx.size(); ++p)
+      if (!drop[p]) {
+        const std::uint32_t to = newSlot[p];
+        sx[to] = sx[p], sy[to] = sy[p], sz[to] = sz[p], sidx[to] = sidx[p];
+      }
+    sx.resize(kept), sy.resize(kept), sz.resize(kept), sidx.resize(kept);
+    cellStart = std::move(newStart);
+  }
+
   // The first cell size comes from a density guess; the k-th distances of a
   // sample of points, measured exactly on that grid, tell whether it was
   // right. Off by more than 25 %: binned again once.
@@ -975,6 +1043,7 @@ GridNeighbours::GridNeighbours(const pcl::PointCloud<pcl::PointXYZ>& cloud, cons
   }
   g.build(cloud, subset, cell, lo, hi);
   g.calibrate(cloud, subset, lo, hi);
+  g.collapseCoincident();
 }
 
 GridNeighbours::~GridNeighbours() = default;
@@ -982,6 +1051,7 @@ GridNeighbours::~GridNeighbours() = default;
 std::size_t GridNeighbours::size() const { return impl_->n; }
 float GridNeighbours::cellSize() const { return impl_->cell; }
 std::size_t GridNeighbours::widenedQueries() const { return impl_->widened.load(); }
+std::size_t GridNeighbours::coincidentCopies() const { return impl_->aliasIds.size(); }
 
 void GridNeighbours::run(Progress& progress, Callback callback, void* ctx, int threads, double begin, double end,
                          unsigned needs) const {
@@ -998,12 +1068,21 @@ void GridNeighbours::run(Progress& progress, Callback callback, void* ctx, int t
         const std::int64_t ix = g.cix[c], iy = g.ciy[c], iz = g.ciz[c];
         g.gatherBlock(ix, iy, iz, 1, s.block);
         s.wideCell = -1;
+        // A kept slot's answer serves its coincident copies too (collapseCoincident).
+        auto emit = [&](std::uint32_t p, KnnAnswer a) {
+          callback(ctx, a, w);
+          if (g.aliasStart.empty()) return;
+          for (std::uint32_t i = g.aliasStart[p]; i < g.aliasStart[p + 1]; ++i) {
+            a.point = std::size_t(g.aliasIds[i]);
+            callback(ctx, a, w);
+          }
+        };
         for (std::uint32_t p = g.cellStart[c]; p < g.cellStart[c + 1]; ++p) {
           const float q[3] = {g.sx[p], g.sy[p], g.sz[p]};
           const float kth = g.selectK(q, s.block, s, guess, true);
           if (std::isfinite(kth)) guess = std::max(kth * 1.06f, 1e-12f);
           if (kth <= g.blockBound(q, ix, iy, iz, 1)) {
-            callback(ctx, g.answer(std::size_t(g.sidx[p]), q, s.block, s, needs), w);
+            emit(p, g.answer(std::size_t(g.sidx[p]), q, s.block, s, needs));
             continue;
           }
           // The k-th neighbour may lie outside the block: the cell's 5x5x5
@@ -1016,12 +1095,12 @@ void GridNeighbours::run(Progress& progress, Callback callback, void* ctx, int t
           }
           const float wideKth = g.selectK(q, s.wide, s, kth, false);
           if (wideKth <= g.blockBound(q, ix, iy, iz, 2)) {
-            callback(ctx, g.answer(std::size_t(g.sidx[p]), q, s.wide, s, needs), w);
+            emit(p, g.answer(std::size_t(g.sidx[p]), q, s.wide, s, needs));
             continue;
           }
           s.wideCell = -1;  // farQuery reuses `wide`
           g.farQuery(q, s, std::min(kth, wideKth));
-          callback(ctx, g.answer(std::size_t(g.sidx[p]), q, s.wide, s, needs), w);
+          emit(p, g.answer(std::size_t(g.sidx[p]), q, s.wide, s, needs));
         }
       },
       threads, begin, end);

@@ -15,7 +15,9 @@
 // query whose k-th neighbour could lie outside the block (edges, sparse
 // regions) widens its block, and a far outlier walks a kd-tree of the grid's
 // cells (true boxes, best first; FLANN's tree over the cells' centres took
-// 1.7-1.9x as long). tests/unit/stages compares with pcl::KdTreeFLANN;
+// 1.7-1.9x as long). Coincident points beyond k copies of one position are
+// answered with a kept copy's answer, so duplicates cost no more than
+// distinct points (m copies in one cell would cost m² distances). tests/unit/stages compares with pcl::KdTreeFLANN;
 // tests/bench/bench_stages measures the stages against PCL's.
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -74,6 +76,8 @@ class GridNeighbours {
   float cellSize() const;
   // Queries that needed more than their cell's 3x3x3 block (after a run).
   std::size_t widenedQueries() const;
+  // Coincident copies beyond k of one position, answered with a kept copy's answer.
+  std::size_t coincidentCopies() const;
 
   // Calls visit(const KnnAnswer&, int worker) once for every input point, on
   // up to `threads` OpenMP workers (0 = all; worker in [0, that count)).

@@ -113,6 +113,30 @@ TEST(GridNeighbours, VolumeSubsetAndDuplicates) {
   expectSameAsKdTree(*cloud, &every_third, 20);
 }
 
+// Many coincident points (invalid pixels at the origin, a point written
+// thousands of times): every copy is visited once and answered exactly, and
+// the copies beyond k are answered from a kept copy (issue 20: m copies cost
+// m² distances before). The kd-tree is the reference.
+TEST(GridNeighbours, ThousandsOfCoincidentPoints) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(0, 50);
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 20000; ++i) pts.emplace_back(u(rng), u(rng), 0.01f * u(rng));  // a plate
+  for (int i = 0; i < 4000; ++i) pts.emplace_back(0, 0, 0);                          // invalid pixels
+  for (int i = 0; i < 3000; ++i) pts.push_back(pts[17]);                             // one point, many times
+  for (int i = 0; i < 25; ++i) pts.emplace_back(-0.0f, 0, 0);                        // -0 is the origin too
+  for (int i = 0; i < 7; ++i) pts.push_back(pts[99]);                                // fewer copies than k
+  const auto cloud = cloudOf(pts);
+  expectSameAsKdTree(*cloud, nullptr, 10);
+  wb::Indices half;
+  for (int i = 0; i < int(pts.size()); i += 2) half.push_back(i);
+  expectSameAsKdTree(*cloud, &half, 10);
+  // Copies beyond k are answered from a kept copy: 4025 at the origin and
+  // 3001 of point 17, k = 10 of each kept; 8 copies of point 99 (fewer than k) stay.
+  const wb::GridNeighbours grid(*cloud->points, nullptr, 10);
+  EXPECT_EQ(grid.coincidentCopies(), (4025u - 10u) + (3001u - 10u));
+}
+
 TEST(GridNeighbours, FewerPointsThanKAndOnePoint) {
   const auto few = cloudOf({{0, 0, 0}, {1, 0, 0}, {0, 2, 0}, {5, 5, 5}});
   const wb::GridNeighbours grid(*few->points, nullptr, 10);
