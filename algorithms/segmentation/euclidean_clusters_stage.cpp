@@ -97,6 +97,33 @@ std::vector<Indices> euclideanClusters(const InputPoints& input, double toleranc
   // Union-find over sorted slots; each pair (p, q > p) of a block is tested once.
   std::vector<int> parent(n);
   for (std::size_t s = 0; s < n; ++s) parent[s] = int(s);
+  // Coincident points (invalid pixels at the origin, a scan saved twice) make
+  // a cell's pairs quadratic: 10^5 copies of one point took 20 s. In a cell
+  // far fuller than the tolerance allows for a surface, copies of one
+  // position are joined at once and only the first takes part in the pair
+  // tests (`copy` marks the others).
+  std::vector<std::uint8_t> copy;
+  {
+    std::vector<std::uint32_t> byPosition;
+    for (std::size_t c = 0; c + 1 < cell_start.size(); ++c) {
+      const std::size_t first = cell_start[c], last = cell_start[c + 1];
+      if (last - first < 4096 || cell_keys[c] == kNotFinite) continue;
+      byPosition.resize(last - first);
+      for (std::size_t i = first; i < last; ++i) byPosition[i - first] = std::uint32_t(i);
+      std::sort(byPosition.begin(), byPosition.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return x[a] != x[b] ? x[a] < x[b] : y[a] != y[b] ? y[a] < y[b] : z[a] != z[b] ? z[a] < z[b] : a < b;
+      });
+      for (std::size_t i = 1; i < byPosition.size(); ++i) {
+        const std::uint32_t a = byPosition[i - 1], b = byPosition[i];
+        if (x[a] != x[b] || y[a] != y[b] || z[a] != z[b]) continue;
+        if (copy.empty()) copy.assign(n, 0);
+        copy[b] = 1;
+        const int ra = findRoot(parent, int(a)), rb = findRoot(parent, int(b));
+        if (ra != rb) parent[std::size_t(std::max(ra, rb))] = std::min(ra, rb);
+      }
+    }
+  }
+  const auto isCopy = [&copy](std::size_t s) { return !copy.empty() && copy[s]; };
   for (std::size_t c = 0; c < cell_keys.size(); ++c) {
     const std::uint64_t kc = cell_keys[c];
     if (kc == kNotFinite) break;  // the last cell
@@ -113,9 +140,11 @@ std::vector<Indices> euclideanClusters(const InputPoints& input, double toleranc
           runs[nr++] = {cell_start[std::size_t(b - cell_keys.begin())], cell_start[std::size_t(e - cell_keys.begin())]};
       }
     for (std::size_t p = cell_start[c]; p < cell_start[c + 1]; ++p) {
+      if (isCopy(p)) continue;
       const float px = x[p], py = y[p], pz = z[p];
       for (int r = 0; r < nr; ++r)
         for (std::size_t q = std::max(runs[r].first, p + 1); q < runs[r].second; ++q) {
+          if (isCopy(q)) continue;
           const float ex = x[q] - px, ey = y[q] - py, ez = z[q] - pz;
           if (!(ex * ex + ey * ey + ez * ez < r2)) continue;
           const int a = findRoot(parent, int(p)), b = findRoot(parent, int(q));

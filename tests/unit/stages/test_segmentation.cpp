@@ -211,6 +211,25 @@ TEST(EuclideanClusters, ThreeSeparatedBlobs) {
             std::string::npos);
 }
 
+// Thousands of copies of one point join its cluster and change no other
+// (issue 20: they made the pair tests quadratic). Sizes by hand: the blobs'
+// 100, 300 and 200 points, 6000 copies of a point of the 300 blob, and 5000
+// copies of a lone point 100 mm from everything (a cluster of its own).
+TEST(EuclideanClusters, CoincidentCopiesJoinTheirCluster) {
+  auto c = std::make_shared<wb::Cloud>(*threeBlobs());
+  const pcl::PointXYZ inBlob = (*c->points)[150];
+  for (int i = 0; i < 6000; ++i) c->points->push_back(inBlob);
+  for (int i = 0; i < 5000; ++i) c->points->push_back(pcl::PointXYZ(-100.f, 0.f, 0.f));
+  const auto r = runStage("euclidean_clusters", {{"tolerance_mm", 1.0}, {"min_size", 10}}, *c);
+  const auto& clusters = r.model["clusters"];
+  ASSERT_EQ(clusters.size(), 4u);
+  EXPECT_EQ(clusters[0]["size"], 6300);
+  EXPECT_EQ(clusters[1]["size"], 5000);
+  EXPECT_EQ(clusters[2]["size"], 200);
+  EXPECT_EQ(clusters[3]["size"], 100);
+  for (std::size_t i = 600; i < 6600; ++i) ASSERT_EQ(r.labels[i], r.labels[150]) << i;
+}
+
 namespace {
 // Two 60 x 60 planes at spacing 0.5 meeting at 90 deg along the y axis: the
 // base z = 0 for x in [0.5, 30] (indices 0..3599) and the wall x = 0 for z in
