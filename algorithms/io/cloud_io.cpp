@@ -1,6 +1,7 @@
 // Format dispatch: by options.format or the file extension.
 #include "algorithms/io/cloud_io.h"
 
+#include "algorithms/core/atomic_file.h"
 #include "algorithms/io/io_detail.h"
 
 namespace wb {
@@ -55,12 +56,32 @@ std::shared_ptr<Cloud> readCloud(const std::string& path, const CloudReadOptions
   return parseCloud(file.view(), path, options, progress);
 }
 
-void writeCloud(const Cloud& cloud, const std::string& path) {
+void checkCloudOutputName(const std::string& path) {
   const std::string ext = lowerExtension(path);
-  if (ext == ".pcd") return writePcd(cloud, path, PcdEncoding::Binary);
-  if (ext == ".ply") return writePly(cloud, path, true);
+  if (ext == ".pcd" || ext == ".ply") return;
   throwInput(path, (ext.empty() ? std::string("no file extension") : "cannot write clouds as " + quote(ext)) +
                        " (known: .pcd, .ply)");
+}
+
+void writeCloud(const Cloud& cloud, const std::string& path, AtomicFileSet& files) {
+  checkCloudOutputName(path);  // before a file is made
+  const bool pcd = lowerExtension(path) == ".pcd";
+  files.add(path, [&](std::ostream& out) {
+    try {
+      if (pcd)
+        writePcd(cloud, out, PcdEncoding::Binary);
+      else
+        writePly(cloud, out, true);
+    } catch (const InputError& e) {
+      throwInput(path, e.what());
+    }
+  });
+}
+
+void writeCloud(const Cloud& cloud, const std::string& path) {
+  AtomicFileSet files;
+  writeCloud(cloud, path, files);
+  files.commit();
 }
 
 }  // namespace wb

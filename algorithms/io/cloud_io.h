@@ -20,6 +20,8 @@
 
 namespace wb {
 
+class AtomicFileSet;
+
 struct CloudReadOptions {
   // Text clouds: column names in order, comma separated, e.g. "x,y,z,intensity"
   // or "x,y,z,r,g,b,nx,ny,nz"; "skip" ignores a column. Empty = detect.
@@ -60,6 +62,10 @@ void writePcd(const Cloud& cloud, const std::string& path, PcdEncoding encoding 
 void writePly(const Cloud& cloud, const std::string& path, bool binary = true);
 // By extension: .pcd (binary) or .ply (binary); anything else is an InputError.
 void writeCloud(const Cloud& cloud, const std::string& path);
+// The same as one file of `files`, written with the others at their commit().
+void writeCloud(const Cloud& cloud, const std::string& path, AtomicFileSet& files);
+// InputError unless `path` ends in .pcd or .ply: for a check before the work.
+void checkCloudOutputName(const std::string& path);
 
 // The writers' bodies on a stream (what the file functions above wrap).
 void writePcd(const Cloud& cloud, std::ostream& out, PcdEncoding encoding = PcdEncoding::Binary);

@@ -238,6 +238,14 @@ json planToJson(const Plan& plan) {
           {"welds", welds}};
 }
 
-void savePlan(const Plan& plan, const std::string& path) { writeFileAtomically(path, planToJson(plan).dump(2) + "\n"); }
+void savePlan(const Plan& plan, const std::string& path, AtomicFileSet& files) {
+  files.add(path, planToJson(plan).dump(2) + "\n");
+}
+
+void savePlan(const Plan& plan, const std::string& path) {
+  AtomicFileSet files;
+  savePlan(plan, path, files);
+  files.commit();
+}
 
 }  // namespace wb

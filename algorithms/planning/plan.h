@@ -17,6 +17,8 @@
 
 namespace wb {
 
+class AtomicFileSet;
+
 enum class WeldProcess { Spot, Arc };
 const char* weldProcessName(WeldProcess p);  // "spot", "arc"
 
@@ -57,5 +59,7 @@ Plan loadPlan(const std::string& path);
 nlohmann::json planToJson(const Plan& plan);
 // Writes the plan atomically (temporary file, then rename).
 void savePlan(const Plan& plan, const std::string& path);
+// The same as one file of `files`, written with the others at their commit().
+void savePlan(const Plan& plan, const std::string& path, AtomicFileSet& files);
 
 }  // namespace wb
