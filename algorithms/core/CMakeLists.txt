@@ -2,6 +2,7 @@ add_library(weldbench_core STATIC
   atomic_file.cpp
   cloud.cpp
   error.cpp
+  json_input.cpp
   params.cpp
   pose_convention.cpp
   stage.cpp

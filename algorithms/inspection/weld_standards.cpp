@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/json_input.h"
 
 namespace wb {
 
@@ -186,11 +187,7 @@ std::string unitOf(const std::string& quantity) {
 LimitTable parseLimitTable(const std::string& text, const std::string& source) {
   LimitTable t;
   t.source = source;
-  try {
-    t.data = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throwInput(source, "not valid JSON at byte " + std::to_string(e.byte) + ": " + e.what());
-  }
+  t.data = parseJson(text, source);
   const auto& d = t.data;
   if (!d.is_object()) throwInput(source, "expected a JSON object");
   if (!d.contains("standard") || !d["standard"].is_string()) throwInput(source, "standard: expected a name");

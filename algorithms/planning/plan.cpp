@@ -5,6 +5,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/json_input.h"
 #include "algorithms/core/pose_convention.h"
 
 namespace wb {
@@ -132,12 +133,7 @@ Eigen::Isometry3d PlanPose::frame_T_tcp() const {
 
 Plan parsePlan(const std::string& text, const std::string& source) {
   const Reader r(source);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number that overflows
-    throwInput(source, std::string("not valid JSON (") + e.what() + ")");
-  }
+  json j = parseJson(text, source);
   if (!j.is_object()) r.fail("", "a plan must be a JSON object with \"frame\", \"tool\" and \"welds\"");
   r.onlyKeys(j, "", {"units", "frame", "tool", "welds", "name", "description", "version"});
   Plan plan;

@@ -4,16 +4,12 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/json_input.h"
 
 namespace wb {
 
 Recipe parseRecipe(const std::string& text, const std::string& source, const StageRegistry& registry) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
-    throwInput(source, std::string("not valid JSON (") + e.what() + ")");
-  }
+  nlohmann::json j = parseJson(text, source);
   if (!j.is_object()) throwInput(source, "a recipe must be a JSON object with \"version\" and \"stages\"");
   if (!j.contains("version")) throwInput(source, "missing \"version\" (expected 1)");
   if (!j["version"].is_number_integer() || j["version"].get<long long>() != Recipe::kVersion)

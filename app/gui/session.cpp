@@ -22,6 +22,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/json_input.h"
 #include "algorithms/io/cloud_io.h"
 #include "algorithms/recipe/builtin_stages.h"
 #include "app/gui/cloud_loader.h"
@@ -123,12 +124,7 @@ nlohmann::json sessionToJson(const SessionData& session, const QString& sessionP
 
 SessionData parseSession(const std::string& text, const QString& sessionPath) {
   const std::string source = sessionPath.toStdString();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throwInput(source, std::string("not valid JSON (") + e.what() + ")");
-  }
+  const nlohmann::json j = parseJson(text, source);
   if (!j.is_object() || !j.contains("weldbench_session"))
     throwInput(source, "not a WeldBench session (no \"weldbench_session\" key)");
   if (!j["weldbench_session"].is_number_integer() || j["weldbench_session"].get<int>() != SessionData::kVersion)
@@ -364,7 +360,12 @@ void SessionManager::loadPresets() {
     const QString path = dir.filePath(file);
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) continue;
-    const auto j = nlohmann::json::parse(f.readAll().toStdString(), nullptr, false);
+    nlohmann::json j;
+    try {
+      j = parseJson(f.readAll().toStdString(), path.toStdString());
+    } catch (const InputError&) {
+      // A broken preset is still listed under its file name; opening it says what is wrong.
+    }
     QString name = QFileInfo(file).completeBaseName(), description;
     if (j.is_object() && j.contains("name") && j["name"].is_string())
       name = QString::fromStdString(j["name"].get<std::string>());

@@ -7,6 +7,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/json_input.h"
 #include "algorithms/core/pose_convention.h"
 
 namespace wb::calib {
@@ -119,12 +120,7 @@ nlohmann::json handEyeResultToJson(const HandEyeResult& r) {
 }
 
 HandEyeTransform parseHandEyeJson(const std::string& text, const std::string& path) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throwInput(path, std::string("not valid JSON (") + e.what() + ")");
-  }
+  const nlohmann::json j = parseJson(text, path);
   if (!j.is_object()) throwInput(path, "expected a JSON object with gripper_T_camera or base_T_camera");
   const bool eih = j.contains("gripper_T_camera"), eth = j.contains("base_T_camera");
   if (eih == eth)
