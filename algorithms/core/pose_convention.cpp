@@ -223,6 +223,10 @@ Eigen::Isometry3d poseFromValues(const std::vector<double>& v, PoseConvention c,
       break;
     }
   }
+  const double far = pose.translation().cwiseAbs().maxCoeff();
+  if (far > kMaxPoseTranslationMm)
+    throwInput(source, "translation " + formatNumber(far) + " mm is beyond the " + formatNumber(kMaxPoseTranslationMm) +
+                           " mm (10 km) a robot cell can hold");
   return pose;
 }
 

@@ -27,6 +27,10 @@ std::string poseConventionName(PoseConvention c);
 std::string knownPoseConventionNames();
 // 7, 6, 6, 6 or 16.
 std::size_t poseValueCount(PoseConvention c);
+// 10 km: no cell is larger, and solvers fed 1e200 mm overflowed (hand-eye's
+// covariance crashed).
+constexpr double kMaxPoseTranslationMm = 1e7;
+
 // Column names for pose CSV files: x,y,z,qw,qx,qy,qz / x,y,z,a,b,c / x,y,z,w,p,r / x,y,z,rx,ry,rz / m00..m33.
 std::vector<std::string> poseValueNames(PoseConvention c);
 
@@ -36,9 +40,10 @@ std::vector<std::string> poseValueNames(PoseConvention c);
 // z angle is 0; the rotation vector has its angle in [0, π].
 std::vector<double> poseToValues(const Eigen::Isometry3d& pose, PoseConvention c);
 // Values -> pose. Throws InputError naming `source` for a wrong count,
-// NaN/Inf, a zero or far-from-unit quaternion, or a matrix that is not a
-// rigid transform (tolerance 1e-3 on R^T·R = I; slightly off matrices, e.g.
-// printed with 4 decimals, are re-orthonormalised).
+// NaN/Inf, a translation beyond kMaxPoseTranslationMm, a zero or
+// far-from-unit quaternion, or a matrix that is not a rigid transform
+// (tolerance 1e-3 on R^T·R = I; slightly off matrices, e.g. printed with 4
+// decimals, are re-orthonormalised).
 Eigen::Isometry3d poseFromValues(const std::vector<double>& values, PoseConvention c, const std::string& source);
 
 // Building blocks (angles in degrees, rotation vectors in radians).

@@ -15,6 +15,7 @@
 #include <random>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/pose_convention.h"
 
 namespace wb::calib {
 
@@ -327,9 +328,17 @@ std::vector<std::string> checkPoseSet(const HandEyeData& data) {
   if (n < 3)
     throwInput(src, "hand-eye calibration needs at least 3 poses (got " + std::to_string(n) +
                         "); 10-30 poses rotated about different axes are recommended");
+  // Finite and within a cell before any solver sees them: 1e200 mm crashed
+  // Ceres' covariance. The pose files refuse these with their line; this
+  // guards the other callers (GUI, 3-D points, images).
   for (std::size_t i = 0; i < n; ++i) {
     if (!data.base_T_gripper[i].matrix().allFinite() || !data.camera_T_target[i].matrix().allFinite())
       throwInput(src, "pose " + std::to_string(i + 1) + " has a value that is not a finite number");
+    const double far = std::max(data.base_T_gripper[i].translation().cwiseAbs().maxCoeff(),
+                                data.camera_T_target[i].translation().cwiseAbs().maxCoeff());
+    if (far > kMaxPoseTranslationMm)
+      throwInput(src, "pose " + std::to_string(i + 1) + ": translation " + formatNumber(far) + " mm is beyond the " +
+                          formatNumber(kMaxPoseTranslationMm) + " mm (10 km) a robot cell can hold");
   }
   const MotionSet m = toMotionSet(data);
   double max_angle = 0;

@@ -1,5 +1,7 @@
 #include "calibration/handeye/handeye_ceres.h"
 
+#include <glog/logging.h>
+
 namespace wb::calib {
 namespace {
 
@@ -29,7 +31,15 @@ void HandEyeParameters::setManifolds(ceres::Problem& problem) {
   problem.SetManifold(qz, new ceres::EigenQuaternionManifold);
 }
 
+void silenceSolverLog() {
+  // logging_type = SILENT stops the progress report only; Ceres' warnings go
+  // through glog, which writes to stderr before InitGoogleLogging (188 lines on
+  // a pose 1e200 mm away, where the CLI promises one line).
+  FLAGS_minloglevel = google::GLOG_FATAL;
+}
+
 ceres::Solver::Summary solveHandEyeProblem(ceres::Problem& problem, double tolerance) {
+  silenceSolverLog();
   ceres::Solver::Options opts;
   opts.linear_solver_type = ceres::DENSE_QR;
   opts.max_num_iterations = 200;
@@ -37,6 +47,7 @@ ceres::Solver::Summary solveHandEyeProblem(ceres::Problem& problem, double toler
   opts.gradient_tolerance = tolerance;
   opts.parameter_tolerance = 1e-14;
   opts.logging_type = ceres::SILENT;
+  opts.minimizer_progress_to_stdout = false;
   opts.num_threads = 1;
   ceres::Solver::Summary summary;
   ceres::Solve(opts, &problem, &summary);
@@ -44,6 +55,7 @@ ceres::Solver::Summary solveHandEyeProblem(ceres::Problem& problem, double toler
 }
 
 bool handEyeCovariance(ceres::Problem& problem, HandEyeParameters& p, Eigen::Matrix<double, 12, 12>& out) {
+  silenceSolverLog();
   ceres::Covariance::Options copts;
   copts.algorithm_type = ceres::DENSE_SVD;
   copts.null_space_rank = 0;

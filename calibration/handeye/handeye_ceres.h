@@ -21,6 +21,9 @@ struct HandEyeParameters {
   void setManifolds(ceres::Problem& problem);
 };
 
+// Keeps Ceres (glog) off stderr; every solve here calls it, the UCS cone fit too.
+void silenceSolverLog();
+
 // Dense QR, one thread, silent, tolerances tight enough that noise-free data
 // comes out exact to ~1e-10.
 ceres::Solver::Summary solveHandEyeProblem(ceres::Problem& problem, double tolerance = 1e-16);

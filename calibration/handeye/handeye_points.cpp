@@ -141,6 +141,9 @@ std::vector<PointObservation> parsePointObservationsCsv(const std::string& text,
       v[k] = std::strtod(f.c_str(), &e);
       if (f.empty() || *e != '\0' || !std::isfinite(v[k]))
         throwInput(source, where + ", column " + names[k] + ": '" + f + "' is not a finite number");
+      if (std::abs(v[k]) > kMaxPoseTranslationMm)
+        throwInput(source, where + ", column " + names[k] + ": " + f + " mm is beyond the " +
+                               formatNumber(kMaxPoseTranslationMm) + " mm (10 km) a robot cell can hold");
     }
     if (v[0] != std::floor(v[0]) || v[0] < 1 || v[0] > static_cast<double>(poses))
       throwInput(source, where + ": pose " + fields[col[0]] + " is not a robot row 1.." + std::to_string(poses));

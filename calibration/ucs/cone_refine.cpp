@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "algorithms/core/error.h"
+#include "calibration/handeye/handeye_ceres.h"  // silenceSolverLog
 #include "calibration/ucs/cone_fit.h"
 
 namespace wb::ucs {
@@ -127,6 +128,8 @@ Solved solveCone(const Points3d& points, const std::vector<int>& use, double los
   so.parameter_tolerance = 1e-12;
   so.num_threads = 1;
   so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  calib::silenceSolverLog();
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   c.apex = Eigen::Vector3d(apex[0], apex[1], apex[2]) + origin;
