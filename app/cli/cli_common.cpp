@@ -1,6 +1,8 @@
 #include "app/cli/cli_common.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 
@@ -17,6 +19,11 @@ std::string Args::get(const std::string& key, const std::string& fallback) const
 std::string Args::requirePositional(std::size_t i, const std::string& what) const {
   if (i >= positional.size()) throwInput(command, "missing " + what + " (see weldbench-cli " + command + " --help)");
   return positional[i];
+}
+
+void Args::checkPositionalCount(std::size_t n) const {
+  if (positional.size() > n)
+    throwInput(command, "unexpected argument '" + positional[n] + "' (see weldbench-cli " + command + " --help)");
 }
 
 void Args::checkKnownOptions(const std::vector<std::string>& allowed) const {
@@ -69,14 +76,31 @@ Args parseArgs(int argc, char** argv) {
   return a;
 }
 
-void emitJson(const Args& args, const nlohmann::json& result) {
+void checkOutputs(const Args& args, std::vector<NamedOutput> outputs) {
+  if (args.has("json") && args.get("json") != "-") outputs.push_back({args.get("json"), "--json"});
+  checkOutputPaths(outputs);
+}
+
+void printStdout(const std::string& text) {
+  errno = 0;
+  std::cout << text << std::flush;
+  if (!std::cout)
+    throwInput("stdout", std::string("cannot write the result (") + std::strerror(errno ? errno : EIO) + ")");
+}
+
+void emitJson(const Args& args, const nlohmann::json& result, AtomicFileSet& outputs) {
   const std::string text = result.dump(2) + "\n";
   const std::string target = args.get("json", "-");
-  if (target == "-") {
-    std::cout << text << std::flush;
-  } else {
-    writeFileAtomically(target, text);
-  }
+  if (target == "-")
+    printStdout(text);
+  else
+    outputs.add(target, text);
+  outputs.commit();
+}
+
+void emitJson(const Args& args, const nlohmann::json& result) {
+  AtomicFileSet none;
+  emitJson(args, result, none);
 }
 
 std::string describeOptions(const StageDecl& decl) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/core/atomic_file.h"
 #include "algorithms/core/params.h"
 
 namespace wb::cli {
@@ -25,6 +26,8 @@ struct Args {
   std::string get(const std::string& key, const std::string& fallback = "") const;
   // The one required positional argument (e.g. SCAN); InputError naming `what` when missing.
   std::string requirePositional(std::size_t i, const std::string& what) const;
+  // InputError naming the first positional argument beyond the `n` the command takes.
+  void checkPositionalCount(std::size_t n) const;
   // InputError when an option is not in `allowed` (plus the common ones).
   void checkKnownOptions(const std::vector<std::string>& allowed) const;
   // The options that belong to a declaration, parsed into JSON of the declared types.
@@ -35,9 +38,19 @@ struct Args {
 // keys become underscores. "-o" is "--output". "--help"/"-h" set help.
 Args parseArgs(int argc, char** argv);
 
-// Writes `result` where --json says ("-" = stdout), atomically for a file.
-// Without --json, prints it to stdout.
+// Checks before the work that the command's outputs and --json (when a file)
+// can be written and that no two name the same file.
+void checkOutputs(const Args& args, std::vector<NamedOutput> outputs = {});
+
+// Writes `result` where --json says (a file, or stdout for "-" and without
+// --json) together with the command's other `outputs`: the JSON file joins the
+// set, or the JSON is printed before the set is committed, so that a failed
+// print (a full or closed stdout) leaves no output either. InputError on failure.
+void emitJson(const Args& args, const nlohmann::json& result, AtomicFileSet& outputs);
 void emitJson(const Args& args, const nlohmann::json& result);
+
+// Prints `text` on stdout; InputError "stdout: ..." when it cannot be written.
+void printStdout(const std::string& text);
 
 // "  --leaf-mm <number>   Leaf size, (0, 100] mm (default 1). Help text."
 std::string describeOptions(const StageDecl& decl);

@@ -1,5 +1,6 @@
 #include <cctype>
 #include <cstdio>
+#include <stdexcept>
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
@@ -45,6 +46,7 @@ int runExport(const Args& args) {
   for (const auto& p : decl.params) allowed.push_back(p.key);
   args.checkKnownOptions(allowed);
   const std::string planPath = args.requirePositional(0, "PLAN.json");
+  args.checkPositionalCount(1);
   if (!args.has("format")) throwInput("export", "missing --format (" + knownExportFormats() + ")");
   if (!args.has("output")) throwInput("export", "missing -o FILE");
   const Exporter& exporter = findExporter(args.get("format"), "export --format");
@@ -71,29 +73,26 @@ int runExport(const Args& args) {
                           "' is not a valid one (try " + dir + name + ext + ")");
     if (options.name != stem) throwInput(out, "--name '" + options.name + "' must equal the file name '" + stem + "'");
   }
+  // The main file and its companions (the KRL .dat), in the case of the given extension.
+  const bool upper = ext != lower(ext);
+  std::vector<std::string> paths;
+  std::vector<NamedOutput> outputs;
+  for (std::string e : exporter.extensions()) {
+    if (upper)
+      for (char& c : e) c = char(std::toupper(static_cast<unsigned char>(c)));
+    paths.push_back(paths.empty() ? out : dir + stem + e);
+    outputs.push_back({paths.back(), paths.size() == 1 ? "-o" : "the program's " + e + " file"});
+  }
+  checkOutputs(args, outputs);
 
   const Plan plan = loadPlan(planPath);
   const ExportedProgram program = exporter.write(plan, options);
 
-  // Extra files (the KRL .dat) first, the main file last; a failure removes
-  // what this call wrote, so there is never half a program.
-  const bool upper = ext != lower(ext);
-  std::vector<std::string> written, paths;
-  for (std::size_t i = 0; i < program.files.size(); ++i) {
-    std::string e = program.files[i].extension;
-    if (upper)
-      for (char& c : e) c = char(std::toupper(static_cast<unsigned char>(c)));
-    paths.push_back(i == 0 ? out : dir + stem + e);
-  }
-  try {
-    for (std::size_t i = program.files.size(); i-- > 0;) {
-      writeFileAtomically(paths[i], program.files[i].text);
-      written.push_back(paths[i]);
-    }
-  } catch (...) {
-    for (const auto& p : written) std::remove(p.c_str());
-    throw;
-  }
+  if (program.files.size() != paths.size())
+    throw std::logic_error(std::string(exporter.format()) + " wrote other files than its extensions() say");
+  // Never half a program: all its files with the JSON, or none.
+  AtomicFileSet files;
+  for (std::size_t i = 0; i < program.files.size(); ++i) files.add(paths[i], program.files[i].text);
 
   std::size_t poses = 0;
   for (const auto& w : plan.welds) poses += w.poses.size();
@@ -101,7 +100,7 @@ int runExport(const Args& args) {
   nlohmann::json j = {{"plan", planPath},       {"format", exporter.format()}, {"name", program.name},
                       {"files", paths},         {"welds", plan.welds.size()},  {"poses", poses},
                       {"moves", program.moves}, {"warnings", program.warnings}};
-  emitJson(args, j);
+  emitJson(args, j, files);
   return kExitOk;
 }
 

@@ -29,14 +29,15 @@ int runFilter(const Args& args) {
   allowed.insert(allowed.end(), {"recipe", "output"});
   args.checkKnownOptions(allowed);
   const std::string path = args.requirePositional(0, "SCAN");
+  args.checkPositionalCount(1);
   if (!args.has("recipe")) throwInput("filter", "missing --recipe R.json");
   if (!args.has("output")) throwInput("filter", "missing -o OUT.pcd");
   const std::string recipePath = args.get("recipe");
   const std::string out = args.get("output");
-  // Check everything we can before the long work: recipe first, then output type.
+  // Check everything we can before the long work: recipe first, then the outputs.
   const Recipe recipe = loadRecipe(recipePath, builtinStages());
-  const std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
-  if (ext != ".pcd" && ext != ".ply") throwInput(out, "output must end in .pcd or .ply");
+  checkCloudOutputName(out);
+  checkOutputs(args, {{out, "-o"}});
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto cloud = readCloud(path, readOptionsFrom(args));
@@ -46,7 +47,8 @@ int runFilter(const Args& args) {
     if (run.stages[i].points_out == 0)
       throwInput(recipePath,
                  "stage " + std::to_string(i + 1) + " (" + run.stages[i].type + ") left no points; nothing written");
-  writeCloud(*run.cloud, out);
+  AtomicFileSet files;
+  writeCloud(*run.cloud, out, files);
   const auto t1 = std::chrono::steady_clock::now();
 
   nlohmann::json j;
@@ -57,7 +59,7 @@ int runFilter(const Args& args) {
   j["points_out"] = run.cloud->size();
   j["stages"] = stageRunsToJson(run.stages);
   j["total_ms"] = std::chrono::duration<double, std::milli>(t1 - t0).count();
-  emitJson(args, j);
+  emitJson(args, j, files);
   return kExitOk;
 }
 

@@ -125,8 +125,7 @@ int runHandeye(const Args& args) {
   args.checkKnownOptions({"setup", "robot", "target", "images", "points_3d", "grid", "intrinsics", "skip_undetected",
                           "convention", "target_convention", "method", "refine", "reject_outliers", "robot_noise",
                           "target_noise", "export"});
-  if (!args.positional.empty())
-    throwInput("handeye", "unexpected argument '" + args.positional[0] + "' (see weldbench-cli handeye --help)");
+  args.checkPositionalCount(0);
   if (!args.has("setup")) throwInput("handeye", "missing --setup eye-in-hand|eye-to-hand");
   if (!args.has("robot")) throwInput("handeye", "missing --robot R.csv (robot poses base_T_gripper)");
   const int sources = args.has("target") + args.has("images") + args.has("points_3d");
@@ -164,6 +163,13 @@ int runHandeye(const Args& args) {
   std::optional<calib::Intrinsics> intrinsics;
   if (args.has("intrinsics") && args.get("intrinsics") != "calibrate")
     intrinsics = calib::parseIntrinsics(args.get("intrinsics"), "--intrinsics");
+
+  std::vector<NamedOutput> outputs;
+  const std::string prefix = args.get("export");
+  if (args.has("export"))
+    for (const char* suffix : {".yaml", "_abb.txt", "_kuka.txt", "_fanuc.txt", "_ur.txt"})
+      outputs.push_back({prefix + suffix, "--export"});
+  checkOutputs(args, outputs);
 
   const auto t0 = std::chrono::steady_clock::now();
   const std::string robot_path = args.get("robot");
@@ -230,23 +236,20 @@ int runHandeye(const Args& args) {
                 {"target_rotation_deg", options.noise.target_rotation_deg},
                 {"target_translation_mm", options.noise.target_translation_mm}};
 
+  AtomicFileSet files;  // the five exports with the JSON, or none
   if (args.has("export")) {
-    const std::string prefix = args.get("export");
-    const std::vector<std::pair<std::string, std::string>> files = {
-        {prefix + ".yaml", calib::handEyeOpenCvYaml(result)},
-        {prefix + "_abb.txt", calib::handEyeAbbText(result)},
-        {prefix + "_kuka.txt", calib::handEyeKukaText(result)},
-        {prefix + "_fanuc.txt", calib::handEyeFanucText(result)},
-        {prefix + "_ur.txt", calib::handEyeUrText(result)}};
+    const std::string texts[] = {calib::handEyeOpenCvYaml(result), calib::handEyeAbbText(result),
+                                 calib::handEyeKukaText(result), calib::handEyeFanucText(result),
+                                 calib::handEyeUrText(result)};
     nlohmann::json written = nlohmann::json::array();
-    for (const auto& [path, text] : files) {
-      writeFileAtomically(path, text);
-      written.push_back(path);
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+      files.add(outputs[i].path, texts[i]);
+      written.push_back(outputs[i].path);
     }
     j["exports"] = written;
   }
   j["timing_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  emitJson(args, j);
+  emitJson(args, j, files);
   return kExitOk;
 }
 

@@ -43,6 +43,8 @@ std::string helpInfo() {
 int runInfo(const Args& args) {
   args.checkKnownOptions(kReadOptionKeys);
   const std::string path = args.requirePositional(0, "SCAN");
+  args.checkPositionalCount(1);
+  checkOutputs(args);
   const auto t0 = std::chrono::steady_clock::now();
   const auto cloud = readCloud(path, readOptionsFrom(args));
   const auto t1 = std::chrono::steady_clock::now();

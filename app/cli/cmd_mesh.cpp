@@ -75,6 +75,7 @@ int runMesh(const Args& args) {
   for (const auto& p : decl.params) allowed.push_back(p.key);
   args.checkKnownOptions(allowed);
   const std::string path = args.requirePositional(0, "SCAN");
+  args.checkPositionalCount(1);
   // Everything the user gave is checked before the scan is read.
   const nlohmann::json params = validateParams(decl, args.declaredValues(decl), "mesh");
   const std::string plan_path = args.get("plan");
@@ -83,6 +84,7 @@ int runMesh(const Args& args) {
     throwInput("mesh", "--pose, --convention and --hand-eye place the plan in the robot base frame: give --plan FILE");
   if (args.has("pose") && !args.has("hand_eye"))
     throwInput("mesh", "--pose needs --hand-eye X.json (the camera on the flange)");
+  checkOutputs(args, plan_path.empty() ? std::vector<NamedOutput>{} : std::vector<NamedOutput>{{plan_path, "--plan"}});
   Eigen::Isometry3d frame_T_scan = Eigen::Isometry3d::Identity();
   std::string frame_name = "camera";
   if (args.has("hand_eye")) {
@@ -108,21 +110,16 @@ int runMesh(const Args& args) {
   const MeshResult r = planMesh(*cloud, params);
   nlohmann::json j = meshResultToJson(r);
   j["file"] = path;
+  AtomicFileSet files;  // no result, no plan: never one output without the other
   if (!plan_path.empty()) {
     const Plan plan = meshPlan(r, params, frame_T_scan, frame_name);
-    savePlan(plan, plan_path);
+    savePlan(plan, plan_path, files);
     j["plan"] = plan_path;
     j["plan_frame"] = frame_name;
     j["welds"] = plan.welds.size();
   }
   j["total_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  try {
-    emitJson(args, j);
-  } catch (...) {
-    // No result, no plan: never one output without the other.
-    if (!plan_path.empty()) std::remove(plan_path.c_str());
-    throw;
-  }
+  emitJson(args, j, files);
   return kExitOk;
 }
 

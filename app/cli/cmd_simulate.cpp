@@ -34,14 +34,18 @@ int runSimulate(const Args& args) {
   args.checkKnownOptions(allowed);
   if (!args.has("output")) throwInput("simulate", "missing -o SCAN.pcd");
   if (!args.has("truth")) throwInput("simulate", "missing --truth TRUTH.json");
+  args.checkPositionalCount(1);
   const nlohmann::json params = validateParams(decl, args.declaredValues(decl), "simulate " + shape);
-  const SimulatedScan scan = simulate(shape, params);
   const std::string out = args.get("output"), truthPath = args.get("truth");
-  writeCloud(*scan.cloud, out);
-  writeFileAtomically(truthPath, scan.truth.dump(2) + "\n");
+  checkCloudOutputName(out);
+  checkOutputs(args, {{out, "-o"}, {truthPath, "--truth"}});
+  const SimulatedScan scan = simulate(shape, params);
+  AtomicFileSet files;  // the scan, its truth and the JSON, or none of them
+  writeCloud(*scan.cloud, out, files);
+  files.add(truthPath, scan.truth.dump(2) + "\n");
   nlohmann::json j = {
       {"shape", shape}, {"output", out}, {"truth", truthPath}, {"points", scan.cloud->size()}, {"params", params}};
-  emitJson(args, j);
+  emitJson(args, j, files);
   return kExitOk;
 }
 

@@ -5,6 +5,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/json_input.h"
 #include "algorithms/inspection/tjoint_inspection.h"
 #include "algorithms/inspection/tjoint_report.h"
 #include "algorithms/inspection/weld_standards.h"
@@ -37,12 +38,7 @@ struct RecipeParts {
 RecipeParts loadTJointRecipe(const std::string& path) {
   RecipeParts parts;
   const std::string text = readFile(path);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throwInput(path, "not valid JSON at byte " + std::to_string(e.byte) + ": expected a recipe object");
-  }
+  nlohmann::json j = parseJson(text, path);
   bool any = false;
   if (j.is_object() && j.contains("stages") && j["stages"].is_array()) {
     nlohmann::json rest = nlohmann::json::array();
@@ -71,14 +67,6 @@ std::string today() {
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M", std::localtime(&t));
   return buf;
-}
-
-// An output's folder must exist before the long work starts.
-void checkOutput(const std::string& path, const char* what) {
-  if (path.empty()) throwInput("tjoint", std::string("--") + what + " needs a file name");
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty() && !std::filesystem::is_directory(parent))
-    throwInput(path, std::string("cannot write the ") + what + ": folder " + parent.string() + " does not exist");
 }
 
 }  // namespace
@@ -116,7 +104,7 @@ int runTJoint(const Args& args) {
     for (const auto& p : d->params) allowed.push_back(p.key);
   args.checkKnownOptions(allowed);
   const std::string path = args.requirePositional(0, "SCAN");
-  if (args.positional.size() > 1) throwInput("tjoint", "one SCAN expected, got also '" + args.positional[1] + "'");
+  args.checkPositionalCount(1);
 
   // Everything that can be checked before the long work: recipe, parameters, outputs.
   RecipeParts recipe;
@@ -130,13 +118,14 @@ int runTJoint(const Args& args) {
     params[d->type] = validateParams(*d, given, args.has("recipe") ? recipe_path : std::string("tjoint"));
   }
   const std::string csv = args.get("csv"), report = args.get("report");
-  if (args.has("csv")) checkOutput(csv, "csv");
+  std::vector<NamedOutput> outputs;
+  if (args.has("csv")) outputs.push_back({csv, "--csv"});
   if (args.has("report")) {
-    checkOutput(report, "report");
     const auto ext = std::filesystem::path(report).extension().string();
     if (ext != ".html" && ext != ".htm") throwInput(report, "the report is HTML: its name must end in .html");
+    outputs.push_back({report, "--report"});
   }
-  if (args.has("json") && args.get("json") != "-") checkOutput(args.get("json"), "json");
+  checkOutputs(args, outputs);
 
   const auto t0 = Clock::now();
   std::shared_ptr<const Cloud> cloud = readCloud(path, readOptionsFrom(args));
@@ -172,31 +161,23 @@ int runTJoint(const Args& args) {
   for (const auto& [step, ms] : result.timing_ms) timing[step == "total" ? "inspection" : step] = ms;
   timing["grading"] = grade_ms;
 
-  // Outputs: all made in memory first; a failed write removes what this run wrote.
-  std::vector<std::string> written;
-  try {
-    if (args.has("csv")) {
-      writeFileAtomically(csv, tjointCsv(result, grades));
-      written.push_back(csv);
-      j["csv"] = csv;
-    }
-    if (args.has("report")) {
-      const auto t3 = Clock::now();
-      ReportInfo info;
-      info.scan_name = std::filesystem::path(path).filename().string();
-      info.date = today();
-      writeFileAtomically(report, tjointHtmlReport(result, grades, info));
-      written.push_back(report);
-      j["report"] = report;
-      timing["report"] = std::chrono::duration<double, std::milli>(Clock::now() - t3).count();
-    }
-    timing["total"] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    j["timing_ms"] = timing;
-    emitJson(args, j);
-  } catch (...) {
-    for (const auto& f : written) std::filesystem::remove(f);
-    throw;
+  AtomicFileSet files;  // the CSV, the report and the JSON, or none
+  if (args.has("csv")) {
+    files.add(csv, tjointCsv(result, grades));
+    j["csv"] = csv;
   }
+  if (args.has("report")) {
+    const auto t3 = Clock::now();
+    ReportInfo info;
+    info.scan_name = std::filesystem::path(path).filename().string();
+    info.date = today();
+    files.add(report, tjointHtmlReport(result, grades, info));
+    j["report"] = report;
+    timing["report"] = std::chrono::duration<double, std::milli>(Clock::now() - t3).count();
+  }
+  timing["total"] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  j["timing_ms"] = timing;
+  emitJson(args, j, files);
   return kExitOk;
 }
 

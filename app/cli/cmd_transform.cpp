@@ -32,11 +32,11 @@ std::string helpTransform() {
 
 int runTransform(const Args& args) {
   args.checkKnownOptions({"points", "hand_eye", "pose", "convention", "output"});
-  if (!args.positional.empty())
-    throwInput("transform", "unexpected argument '" + args.positional[0] + "' (see weldbench-cli transform --help)");
+  args.checkPositionalCount(0);
   if (!args.has("points")) throwInput("transform", "missing --points P.csv");
   if (!args.has("hand_eye")) throwInput("transform", "missing --hand-eye X.json");
   if (!args.has("output")) throwInput("transform", "missing -o OUT.csv");
+  checkOutputs(args, {{args.get("output"), "-o"}});
 
   // The pose text first: it is what a user mistypes.
   std::optional<calib::Pose> pose;
@@ -73,7 +73,8 @@ int runTransform(const Args& args) {
   const std::vector<Eigen::Vector3d> points = calib::readPointsCsv(args.get("points"));
   const auto base = calib::cameraPointsToBase(points, he, pose, args.get("hand_eye"));
   const std::string out = args.get("output");
-  writeFileAtomically(out, calib::formatPointsCsv(base));
+  AtomicFileSet files;
+  files.add(out, calib::formatPointsCsv(base));
 
   const calib::Pose base_T_camera = he.setup == calib::HandEyeSetup::kEyeInHand ? *pose * he.camera : he.camera;
   nlohmann::json j;
@@ -82,7 +83,7 @@ int runTransform(const Args& args) {
   j["setup"] = calib::setupName(he.setup);
   j["base_T_camera"] = calib::poseToJson(base_T_camera);
   if (convention) j["convention"] = poseConventionName(*convention);
-  emitJson(args, j);
+  emitJson(args, j, files);
   return kExitOk;
 }
 

@@ -4,6 +4,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/json_input.h"
 #include "algorithms/io/cloud_io.h"
 #include "algorithms/recipe/builtin_stages.h"
 #include "algorithms/recipe/recipe.h"
@@ -43,6 +44,8 @@ int runUcs(const Args& args) {
   for (const auto& p : ucs::ucsDecl().params) allowed.push_back(p.key);
   args.checkKnownOptions(allowed);
   const std::string path = args.requirePositional(0, "SCAN");
+  args.checkPositionalCount(1);
+  checkOutputs(args);
   // Everything that can be checked is checked before the scan is read.
   ucs::UcsInput in;
   in.params = validateParams(ucs::ucsDecl(), args.declaredValues(ucs::ucsDecl()), "ucs");
@@ -58,13 +61,7 @@ int runUcs(const Args& args) {
   const std::string check = args.get("check");
   if (!check.empty()) {
     if (!args.has("robot")) throwInput("ucs", "--check needs --robot with the checkpoint blocks' taught points");
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(readFile(check));
-    } catch (const nlohmann::json::parse_error& e) {
-      throwInput(check, std::string("not JSON (byte ") + std::to_string(e.byte) + ")");
-    }
-    saved = ucs::parseUcsResult(j, check);
+    saved = ucs::parseUcsResult(readJsonFile(check), check);
     if (!saved->has_robot) throwInput(check, "has no base_T_camera: calibrate with --robot before checking");
   }
   const auto t0 = std::chrono::steady_clock::now();

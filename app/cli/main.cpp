@@ -1,7 +1,12 @@
 // weldbench-cli: the headless front end (DESIGN §4). No Qt Widgets, no VTK.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <iostream>
 #include <vector>
 
+#include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
 #include "app/cli/commands.h"
 
@@ -26,32 +31,64 @@ const std::vector<wb::cli::Command>& commands() {
   return table;
 }
 
-void printUsage(std::ostream& o) {
-  o << "usage: weldbench-cli COMMAND [ARGS] [--json FILE|-]\n\ncommands:\n";
+std::string usage() {
+  std::string u = "usage: weldbench-cli COMMAND [ARGS] [--json FILE|-]\n\ncommands:\n";
   for (const auto& c : commands()) {
     std::string n = c.name;
     n.resize(12, ' ');
-    o << "  " << n << c.summary << "\n";
+    u += "  " + n + c.summary + "\n";
   }
-  o << "\nweldbench-cli COMMAND --help lists a command's options with units and ranges.\n"
-       "Exit codes: 0 success, 2 bad input (the message names the file and the problem).\n";
+  return u +
+         "\nweldbench-cli COMMAND --help lists a command's options with units and ranges.\n"
+         "Exit codes: 0 success, 2 bad input (the message names the file and the problem).\n";
+}
+
+std::string commandNames() {
+  std::string s;
+  for (const auto& c : commands()) s += (s.empty() ? "" : ", ") + std::string(c.name);
+  return s;
+}
+
+// A closed standard descriptor would be given to the next file opened, and
+// the result printed into it. Stdout is held read-only on /dev/null, so that
+// printing the result fails (exit 2) as it does on a full disk.
+void occupyClosedStandardFds() {
+  for (const int fd : {0, 1, 2})
+    if (::fcntl(fd, F_GETFD) == -1 && errno == EBADF) {
+      const int got = ::open("/dev/null", fd == 2 ? O_WRONLY : O_RDONLY);
+      if (got >= 0 && got != fd) {
+        ::dup2(got, fd);
+        ::close(got);
+      }
+    }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace wb::cli;
-  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" || std::string(argv[1]) == "help") {
-    printUsage(std::cout);
-    return argc < 2 ? kExitBadInput : kExitOk;
+  occupyClosedStandardFds();
+  wb::installTempFileCleanup();
+  const std::string name = argc < 2 ? "" : argv[1];
+  if (name.empty()) {
+    std::cerr << "weldbench-cli: missing COMMAND (weldbench-cli --help lists them)\n";
+    return kExitBadInput;
   }
-  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    try {
+      printStdout(usage());
+    } catch (const wb::InputError& e) {
+      std::cerr << "weldbench-cli: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    return kExitOk;
+  }
   for (const auto& c : commands()) {
     if (name != c.name) continue;
     try {
       const Args args = parseArgs(argc, argv);
       if (args.help) {
-        std::cout << c.help();
+        printStdout(c.help());
         return kExitOk;
       }
       return c.run(args);
@@ -63,7 +100,6 @@ int main(int argc, char** argv) {
       return kExitInternal;
     }
   }
-  std::cerr << "weldbench-cli: unknown command '" << name << "'\n";
-  printUsage(std::cerr);
+  std::cerr << "weldbench-cli: unknown command '" << name << "' (known: " << commandNames() << ")\n";
   return kExitBadInput;
 }

@@ -3,6 +3,8 @@
 // the exports, seed 000's table 7 -> 8, and every bad input of issue 4 giving
 // exit 2, one line naming the file, and no output file.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -316,6 +318,42 @@ TEST_F(HandEyeCli, BadInputsGiveExit2OneLineAndNoOutput) {
   expectBadInput(cli("transform --points " + p("pts.csv") + " --hand-eye " + p("bad.json") +
                      " --pose 1,2,3,4,5,6 --convention rpy -o " + t_out),
                  p("bad.json"), t_out);
+}
+
+// Issue 20: one robot pose at x = 1e200 crashed Ceres' covariance (exit 139)
+// after 188 lines of its log; it is refused with the file and line, before solving.
+TEST_F(HandEyeCli, PoseBeyondTheCellIsOneLineWithoutSolverLog) {
+  std::mt19937 rng(23);
+  auto s = sim::industrial(rng, HandEyeSetup::kEyeInHand, 12, PoseNoise{});
+  s.data.base_T_gripper[3].translation().x() = 1e200;
+  write("robot.csv", matrixCsv(s.data.base_T_gripper));  // %.12g: "1e+200" in column m03
+  write("target.csv", quatCsv(s.data.camera_T_target));
+  const CliRun r = cli("handeye --setup eye-in-hand --robot " + p("robot.csv") + " --target " + p("target.csv") +
+                       " --json " + p("he.json"));
+  expectBadInput(r, p("robot.csv") + " line 5: translation 1e+200 mm is beyond", p("he.json"));
+  EXPECT_EQ(r.err.find("ResidualBlock"), std::string::npos) << r.err;
+}
+
+// Issue 20: with one export target unwritable, four of the five were left.
+TEST_F(HandEyeCli, ExportsAreAllOrNothing) {
+  std::mt19937 rng(25);
+  const auto s = sim::industrial(rng, HandEyeSetup::kEyeInHand, 12, PoseNoise{});
+  write("robot.csv", quatCsv(s.data.base_T_gripper));
+  write("target.csv", quatCsv(s.data.camera_T_target));
+  fs::create_directories(dir_ / "cell_kuka.txt");  // a folder where a file must go, refused even for root
+  const CliRun r = cli("handeye --setup eye-in-hand --robot " + p("robot.csv") + " --target " + p("target.csv") +
+                       " --export " + p("cell") + " --json " + p("he.json"));
+  expectBadInput(r, p("cell_kuka.txt"), p("he.json"));
+  for (const char* name : {"cell.yaml", "cell_abb.txt", "cell_fanuc.txt", "cell_ur.txt"})
+    EXPECT_FALSE(fs::exists(p(name))) << name;
+  // The JSON on a full device (as root our own copy of /dev/full): the five exports are not left either.
+  std::string device = "/dev/full";
+  if (::mknod(p("full").c_str(), S_IFCHR | 0666, makedev(1, 7)) == 0) device = p("full");
+  const CliRun full = cli("handeye --setup eye-in-hand --robot " + p("robot.csv") + " --target " + p("target.csv") +
+                          " --export " + p("ok") + " --json " + device);
+  expectBadInput(full, device + ": write failed", p("ok.yaml"));
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().rfind("ok", 0), std::string::npos) << e.path();
 }
 
 TEST_F(HandEyeCli, HelpListsTheOptions) {
