@@ -15,9 +15,10 @@ add_library(weldbench_calibration STATIC
   handeye/handeye_images.cpp
   handeye/handeye_io.cpp
   handeye/handeye_points.cpp
+  plan_frame.cpp
 )
 target_link_libraries(weldbench_calibration
-  PUBLIC weldbench_core Eigen3::Eigen
+  PUBLIC weldbench_core weldbench_planning Eigen3::Eigen
   PRIVATE Ceres::ceres ${OpenCV_LIBS} weldbench_warnings)
 target_include_directories(weldbench_calibration SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_subdirectory(ucs)

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
+#include <sstream>
 
 #include "algorithms/core/error.h"
 
@@ -224,6 +226,33 @@ Eigen::Isometry3d poseFromValues(const std::vector<double>& v, PoseConvention c,
     }
   }
   return pose;
+}
+
+Eigen::Isometry3d poseFromText(const std::string& text, std::optional<PoseConvention> c, const std::string& source) {
+  std::vector<double> values;
+  std::string field;
+  std::istringstream in(text);
+  while (std::getline(in, field, ',')) {
+    // Spaces around a value are what people type after a comma.
+    while (!field.empty() && std::isspace(static_cast<unsigned char>(field.back()))) field.pop_back();
+    char* end = nullptr;
+    const double v = std::strtod(field.c_str(), &end);
+    if (field.empty() || *end != '\0')
+      throwInput(source, "'" + field +
+                             "' is not a number (expected comma-separated values, e.g. "
+                             "\"-272.08,647.67,419.28,-174.76,3.37,20.09\")");
+    values.push_back(v);
+  }
+  if (!c) {
+    if (values.size() == 7)
+      c = PoseConvention::Quaternion;
+    else if (values.size() == 16)
+      c = PoseConvention::Matrix;
+    else
+      throwInput(source,
+                 std::to_string(values.size()) + " values need --convention (" + knownPoseConventionNames() + ")");
+  }
+  return poseFromValues(values, *c, source);
 }
 
 }  // namespace wb

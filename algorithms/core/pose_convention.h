@@ -11,6 +11,7 @@
 //   ur                         x,y,z [m], rx,ry,rz  rotation vector [rad]
 //   matrix                     m00..m33             4x4 row-major, translation in mm
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,10 @@ std::vector<double> poseToValues(const Eigen::Isometry3d& pose, PoseConvention c
 // rigid transform (tolerance 1e-3 on R^T·R = I; slightly off matrices, e.g.
 // printed with 4 decimals, are re-orthonormalised).
 Eigen::Isometry3d poseFromValues(const std::vector<double>& values, PoseConvention c, const std::string& source);
+// Pose text as --pose and the GUI's pose fields take it: comma-separated
+// numbers of convention `c`; without one, 7 values are a quaternion pose and
+// 16 a matrix (6 values are ambiguous). Throws InputError naming `source`.
+Eigen::Isometry3d poseFromText(const std::string& text, std::optional<PoseConvention> c, const std::string& source);
 
 // Building blocks (angles in degrees, rotation vectors in radians).
 // Angles (z, y, x) with R = Rz(z)·Ry(y)·Rx(x); exact to rounding also near

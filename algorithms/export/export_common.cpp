@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <sstream>
 #include <stdexcept>
 
 #include "algorithms/core/error.h"
@@ -74,6 +75,30 @@ std::string commentText(const std::string& text, std::size_t max_length, const s
   }
   if (s.size() > max_length) s.resize(max_length);
   return s;
+}
+
+std::vector<std::string> headerNotes(const std::vector<std::string>& notes, std::size_t width,
+                                     const std::string& forbidden) {
+  std::vector<std::string> out;
+  for (const auto& note : notes) {
+    const std::string text = commentText("WARNING: " + note, 1000, forbidden);
+    if (width == 0) {
+      out.push_back(text);
+      continue;
+    }
+    std::string line, word;
+    std::istringstream words(text);
+    while (words >> word) {
+      if (word.size() > width) word.resize(width);
+      if (!line.empty() && line.size() + 1 + word.size() > width) {
+        out.push_back(line);
+        line.clear();
+      }
+      line += (line.empty() ? "" : " ") + word;
+    }
+    if (!line.empty()) out.push_back(line);
+  }
+  return out;
 }
 
 void refuse(const Plan& plan, const std::string& problem) { throwInput(plan.source, problem); }

@@ -37,6 +37,12 @@ std::string sanitizeName(const std::string& wanted, std::size_t max_length, bool
 // Printable ASCII without the characters in `forbidden`, at most `max_length`.
 std::string commentText(const std::string& text, std::size_t max_length, const std::string& forbidden = "");
 
+// The header comment lines of Exporter::write's notes: "WARNING: <note>",
+// through commentText(.., forbidden), each line at most `width` characters
+// (words wrapped; 0 = one line a note). The caller adds its comment marker.
+std::vector<std::string> headerNotes(const std::vector<std::string>& notes, std::size_t width,
+                                     const std::string& forbidden = "");
+
 // "plan.json: welds[2] (id w3): <problem>" as an InputError.
 [[noreturn]] void refuseWeld(const Plan& plan, const WeldPath& path, const std::string& problem);
 // "plan.json: <problem>" as an InputError (options, counts).

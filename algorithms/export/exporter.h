@@ -68,8 +68,21 @@ class Exporter {
   virtual bool fileNameIsProgramName() const { return false; }
   // Throws InputError (naming plan.source and the weld or option) for
   // anything the controller cannot take: speeds, counts, numbers out of range.
-  virtual ExportedProgram write(const Plan& plan, const ExportOptions& options) const = 0;
+  // A plan in the camera frame (isCameraFrame) is written all the same, but
+  // with cameraFrameWarning() first in `warnings` and in the header comment of
+  // the program: whoever loads it on a controller sees it.
+  ExportedProgram write(const Plan& plan, const ExportOptions& options) const;
+
+ protected:
+  // The program itself. `notes` (warnings about the whole plan, from write())
+  // go into the main file's header comment, through exporting::headerNotes.
+  virtual ExportedProgram writeProgram(const Plan& plan, const ExportOptions& options,
+                                       const std::vector<std::string>& notes) const = 0;
 };
+
+// "the plan is in the camera frame ...": the warning of every export of a
+// plan in the camera frame (stderr and the JSON on the CLI, the dialog's list).
+std::string cameraFrameWarning();
 
 const std::vector<const Exporter*>& exporters();
 // Throws InputError "<source>: unknown export format 'x' (known: rapid, krl, ...)".

@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "algorithms/core/error.h"
+#include "algorithms/export/export_common.h"
 #include "algorithms/export/exporter.h"
 
 namespace wb {
@@ -97,6 +98,20 @@ ExportOptions exportOptionsFromJson(const nlohmann::json& p) {
   o.tool_mass_kg = p.at("tool_mass_kg").get<double>();
   o.date = p.at("date").get<std::string>();
   return o;
+}
+
+std::string cameraFrameWarning() {
+  // No quotes or semicolons: it goes into every controller's comments as it is.
+  return "the plan is in the camera frame, not in the robot base or a user frame: its poses would send the robot "
+         "to the wrong place. Plan with a hand-eye result and the shooting pose, or with a UCS result";
+}
+
+ExportedProgram Exporter::write(const Plan& plan, const ExportOptions& options) const {
+  std::vector<std::string> notes;
+  if (isCameraFrame(plan)) notes.push_back(cameraFrameWarning());
+  ExportedProgram p = writeProgram(plan, options, notes);
+  p.warnings.insert(p.warnings.begin(), notes.begin(), notes.end());
+  return p;
 }
 
 const std::vector<const Exporter*>& exporters() {

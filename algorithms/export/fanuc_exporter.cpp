@@ -64,7 +64,8 @@ class FanucExporter : public Exporter {
     return std::to_string(cm_min) + "cm/min";
   }
 
-  ExportedProgram write(const Plan& plan, const ExportOptions& o) const override {
+  ExportedProgram writeProgram(const Plan& plan, const ExportOptions& o,
+                               const std::vector<std::string>& notes) const override {
     ExportedProgram out;
     out.name = programName(o.name);
     if (!o.name.empty() && out.name != o.name)
@@ -93,6 +94,7 @@ class FanucExporter : public Exporter {
       positions.push_back(to * frame_T_tcp);
       return "P[" + std::to_string(positions.size()) + "]";
     };
+    for (const auto& n : headerNotes(notes, 30, ";")) mn.push_back("  ! " + n + " ;");
     mn.push_back("  UFRAME_NUM=" + std::to_string(o.user_frame) + " ;");
     mn.push_back("  UTOOL_NUM=" + std::to_string(o.tool_number) + " ;");
     for (const auto& w : paths) {

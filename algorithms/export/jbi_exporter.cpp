@@ -53,7 +53,8 @@ class JbiExporter : public Exporter {
     return sanitizeName(wanted, 8, true, "WELDBNCH", "J");
   }
 
-  ExportedProgram write(const Plan& plan, const ExportOptions& o) const override {
+  ExportedProgram writeProgram(const Plan& plan, const ExportOptions& o,
+                               const std::vector<std::string>& notes) const override {
     ExportedProgram out;
     out.name = programName(o.name);
     if (!o.name.empty() && out.name != o.name)
@@ -136,6 +137,7 @@ class JbiExporter : public Exporter {
     l.push_back("///ATTR SC,RW");
     l.push_back("///GROUP1 RB1");
     l.push_back("NOP");
+    for (const auto& n : headerNotes(notes, 31)) l.push_back("'" + n);
     l.insert(l.end(), inst.begin(), inst.end());
     l.push_back("END");
     std::ostringstream s;

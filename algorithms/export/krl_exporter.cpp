@@ -44,7 +44,8 @@ class KrlExporter : public Exporter {
   }
   bool fileNameIsProgramName() const override { return true; }
 
-  ExportedProgram write(const Plan& plan, const ExportOptions& o) const override {
+  ExportedProgram writeProgram(const Plan& plan, const ExportOptions& o,
+                               const std::vector<std::string>& notes) const override {
     ExportedProgram out;
     out.name = programName(o.name);
     if (!o.name.empty() && out.name != o.name)
@@ -62,6 +63,7 @@ class KrlExporter : public Exporter {
     dat.push_back("&ACCESS RVP");
     dat.push_back("&REL 1");
     dat.push_back("DEFDAT " + out.name);
+    for (const auto& n : headerNotes(notes, 0)) dat.push_back("; " + n);
     dat.push_back("; WeldBench plan " + commentText(plan.source, 80) + ": " + planSummary(plan));
     dat.push_back("; mm and degrees, A,B,C: R = Rz(A)*Ry(B)*Rx(C); S and T steer the PTP approach moves only");
     dat.push_back("DECL FRAME WB_BASE={" + frameText(plan.base_T_frame) + "}");
@@ -70,6 +72,7 @@ class KrlExporter : public Exporter {
     src.push_back("&ACCESS RVP");
     src.push_back("&REL 1");
     src.push_back("DEF " + out.name + "()");
+    for (const auto& n : headerNotes(notes, 0)) src.push_back("; " + n);
     src.push_back("; WeldBench plan " + commentText(plan.source, 80) + ": " + planSummary(plan));
     src.push_back("; $BASE = plan frame \"" + commentText(plan.frame_name, 40) + "\", $TOOL = plan tool \"" +
                   commentText(plan.tool_name, 40) + "\"; poses in " + out.name + ".dat");

@@ -52,7 +52,8 @@ class RapidExporter : public Exporter {
     return sanitizeName(wanted, 32, false, "WeldBench", "M");
   }
 
-  ExportedProgram write(const Plan& plan, const ExportOptions& o) const override {
+  ExportedProgram writeProgram(const Plan& plan, const ExportOptions& o,
+                               const std::vector<std::string>& notes) const override {
     ExportedProgram out;
     out.name = programName(o.name);
     if (!o.name.empty() && out.name != o.name)
@@ -66,6 +67,7 @@ class RapidExporter : public Exporter {
     std::vector<std::string> l;
     const std::string wobj = "wbTool\\WObj:=wbWobj";
     l.push_back("MODULE " + out.name);
+    for (const auto& n : headerNotes(notes, 0)) l.push_back("  ! " + n);
     l.push_back("  ! WeldBench plan " + commentText(plan.source, 80) + ": " + planSummary(plan));
     l.push_back("  ! Robot targets are in work object wbWobj (plan frame \"" + commentText(plan.frame_name, 40, "\"") +
                 "\") for the TCP of wbTool (plan tool \"" + commentText(plan.tool_name, 40, "\"") + "\").");

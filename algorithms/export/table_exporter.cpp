@@ -45,10 +45,13 @@ class CsvExporter : public Exporter {
   const char* label() const override { return "CSV table, one row per pose (.csv)"; }
   std::vector<std::string> extensions() const override { return {".csv"}; }
   std::string programName(const std::string& wanted) const override { return wanted; }
-  ExportedProgram write(const Plan& plan, const ExportOptions& o) const override {
+  ExportedProgram writeProgram(const Plan& plan, const ExportOptions& o,
+                               const std::vector<std::string>& notes) const override {
     ExportedProgram out;
     out.name = o.name;
     std::ostringstream s;
+    // A comment line before the header row: pandas (comment='#'), numpy and gnuplot skip it.
+    for (const auto& n : headerNotes(notes, 0)) s << "# " << n << "\n";
     s << "weld,process,layer,bead,index,speed_mm_s,x,y,z,qw,qx,qy,qz,kuka_a,kuka_b,kuka_c,w,p,r,ur_rx,ur_ry,ur_rz\n";
     for (const auto& r : rows(plan)) {
       s << csvField(r.weld->id) << "," << weldProcessName(r.weld->process) << "," << r.weld->layer << ","
@@ -72,7 +75,8 @@ class JsonExporter : public Exporter {
   const char* label() const override { return "JSON table, one entry per pose (.json)"; }
   std::vector<std::string> extensions() const override { return {".json"}; }
   std::string programName(const std::string& wanted) const override { return wanted; }
-  ExportedProgram write(const Plan& plan, const ExportOptions& o) const override {
+  ExportedProgram writeProgram(const Plan& plan, const ExportOptions& o,
+                               const std::vector<std::string>& notes) const override {
     ExportedProgram out;
     out.name = o.name;
     nlohmann::json poses = nlohmann::json::array();
@@ -92,6 +96,7 @@ class JsonExporter : public Exporter {
     }
     nlohmann::json j = planToJson(plan);
     j.erase("welds");
+    if (!notes.empty()) j["warnings"] = headerNotes(notes, 0);
     j["poses"] = poses;
     out.files.push_back({".json", j.dump(2) + "\n"});
     return out;

@@ -42,7 +42,8 @@ class UrScriptExporter : public Exporter {
     return sanitizeName(wanted, 63, false, "weldbench", "p");
   }
 
-  ExportedProgram write(const Plan& plan, const ExportOptions& o) const override {
+  ExportedProgram writeProgram(const Plan& plan, const ExportOptions& o,
+                               const std::vector<std::string>& notes) const override {
     ExportedProgram out;
     out.name = programName(o.name);
     if (!o.name.empty() && out.name != o.name)
@@ -62,6 +63,7 @@ class UrScriptExporter : public Exporter {
     const std::string out_n = std::to_string(o.arc_output);
     std::vector<std::string> l;
     l.push_back("def " + out.name + "():");
+    for (const auto& n : headerNotes(notes, 0)) l.push_back("  # " + n);
     l.push_back("  # WeldBench plan " + commentText(plan.source, 80) + ": " + planSummary(plan));
     l.push_back("  # Poses in the plan frame \"" + commentText(plan.frame_name, 40) +
                 "\" (wb_frame), TCP of plan tool \"" + commentText(plan.tool_name, 40) + "\".");

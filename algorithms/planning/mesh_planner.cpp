@@ -1054,12 +1054,11 @@ json meshResultToJson(const MeshResult& r) {
   return j;
 }
 
-Plan meshPlan(const MeshResult& r, const json& params, const Eigen::Isometry3d& frame_T_scan,
-              const std::string& frame_name) {
+Plan meshPlan(const MeshResult& r, const json& params, const PlanFrame& frame) {
   const json p = validateParams(meshPlannerDecl(), params.is_null() ? json::object() : params, "mesh");
   const double tilt = p["torch_tilt_deg"].get<double>() * M_PI / 180;
   Plan plan;
-  plan.frame_name = frame_name;
+  plan.frame_name = kCameraFrameName;  // the scan's frame; placed below
   plan.tool_name = "torch";
   std::map<int, const MeshBar*> bars;
   for (const auto& b : r.bars) bars[b.id] = &b;
@@ -1077,20 +1076,20 @@ Plan meshPlan(const MeshResult& r, const json& params, const Eigen::Isometry3d& 
     R.col(0) = x;
     R.col(1) = z.cross(x);
     R.col(2) = z;
-    const Eigen::Quaterniond q(frame_T_scan.linear() * R);
+    const Eigen::Quaterniond q(R);
     PlanWeld w;
     w.id = "crossing_" + std::to_string(k + 1) + "_bars_" + std::to_string(c.upper) + "_" + std::to_string(c.lower);
     w.process = c.process;
     for (const auto& pt : c.path) {
       PlanPose pose;
-      pose.p = frame_T_scan * pt;
+      pose.p = pt;
       pose.q = q.normalized();
       w.poses.push_back(pose);
     }
     if (c.process == WeldProcess::Arc) w.speed_mm_s = p["arc_speed_mm_s"].get<double>();
     plan.welds.push_back(std::move(w));
   }
-  return plan;
+  return placePlan(plan, frame);
 }
 
 }  // namespace wb

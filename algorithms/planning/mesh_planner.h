@@ -95,10 +95,10 @@ nlohmann::json meshResultToJson(const MeshResult& r);
 
 // The crossings as a weld plan (DESIGN §4): one weld per crossing, spot or
 // arc, with the torch (tool Z towards the work) tilted `torch_tilt_deg` from
-// straight down towards the side of E1, tool X along the upper bar. Poses are
-// mapped by frame_T_scan into the plan's frame (named frame_name).
-Plan meshPlan(const MeshResult& r, const nlohmann::json& params, const Eigen::Isometry3d& frame_T_scan,
-              const std::string& frame_name);
+// straight down towards the side of E1, tool X along the upper bar. The
+// scan is the camera frame: placePlan() puts the plan into `frame` (the
+// default PlanFrame leaves it in the camera frame).
+Plan meshPlan(const MeshResult& r, const nlohmann::json& params, const PlanFrame& frame = PlanFrame());
 
 // The welding points from the common perpendicular, shared by both methods
 // and the tests: fills P (from p_centre), E1, F1, G1, H1 and the path.

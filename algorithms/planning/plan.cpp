@@ -1,5 +1,7 @@
 #include "algorithms/planning/plan.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -128,6 +130,30 @@ Eigen::Isometry3d PlanPose::frame_T_tcp() const {
   t.linear() = q.normalized().toRotationMatrix();
   t.translation() = p;
   return t;
+}
+
+bool isCameraFrame(const Plan& plan) {
+  const std::string& n = plan.frame_name;
+  const std::string c = kCameraFrameName;
+  return n.size() == c.size() && std::equal(n.begin(), n.end(), c.begin(), [](char a, char b) {
+           return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+         });
+}
+
+Plan placePlan(const Plan& plan, const PlanFrame& frame) {
+  if (!isCameraFrame(plan))
+    throwInput(plan.source,
+               "the plan is in the frame \"" + plan.frame_name + "\", not the camera's: it is placed already");
+  Plan out = plan;
+  out.frame_name = frame.name;
+  out.base_T_frame = frame.base_T_frame;
+  const Eigen::Quaterniond r(frame.frame_T_camera.linear());
+  for (auto& w : out.welds)
+    for (auto& p : w.poses) {
+      p.p = frame.frame_T_camera * p.p;
+      p.q = (r * p.q).normalized();
+    }
+  return out;
 }
 
 Plan parsePlan(const std::string& text, const std::string& source) {

@@ -45,6 +45,34 @@ struct Plan {
   std::vector<PlanWeld> welds;
 };
 
+// The camera (scan) frame's name. A plan made from a scan is "in the camera
+// frame" when no calibration placed it in the robot's frames; the planners
+// then name its frame "camera" (as `mesh --plan` without --hand-eye always
+// has), and a calibrated plan after its frame ("base", "ucs").
+constexpr const char* kCameraFrameName = "camera";
+
+// True when the plan's poses are in the camera frame, told by the frame's
+// name (case-insensitive: plan files are also written by hand). The
+// transform cannot tell: an identity base_T_frame is as right for a plan in
+// the base as it is wrong for one in the camera.
+bool isCameraFrame(const Plan& plan);
+
+// Where a plan made from a scan is written: the plan's frame (name and
+// base_T_frame) and frame_T_camera, which maps the scan's camera coordinates
+// into it. The default is the camera itself, uncalibrated. Built from a
+// hand-eye result or a UCS result in calibration/plan_frame.h.
+struct PlanFrame {
+  std::string name = kCameraFrameName;
+  Eigen::Isometry3d base_T_frame = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d frame_T_camera = Eigen::Isometry3d::Identity();
+};
+
+// `plan` (in the camera frame) moved into `frame`: every pose mapped by
+// frame_T_camera, the frame's name and base_T_frame. The one way every
+// planner and page places a plan. Throws InputError naming plan.source when
+// the plan is not in the camera frame (it would be mapped twice).
+Plan placePlan(const Plan& plan, const PlanFrame& frame);
+
 // Parses and checks plan text. Every error is an InputError
 // "<source>: <json path>: <problem>", e.g. "plan.json: welds[2].poses[0].q: zero quaternion".
 // Refused: not JSON, units other than mm, a missing frame or tool, a transform

@@ -1,7 +1,6 @@
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <sstream>
+#include <optional>
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
@@ -11,43 +10,13 @@
 #include "algorithms/planning/plan.h"
 #include "app/cli/commands.h"
 #include "calibration/handeye/handeye_io.h"
+#include "calibration/plan_frame.h"
 
 namespace wb::cli {
-namespace {
-
-// The shooting pose base_T_gripper, as `transform` reads it: comma-separated
-// values of the convention (7 and 16 values name their own convention).
-Eigen::Isometry3d parsePose(const std::string& text, const Args& args) {
-  std::vector<double> values;
-  std::string field;
-  std::istringstream in(text);
-  while (std::getline(in, field, ',')) {
-    char* end = nullptr;
-    const double v = std::strtod(field.c_str(), &end);
-    if (field.empty() || *end != '\0')
-      throwInput("mesh --pose", "'" + field +
-                                    "' is not a number (expected comma-separated values, e.g. "
-                                    "\"-272.08,647.67,419.28,-174.76,3.37,20.09\")");
-    values.push_back(v);
-  }
-  PoseConvention c;
-  if (args.has("convention"))
-    c = parsePoseConvention(args.get("convention"), "mesh --convention");
-  else if (values.size() == 7)
-    c = PoseConvention::Quaternion;
-  else if (values.size() == 16)
-    c = PoseConvention::Matrix;
-  else
-    throwInput("mesh --pose",
-               std::to_string(values.size()) + " values need --convention (" + knownPoseConventionNames() + ")");
-  return poseFromValues(values, c, "mesh --pose");
-}
-
-}  // namespace
-
 std::string helpMesh() {
   return "usage: weldbench-cli mesh SCAN [--upper-diameter-mm D] [--lower-diameter-mm D] [--method default|paper]\n"
-         "                          [--plan FILE] [--pose \"x,y,z,a,b,c\" --convention C --hand-eye X.json]\n"
+         "                          [--plan FILE] [--pose \"x,y,z,a,b,c\" --convention C --hand-eye X.json | --ucs "
+         "U.json]\n"
          "                          [--json FILE|-]\n\n"
          "Steel-mesh welding points (seed 000): the bars of both layers, every crossing, its gap, spot (gap under\n"
          "spot_max_gap_mm) or arc welding, and the points P (the gap's centre), E1, F1, G1, H1, in the scan's frame.\n"
@@ -61,6 +30,8 @@ std::string helpMesh() {
          "                                 --hand-eye in the robot base frame (seed 000 Eq. 18)\n"
          "  --hand-eye <file>              a handeye result: gripper_T_camera (eye-in-hand, needs --pose) or\n"
          "                                 base_T_camera (eye-to-hand)\n"
+         "  --ucs <file>                   a ucs result with taught points (ucs --robot --json): the plan in the\n"
+         "                                 taught user frame \"ucs\" (base_T_frame = base_T_ucs)\n"
          "  --pose <values>                eye-in-hand: the shooting pose base_T_gripper, comma-separated, as\n"
          "                                 transform takes it: 7 (quat), 6 (kuka, rpy, ur) or 16 (matrix) values\n"
          "  --convention <name>            of --pose: " +
@@ -71,7 +42,7 @@ std::string helpMesh() {
 int runMesh(const Args& args) {
   const StageDecl& decl = meshPlannerDecl();
   std::vector<std::string> allowed = kReadOptionKeys;
-  allowed.insert(allowed.end(), {"plan", "pose", "convention", "hand_eye"});
+  allowed.insert(allowed.end(), {"plan", "pose", "convention", "hand_eye", "ucs"});
   for (const auto& p : decl.params) allowed.push_back(p.key);
   args.checkKnownOptions(allowed);
   const std::string path = args.requirePositional(0, "SCAN");
@@ -79,27 +50,24 @@ int runMesh(const Args& args) {
   const nlohmann::json params = validateParams(decl, args.declaredValues(decl), "mesh");
   const std::string plan_path = args.get("plan");
   if (args.has("plan") && plan_path.empty()) throwInput("mesh", "--plan needs a file name");
-  if ((args.has("pose") || args.has("hand_eye") || args.has("convention")) && !args.has("plan"))
-    throwInput("mesh", "--pose, --convention and --hand-eye place the plan in the robot base frame: give --plan FILE");
+  if ((args.has("pose") || args.has("hand_eye") || args.has("convention") || args.has("ucs")) && !args.has("plan"))
+    throwInput("mesh",
+               "--pose, --convention, --hand-eye and --ucs place the plan in the robot's frames: give --plan FILE");
+  if (args.has("ucs") && (args.has("hand_eye") || args.has("pose")))
+    throwInput("mesh", "--ucs and --hand-eye/--pose are two calibrations of the same camera: give one");
   if (args.has("pose") && !args.has("hand_eye"))
     throwInput("mesh", "--pose needs --hand-eye X.json (the camera on the flange)");
-  Eigen::Isometry3d frame_T_scan = Eigen::Isometry3d::Identity();
-  std::string frame_name = "camera";
+  // The plan's frame: the camera, with a hand-eye result the robot base, with a UCS result the user frame.
+  PlanFrame frame;
+  if (args.has("ucs")) frame = calib::readUcsPlanFrame(args.get("ucs"));
   if (args.has("hand_eye")) {
-    const calib::HandEyeTransform he = calib::readHandEyeJson(args.get("hand_eye"));
-    if (he.setup == calib::HandEyeSetup::kEyeInHand) {
-      if (!args.has("pose"))
-        throwInput(args.get("hand_eye"),
-                   "eye-in-hand (gripper_T_camera): give the shooting pose base_T_gripper with --pose "
-                   "\"x,y,z,a,b,c\" --convention C");
-      // Seed 000 Eq. 18: base_T_camera = base_T_gripper * gripper_T_camera.
-      frame_T_scan = parsePose(args.get("pose"), args) * he.camera;
-    } else {
-      if (args.has("pose"))
-        throwInput(args.get("hand_eye"), "eye-to-hand (base_T_camera): the camera is fixed, --pose does not apply");
-      frame_T_scan = he.camera;
+    std::optional<Eigen::Isometry3d> base_T_gripper;
+    if (args.has("pose")) {
+      std::optional<PoseConvention> c;
+      if (args.has("convention")) c = parsePoseConvention(args.get("convention"), "mesh --convention");
+      base_T_gripper = poseFromText(args.get("pose"), c, "mesh --pose");
     }
-    frame_name = "base";
+    frame = calib::handEyePlanFrame(calib::readHandEyeJson(args.get("hand_eye")), base_T_gripper, args.get("hand_eye"));
   }
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -109,10 +77,10 @@ int runMesh(const Args& args) {
   nlohmann::json j = meshResultToJson(r);
   j["file"] = path;
   if (!plan_path.empty()) {
-    const Plan plan = meshPlan(r, params, frame_T_scan, frame_name);
+    const Plan plan = meshPlan(r, params, frame);
     savePlan(plan, plan_path);
     j["plan"] = plan_path;
-    j["plan_frame"] = frame_name;
+    j["plan_frame"] = plan.frame_name;
     j["welds"] = plan.welds.size();
   }
   j["total_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

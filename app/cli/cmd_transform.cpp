@@ -43,28 +43,7 @@ int runTransform(const Args& args) {
   std::optional<PoseConvention> convention;
   if (args.has("convention")) convention = parsePoseConvention(args.get("convention"), "--convention");
   if (args.has("pose")) {
-    std::vector<double> values;
-    std::string field;
-    std::istringstream in(args.get("pose"));
-    while (std::getline(in, field, ',')) {
-      char* end = nullptr;
-      const double v = std::strtod(field.c_str(), &end);
-      if (field.empty() || *end != '\0')
-        throwInput("--pose", "'" + field +
-                                 "' is not a number (expected comma-separated values, e.g. "
-                                 "\"-272.08,647.67,419.28,-174.76,3.37,20.09\")");
-      values.push_back(v);
-    }
-    if (!convention) {
-      if (values.size() == 7)
-        convention = PoseConvention::Quaternion;
-      else if (values.size() == 16)
-        convention = PoseConvention::Matrix;
-      else
-        throwInput("--pose", std::to_string(values.size()) +
-                                 " values need --convention (kuka, fanuc/yaskawa/rpy or ur for 6 values)");
-    }
-    pose = poseFromValues(values, *convention, "--pose");
+    pose = poseFromText(args.get("pose"), convention, "--pose");
   } else if (convention) {
     throwInput("transform", "--convention is given without --pose");
   }

@@ -6,6 +6,7 @@
 // compared byte for byte; out-of-range values are refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -468,6 +469,73 @@ TEST(Golden, SmallPlanMatchesTheReviewedFiles) {
     }
   }
   if (update) GTEST_SKIP() << "golden files rewritten; review them with git diff";
+}
+
+// The comment text of a program file, its comment markers (RAPID and Fanuc
+// "!", KRL ";", JBI "'", URScript and CSV "#", Fanuc's line numbers and
+// trailing " ;") taken off, the lines joined with a space: a warning wrapped
+// over several comment lines reads whole again.
+std::string comments(const std::string& file, std::size_t maxLines) {
+  static const std::regex comment(R"(^\s*(?:\d+:)?\s*[!;'#]\s?(.*?)\s*;?\s*$)");
+  std::istringstream in(file);
+  std::string line, out;
+  for (std::size_t n = 0; n < maxLines && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::smatch m;
+    if (std::regex_match(line, m, comment)) out += (out.empty() ? "" : " ") + m[1].str();
+  }
+  return out;
+}
+
+// A plan in the camera frame (a scan planned without a calibration) is
+// written, but every format says so in its header comment (within the first
+// 40 lines: Fanuc's /MN starts after 21 attribute lines) and the warning
+// comes first in the program's warnings, once. Any other frame: no warning.
+TEST(CameraFrame, EveryFormatWarnsInItsHeaderAndWarnings) {
+  const std::string warning = wb::cameraFrameWarning();
+  EXPECT_NE(warning.find("camera frame"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("wrong place"), std::string::npos) << warning;
+  const wb::ExportOptions o = defaults();
+  for (const char* name : {"camera", "Camera"}) {
+    wb::Plan plan = awkwardPlan();
+    plan.frame_name = name;
+    for (const wb::Exporter* e : wb::exporters()) {
+      const std::string f = e->format();
+      const wb::ExportedProgram p = e->write(plan, o);
+      ASSERT_FALSE(p.warnings.empty()) << f;
+      EXPECT_EQ(p.warnings.front(), warning) << f;
+      EXPECT_EQ(std::count(p.warnings.begin(), p.warnings.end(), warning), 1) << f;
+      const std::string main = p.files.front().text;
+      if (f == "json") {
+        const auto j = nlohmann::json::parse(main);
+        ASSERT_TRUE(j.contains("warnings")) << main.substr(0, 300);
+        EXPECT_EQ(j["warnings"], nlohmann::json::array({"WARNING: " + warning}));
+        continue;
+      }
+      EXPECT_NE(comments(main, 40).find("WARNING: " + warning), std::string::npos) << f << ":\n"
+                                                                                   << main.substr(0, 1500);
+      if (f == "krl") {
+        EXPECT_NE(comments(text(p, ".dat"), 10).find("WARNING: " + warning), std::string::npos);
+      }
+      // The readers (which skip comments) still find every move in its place.
+      if (f != "csv") {
+        const bool baseFrame = f == "jbi" || f == "fanuc";
+        expectSteps(readBack(f, p), plan, o, f, baseFrame ? plan.base_T_frame : Eigen::Isometry3d::Identity(),
+                    jointValue(f, o));
+      }
+    }
+  }
+  wb::Plan other = awkwardPlan();
+  for (const char* name : {"base", "ucs", "fixture", "camera_rig"}) {
+    other.frame_name = name;
+    for (const wb::Exporter* e : wb::exporters()) {
+      const wb::ExportedProgram p = e->write(other, o);
+      EXPECT_EQ(std::count(p.warnings.begin(), p.warnings.end(), warning), 0) << e->format() << " " << name;
+      for (const auto& file : p.files) {
+        EXPECT_EQ(file.text.find("camera frame"), std::string::npos) << e->format() << " " << name;
+      }
+    }
+  }
 }
 
 TEST(Registry, UnknownFormatListsTheKnownOnes) {

@@ -12,6 +12,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -27,6 +29,46 @@ using wb::test::CliRun;
 using wb::test::slurp;
 
 Eigen::Vector3d v3(const json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+
+// Exports `plan` in every format; returns per format the stderr lines that
+// name the camera frame, the JSON result's warnings that do, and whether the
+// program's header (its first 40 lines) carries the warning.
+struct CameraWarnings {
+  std::size_t stderr_lines = 0, json_warnings = 0;
+  bool in_header = false;
+};
+std::map<std::string, CameraWarnings> exportEveryFormat(const std::function<CliRun(const std::string&)>& cli,
+                                                        const std::function<std::string(const std::string&)>& p,
+                                                        const std::string& plan, const std::string& stem) {
+  std::map<std::string, CameraWarnings> out;
+  for (const auto& [format, ext] : std::vector<std::pair<std::string, std::string>>{{"rapid", ".mod"},
+                                                                                    {"krl", ".src"},
+                                                                                    {"jbi", ".jbi"},
+                                                                                    {"fanuc", ".ls"},
+                                                                                    {"urscript", ".script"},
+                                                                                    {"csv", ".csv"},
+                                                                                    {"json", ".json"}}) {
+    const std::string file = p(stem + "_" + format + ext), result = p(stem + "_" + format + ".result.json");
+    const CliRun e = cli("export " + plan + " --format " + format + " -o " + file + " --json " + result);
+    EXPECT_EQ(e.code, 0) << format << ": " << e.err;
+    CameraWarnings w;
+    std::istringstream err(e.err);
+    for (std::string line; std::getline(err, line);)
+      w.stderr_lines += line.find("warning: ") != std::string::npos && line.find("camera frame") != std::string::npos;
+    const json j = json::parse(slurp(result));
+    for (const auto& m : j["warnings"])
+      w.json_warnings += m.get<std::string>().find("camera frame") != std::string::npos;
+    // The warning's first words (JBI and Fanuc wrap the rest over further comment lines).
+    std::istringstream text(slurp(file));
+    std::string line;
+    for (int n = 0; n < 40 && std::getline(text, line); ++n)
+      w.in_header = w.in_header || line.find("WARNING: the plan is in the") != std::string::npos;
+    // The JSON table has no comments: its "warnings" key is the header (keys are sorted, so not on top).
+    if (format == "json") w.in_header = json::parse(slurp(file)).contains("warnings");
+    out[format] = w;
+  }
+  return out;
+}
 
 class MeshCli : public ::testing::Test {
  protected:
@@ -98,11 +140,12 @@ TEST_F(MeshCli, PlanInTheCameraFrameIsExported) {
   int spots = 0;
   for (const auto& w : plan["welds"]) spots += w["process"] == "spot";
   EXPECT_EQ(spots, 2);  // 1.2 and 0.8 mm
-  for (const char* format : {"rapid", "krl", "csv"}) {
-    const std::string ext = std::string(format) == "rapid" ? ".mod" : std::string(format) == "krl" ? ".src" : ".csv";
-    const CliRun e = cli("export " + p("plan.json") + " --format " + format + " -o " + p(std::string("mesh") + ext));
-    EXPECT_EQ(e.code, 0) << format << ": " << e.err;
-    EXPECT_TRUE(fs::exists(p(std::string("mesh") + ext))) << format;
+  EXPECT_EQ(plan["frame"]["name"], "camera");
+  // Exported all the same, but every format warns: one stderr line, the JSON, the program's header.
+  for (const auto& [format, w] : exportEveryFormat(cli, p, p("plan.json"), "mesh")) {
+    EXPECT_EQ(w.stderr_lines, 1u) << format;
+    EXPECT_EQ(w.json_warnings, 1u) << format;
+    EXPECT_TRUE(w.in_header) << format;
   }
 }
 
@@ -141,6 +184,12 @@ TEST_F(MeshCli, PlanInTheRobotBaseFrame) {
   }
   const CliRun e = cli("export " + p("base_plan.json") + " --format jbi -o " + p("MESH.JBI"));
   EXPECT_EQ(e.code, 0) << e.err;
+  // In the robot base: no camera-frame warning anywhere.
+  for (const auto& [format, w] : exportEveryFormat(cli, p, p("base_plan.json"), "base")) {
+    EXPECT_EQ(w.stderr_lines, 0u) << format;
+    EXPECT_EQ(w.json_warnings, 0u) << format;
+    EXPECT_FALSE(w.in_header) << format;
+  }
 }
 
 TEST_F(MeshCli, BadInput) {

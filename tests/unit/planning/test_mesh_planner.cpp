@@ -246,7 +246,11 @@ TEST(MeshPlanner, PlanHasOneWeldPerCrossingAndTheTorchFromAbove) {
   Eigen::Isometry3d base_T_scan = Eigen::Isometry3d::Identity();
   base_T_scan.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   base_T_scan.translation() = Eigen::Vector3d(100, -50, 700);
-  const wb::Plan plan = wb::meshPlan(r, {{"torch_tilt_deg", 30}, {"arc_speed_mm_s", 7}}, base_T_scan, "base");
+  wb::PlanFrame frame;
+  frame.name = "base";
+  frame.frame_T_camera = base_T_scan;
+  const wb::Plan plan = wb::meshPlan(r, {{"torch_tilt_deg", 30}, {"arc_speed_mm_s", 7}}, frame);
+  EXPECT_EQ(plan.frame_name, "base");
   ASSERT_EQ(plan.welds.size(), r.crossings.size());
   for (std::size_t k = 0; k < plan.welds.size(); ++k) {
     const auto& w = plan.welds[k];
