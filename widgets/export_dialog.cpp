@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QScrollArea>
@@ -219,6 +220,22 @@ bool ExportDialog::saveTo(const QString& mainFile) {
 
 void ExportDialog::save() {
   if (!haveProgram_) return;
+  // A plan nobody placed in the robot's frames: written only when the user says so (default No), and
+  // then the program's header carries the warning (Exporter::write).
+  if (plan_ && isCameraFrame(*plan_)) {
+    QMessageBox box(QMessageBox::Warning, tr("Plan in the camera frame"),
+                    tr("The plan is in the camera frame, not in the robot base or a user frame: the program "
+                       "would send the robot to the wrong place.\n\nPlan with a hand-eye result and the "
+                       "shooting pose, or a UCS result (Robot frame on the planning page).\n\nSave it anyway, "
+                       "with the warning in its header?"),
+                    QMessageBox::Yes | QMessageBox::No, this);
+    box.setObjectName(QStringLiteral("cameraFrameConfirm"));
+    box.setDefaultButton(QMessageBox::No);
+    if (box.exec() != QMessageBox::Yes) {
+      setMessage(status_, tr("Not saved: the plan is in the camera frame."), MessageTone::Warning);
+      return;
+    }
+  }
   const QString ext = QString::fromStdString(program_.files.front().extension);
   const QString path = QFileDialog::getSaveFileName(
       this, tr("Save program"), QString::fromStdString(program_.name) + ext, tr("Program (*%1)").arg(ext));

@@ -1,11 +1,14 @@
 #include "widgets/planning_page.h"
 
+#include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
@@ -19,7 +22,9 @@
 #include <cmath>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/pose_convention.h"
 #include "algorithms/io/cloud_io.h"
+#include "calibration/plan_frame.h"
 #include "widgets/cloud_colours.h"
 #include "widgets/cloud_view.h"
 #include "widgets/export_dialog.h"
@@ -165,6 +170,63 @@ void PlanningPage::buildUi() {
   runRow->addWidget(progress_, 1);
   meshLayout->addLayout(runRow);
 
+  // The robot frame: which calibration places the plan (issue 21).
+  frameGroup_ = new QGroupBox(tr("Robot frame"), this);
+  frameGroup_->setObjectName(QStringLiteral("frameGroup"));
+  auto* frameLayout = new QVBoxLayout(frameGroup_);
+  frameCombo_ = new QComboBox(frameGroup_);
+  frameCombo_->setObjectName(QStringLiteral("frameCombo"));
+  frameCombo_->addItem(tr("Camera (no calibration)"), QStringLiteral("camera"));
+  frameCombo_->addItem(tr("Hand-eye result + shooting pose"), QStringLiteral("handeye"));
+  frameCombo_->addItem(tr("UCS result (user frame)"), QStringLiteral("ucs"));
+  frameLayout->addWidget(frameCombo_);
+
+  handEyeBox_ = new QWidget(frameGroup_);
+  auto* handEyeForm = new QFormLayout(handEyeBox_);
+  handEyeForm->setContentsMargins(0, 0, 0, 0);
+  auto* handEyeRow = new QHBoxLayout;
+  handEyeEdit_ = new QLineEdit(handEyeBox_);
+  handEyeEdit_->setObjectName(QStringLiteral("handEyeEdit"));
+  handEyeEdit_->setPlaceholderText(tr("a hand-eye result (JSON)"));
+  handEyeBrowse_ = new QPushButton(tr("Browse…"), handEyeBox_);
+  handEyeBrowse_->setObjectName(QStringLiteral("handEyeBrowseButton"));
+  handEyeRow->addWidget(handEyeEdit_, 1);
+  handEyeRow->addWidget(handEyeBrowse_);
+  handEyeForm->addRow(tr("Hand-eye:"), handEyeRow);
+  auto* poseRow = new QHBoxLayout;
+  poseEdit_ = new QLineEdit(handEyeBox_);
+  poseEdit_->setObjectName(QStringLiteral("poseEdit"));
+  poseEdit_->setPlaceholderText(QStringLiteral("x,y,z,a,b,c"));
+  poseEdit_->setToolTip(
+      tr("The shooting pose base_T_gripper: the flange in the robot base when the scan was taken, "
+         "comma-separated values of the convention beside (eye-in-hand only)."));
+  conventionCombo_ = new QComboBox(handEyeBox_);
+  conventionCombo_->setObjectName(QStringLiteral("conventionCombo"));
+  // The core's list of conventions, as --convention takes them.
+  for (const QString& c : QString::fromStdString(knownPoseConventionNames()).split(QStringLiteral(", ")))
+    conventionCombo_->addItem(c);
+  conventionCombo_->setToolTip(tr("The pose convention of the shooting pose (see README: pose conventions)."));
+  poseRow->addWidget(poseEdit_, 1);
+  poseRow->addWidget(conventionCombo_);
+  handEyeForm->addRow(tr("Shooting pose:"), poseRow);
+  frameLayout->addWidget(handEyeBox_);
+
+  ucsBox_ = new QWidget(frameGroup_);
+  auto* ucsForm = new QFormLayout(ucsBox_);
+  ucsForm->setContentsMargins(0, 0, 0, 0);
+  auto* ucsRow = new QHBoxLayout;
+  ucsEdit_ = new QLineEdit(ucsBox_);
+  ucsEdit_->setObjectName(QStringLiteral("ucsEdit"));
+  ucsEdit_->setPlaceholderText(tr("a UCS result with taught points (JSON)"));
+  ucsBrowse_ = new QPushButton(tr("Browse…"), ucsBox_);
+  ucsBrowse_->setObjectName(QStringLiteral("ucsBrowseButton"));
+  ucsRow->addWidget(ucsEdit_, 1);
+  ucsRow->addWidget(ucsBrowse_);
+  ucsForm->addRow(tr("UCS:"), ucsRow);
+  frameLayout->addWidget(ucsBox_);
+  frameLabel_ = makeMessageLabel(QStringLiteral("planFrameLabel"), frameGroup_);
+  frameLayout->addWidget(frameLabel_);
+
   // A plan file, drawn over the scan.
   auto* fileGroup = new QGroupBox(tr("Plan file"), this);
   auto* fileRow = new QHBoxLayout(fileGroup);
@@ -192,6 +254,7 @@ void PlanningPage::buildUi() {
   auto* leftLayout = new QVBoxLayout(left);
   leftLayout->setContentsMargins(0, 0, 0, 0);
   leftLayout->addWidget(meshGroup, 1);
+  leftLayout->addWidget(frameGroup_);
   leftLayout->addWidget(fileGroup);
   leftLayout->addLayout(outputRow);
 
@@ -249,6 +312,14 @@ void PlanningPage::buildUi() {
   connect(openPlanButton_, &QPushButton::clicked, this, &PlanningPage::browsePlan);
   connect(savePlanButton_, &QPushButton::clicked, this, &PlanningPage::browseSave);
   connect(exportButton_, &QPushButton::clicked, this, &PlanningPage::showExportDialog);
+  // Any change of the calibration places the shown plan again, as typed.
+  connect(frameCombo_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &PlanningPage::updateFrame);
+  connect(conventionCombo_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &PlanningPage::updateFrame);
+  for (QLineEdit* e : {handEyeEdit_, poseEdit_, ucsEdit_})
+    connect(e, &QLineEdit::textChanged, this, &PlanningPage::updateFrame);
+  connect(handEyeBrowse_, &QPushButton::clicked, this,
+          [this] { browseCalibration(handEyeEdit_, tr("Open a hand-eye result")); });
+  connect(ucsBrowse_, &QPushButton::clicked, this, [this] { browseCalibration(ucsEdit_, tr("Open a UCS result")); });
   connect(params_, &StagePanel::paramsInvalid, this, [this](const QString& why) {
     setStatus(why, true);
     updateButtons();
@@ -265,6 +336,7 @@ void PlanningPage::buildUi() {
   });
   scanLabel_->setText(tr("No scan: open one, or load one in the main window."));
   planFileLabel_->setText(tr("(none)"));
+  updateFrame();
 }
 
 QString PlanningPage::statusText() const { return status_->text(); }
@@ -383,8 +455,8 @@ void PlanningPage::run() {
       RelayProgress progress(bar, status, cancelFlag);
       progress.checkCancelled();
       mesh = std::make_shared<MeshResult>(planMesh(*cloud, params, progress));
-      // The plan in the scan's frame, named as `mesh --plan` names it without a hand-eye.
-      plan = std::make_shared<Plan>(meshPlan(*mesh, params, Eigen::Isometry3d::Identity(), "camera"));
+      // The plan in the scan's (camera) frame; placeShownPlan() puts it into the chosen frame.
+      plan = std::make_shared<Plan>(meshPlan(*mesh, params));
     } catch (const Cancelled&) {
       mesh.reset();
       plan.reset();
@@ -435,10 +507,11 @@ void PlanningPage::onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<P
     return;
   }
   mesh_ = std::move(mesh);
-  plan_ = std::move(plan);
+  scanPlan_ = std::move(plan);
   source_ = Source::Mesh;
   planFile_.clear();
   planFileLabel_->setText(tr("(none)"));
+  placeShownPlan();
   showPlan();
   int spot = 0;
   for (const auto& c : mesh_->crossings) spot += c.process == WeldProcess::Spot;
@@ -468,18 +541,25 @@ bool PlanningPage::openPlanFile(const QString& path) {
     setStatus(tr("Plan not opened: %1").arg(QString::fromStdString(e.what())), true);
     return false;
   }
-  plan_ = std::move(plan);
+  // A file in the camera frame is placed like a planned scan; one in its own frame stays as it is.
+  if (isCameraFrame(*plan)) {
+    scanPlan_ = plan;
+  } else {
+    scanPlan_.reset();
+    plan_ = plan;
+  }
   mesh_.reset();
   source_ = Source::PlanFile;
   planFile_ = path;
   planFileLabel_->setText(QFileInfo(path).fileName());
   planFileLabel_->setToolTip(path);
   warnings_->clear();
+  placeShownPlan();
   showPlan();
   setStatus(tr("%1: %2 welds in the frame \"%3\", drawn in the scan's coordinates.")
                 .arg(QFileInfo(path).fileName())
-                .arg(plan_->welds.size())
-                .arg(QString::fromStdString(plan_->frame_name)),
+                .arg(plan->welds.size())
+                .arg(QString::fromStdString(plan->frame_name)),
             false);
   updateButtons();
   return true;
@@ -523,15 +603,110 @@ ExportDialog* PlanningPage::showExportDialog() {
   return exportDialog_;
 }
 
+// ---- The robot frame -------------------------------------------------------------
+
+void PlanningPage::browseCalibration(QLineEdit* edit, const QString& title) {
+  const QString path = QFileDialog::getOpenFileName(this, title, edit->text(), tr("Results (*.json);;All files (*)"));
+  if (!path.isEmpty()) edit->setText(path);  // textChanged places the plan
+}
+
+void PlanningPage::updateFrame() {
+  const QString choice = frameCombo_->currentData().toString();
+  handEyeBox_->setVisible(choice == QLatin1String("handeye"));
+  ucsBox_->setVisible(choice == QLatin1String("ucs"));
+  frame_ = PlanFrame();
+  frameDescription_.clear();
+  frameError_.clear();
+  try {
+    if (choice == QLatin1String("handeye")) {
+      const QString path = handEyeEdit_->text().trimmed();
+      if (path.isEmpty()) {
+        frameError_ = tr("choose a hand-eye result file.");
+      } else {
+        const calib::HandEyeTransform he = calib::readHandEyeJson(path.toStdString());
+        const bool inHand = he.setup == calib::HandEyeSetup::kEyeInHand;
+        // Eye-to-hand: the camera is fixed in the base, a shooting pose does not apply.
+        poseEdit_->setEnabled(inHand);
+        conventionCombo_->setEnabled(inHand);
+        std::optional<Eigen::Isometry3d> base_T_gripper;
+        const QString pose = poseEdit_->text().trimmed();
+        if (inHand && pose.isEmpty())
+          frameError_ = tr("type the shooting pose (the flange in the robot base when the scan was taken).");
+        else if (inHand)
+          base_T_gripper = poseFromText(
+              pose.toStdString(), parsePoseConvention(conventionCombo_->currentText().toStdString(), "convention"),
+              "shooting pose");
+        if (frameError_.isEmpty()) {
+          frame_ = calib::handEyePlanFrame(he, base_T_gripper, path.toStdString());
+          const QString file = QFileInfo(path).fileName();
+          frameDescription_ = inHand ? tr("hand-eye %1 (eye-in-hand) at the shooting pose %2 (%3)")
+                                           .arg(file, pose, conventionCombo_->currentText())
+                                     : tr("hand-eye %1 (eye-to-hand)").arg(file);
+        }
+      }
+    } else if (choice == QLatin1String("ucs")) {
+      const QString path = ucsEdit_->text().trimmed();
+      if (path.isEmpty()) {
+        frameError_ = tr("choose a UCS result file.");
+      } else {
+        frame_ = calib::readUcsPlanFrame(path.toStdString());
+        frameDescription_ = tr("the user frame taught in %1").arg(QFileInfo(path).fileName());
+      }
+    }
+  } catch (const std::exception& e) {
+    frame_ = PlanFrame();  // never half a calibration: the camera, and the reason shown
+    frameDescription_.clear();
+    frameError_ = QString::fromStdString(e.what());
+  }
+  placeShownPlan();
+}
+
+// The shown plan from its camera-frame original into frame_; a plan file in
+// its own frame is not touched.
+void PlanningPage::placeShownPlan() {
+  if (scanPlan_) {
+    plan_ = std::make_shared<Plan>(wb::placePlan(*scanPlan_, frame_));
+    if (exportDialog_ && exportDialog_->isVisible())
+      exportDialog_->setPlan(*plan_, planFile_.isEmpty() ? tr("(the planned mesh)") : planFile_);
+  }
+  showFrameText();
+}
+
+void PlanningPage::showFrameText() {
+  QString text;
+  MessageTone tone = MessageTone::Plain;
+  if (plan_ && !scanPlan_) {
+    text = tr("The plan file is in its own frame \"%1\": the calibration above does not apply to it.")
+               .arg(QString::fromStdString(plan_->frame_name));
+  } else if (frame_.name == kCameraFrameName) {
+    text = plan_ ? tr("The plan is in the camera frame: not calibrated, a robot program would send the robot to the "
+                      "wrong place.")
+                 : tr("Plans will be in the camera frame (not calibrated).");
+    tone = plan_ ? MessageTone::Warning : MessageTone::Plain;
+  } else {
+    text = (plan_ ? tr("The plan is in the frame \"%1\": %2.") : tr("Plans will be in the frame \"%1\": %2."))
+               .arg(QString::fromStdString(frame_.name), frameDescription_);
+  }
+  if (!frameError_.isEmpty()) {
+    text = tr("Calibration not used: %1").arg(frameError_) + QLatin1Char('\n') + text;
+    tone = MessageTone::Error;
+  }
+  setMessage(frameLabel_, text, tone);
+}
+
+QString PlanningPage::planFrameText() const { return frameLabel_->text(); }
+
 // ---- Showing a plan --------------------------------------------------------------
 
 void PlanningPage::clearPlan() {
   plan_.reset();
+  scanPlan_.reset();
   mesh_.reset();
   source_ = Source::None;
   planFile_.clear();
   planFileLabel_->setText(tr("(none)"));
   planFileLabel_->setToolTip(QString());
+  showFrameText();
   highlighted_ = -1;
   weldTable_->setRowCount(0);
   crossingTable_->setRowCount(0);
@@ -600,8 +775,8 @@ double PlanningPage::glyphSizeMm() const {
     return std::max(3.0, sum / double(mesh_->bars.size()));
   }
   Eigen::AlignedBox3d box;
-  if (plan_)
-    for (const auto& w : plan_->welds)
+  if (drawnPlan())
+    for (const auto& w : drawnPlan()->welds)
       for (const auto& p : w.poses) box.extend(p.p);
   if (box.isEmpty() || box.diagonal().norm() <= 0) return 10.0;
   return std::clamp(box.diagonal().norm() / 20.0, 3.0, 40.0);
@@ -632,8 +807,9 @@ void PlanningPage::drawPlan() {
     view_->setOverlay(kBarsOverlay, bars);
   }
   Overlay path;
-  for (std::size_t k = 0; k < plan_->welds.size(); ++k) {
-    const PlanWeld& w = plan_->welds[k];
+  const Plan& drawn = *drawnPlan();
+  for (std::size_t k = 0; k < drawn.welds.size(); ++k) {
+    const PlanWeld& w = drawn.welds[k];
     const QColor colour = w.process == WeldProcess::Spot ? spotColour() : arcColour();
     const Eigen::Vector3d toolZ = w.poses.front().q * Eigen::Vector3d::UnitZ();
     if (w.poses.size() >= 2) {
@@ -696,8 +872,8 @@ void PlanningPage::frameView() {
         box.extend(b.point + t * b.length_mm * b.direction - r);
       }
     }
-  if (plan_)
-    for (const auto& w : plan_->welds)
+  if (drawnPlan())
+    for (const auto& w : drawnPlan()->welds)
       for (const auto& p : w.poses) box.extend(p.p);
   if (box.isEmpty()) return;
   const Eigen::Vector3d margin = Eigen::Vector3d::Constant(glyphSizeMm());
@@ -721,7 +897,7 @@ void PlanningPage::highlightWeld(int index) {
   view_->removeOverlay(kHighlightOverlay);
   if (index < 0) return;
   const double s = glyphSizeMm();
-  const PlanWeld& w = plan_->welds[std::size_t(index)];
+  const PlanWeld& w = drawnPlan()->welds[std::size_t(index)];
   // A pale halo under the weld's own line, both over everything.
   Overlay glow;
   Overlay::Polyline halo;

@@ -7,6 +7,13 @@
 // as cylinders), a table of the welds and, for the mesh, of the crossings;
 // selecting a row highlights its weld. The plan is saved atomically or handed
 // to the ExportDialog. Self-contained: the main window gives it the loaded scan.
+//
+// The robot frame (issue 21): the plan is made in the camera frame of the
+// scan and placed by the chosen calibration (a hand-eye result with the
+// shooting pose, or a UCS result; calib::handEyePlanFrame / ucsPlanFrame, as
+// `mesh --hand-eye --pose` and `mesh --ucs` do); a label always says which
+// frame the plan is in, and a new choice places the shown plan again. The
+// view draws the plan in the scan's coordinates whatever its frame.
 #include <QColor>
 #include <QImage>
 #include <QPointer>
@@ -18,7 +25,10 @@
 #include "algorithms/planning/mesh_planner.h"
 #include "algorithms/planning/plan.h"
 
+class QComboBox;
+class QGroupBox;
 class QLabel;
+class QLineEdit;
 class QProgressBar;
 class QPushButton;
 class QTabWidget;
@@ -64,6 +74,11 @@ class PlanningPage : public QWidget {
   const MeshResult* meshResult() const { return mesh_.get(); }
   // The status line: what is shown, or the last error.
   QString statusText() const;
+  // The frame a plan from the scan is placed in (the camera when the chosen
+  // calibration is missing or refused), and the label saying which frame the
+  // shown plan is in.
+  const PlanFrame& planFrame() const { return frame_; }
+  QString planFrameText() const;
   // The weld highlighted in the view (index into plan()->welds), -1 for none.
   int highlightedWeld() const { return highlighted_; }
 
@@ -103,6 +118,13 @@ class PlanningPage : public QWidget {
   void browseScan();
   void browsePlan();
   void browseSave();
+  void browseCalibration(QLineEdit* edit, const QString& title);
+  // Reads the chosen calibration into frame_ and places the shown plan again.
+  void updateFrame();
+  void placeShownPlan();
+  void showFrameText();
+  // The plan drawn over the scan: in the scan's coordinates when there is one.
+  const Plan* drawnPlan() const { return scanPlan_ ? scanPlan_.get() : plan_.get(); }
   double glyphSizeMm() const;
 
   // Widgets.
@@ -112,6 +134,17 @@ class PlanningPage : public QWidget {
   QPushButton* runButton_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
   QProgressBar* progress_ = nullptr;
+  QGroupBox* frameGroup_ = nullptr;
+  QComboBox* frameCombo_ = nullptr;
+  QWidget* handEyeBox_ = nullptr;
+  QLineEdit* handEyeEdit_ = nullptr;
+  QPushButton* handEyeBrowse_ = nullptr;
+  QLineEdit* poseEdit_ = nullptr;
+  QComboBox* conventionCombo_ = nullptr;
+  QWidget* ucsBox_ = nullptr;
+  QLineEdit* ucsEdit_ = nullptr;
+  QPushButton* ucsBrowse_ = nullptr;
+  QLabel* frameLabel_ = nullptr;
   QLabel* planFileLabel_ = nullptr;
   QPushButton* openPlanButton_ = nullptr;
   QPushButton* savePlanButton_ = nullptr;
@@ -129,8 +162,12 @@ class PlanningPage : public QWidget {
   CloudPtr scan_;
   Source source_ = Source::None;
   std::shared_ptr<const MeshResult> mesh_;
-  std::shared_ptr<const Plan> plan_;
-  QString planFile_;  // the file the shown plan was read from or saved to
+  std::shared_ptr<const Plan> plan_;      // as saved and exported: in the plan's frame
+  std::shared_ptr<const Plan> scanPlan_;  // the same in the camera frame of the scan (null: a plan file in its own)
+  PlanFrame frame_;
+  QString frameDescription_;  // how frame_ was made (file, setup, pose)
+  QString frameError_;        // why the chosen calibration is not used
+  QString planFile_;          // the file the shown plan was read from or saved to
   int highlighted_ = -1;
   bool statusIsError_ = false;
   QThread* worker_ = nullptr;  // the mesh planner; scan jobs run on threads of their own

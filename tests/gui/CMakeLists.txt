@@ -61,6 +61,9 @@ wb_add_gui_test(gui_export_dialog $<TARGET_FILE:test_gui_export_dialog>)
 
 # The weld path planning page: a simulated mesh planned from the Tools menu, checked against the truth.
 wb_gui_test_executable(test_gui_planning_page test_planning_page.cpp gui_test_support.cpp gui_test_support.h)
+# The robot frame: a program exported from the page against the real mesh --hand-eye --pose, then export.
+target_compile_definitions(test_gui_planning_page PRIVATE WB_CLI_PATH="$<TARGET_FILE:weldbench-cli>")
+add_dependencies(test_gui_planning_page weldbench-cli)
 wb_add_gui_test(gui_planning_page $<TARGET_FILE:test_gui_planning_page>)
 # The cone-block UCS page: a simulated scene calibrated through the controls, the tables, the drawing, saving, refusals.
 wb_gui_test_executable(test_gui_ucs_page test_ucs_page.cpp gui_test_support.cpp gui_test_support.h)

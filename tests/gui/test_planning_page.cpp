@@ -8,18 +8,29 @@
 // scan without bars show the library's message.
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
+#include <QFileDialog>
 #include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QProcess>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
+#include <array>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <set>
 
+#include "algorithms/export/exporter.h"
 #include "algorithms/io/cloud_io.h"
 #include "algorithms/planning/plan.h"
 #include "algorithms/simulation/scan_simulator.h"
@@ -62,6 +73,78 @@ int pixelsNear(const QImage& image, const QColor& c, int tol) {
 void clickRow(QTableWidget* table, int row) {
   const QRect r = table->visualItemRect(table->item(row, 0));
   QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, r.center());
+}
+
+// Acts on the next modal dialog of type T once it is shown: it opens inside
+// a nested event loop, so this polls from timers (for about 10 s), until it
+// has acted or the returned flag is cleared (a dialog that must not come).
+template <class T>
+void pollModal(std::function<void(T*)> act, std::shared_ptr<bool> on, int triesLeft) {
+  QTimer::singleShot(100, [act, on, triesLeft] {
+    if (!*on) return;
+    if (auto* d = qobject_cast<T*>(QApplication::activeModalWidget())) {
+      *on = false;
+      act(d);
+      return;
+    }
+    if (triesLeft > 0) pollModal<T>(act, on, triesLeft - 1);
+  });
+}
+template <class T>
+std::shared_ptr<bool> onModal(std::function<void(T*)> act) {
+  auto on = std::make_shared<bool>(true);
+  pollModal<T>(std::move(act), on, 100);
+  return on;
+}
+
+// Qt's own file dialog under Xvfb: the name typed into its file name box, then Enter.
+bool typeFileName(QFileDialog* d, const QString& path) {
+  auto* name = d->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+  if (!name) return false;
+  name->clear();
+  QTest::keyClicks(name, path);
+  QTest::keyClick(name, Qt::Key_Return);
+  return true;
+}
+
+// Selects the item whose data (or text) is `value` with the arrow keys, as a user does.
+bool chooseByKeys(QComboBox* combo, const QString& value, bool byText = false) {
+  if (!combo) return false;
+  combo->setFocus();
+  auto current = [&] { return byText ? combo->currentText() : combo->currentData().toString(); };
+  QTest::keyClick(combo, Qt::Key_Home);
+  for (int i = 0; i < combo->count() && current() != value; ++i) QTest::keyClick(combo, Qt::Key_Down);
+  return current() == value;
+}
+
+QStringList readLines(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return {};
+  return QString::fromUtf8(f.readAll()).split(QRegularExpression("\r?\n"));
+}
+
+// Every FRAME and E6POS of a KRL .dat: name -> X, Y, Z, A, B, C as printed.
+std::map<std::string, std::array<double, 6>> krlFrames(const QString& dat) {
+  static const QRegularExpression decl(
+      R"(^DECL (?:FRAME|E6POS) (\w+)=\{X ([-\d.]+),Y ([-\d.]+),Z ([-\d.]+),A ([-\d.]+),B ([-\d.]+),C ([-\d.]+))");
+  std::map<std::string, std::array<double, 6>> out;
+  for (const QString& line : readLines(dat)) {
+    const auto m = decl.match(line);
+    if (!m.hasMatch()) continue;
+    std::array<double, 6> v{};
+    for (int i = 0; i < 6; ++i) v[std::size_t(i)] = m.captured(i + 2).toDouble();
+    out[m.captured(1).toStdString()] = v;
+  }
+  return out;
+}
+
+// Runs the real weldbench-cli; true when it exits 0.
+bool runCli(const QStringList& args) {
+  QProcess cli;
+  cli.start(QStringLiteral(WB_CLI_PATH), args);
+  if (!cli.waitForFinished(180000)) return false;
+  if (cli.exitCode() != 0) qWarning("weldbench-cli: %s", cli.readAllStandardError().constData());
+  return cli.exitStatus() == QProcess::NormalExit && cli.exitCode() == 0;
 }
 
 }  // namespace
@@ -249,6 +332,177 @@ class PlanningPageTest : public QObject {
     dialog->close();
   }
 
+  // ---- The robot frame (issue 21) ----
+
+  void theFrameLabelSaysCamera() {
+    auto* combo = page_->findChild<QComboBox*>(QStringLiteral("frameCombo"));
+    QVERIFY2(combo != nullptr, "no robot frame choice on the page");
+    QCOMPARE(combo->currentData().toString(), QStringLiteral("camera"));
+    QCOMPARE(QString::fromStdString(page_->plan()->frame_name), QStringLiteral("camera"));
+    const QString text = page_->planFrameText();
+    QVERIFY2(text.contains("camera frame") && text.contains("wrong place"), qPrintable(text));
+    wb::test::saveScreenshot(page_->renderToImage(), "planning_page_camera_frame.png");
+  }
+
+  void exportingACameraPlanAsksFirst() {
+    auto* dialog = openExportDialog();
+    QVERIFY(dialog != nullptr);
+    QVERIFY(chooseByKeys(dialog->findChild<QComboBox*>(QStringLiteral("formatCombo")), QStringLiteral("krl")));
+    QVERIFY2(dialog->warnings().contains(QString::fromStdString(wb::cameraFrameWarning())),
+             qPrintable(dialog->warnings().join('\n')));
+    auto* save = dialog->findChild<QPushButton*>(QStringLiteral("saveProgramButton"));
+    QTemporaryDir out;
+
+    // No (the default): nothing is written, no file dialog opens.
+    bool asked = false, defaultIsNo = false, fileDialog = false;
+    onModal<QMessageBox>([&](QMessageBox* box) {
+      asked = true;
+      defaultIsNo = box->defaultButton() == box->button(QMessageBox::No);
+      QTest::mouseClick(box->button(QMessageBox::No), Qt::LeftButton);
+    });
+    auto noFileDialog = onModal<QFileDialog>([&](QFileDialog* d) {
+      fileDialog = true;
+      d->reject();
+    });
+    QTest::mouseClick(save, Qt::LeftButton);
+    QTRY_VERIFY2(asked, "no confirmation for a plan in the camera frame");
+    QVERIFY(defaultIsNo);
+    QTest::qWait(1200);  // a file dialog would have opened by now
+    *noFileDialog = false;
+    QVERIFY(!fileDialog);
+    QCOMPARE(QDir(out.path()).entryList(QDir::Files).size(), 0);
+
+    // Yes: the file dialog, then a program whose header carries the warning.
+    const QString path = out.filePath(QStringLiteral("WELDBENCH.src"));
+    asked = false;
+    bool saved = false;
+    onModal<QMessageBox>([&](QMessageBox* box) {
+      asked = true;
+      QTest::mouseClick(box->button(QMessageBox::Yes), Qt::LeftButton);
+    });
+    onModal<QFileDialog>([&](QFileDialog* d) { saved = typeFileName(d, path); });
+    QTest::mouseClick(save, Qt::LeftButton);
+    QTRY_VERIFY(asked);
+    QTRY_VERIFY(saved);
+    QTRY_VERIFY(QFile::exists(path));
+    const QStringList header = readLines(path).mid(0, 8);
+    QVERIFY2(header.filter("; WARNING: the plan is in the camera frame").size() == 1, qPrintable(header.join('\n')));
+    QVERIFY(
+        readLines(out.filePath(QStringLiteral("WELDBENCH.dat"))).filter("WARNING: the plan is in the camera").size() ==
+        1);
+    dialog->close();
+  }
+
+  void aHandEyeFramePlansAsTheCliDoes() {
+    // Eye-in-hand: gripper_T_camera built here, exactly rigid, written with every digit.
+    Eigen::Isometry3d gripper_T_camera = Eigen::Isometry3d::Identity();
+    gripper_T_camera.linear() =
+        Eigen::AngleAxisd(1.3 * M_PI / 180, Eigen::Vector3d(0.3, -0.2, 0.9).normalized()).toRotationMatrix();
+    gripper_T_camera.translation() = Eigen::Vector3d(-40.7215, 115.447, -126.3277);
+    nlohmann::json m = nlohmann::json::array();
+    for (int r = 0; r < 4; ++r) {
+      nlohmann::json row = nlohmann::json::array();
+      for (int c = 0; c < 4; ++c) row.push_back(gripper_T_camera.matrix()(r, c));
+      m.push_back(row);
+    }
+    const QString handEye = dir_.filePath(QStringLiteral("handeye.json"));
+    std::ofstream(handEye.toStdString()) << nlohmann::json{{"gripper_T_camera", m}, {"method", "test"}}.dump();
+    // Seed 000's shooting posture, rpy: R = Rz(20.09)·Ry(3.37)·Rx(-174.76).
+    const QString pose = QStringLiteral("-272.08,647.67,419.28,-174.76,3.37,20.09");
+    Eigen::Isometry3d base_T_gripper = Eigen::Isometry3d::Identity();
+    base_T_gripper.linear() = (Eigen::AngleAxisd(20.09 * M_PI / 180, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(3.37 * M_PI / 180, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(-174.76 * M_PI / 180, Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+    base_T_gripper.translation() = Eigen::Vector3d(-272.08, 647.67, 419.28);
+
+    // Choose it as a user does: the combo by keys, the file and the pose typed, the convention by keys.
+    auto* combo = page_->findChild<QComboBox*>(QStringLiteral("frameCombo"));
+    QVERIFY(combo != nullptr);
+    QVERIFY(chooseByKeys(combo, QStringLiteral("handeye")));
+    auto* file = page_->findChild<QLineEdit*>(QStringLiteral("handEyeEdit"));
+    auto* poseEdit = page_->findChild<QLineEdit*>(QStringLiteral("poseEdit"));
+    QVERIFY(file && poseEdit && file->isVisible() && poseEdit->isVisible());
+    QTest::mouseClick(file, Qt::LeftButton);
+    QTest::keyClicks(file, handEye);
+    // Without the pose the calibration is not used, and the label says why.
+    QVERIFY2(page_->planFrameText().contains("shooting pose"), qPrintable(page_->planFrameText()));
+    QCOMPARE(QString::fromStdString(page_->plan()->frame_name), QStringLiteral("camera"));
+    QTest::mouseClick(poseEdit, Qt::LeftButton);
+    QTest::keyClicks(poseEdit, pose);
+    QVERIFY(chooseByKeys(page_->findChild<QComboBox*>(QStringLiteral("conventionCombo")), QStringLiteral("rpy"),
+                         /*byText=*/true));
+    // The shown plan is placed at once; planning again keeps the frame.
+    QCOMPARE(QString::fromStdString(page_->plan()->frame_name), QStringLiteral("base"));
+    QSignalSpy done(page_, &wb::PlanningPage::finished);
+    QTest::mouseClick(page_->findChild<QPushButton*>(QStringLiteral("planButton")), Qt::LeftButton);
+    QVERIFY(done.wait(120000));
+    QCOMPARE(done.takeFirst().at(0).toBool(), true);
+    QCOMPARE(QString::fromStdString(page_->plan()->frame_name), QStringLiteral("base"));
+    const QString text = page_->planFrameText();
+    QVERIFY2(text.contains("\"base\"") && text.contains("handeye.json") && !text.contains("wrong place"),
+             qPrintable(text));
+    QTest::qWait(200);
+    const QImage shot = page_->renderToImage();
+    wb::test::saveScreenshot(shot, "planning_page_robot_frame.png");
+    shot.save(QStringLiteral("/tmp/wt-frame-planning.png"));
+
+    // Export KRL through the dialog: no confirmation, no camera warning.
+    auto* dialog = openExportDialog();
+    QVERIFY(dialog != nullptr);
+    QVERIFY(chooseByKeys(dialog->findChild<QComboBox*>(QStringLiteral("formatCombo")), QStringLiteral("krl")));
+    QVERIFY(!dialog->warnings().contains(QString::fromStdString(wb::cameraFrameWarning())));
+    QTemporaryDir gui, cli;
+    const QString guiSrc = gui.filePath(QStringLiteral("WELDBENCH.src"));
+    bool asked = false, saved = false;
+    auto noQuestion = onModal<QMessageBox>([&](QMessageBox* box) {
+      asked = true;
+      box->reject();
+    });
+    onModal<QFileDialog>([&](QFileDialog* d) { saved = typeFileName(d, guiSrc); });
+    QTest::mouseClick(dialog->findChild<QPushButton*>(QStringLiteral("saveProgramButton")), Qt::LeftButton);
+    QTRY_VERIFY(saved);
+    QTRY_VERIFY(QFile::exists(guiSrc));
+    *noQuestion = false;
+    QVERIFY2(!asked, "a confirmation for a plan in the robot base");
+    dialog->close();
+
+    // The real command line on the same scan: mesh --hand-eye --pose --convention, then export.
+    const QString planPath = cli.filePath(QStringLiteral("P.json"));
+    QVERIFY(runCli({"mesh", scanPath_, "--hand-eye", handEye, "--pose", pose, "--convention", "rpy", "--plan", planPath,
+                    "--json", cli.filePath("mesh.json")}));
+    const QString cliSrc = cli.filePath(QStringLiteral("WELDBENCH.src"));
+    QVERIFY(runCli({"export", planPath, "--format", "krl", "-o", cliSrc}));
+
+    // Every pose (approach, weld poses, retreat) and the base equal the command line's, to the printed 0.001.
+    const auto mine = krlFrames(gui.filePath(QStringLiteral("WELDBENCH.dat")));
+    const auto theirs = krlFrames(cli.filePath(QStringLiteral("WELDBENCH.dat")));
+    QVERIFY(mine.size() > 10);
+    QCOMPARE(mine.size(), theirs.size());
+    for (const auto& [name, v] : mine) {
+      QVERIFY2(theirs.count(name), qPrintable(QString::fromStdString(name)));
+      for (std::size_t i = 0; i < 6; ++i)
+        QVERIFY2(std::abs(v[i] - theirs.at(name)[i]) <= 0.001 + 1e-9, qPrintable(QString("%1[%2]: %3 vs %4")
+                                                                                     .arg(QString::fromStdString(name))
+                                                                                     .arg(i)
+                                                                                     .arg(v[i])
+                                                                                     .arg(theirs.at(name)[i])));
+    }
+    for (const char* header : {"WARNING", "camera frame"}) QVERIFY(readLines(guiSrc).filter(header).isEmpty());
+    // And independently: weld k's first pose is base_T_gripper · gripper_T_camera · (its path's first point in the
+    // scan).
+    const wb::MeshResult* mesh = page_->meshResult();
+    QVERIFY(mesh != nullptr);
+    for (std::size_t k = 0; k < mesh->crossings.size(); ++k) {
+      const Eigen::Vector3d want = base_T_gripper * gripper_T_camera * mesh->crossings[k].path.front();
+      const auto& got = mine.at("XW" + std::to_string(k + 1) + "P1");
+      QVERIFY2((Eigen::Vector3d(got[0], got[1], got[2]) - want).norm() <= 0.0005 * std::sqrt(3.0) + 1e-9,
+               qPrintable(QString("weld %1").arg(k + 1)));
+    }
+    const auto& base = mine.at("WB_BASE");
+    for (double b : base) QVERIFY(std::abs(b) < 1e-9);  // $BASE: the robot base itself
+  }
+
   void aBrokenPlanFileShowsItsMessage() {
     const QString broken = dir_.filePath(QStringLiteral("broken.json"));
     std::ofstream(broken.toStdString()) << "{\"units\": \"mm\", \"welds\": [";
@@ -307,6 +561,14 @@ class PlanningPageTest : public QObject {
   }
 
  private:
+  wb::ExportDialog* openExportDialog() {
+    auto* button = page_->findChild<QPushButton*>(QStringLiteral("exportProgramButton"));
+    if (!button || !button->isEnabled()) return nullptr;
+    QTest::mouseClick(button, Qt::LeftButton);
+    auto* dialog = page_->findChild<wb::ExportDialog*>();
+    return dialog && dialog->isVisible() ? dialog : nullptr;
+  }
+
   QTemporaryDir dir_;
   wb::SimulatedScan sim_;
   QString scanPath_;
