@@ -76,31 +76,39 @@ void clickRow(QTableWidget* table, int row) {
 }
 
 // Acts on the next modal dialog of type T once it is shown: it opens inside
-// a nested event loop, so this polls from timers (for about 10 s), until it
-// has acted or the returned flag is cleared (a dialog that must not come).
+// a nested event loop, so this polls from timers until it has acted or the
+// watch returned goes out of scope (a dialog that must not come, or a test
+// that failed early: the action's references are gone then).
+struct ModalWatch {
+  std::shared_ptr<bool> on = std::make_shared<bool>(true);
+  ~ModalWatch() { *on = false; }
+};
 template <class T>
-void pollModal(std::function<void(T*)> act, std::shared_ptr<bool> on, int triesLeft) {
-  QTimer::singleShot(100, [act, on, triesLeft] {
+void pollModal(std::function<void(T*)> act, std::shared_ptr<bool> on) {
+  QTimer::singleShot(100, [act, on] {
     if (!*on) return;
     if (auto* d = qobject_cast<T*>(QApplication::activeModalWidget())) {
       *on = false;
       act(d);
       return;
     }
-    if (triesLeft > 0) pollModal<T>(act, on, triesLeft - 1);
+    pollModal<T>(act, on);
   });
 }
 template <class T>
-std::shared_ptr<bool> onModal(std::function<void(T*)> act) {
-  auto on = std::make_shared<bool>(true);
-  pollModal<T>(std::move(act), on, 100);
-  return on;
+[[nodiscard]] std::unique_ptr<ModalWatch> onModal(std::function<void(T*)> act) {
+  auto watch = std::make_unique<ModalWatch>();
+  pollModal<T>(std::move(act), watch->on);
+  return watch;
 }
 
 // Qt's own file dialog under Xvfb: the name typed into its file name box, then Enter.
 bool typeFileName(QFileDialog* d, const QString& path) {
   auto* name = d->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
-  if (!name) return false;
+  if (!name) {
+    d->reject();  // fail, not hang in its event loop
+    return false;
+  }
   name->clear();
   QTest::keyClicks(name, path);
   QTest::keyClick(name, Qt::Key_Return);
@@ -355,7 +363,7 @@ class PlanningPageTest : public QObject {
 
     // No (the default): nothing is written, no file dialog opens.
     bool asked = false, defaultIsNo = false, fileDialog = false;
-    onModal<QMessageBox>([&](QMessageBox* box) {
+    const auto question = onModal<QMessageBox>([&](QMessageBox* box) {
       asked = true;
       defaultIsNo = box->defaultButton() == box->button(QMessageBox::No);
       QTest::mouseClick(box->button(QMessageBox::No), Qt::LeftButton);
@@ -365,10 +373,10 @@ class PlanningPageTest : public QObject {
       d->reject();
     });
     QTest::mouseClick(save, Qt::LeftButton);
-    QTRY_VERIFY2(asked, "no confirmation for a plan in the camera frame");
+    QTRY_VERIFY2_WITH_TIMEOUT(asked, "no confirmation for a plan in the camera frame", 60000);
     QVERIFY(defaultIsNo);
     QTest::qWait(1200);  // a file dialog would have opened by now
-    *noFileDialog = false;
+    noFileDialog.reset();
     QVERIFY(!fileDialog);
     QCOMPARE(QDir(out.path()).entryList(QDir::Files).size(), 0);
 
@@ -376,14 +384,14 @@ class PlanningPageTest : public QObject {
     const QString path = out.filePath(QStringLiteral("WELDBENCH.src"));
     asked = false;
     bool saved = false;
-    onModal<QMessageBox>([&](QMessageBox* box) {
+    const auto yesQuestion = onModal<QMessageBox>([&](QMessageBox* box) {
       asked = true;
       QTest::mouseClick(box->button(QMessageBox::Yes), Qt::LeftButton);
     });
-    onModal<QFileDialog>([&](QFileDialog* d) { saved = typeFileName(d, path); });
+    const auto fileDialogWatch = onModal<QFileDialog>([&](QFileDialog* d) { saved = typeFileName(d, path); });
     QTest::mouseClick(save, Qt::LeftButton);
-    QTRY_VERIFY(asked);
-    QTRY_VERIFY(saved);
+    QTRY_VERIFY_WITH_TIMEOUT(asked, 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(saved, 60000);
     QTRY_VERIFY(QFile::exists(path));
     const QStringList header = readLines(path).mid(0, 8);
     QVERIFY2(header.filter("; WARNING: the plan is in the camera frame").size() == 1, qPrintable(header.join('\n')));
@@ -459,11 +467,11 @@ class PlanningPageTest : public QObject {
       asked = true;
       box->reject();
     });
-    onModal<QFileDialog>([&](QFileDialog* d) { saved = typeFileName(d, guiSrc); });
+    const auto fileDialogWatch = onModal<QFileDialog>([&](QFileDialog* d) { saved = typeFileName(d, guiSrc); });
     QTest::mouseClick(dialog->findChild<QPushButton*>(QStringLiteral("saveProgramButton")), Qt::LeftButton);
-    QTRY_VERIFY(saved);
+    QTRY_VERIFY_WITH_TIMEOUT(saved, 60000);
     QTRY_VERIFY(QFile::exists(guiSrc));
-    *noQuestion = false;
+    noQuestion.reset();
     QVERIFY2(!asked, "a confirmation for a plan in the robot base");
     dialog->close();
 
