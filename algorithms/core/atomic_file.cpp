@@ -1,6 +1,7 @@
 #include "algorithms/core/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -86,6 +87,7 @@ void writeToFd(int fd, const std::string& path, const std::function<void(std::os
 // Temporaries that exist now, for the signal handler: fixed slots of plain
 // characters and lock-free flags, which a handler may read.
 constexpr int kLiveTempSlots = 64;
+constexpr int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
 struct LiveTemp {
   std::atomic<bool> live{false};
   char path[PATH_MAX];
@@ -169,15 +171,23 @@ void AtomicFileSet::add(const std::string& path, const std::function<void(std::o
 
   static thread_local std::mt19937_64 rng{std::random_device{}()};
   std::string tmp;
-  int fd = -1;
-  for (int attempt = 0; fd < 0 && attempt < 10; ++attempt) {
+  int fd = -1, slot = -1, err = 0;
+  for (int attempt = 0; attempt < 10; ++attempt) {
     tmp = target + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(rng() % 1000000000);
+    // Signals held while the file is made and registered: one in between would leave it behind.
+    sigset_t held, before;
+    sigemptyset(&held);
+    for (const int sig : kCleanupSignals) sigaddset(&held, sig);
+    pthread_sigmask(SIG_BLOCK, &held, &before);
     // O_EXCL: never write through a name someone else made.
     fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) break;
+    err = errno;
+    if (fd >= 0) slot = registerTemp(tmp);
+    pthread_sigmask(SIG_SETMASK, &before, nullptr);
+    if (fd >= 0 || err != EEXIST) break;
   }
-  if (fd < 0) throwInput(path, "cannot create a file in " + folderOf(target) + " (" + errorText(errno) + ")");
-  staged_.push_back({path, target, tmp, registerTemp(tmp)});
+  if (fd < 0) throwInput(path, "cannot create a file in " + folderOf(target) + " (" + errorText(err) + ")");
+  staged_.push_back({path, target, tmp, slot});
   if (exists) {
     // The replacement keeps the file's owner (root writing a user's file) and mode (0600 stays 0600).
     if (::geteuid() == 0 && ::fchown(fd, st.st_uid, st.st_gid) != 0) {
@@ -267,7 +277,7 @@ void checkOutputPaths(const std::vector<NamedOutput>& outputs) {
 }
 
 void installTempFileCleanup() {
-  for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
+  for (const int sig : kCleanupSignals) {
     struct sigaction old;
     if (::sigaction(sig, nullptr, &old) != 0 || old.sa_handler == SIG_IGN) continue;  // nohup's choice stands
     struct sigaction sa;

@@ -7,6 +7,7 @@
 #include <sys/types.h>
 #include <sys/wait.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <string>
 
@@ -147,6 +148,20 @@ TEST_F(CliOutputs, SimulateWritesAllOutputsOrNone) {
   expectBadInput(r, full + ": write failed", p("s.pcd"));
   EXPECT_FALSE(fs::exists(p("t.json")));
   for (const auto& name : newFiles()) EXPECT_EQ(name, "full");
+}
+
+// SIGTERM while writing left OUT.tmp-PID-RAND. Made deterministic with a FIFO
+// as the truth: the scan is staged first, then opening the FIFO waits for a
+// reader, and the signal comes while the scan's temporary exists.
+TEST_F(CliOutputs, SigtermRemovesTemporaries) {
+  ASSERT_EQ(::mkfifo(p("pipe").c_str(), 0644), 0);
+  const int rc =
+      shell(cliPath() + " simulate tjoint --seed 7 --spacing-mm 1 -o s.pcd --truth pipe 2> err.txt & cli=$!; " +
+            "n=0; while ! ls s.pcd.tmp-* >/dev/null 2>&1 && [ $n -lt 600 ]; do sleep 0.1; n=$((n+1)); done; " +
+            "kill -TERM $cli; wait $cli 2>/dev/null");
+  EXPECT_EQ(rc, 128 + SIGTERM);  // died of the signal, as before the handler
+  fs::remove(p("err.txt"));
+  EXPECT_EQ(newFiles(), std::vector<std::string>{"pipe"});  // no scan, no temporary
 }
 
 TEST_F(CliOutputs, ExtraPositionalArgumentsAreRefused) {
