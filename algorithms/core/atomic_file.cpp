@@ -194,7 +194,7 @@ void AtomicFileSet::add(const std::string& path, const std::function<void(std::o
       // Not fatal: the file is still written, owned by root.
     }
     if (::fchmod(fd, st.st_mode & 07777) != 0) {
-      const int err = errno;
+      err = errno;
       ::close(fd);
       throwInput(path, "cannot keep the file's permissions (" + errorText(err) + ")");
     }
