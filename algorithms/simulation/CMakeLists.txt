@@ -7,8 +7,12 @@ add_library(weldbench_simulation STATIC
   shape_cones.cpp
   shape_saddle.cpp
   shape_vgroove.cpp
+  shape_pipe.cpp
+  shape_narrow_seam.cpp
+  frame_simulator.cpp
 )
-target_link_libraries(weldbench_simulation PUBLIC weldbench_core PRIVATE weldbench_warnings)
+# Frames use the one camera model (vision/camera_intrinsics.h) and OpenCV images.
+target_link_libraries(weldbench_simulation PUBLIC weldbench_core weldbench_vision PRIVATE weldbench_warnings)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(weldbench_simulation PRIVATE OpenMP::OpenMP_CXX)
 endif()

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "algorithms/core/error.h"
-#include "algorithms/simulation/sim_shapes.h"
+#include "algorithms/simulation/sim_scene.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -129,37 +129,18 @@ void badCombination(const std::string& source, const std::string& problem) { thr
 
 namespace {
 
-// Gaussian by Box-Muller on our own uniforms (one spare kept).
-class NormalSource {
- public:
-  explicit NormalSource(std::mt19937_64& rng) : rng_(rng) {}
-  double next() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
-    }
-    const double u1 = 1.0 - uniform01(rng_);  // (0, 1]
-    const double u2 = uniform01(rng_);
-    const double r = std::sqrt(-2.0 * std::log(u1));
-    spare_ = r * std::sin(2 * M_PI * u2);
-    has_spare_ = true;
-    return r * std::cos(2 * M_PI * u2);
-  }
-
- private:
-  std::mt19937_64& rng_;
-  bool has_spare_ = false;
-  double spare_ = 0;
-};
-
 const std::vector<ShapeInfo>& shapes() {
   // Per-shape camera defaults: the T-joint and the saddle are seen obliquely
   // so that both of their surfaces face the camera; meshes, cone blocks and
   // grooves from above, as the papers' cameras look at them.
   static const std::vector<ShapeInfo> s = {
-      {"tjoint", {400, 45, 0, 0}, tjointParams, buildTJoint},   {"mesh", {400, 0, 0, 25}, meshParams, buildMesh},
-      {"cones", {400, 0, 0, 0}, conesParams, buildCones},       {"saddle", {400, 35, 30, 0}, saddleParams, buildSaddle},
+      {"tjoint", {400, 45, 0, 0}, tjointParams, buildTJoint},
+      {"mesh", {400, 0, 0, 25}, meshParams, buildMesh},
+      {"cones", {400, 0, 0, 0}, conesParams, buildCones},
+      {"saddle", {400, 35, 30, 0}, saddleParams, buildSaddle},
       {"vgroove", {400, 0, 0, 0}, vgrooveParams, buildVGroove},
+      {"pipe", {400, 35, 30, 0}, pipeParams, buildPipe},
+      {"narrow-seam", {400, 0, 90, 0}, narrowSeamParams, buildNarrowSeam},
   };
   return s;
 }
@@ -232,62 +213,76 @@ const ShapeInfo& shapeInfo(const std::string& shape) {
   throwInput("simulate", "unknown shape '" + shape + "' (known shapes: " + known + ")");
 }
 
-struct Camera {
-  Eigen::Isometry3d part_T_camera = Eigen::Isometry3d::Identity();
-  int width = 0, height = 0;
-  double focal = 1;
-};
-
 }  // namespace
-}  // namespace sim
 
-std::vector<std::string> simulatorShapes() {
-  std::vector<std::string> out;
-  for (const auto& s : sim::shapes()) out.push_back(s.name);
-  return out;
+double NormalSource::next() {
+  if (has_spare_) {
+    has_spare_ = false;
+    return spare_;
+  }
+  const double u1 = 1.0 - uniform01(rng_);  // (0, 1]
+  const double u2 = uniform01(rng_);
+  const double r = std::sqrt(-2.0 * std::log(u1));
+  spare_ = r * std::sin(2 * M_PI * u2);
+  has_spare_ = true;
+  return r * std::cos(2 * M_PI * u2);
 }
 
-const StageDecl& simulatorDecl(const std::string& shape) {
-  static const std::map<std::string, StageDecl> decls = [] {
-    std::map<std::string, StageDecl> m;
-    for (const auto& s : sim::shapes()) {
-      StageDecl d;
-      d.type = s.name;
-      d.label = QT_TRANSLATE_NOOP("wb::Params", "Simulated scan");
-      d.help = QT_TRANSLATE_NOOP("wb::Params",
-                                 "A deterministic scan of an analytic part, seen from one camera, with its ground "
-                                 "truth.");
-      d.params = sim::commonParams(s.view);
-      for (auto& p : s.params()) d.params.push_back(std::move(p));
-      m.emplace(s.name, std::move(d));
+RangeModel::RangeModel(const nlohmann::json& p)
+    : noise(p["noise_mm"].get<double>()),
+      outlier_fraction(p["outlier_fraction"].get<double>()),
+      power(p["dropout_power"].get<double>()),
+      cos_max(std::cos(p["max_incidence_deg"].get<double>() * M_PI / 180)),
+      dropout(p["dropout"].get<bool>()) {}
+
+bool RangeModel::sample(const Ray& ray, const Hit& hit, std::mt19937_64& rng, NormalSource& normal, double& t,
+                        bool& outlier) const {
+  const double cosi = -ray.d.dot(hit.n);
+  if (cosi <= 0) return false;  // grazing or numerically back-facing
+  if (dropout) {
+    if (cosi < cos_max) return false;
+    const double keep = power == 1 ? cosi : std::pow(cosi, power);
+    if (uniform01(rng) >= keep) return false;
+  }
+  t = hit.t;
+  outlier = false;
+  if (noise > 0) t += noise * normal.next();
+  if (outlier_fraction > 0 && uniform01(rng) < outlier_fraction) {
+    outlier = true;
+    if (uniform01(rng) < 0.1) {
+      t = hit.t * uniform(rng, 0.3, 1.3);
+    } else {
+      const double offset = uniform(rng, 0.5, 15);
+      t = hit.t + (uniform01(rng) < 0.5 ? -offset : offset);
     }
-    return m;
-  }();
-  const auto& info = sim::shapeInfo(shape);  // throws for an unknown shape
-  return decls.at(info.name);
+  }
+  return true;
 }
 
-SimulatedScan simulate(const std::string& shape, const nlohmann::json& params, Progress& progress) {
-  using namespace sim;
-  const std::string source = "simulate " + shape;
+PreparedScene prepareScene(const std::string& shape, const nlohmann::json& params) {
+  PreparedScene s;
+  s.shape = shape;
+  s.source = "simulate " + shape;
+  const std::string& source = s.source;
   const StageDecl& decl = simulatorDecl(shape);
   // A null JSON (as `{}` makes) means "all defaults".
-  const nlohmann::json p = validateParams(decl, params.is_null() ? nlohmann::json::object() : params, "simulate");
+  s.params = validateParams(decl, params.is_null() ? nlohmann::json::object() : params, "simulate");
+  const nlohmann::json& p = s.params;
   const auto& info = shapeInfo(shape);
-  const std::uint64_t seed = p["seed"].get<std::uint64_t>();
-  progress.setStep("building the part");
+  s.seed = p["seed"].get<std::uint64_t>();
+  const std::uint64_t seed = s.seed;
 
   std::mt19937_64 scene_rng(mixSeed(seed, 0x5CE4E));
-  ShapeBuild build = info.build(p, scene_rng, source);
-  const bool background = p["background"].get<bool>();
-  int table_label = -1;
-  if (background) {
-    table_label = build.addLabel("table");
+  s.build = info.build(p, scene_rng, source);
+  ShapeBuild& build = s.build;
+  if (p["background"].get<bool>()) {
+    s.table_label = build.addLabel("table");
     // Large enough to fill every view; 10 mm thick. First, because most rays
     // end on it and a near first hit lets the other solids give up early.
-    build.scene.primitives.insert(build.scene.primitives.begin(),
-                                  makeBox(table_label, Vector3d(build.target.x(), build.target.y(), build.table_z - 5),
-                                          Eigen::Matrix3d::Identity(), Vector3d(5000, 5000, 5)));
+    build.scene.primitives.insert(
+        build.scene.primitives.begin(),
+        makeBox(s.table_label, Vector3d(build.target.x(), build.target.y(), build.table_z - 5),
+                Eigen::Matrix3d::Identity(), Vector3d(5000, 5000, 5)));
   }
 
   // ---- camera ----
@@ -321,34 +316,72 @@ SimulatedScan simulate(const std::string& shape, const nlohmann::json& params, P
     yc = zc.cross(xr);
     xc = xr;
   }
-  Camera cam;
-  cam.part_T_camera.linear().col(0) = xc;
-  cam.part_T_camera.linear().col(1) = yc;
-  cam.part_T_camera.linear().col(2) = zc;
-  cam.part_T_camera.translation() = centre;
+  s.part_T_camera.linear().col(0) = xc;
+  s.part_T_camera.linear().col(1) = yc;
+  s.part_T_camera.linear().col(2) = zc;
+  s.part_T_camera.translation() = centre;
   const double spacing = p["spacing_mm"].get<double>();
   const double fov_w = p["fov_width_mm"].get<double>() > 0 ? p["fov_width_mm"].get<double>() : build.fov_width;
   const double fov_h = p["fov_height_mm"].get<double>() > 0 ? p["fov_height_mm"].get<double>() : build.fov_height;
-  cam.width = std::max(1, static_cast<int>(std::lround(fov_w / spacing)));
-  cam.height = std::max(1, static_cast<int>(std::lround(fov_h / spacing)));
-  if (double(cam.width) * double(cam.height) > 60e6)
-    throwInput(source, "the image would have " + formatNumber(double(cam.width) * cam.height) +
+  s.width = std::max(1, static_cast<int>(std::lround(fov_w / spacing)));
+  s.height = std::max(1, static_cast<int>(std::lround(fov_h / spacing)));
+  if (double(s.width) * double(s.height) > 60e6)
+    throwInput(source, "the image would have " + formatNumber(double(s.width) * s.height) +
                            " rays (more than 60 million): use a larger spacing_mm or a smaller field of view");
-  cam.focal = distance / spacing;
+  s.focal = distance / spacing;
+  s.depth_limit = 3 * distance;
+  if (random_pose) s.scan_T_part = s.part_T_camera.inverse();
+  return s;
+}
 
+}  // namespace sim
+
+std::vector<std::string> simulatorShapes() {
+  std::vector<std::string> out;
+  for (const auto& s : sim::shapes()) out.push_back(s.name);
+  return out;
+}
+
+const StageDecl& simulatorDecl(const std::string& shape) {
+  static const std::map<std::string, StageDecl> decls = [] {
+    std::map<std::string, StageDecl> m;
+    for (const auto& s : sim::shapes()) {
+      StageDecl d;
+      d.type = s.name;
+      d.label = QT_TRANSLATE_NOOP("wb::Params", "Simulated scan");
+      d.help = QT_TRANSLATE_NOOP("wb::Params",
+                                 "A deterministic scan of an analytic part, seen from one camera, with its ground "
+                                 "truth.");
+      d.params = sim::commonParams(s.view);
+      for (auto& p : s.params()) d.params.push_back(std::move(p));
+      m.emplace(s.name, std::move(d));
+    }
+    return m;
+  }();
+  const auto& info = sim::shapeInfo(shape);  // throws for an unknown shape
+  return decls.at(info.name);
+}
+
+SimulatedScan simulate(const std::string& shape, const nlohmann::json& params, Progress& progress) {
+  using namespace sim;
+  progress.setStep("building the part");
+  PreparedScene scene = prepareScene(shape, params);
+  const nlohmann::json& p = scene.params;
+  const std::uint64_t seed = scene.seed;
+  const ShapeBuild& build = scene.build;
+  const bool background = scene.table_label >= 0;
   ScanFrame frame;
-  if (random_pose) frame.scan_T_part = cam.part_T_camera.inverse();
+  frame.scan_T_part = scene.scan_T_part;
   const Eigen::Isometry3d& scan_T_part = frame.scan_T_part;
+  const Vector3d centre = scene.part_T_camera.translation();
+  const Vector3d zc = scene.part_T_camera.linear().col(2);
 
   // ---- ray cast, one image row per task; each row has its own random stream ----
-  const double noise = p["noise_mm"].get<double>();
-  const double outlier_fraction = p["outlier_fraction"].get<double>();
-  const bool dropout = p["dropout"].get<bool>();
-  const double power = p["dropout_power"].get<double>();
-  const double cos_max = std::cos(p["max_incidence_deg"].get<double>() * M_PI / 180);
-  const double depth_limit = 3 * distance;  // beyond the scanner's depth of field
-  const int W = cam.width, H = cam.height;
-  const Eigen::Matrix3d R = cam.part_T_camera.linear();
+  const RangeModel range(p);
+  const double depth_limit = scene.depth_limit;
+  const int W = scene.width, H = scene.height;
+  const double focal = scene.focal;
+  const Eigen::Matrix3d R = scene.part_T_camera.linear();
   // Blocks of rows are cast in parallel into their own buffers and joined in
   // row order afterwards (an ordered section would make threads wait on each
   // other, which is ruinous when the cores are shared).
@@ -374,31 +407,16 @@ SimulatedScan simulate(const std::string& shape, const nlohmann::json& params, P
     for (int v = blk * kRowsPerBlock; v < v_end; ++v) {
       std::mt19937_64 rng(mixSeed(seed, 0x10000 + static_cast<std::uint64_t>(v)));
       NormalSource normal(rng);
-      const double yv = (v + 0.5 - 0.5 * H) / cam.focal;
+      const double yv = (v + 0.5 - 0.5 * H) / focal;
       for (int u = 0; u < W; ++u) {
-        const double xu = (u + 0.5 - 0.5 * W) / cam.focal;
+        const double xu = (u + 0.5 - 0.5 * W) / focal;
         const Ray ray{centre, (R * Vector3d(xu, yv, 1)).normalized()};
         Hit hit;
         if (!build.scene.intersect(ray, depth_limit, hit)) continue;
-        const double cosi = -ray.d.dot(hit.n);
-        if (cosi <= 0) continue;  // grazing or numerically back-facing
-        if (dropout) {
-          if (cosi < cos_max) continue;
-          const double keep = power == 1 ? cosi : std::pow(cosi, power);
-          if (uniform01(rng) >= keep) continue;
-        }
-        double t = hit.t;
-        int label = hit.label;
-        if (noise > 0) t += noise * normal.next();
-        if (outlier_fraction > 0 && uniform01(rng) < outlier_fraction) {
-          label = -1;
-          if (uniform01(rng) < 0.1) {
-            t = hit.t * uniform(rng, 0.3, 1.3);
-          } else {
-            const double offset = uniform(rng, 0.5, 15);
-            t = hit.t + (uniform01(rng) < 0.5 ? -offset : offset);
-          }
-        }
+        double t = 0;
+        bool outlier = false;
+        if (!range.sample(ray, hit, rng, normal, t, outlier)) continue;
+        const int label = outlier ? -1 : hit.label;
         const Vector3d x = scan_T_part * (centre + t * ray.d);
         pts.emplace_back(static_cast<float>(x.x()), static_cast<float>(x.y()), static_cast<float>(x.z()));
         labs.push_back(label);
@@ -450,7 +468,7 @@ SimulatedScan simulate(const std::string& shape, const nlohmann::json& params, P
   truth["viewpoint"] = frame.jpoint(centre);
   truth["optical_axis"] = frame.jdir(zc);
   truth["image_size"] = {W, H};
-  truth["focal_px"] = cam.focal;
+  truth["focal_px"] = focal;
   truth["points"] = total;
   truth["outliers"] = outliers;
   truth["labels"] = build.labels;

@@ -94,6 +94,24 @@
 // middle cross-section: `Pt1` left top edge, `Pt2` left bevel/root-face
 // corner, `Pt3` right bevel/root-face corner, `Pt4` right top edge; left =
 // -x), `groove_direction`.
+//
+// pipe (any of seed 001's four kinds; part frame: main pipe axis = y axis,
+// branch axis through (offset_mm, 0, 0) along (0, cos a, sin a), a =
+// axis_angle_deg, so the x axis is the axes' common perpendicular): `curve`
+// (3600 points, one every 0.1 deg around the branch: the outer intersection of
+// the two surfaces, where the branch leaves the main pipe), `kind`
+// ("orthogonal", "oblique", "offset", "oblique_offset"), `axis_angle_deg`,
+// `offset_mm`, `main_radius_mm`, `branch_radius_mm`, `main_axis`,
+// `branch_axis` (lines), `pipes` (as the `saddle` command reports them: two,
+// each `point`, `axis`, `radius_mm`).
+//
+// narrow-seam (seed 004 §4.1; part frame: plates' top z = 0, the seam along
+// y, its centre line x = s_amplitude_mm sin(2 pi y / seam_length_mm) for the
+// s_curve path, x = 0 for the straight one): `curve` (the centre line on the
+// top surface, every 0.05 mm of y), `path`, `gap_mm`, `s_amplitude_mm`,
+// `seam_length_mm`, `plate_thickness_mm`, `top_plane`.
+//
+// Frames and stereo pairs of every shape: frame_simulator.h.
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -114,7 +132,7 @@ struct SimulatedScan {
   std::vector<int> labels;
 };
 
-// {"tjoint", "mesh", "cones", "saddle", "vgroove"}.
+// {"tjoint", "mesh", "cones", "saddle", "vgroove", "pipe", "narrow-seam"}.
 std::vector<std::string> simulatorShapes();
 
 // Every option of `shape`, declared once (the common scan options first, then

@@ -52,6 +52,17 @@ ShapeBuild buildSaddle(const nlohmann::json& p, std::mt19937_64& /*rng*/, const 
   out.table_z = -R - table_gap;
   out.radius = std::sqrt(0.25 * lm * lm + std::pow(lb + R + table_gap, 2)) + 5;
 
+  {
+    // For frames: the seam band along the same curve as the truth's.
+    SeamCurve seam{"intersection", {}, 1.5};
+    for (int k = 0; k <= 360; ++k) {
+      const double a = k * M_PI / 180, x = r * std::cos(a), y = r * std::sin(a);
+      seam.points.emplace_back(x, y, std::sqrt(std::max(0.0, R * R - x * x)));
+    }
+    out.seams.push_back(std::move(seam));
+  }
+  out.pixel_classes = {2, 3};
+
   out.truth = [=](const ScanFrame& f) {
     nlohmann::json t;
     nlohmann::json curve = nlohmann::json::array();

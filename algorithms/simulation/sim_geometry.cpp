@@ -324,6 +324,59 @@ bool FilletBead::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) c
 
 // ---- Scene --------------------------------------------------------------------------------------------------------
 
+// ---- SeamPlate ----------------------------------------------------------------------------------------------------
+
+double SeamPlateShape::s(double y) const {
+  return amplitude == 0 ? 0.0 : amplitude * std::sin(2 * M_PI * y / wavelength);
+}
+double SeamPlateShape::ds(double y) const {
+  return amplitude == 0 ? 0.0 : amplitude * 2 * M_PI / wavelength * std::cos(2 * M_PI * y / wavelength);
+}
+
+SeamPlate::SeamPlate(int label, const SeamPlateShape& shape)
+    : Primitive(label), s_(shape), box_(label), slope_(std::abs(shape.amplitude) * 2 * M_PI / shape.wavelength) {
+  box_.addHalfSpace(Vector3d::UnitZ(), Vector3d::Zero());
+  box_.addHalfSpace(-Vector3d::UnitZ(), Vector3d(0, 0, -shape.thickness));
+  box_.addHalfSpace(Vector3d::UnitY(), Vector3d(0, shape.half_length, 0));
+  box_.addHalfSpace(-Vector3d::UnitY(), Vector3d(0, -shape.half_length, 0));
+  box_.addHalfSpace(Vector3d(shape.side, 0, 0), Vector3d(shape.side * shape.outer, 0, 0));
+}
+
+bool SeamPlate::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
+  // Entry and exit of the convex part; the solid is that part where wall() <= 0.
+  Hit entry;
+  if (!box_.intersect(ray, tmin, tmax, entry)) return false;
+  // The exit: the first plane the ray leaves through.
+  double t1 = tmax;
+  auto clip = [&](double o, double d, double lo, double hi) {
+    if (std::abs(d) < 1e-15) return;
+    const double ta = (lo - o) / d, tb = (hi - o) / d;
+    t1 = std::min(t1, std::max(ta, tb));
+  };
+  clip(ray.o.z(), ray.d.z(), -s_.thickness, 0);
+  clip(ray.o.y(), ray.d.y(), -s_.half_length, s_.half_length);
+  clip(ray.o.x(), ray.d.x(), s_.side < 0 ? -s_.outer : -1e300, s_.side < 0 ? 1e300 : s_.outer);
+  double t = entry.t;
+  double f = wall(ray.o + t * ray.d);
+  if (f <= 0) {
+    hit = entry;
+    return true;
+  }
+  // |d wall / dt| <= |d.x| + slope |d.y|.
+  const double lip = std::abs(ray.d.x()) + slope_ * std::abs(ray.d.y()) + 1e-12;
+  if (f > lip * (t1 - t)) return false;  // cannot reach the wall inside the plate
+  for (int it = 0; it < 200 && t <= t1; ++it) {
+    if (f <= 1e-9) break;
+    t += f / lip;
+    f = wall(ray.o + t * ray.d);
+  }
+  if (f > 1e-9 || t > t1 || t >= tmax) return false;
+  const Vector3d p = ray.o + t * ray.d;
+  hit.t = t;
+  hit.n = Vector3d(-s_.side, s_.side * s_.ds(p.y()), 0).normalized();
+  return true;
+}
+
 bool Scene::intersect(const Ray& ray, double tmax, Hit& hit) const {
   bool any = false;
   double best = tmax;

@@ -111,6 +111,31 @@ class FilletBead : public Primitive {
   double ca_, sa_;  // cos and sin of the angle between base and rib
 };
 
+// A plate z in [-thickness, 0], |y| <= half_length, bounded on one side by a
+// seam line x = s(y) = amplitude * sin(2 pi y / wavelength) (amplitude 0: a
+// straight seam) and on the other by a plane: side = -1 is the plate
+// x <= s(y) - half_gap, x >= -outer; side = +1 the plate x >= s(y) + half_gap,
+// x <= outer. The seam wall is found by sphere tracing its Lipschitz bound.
+struct SeamPlateShape {
+  int side = -1;
+  double half_gap = 0, amplitude = 0, wavelength = 1, half_length = 0, outer = 0, thickness = 0;
+  double s(double y) const;
+  double ds(double y) const;  // s'(y)
+};
+
+class SeamPlate : public Primitive {
+ public:
+  SeamPlate(int label, const SeamPlateShape& shape);
+  bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const override;
+
+ private:
+  // <= 0 inside the seam side of the plate (ignoring the planes).
+  double wall(const Vector3d& p) const { return s_.half_gap - s_.side * (p.x() - s_.s(p.y())); }
+  SeamPlateShape s_;
+  ConvexPolyhedron box_;  // the planes: top, bottom, ends, outer edge
+  double slope_;          // max |s'|
+};
+
 struct Scene {
   std::vector<std::unique_ptr<Primitive>> primitives;
   bool intersect(const Ray& ray, double tmax, Hit& hit) const;

@@ -30,6 +30,14 @@ struct ScanFrame {
 nlohmann::json jvec(const Vector3d& v);
 nlohmann::json jmatrix(const Eigen::Matrix4d& m);
 
+// A seam that frames draw and report: a dense polyline in the part frame, in
+// order along the seam.
+struct SeamCurve {
+  std::string name;
+  std::vector<Vector3d> points;
+  double width_mm = 0;  // width of its band in the image (the weld, the gap); 0 = reported, not drawn
+};
+
 struct ShapeBuild {
   Scene scene;
   std::vector<std::string> labels;           // surface names; a primitive's label indexes this
@@ -38,6 +46,11 @@ struct ShapeBuild {
   double radius = 100;                       // the part lies within this distance of `target`
   double table_z = 0;                        // table top (part frame), below the part's underside by table_gap_mm
   std::function<nlohmann::json(const ScanFrame&)> truth;
+  // For frames: the seams, and per surface label its pixel class (wb::PixelClass
+  // as an int; empty = plate A for the first label, weld for "bead" labels,
+  // plate B for the others).
+  std::vector<SeamCurve> seams;
+  std::vector<int> pixel_classes;
 
   int addLabel(const std::string& name);
 };
@@ -61,11 +74,15 @@ std::vector<ParamDecl> meshParams();
 std::vector<ParamDecl> conesParams();
 std::vector<ParamDecl> saddleParams();
 std::vector<ParamDecl> vgrooveParams();
+std::vector<ParamDecl> pipeParams();
+std::vector<ParamDecl> narrowSeamParams();
 ShapeBuild buildTJoint(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
 ShapeBuild buildMesh(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
 ShapeBuild buildCones(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
 ShapeBuild buildSaddle(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
 ShapeBuild buildVGroove(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
+ShapeBuild buildPipe(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
+ShapeBuild buildNarrowSeam(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
 
 // Declaration helpers (labels and help must be QT_TRANSLATE_NOOP literals).
 ParamDecl realParam(const char* key, const char* label, const char* unit, double min, double max, double def,

@@ -77,7 +77,7 @@ json tjointParams(json extra = json::object()) {
 // ---- declarations -----------------------------------------------------------------------------------------------
 
 TEST(Simulator, ShapesAndDeclarations) {
-  const std::vector<std::string> expected = {"tjoint", "mesh", "cones", "saddle", "vgroove"};
+  const std::vector<std::string> expected = {"tjoint", "mesh", "cones", "saddle", "vgroove", "pipe", "narrow-seam"};
   EXPECT_EQ(wb::simulatorShapes(), expected);
   for (const auto& shape : expected) {
     const auto& d = wb::simulatorDecl(shape);
@@ -91,8 +91,8 @@ TEST(Simulator, ShapesAndDeclarations) {
     EXPECT_DOUBLE_EQ(d.find("outlier_fraction")->default_value.get<double>(), 0.01);
     EXPECT_DOUBLE_EQ(d.find("spacing_mm")->default_value.get<double>(), 0.15);
   }
-  EXPECT_THROW(wb::simulatorDecl("pipe"), wb::InputError);
-  EXPECT_THROW(wb::simulate("pipe", json::object()), wb::InputError);
+  EXPECT_THROW(wb::simulatorDecl("teapot"), wb::InputError);
+  EXPECT_THROW(wb::simulate("teapot", json::object()), wb::InputError);
 }
 
 TEST(Simulator, BadValuesAreInputErrors) {
