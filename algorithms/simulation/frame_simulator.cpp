@@ -310,6 +310,8 @@ RenderedView renderView(const sim::PreparedScene& s, const View& view, const Ren
   const Vector3d centre = view.part_T_camera.translation();
   const double f = view.K.fx(), cx = view.K.cx(), cy = view.K.cy();
   const double r2_corner = cx * cx + cy * cy + 1e-12;
+  // Below this n.h the lobe adds under 1e-4 of white: pow is skipped there.
+  const double metal_cutoff = ro.specular > 0 ? std::pow(1e-4 / ro.specular, 1 / ro.shininess) : 1.0;
 
   auto& cloud = out.frame.frame.points;
   cloud.width = static_cast<std::uint32_t>(W);
@@ -383,7 +385,7 @@ RenderedView renderView(const sim::PreparedScene& s, const View& view, const Ren
       if (lit > 0) {
         const Vector3d h = (l - ray.d).normalized();
         const double ndh = n.dot(h);
-        if (ndh > 0) {
+        if (ndh > (metal ? metal_cutoff : 0.0)) {
           // The seam band scatters rather than mirrors: its lobe shrinks with it.
           const double ks = metal ? ro.specular * std::clamp(seam, 0.0, 1.0) : 0.03;
           value += ks * std::pow(ndh, metal ? ro.shininess : 8.0);

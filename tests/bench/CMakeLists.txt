@@ -76,3 +76,9 @@ add_executable(bench_segmentation bench_segmentation.cpp)
 target_link_libraries(bench_segmentation PRIVATE weldbench_algorithms benchmark::benchmark weldbench_warnings)
 add_test(NAME bench_segmentation COMMAND bench_segmentation)
 set_tests_properties(bench_segmentation PROPERTIES LABELS bench)
+
+# Rendering a 5 MP simulated frame (issue 14: at most 2 s).
+add_executable(bench_frames bench_frames.cpp)
+target_link_libraries(bench_frames PRIVATE weldbench_simulation benchmark::benchmark weldbench_warnings)
+add_test(NAME bench_frames COMMAND bench_frames)
+set_tests_properties(bench_frames PROPERTIES LABELS bench)
