@@ -51,6 +51,9 @@ std::shared_ptr<Cloud> Cloud::subset(const Indices& idx) const {
   pick(intensity, out->intensity);
   pick(rgb, out->rgb);
   pick(normals, out->normals);
+  out->width = width;
+  out->height = height;
+  pick(pixel, out->pixel);
   return out;
 }
 
@@ -59,6 +62,14 @@ void Cloud::checkConsistent() const {
   if ((!intensity.empty() && intensity.size() != n) || (!rgb.empty() && rgb.size() != n) ||
       (!normals.empty() && normals.size() != n))
     throw std::logic_error("Cloud attribute length does not match the point count");
+  if (!isOrganised()) {
+    if (height != 0 || !pixel.empty()) throw std::logic_error("Cloud: pixels or a height without a width");
+    return;
+  }
+  const std::uint64_t cells = std::uint64_t(width) * height;
+  if (pixel.size() != n || n > cells) throw std::logic_error("Cloud: organised, but not one pixel per point");
+  for (std::uint32_t p : pixel)
+    if (p >= cells) throw std::logic_error("Cloud: a pixel outside the width x height grid");
 }
 
 Bounds computeBounds(const Cloud& cloud, const Indices* idx) {

@@ -3,6 +3,9 @@
 // that PCL's classes take it without a copy; optional per-point attributes
 // sit beside it, each either empty or exactly one value per point.
 // Invariant: every point is finite (readers drop NaN/Inf and count them).
+// A cloud read from an organised source (a PCD with HEIGHT > 1, a depth
+// image) remembers its grid: width x height and each kept point's pixel, so
+// that an image mask selects points and a point maps back to its pixel.
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -24,12 +27,17 @@ struct Cloud {
   std::vector<Eigen::Vector3f> normals;        // empty or one per point
   std::string source;                          // file name or description, for messages
   std::size_t dropped = 0;                     // non-finite points dropped while reading
+  // Organisation: the grid the points came from (0 x 0 = unorganised) and,
+  // when organised, one pixel per point (row * width + column), distinct.
+  std::uint32_t width = 0, height = 0;
+  std::vector<std::uint32_t> pixel;
 
   std::size_t size() const { return points->size(); }
   bool empty() const { return points->empty(); }
   bool hasIntensity() const { return !intensity.empty(); }
   bool hasRgb() const { return !rgb.empty(); }
   bool hasNormals() const { return !normals.empty(); }
+  bool isOrganised() const { return width != 0; }
 
   // Field names for messages and pass-through: x y z [intensity] [r g b]
   // [normal_x normal_y normal_z].
@@ -38,9 +46,10 @@ struct Cloud {
   // Value of a named field at point i (field must exist: see hasField).
   float field(const std::string& name, std::size_t i) const;
 
-  // A new cloud with the listed points and their attributes.
+  // A new cloud with the listed points, their attributes and their pixels.
   std::shared_ptr<Cloud> subset(const Indices& idx) const;
-  // Throws std::logic_error if an attribute has the wrong length.
+  // Throws std::logic_error if an attribute has the wrong length (pixel: one
+  // per point when organised, none otherwise; each inside the grid).
   void checkConsistent() const;
 };
 

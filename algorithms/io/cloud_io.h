@@ -51,18 +51,25 @@ const std::vector<std::string>& knownCloudExtensions();
 std::string knownCloudExtensionList();
 
 enum class PcdEncoding { Ascii, Binary, BinaryCompressed };
+// Dense: the points one after another (WIDTH = points, HEIGHT 1). Organised:
+// the cloud's width x height grid (Cloud::isOrganised), each point at its
+// pixel and NaN x y z where there is none, as PCL writes organised clouds; an
+// InputError if the cloud is not organised.
+enum class PcdLayout { Dense, Organised };
 // Writers are atomic (temporary file, then rename). PCD fields: x y z
 // [intensity] [rgb (uint32 0x00RRGGBB)] [normal_x normal_y normal_z]; PLY
 // vertex properties: float x y z [float intensity] [uchar red green blue]
 // [float nx ny nz]. Values are written exactly (binary, or shortest
 // round-trip decimal in ascii).
-void writePcd(const Cloud& cloud, const std::string& path, PcdEncoding encoding = PcdEncoding::Binary);
+void writePcd(const Cloud& cloud, const std::string& path, PcdEncoding encoding = PcdEncoding::Binary,
+              PcdLayout layout = PcdLayout::Dense);
 void writePly(const Cloud& cloud, const std::string& path, bool binary = true);
 // By extension: .pcd (binary) or .ply (binary); anything else is an InputError.
 void writeCloud(const Cloud& cloud, const std::string& path);
 
 // The writers' bodies on a stream (what the file functions above wrap).
-void writePcd(const Cloud& cloud, std::ostream& out, PcdEncoding encoding = PcdEncoding::Binary);
+void writePcd(const Cloud& cloud, std::ostream& out, PcdEncoding encoding = PcdEncoding::Binary,
+              PcdLayout layout = PcdLayout::Dense);
 void writePly(const Cloud& cloud, std::ostream& out, bool binary = true);
 
 }  // namespace wb

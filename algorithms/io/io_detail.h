@@ -146,8 +146,9 @@ inline void tick(Progress& progress, std::size_t done, std::size_t total) {
   }
 }
 
-// Sets the pcl::PointCloud bookkeeping once all points are in (unorganised:
-// dropping non-finite points breaks any row/column layout).
+// Sets the pcl::PointCloud bookkeeping once all points are in: the points are
+// a list (dropping non-finite points breaks PCL's row/column layout); an
+// organised file's grid is kept in Cloud::width, height and pixel instead.
 void finishCloud(Cloud& cloud);
 
 // 0x00RRGGBB from three channel values.

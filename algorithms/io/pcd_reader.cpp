@@ -436,7 +436,27 @@ void forKept(const Columns& c, std::size_t n, bool anyDropped, const F& f) {
       f(i, k++);
 }
 
-void convertBinary(const Columns& c, const PcdRoles& roles, std::size_t n, Cloud& cloud, Progress& progress) {
+// Organised files (HEIGHT > 1): the pixel of each kept point, in file order
+// (row-major), without a branch per point. Unorganised files skip this.
+void keepPixels(const Columns& c, std::size_t n, bool anyDropped, Cloud& cloud) {
+  auto& pixel = cloud.pixel;
+  reserveLarge(pixel, n);
+  pixel.resize(n);
+  std::uint32_t* out = pixel.data();
+  if (!anyDropped) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = std::uint32_t(i);
+    return;
+  }
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    out[k] = std::uint32_t(i);
+    k += finite3(loadFloat(c.x.at(i), c.x.kind), loadFloat(c.y.at(i), c.y.kind), loadFloat(c.z.at(i), c.z.kind));
+  }
+  pixel.resize(k);
+}
+
+void convertBinary(const Columns& c, const PcdRoles& roles, std::size_t n, bool organised, Cloud& cloud,
+                   Progress& progress) {
   auto& pts = cloud.points->points;
   const bool allF4 = c.x.kind == Kind::F4 && c.y.kind == Kind::F4 && c.z.kind == Kind::F4;
   const bool adjacent = allF4 && c.y.base == c.x.base + 4 && c.z.base == c.x.base + 8 && c.x.stride == c.y.stride &&
@@ -446,6 +466,7 @@ void convertBinary(const Columns& c, const PcdRoles& roles, std::size_t n, Cloud
                            : convertXyz<XyzLayout::Generic>(c, n, pts, progress);
   const std::size_t kept = pts.size();
   const bool anyDropped = cloud.dropped != 0;
+  if (organised) keepPixels(c, n, anyDropped, cloud);
 
   if (roles.intensity >= 0) {
     reserveLarge(cloud.intensity, kept);
@@ -520,7 +541,7 @@ void readBinary(std::string_view bytes, const PcdHeader& h, const PcdRoles& role
   const Columns c = columnsFor(h, roles, [&](const PcdField& f) {
     return Column{data + f.offset, std::size_t(h.pointSize), f.kind};
   });
-  convertBinary(c, roles, std::size_t(h.points), cloud, progress);
+  convertBinary(c, roles, std::size_t(h.points), cloud.isOrganised(), cloud, progress);
 }
 
 void readCompressed(std::string_view bytes, const PcdHeader& h, const PcdRoles& roles, const std::string& source,
@@ -575,7 +596,7 @@ void readCompressed(std::string_view bytes, const PcdHeader& h, const PcdRoles& 
     const std::size_t i = std::size_t(&f - h.fields.data());
     return Column{buf.get() + columnStart[i], std::size_t(f.size * f.count), f.kind};
   });
-  convertBinary(c, roles, std::size_t(h.points), cloud, progress);
+  convertBinary(c, roles, std::size_t(h.points), cloud.isOrganised(), cloud, progress);
 }
 
 void readAscii(std::string_view bytes, const PcdHeader& h, const PcdRoles& roles, const std::string& source,
@@ -591,6 +612,8 @@ void readAscii(std::string_view bytes, const PcdHeader& h, const PcdRoles& roles
   if (wantI) cloud.intensity.reserve(n);
   if (wantPacked || wantChannels) cloud.rgb.reserve(n);
   if (wantN) cloud.normals.reserve(n);
+  const bool organised = cloud.isOrganised();
+  if (organised) cloud.pixel.reserve(n);
 
   std::vector<std::string_view> tok;
   std::string_view line;
@@ -644,6 +667,7 @@ void readAscii(std::string_view bytes, const PcdHeader& h, const PcdRoles& roles
     }
     if (wantN) normal = Eigen::Vector3f(float(number(roles.nx)), float(number(roles.ny)), float(number(roles.nz)));
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) continue;
+    if (organised) cloud.pixel.push_back(std::uint32_t(read - 1));
     pts.emplace_back(x, y, z);
     if (wantI) cloud.intensity.push_back(intensity);
     if (wantPacked || wantChannels) cloud.rgb.push_back(rgb);
@@ -664,6 +688,14 @@ std::shared_ptr<Cloud> parsePcd(std::string_view bytes, const std::string& sourc
   const PcdRoles roles = findRoles(h, source);
   auto cloud = std::make_shared<Cloud>();
   cloud->source = source;
+  if (h.height > 1 && h.width > 0) {
+    // Pixels are 32-bit (row * width + column).
+    if (h.points > std::numeric_limits<std::uint32_t>::max())
+      throwInput(source, "PCD header: an organised cloud of " + std::to_string(h.width) + " x " +
+                             std::to_string(h.height) + " points is too large (at most 2^32 points)");
+    cloud->width = std::uint32_t(h.width);
+    cloud->height = std::uint32_t(h.height);
+  }
   switch (h.data) {
     case PcdData::Ascii:
       readAscii(bytes, h, roles, source, *cloud, progress);

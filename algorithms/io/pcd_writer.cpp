@@ -15,7 +15,7 @@ using namespace io_detail;
 
 namespace {
 
-std::string pcdHeader(const Cloud& c, const char* data) {
+std::string pcdHeader(const Cloud& c, const char* data, std::uint64_t width, std::uint64_t height) {
   const bool i = c.hasIntensity(), rgb = c.hasRgb(), n = c.hasNormals();
   std::string fields = "x y z", size = "4 4 4", type = "F F F", count = "1 1 1";
   auto add = [&](const char* name, char t) {
@@ -31,45 +31,84 @@ std::string pcdHeader(const Cloud& c, const char* data) {
     add("normal_y", 'F');
     add("normal_z", 'F');
   }
-  const std::string points = std::to_string(c.size());
   return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " + size + "\nTYPE " +
-         type + "\nCOUNT " + count + "\nWIDTH " + points + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + points +
-         "\nDATA " + data + "\n";
+         type + "\nCOUNT " + count + "\nWIDTH " + std::to_string(width) + "\nHEIGHT " + std::to_string(height) +
+         "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(width * height) + "\nDATA " + data + "\n";
 }
 
-}  // namespace
+// The records of a dense file: point k is record k.
+struct DenseRecords {
+  static constexpr bool kHoles = false;
+  std::size_t size() const { return n; }
+  std::int64_t operator[](std::size_t k) const { return std::int64_t(k); }
+  std::size_t n;
+};
 
-void writePcd(const Cloud& c, std::ostream& out, PcdEncoding encoding) {
-  checkWritable(c);
+// The records of an organised file: one per pixel, the point there or -1
+// (written as NaN x y z and normal, 0 intensity and colour: PCL's convention).
+struct OrganisedRecords {
+  static constexpr bool kHoles = true;
+  std::size_t size() const { return grid.size(); }
+  std::int64_t operator[](std::size_t k) const { return grid[k]; }
+  std::vector<std::int64_t> grid;
+};
+
+OrganisedRecords organisedRecords(const Cloud& c) {
+  if (!c.isOrganised()) throwInput("", "the cloud is not organised (it has no width x height grid)");
+  OrganisedRecords r;
+  r.grid.assign(std::size_t(c.width) * c.height, -1);
+  for (std::size_t k = 0; k < c.pixel.size(); ++k) {
+    std::int64_t& cell = r.grid[c.pixel[k]];
+    if (cell >= 0)
+      throwInput("", "points " + std::to_string(cell) + " and " + std::to_string(k) + " share pixel (column " +
+                         std::to_string(c.pixel[k] % c.width) + ", row " + std::to_string(c.pixel[k] / c.width) +
+                         "): not an organised cloud");
+    cell = std::int64_t(k);
+  }
+  return r;
+}
+
+template <class Records>
+void writeRecords(const Cloud& c, const Records& rec, std::ostream& out, PcdEncoding encoding) {
   const auto& pts = c.points->points;
-  const std::size_t n = pts.size();
+  const std::size_t n = rec.size();
   const bool hasI = c.hasIntensity(), hasRgb = c.hasRgb(), hasN = c.hasNormals();
-  const char* data = encoding == PcdEncoding::Ascii    ? "ascii"
-                     : encoding == PcdEncoding::Binary ? "binary"
-                                                       : "binary_compressed";
-  const std::string header = pcdHeader(c, data);
-  out.write(header.data(), std::streamsize(header.size()));
+  constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
+  const pcl::PointXYZ nanPoint(kNan, kNan, kNan);
+  const Eigen::Vector3f nanNormal(kNan, kNan, kNan);
+  // A dense file has no holes: its loops stay what they were before organised files (no test per point).
+  auto hole = [](std::int64_t k) { return Records::kHoles && k < 0; };
+  auto point = [&](std::int64_t k) -> const pcl::PointXYZ& { return hole(k) ? nanPoint : pts[std::size_t(k)]; };
+  auto intensity = [&](std::int64_t k) { return hole(k) ? 0.0f : c.intensity[std::size_t(k)]; };
+  auto rgb = [&](std::int64_t k) { return hole(k) ? 0u : c.rgb[std::size_t(k)]; };
+  auto normal = [&](std::int64_t k) -> const Eigen::Vector3f& {
+    return hole(k) ? nanNormal : c.normals[std::size_t(k)];
+  };
   ChunkWriter w(out);
 
   if (encoding == PcdEncoding::Ascii) {
-    for (std::size_t k = 0; k < n; ++k) {
-      w.number(pts[k].x), w.put(' '), w.number(pts[k].y), w.put(' '), w.number(pts[k].z);
-      if (hasI) w.put(' '), w.number(c.intensity[k]);
-      if (hasRgb) w.put(' '), w.number(std::uint64_t(c.rgb[k]));
+    for (std::size_t r = 0; r < n; ++r) {
+      const std::int64_t k = rec[r];
+      const pcl::PointXYZ& p = point(k);
+      w.number(p.x), w.put(' '), w.number(p.y), w.put(' '), w.number(p.z);
+      if (hasI) w.put(' '), w.number(intensity(k));
+      if (hasRgb) w.put(' '), w.number(std::uint64_t(rgb(k)));
       if (hasN)
-        for (int d = 0; d < 3; ++d) w.put(' '), w.number(c.normals[k][d]);
+        for (int d = 0; d < 3; ++d) w.put(' '), w.number(normal(k)[d]);
       w.put('\n');
     }
     return;
   }
 
   if (encoding == PcdEncoding::Binary) {
-    for (std::size_t k = 0; k < n; ++k) {
-      const float xyz[3] = {pts[k].x, pts[k].y, pts[k].z};
+    for (std::size_t r = 0; r < n; ++r) {
+      const std::int64_t k = rec[r];
+      const pcl::PointXYZ& p = point(k);
+      const float xyz[3] = {p.x, p.y, p.z};
       w.pod(xyz);
-      if (hasI) w.pod(c.intensity[k]);
-      if (hasRgb) w.pod(c.rgb[k]);
-      if (hasN) w.append(c.normals[k].data(), 3 * sizeof(float));
+      if (hasI) w.pod(intensity(k));
+      if (hasRgb) w.pod(rgb(k));
+      if (hasN) w.append(normal(k).data(), 3 * sizeof(float));
     }
     return;
   }
@@ -83,12 +122,21 @@ void writePcd(const Cloud& c, std::ostream& out, PcdEncoding encoding) {
   columns.resize(n * nFields);
   float* col = columns.data();
   for (int d = 0; d < 3; ++d, col += n)
-    for (std::size_t k = 0; k < n; ++k) col[k] = pts[k].data[d];
-  if (hasI) std::memcpy(col, c.intensity.data(), n * 4), col += n;
-  if (hasRgb) std::memcpy(col, c.rgb.data(), n * 4), col += n;
+    for (std::size_t r = 0; r < n; ++r) col[r] = point(rec[r]).data[d];
+  if (hasI) {
+    for (std::size_t r = 0; r < n; ++r) col[r] = intensity(rec[r]);
+    col += n;
+  }
+  if (hasRgb) {
+    for (std::size_t r = 0; r < n; ++r) {
+      const std::uint32_t v = rgb(rec[r]);
+      std::memcpy(col + r, &v, 4);
+    }
+    col += n;
+  }
   if (hasN)
     for (int d = 0; d < 3; ++d, col += n)
-      for (std::size_t k = 0; k < n; ++k) col[k] = c.normals[k][d];
+      for (std::size_t r = 0; r < n; ++r) col[r] = normal(rec[r])[d];
   const std::size_t rawSize = columns.size() * sizeof(float);
   const std::string packed = lzf::compress(reinterpret_cast<const std::uint8_t*>(columns.data()), rawSize);
   if (packed.size() > std::numeric_limits<std::uint32_t>::max())
@@ -98,10 +146,29 @@ void writePcd(const Cloud& c, std::ostream& out, PcdEncoding encoding) {
   w.append(packed);
 }
 
-void writePcd(const Cloud& cloud, const std::string& path, PcdEncoding encoding) {
+}  // namespace
+
+void writePcd(const Cloud& c, std::ostream& out, PcdEncoding encoding, PcdLayout layout) {
+  checkWritable(c);
+  const char* data = encoding == PcdEncoding::Ascii    ? "ascii"
+                     : encoding == PcdEncoding::Binary ? "binary"
+                                                       : "binary_compressed";
+  if (layout == PcdLayout::Organised) {
+    const OrganisedRecords rec = organisedRecords(c);  // checked before anything is written
+    const std::string header = pcdHeader(c, data, c.width, c.height);
+    out.write(header.data(), std::streamsize(header.size()));
+    writeRecords(c, rec, out, encoding);
+    return;
+  }
+  const std::string header = pcdHeader(c, data, c.size(), 1);
+  out.write(header.data(), std::streamsize(header.size()));
+  writeRecords(c, DenseRecords{c.size()}, out, encoding);
+}
+
+void writePcd(const Cloud& cloud, const std::string& path, PcdEncoding encoding, PcdLayout layout) {
   writeFileAtomically(path, [&](std::ostream& out) {
     try {
-      writePcd(cloud, out, encoding);
+      writePcd(cloud, out, encoding, layout);
     } catch (const InputError& e) {
       throwInput(path, e.what());
     }

@@ -10,5 +10,6 @@ wb_unit_test(test_io
     test_io_ply.cpp
     test_io_text.cpp
     test_io_errors.cpp
+    test_io_organised.cpp
   LIBS weldbench_io ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES})
 target_include_directories(test_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
