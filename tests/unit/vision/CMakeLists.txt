@@ -1,0 +1,12 @@
+# test_vision: camera model, image, depth, frame and stereo files. OpenCV's
+# own projectPoints and image codecs and PCL's reader (pcl_io, linked into
+# this test only) are the independent peers.
+find_package(PCL 1.13 QUIET COMPONENTS common io)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs calib3d)
+wb_unit_test(test_vision
+  SOURCES
+    test_camera_intrinsics.cpp
+    test_frame_io.cpp
+  LIBS weldbench_vision weldbench_io ${OpenCV_LIBS} ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES})
+target_include_directories(test_vision PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/io)
+target_include_directories(test_vision SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
