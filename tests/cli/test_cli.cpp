@@ -191,6 +191,86 @@ TEST_F(CliTest, RecipeErrors) {
   expectBadInput(r, "left no points", p("o.pcd"));
 }
 
+// A PNG's size from its IHDR chunk (big-endian width and height at bytes 16-23).
+std::pair<int, int> pngSize(const std::string& bytes) {
+  if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0) return {0, 0};
+  auto be = [&](std::size_t o) {
+    return (static_cast<unsigned char>(bytes[o]) << 24) | (static_cast<unsigned char>(bytes[o + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[o + 2]) << 8) | static_cast<unsigned char>(bytes[o + 3]);
+  };
+  return {static_cast<int>(be(16)), static_cast<int>(be(20))};
+}
+
+TEST_F(CliTest, SimulatePipeFrame) {
+  const auto j =
+      json(cli("simulate pipe --seed 3 --spacing-mm 0.5 --axis-angle-deg 70 --offset-mm 5 --exposure 1.5 "
+               "--frame " +
+               p("pipe") + " --json -"));
+  for (const char* f : {"pipe.png", "pipe.pcd", "pipe.yaml", "pipe_labels.png", "pipe_truth.json"})
+    EXPECT_TRUE(fs::exists(p(f))) << f;
+  // The camera as the scan's: 2 (R + r) + 60 = 220 mm at 0.5 mm a pixel.
+  const int W = 440, H = 440;
+  EXPECT_EQ(j["image_size"], nlohmann::json::array({W, H}));
+  EXPECT_EQ(pngSize(slurp(p("pipe.png"))), std::make_pair(W, H));
+  EXPECT_EQ(pngSize(slurp(p("pipe_labels.png"))), std::make_pair(W, H));
+  const std::string pcd = slurp(p("pipe.pcd"));
+  EXPECT_NE(pcd.find("WIDTH 440\n"), std::string::npos);
+  EXPECT_NE(pcd.find("HEIGHT 440\n"), std::string::npos);
+  const std::string yaml = slurp(p("pipe.yaml"));
+  for (const char* k : {"camera_matrix", "distortion_coefficients", "image_width: 440", "image_height: 440"})
+    EXPECT_NE(yaml.find(k), std::string::npos) << k;
+  const auto truth = nlohmann::json::parse(slurp(p("pipe_truth.json")));
+  EXPECT_EQ(truth["kind"], "oblique_offset");
+  EXPECT_EQ(truth["image"], "pipe.png");
+  EXPECT_DOUBLE_EQ(truth["render"]["exposure"].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(truth["camera_matrix"][0][0].get<double>(), 400 / 0.5);  // distance / spacing
+  ASSERT_EQ(truth["seams"].size(), 1u);
+  EXPECT_EQ(truth["seams"][0]["points"].size(), truth["seams"][0]["pixels"].size());
+  // info reads the organised cloud: the frame's points, the unseen pixels dropped as NaN.
+  const auto info = json(cli("info " + p("pipe.pcd") + " --json -"));
+  EXPECT_EQ(info["points"], truth["points"]);
+  EXPECT_EQ(info["dropped"].get<int>() + info["points"].get<int>(), W * H);
+  // The same seed gives the same bytes.
+  json(cli("simulate pipe --seed 3 --spacing-mm 0.5 --axis-angle-deg 70 --offset-mm 5 --exposure 1.5 --frame " +
+           p("again")));
+  EXPECT_EQ(slurp(p("again.png")), slurp(p("pipe.png")));
+  EXPECT_EQ(slurp(p("again.pcd")), slurp(p("pipe.pcd")));
+}
+
+TEST_F(CliTest, SimulateNarrowSeamStereo) {
+  fs::create_directories(dir_ / "pair");
+  const auto j = json(cli("simulate narrow-seam --path s_curve --seed 2 --spacing-mm 0.3 --baseline-mm 60 --stereo " +
+                          p("pair") + "/ --json -"));
+  for (const char* f : {"left.png", "right.png", "stereo.yaml", "left_labels.png", "right_labels.png", "truth.json"})
+    EXPECT_TRUE(fs::exists(dir_ / "pair" / f)) << f;
+  const auto size = pngSize(slurp(dir_ / "pair" / "left.png"));
+  EXPECT_EQ(size, pngSize(slurp(dir_ / "pair" / "right.png")));
+  EXPECT_EQ(nlohmann::json::array({size.first, size.second}), j["image_size"]);
+  const std::string yaml = slurp(dir_ / "pair" / "stereo.yaml");
+  for (const char* k : {"K1:", "D1:", "K2:", "D2:", "R:", "T:"}) EXPECT_NE(yaml.find(k), std::string::npos) << k;
+  const auto truth = nlohmann::json::parse(slurp(dir_ / "pair" / "truth.json"));
+  EXPECT_EQ(truth["path"], "s_curve");
+  EXPECT_DOUBLE_EQ(truth["baseline_mm"].get<double>(), 60);
+  // |T| is the baseline (the right camera's centre is -R^T T, and R is a rotation).
+  double t2 = 0;
+  for (int i = 0; i < 3; ++i) t2 += std::pow(truth["T"][i].get<double>(), 2);
+  EXPECT_NEAR(std::sqrt(t2), 60, 1e-9);
+  const auto& seam = truth["seams"][0];
+  EXPECT_EQ(seam["pixels_left"].size(), seam["points"].size());
+  EXPECT_EQ(seam["pixels_right"].size(), seam["points"].size());
+}
+
+TEST_F(CliTest, SimulateFrameBadInputWritesNothing) {
+  expectBadInput(cli("simulate pipe --spacing-mm 2 --frame " + p("missing/pipe")), "does not exist", "");
+  EXPECT_FALSE(fs::exists(p("missing")));
+  expectBadInput(cli("simulate pipe --spacing-mm 2 --exposure -1 --frame " + p("pipe")), "exposure", p("pipe.png"));
+  expectBadInput(cli("simulate pipe --spacing-mm 2 --kind oblique --frame " + p("pipe")), "kind", p("pipe.png"));
+  expectBadInput(cli("simulate pipe --spacing-mm 2 --exposure 2 -o " + p("s.pcd") + " --truth " + p("t.json")),
+                 "--exposure", p("s.pcd"));
+  expectBadInput(cli("simulate pipe --spacing-mm 2 --frame " + p("a") + " --stereo " + p("b")), "one of", p("a.png"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 2);  // stdout.txt, stderr.txt
+}
+
 TEST_F(CliTest, BadOptions) {
   expectBadInput(cli("simulate tjoint --seed x -o " + p("s.pcd") + " --truth " + p("t.json")), "--seed", p("s.pcd"));
   expectBadInput(cli("simulate tjoint --no-such-option 1 -o " + p("s.pcd") + " --truth " + p("t.json")),
@@ -207,7 +287,8 @@ TEST_F(CliTest, HelpListsDeclaredParameters) {
     EXPECT_NE(r.out.find(k), std::string::npos) << k;
   r = cli("simulate --help");
   EXPECT_EQ(r.code, 0);
-  for (const char* k : {"tjoint", "mesh", "cones", "saddle", "vgroove", "--noise-mm", "--seed"})
+  for (const char* k : {"tjoint", "mesh", "cones", "saddle", "vgroove", "pipe", "narrow-seam", "--noise-mm", "--seed",
+                        "--frame", "--stereo", "--exposure", "--baseline-mm"})
     EXPECT_NE(r.out.find(k), std::string::npos) << k;
   EXPECT_EQ(cli("info --help").code, 0);
 }
