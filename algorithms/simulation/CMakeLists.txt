@@ -9,6 +9,7 @@ add_library(weldbench_simulation STATIC
   shape_vgroove.cpp
   shape_pipe.cpp
   shape_narrow_seam.cpp
+  shape_curved_vgroove.cpp
   frame_simulator.cpp
 )
 # Frames use the one camera model (vision/camera_intrinsics.h) and OpenCV images.

@@ -242,13 +242,12 @@ std::vector<std::vector<BandSample>> rasteriseBands(const sim::PreparedScene& s,
   const Eigen::Isometry3d camera_T_part = view.part_T_camera.inverse();
   for (std::size_t k = 0; k < s.build.seams.size(); ++k) {
     const auto& seam = s.build.seams[k];
-    if (seam.width_mm <= 0) continue;
     const auto& sv = views[k];
     for (std::size_t i = 0; i + 1 < seam.points.size(); ++i) {
-      if (!sv.visible[i] || !sv.visible[i + 1]) continue;
+      if (!sv.visible[i] || !sv.visible[i + 1] || seam.width(i) <= 0) continue;
       const Vector3d c0 = camera_T_part * seam.points[i], c1 = camera_T_part * seam.points[i + 1];
       const Eigen::Vector2d p0 = sv.pixels[i], p1 = sv.pixels[i + 1], d = p1 - p0;
-      const double w0 = 0.5 * seam.width_mm * view.K.fx() / c0.z(), w1 = 0.5 * seam.width_mm * view.K.fx() / c1.z();
+      const double w0 = 0.5 * seam.width(i) * view.K.fx() / c0.z(), w1 = 0.5 * seam.width(i + 1) * view.K.fx() / c1.z();
       const double t0 = c0.norm(), t1 = c1.norm();
       const double reach = std::max(w0, w1) + 1;
       const int u_lo = std::max(0, static_cast<int>(std::floor(std::min(p0.x(), p1.x()) - reach)));
@@ -375,6 +374,10 @@ RenderedView renderView(const sim::PreparedScene& s, const View& view, const Ren
       }
       double seam = 1;
       std::uint8_t cls_out = cls;
+      if (metal && s.build.in_weld && s.build.in_weld(p)) {  // a groove's faces: cut, oxidised, darker
+        seam = 1 - 0.5 * ro.seam_contrast;
+        cls_out = static_cast<std::uint8_t>(PixelClass::Weld);
+      }
       if (bs && std::abs(hit.t - bs->t) < 10) {  // the band lies on this surface, not far behind it
         seam = 1 - ro.seam_contrast * bs->cover;
         if (bs->cover >= 0.5) cls_out = static_cast<std::uint8_t>(PixelClass::Weld);
@@ -491,7 +494,9 @@ nlohmann::json viewTruth(const sim::PreparedScene& s, const View& camera, const 
   for (const auto& seam : s.build.seams) {
     nlohmann::json pts = nlohmann::json::array();
     for (const auto& p : seam.points) pts.push_back(fr.jpoint(p));
-    seams.push_back({{"name", seam.name}, {"width_mm", seam.width_mm}, {"points", std::move(pts)}});
+    nlohmann::json entry = {{"name", seam.name}, {"width_mm", seam.width_mm}, {"points", std::move(pts)}};
+    if (!seam.widths.empty()) entry["widths_mm"] = seam.widths;
+    seams.push_back(std::move(entry));
   }
   truth["seams"] = std::move(seams);
   return truth;

@@ -24,16 +24,18 @@
 // over-exposed highlight saturates at 255.
 //
 // Pixel labels (`labels`, PixelClass values): background (the table and empty
-// space), weld (the seam band on the part; a T-joint's bead), plate A and
-// plate B (the two parts the seam joins, per shape: pipe main / branch,
-// narrow-seam left / right, vgroove left / right, tjoint base / rib).
+// space), weld (the seam band: the pipe's weld line, the narrow seam's gap,
+// whatever is seen through it included; a groove's faces and root gap; a
+// T-joint's bead), plate A and plate B (the two parts the seam joins, per
+// shape: pipe and saddle main / branch, narrow-seam, vgroove and
+// curved-vgroove left / right, tjoint base / rib).
 //
 // Truth (in the camera frame; for a pair, the left camera's): the shape's
 // truth as simulate() writes it, the common keys, and
 //   `camera_matrix` (3x3), `image_size` ([width, height]), `camera_T_part`,
 //   `label_classes` ({"background": 0, "weld": 1, "plate_a": 2, "plate_b": 3}),
 //   `label_counts` (pixels per class), `render` (the validated rendering options),
-//   `seams`: each {`name`, `width_mm`, `points` (3-D, in order along the seam),
+//   `seams`: each {`name`, `width_mm` (or `widths_mm` per point), `points` (3-D, in order along the seam),
 //   `pixels` ([u, v] of each point, projected through the intrinsics),
 //   `visible` (1 where the point is in the image and not hidden)}; a pair has
 //   `pixels_left`/`visible_left` and `pixels_right`/`visible_right` instead,

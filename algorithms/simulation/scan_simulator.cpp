@@ -141,6 +141,7 @@ const std::vector<ShapeInfo>& shapes() {
       {"vgroove", {400, 0, 0, 0}, vgrooveParams, buildVGroove},
       {"pipe", {400, 35, 30, 0}, pipeParams, buildPipe},
       {"narrow-seam", {400, 0, 90, 0}, narrowSeamParams, buildNarrowSeam},
+      {"curved-vgroove", {400, 0, 90, 0}, curvedVGrooveParams, buildCurvedVGroove},
   };
   return s;
 }

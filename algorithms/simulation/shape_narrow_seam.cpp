@@ -49,7 +49,7 @@ ShapeBuild buildNarrowSeam(const nlohmann::json& p, std::mt19937_64& /*rng*/, co
   const int b_label = out.addLabel("plate_b");
   out.pixel_classes = {2, 3};
   SeamPlateShape shape;
-  shape.half_gap = 0.5 * gap;
+  shape.gap0 = shape.gap1 = gap;
   shape.amplitude = A;
   shape.wavelength = L;
   shape.half_length = 0.5 * L;
@@ -64,7 +64,7 @@ ShapeBuild buildNarrowSeam(const nlohmann::json& p, std::mt19937_64& /*rng*/, co
   const int n = static_cast<int>(std::ceil(L / 0.05));
   for (int k = 0; k <= n; ++k) {
     const double y = -0.5 * L + L * k / n;
-    line.emplace_back(shape.s(y), y, 0);
+    line.emplace_back(shape.c(y), y, 0);
   }
   // The cut edges are broken by about 0.1 mm each, so the line looks a little wider than the gap.
   out.seams.push_back({"seam", line, gap + 2 * 0.1});

@@ -326,15 +326,19 @@ bool FilletBead::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) c
 
 // ---- SeamPlate ----------------------------------------------------------------------------------------------------
 
-double SeamPlateShape::s(double y) const {
+double SeamPlateShape::c(double y) const {
   return amplitude == 0 ? 0.0 : amplitude * std::sin(2 * M_PI * y / wavelength);
 }
-double SeamPlateShape::ds(double y) const {
+double SeamPlateShape::dc(double y) const {
   return amplitude == 0 ? 0.0 : amplitude * 2 * M_PI / wavelength * std::cos(2 * M_PI * y / wavelength);
 }
 
 SeamPlate::SeamPlate(int label, const SeamPlateShape& shape)
-    : Primitive(label), s_(shape), box_(label), slope_(std::abs(shape.amplitude) * 2 * M_PI / shape.wavelength) {
+    : Primitive(label),
+      s_(shape),
+      box_(label),
+      slope_y_(std::abs(shape.amplitude) * 2 * M_PI / shape.wavelength +
+               std::abs(shape.gap1 - shape.gap0) / (4 * shape.half_length)) {
   box_.addHalfSpace(Vector3d::UnitZ(), Vector3d::Zero());
   box_.addHalfSpace(-Vector3d::UnitZ(), Vector3d(0, 0, -shape.thickness));
   box_.addHalfSpace(Vector3d::UnitY(), Vector3d(0, shape.half_length, 0));
@@ -362,8 +366,8 @@ bool SeamPlate::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) co
     hit = entry;
     return true;
   }
-  // |d wall / dt| <= |d.x| + slope |d.y|.
-  const double lip = std::abs(ray.d.x()) + slope_ * std::abs(ray.d.y()) + 1e-12;
+  // |d wall / dt| <= |d.x| + slope_y |d.y| + bevel_tan |d.z|.
+  const double lip = std::abs(ray.d.x()) + slope_y_ * std::abs(ray.d.y()) + s_.bevel_tan * std::abs(ray.d.z()) + 1e-12;
   if (f > lip * (t1 - t)) return false;  // cannot reach the wall inside the plate
   for (int it = 0; it < 200 && t <= t1; ++it) {
     if (f <= 1e-9) break;
@@ -373,7 +377,9 @@ bool SeamPlate::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) co
   if (f > 1e-9 || t > t1 || t >= tmax) return false;
   const Vector3d p = ray.o + t * ray.d;
   hit.t = t;
-  hit.n = Vector3d(-s_.side, s_.side * s_.ds(p.y()), 0).normalized();
+  const double dgap = (s_.gap1 - s_.gap0) / (2 * s_.half_length);
+  const double dz = p.z() > -s_.bevel_depth ? s_.bevel_tan : 0.0;
+  hit.n = Vector3d(-s_.side, 0.5 * dgap + s_.side * s_.dc(p.y()), dz).normalized();
   return true;
 }
 

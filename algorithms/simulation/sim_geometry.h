@@ -5,6 +5,7 @@
 // (the visible surface of their union). Normals point out of the material.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -112,15 +113,22 @@ class FilletBead : public Primitive {
 };
 
 // A plate z in [-thickness, 0], |y| <= half_length, bounded on one side by a
-// seam line x = s(y) = amplitude * sin(2 pi y / wavelength) (amplitude 0: a
-// straight seam) and on the other by a plane: side = -1 is the plate
-// x <= s(y) - half_gap, x >= -outer; side = +1 the plate x >= s(y) + half_gap,
-// x <= outer. The seam wall is found by sphere tracing its Lipschitz bound.
+// seam or groove wall and on the other by a plane. The seam's centre line is
+// x = c(y) = amplitude * sin(2 pi y / wavelength) (amplitude 0: straight); at
+// height z its half-opening is H(y, z) = g(y) / 2 + max(0, z + bevel_depth) *
+// bevel_tan, g(y) going linearly from gap0 at y = -L/2 to gap1 at y = +L/2
+// (bevel_depth 0: a butt seam's plain gap; else a V-groove's bevel above a
+// root face). side = -1 is the plate x <= c(y) - H, x >= -outer; side = +1
+// the plate x >= c(y) + H, x <= outer. The wall is found by sphere tracing a
+// Lipschitz bound of side * (x - c(y)) - H along the ray.
 struct SeamPlateShape {
   int side = -1;
-  double half_gap = 0, amplitude = 0, wavelength = 1, half_length = 0, outer = 0, thickness = 0;
-  double s(double y) const;
-  double ds(double y) const;  // s'(y)
+  double gap0 = 0, gap1 = 0, amplitude = 0, wavelength = 1, half_length = 0, outer = 0, thickness = 0;
+  double bevel_depth = 0, bevel_tan = 0;
+  double c(double y) const;
+  double dc(double y) const;  // c'(y)
+  double gap(double y) const { return gap0 + (gap1 - gap0) * (y + half_length) / (2 * half_length); }
+  double halfOpening(double y, double z) const { return 0.5 * gap(y) + std::max(0.0, z + bevel_depth) * bevel_tan; }
 };
 
 class SeamPlate : public Primitive {
@@ -130,10 +138,10 @@ class SeamPlate : public Primitive {
 
  private:
   // <= 0 inside the seam side of the plate (ignoring the planes).
-  double wall(const Vector3d& p) const { return s_.half_gap - s_.side * (p.x() - s_.s(p.y())); }
+  double wall(const Vector3d& p) const { return s_.halfOpening(p.y(), p.z()) - s_.side * (p.x() - s_.c(p.y())); }
   SeamPlateShape s_;
   ConvexPolyhedron box_;  // the planes: top, bottom, ends, outer edge
-  double slope_;          // max |s'|
+  double slope_y_;        // bound of |d wall / dy|
 };
 
 struct Scene {

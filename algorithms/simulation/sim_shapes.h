@@ -35,7 +35,9 @@ nlohmann::json jmatrix(const Eigen::Matrix4d& m);
 struct SeamCurve {
   std::string name;
   std::vector<Vector3d> points;
-  double width_mm = 0;  // width of its band in the image (the weld, the gap); 0 = reported, not drawn
+  double width_mm = 0;         // width of its band in the image (the weld, the gap); 0 = reported, not drawn
+  std::vector<double> widths;  // per point instead of width_mm, when not empty
+  double width(std::size_t i) const { return widths.empty() ? width_mm : widths[i]; }
 };
 
 struct ShapeBuild {
@@ -51,6 +53,8 @@ struct ShapeBuild {
   // plate B for the others).
   std::vector<SeamCurve> seams;
   std::vector<int> pixel_classes;
+  // Optional: part points (part frame) that belong to the weld class, e.g. a groove's faces.
+  std::function<bool(const Vector3d&)> in_weld;
 
   int addLabel(const std::string& name);
 };
@@ -76,6 +80,7 @@ std::vector<ParamDecl> saddleParams();
 std::vector<ParamDecl> vgrooveParams();
 std::vector<ParamDecl> pipeParams();
 std::vector<ParamDecl> narrowSeamParams();
+std::vector<ParamDecl> curvedVGrooveParams();
 ShapeBuild buildTJoint(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
 ShapeBuild buildMesh(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
 ShapeBuild buildCones(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
@@ -83,6 +88,7 @@ ShapeBuild buildSaddle(const nlohmann::json& p, std::mt19937_64& rng, const std:
 ShapeBuild buildVGroove(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
 ShapeBuild buildPipe(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
 ShapeBuild buildNarrowSeam(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
+ShapeBuild buildCurvedVGroove(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
 
 // Declaration helpers (labels and help must be QT_TRANSLATE_NOOP literals).
 ParamDecl realParam(const char* key, const char* label, const char* unit, double min, double max, double def,

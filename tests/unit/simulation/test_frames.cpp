@@ -404,3 +404,46 @@ TEST(SimulatorStereo, SeamPointsReprojectIntoBothImagesThroughRAndT) {
   EXPECT_GT(n, 1000);
   EXPECT_EQ(off, 0);
 }
+
+// ---- curved V-groove ------------------------------------------------------------------------------------------------
+
+TEST(SimulatorCurvedVGroove, GroovePointsOnTheBevelsAndWeldLabelsAsWideAsTheGroove) {
+  const double spacing = 0.2, A = 10, L = 150, d = 10, g0 = 1, g1 = 3, tan_half = std::tan(22.5 * M_PI / 180);
+  const auto f = wb::simulateFrame("curved-vgroove", {{"seed", 8},
+                                                      {"spacing_mm", spacing},
+                                                      {"noise_mm", 0.0},
+                                                      {"outlier_fraction", 0.0},
+                                                      {"curve_amplitude_mm", A},
+                                                      {"root_gap_mm", g0},
+                                                      {"root_gap_end_mm", g1}});
+  save("curved_vgroove", f.frame.image);
+  const Eigen::Isometry3d part_T_camera = pose(f.truth["camera_T_part"]).inverse();
+  auto centre = [&](double y) { return A * std::sin(2 * M_PI * y / L); };
+  auto gap = [&](double y) { return g0 + (g1 - g0) * (y + 0.5 * L) / L; };
+  // Every weld-labelled point on a bevel (above the root faces' top) is on x = c(y) -+ (g/2 + (z + d) tan(a/2)).
+  double worst = 0;
+  int bevel_points = 0;
+  for (int v = 0; v < f.frame.image.rows; ++v)
+    for (int u = 0; u < f.frame.image.cols; ++u) {
+      const auto& q = f.frame.points.at(u, v);
+      if (!std::isfinite(q.x) || f.labels.at<std::uint8_t>(v, u) != 1) continue;
+      const Vector3d x = part_T_camera * Vector3d(q.x, q.y, q.z);
+      if (x.z() < -d + 0.05 || x.z() > -0.05 || std::abs(x.y()) > 0.5 * L - 1) continue;
+      ++bevel_points;
+      const double half = 0.5 * gap(x.y()) + (x.z() + d) * tan_half;
+      worst = std::max(worst, std::abs(std::abs(x.x() - centre(x.y())) - half));
+    }
+  EXPECT_GT(bevel_points, 8000);  // steep bevels: dropout keeps cos(67.5 deg) of them
+  EXPECT_LT(worst, 1e-3);
+  // Seen from above (camera x = part -x, y = part y, the top plane D = 395 mm from the camera: f = 400 mm /
+  // spacing), the row of y holds the groove's top width g + 2 d tan(a/2), the root gap included, in pixels:
+  // width * (400 / spacing) / D.
+  const double D = 400 - 0.5 * d;
+  EXPECT_NEAR(std::abs(f.truth["top_plane"][3].get<double>()), D, 1e-9);
+  for (double y : {-60.0, -20.0, 0.0, 30.0, 70.0}) {
+    const int v = static_cast<int>(std::lround(f.frame.intrinsics.cy() + y * 400 / (D * spacing)));
+    int weld = 0;
+    for (int u = 0; u < f.frame.image.cols; ++u) weld += f.labels.at<std::uint8_t>(v, u) == 1;
+    EXPECT_NEAR(weld, (gap(y) + 2 * d * tan_half) * 400 / (D * spacing), 2) << y;
+  }
+}

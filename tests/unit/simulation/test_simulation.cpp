@@ -77,7 +77,8 @@ json tjointParams(json extra = json::object()) {
 // ---- declarations -----------------------------------------------------------------------------------------------
 
 TEST(Simulator, ShapesAndDeclarations) {
-  const std::vector<std::string> expected = {"tjoint", "mesh", "cones", "saddle", "vgroove", "pipe", "narrow-seam"};
+  const std::vector<std::string> expected = {"tjoint",  "mesh", "cones",       "saddle",
+                                             "vgroove", "pipe", "narrow-seam", "curved-vgroove"};
   EXPECT_EQ(wb::simulatorShapes(), expected);
   for (const auto& shape : expected) {
     const auto& d = wb::simulatorDecl(shape);

@@ -1,0 +1,108 @@
+// A curved V-groove whose width and area vary along it (seed 003 §3.2: curved
+// welds, multi-layer multi-bead filling). Part frame: plates' top z = 0, the
+// groove along y from -L/2 to L/2, its centre line x = c(y) = A sin(2 pi y / L);
+// at y the root gap is g(y), linear from root_gap_mm to root_gap_end_mm; the
+// bevels rise from the root faces' top (z = -depth) at half the opening angle
+// from the vertical, so the section in the plane y = const has top width
+// g + 2 d tan(a/2) and area d (g + d tan(a/2)) + f g (d depth, f root face),
+// as the straight vgroove's. Plate A is the left one (x < c(y)).
+#include <cmath>
+
+#include "algorithms/core/error.h"
+#include "algorithms/simulation/sim_shapes.h"
+
+namespace wb::sim {
+
+std::vector<ParamDecl> curvedVGrooveParams() {
+  std::vector<ParamDecl> p = vgrooveParams();  // angle, depth, root face and gap, plate width, length
+  p.push_back(realParam("root_gap_end_mm", QT_TRANSLATE_NOOP("wb::Params", "Root gap at the end"), "mm", 0, 50, 3,
+                        QT_TRANSLATE_NOOP("wb::Params",
+                                          "Root gap at the groove's far end; it changes linearly from root_gap_mm, so "
+                                          "the width and area vary along the groove."),
+                        false, 0.5));
+  p.push_back(realParam("curve_amplitude_mm", QT_TRANSLATE_NOOP("wb::Params", "Curve amplitude"), "mm", 0, 500, 10,
+                        QT_TRANSLATE_NOOP("wb::Params",
+                                          "Sideways amplitude of the groove's centre line (one sine period over its "
+                                          "length)."),
+                        false, 1));
+  return p;
+}
+
+ShapeBuild buildCurvedVGroove(const nlohmann::json& p, std::mt19937_64& /*rng*/, const std::string& source) {
+  const double opening_deg = p["opening_angle_deg"].get<double>();
+  const double tan_half = std::tan(0.5 * opening_deg * M_PI / 180);
+  const double d = p["depth_mm"].get<double>(), f = p["root_face_mm"].get<double>();
+  const double g0 = p["root_gap_mm"].get<double>(), g1 = p["root_gap_end_mm"].get<double>();
+  const double wp = p["plate_width_mm"].get<double>(), L = p["weld_length_mm"].get<double>();
+  const double A = p["curve_amplitude_mm"].get<double>(), table_gap = p["table_gap_mm"].get<double>();
+  const double th = d + f, bevel_w = d * tan_half, g_max = std::max(g0, g1);
+  if (wp < bevel_w + 0.5 * g_max + 5)
+    badCombination(source, "plate_width_mm = " + formatNumber(wp) + " must exceed the bevel's width " +
+                               formatNumber(bevel_w) + " mm and half the root gap by 5 mm");
+
+  ShapeBuild out;
+  const int a_label = out.addLabel("left_plate");
+  const int b_label = out.addLabel("right_plate");
+  out.pixel_classes = {2, 3};
+  out.in_weld = [](const Vector3d& q) { return q.z() < -1e-6; };  // inside the groove, below the top surface
+  SeamPlateShape shape;
+  shape.gap0 = g0;
+  shape.gap1 = g1;
+  shape.amplitude = A;
+  shape.wavelength = L;
+  shape.half_length = 0.5 * L;
+  shape.outer = A + 0.5 * g_max + wp;
+  shape.thickness = th;
+  shape.bevel_depth = d;
+  shape.bevel_tan = tan_half;
+  for (int side : {-1, 1}) {
+    shape.side = side;
+    out.scene.primitives.push_back(std::make_unique<SeamPlate>(side < 0 ? a_label : b_label, shape));
+  }
+  // The root line; its band is the root gap, so that what is seen through the
+  // gap is labelled weld too (the groove's faces are, through in_weld).
+  SeamCurve root_seam{"root", {}, 0, {}};
+  const int n = static_cast<int>(std::ceil(L / 0.05));
+  for (int k = 0; k <= n; ++k) {
+    const double y = -0.5 * L + L * k / n;
+    root_seam.points.emplace_back(shape.c(y), y, -d);
+    root_seam.widths.push_back(shape.gap(y));
+  }
+  const std::vector<Vector3d> root = root_seam.points;
+  out.seams.push_back(std::move(root_seam));
+  out.target = Vector3d(0, 0, -0.5 * d);
+  out.fov_width = 2 * (A + bevel_w + 0.5 * g_max) + 60;  // across the groove: seen along the image's columns
+  out.fov_height = L + 20;
+  out.table_z = -th - table_gap;
+  out.radius = std::sqrt(std::pow(shape.outer, 2) + 0.25 * L * L + std::pow(th + table_gap, 2)) + 5;
+
+  out.truth = [=](const ScanFrame& fr) {
+    nlohmann::json t;
+    nlohmann::json jr = nlohmann::json::array();
+    for (const auto& q : root) jr.push_back(fr.jpoint(q));
+    t["curve"] = std::move(jr);
+    nlohmann::json sections = nlohmann::json::array();
+    for (double y = -0.5 * L; y <= 0.5 * L + 1e-9; y += 2) {
+      const double g = shape.gap(y);
+      sections.push_back({{"y_mm", y},
+                          {"centre", fr.jpoint(Vector3d(shape.c(y), y, 0))},
+                          {"root_gap_mm", g},
+                          {"top_width_mm", g + 2 * bevel_w},
+                          {"area_mm2", d * (g + bevel_w) + f * g}});
+    }
+    t["sections"] = std::move(sections);
+    t["opening_angle_deg"] = opening_deg;
+    t["depth_mm"] = d;
+    t["root_face_mm"] = f;
+    t["root_gap_mm"] = g0;
+    t["root_gap_end_mm"] = g1;
+    t["curve_amplitude_mm"] = A;
+    t["plate_thickness_mm"] = th;
+    t["weld_length_mm"] = L;
+    t["top_plane"] = fr.jplane(Vector3d::UnitZ(), Vector3d::Zero());
+    return t;
+  };
+  return out;
+}
+
+}  // namespace wb::sim
