@@ -32,7 +32,7 @@ std::vector<ParamDecl> narrowSeamParams() {
   };
 }
 
-ShapeBuild buildNarrowSeam(const nlohmann::json& p, std::mt19937_64& /*rng*/, const std::string& source) {
+ShapeBuild buildNarrowSeam(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source) {
   const std::string path = p["path"].get<std::string>();
   if (path != "straight" && path != "s_curve")
     badCombination(source, "path = '" + path + "': expected straight or s_curve");
@@ -59,15 +59,26 @@ ShapeBuild buildNarrowSeam(const nlohmann::json& p, std::mt19937_64& /*rng*/, co
     shape.side = side;
     out.scene.primitives.push_back(std::make_unique<SeamPlate>(side < 0 ? a_label : b_label, shape));
   }
-  // The centre line on the top surface, every 0.05 mm of y.
-  std::vector<Vector3d> line;
+  // The centre line on the top surface, every 0.05 mm of y. The cut edges are
+  // broken by about 0.1 mm each, unevenly (three slow waves drawn from the
+  // seed), so the line looks a little wider than the gap and not equally so
+  // everywhere.
+  SeamCurve seam{"seam", {}, gap + 2 * 0.1, {}};
+  double period[3], phase[3];
+  for (int k = 0; k < 3; ++k) {
+    period[k] = uniform(rng, 8, 40);
+    phase[k] = uniform(rng, 0, 2 * M_PI);
+  }
   const int n = static_cast<int>(std::ceil(L / 0.05));
   for (int k = 0; k <= n; ++k) {
     const double y = -0.5 * L + L * k / n;
-    line.emplace_back(shape.c(y), y, 0);
+    double wave = 0;
+    for (int j = 0; j < 3; ++j) wave += std::sin(2 * M_PI * y / period[j] + phase[j]) / 3;
+    seam.points.emplace_back(shape.c(y), y, 0);
+    seam.widths.push_back(gap + 2 * 0.1 * (1 + 0.6 * wave));
   }
-  // The cut edges are broken by about 0.1 mm each, so the line looks a little wider than the gap.
-  out.seams.push_back({"seam", line, gap + 2 * 0.1});
+  const std::vector<Vector3d> line = seam.points;
+  out.seams.push_back(std::move(seam));
   out.target = Vector3d(0, 0, 0);
   // Seen with the seam along the image's columns (view azimuth 90 deg), so that
   // a stereo pair's baseline crosses it, as seed 004's rig does.
