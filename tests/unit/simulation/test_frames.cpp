@@ -230,10 +230,11 @@ TEST(SimulatorFrame, PipeSeamPixelsProjectFromTheCurveAndTheSeamIsDark) {
 }
 
 TEST(SimulatorFrame, CloudAndImageAgreePixelForPixel) {
-  for (const char* shape : {"pipe", "narrow-seam", "tjoint"}) {
+  for (const std::string& shape : wb::simulatorShapes()) {  // every shape the simulator scans
+    const double spacing = shape == "mesh" || shape == "cones" ? 1.0 : 0.5;
     const auto f = wb::simulateFrame(
         shape,
-        {{"seed", 2}, {"spacing_mm", 0.4}, {"background", false}, {"dropout", false}, {"outlier_fraction", 0.0}});
+        {{"seed", 2}, {"spacing_mm", spacing}, {"background", false}, {"dropout", false}, {"outlier_fraction", 0.0}});
     const auto& cloud = f.frame.points;
     ASSERT_EQ(cloud.width, static_cast<std::uint32_t>(f.frame.image.cols));
     ASSERT_EQ(cloud.height, static_cast<std::uint32_t>(f.frame.image.rows));
@@ -255,7 +256,7 @@ TEST(SimulatorFrame, CloudAndImageAgreePixelForPixel) {
     EXPECT_EQ(mismatched, 0) << shape;
     EXPECT_EQ(off_pixel, 0) << shape;
     EXPECT_EQ(lit_background, 0) << shape;
-    EXPECT_GT(points, 10000) << shape;
+    EXPECT_GT(points, 2000) << shape;
     EXPECT_EQ(f.truth["points"].get<int>(), points) << shape;
   }
   // With the table, dropout and outliers every point still lies on its pixel's ray.
@@ -317,6 +318,34 @@ TEST(SimulatorFrame, NarrowSeamIsADarkLineOnTheClosedFormPathAndAlmostAbsentFrom
     EXPECT_LT(ch.on, 80) << path;
     EXPECT_GT(ch.beside, 240) << path;
   }
+}
+
+TEST(SimulatorFrame, ExposureScalesTheGreyValuesAndSaturatesAt255) {
+  // Without noise, grey = round(exposure * radiance) until it clips: exposure 2 doubles exposure 1's values
+  // (within the rounding of both), and 4 saturates everything that was above 255 / 4 (plus rounding).
+  const json quiet = {{"read_noise", 0.0}, {"shot_noise", 0.0}};
+  json p1 = pipeParams(quiet), p2 = p1, p4 = p1;
+  p2["exposure"] = 2;
+  p4["exposure"] = 4;
+  const cv::Mat a = wb::simulateFrame("pipe", p1).frame.image, b = wb::simulateFrame("pipe", p2).frame.image,
+                c = wb::simulateFrame("pipe", p4).frame.image;
+  int checked = 0, wrong = 0, saturated = 0, not_saturated = 0;
+  for (int v = 0; v < a.rows; ++v)
+    for (int u = 0; u < a.cols; ++u) {
+      const int ga = a.at<std::uint8_t>(v, u), gb = b.at<std::uint8_t>(v, u), gc = c.at<std::uint8_t>(v, u);
+      if (ga < 120) {
+        ++checked;
+        wrong += std::abs(gb - 2 * ga) > 1;
+      }
+      if (ga >= 65) {  // radiance >= 64.5: 4 x >= 258
+        ++saturated;
+        not_saturated += gc != 255;
+      }
+    }
+  EXPECT_GT(checked, 100000);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(saturated, 10000);
+  EXPECT_EQ(not_saturated, 0);
 }
 
 TEST(SimulatorFrame, SameSeedSameBytesWithAnyThreadCount) {
