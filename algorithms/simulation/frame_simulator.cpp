@@ -31,7 +31,7 @@ std::vector<ParamDecl> renderParams() {
       realParam("exposure", QT_TRANSLATE_NOOP("wb::Params", "Exposure"), "", 0.01, 50, 1,
                 QT_TRANSLATE_NOOP("wb::Params",
                                   "Exposure relative to a normal capture (seed 004's high grey-expectation capture "
-                                  "is about 2: the plates saturate, the seam stays dark)."),
+                                  "is about 2-2.5: the plates saturate, the seam stays dark)."),
                 true, 0.1),
       realParam("light_offset_mm", QT_TRANSLATE_NOOP("wb::Params", "Lamp offset"), "mm", 0, 2000, 120,
                 QT_TRANSLATE_NOOP("wb::Params",

@@ -67,7 +67,9 @@ std::vector<ParamDecl> pipeParams() {
                                           "orthogonal, oblique, offset or oblique_offset, checked against the axis "
                                           "angle and offset; auto = whichever they make.")));
   p.push_back(realParam("seam_width_mm", QT_TRANSLATE_NOOP("wb::Params", "Seam width"), "mm", 0, 20, 1.5,
-                        QT_TRANSLATE_NOOP("wb::Params", "Width of the seam along the intersection in the image."),
+                        QT_TRANSLATE_NOOP("wb::Params",
+                                          "Width of the seam along the intersection in the image (0.3-0.5 for seed "
+                                          "004's saddle-shaped narrow butt seam)."),
                         false, 0.1));
   return p;
 }
