@@ -72,6 +72,13 @@ std::vector<ParamDecl> renderParams() {
                 QT_TRANSLATE_NOOP("wb::Params", "Length of the motion blur during the exposure; 0 = none."), false, 1),
       realParam("motion_blur_deg", QT_TRANSLATE_NOOP("wb::Params", "Motion blur direction"), "deg", -180, 180, 0,
                 QT_TRANSLATE_NOOP("wb::Params", "Direction of the motion in the image, from +u towards +v."), false, 5),
+      realParam("distortion_k1", QT_TRANSLATE_NOOP("wb::Params", "Radial distortion k1"), "", -1, 1, 0,
+                QT_TRANSLATE_NOOP("wb::Params",
+                                  "OpenCV's k1 of the frame's lens (written to the YAML); 0 = an ideal pinhole, as "
+                                  "the scan's camera."),
+                false, 0.01),
+      realParam("distortion_k2", QT_TRANSLATE_NOOP("wb::Params", "Radial distortion k2"), "", -1, 1, 0,
+                QT_TRANSLATE_NOOP("wb::Params", "OpenCV's k2 of the frame's lens."), false, 0.01),
       realParam("baseline_mm", QT_TRANSLATE_NOOP("wb::Params", "Stereo baseline"), "mm", 1, 2000, 80,
                 QT_TRANSLATE_NOOP("wb::Params",
                                   "Distance between the two cameras of a stereo pair, placed either side of the "
@@ -201,11 +208,13 @@ struct RenderOptions {
         shadows(r["shadows"].get<bool>()) {}
 };
 
-vision::CameraIntrinsics intrinsicsOf(const sim::PreparedScene& s) {
+vision::CameraIntrinsics intrinsicsOf(const sim::PreparedScene& s, const nlohmann::json& render) {
   vision::CameraIntrinsics K;
   K.K << s.focal, 0, 0.5 * (s.width - 1), 0, s.focal, 0.5 * (s.height - 1), 0, 0, 1;
   K.width = s.width;
   K.height = s.height;
+  const double k1 = render["distortion_k1"].get<double>(), k2 = render["distortion_k2"].get<double>();
+  if (k1 != 0 || k2 != 0) K.distortion = {k1, k2, 0, 0, 0};
   return K;
 }
 
@@ -309,6 +318,7 @@ RenderedView renderView(const sim::PreparedScene& s, const View& view, const Ren
   const Vector3d centre = view.part_T_camera.translation();
   const double f = view.K.fx(), cx = view.K.cx(), cy = view.K.cy();
   const double r2_corner = cx * cx + cy * cy + 1e-12;
+  const bool distorted = view.K.hasDistortion();
   // Below this n.h the lobe adds under 1e-4 of white: pow is skipped there.
   const double metal_cutoff = ro.specular > 0 ? std::pow(1e-4 / ro.specular, 1 / ro.shininess) : 1.0;
 
@@ -338,8 +348,8 @@ RenderedView renderView(const sim::PreparedScene& s, const View& view, const Ren
     std::size_t cursor = 0;
     const double yv = (v - cy) / f;
     for (int u = 0; u < W; ++u) {
-      const double xu = (u - cx) / f;
-      const Vector3d dc = Vector3d(xu, yv, 1).normalized();  // the pixel's ray, camera frame
+      // The pixel's ray, camera frame (through the lens model when it distorts).
+      const Vector3d dc = distorted ? view.K.ray(u, v) : Vector3d((u - cx) / f, yv, 1).normalized();
       const Ray ray{centre, R * dc};
       pts[u] = pcl::PointXYZ(kNaN, kNaN, kNaN);
       lab[u] = static_cast<std::uint8_t>(PixelClass::Background);
@@ -479,6 +489,7 @@ nlohmann::json viewTruth(const sim::PreparedScene& s, const View& camera, const 
   nlohmann::json K = nlohmann::json::array();
   for (int r = 0; r < 3; ++r) K.push_back({camera.K.K(r, 0), camera.K.K(r, 1), camera.K.K(r, 2)});
   truth["camera_matrix"] = K;
+  truth["distortion_coefficients"] = camera.K.distortion;
   truth["points"] = rv.points;
   truth["outliers"] = rv.outliers;
   truth["labels"] = s.build.labels;
@@ -557,7 +568,7 @@ SimulatedFrame simulateFrame(const std::string& shape, const nlohmann::json& par
   progress.setStep("building the part");
   Prepared p = prepare(shape, params);
   const RenderOptions ro(p.render);
-  View view{p.scene.part_T_camera, intrinsicsOf(p.scene), 0x200000};
+  View view{p.scene.part_T_camera, intrinsicsOf(p.scene, p.render), 0x200000};
   progress.setStep("rendering");
   RenderedView rv = renderView(p.scene, view, ro, p.lamp, p.texture, progress, 0, 1);
   nlohmann::json truth = viewTruth(p.scene, view, rv, p.render);
@@ -592,7 +603,7 @@ SimulatedStereo simulateStereo(const std::string& shape, const nlohmann::json& p
                               .toRotationMatrix();
   scan_T_right.translation() = Vector3d(0.5 * baseline, 0, 0);
   const Eigen::Isometry3d left_T_right = scan_T_left.inverse() * scan_T_right;
-  const View left{p.scene.part_T_camera * scan_T_left, intrinsicsOf(p.scene), 0x200000};
+  const View left{p.scene.part_T_camera * scan_T_left, intrinsicsOf(p.scene, p.render), 0x200000};
   const View right{p.scene.part_T_camera * scan_T_right, left.K, 0x300000};
   progress.setStep("rendering the left image");
   RenderedView rl = renderView(p.scene, left, ro, p.lamp, p.texture, progress, 0, 0.5);

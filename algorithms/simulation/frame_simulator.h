@@ -3,8 +3,10 @@
 // for testing the image pipelines (seeds 001, 003, 004) against ground truth.
 //
 // The camera is the scan's (simulatorDecl: distance, view, spacing, field of
-// view, random pose), written as a vision::CameraIntrinsics without distortion:
-// fx = fy = distance_mm / spacing_mm, cx = (width - 1) / 2, cy = (height - 1) / 2.
+// view, random pose), written as a vision::CameraIntrinsics: fx = fy =
+// distance_mm / spacing_mm, cx = (width - 1) / 2, cy = (height - 1) / 2, and
+// OpenCV's k1, k2 when distortion_k1/k2 are set (0: an ideal pinhole, the
+// scan's camera); each pixel looks along CameraIntrinsics::ray(u, v).
 // Everything a frame holds is in that camera's optical frame (x right, y down,
 // z forward, mm), whatever random_pose says.
 //
@@ -32,7 +34,8 @@
 //
 // Truth (in the camera frame; for a pair, the left camera's): the shape's
 // truth as simulate() writes it, the common keys, and
-//   `camera_matrix` (3x3), `image_size` ([width, height]), `camera_T_part`,
+//   `camera_matrix` (3x3), `distortion_coefficients` (empty or k1 k2 p1 p2 k3),
+//   `image_size` ([width, height]), `camera_T_part`,
 //   `label_classes` ({"background": 0, "weld": 1, "plate_a": 2, "plate_b": 3}),
 //   `label_counts` (pixels per class), `render` (the validated rendering options),
 //   `seams`: each {`name`, `width_mm` (or `widths_mm` per point), `points` (3-D, in order along the seam),

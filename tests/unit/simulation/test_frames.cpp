@@ -229,6 +229,47 @@ TEST(SimulatorFrame, PipeSeamPixelsProjectFromTheCurveAndTheSeamIsDark) {
   EXPECT_GT(cb.on, 1.3 * cb.beside) << cb.on << " vs " << cb.beside;
 }
 
+TEST(SimulatorFrame, DistortedLensMovesThePixelsAsOpenCVsModelSays) {
+  const double k1 = -0.6, k2 = 0.3;
+  // The S-shaped seam reaches 75 mm from the optical axis at 400 mm: r^2 ~ 0.035 there.
+  const auto f = wb::simulateFrame(
+      "narrow-seam",
+      {{"seed", 3}, {"spacing_mm", 0.2}, {"path", "s_curve"}, {"distortion_k1", k1}, {"distortion_k2", k2}});
+  save("narrow_distorted", f.frame.image);
+  const Eigen::Matrix3d K = mat3(f.truth["camera_matrix"]);
+  ASSERT_EQ(f.truth["distortion_coefficients"].size(), 5u);
+  EXPECT_DOUBLE_EQ(f.truth["distortion_coefficients"][0].get<double>(), k1);
+  // OpenCV's radial model by hand: (x, y) / z scaled by 1 + k1 r^2 + k2 r^4.
+  auto distorted = [&](const Vector3d& p) {
+    const double x = p.x() / p.z(), y = p.y() / p.z(), r2 = x * x + y * y, s = 1 + k1 * r2 + k2 * r2 * r2;
+    return Vector2d(K(0, 0) * s * x + K(0, 2), K(1, 1) * s * y + K(1, 2));
+  };
+  const json& seam = f.truth["seams"][0];
+  double worst = 0, moved = 0;
+  for (std::size_t i = 0; i < seam["points"].size(); ++i) {
+    const Vector3d p = vec(seam["points"][i]);
+    const Vector2d px(seam["pixels"][i][0], seam["pixels"][i][1]);
+    worst = std::max(worst, (distorted(p) - px).norm());
+    moved = std::max(moved, (pinhole(K, p) - px).norm());
+  }
+  EXPECT_LE(worst, 0.5);
+  EXPECT_GT(moved, 5);  // the lens visibly bends the seam
+  const SeamContrast c = seamContrast(f.frame.image, f.labels, seam["pixels"], seam["visible"], 8, 20);
+  ASSERT_GT(c.samples, 100);
+  EXPECT_LT(c.on, 0.5 * c.beside) << c.on << " vs " << c.beside;
+  // Every point still projects to its own pixel, through the distortion.
+  int off = 0, n = 0;
+  for (int v = 0; v < f.frame.image.rows; v += 3)
+    for (int u = 0; u < f.frame.image.cols; u += 3) {
+      const auto& q = f.frame.points.at(u, v);
+      if (!std::isfinite(q.x)) continue;
+      ++n;
+      off += (distorted(Vector3d(q.x, q.y, q.z)) - Vector2d(u, v)).norm() > 1e-3;
+    }
+  EXPECT_GT(n, 20000);
+  EXPECT_EQ(off, 0);
+}
+
 TEST(SimulatorFrame, CloudAndImageAgreePixelForPixel) {
   for (const std::string& shape : wb::simulatorShapes()) {  // every shape the simulator scans
     const double spacing = shape == "mesh" || shape == "cones" ? 1.0 : 0.5;
