@@ -303,7 +303,7 @@ TEST(Frames, NothingIsWrittenWhenSizesDisagree) {
   f.image = cv::Mat(3, 4, CV_32FC1, cv::Scalar(0));
   expectOneLine(inputErrorOf([&] { writeFrame(dir.file("frame"), f); }), "image is 32-bit float");
   // The folder does not exist: the first file cannot be written, none is left.
-  expectOneLine(inputErrorOf([&] { writeFrame(dir.file("missing/frame"), testFrame()); }), "cannot create file");
+  expectOneLine(inputErrorOf([&] { writeFrame(dir.file("missing/frame"), testFrame()); }), "cannot create a file");
   EXPECT_TRUE(dir.entries().empty());
 }
 
