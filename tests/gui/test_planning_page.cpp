@@ -14,6 +14,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QPointer>
 #include <QProcess>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -102,17 +103,32 @@ template <class T>
   return watch;
 }
 
-// Qt's own file dialog under Xvfb: the name typed into its file name box, then Enter.
+// Qt's own file dialog under Xvfb: the name typed into its file name box, then
+// Enter. Its completer is switched off first: its list pops up as the model of
+// /tmp loads (when is a race), takes keys and the Return, and picks a directory.
 bool typeFileName(QFileDialog* d, const QString& path) {
   auto* name = d->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
   if (!name) {
     d->reject();  // fail, not hang in its event loop
     return false;
   }
+  name->setCompleter(nullptr);
   name->clear();
   QTest::keyClicks(name, path);
   QTest::keyClick(name, Qt::Key_Return);
-  return true;
+  // Still open: the Return came before the dialog was ready for it (its model
+  // of the folder loads on a thread); accept the same name as Return does.
+  // Still open after that: reject, so the test fails instead of hanging.
+  QPointer<QFileDialog> dialog(d);
+  QTimer::singleShot(500, [dialog, path] {
+    if (!dialog || !dialog->isVisible()) return;
+    dialog->selectFile(path);
+    static_cast<QDialog*>(dialog.data())->accept();  // QFileDialog::accept, public through QDialog
+  });
+  QTimer::singleShot(5000, [dialog] {
+    if (dialog && dialog->isVisible()) dialog->reject();
+  });
+  return name->text() == path;
 }
 
 // Selects the item whose data (or text) is `value` with the arrow keys, as a user does.
