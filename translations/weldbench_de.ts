@@ -171,6 +171,26 @@
         <source>Program (*%1)</source>
         <translation>Programm (*%1)</translation>
     </message>
+    <message>
+        <source>Plan in the camera frame</source>
+        <translation>Plan im Kamerakoordinatensystem</translation>
+    </message>
+    <message>
+        <source>The plan is in the camera frame, not in the robot base or a user frame: the program would send the robot to the wrong place.
+
+Plan with a hand-eye result and the shooting pose, or a UCS result (Robot frame on the planning page).
+
+Save it anyway, with the warning in its header?</source>
+        <translation>Der Plan liegt im Kamerakoordinatensystem, nicht in der Roboterbasis oder einem Benutzerkoordinatensystem: Das Programm würde den Roboter an die falsche Stelle schicken.
+
+Planen Sie mit einem Hand-Auge-Ergebnis und der Aufnahmepose oder mit einem UCS-Ergebnis (Roboterkoordinatensystem auf der Planungsseite).
+
+Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
+    </message>
+    <message>
+        <source>Not saved: the plan is in the camera frame.</source>
+        <translation>Nicht gespeichert: Der Plan liegt im Kamerakoordinatensystem.</translation>
+    </message>
 </context>
 <context>
     <name>wb::HandEyePage</name>
@@ -2882,6 +2902,114 @@
     <message>
         <source>weld %1 (%2)</source>
         <translation>Naht %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Robot frame</source>
+        <translation>Roboterkoordinatensystem</translation>
+    </message>
+    <message>
+        <source>Camera (no calibration)</source>
+        <translation>Kamera (keine Kalibrierung)</translation>
+    </message>
+    <message>
+        <source>Hand-eye result + shooting pose</source>
+        <translation>Hand-Auge-Ergebnis + Aufnahmepose</translation>
+    </message>
+    <message>
+        <source>UCS result (user frame)</source>
+        <translation>UCS-Ergebnis (Benutzerkoordinatensystem)</translation>
+    </message>
+    <message>
+        <source>a hand-eye result (JSON)</source>
+        <translation>ein Hand-Auge-Ergebnis (JSON)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Hand-eye:</source>
+        <translation>Hand-Auge:</translation>
+    </message>
+    <message>
+        <source>The shooting pose base_T_gripper: the flange in the robot base when the scan was taken, comma-separated values of the convention beside (eye-in-hand only).</source>
+        <translation>Die Aufnahmepose base_T_gripper: der Flansch in der Roboterbasis, als der Scan aufgenommen wurde, kommagetrennte Werte in der Konvention daneben (nur Eye-in-Hand).</translation>
+    </message>
+    <message>
+        <source>The pose convention of the shooting pose (see README: pose conventions).</source>
+        <translation>Die Posenkonvention der Aufnahmepose (siehe README: Posenkonventionen).</translation>
+    </message>
+    <message>
+        <source>Shooting pose:</source>
+        <translation>Aufnahmepose:</translation>
+    </message>
+    <message>
+        <source>a UCS result with taught points (JSON)</source>
+        <translation>ein UCS-Ergebnis mit geteachten Punkten (JSON)</translation>
+    </message>
+    <message>
+        <source>UCS:</source>
+        <translation>UCS:</translation>
+    </message>
+    <message>
+        <source>Open a hand-eye result</source>
+        <translation>Hand-Auge-Ergebnis öffnen</translation>
+    </message>
+    <message>
+        <source>Open a UCS result</source>
+        <translation>UCS-Ergebnis öffnen</translation>
+    </message>
+    <message>
+        <source>Results (*.json);;All files (*)</source>
+        <translation>Ergebnisse (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>choose a hand-eye result file.</source>
+        <translation>Wählen Sie eine Hand-Auge-Ergebnisdatei.</translation>
+    </message>
+    <message>
+        <source>type the shooting pose (the flange in the robot base when the scan was taken).</source>
+        <translation>Geben Sie die Aufnahmepose ein (der Flansch in der Roboterbasis, als der Scan aufgenommen wurde).</translation>
+    </message>
+    <message>
+        <source>hand-eye %1 (eye-in-hand) at the shooting pose %2 (%3)</source>
+        <translation>Hand-Auge %1 (Eye-in-Hand) in der Aufnahmepose %2 (%3)</translation>
+    </message>
+    <message>
+        <source>hand-eye %1 (eye-to-hand)</source>
+        <translation>Hand-Auge %1 (Eye-to-Hand)</translation>
+    </message>
+    <message>
+        <source>choose a UCS result file.</source>
+        <translation>Wählen Sie eine UCS-Ergebnisdatei.</translation>
+    </message>
+    <message>
+        <source>the user frame taught in %1</source>
+        <translation>das in %1 geteachte Benutzerkoordinatensystem</translation>
+    </message>
+    <message>
+        <source>The plan file is in its own frame &quot;%1&quot;: the calibration above does not apply to it.</source>
+        <translation>Die Plandatei liegt in ihrem eigenen Koordinatensystem „%1“: Die Kalibrierung oben gilt nicht für sie.</translation>
+    </message>
+    <message>
+        <source>The plan is in the camera frame: not calibrated, a robot program would send the robot to the wrong place.</source>
+        <translation>Der Plan liegt im Kamerakoordinatensystem: nicht kalibriert, ein Roboterprogramm würde den Roboter an die falsche Stelle schicken.</translation>
+    </message>
+    <message>
+        <source>Plans will be in the camera frame (not calibrated).</source>
+        <translation>Pläne liegen im Kamerakoordinatensystem (nicht kalibriert).</translation>
+    </message>
+    <message>
+        <source>The plan is in the frame &quot;%1&quot;: %2.</source>
+        <translation>Der Plan liegt im Koordinatensystem „%1“: %2.</translation>
+    </message>
+    <message>
+        <source>Plans will be in the frame &quot;%1&quot;: %2.</source>
+        <translation>Pläne liegen im Koordinatensystem „%1“: %2.</translation>
+    </message>
+    <message>
+        <source>Calibration not used: %1</source>
+        <translation>Kalibrierung nicht verwendet: %1</translation>
     </message>
 </context>
 <context>

@@ -171,6 +171,26 @@
         <source>Program (*%1)</source>
         <translation>程序 (*%1)</translation>
     </message>
+    <message>
+        <source>Plan in the camera frame</source>
+        <translation>计划位于相机坐标系</translation>
+    </message>
+    <message>
+        <source>The plan is in the camera frame, not in the robot base or a user frame: the program would send the robot to the wrong place.
+
+Plan with a hand-eye result and the shooting pose, or a UCS result (Robot frame on the planning page).
+
+Save it anyway, with the warning in its header?</source>
+        <translation>该计划位于相机坐标系，而不是机器人基坐标系或用户坐标系：程序会把机器人送到错误的位置。
+
+请使用手眼标定结果和拍摄位姿，或使用 UCS 结果进行规划（规划页面上的“机器人坐标系”）。
+
+仍要保存（程序头中带有警告）吗？</translation>
+    </message>
+    <message>
+        <source>Not saved: the plan is in the camera frame.</source>
+        <translation>未保存：该计划位于相机坐标系。</translation>
+    </message>
 </context>
 <context>
     <name>wb::HandEyePage</name>
@@ -2881,6 +2901,114 @@
     <message>
         <source>weld %1 (%2)</source>
         <translation>焊缝 %1（%2）</translation>
+    </message>
+    <message>
+        <source>Robot frame</source>
+        <translation>机器人坐标系</translation>
+    </message>
+    <message>
+        <source>Camera (no calibration)</source>
+        <translation>相机（未标定）</translation>
+    </message>
+    <message>
+        <source>Hand-eye result + shooting pose</source>
+        <translation>手眼标定结果 + 拍摄位姿</translation>
+    </message>
+    <message>
+        <source>UCS result (user frame)</source>
+        <translation>UCS 结果（用户坐标系）</translation>
+    </message>
+    <message>
+        <source>a hand-eye result (JSON)</source>
+        <translation>手眼标定结果（JSON）</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <source>Hand-eye:</source>
+        <translation>手眼：</translation>
+    </message>
+    <message>
+        <source>The shooting pose base_T_gripper: the flange in the robot base when the scan was taken, comma-separated values of the convention beside (eye-in-hand only).</source>
+        <translation>拍摄位姿 base_T_gripper：扫描时法兰在机器人基坐标系中的位姿，按旁边所选约定以逗号分隔的数值（仅眼在手上）。</translation>
+    </message>
+    <message>
+        <source>The pose convention of the shooting pose (see README: pose conventions).</source>
+        <translation>拍摄位姿的位姿约定（见 README：位姿约定）。</translation>
+    </message>
+    <message>
+        <source>Shooting pose:</source>
+        <translation>拍摄位姿：</translation>
+    </message>
+    <message>
+        <source>a UCS result with taught points (JSON)</source>
+        <translation>带示教点的 UCS 结果（JSON）</translation>
+    </message>
+    <message>
+        <source>UCS:</source>
+        <translation>UCS：</translation>
+    </message>
+    <message>
+        <source>Open a hand-eye result</source>
+        <translation>打开手眼标定结果</translation>
+    </message>
+    <message>
+        <source>Open a UCS result</source>
+        <translation>打开 UCS 结果</translation>
+    </message>
+    <message>
+        <source>Results (*.json);;All files (*)</source>
+        <translation>结果 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>choose a hand-eye result file.</source>
+        <translation>请选择手眼标定结果文件。</translation>
+    </message>
+    <message>
+        <source>type the shooting pose (the flange in the robot base when the scan was taken).</source>
+        <translation>请输入拍摄位姿（扫描时法兰在机器人基坐标系中的位姿）。</translation>
+    </message>
+    <message>
+        <source>hand-eye %1 (eye-in-hand) at the shooting pose %2 (%3)</source>
+        <translation>手眼 %1（眼在手上），拍摄位姿 %2（%3）</translation>
+    </message>
+    <message>
+        <source>hand-eye %1 (eye-to-hand)</source>
+        <translation>手眼 %1（眼在手外）</translation>
+    </message>
+    <message>
+        <source>choose a UCS result file.</source>
+        <translation>请选择 UCS 结果文件。</translation>
+    </message>
+    <message>
+        <source>the user frame taught in %1</source>
+        <translation>%1 中示教的用户坐标系</translation>
+    </message>
+    <message>
+        <source>The plan file is in its own frame &quot;%1&quot;: the calibration above does not apply to it.</source>
+        <translation>计划文件位于其自身的坐标系“%1”：上面的标定不适用于它。</translation>
+    </message>
+    <message>
+        <source>The plan is in the camera frame: not calibrated, a robot program would send the robot to the wrong place.</source>
+        <translation>该计划位于相机坐标系：未标定，机器人程序会把机器人送到错误的位置。</translation>
+    </message>
+    <message>
+        <source>Plans will be in the camera frame (not calibrated).</source>
+        <translation>计划将位于相机坐标系（未标定）。</translation>
+    </message>
+    <message>
+        <source>The plan is in the frame &quot;%1&quot;: %2.</source>
+        <translation>该计划位于坐标系“%1”：%2。</translation>
+    </message>
+    <message>
+        <source>Plans will be in the frame &quot;%1&quot;: %2.</source>
+        <translation>计划将位于坐标系“%1”：%2。</translation>
+    </message>
+    <message>
+        <source>Calibration not used: %1</source>
+        <translation>未使用标定：%1</translation>
     </message>
 </context>
 <context>
