@@ -79,6 +79,8 @@ RecipeRun runRecipe(const Recipe& recipe, CloudPtr input, const StageRegistry& r
     rec.ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
     rec.model = std::move(res.model);
     rec.diagnostics = std::move(res.diagnostics);
+    // Mask stages keep the grid (subset keeps the pixels); a stage that makes points keeps it only if they have pixels.
+    rec.grid_kept = res.produced ? res.produced->isOrganised() : current->isOrganised();
     run.stages.push_back(std::move(rec));
     if (res.produced) {
       current = std::move(res.produced);

@@ -35,6 +35,7 @@ struct StageRun {
   std::size_t points_in = 0;
   std::size_t points_out = 0;
   double ms = 0;
+  bool grid_kept = false;  // the output still has the input's pixel grid (Cloud::isOrganised)
   nlohmann::json model;
   nlohmann::json diagnostics;
 };

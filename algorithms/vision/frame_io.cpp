@@ -231,8 +231,7 @@ void checkPng(std::string_view bytes, const std::string& source) {
   }
 }
 
-// TIFF: the size from the first IFD's ImageWidth (256) and ImageLength (257)
-// tags, when they can be found; otherwise OpenCV's own limit applies.
+// TIFF: the size from the first IFD's ImageWidth (256) and ImageLength (257) tags.
 void checkTiff(std::string_view bytes, const std::string& source) {
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
   const bool big = b[0] == 'M';
@@ -242,7 +241,7 @@ void checkTiff(std::string_view bytes, const std::string& source) {
                : (std::uint32_t(b[at + 3]) << 24) | (std::uint32_t(b[at + 2]) << 16) | (std::uint32_t(b[at + 1]) << 8) |
                      b[at];
   };
-  if (bytes.size() < 8 || u16(2) != 42) return;  // BigTIFF (43) and the rest: left to OpenCV
+  if (bytes.size() < 8 || u16(2) != 42) throwInput(source, "not a classic TIFF file (BigTIFF is not read)");
   const std::uint64_t ifd = u32(4);
   if (ifd + 2 > bytes.size()) throwInput(source, "truncated TIFF: its first directory lies beyond the file's end");
   const unsigned entries = u16(std::size_t(ifd));
@@ -255,25 +254,31 @@ void checkTiff(std::string_view bytes, const std::string& source) {
     if (tag == 256) w = value;
     if (tag == 257) h = value;
   }
+  if (w == 0 || h == 0) throwInput(source, "TIFF without ImageWidth and ImageLength in its first directory");
   checkPixelCount(w, h, source);
 }
 
 cv::Mat decodeRaw(std::string_view bytes, const std::string& source) {
   if (bytes.empty()) throwInput(source, "file is empty");
+  // PNG and TIFF only: their sizes are checked before decoding, and OpenCV's
+  // other decoders (PxM, EXR, HDR, ...) are kept away from user files.
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
   if (bytes.size() >= 8 && std::memcmp(b, "\x89PNG\r\n\x1a\n", 8) == 0)
     checkPng(bytes, source);
-  else if (bytes.size() >= 4 && (std::memcmp(b, "II*\0", 4) == 0 || std::memcmp(b, "MM\0*", 4) == 0))
+  else if (bytes.size() >= 4 && (std::memcmp(b, "II", 2) == 0 || std::memcmp(b, "MM", 2) == 0))
     checkTiff(bytes, source);
+  else
+    throwInput(source, "not a PNG or TIFF file");
+  if (bytes.size() > std::size_t(std::numeric_limits<int>::max()))
+    throwInput(source, "image file of " + std::to_string(bytes.size()) + " bytes is larger than 2 GB");
   cv::Mat m;
   try {
-    const cv::Mat buf(1, int(std::min<std::size_t>(bytes.size(), std::numeric_limits<int>::max())), CV_8U,
-                      const_cast<char*>(bytes.data()));
+    const cv::Mat buf(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
     m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
     throwInput(source, "cannot decode the image: " + oneLine(e.err));
   }
-  if (m.empty()) throwInput(source, "cannot decode the image (not a PNG, TIFF, JPEG or BMP file, or corrupt)");
+  if (m.empty()) throwInput(source, "cannot decode the image (corrupt PNG or TIFF data)");
   return m;
 }
 

@@ -39,6 +39,11 @@ nlohmann::json Args::declaredValues(const StageDecl& decl) const {
   return out;
 }
 
+namespace {
+// Options that take no value ("--keep-organized", not "--keep-organized true").
+bool isFlag(const std::string& key) { return key == "keep-organized"; }
+}  // namespace
+
 Args parseArgs(int argc, char** argv) {
   Args a;
   if (argc >= 2) a.command = argv[1];
@@ -55,6 +60,8 @@ Args parseArgs(int argc, char** argv) {
       if (eq != std::string::npos) {
         value = key.substr(eq + 1);
         key = key.substr(0, eq);
+      } else if (isFlag(key)) {
+        value = "true";
       } else {
         if (i + 1 >= argc) throwInput(a.command, "option " + s + " needs a value");
         value = argv[++i];

@@ -10,12 +10,14 @@ namespace wb::cli {
 
 std::string helpFilter() {
   std::string h =
-      "usage: weldbench-cli filter SCAN --recipe R.json -o OUT.pcd|OUT.ply [--json FILE|-]\n\n"
+      "usage: weldbench-cli filter SCAN --recipe R.json -o OUT.pcd|OUT.ply [--keep-organized] [--json FILE|-]\n\n"
       "Runs a recipe ({\"version\": 1, \"stages\": [{\"type\": ..., key: value, ...}]}) and writes the cloud.\n"
       "JSON keys: points_in, points_out, stages (each type, points_in, points_out, ms, model, diagnostics),\n"
-      "output, total_ms.\n\noptions:\n"
+      "output, total_ms; with --keep-organized width and height.\n\noptions:\n"
       "  --recipe <file>                the recipe (required)\n"
-      "  --output, -o <file>            the result cloud, .pcd (binary) or .ply (binary) (required)\n" +
+      "  --output, -o <file>            the result cloud, .pcd (binary) or .ply (binary) (required)\n"
+      "  --keep-organized               write an organised input's grid: WIDTH x HEIGHT as read, removed points\n"
+      "                                 as NaN (PCL's convention); .pcd only, and only stages that keep pixels\n" +
       readOptionsHelp() + "\nrecipe stages and their keys:\n";
   for (const Stage* s : builtinStages().all()) {
     h += "\n" + s->decl().type + ": " + s->decl().label + ". " + s->decl().help + "\n";
@@ -26,7 +28,7 @@ std::string helpFilter() {
 
 int runFilter(const Args& args) {
   std::vector<std::string> allowed = kReadOptionKeys;
-  allowed.insert(allowed.end(), {"recipe", "output"});
+  allowed.insert(allowed.end(), {"recipe", "output", "keep_organized"});
   args.checkKnownOptions(allowed);
   const std::string path = args.requirePositional(0, "SCAN");
   if (!args.has("recipe")) throwInput("filter", "missing --recipe R.json");
@@ -37,16 +39,28 @@ int runFilter(const Args& args) {
   const Recipe recipe = loadRecipe(recipePath, builtinStages());
   const std::string ext = out.size() >= 4 ? out.substr(out.size() - 4) : "";
   if (ext != ".pcd" && ext != ".ply") throwInput(out, "output must end in .pcd or .ply");
+  const bool keepOrganised = args.has("keep_organized");
+  if (keepOrganised && ext != ".pcd") throwInput(out, "--keep-organized writes an organised PCD; a .ply has no grid");
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto cloud = readCloud(path, readOptionsFrom(args));
   if (cloud->empty()) throwInput(path, "the cloud has no finite points");
+  if (keepOrganised && !cloud->isOrganised())
+    throwInput(path, "--keep-organized needs an organised cloud (a PCD with HEIGHT > 1); this one is a list of " +
+                         std::to_string(cloud->size()) + " points");
   const RecipeRun run = runRecipe(recipe, cloud, builtinStages());
-  for (std::size_t i = 0; i < run.stages.size(); ++i)
+  for (std::size_t i = 0; i < run.stages.size(); ++i) {
     if (run.stages[i].points_out == 0)
       throwInput(recipePath,
                  "stage " + std::to_string(i + 1) + " (" + run.stages[i].type + ") left no points; nothing written");
-  writeCloud(*run.cloud, out);
+    if (keepOrganised && !run.stages[i].grid_kept)
+      throwInput(recipePath, "stage " + std::to_string(i + 1) + " (" + run.stages[i].type +
+                                 ") makes new points, which have no pixels: --keep-organized cannot keep the grid");
+  }
+  if (keepOrganised)
+    writePcd(*run.cloud, out, PcdEncoding::Binary, PcdLayout::Organised);
+  else
+    writeCloud(*run.cloud, out);
   const auto t1 = std::chrono::steady_clock::now();
 
   nlohmann::json j;
@@ -55,6 +69,10 @@ int runFilter(const Args& args) {
   j["output"] = out;
   j["points_in"] = cloud->size();
   j["points_out"] = run.cloud->size();
+  if (keepOrganised) {
+    j["width"] = run.cloud->width;
+    j["height"] = run.cloud->height;
+  }
   j["stages"] = stageRunsToJson(run.stages);
   j["total_ms"] = std::chrono::duration<double, std::milli>(t1 - t0).count();
   emitJson(args, j);

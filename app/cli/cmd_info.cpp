@@ -3,6 +3,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/features/cloud_spacing.h"
 #include "algorithms/io/cloud_io.h"
+#include "algorithms/vision/frame_io.h"
 #include "app/cli/commands.h"
 
 namespace wb::cli {
@@ -32,16 +33,91 @@ CloudReadOptions readOptionsFrom(const Args& args) {
 }
 
 std::string helpInfo() {
-  return "usage: weldbench-cli info SCAN [--json FILE|-]\n\n"
+  return "usage: weldbench-cli info SCAN [--json FILE|-]\n"
+         "       weldbench-cli info --image I.png (--cloud ORG.pcd | --depth D.png|D.tiff) --intrinsics CAM.yaml\n"
+         "       weldbench-cli info --left L.png --right R.png --stereo STEREO.yaml\n\n"
          "Counts, bounds (mm), fields, mean nearest-neighbour spacing d1 (mm), non-finite points dropped,\n"
          "and a unit guess (a cloud whose extent is under 5 is probably in metres).\n"
          "JSON keys: file, points, dropped, bounds_min, bounds_max, extent_mm, spacing_mm, fields, unit_guess,\n"
-         "warnings, read_ms.\n\noptions:\n" +
-         readOptionsHelp();
+         "organized (and width, height when organised), warnings, read_ms.\n"
+         "A frame (DESIGN 4.1; every size must agree): image, width, height, image_type, points, dropped\n"
+         "(pixels without a point), bounds_min, bounds_max, camera_matrix. A stereo pair: width, height,\n"
+         "baseline_mm (|T|), R, T.\n\noptions:\n" +
+         readOptionsHelp() +
+         "  --image, --cloud, --depth, --intrinsics <file>   a frame: image, organised PCD or depth image, YAML\n"
+         "  --left, --right, --stereo <file>                 a stereo pair: the two images and stereo.yaml\n";
 }
 
+namespace {
+
+std::string imageType(const cv::Mat& m) {
+  if (m.type() == CV_8UC1) return "grey8";
+  if (m.type() == CV_16UC1) return "grey16";
+  return "bgr8";
+}
+
+nlohmann::json matrixJson(const Eigen::MatrixXd& m) {
+  nlohmann::json j = nlohmann::json::array();
+  for (int r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    j.push_back(row);
+  }
+  return j;
+}
+
+int infoFrame(const Args& args) {
+  const bool cloud = args.has("cloud"), depth = args.has("depth");
+  if (cloud == depth) throwInput("info", "a frame needs one of --cloud ORG.pcd or --depth D.png");
+  if (!args.has("intrinsics")) throwInput("info", "a frame needs --intrinsics CAM.yaml");
+  const auto t0 = std::chrono::steady_clock::now();
+  const vision::Frame f =
+      vision::readFrame(args.get("image"), args.get(cloud ? "cloud" : "depth"), args.get("intrinsics"));
+  const auto t1 = std::chrono::steady_clock::now();
+  const auto points = vision::frameCloud(f);
+  const Bounds b = computeBounds(*points);
+  nlohmann::json j;
+  j["image"] = args.get("image");
+  j[cloud ? "cloud" : "depth"] = args.get(cloud ? "cloud" : "depth");
+  j["intrinsics"] = args.get("intrinsics");
+  j["width"] = f.image.cols;
+  j["height"] = f.image.rows;
+  j["image_type"] = imageType(f.image);
+  j["points"] = points->size();
+  j["dropped"] = points->dropped;
+  j["bounds_min"] = vec3(b.min.x(), b.min.y(), b.min.z());
+  j["bounds_max"] = vec3(b.max.x(), b.max.y(), b.max.z());
+  j["camera_matrix"] = matrixJson(f.intrinsics.K);
+  j["read_ms"] = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  emitJson(args, j);
+  return kExitOk;
+}
+
+int infoStereo(const Args& args) {
+  for (const char* key : {"left", "right", "stereo"})
+    if (!args.has(key)) throwInput("info", "a stereo pair needs --left L.png --right R.png --stereo STEREO.yaml");
+  const vision::StereoPair p = vision::readStereoPair(args.get("left"), args.get("right"), args.get("stereo"));
+  nlohmann::json j;
+  j["left"] = args.get("left");
+  j["right"] = args.get("right");
+  j["stereo"] = args.get("stereo");
+  j["width"] = p.left.cols;
+  j["height"] = p.left.rows;
+  j["baseline_mm"] = p.calibration.T.norm();
+  j["R"] = matrixJson(p.calibration.R);
+  j["T"] = vec3(p.calibration.T.x(), p.calibration.T.y(), p.calibration.T.z());
+  emitJson(args, j);
+  return kExitOk;
+}
+
+}  // namespace
+
 int runInfo(const Args& args) {
-  args.checkKnownOptions(kReadOptionKeys);
+  std::vector<std::string> allowed = kReadOptionKeys;
+  allowed.insert(allowed.end(), {"image", "cloud", "depth", "intrinsics", "left", "right", "stereo"});
+  args.checkKnownOptions(allowed);
+  if (args.has("image")) return infoFrame(args);
+  if (args.has("left") || args.has("right") || args.has("stereo")) return infoStereo(args);
   const std::string path = args.requirePositional(0, "SCAN");
   const auto t0 = std::chrono::steady_clock::now();
   const auto cloud = readCloud(path, readOptionsFrom(args));
@@ -57,6 +133,11 @@ int runInfo(const Args& args) {
   j["spacing_mm"] = meanNeighbourSpacing(*cloud);
   j["fields"] = cloud->fieldNames();
   j["unit_guess"] = guessUnit(b);
+  j["organized"] = cloud->isOrganised();
+  if (cloud->isOrganised()) {
+    j["width"] = cloud->width;
+    j["height"] = cloud->height;
+  }
   j["read_ms"] = std::chrono::duration<double, std::milli>(t1 - t0).count();
   nlohmann::json warnings = nlohmann::json::array();
   if (cloud->empty())

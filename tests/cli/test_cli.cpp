@@ -18,38 +18,8 @@ namespace fs = std::filesystem;
 namespace {
 
 using wb::test::CliRun;
+using wb::test::CliTest;
 using wb::test::slurp;
-
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("wb_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // Runs weldbench-cli with `args` (already shell-quoted where needed).
-  CliRun cli(const std::string& args) { return wb::test::runCli(WB_CLI, dir_, args); }
-  nlohmann::json json(const CliRun& r) {
-    EXPECT_EQ(r.code, 0) << r.err;
-    return nlohmann::json::parse(r.out);
-  }
-  std::string p(const std::string& name) const { return (dir_ / name).string(); }
-  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
-  // A bad-input run: exit 2, one line on stderr naming `mention`, no output file.
-  void expectBadInput(const CliRun& r, const std::string& mention, const std::string& noFile) {
-    EXPECT_EQ(r.code, 2) << r.err;
-    EXPECT_NE(r.err.find(mention), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line expected: " << r.err;
-    if (!noFile.empty()) EXPECT_FALSE(fs::exists(noFile)) << noFile;
-    for (const auto& e : fs::directory_iterator(dir_))
-      EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << "temporary file left: " << e.path();
-  }
-
-  fs::path dir_;
-};
 
 const char* kSmallTjoint = "simulate tjoint --seed 7 --spacing-mm 0.5";
 

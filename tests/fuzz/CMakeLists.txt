@@ -18,3 +18,5 @@ wb_fuzz_target(fuzz_plan_parser weldbench_planning)
 wb_fuzz_target(fuzz_pose_csv weldbench_core)
 target_sources(fuzz_pose_csv PRIVATE ${PROJECT_SOURCE_DIR}/calibration/pose/pose_csv.cpp
                                      ${PROJECT_SOURCE_DIR}/calibration/pose/rigid.cpp)
+# Intrinsics and stereo YAML, image headers (issue 14).
+wb_fuzz_target(fuzz_frame_files weldbench_vision)

@@ -29,3 +29,26 @@ TEST(Cloud, BoundsAndUnitGuess) {
   c.points->push_back(pcl::PointXYZ(300, 0, 0));
   EXPECT_EQ(wb::guessUnit(wb::computeBounds(c)), "mm");
 }
+
+TEST(Cloud, OrganisationSurvivesSubsetAndIsChecked) {
+  wb::Cloud c;
+  c.width = 3, c.height = 2;
+  for (std::uint32_t px : {0u, 2u, 5u}) {
+    c.points->push_back(pcl::PointXYZ(float(px), 0, 1));
+    c.pixel.push_back(px);
+  }
+  EXPECT_TRUE(c.isOrganised());
+  EXPECT_NO_THROW(c.checkConsistent());
+  const auto s = c.subset({2, 0});
+  EXPECT_EQ(s->width, 3u);
+  EXPECT_EQ(s->height, 2u);
+  EXPECT_EQ(s->pixel, (std::vector<std::uint32_t>{5, 0}));
+  c.pixel[2] = 6;  // outside 3 x 2
+  EXPECT_THROW(c.checkConsistent(), std::logic_error);
+  c.pixel.pop_back();  // not one per point
+  EXPECT_THROW(c.checkConsistent(), std::logic_error);
+  wb::Cloud list;
+  list.points->push_back(pcl::PointXYZ(0, 0, 0));
+  EXPECT_FALSE(list.isOrganised());
+  EXPECT_TRUE(list.subset({0})->pixel.empty());
+}

@@ -1,0 +1,139 @@
+// Frames, stereo pairs and organised clouds through the real weldbench-cli
+// (issue 14 items 1-2). Images are made with OpenCV's cv::imwrite, YAML by hand.
+#include <opencv2/imgcodecs.hpp>
+
+#include "tests/cli/cli_runner.h"
+
+namespace {
+
+using wb::test::CliTest;
+using wb::test::slurp;
+
+std::string matrix(int rows, int cols, const std::string& data) {
+  return "!!opencv-matrix\n   rows: " + std::to_string(rows) + "\n   cols: " + std::to_string(cols) +
+         "\n   dt: d\n   data: [ " + data + " ]\n";
+}
+
+// 4 x 3 pixels, fx 500, fy 400, cx 1.5, cy 1, depth values in 0.5 mm.
+const std::string kCamYaml = "%YAML:1.0\n---\ncamera_matrix: " + matrix(3, 3, "500, 0, 1.5, 0, 400, 1, 0, 0, 1") +
+                             "distortion_coefficients: " + matrix(1, 5, "0, 0, 0, 0, 0") +
+                             "image_width: 4\nimage_height: 3\ndepth_scale_mm: 0.5\n";
+
+std::string stereoYaml(const std::string& R) {
+  const std::string K = matrix(3, 3, "500, 0, 1.5, 0, 500, 1, 0, 0, 1"), D = matrix(1, 4, "0, 0, 0, 0");
+  return "%YAML:1.0\n---\nimage_width: 4\nimage_height: 3\nK1: " + K + "D1: " + D + "K2: " + K + "D2: " + D +
+         "R: " + R + "T: " + matrix(3, 1, "-120, 0, 0");
+}
+
+class CliFrames : public CliTest {
+ protected:
+  void SetUp() override {
+    CliTest::SetUp();
+    write("cam.yaml", kCamYaml);
+    ASSERT_TRUE(cv::imwrite(p("f.png"), cv::Mat(3, 4, CV_8UC1, cv::Scalar(7))));
+    cv::Mat depth(3, 4, CV_16UC1, cv::Scalar(2000));
+    depth.at<std::uint16_t>(1, 2) = 0;  // no depth at (u 2, v 1)
+    ASSERT_TRUE(cv::imwrite(p("f_depth.png"), depth));
+  }
+};
+
+TEST_F(CliFrames, InfoOnAFrameFromADepthImage) {
+  const auto j = json(cli("info --image " + p("f.png") + " --depth " + p("f_depth.png") + " --intrinsics " +
+                          p("cam.yaml") + " --json -"));
+  EXPECT_EQ(j["width"], 4);
+  EXPECT_EQ(j["height"], 3);
+  EXPECT_EQ(j["image_type"], "grey8");
+  EXPECT_EQ(j["points"], 11);
+  EXPECT_EQ(j["dropped"], 1);
+  // Depth 2000 x 0.5 = 1000 mm; x = (u - 1.5) / 500 * 1000 for u = 0..3, y = (v - 1) / 400 * 1000 for v = 0..2.
+  EXPECT_DOUBLE_EQ(j["bounds_min"][0].get<double>(), -3.0);
+  EXPECT_DOUBLE_EQ(j["bounds_max"][0].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(j["bounds_min"][1].get<double>(), -2.5);
+  EXPECT_DOUBLE_EQ(j["bounds_max"][2].get<double>(), 1000.0);
+}
+
+TEST_F(CliFrames, DepthImageOfAnotherSize) {
+  ASSERT_TRUE(cv::imwrite(p("small_depth.png"), cv::Mat(2, 4, CV_16UC1, cv::Scalar(2000))));
+  const auto r = cli("info --image " + p("f.png") + " --depth " + p("small_depth.png") + " --intrinsics " +
+                     p("cam.yaml") + " --json " + p("out.json"));
+  expectBadInput(r, p("small_depth.png") + ": the depth image is 4 x 2 but the image", p("out.json"));
+}
+
+TEST_F(CliFrames, DepthImageOfTheWrongType) {
+  const auto r = cli("info --image " + p("f.png") + " --depth " + p("f.png") + " --intrinsics " + p("cam.yaml") +
+                     " --json " + p("out.json"));
+  expectBadInput(r, p("f.png") + ": depth image is 8-bit unsigned, 1 channel", p("out.json"));
+}
+
+TEST_F(CliFrames, IntrinsicsWithoutCameraMatrix) {
+  std::string yaml = kCamYaml;
+  yaml.replace(yaml.find("camera_matrix"), 13, "K");
+  write("nok.yaml", yaml);
+  const auto r = cli("info --image " + p("f.png") + " --depth " + p("f_depth.png") + " --intrinsics " + p("nok.yaml") +
+                     " --json " + p("out.json"));
+  expectBadInput(r, p("nok.yaml") + ": missing key camera_matrix", p("out.json"));
+}
+
+TEST_F(CliFrames, StereoPairAndAStereoYamlWithA2x2R) {
+  ASSERT_TRUE(cv::imwrite(p("left.png"), cv::Mat(3, 4, CV_8UC1, cv::Scalar(1))));
+  ASSERT_TRUE(cv::imwrite(p("right.png"), cv::Mat(3, 4, CV_8UC1, cv::Scalar(2))));
+  write("stereo.yaml", stereoYaml(matrix(3, 3, "1, 0, 0, 0, 1, 0, 0, 0, 1")));
+  const auto j = json(cli("info --left " + p("left.png") + " --right " + p("right.png") + " --stereo " +
+                          p("stereo.yaml") + " --json -"));
+  EXPECT_DOUBLE_EQ(j["baseline_mm"].get<double>(), 120.0);
+  EXPECT_EQ(j["width"], 4);
+
+  write("bad.yaml", stereoYaml(matrix(2, 2, "1, 0, 0, 1")));
+  const auto r = cli("info --left " + p("left.png") + " --right " + p("right.png") + " --stereo " + p("bad.yaml") +
+                     " --json " + p("out.json"));
+  expectBadInput(r, p("bad.yaml") + ": R must be a 3 x 3 matrix, found 2 x 2", p("out.json"));
+}
+
+const std::string kMilk = std::string(WB_SHARED_DATASETS) + "/pcl/milk_cartoon_all_small_clorox.pcd";
+
+TEST_F(CliTest, FilterKeepOrganizedWritesTheGrid) {
+  ASSERT_TRUE(std::filesystem::exists(kMilk)) << "missing test data " << kMilk;
+  const auto in = json(cli("info " + kMilk + " --json -"));
+  EXPECT_EQ(in["organized"], true);
+  EXPECT_EQ(in["width"], 640);
+  EXPECT_EQ(in["height"], 480);
+  const double zmid = 0.5 * (in["bounds_min"][2].get<double>() + in["bounds_max"][2].get<double>());
+  write("near.json",
+        R"({"version": 1, "stages": [{"type": "pass_through", "field": "z", "max": )" + std::to_string(zmid) + "}]}");
+  const auto f = json(
+      cli("filter " + kMilk + " --recipe " + p("near.json") + " -o " + p("near.pcd") + " --keep-organized --json -"));
+  EXPECT_EQ(f["width"], 640);
+  EXPECT_EQ(f["height"], 480);
+  const auto out = json(cli("info " + p("near.pcd") + " --json -"));
+  EXPECT_EQ(out["organized"], true);
+  EXPECT_EQ(out["width"], 640);
+  EXPECT_EQ(out["height"], 480);
+  EXPECT_EQ(out["points"], f["points_out"]);
+  EXPECT_LT(out["points"].get<std::size_t>(), in["points"].get<std::size_t>());
+  EXPECT_EQ(out["dropped"].get<std::size_t>(), 640u * 480u - out["points"].get<std::size_t>());
+  EXPECT_LE(out["bounds_max"][2].get<double>(), zmid);
+  // The header says so (the file is written whole: WIDTH x HEIGHT records).
+  const std::string bytes = slurp(p("near.pcd"));
+  EXPECT_NE(bytes.find("\nWIDTH 640\nHEIGHT 480\n"), std::string::npos);
+  EXPECT_NE(bytes.find("\nPOINTS 307200\n"), std::string::npos);
+
+  // Without the flag the same recipe writes the dense list.
+  json(cli("filter " + kMilk + " --recipe " + p("near.json") + " -o " + p("dense.pcd")));
+  EXPECT_EQ(json(cli("info " + p("dense.pcd") + " --json -"))["organized"], false);
+}
+
+TEST_F(CliTest, FilterKeepOrganizedRefusesWhatHasNoGrid) {
+  ASSERT_TRUE(std::filesystem::exists(kMilk)) << "missing test data " << kMilk;
+  write("voxel.json", R"({"version": 1, "stages": [{"type": "voxel_grid", "leaf_mm": 0.01}]})");
+  expectBadInput(cli("filter " + kMilk + " --recipe " + p("voxel.json") + " -o " + p("o.pcd") + " --keep-organized"),
+                 "stage 1 (voxel_grid) makes new points", p("o.pcd"));
+  expectBadInput(cli("filter " + kMilk + " --recipe " + p("voxel.json") + " -o " + p("o.ply") + " --keep-organized"),
+                 p("o.ply") + ": --keep-organized writes an organised PCD", p("o.ply"));
+  json(cli("simulate tjoint --seed 7 --spacing-mm 1 -o " + p("scan.pcd") + " --truth " + p("t.json")));
+  write("all.json", R"({"version": 1, "stages": [{"type": "pass_through", "field": "z", "max": 1000}]})");
+  expectBadInput(
+      cli("filter " + p("scan.pcd") + " --recipe " + p("all.json") + " -o " + p("o.pcd") + " --keep-organized"),
+      p("scan.pcd") + ": --keep-organized needs an organised cloud", p("o.pcd"));
+}
+
+}  // namespace
