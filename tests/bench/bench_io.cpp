@@ -60,10 +60,37 @@ void BM_LoadPcd_Pcl(benchmark::State& state) {
   state.counters["points"] = double(n);
 }
 
+// An organised 640 x 480 scan with holes (binary_compressed, PCL's test data):
+// ours keeps each point's pixel, PCL's keeps the NaNs in the grid.
+const std::string kOrganised = std::string(WB_SHARED_DATASETS) + "/pcl/table_scene_mug_stereo_textured.pcd";
+
+void BM_LoadOrganisedPcd_Ours(benchmark::State& state) {
+  std::size_t n = 0;
+  for (auto _ : state) {
+    auto c = wb::readCloud(kOrganised);
+    n = c->size();
+    benchmark::DoNotOptimize(c->points->data());
+  }
+  state.counters["points"] = double(n);
+}
+
+void BM_LoadOrganisedPcd_Pcl(benchmark::State& state) {
+  std::size_t n = 0;
+  for (auto _ : state) {
+    pcl::PointCloud<pcl::PointXYZ> c;
+    pcl::io::loadPCDFile(kOrganised, c);
+    n = c.size();
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.counters["points"] = double(n);
+}
+
 }  // namespace
 
 BENCHMARK(BM_LoadPcd_ReadBytes)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_LoadPcd_Ours)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_LoadPcd_Pcl)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_LoadOrganisedPcd_Ours)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_LoadOrganisedPcd_Pcl)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 BENCHMARK_MAIN();
