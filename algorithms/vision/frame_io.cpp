@@ -52,8 +52,13 @@ auto withFileStorage(std::string_view text, const std::string& source, const F& 
     const cv::FileNode root = fs.root();
     if (!root.isMap()) throwInput(source, "not an OpenCV FileStorage file of keys and values");
     return read(root);
+  } catch (const InputError&) {
+    throw;
   } catch (const cv::Exception& e) {
     throwInput(source, "not a valid OpenCV FileStorage (YAML) file: " + oneLine(e.err));
+  } catch (const std::exception& e) {
+    // FileStorage's parser lets std::length_error and the like out on some malformed files (found by fuzzing).
+    throwInput(source, std::string("not a valid OpenCV FileStorage (YAML) file (") + e.what() + ")");
   }
 }
 

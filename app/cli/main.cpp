@@ -1,4 +1,6 @@
 // weldbench-cli: the headless front end (DESIGN §4). No Qt Widgets, no VTK.
+#include <opencv2/core/utils/logger.hpp>
+
 #include <iostream>
 #include <vector>
 
@@ -45,6 +47,8 @@ int main(int argc, char** argv) {
     printUsage(std::cout);
     return argc < 2 ? kExitBadInput : kExitOk;
   }
+  // Bad input is one line from us: OpenCV's decoders would add their own warnings on stderr.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   const std::string name = argv[1];
   for (const auto& c : commands()) {
     if (name != c.name) continue;
