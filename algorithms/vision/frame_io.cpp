@@ -3,6 +3,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -215,8 +216,25 @@ void checkPixelCount(std::uint64_t w, std::uint64_t h, const std::string& source
                            std::to_string(kMaxImagePixels / 1000000) + " megapixels");
 }
 
-// PNG: the size from IHDR, and every chunk inside the file up to IEND, so that
-// a truncated file is refused here (libpng would print its own complaint).
+// PNG's CRC-32 (ISO 3309, as zlib's), table-driven.
+std::uint32_t pngCrc(const unsigned char* p, std::size_t n) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  std::uint32_t c = 0xffffffffu;
+  for (std::size_t i = 0; i < n; ++i) c = table[(c ^ p[i]) & 0xff] ^ (c >> 8);
+  return c ^ 0xffffffffu;
+}
+
+// PNG: the size from IHDR, and every chunk inside the file and intact (its
+// CRC) up to IEND, so that truncated and damaged files are refused here with
+// one line (libpng would print its own complaint on stderr first).
 void checkPng(std::string_view bytes, const std::string& source) {
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
   if (bytes.size() < 33 || loadBe32(b + 8) != 13 || std::memcmp(b + 12, "IHDR", 4) != 0)
@@ -231,6 +249,9 @@ void checkPng(std::string_view bytes, const std::string& source) {
     if (len > bytes.size() - pos - 12)
       throwInput(source, "truncated PNG: a chunk at byte " + std::to_string(pos) + " claims " + std::to_string(len) +
                              " bytes but the file ends at byte " + std::to_string(bytes.size()));
+    if (pngCrc(b + pos + 4, std::size_t(len) + 4) != loadBe32(b + pos + 8 + len))
+      throwInput(source, "damaged PNG: the " + std::string(reinterpret_cast<const char*>(b + pos + 4), 4) +
+                             " chunk at byte " + std::to_string(pos) + " fails its CRC check");
     if (std::memcmp(b + pos + 4, "IEND", 4) == 0) return;
     pos += 12 + std::size_t(len);
   }

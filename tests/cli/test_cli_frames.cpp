@@ -65,6 +65,14 @@ TEST_F(CliFrames, DepthImageOfTheWrongType) {
   expectBadInput(r, p("f.png") + ": depth image is 8-bit unsigned, 1 channel", p("out.json"));
 }
 
+TEST_F(CliFrames, TruncatedImage) {
+  const std::string png = slurp(p("f.png"));
+  write("cut.png", png.substr(0, png.size() / 2));
+  const auto r = cli("info --image " + p("cut.png") + " --depth " + p("f_depth.png") + " --intrinsics " +
+                     p("cam.yaml") + " --json " + p("out.json"));
+  expectBadInput(r, p("cut.png") + ": truncated PNG", p("out.json"));
+}
+
 TEST_F(CliFrames, IntrinsicsWithoutCameraMatrix) {
   std::string yaml = kCamYaml;
   yaml.replace(yaml.find("camera_matrix"), 13, "K");

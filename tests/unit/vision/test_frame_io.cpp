@@ -232,13 +232,14 @@ TEST(Images, TypesDecompressionBombsAndTruncation) {
   writeBytes(dir.file("junk.png"), "not an image at all");
   expectOneLine(inputErrorOf([&] { readImage(dir.file("junk.png")); }),
                 dir.file("junk.png") + ": not a PNG or TIFF file");
-  // A PNG whose chunks are intact but whose pixel data is not zlib data.
+  // A PNG whose pixel data is damaged: its CRC no longer matches.
   std::string garbled = png;
   const std::size_t idat = garbled.find("IDAT");
   ASSERT_NE(idat, std::string::npos);
   for (std::size_t i = idat + 4; i < idat + 12; ++i) garbled[i] = char(0xff);
   writeBytes(dir.file("garbled.png"), garbled);
-  expectOneLine(inputErrorOf([&] { readImage(dir.file("garbled.png")); }), "cannot decode the image");
+  expectOneLine(inputErrorOf([&] { readImage(dir.file("garbled.png")); }),
+                "damaged PNG: the IDAT chunk at byte " + std::to_string(idat - 4) + " fails its CRC check");
   // PGM and the other formats OpenCV knows are not read (a PGM header can claim any size).
   writeBytes(dir.file("huge.pgm"), "P5\n30000 30000\n255\n");
   expectOneLine(inputErrorOf([&] { readImage(dir.file("huge.pgm")); }), "not a PNG or TIFF file");
