@@ -3,6 +3,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -52,8 +53,13 @@ auto withFileStorage(std::string_view text, const std::string& source, const F& 
     const cv::FileNode root = fs.root();
     if (!root.isMap()) throwInput(source, "not an OpenCV FileStorage file of keys and values");
     return read(root);
+  } catch (const InputError&) {
+    throw;
   } catch (const cv::Exception& e) {
     throwInput(source, "not a valid OpenCV FileStorage (YAML) file: " + oneLine(e.err));
+  } catch (const std::exception& e) {
+    // FileStorage's parser lets std::length_error and the like out on some malformed files (found by fuzzing).
+    throwInput(source, std::string("not a valid OpenCV FileStorage (YAML) file (") + e.what() + ")");
   }
 }
 
@@ -210,8 +216,25 @@ void checkPixelCount(std::uint64_t w, std::uint64_t h, const std::string& source
                            std::to_string(kMaxImagePixels / 1000000) + " megapixels");
 }
 
-// PNG: the size from IHDR, and every chunk inside the file up to IEND, so that
-// a truncated file is refused here (libpng would print its own complaint).
+// PNG's CRC-32 (ISO 3309, as zlib's), table-driven.
+std::uint32_t pngCrc(const unsigned char* p, std::size_t n) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  std::uint32_t c = 0xffffffffu;
+  for (std::size_t i = 0; i < n; ++i) c = table[(c ^ p[i]) & 0xff] ^ (c >> 8);
+  return c ^ 0xffffffffu;
+}
+
+// PNG: the size from IHDR, and every chunk inside the file and intact (its
+// CRC) up to IEND, so that truncated and damaged files are refused here with
+// one line (libpng would print its own complaint on stderr first).
 void checkPng(std::string_view bytes, const std::string& source) {
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
   if (bytes.size() < 33 || loadBe32(b + 8) != 13 || std::memcmp(b + 12, "IHDR", 4) != 0)
@@ -226,13 +249,15 @@ void checkPng(std::string_view bytes, const std::string& source) {
     if (len > bytes.size() - pos - 12)
       throwInput(source, "truncated PNG: a chunk at byte " + std::to_string(pos) + " claims " + std::to_string(len) +
                              " bytes but the file ends at byte " + std::to_string(bytes.size()));
+    if (pngCrc(b + pos + 4, std::size_t(len) + 4) != loadBe32(b + pos + 8 + len))
+      throwInput(source, "damaged PNG: the " + std::string(reinterpret_cast<const char*>(b + pos + 4), 4) +
+                             " chunk at byte " + std::to_string(pos) + " fails its CRC check");
     if (std::memcmp(b + pos + 4, "IEND", 4) == 0) return;
     pos += 12 + std::size_t(len);
   }
 }
 
-// TIFF: the size from the first IFD's ImageWidth (256) and ImageLength (257)
-// tags, when they can be found; otherwise OpenCV's own limit applies.
+// TIFF: the size from the first IFD's ImageWidth (256) and ImageLength (257) tags.
 void checkTiff(std::string_view bytes, const std::string& source) {
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
   const bool big = b[0] == 'M';
@@ -242,7 +267,7 @@ void checkTiff(std::string_view bytes, const std::string& source) {
                : (std::uint32_t(b[at + 3]) << 24) | (std::uint32_t(b[at + 2]) << 16) | (std::uint32_t(b[at + 1]) << 8) |
                      b[at];
   };
-  if (bytes.size() < 8 || u16(2) != 42) return;  // BigTIFF (43) and the rest: left to OpenCV
+  if (bytes.size() < 8 || u16(2) != 42) throwInput(source, "not a classic TIFF file (BigTIFF is not read)");
   const std::uint64_t ifd = u32(4);
   if (ifd + 2 > bytes.size()) throwInput(source, "truncated TIFF: its first directory lies beyond the file's end");
   const unsigned entries = u16(std::size_t(ifd));
@@ -255,25 +280,31 @@ void checkTiff(std::string_view bytes, const std::string& source) {
     if (tag == 256) w = value;
     if (tag == 257) h = value;
   }
+  if (w == 0 || h == 0) throwInput(source, "TIFF without ImageWidth and ImageLength in its first directory");
   checkPixelCount(w, h, source);
 }
 
 cv::Mat decodeRaw(std::string_view bytes, const std::string& source) {
   if (bytes.empty()) throwInput(source, "file is empty");
+  // PNG and TIFF only: their sizes are checked before decoding, and OpenCV's
+  // other decoders (PxM, EXR, HDR, ...) are kept away from user files.
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
   if (bytes.size() >= 8 && std::memcmp(b, "\x89PNG\r\n\x1a\n", 8) == 0)
     checkPng(bytes, source);
-  else if (bytes.size() >= 4 && (std::memcmp(b, "II*\0", 4) == 0 || std::memcmp(b, "MM\0*", 4) == 0))
+  else if (bytes.size() >= 4 && (std::memcmp(b, "II", 2) == 0 || std::memcmp(b, "MM", 2) == 0))
     checkTiff(bytes, source);
+  else
+    throwInput(source, "not a PNG or TIFF file");
+  if (bytes.size() > std::size_t(std::numeric_limits<int>::max()))
+    throwInput(source, "image file of " + std::to_string(bytes.size()) + " bytes is larger than 2 GB");
   cv::Mat m;
   try {
-    const cv::Mat buf(1, int(std::min<std::size_t>(bytes.size(), std::numeric_limits<int>::max())), CV_8U,
-                      const_cast<char*>(bytes.data()));
+    const cv::Mat buf(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
     m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
     throwInput(source, "cannot decode the image: " + oneLine(e.err));
   }
-  if (m.empty()) throwInput(source, "cannot decode the image (not a PNG, TIFF, JPEG or BMP file, or corrupt)");
+  if (m.empty()) throwInput(source, "cannot decode the image (corrupt PNG or TIFF data)");
   return m;
 }
 

@@ -1,3 +1,4 @@
+#include <cctype>
 #include <chrono>
 
 #include "algorithms/core/error.h"
@@ -10,12 +11,14 @@ namespace wb::cli {
 
 std::string helpFilter() {
   std::string h =
-      "usage: weldbench-cli filter SCAN --recipe R.json -o OUT.pcd|OUT.ply [--json FILE|-]\n\n"
+      "usage: weldbench-cli filter SCAN --recipe R.json -o OUT.pcd|OUT.ply [--keep-organized] [--json FILE|-]\n\n"
       "Runs a recipe ({\"version\": 1, \"stages\": [{\"type\": ..., key: value, ...}]}) and writes the cloud.\n"
       "JSON keys: points_in, points_out, stages (each type, points_in, points_out, ms, model, diagnostics),\n"
-      "output, total_ms.\n\noptions:\n"
+      "output, total_ms; with --keep-organized width and height.\n\noptions:\n"
       "  --recipe <file>                the recipe (required)\n"
-      "  --output, -o <file>            the result cloud, .pcd (binary) or .ply (binary) (required)\n" +
+      "  --output, -o <file>            the result cloud, .pcd (binary) or .ply (binary) (required)\n"
+      "  --keep-organized               write an organised input's grid: WIDTH x HEIGHT as read, removed points\n"
+      "                                 as NaN (PCL's convention); .pcd only, and only stages that keep pixels\n" +
       readOptionsHelp() + "\nrecipe stages and their keys:\n";
   for (const Stage* s : builtinStages().all()) {
     h += "\n" + s->decl().type + ": " + s->decl().label + ". " + s->decl().help + "\n";
@@ -26,7 +29,7 @@ std::string helpFilter() {
 
 int runFilter(const Args& args) {
   std::vector<std::string> allowed = kReadOptionKeys;
-  allowed.insert(allowed.end(), {"recipe", "output"});
+  allowed.insert(allowed.end(), {"recipe", "output", "keep_organized"});
   args.checkKnownOptions(allowed);
   const std::string path = args.requirePositional(0, "SCAN");
   args.checkPositionalCount(1);
@@ -38,17 +41,32 @@ int runFilter(const Args& args) {
   const Recipe recipe = loadRecipe(recipePath, builtinStages());
   checkCloudOutputName(out);
   checkOutputs(args, {{out, "-o"}});
+  const bool keepOrganised = args.flag("keep_organized");
+  const std::size_t dot = out.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : out.substr(dot);
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (keepOrganised && ext != ".pcd") throwInput(out, "--keep-organized writes an organised PCD; a .ply has no grid");
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto cloud = readCloud(path, readOptionsFrom(args));
   if (cloud->empty()) throwInput(path, "the cloud has no finite points");
+  if (keepOrganised && !cloud->isOrganised())
+    throwInput(path, "--keep-organized needs an organised cloud (a PCD with HEIGHT > 1); this one is a list of " +
+                         std::to_string(cloud->size()) + " points");
   const RecipeRun run = runRecipe(recipe, cloud, builtinStages());
-  for (std::size_t i = 0; i < run.stages.size(); ++i)
+  for (std::size_t i = 0; i < run.stages.size(); ++i) {
     if (run.stages[i].points_out == 0)
       throwInput(recipePath,
                  "stage " + std::to_string(i + 1) + " (" + run.stages[i].type + ") left no points; nothing written");
-  AtomicFileSet files;
-  writeCloud(*run.cloud, out, files);
+    if (keepOrganised && !run.stages[i].grid_kept)
+      throwInput(recipePath, "stage " + std::to_string(i + 1) + " (" + run.stages[i].type +
+                                 ") makes new points, which have no pixels: --keep-organized cannot keep the grid");
+  }
+  AtomicFileSet files;  // the cloud and the JSON, or neither
+  if (keepOrganised)
+    files.add(out, [&](std::ostream& o) { writePcd(*run.cloud, o, PcdEncoding::Binary, PcdLayout::Organised); });
+  else
+    writeCloud(*run.cloud, out, files);
   const auto t1 = std::chrono::steady_clock::now();
 
   nlohmann::json j;
@@ -57,6 +75,10 @@ int runFilter(const Args& args) {
   j["output"] = out;
   j["points_in"] = cloud->size();
   j["points_out"] = run.cloud->size();
+  if (keepOrganised) {
+    j["width"] = run.cloud->width;
+    j["height"] = run.cloud->height;
+  }
   j["stages"] = stageRunsToJson(run.stages);
   j["total_ms"] = std::chrono::duration<double, std::milli>(t1 - t0).count();
   emitJson(args, j, files);

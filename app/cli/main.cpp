@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <iostream>
+#include <opencv2/core/utils/logger.hpp>
 #include <vector>
 
 #include "algorithms/core/atomic_file.h"
@@ -83,6 +84,8 @@ int main(int argc, char** argv) {
     }
     return kExitOk;
   }
+  // Bad input is one line from us: OpenCV's decoders would add their own warnings on stderr.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   for (const auto& c : commands()) {
     if (name != c.name) continue;
     try {

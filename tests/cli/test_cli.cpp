@@ -18,9 +18,8 @@ namespace fs = std::filesystem;
 namespace {
 
 using wb::test::CliRun;
-using wb::test::slurp;
-
 using wb::test::CliTest;
+using wb::test::slurp;
 
 const char* kSmallTjoint = "simulate tjoint --seed 7 --spacing-mm 0.5";
 
