@@ -2,7 +2,7 @@
 // (issue 14 items 1-2). Images are made with OpenCV's cv::imwrite, YAML by hand.
 #include <opencv2/imgcodecs.hpp>
 
-#include "tests/cli/cli_runner.h"
+#include "tests/cli/cli_fixture.h"
 
 namespace {
 
