@@ -1,0 +1,91 @@
+#include "algorithms/vision/edge_chains.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace wb::vision {
+namespace {
+
+double angleBetween(double a, double b) {
+  double d = std::fmod(std::abs(a - b), 360.0);
+  return d > 180 ? 360 - d : d;
+}
+
+}  // namespace
+
+std::vector<EdgeChain> linkEdgeChains(const cv::Mat& edges, const cv::Mat& direction_deg, const ChainOptions& options) {
+  const cv::Rect roi = options.roi.empty() ? cv::Rect(0, 0, edges.cols, edges.rows)
+                                           : (options.roi & cv::Rect(0, 0, edges.cols, edges.rows));
+  // -1 no edge, 0 free, 1 taken.
+  cv::Mat state(edges.size(), CV_8S, cv::Scalar(-1));
+  for (int y = roi.y; y < roi.br().y; ++y)
+    for (int x = roi.x; x < roi.br().x; ++x)
+      if (edges.at<std::uint8_t>(y, x)) state.at<signed char>(y, x) = 0;
+  const int rx = options.link_dx_px, ry = options.link_dy_px;
+  auto linked = [&](cv::Point a, cv::Point b) {
+    return angleBetween(direction_deg.at<float>(a), direction_deg.at<float>(b)) < options.link_angle_deg;
+  };
+  // The free linked neighbours of p, nearest first.
+  auto neighbours = [&](cv::Point p, std::vector<cv::Point>& out) {
+    out.clear();
+    for (int dy = -ry; dy <= ry; ++dy)
+      for (int dx = -rx; dx <= rx; ++dx) {
+        const cv::Point q(p.x + dx, p.y + dy);
+        if ((dx == 0 && dy == 0) || !roi.contains(q) || state.at<signed char>(q) != 0 || !linked(p, q)) continue;
+        out.push_back(q);
+      }
+    std::sort(out.begin(), out.end(), [&](cv::Point a, cv::Point b) {
+      const cv::Point da = a - p, db = b - p;
+      return da.dot(da) < db.dot(db);
+    });
+  };
+
+  std::vector<EdgeChain> chains;
+  std::vector<cv::Point> component, stack, near;
+  cv::Mat seen(edges.size(), CV_8U, cv::Scalar(0));
+  for (int y = roi.y; y < roi.br().y; ++y)
+    for (int x = roi.x; x < roi.br().x; ++x) {
+      if (state.at<signed char>(y, x) != 0) continue;
+      // The pixel's linked component (flood fill), then its end: the pixel farthest from the start.
+      component.clear();
+      stack.assign(1, cv::Point(x, y));
+      seen.at<std::uint8_t>(y, x) = 1;
+      while (!stack.empty()) {
+        const cv::Point p = stack.back();
+        stack.pop_back();
+        component.push_back(p);
+        neighbours(p, near);
+        for (const cv::Point& q : near)
+          if (!seen.at<std::uint8_t>(q)) {
+            seen.at<std::uint8_t>(q) = 1;
+            stack.push_back(q);
+          }
+      }
+      cv::Point end = component.front();
+      double farthest = -1;
+      for (const cv::Point& p : component) {
+        const cv::Point d = p - component.front();
+        if (d.dot(d) > farthest) farthest = d.dot(d), end = p;
+      }
+      // Walk from the end; pixels the walk leaves (spurs beside it) are taken too, so they start no chain.
+      EdgeChain chain;
+      cv::Point p = end;
+      state.at<signed char>(p) = 1;
+      for (;;) {
+        chain.pixels.push_back(p);
+        chain.direction_deg.push_back(direction_deg.at<float>(p));
+        neighbours(p, near);
+        if (near.empty()) break;
+        p = near.front();
+        state.at<signed char>(p) = 1;
+      }
+      for (const cv::Point& q : component) state.at<signed char>(q) = 1;
+      if (static_cast<int>(chain.length()) >= options.min_length_px) chains.push_back(std::move(chain));
+    }
+  std::stable_sort(chains.begin(), chains.end(),
+                   [](const EdgeChain& a, const EdgeChain& b) { return a.length() > b.length(); });
+  return chains;
+}
+
+}  // namespace wb::vision
