@@ -11,6 +11,7 @@ add_executable(weldbench-cli
   cmd_transform.cpp
   cmd_mesh.cpp
   cmd_ucs.cpp
+  cmd_seam.cpp
 )
 target_link_libraries(weldbench-cli PRIVATE weldbench_algorithms weldbench_warnings)
 target_link_libraries(weldbench-cli PRIVATE weldbench_calibration)

@@ -33,6 +33,8 @@ int runMesh(const Args&);
 std::string helpMesh();
 int runUcs(const Args&);
 std::string helpUcs();
+int runSeam(const Args&);
+std::string helpSeam();
 
 // Options shared by every command that reads a cloud.
 std::string readOptionsHelp();

@@ -21,6 +21,7 @@ const std::vector<wb::cli::Command>& commands() {
       {"transform", "camera points to robot base through a shooting pose and a hand-eye result", runTransform,
        helpTransform},
       {"mesh", "steel-mesh crossings: bars, gaps, spot/arc, welding points, plan", runMesh, helpMesh},
+      {"seam", "seam from one frame (image + organised cloud): edges, chains, 3-D points, B-spline", runSeam, helpSeam},
       {"ucs", "cone-block user frame: cone apexes, camera_T_ucs, with taught points base_T_camera", runUcs, helpUcs},
   };
   return table;

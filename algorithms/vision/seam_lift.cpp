@@ -1,0 +1,265 @@
+#include "algorithms/vision/seam_lift.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "algorithms/core/error.h"
+
+namespace wb::vision {
+namespace {
+
+using Eigen::Vector3d;
+
+ParamDecl real(const char* key, const char* label, const char* unit, double min, double max, double def,
+               const char* help, bool minExclusive = false) {
+  ParamDecl d;
+  d.key = key;
+  d.label = label;
+  d.unit = unit;
+  d.type = ParamType::Real;
+  d.min = min;
+  d.max = max;
+  d.min_exclusive = minExclusive;
+  d.default_value = def;
+  d.help = help;
+  return d;
+}
+
+ParamDecl integer(const char* key, const char* label, const char* unit, double min, double max, int def,
+                  const char* help) {
+  ParamDecl d = real(key, label, unit, min, max, 0, help);
+  d.type = ParamType::Integer;
+  d.step = 1;
+  d.default_value = def;
+  return d;
+}
+
+double elapsedMs(std::chrono::steady_clock::time_point& t) {
+  const auto now = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - t).count();
+  t = now;
+  return ms;
+}
+
+// Least-squares line b = m a + c over samples [i0, i1) from prefix sums.
+struct Sums {
+  std::vector<double> a, b, aa, ab, bb;
+  void line(int i0, int i1, double& m, double& c, double& sse) const {
+    const double n = i1 - i0, sa = a[i1] - a[i0], sb = b[i1] - b[i0];
+    const double saa = aa[i1] - aa[i0], sab = ab[i1] - ab[i0], sbb = bb[i1] - bb[i0];
+    const double den = n * saa - sa * sa;
+    m = den > 1e-12 ? (n * sab - sa * sb) / den : 0;
+    c = (sb - m * sa) / n;
+    sse = sbb - 2 * m * sab - 2 * c * sb + m * m * saa + 2 * m * c * sa + n * c * c;
+  }
+};
+
+}  // namespace
+
+const StageDecl& monoSeamDecl() {
+  static const StageDecl d = [] {
+    StageDecl s;
+    s.type = "mono_seam";
+    s.label = QT_TRANSLATE_NOOP("wb::Params", "Seam from one frame");
+    s.help = QT_TRANSLATE_NOOP(
+        "wb::Params", "Edges, edge chains and lifting to 3-D through the organised cloud (seed 001 §4.1-4.2).");
+    ParamDecl method;
+    method.key = "method";
+    method.label = QT_TRANSLATE_NOOP("wb::Params", "Method");
+    method.type = ParamType::Choice;
+    method.choices = {"default", "paper001"};
+    method.default_value = "default";
+    method.help = QT_TRANSLATE_NOOP("wb::Params",
+                                    "default: the seam point where two lines fitted to the depth profile meet; "
+                                    "paper001: the deepest pixel of the profile.");
+    s.params.push_back(method);
+    s.params.push_back(
+        real("sigma_px", QT_TRANSLATE_NOOP("wb::Params", "Smoothing"), "px", 0, 20, 1.0,
+             QT_TRANSLATE_NOOP("wb::Params", "Standard deviation of the Gaussian smoothing (0 = none).")));
+    s.params.push_back(real("low_gradient", QT_TRANSLATE_NOOP("wb::Params", "Lower gradient threshold"), "", 0, 1e5, 10,
+                            QT_TRANSLATE_NOOP("wb::Params",
+                                              "Hysteresis lower threshold on the Sobel magnitude "
+                                              "(seed 001: 10).")));
+    s.params.push_back(real("high_gradient", QT_TRANSLATE_NOOP("wb::Params", "Upper gradient threshold"), "", 0, 1e5,
+                            20, QT_TRANSLATE_NOOP("wb::Params", "Hysteresis upper threshold (seed 001: 20).")));
+    s.params.push_back(integer("link_dx_px", QT_TRANSLATE_NOOP("wb::Params", "Link distance x"), "px", 1, 10, 2,
+                               QT_TRANSLATE_NOOP("wb::Params",
+                                                 "Largest column difference of linked edge pixels "
+                                                 "(seed 001: 2).")));
+    s.params.push_back(integer("link_dy_px", QT_TRANSLATE_NOOP("wb::Params", "Link distance y"), "px", 1, 10, 2,
+                               QT_TRANSLATE_NOOP("wb::Params",
+                                                 "Largest row difference of linked edge pixels "
+                                                 "(seed 001: 2).")));
+    s.params.push_back(real("link_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Link angle"), "deg", 0, 180, 60,
+                            QT_TRANSLATE_NOOP("wb::Params",
+                                              "Gradient directions of linked pixels differ by less "
+                                              "(seed 001: 60)."),
+                            true));
+    s.params.push_back(integer("min_chain_px", QT_TRANSLATE_NOOP("wb::Params", "Shortest chain"), "px", 1, 1000000, 30,
+                               QT_TRANSLATE_NOOP("wb::Params", "Chains with fewer pixels are noise.")));
+    s.params.push_back(integer("segment_px", QT_TRANSLATE_NOOP("wb::Params", "Profile length"), "px", 8, 1000, 30,
+                               QT_TRANSLATE_NOOP("wb::Params",
+                                                 "Length of the segment across each edge pixel along "
+                                                 "which the depth profile is read.")));
+    s.params.push_back(real("max_step_mm", QT_TRANSLATE_NOOP("wb::Params", "Largest depth step"), "mm", 0, 1000, 2,
+                            QT_TRANSLATE_NOOP("wb::Params",
+                                              "A larger jump between neighbouring profile points is a "
+                                              "silhouette, not a seam."),
+                            true));
+    s.params.push_back(real("min_groove_deg", QT_TRANSLATE_NOOP("wb::Params", "Smallest groove turn"), "deg", 0, 180,
+                            10, QT_TRANSLATE_NOOP("wb::Params", "The two faces of a groove turn by at least this.")));
+    s.params.push_back(real("min_seam_fraction", QT_TRANSLATE_NOOP("wb::Params", "Seam chain share"), "", 0, 1, 0.5,
+                            QT_TRANSLATE_NOOP("wb::Params",
+                                              "A seam chain has at least this share of its pixels on a "
+                                              "groove.")));
+    s.params.push_back(integer("max_interpolated_px", QT_TRANSLATE_NOOP("wb::Params", "Longest interpolation"), "px", 0,
+                               100000, 20,
+                               QT_TRANSLATE_NOOP("wb::Params",
+                                                 "Longest run of chain pixels without a seam point "
+                                                 "that is interpolated along the chain.")));
+    s.params.push_back(real("spacing_mm", QT_TRANSLATE_NOOP("wb::Params", "Output spacing"), "mm", 0.01, 1000, 1,
+                            QT_TRANSLATE_NOOP("wb::Params", "Distance between the output points along the curve.")));
+    return s;
+  }();
+  return d;
+}
+
+SeamOptions seamOptionsFrom(const nlohmann::json& p, const nlohmann::json& fitValidated) {
+  SeamOptions o;
+  o.method = p["method"].get<std::string>() == "paper001" ? SeamMethod::Paper001 : SeamMethod::Default;
+  o.edges.sigma_px = p["sigma_px"].get<double>();
+  o.edges.low_gradient = p["low_gradient"].get<double>();
+  o.edges.high_gradient = p["high_gradient"].get<double>();
+  o.chains.link_dx_px = p["link_dx_px"].get<int>();
+  o.chains.link_dy_px = p["link_dy_px"].get<int>();
+  o.chains.link_angle_deg = p["link_angle_deg"].get<double>();
+  o.chains.min_length_px = p["min_chain_px"].get<int>();
+  o.segment_px = p["segment_px"].get<int>();
+  o.max_step_mm = p["max_step_mm"].get<double>();
+  o.min_groove_deg = p["min_groove_deg"].get<double>();
+  o.min_seam_fraction = p["min_seam_fraction"].get<double>();
+  o.max_interpolated_px = p["max_interpolated_px"].get<int>();
+  o.spacing_mm = p["spacing_mm"].get<double>();
+  o.fit = traj::bsplineFitOptionsFrom(fitValidated);
+  return o;
+}
+
+bool liftEdgePixel(const Frame& frame, cv::Point p, double direction_deg, const SeamOptions& options, Vector3d& seam) {
+  const double rad = direction_deg * M_PI / 180;
+  const double gx = std::cos(rad), gy = std::sin(rad);
+  const int half = options.segment_px / 2;
+  const auto& cloud = frame.points;
+  std::vector<Vector3d> P;
+  P.reserve(2 * half + 1);
+  for (int t = -half; t <= half; ++t) {
+    const int u = static_cast<int>(std::lround(p.x + t * gx)), v = static_cast<int>(std::lround(p.y + t * gy));
+    if (u < 0 || v < 0 || u >= static_cast<int>(cloud.width) || v >= static_cast<int>(cloud.height)) continue;
+    const auto& q = cloud.at(u, v);
+    if (!std::isfinite(q.z)) continue;
+    const Vector3d x(q.x, q.y, q.z);
+    if (!P.empty() && (x - P.back()).norm() > options.max_step_mm) return false;
+    if (!P.empty() && x == P.back()) continue;  // the same pixel twice on a steep segment
+    P.push_back(x);
+  }
+  const int n = static_cast<int>(P.size());
+  constexpr int kSide = 3;  // samples a face needs at least
+  if (n < 2 * kSide + 1) return false;
+  // Profile coordinates: a along the chord, b away from the camera across it.
+  const Vector3d u = (P.back() - P.front()).normalized();
+  Vector3d w = (0.5 * (P.front() + P.back())).normalized();
+  w = (w - w.dot(u) * u).normalized();
+  Sums s;
+  for (auto* v : {&s.a, &s.b, &s.aa, &s.ab, &s.bb}) v->assign(n + 1, 0.0);
+  std::vector<double> a(n), b(n);
+  for (int i = 0; i < n; ++i) {
+    a[i] = (P[i] - P.front()).dot(u);
+    b[i] = (P[i] - P.front()).dot(w);
+    s.a[i + 1] = s.a[i] + a[i];
+    s.b[i + 1] = s.b[i] + b[i];
+    s.aa[i + 1] = s.aa[i] + a[i] * a[i];
+    s.ab[i + 1] = s.ab[i] + a[i] * b[i];
+    s.bb[i + 1] = s.bb[i] + b[i] * b[i];
+  }
+  double best = 1e300, m1 = 0, c1 = 0, m2 = 0, c2 = 0;
+  for (int k = kSide; k <= n - kSide; ++k) {
+    double ma, ca, ea, mb, cb, eb;
+    s.line(0, k, ma, ca, ea);
+    s.line(k, n, mb, cb, eb);
+    if (ea + eb < best) best = ea + eb, m1 = ma, c1 = ca, m2 = mb, c2 = cb;
+  }
+  const double turn = std::abs(std::atan(m1) - std::atan(m2)) * 180 / M_PI;
+  if (turn < options.min_groove_deg) return false;
+  const double ac = (c2 - c1) / (m1 - m2), bc = m1 * ac + c1;
+  // A groove: the faces meet inside the segment, beyond the chord, the near face falling and the far one rising.
+  if (!(ac > a.front() && ac < a.back()) || bc <= 0 || m1 <= m2) return false;
+  if (options.method == SeamMethod::Default) {
+    seam = P.front() + ac * u + bc * w;
+  } else {
+    const int deepest = static_cast<int>(std::max_element(b.begin(), b.end()) - b.begin());
+    seam = P[deepest];
+  }
+  return true;
+}
+
+MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std::string& source) {
+  MonoSeam out;
+  auto t = std::chrono::steady_clock::now();
+  const EdgeMap map = detectEdges(frame.image, options.edges);
+  out.timing_ms["edges"] = elapsedMs(t);
+  std::vector<EdgeChain> chains = linkEdgeChains(map.edges, map.direction_deg, options.chains);
+  out.candidate_chains = chains.size();
+  out.timing_ms["chains"] = elapsedMs(t);
+  if (chains.empty())
+    throwInput(source, "no edge chain of at least " + std::to_string(options.chains.min_length_px) +
+                           " px in the region of interest");
+
+  for (EdgeChain& chain : chains) {
+    const std::size_t n = chain.length();
+    std::vector<Vector3d> pts(n);
+    std::vector<char> ok(n, 0);
+    std::size_t lifted = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (liftEdgePixel(frame, chain.pixels[i], chain.direction_deg[i], options, pts[i])) ok[i] = 1, ++lifted;
+    if (lifted < options.min_seam_fraction * static_cast<double>(n) || lifted < 2) continue;
+    // Interpolate short runs between lifted pixels, by their index along the chain.
+    std::ptrdiff_t last = -1;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!ok[i]) continue;
+      const auto gap = static_cast<std::ptrdiff_t>(i) - last - 1;
+      if (last >= 0 && gap > 0 && gap <= options.max_interpolated_px)
+        for (auto j = last + 1; j < static_cast<std::ptrdiff_t>(i); ++j) {
+          const double f = double(j - last) / double(i - last);
+          out.lifted.push_back((1 - f) * pts[last] + f * pts[i]);
+          ++out.interpolated;
+        }
+      out.lifted.push_back(pts[i]);
+      last = static_cast<std::ptrdiff_t>(i);
+    }
+    out.chains.push_back(std::move(chain));
+  }
+  out.timing_ms["lift"] = elapsedMs(t);
+  if (out.chains.empty())
+    throwInput(source, "no seam in the region of interest: none of its " + std::to_string(out.candidate_chains) +
+                           " edge chains lies on a groove of the depth map");
+
+  std::vector<Vector3d> ordered;
+  for (std::size_t i : traj::orderAlongCurve(out.lifted)) ordered.push_back(out.lifted[i]);
+  out.fit = traj::fitBSpline(ordered, options.fit, source);
+  if (options.method == SeamMethod::Default) {
+    const double limit = std::max(3 * out.fit.rms_mm, 0.1);
+    std::vector<Vector3d> kept;
+    for (const Vector3d& x : ordered)
+      if ((out.fit.curve.eval(out.fit.curve.closestParameter(x)) - x).norm() <= limit) kept.push_back(x);
+    out.rejected = ordered.size() - kept.size();
+    if (out.rejected > 0) out.fit = traj::fitBSpline(kept, options.fit, source);
+  }
+  out.length_mm = out.fit.curve.length();
+  const auto count = static_cast<std::size_t>(std::max(2.0, std::round(out.length_mm / options.spacing_mm) + 1));
+  out.points = traj::sampleEqualArcLength(out.fit.curve, count);
+  out.timing_ms["fit"] = elapsedMs(t);
+  return out;
+}
+
+}  // namespace wb::vision

@@ -1,0 +1,78 @@
+#pragma once
+// The mono + depth seam (seed 001 §4.1-4.2): edges, edge chains, lifting the
+// chain pixels to 3-D through the frame's organised cloud, and the
+// least-squares B-spline (algorithms/planning/trajectory/bspline.h).
+//
+// Lifting: for each chain pixel a segment of segment_px pixels along its
+// gradient, centred on it (seed 001's "segment A"); the organised points under
+// the segment make a depth profile across the edge. A depth jump over
+// max_step_mm between neighbouring samples is a silhouette, not a seam. The
+// profile is fitted by two straight lines (the faces either side of the seam,
+// split where the sum of squared residuals is least); their intersection is a
+// groove when it lies farther from the camera than the chord and the lines
+// turn by at least min_groove_deg. The seam point is
+//   default:  that intersection (a fit of the whole profile: sub-pixel, and
+//             the noise of one pixel averages out);
+//   paper001: the one sample deepest below the chord (one pixel, as read from
+//             the depth map).
+// A chain is a seam chain when at least min_seam_fraction of its pixels lift
+// to a groove (the dark band of a seam has an edge on each side: both lift to
+// the same groove). Pixels of a seam chain that do not lift (no depth there,
+// or no groove) are interpolated along the chain between lifted ones, over at
+// most max_interpolated_px, and counted. The points are ordered along the
+// curve and fitted; the default method then drops points farther than three
+// RMS from the curve (at least 0.1 mm) and fits once more.
+#include <Eigen/Core>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "algorithms/core/params.h"
+#include "algorithms/planning/trajectory/bspline.h"
+#include "algorithms/vision/edge_chains.h"
+#include "algorithms/vision/edges.h"
+#include "algorithms/vision/frame.h"
+
+namespace wb::vision {
+
+enum class SeamMethod { Default, Paper001 };
+
+struct SeamOptions {
+  SeamMethod method = SeamMethod::Default;
+  EdgeOptions edges;
+  ChainOptions chains;
+  int segment_px = 30;
+  double max_step_mm = 2;
+  double min_groove_deg = 10;
+  double min_seam_fraction = 0.5;
+  int max_interpolated_px = 20;
+  double spacing_mm = 1;  // of the output points along the curve
+  traj::BSplineFitOptions fit;
+};
+
+// The seam's parameters (the ROI excepted: it is per image), declared once; the fit's are bsplineFitDecl().
+const StageDecl& monoSeamDecl();
+SeamOptions seamOptionsFrom(const nlohmann::json& validated, const nlohmann::json& fitValidated);
+
+// The seam point across the edge at pixel p (gradient direction in degrees);
+// false when the profile has too few points, a step, or no groove.
+bool liftEdgePixel(const Frame& frame, cv::Point p, double direction_deg, const SeamOptions& options,
+                   Eigen::Vector3d& seam);
+
+struct MonoSeam {
+  std::vector<EdgeChain> chains;        // the seam chains
+  std::size_t candidate_chains = 0;     // chains in the ROI before the seam test
+  std::vector<Eigen::Vector3d> lifted;  // the seam chains' points (mm, camera frame), before the fit
+  std::size_t interpolated = 0;         // of which interpolated along a chain
+  std::size_t rejected = 0;             // dropped by the default method's refit
+  traj::BSplineFit fit;
+  double length_mm = 0;
+  std::vector<Eigen::Vector3d> points;  // at equal arc length along the curve, spacing_mm apart
+  std::map<std::string, double> timing_ms;
+};
+
+// Throws InputError naming `source` when no seam chain is found (in the ROI).
+MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std::string& source);
+
+}  // namespace wb::vision
