@@ -110,7 +110,12 @@ const StageDecl& monoSeamDecl() {
                             true));
     s.params.push_back(real("min_groove_deg", QT_TRANSLATE_NOOP("wb::Params", "Smallest groove turn"), "deg", 0, 180,
                             10, QT_TRANSLATE_NOOP("wb::Params", "The two faces of a groove turn by at least this.")));
-    s.params.push_back(real("min_seam_fraction", QT_TRANSLATE_NOOP("wb::Params", "Seam chain share"), "", 0, 1, 0.5,
+    s.params.push_back(real("min_face_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Smallest face angle"), "deg", 0, 90,
+                            15,
+                            QT_TRANSLATE_NOOP("wb::Params",
+                                              "Each face of a groove makes at least this angle with "
+                                              "the viewing rays.")));
+    s.params.push_back(real("min_seam_fraction", QT_TRANSLATE_NOOP("wb::Params", "Seam chain share"), "", 0, 1, 0.3,
                             QT_TRANSLATE_NOOP("wb::Params",
                                               "A seam chain has at least this share of its pixels on a "
                                               "groove.")));
@@ -119,6 +124,18 @@ const StageDecl& monoSeamDecl() {
                                QT_TRANSLATE_NOOP("wb::Params",
                                                  "Longest run of chain pixels without a seam point "
                                                  "that is interpolated along the chain.")));
+    s.params.push_back(real("max_deviation_mm", QT_TRANSLATE_NOOP("wb::Params", "Largest deviation"), "mm", 0, 1000,
+                            0.5,
+                            QT_TRANSLATE_NOOP("wb::Params",
+                                              "A seam point farther than this from the median of its "
+                                              "neighbours along the chain (15 px either side) is "
+                                              "dropped."),
+                            true));
+    s.params.push_back(real("max_gap_mm", QT_TRANSLATE_NOOP("wb::Params", "Largest gap"), "mm", 0, 1e6, 6,
+                            QT_TRANSLATE_NOOP("wb::Params",
+                                              "Only the longest run of seam points without a gap over "
+                                              "this is fitted."),
+                            true));
     s.params.push_back(real("spacing_mm", QT_TRANSLATE_NOOP("wb::Params", "Output spacing"), "mm", 0.01, 1000, 1,
                             QT_TRANSLATE_NOOP("wb::Params", "Distance between the output points along the curve.")));
     return s;
@@ -139,8 +156,11 @@ SeamOptions seamOptionsFrom(const nlohmann::json& p, const nlohmann::json& fitVa
   o.segment_px = p["segment_px"].get<int>();
   o.max_step_mm = p["max_step_mm"].get<double>();
   o.min_groove_deg = p["min_groove_deg"].get<double>();
+  o.min_face_angle_deg = p["min_face_angle_deg"].get<double>();
   o.min_seam_fraction = p["min_seam_fraction"].get<double>();
   o.max_interpolated_px = p["max_interpolated_px"].get<int>();
+  o.max_deviation_mm = p["max_deviation_mm"].get<double>();
+  o.max_gap_mm = p["max_gap_mm"].get<double>();
   o.spacing_mm = p["spacing_mm"].get<double>();
   o.fit = traj::bsplineFitOptionsFrom(fitValidated);
   return o;
@@ -191,6 +211,9 @@ bool liftEdgePixel(const Frame& frame, cv::Point p, double direction_deg, const 
   }
   const double turn = std::abs(std::atan(m1) - std::atan(m2)) * 180 / M_PI;
   if (turn < options.min_groove_deg) return false;
+  // A face seen nearly along the rays (the side of a pipe) has too few, noisy points to place the corner.
+  const double steepest = 1 / std::tan(options.min_face_angle_deg * M_PI / 180);
+  if (std::abs(m1) > steepest || std::abs(m2) > steepest) return false;
   const double ac = (c2 - c1) / (m1 - m2), bc = m1 * ac + c1;
   // A groove: the faces meet inside the segment, beyond the chord, the near face falling and the far one rising.
   if (!(ac > a.front() && ac < a.back()) || bc <= 0 || m1 <= m2) return false;
@@ -223,6 +246,29 @@ MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std:
     for (std::size_t i = 0; i < n; ++i)
       if (liftEdgePixel(frame, chain.pixels[i], chain.direction_deg[i], options, pts[i])) ok[i] = 1, ++lifted;
     if (lifted < options.min_seam_fraction * static_cast<double>(n) || lifted < 2) continue;
+    // A point far from the median of its lifted neighbours along the chain is a false groove (the
+    // chain running onto another feature); interpolating from it would spread the error.
+    constexpr int kWindow = 15;
+    std::vector<char> keep(ok);
+    std::vector<double> xs, ys, zs;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!ok[i]) continue;
+      xs.clear(), ys.clear(), zs.clear();
+      const std::size_t j0 = i > kWindow ? i - kWindow : 0, j1 = std::min(n, i + kWindow + 1);
+      for (std::size_t j = j0; j < j1; ++j)
+        if (ok[j]) xs.push_back(pts[j].x()), ys.push_back(pts[j].y()), zs.push_back(pts[j].z());
+      if (xs.size() < 3) {  // isolated: nothing to check it against
+        keep[i] = 0, --lifted, ++out.rejected;
+        continue;
+      }
+      auto median = [](std::vector<double>& v) {
+        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+        return v[v.size() / 2];
+      };
+      const Vector3d m(median(xs), median(ys), median(zs));
+      if ((pts[i] - m).norm() > options.max_deviation_mm) keep[i] = 0, --lifted, ++out.rejected;
+    }
+    ok = std::move(keep);
     // Interpolate short runs between lifted pixels, by their index along the chain.
     std::ptrdiff_t last = -1;
     for (std::size_t i = 0; i < n; ++i) {
@@ -245,15 +291,27 @@ MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std:
                            " edge chains lies on a groove of the depth map");
 
   std::vector<Vector3d> ordered;
-  for (std::size_t i : traj::orderAlongCurve(out.lifted)) ordered.push_back(out.lifted[i]);
+  {
+    // The longest run without a gap over max_gap_mm: across a gap the spline would only guess.
+    std::vector<Vector3d> all;
+    for (std::size_t i : traj::orderAlongCurve(out.lifted)) all.push_back(out.lifted[i]);
+    std::size_t best0 = 0, best1 = 0;
+    for (std::size_t i0 = 0, i = 1; i <= all.size(); ++i)
+      if (i == all.size() || (all[i] - all[i - 1]).norm() > options.max_gap_mm) {
+        if (i - i0 > best1 - best0) best0 = i0, best1 = i;
+        i0 = i;
+      }
+    ordered.assign(all.begin() + static_cast<std::ptrdiff_t>(best0), all.begin() + static_cast<std::ptrdiff_t>(best1));
+    out.rejected += all.size() - ordered.size();
+  }
   out.fit = traj::fitBSpline(ordered, options.fit, source);
   if (options.method == SeamMethod::Default) {
     const double limit = std::max(3 * out.fit.rms_mm, 0.1);
     std::vector<Vector3d> kept;
     for (const Vector3d& x : ordered)
       if ((out.fit.curve.eval(out.fit.curve.closestParameter(x)) - x).norm() <= limit) kept.push_back(x);
-    out.rejected = ordered.size() - kept.size();
-    if (out.rejected > 0) out.fit = traj::fitBSpline(kept, options.fit, source);
+    out.rejected += ordered.size() - kept.size();
+    if (kept.size() < ordered.size()) out.fit = traj::fitBSpline(kept, options.fit, source);
   }
   out.length_mm = out.fit.curve.length();
   const auto count = static_cast<std::size_t>(std::max(2.0, std::round(out.length_mm / options.spacing_mm) + 1));

@@ -10,18 +10,22 @@
 // profile is fitted by two straight lines (the faces either side of the seam,
 // split where the sum of squared residuals is least); their intersection is a
 // groove when it lies farther from the camera than the chord and the lines
-// turn by at least min_groove_deg. The seam point is
+// turn by at least min_groove_deg, and neither face is seen within
+// min_face_angle_deg of the viewing rays (a grazing face places no corner).
+// The seam point is
 //   default:  that intersection (a fit of the whole profile: sub-pixel, and
 //             the noise of one pixel averages out);
 //   paper001: the one sample deepest below the chord (one pixel, as read from
 //             the depth map).
 // A chain is a seam chain when at least min_seam_fraction of its pixels lift
 // to a groove (the dark band of a seam has an edge on each side: both lift to
-// the same groove). Pixels of a seam chain that do not lift (no depth there,
+// the same groove). A seam point farther than max_deviation_mm from the
+// median of its lifted neighbours along the chain (15 px either side; at
+// least two of them) is dropped. Pixels of a seam chain that do not lift (no depth there,
 // or no groove) are interpolated along the chain between lifted ones, over at
 // most max_interpolated_px, and counted. The points are ordered along the
-// curve and fitted; the default method then drops points farther than three
-// RMS from the curve (at least 0.1 mm) and fits once more.
+// curve; the longest run without a gap over max_gap_mm is fitted; the default method then drops points farther than
+// three RMS from the curve (at least 0.1 mm) and fits once more.
 #include <Eigen/Core>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -45,8 +49,11 @@ struct SeamOptions {
   int segment_px = 30;
   double max_step_mm = 2;
   double min_groove_deg = 10;
-  double min_seam_fraction = 0.5;
+  double min_face_angle_deg = 15;
+  double min_seam_fraction = 0.3;
   int max_interpolated_px = 20;
+  double max_deviation_mm = 0.5;
+  double max_gap_mm = 6;
   double spacing_mm = 1;  // of the output points along the curve
   traj::BSplineFitOptions fit;
 };

@@ -1,0 +1,107 @@
+// The mono + depth seam (seed 001 §4.1-4.2) against the simulator's truth: rendered frames of an orthogonal
+// pipe intersection (main radius 50 mm, branch 30 mm), the seam's points compared with the true intersection
+// curve. Seed 001 Table 4: RMS 0.1789 mm, largest error 1.56 mm.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "algorithms/core/error.h"
+#include "algorithms/simulation/frame_simulator.h"
+#include "algorithms/vision/seam_lift.h"
+
+namespace wb::vision {
+namespace {
+
+using Eigen::Vector3d;
+
+struct Truth {
+  std::vector<Vector3d> curve;  // the whole intersection, camera frame
+  cv::Rect roi;                 // the visible seam's pixels and 25 px around: what an operator would draw
+  double visible_mm = 0;        // length of the visible part
+};
+
+Truth truthOf(const SimulatedFrame& f) {
+  Truth t;
+  const auto& seam = f.truth["seams"][0];
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+  const std::size_t n = seam["points"].size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = seam["points"][i];
+    t.curve.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    if (!seam["visible"][i].get<int>()) continue;
+    const auto& px = seam["pixels"][i];
+    x0 = std::min(x0, int(px[0].get<double>())), x1 = std::max(x1, int(px[0].get<double>()));
+    y0 = std::min(y0, int(px[1].get<double>())), y1 = std::max(y1, int(px[1].get<double>()));
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (seam["visible"][i].get<int>() && seam["visible"][(i + 1) % n].get<int>())
+      t.visible_mm += (t.curve[(i + 1) % n] - t.curve[i]).norm();
+  constexpr int kMargin = 25;
+  t.roi = cv::Rect(x0 - kMargin, y0 - kMargin, x1 - x0 + 2 * kMargin, y1 - y0 + 2 * kMargin) &
+          cv::Rect(0, 0, f.frame.image.cols, f.frame.image.rows);
+  return t;
+}
+
+// Distance to the closed polyline of the true curve (0.1 deg apart round the branch: segments under 0.06 mm).
+double distanceToCurve(const Vector3d& x, const std::vector<Vector3d>& c) {
+  double best = 1e300;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Vector3d a = c[i], ab = c[(i + 1) % c.size()] - a;
+    const double s = std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + s * ab - x).norm());
+  }
+  return best;
+}
+
+struct Accuracy {
+  double rms = 0, max = 0, length = 0;
+};
+
+Accuracy run(const SimulatedFrame& f, const Truth& truth, const std::string& method) {
+  nlohmann::json given = {{"method", method}};
+  const SeamOptions o0 = seamOptionsFrom(validateParams(monoSeamDecl(), given, "test"),
+                                         validateParams(traj::bsplineFitDecl(), nlohmann::json::object(), "test"));
+  SeamOptions o = o0;
+  o.chains.roi = truth.roi;
+  const MonoSeam seam = findMonoSeam(f.frame, o, "pipe frame");
+  Accuracy a;
+  for (const Vector3d& p : seam.points) {
+    const double d = distanceToCurve(p, truth.curve);
+    a.rms += d * d;
+    a.max = std::max(a.max, d);
+  }
+  a.rms = std::sqrt(a.rms / double(seam.points.size()));
+  a.length = seam.length_mm;
+  return a;
+}
+
+TEST(SeamAccuracy, OrthogonalPipeAgainstTruth) {
+  for (int seed : {1, 2, 3}) {
+    const SimulatedFrame f = simulateFrame("pipe", {{"seed", seed}});
+    const Truth truth = truthOf(f);
+    ASSERT_GT(truth.visible_mm, 50) << seed;
+    const Accuracy def = run(f, truth, "default"), paper = run(f, truth, "paper001");
+    std::cout << "seed " << seed << ": default RMS " << def.rms << " mm, max " << def.max << " mm, length "
+              << def.length << " of " << truth.visible_mm << " mm visible; paper001 RMS " << paper.rms << " mm, max "
+              << paper.max << " mm, length " << paper.length << " mm\n";
+    // Seed 001 Table 4 for the paper's method, and the goal for ours.
+    EXPECT_LE(paper.rms, 0.1789) << seed;
+    EXPECT_LE(paper.max, 1.56) << seed;
+    EXPECT_LE(def.rms, 0.09) << seed;
+    EXPECT_LE(def.max, 0.8) << seed;
+    // Most of the visible seam is found (the rest is where the branch wall is seen edge-on).
+    EXPECT_GE(def.length, 0.6 * truth.visible_mm) << seed;
+    EXPECT_GE(paper.length, 0.6 * truth.visible_mm) << seed;
+  }
+}
+
+TEST(SeamAccuracy, NoSeamInAnEmptyRoiIsAnInputError) {
+  const SimulatedFrame f = simulateFrame("pipe", {{"seed", 1}, {"spacing_mm", 0.3}});
+  SeamOptions o;
+  o.chains.roi = cv::Rect(0, 0, 40, 40);  // the table in a corner: no chain, or none on a groove
+  EXPECT_THROW(findMonoSeam(f.frame, o, "pipe frame"), InputError);
+}
+
+}  // namespace
+}  // namespace wb::vision
