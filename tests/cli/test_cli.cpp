@@ -271,6 +271,63 @@ TEST_F(CliTest, SimulateFrameBadInputWritesNothing) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 2);  // stdout.txt, stderr.txt
 }
 
+TEST_F(CliTest, SeamFromAFrame) {
+  json(cli("simulate pipe --seed 1 --frame " + p("pipe")));
+  const auto truth = nlohmann::json::parse(slurp(p("pipe_truth.json")));
+  // The ROI round the visible seam's true pixels, as an operator would draw it.
+  const auto& seam = truth["seams"][0];
+  double x0 = 1e9, y0 = 1e9, x1 = -1, y1 = -1;
+  for (std::size_t i = 0; i < seam["pixels"].size(); ++i) {
+    if (!seam["visible"][i].get<int>()) continue;
+    x0 = std::min(x0, seam["pixels"][i][0].get<double>()), x1 = std::max(x1, seam["pixels"][i][0].get<double>());
+    y0 = std::min(y0, seam["pixels"][i][1].get<double>()), y1 = std::max(y1, seam["pixels"][i][1].get<double>());
+  }
+  const std::string roi = std::to_string(int(x0) - 25) + "," + std::to_string(int(y0) - 25) + "," +
+                          std::to_string(int(x1 - x0) + 50) + "," + std::to_string(int(y1 - y0) + 50);
+  const std::string frame =
+      " --image " + p("pipe.png") + " --cloud " + p("pipe.pcd") + " --intrinsics " + p("pipe.yaml");
+  const auto j = json(cli("seam" + frame + " --roi " + roi + " -o " + p("seam.csv") + " --json -"));
+  for (const char* k : {"points", "chains", "curve", "fit_rms_mm", "length_mm", "timing_ms"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  ASSERT_FALSE(j["chains"].empty());
+  EXPECT_EQ(j["chains"][0]["pixels"].size(), j["chains"][0]["length_px"].get<std::size_t>());
+  EXPECT_EQ(j["curve"]["degree"], 3);
+  EXPECT_EQ(j["curve"]["control_points"].size(), 10u);  // seed 001
+  // CSV x,y,z in order along the seam, 1 mm apart (the default spacing), each on the true curve.
+  std::istringstream csv(slurp(p("seam.csv")));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "x,y,z");
+  std::vector<std::array<double, 3>> pts;
+  while (std::getline(csv, line)) {
+    std::array<double, 3> q{};
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &q[0], &q[1], &q[2]), 3) << line;
+    pts.push_back(q);
+  }
+  EXPECT_EQ(pts.size(), j["points"].get<std::size_t>());
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const double d = std::hypot(pts[i][0] - pts[i - 1][0], pts[i][1] - pts[i - 1][1], pts[i][2] - pts[i - 1][2]);
+    EXPECT_NEAR(d, 1.0, 0.05) << i;
+  }
+  for (const auto& q : pts) {
+    double best = 1e9;
+    for (const auto& c : seam["points"])
+      best =
+          std::min(best, std::hypot(q[0] - c[0].get<double>(), q[1] - c[1].get<double>(), q[2] - c[2].get<double>()));
+    EXPECT_LT(best, 0.5);  // the true curve's points are 0.05 mm apart; the accuracy itself is test_seam's
+  }
+
+  // Bad inputs: exit 2, one line, no output.
+  expectBadInput(cli("seam" + frame + " --roi 1400,1400,200,200 -o " + p("a.csv")), "not inside", p("a.csv"));
+  expectBadInput(cli("seam" + frame + " --roi 0,0,40,40 -o " + p("a.csv")), "region of interest", p("a.csv"));
+  expectBadInput(cli("seam" + frame + " --roi 1,2,3 -o " + p("a.csv")), "--roi", p("a.csv"));
+  expectBadInput(cli("seam --image " + p("none.png") + " --cloud " + p("pipe.pcd") + " --intrinsics " + p("pipe.yaml") +
+                     " -o " + p("a.csv")),
+                 "none.png", p("a.csv"));
+  expectBadInput(cli("seam" + frame), "-o", "");
+  expectBadInput(cli("seam" + frame + " --method paper002 -o " + p("a.csv")), "method", p("a.csv"));
+}
+
 TEST_F(CliTest, BadOptions) {
   expectBadInput(cli("simulate tjoint --seed x -o " + p("s.pcd") + " --truth " + p("t.json")), "--seed", p("s.pcd"));
   expectBadInput(cli("simulate tjoint --no-such-option 1 -o " + p("s.pcd") + " --truth " + p("t.json")),
