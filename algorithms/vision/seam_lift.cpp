@@ -229,9 +229,23 @@ bool liftEdgePixel(const Frame& frame, cv::Point p, double direction_deg, const 
 MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std::string& source) {
   MonoSeam out;
   auto t = std::chrono::steady_clock::now();
-  const EdgeMap map = detectEdges(frame.image, options.edges);
+  // Edges only round the ROI: the margin keeps the smoothing and the suppression at the ROI's border as on
+  // the whole image (hysteresis may miss a weak edge tied to a strong one only beyond the margin).
+  const cv::Rect whole(0, 0, frame.image.cols, frame.image.rows);
+  cv::Rect crop = whole;
+  ChainOptions chainOptions = options.chains;
+  if (!options.chains.roi.empty()) {
+    const int margin = static_cast<int>(std::ceil(4 * options.edges.sigma_px)) + 3;
+    crop = cv::Rect(options.chains.roi.x - margin, options.chains.roi.y - margin, options.chains.roi.width + 2 * margin,
+                    options.chains.roi.height + 2 * margin) &
+           whole;
+    chainOptions.roi = (options.chains.roi & whole) - crop.tl();
+  }
+  const EdgeMap map = detectEdges(frame.image(crop), options.edges);
   out.timing_ms["edges"] = elapsedMs(t);
-  std::vector<EdgeChain> chains = linkEdgeChains(map.edges, map.direction_deg, options.chains);
+  std::vector<EdgeChain> chains = linkEdgeChains(map.edges, map.direction_deg, chainOptions);
+  for (EdgeChain& c : chains)
+    for (cv::Point& p : c.pixels) p += crop.tl();
   out.candidate_chains = chains.size();
   out.timing_ms["chains"] = elapsedMs(t);
   if (chains.empty())
