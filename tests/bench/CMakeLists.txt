@@ -82,3 +82,9 @@ add_executable(bench_frames bench_frames.cpp)
 target_link_libraries(bench_frames PRIVATE weldbench_simulation benchmark::benchmark weldbench_warnings)
 add_test(NAME bench_frames COMMAND bench_frames)
 set_tests_properties(bench_frames PROPERTIES LABELS bench)
+
+# Edges and edge chains on a 5 MP frame, ours against cv::Canny (seed 001 §4.1).
+add_executable(bench_edges bench_edges.cpp)
+target_link_libraries(bench_edges PRIVATE weldbench_vision weldbench_simulation benchmark::benchmark weldbench_warnings)
+add_test(NAME bench_edges COMMAND bench_edges)
+set_tests_properties(bench_edges PROPERTIES LABELS bench)
