@@ -26,19 +26,24 @@ std::vector<EdgeChain> linkEdgeChains(const cv::Mat& edges, const cv::Mat& direc
   auto linked = [&](cv::Point a, cv::Point b) {
     return angleBetween(direction_deg.at<float>(a), direction_deg.at<float>(b)) < options.link_angle_deg;
   };
-  // The free linked neighbours of p, nearest first.
+  // The free linked neighbours of p.
   auto neighbours = [&](cv::Point p, std::vector<cv::Point>& out) {
     out.clear();
-    for (int dy = -ry; dy <= ry; ++dy)
-      for (int dx = -rx; dx <= rx; ++dx) {
-        const cv::Point q(p.x + dx, p.y + dy);
-        if ((dx == 0 && dy == 0) || !roi.contains(q) || state.at<signed char>(q) != 0 || !linked(p, q)) continue;
-        out.push_back(q);
-      }
-    std::sort(out.begin(), out.end(), [&](cv::Point a, cv::Point b) {
-      const cv::Point da = a - p, db = b - p;
-      return da.dot(da) < db.dot(db);
-    });
+    for (int y = std::max(p.y - ry, roi.y); y <= std::min(p.y + ry, roi.br().y - 1); ++y) {
+      const signed char* s = state.ptr<signed char>(y);
+      for (int x = std::max(p.x - rx, roi.x); x <= std::min(p.x + rx, roi.br().x - 1); ++x)
+        if (s[x] == 0 && (x != p.x || y != p.y) && linked(p, cv::Point(x, y))) out.emplace_back(x, y);
+    }
+  };
+  // The nearest of them (the first in raster order among equals); false when there is none.
+  auto nearest = [&](cv::Point p, std::vector<cv::Point>& scratch, cv::Point& best) {
+    neighbours(p, scratch);
+    int bestD = 1 << 30;
+    for (const cv::Point& q : scratch) {
+      const cv::Point d = q - p;
+      if (d.dot(d) < bestD) bestD = d.dot(d), best = q;
+    }
+    return !scratch.empty();
   };
 
   std::vector<EdgeChain> chains;
@@ -75,9 +80,7 @@ std::vector<EdgeChain> linkEdgeChains(const cv::Mat& edges, const cv::Mat& direc
       for (;;) {
         chain.pixels.push_back(p);
         chain.direction_deg.push_back(direction_deg.at<float>(p));
-        neighbours(p, near);
-        if (near.empty()) break;
-        p = near.front();
+        if (!nearest(p, near, p)) break;
         state.at<signed char>(p) = 1;
       }
       for (const cv::Point& q : component) state.at<signed char>(q) = 1;

@@ -17,21 +17,38 @@ cv::Mat greyFloat(const cv::Mat& image) {
 void sobelGradients(const cv::Mat& smoothed, EdgeMap& map) {
   cv::Sobel(smoothed, map.gx, CV_32F, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
   cv::Sobel(smoothed, map.gy, CV_32F, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
-  cv::cartToPolar(map.gx, map.gy, map.magnitude, map.direction_deg, true);
+  cv::magnitude(map.gx, map.gy, map.magnitude);
 }
+
+namespace {
+// Directions only where they are used, on edge pixels: atan2 over 5 MP costs more than the rest.
+void edgeDirections(EdgeMap& map) {
+  map.direction_deg = cv::Mat::zeros(map.magnitude.size(), CV_32F);
+  for (int y = 0; y < map.edges.rows; ++y) {
+    const std::uint8_t* e = map.edges.ptr<std::uint8_t>(y);
+    const float* ax = map.gx.ptr<float>(y);
+    const float* ay = map.gy.ptr<float>(y);
+    float* d = map.direction_deg.ptr<float>(y);
+    for (int x = 0; x < map.edges.cols; ++x)
+      if (e[x]) d[x] = static_cast<float>(std::fmod(std::atan2(ay[x], ax[x]) * 180 / M_PI + 360, 360));
+  }
+}
+}  // namespace
 
 cv::Mat suppressNonMaxima(const cv::Mat& gx, const cv::Mat& gy, const cv::Mat& magnitude) {
   cv::Mat out = cv::Mat::zeros(magnitude.size(), CV_8U);
   for (int y = 1; y + 1 < magnitude.rows; ++y) {
     const float* m = magnitude.ptr<float>(y);
+    const float* up = magnitude.ptr<float>(y - 1);
+    const float* down = magnitude.ptr<float>(y + 1);
     const float* ax = gx.ptr<float>(y);
     const float* ay = gy.ptr<float>(y);
     std::uint8_t* o = out.ptr<std::uint8_t>(y);
     for (int x = 1; x + 1 < magnitude.cols; ++x) {
       if (m[x] <= 0) continue;
       const bool horizontal = std::abs(ax[x]) >= std::abs(ay[x]);
-      const float before = horizontal ? m[x - 1] : magnitude.ptr<float>(y - 1)[x];
-      const float after = horizontal ? m[x + 1] : magnitude.ptr<float>(y + 1)[x];
+      const float before = horizontal ? m[x - 1] : up[x];
+      const float after = horizontal ? m[x + 1] : down[x];
       if (m[x] > before && m[x] >= after) o[x] = 255;
     }
   }
@@ -41,23 +58,29 @@ cv::Mat suppressNonMaxima(const cv::Mat& gx, const cv::Mat& gy, const cv::Mat& m
 cv::Mat hysteresis(const cv::Mat& candidates, const cv::Mat& magnitude, double low, double high) {
   cv::Mat out = cv::Mat::zeros(candidates.size(), CV_8U);
   std::vector<cv::Point> stack;
-  for (int y = 0; y < candidates.rows; ++y)
+  for (int y = 0; y < candidates.rows; ++y) {
+    const std::uint8_t* c = candidates.ptr<std::uint8_t>(y);
+    const float* m = magnitude.ptr<float>(y);
+    std::uint8_t* o = out.ptr<std::uint8_t>(y);
     for (int x = 0; x < candidates.cols; ++x)
-      if (candidates.at<std::uint8_t>(y, x) && magnitude.at<float>(y, x) >= high) {
-        out.at<std::uint8_t>(y, x) = 255;
+      if (c[x] && m[x] >= high) {
+        o[x] = 255;
         stack.emplace_back(x, y);
       }
+  }
   while (!stack.empty()) {
     const cv::Point p = stack.back();
     stack.pop_back();
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int x = p.x + dx, y = p.y + dy;
-        if (x < 0 || y < 0 || x >= out.cols || y >= out.rows || out.at<std::uint8_t>(y, x)) continue;
-        if (!candidates.at<std::uint8_t>(y, x) || magnitude.at<float>(y, x) < low) continue;
-        out.at<std::uint8_t>(y, x) = 255;
+    for (int y = std::max(p.y - 1, 0); y <= std::min(p.y + 1, out.rows - 1); ++y) {
+      const std::uint8_t* c = candidates.ptr<std::uint8_t>(y);
+      const float* m = magnitude.ptr<float>(y);
+      std::uint8_t* o = out.ptr<std::uint8_t>(y);
+      for (int x = std::max(p.x - 1, 0); x <= std::min(p.x + 1, out.cols - 1); ++x) {
+        if (o[x] || !c[x] || m[x] < low) continue;
+        o[x] = 255;
         stack.emplace_back(x, y);
       }
+    }
   }
   return out;
 }
@@ -76,6 +99,7 @@ EdgeMap detectEdges(const cv::Mat& image, const EdgeOptions& options) {
   sobelGradients(smooth(greyFloat(image), options.sigma_px), map);
   map.edges = hysteresis(suppressNonMaxima(map.gx, map.gy, map.magnitude), map.magnitude, options.low_gradient,
                          options.high_gradient);
+  edgeDirections(map);
   return map;
 }
 

@@ -24,7 +24,7 @@ struct EdgeMap {
 
 // Grey values as CV_32F in 0-255 (16-bit images scaled by 1/257, colour to grey).
 cv::Mat greyFloat(const cv::Mat& image);
-// Gradients, magnitude and direction of an image already smoothed (CV_32F).
+// Gradients and magnitude of an image already smoothed (CV_32F); detectEdges adds the directions.
 void sobelGradients(const cv::Mat& smoothed, EdgeMap& map);
 // 255 where the magnitude is a maximum across the edge in its direction class:
 // larger than the neighbour before and not smaller than the one after

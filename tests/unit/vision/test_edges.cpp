@@ -23,7 +23,11 @@ TEST(Edges, SobelOnAStepIsFourTimesTheStep) {
   EXPECT_FLOAT_EQ(map.gx.at<float>(4, 6), 400.f);
   EXPECT_FLOAT_EQ(map.gx.at<float>(4, 4), 0.f);
   EXPECT_FLOAT_EQ(map.gy.at<float>(4, 5), 0.f);
-  EXPECT_NEAR(map.direction_deg.at<float>(4, 5), 0.f, 0.1f);  // rising to the right
+  EdgeOptions raw;
+  raw.sigma_px = 0;
+  const EdgeMap edges = detectEdges(stepImage(12, 6), raw);
+  ASSERT_EQ(edges.edges.at<std::uint8_t>(4, 5), 255);
+  EXPECT_NEAR(edges.direction_deg.at<float>(4, 5), 0.f, 0.1f);  // rising to the right
 }
 
 TEST(Edges, SuppressionKeepsTheFirstOfATwoPixelPlateau) {
@@ -52,7 +56,9 @@ TEST(Edges, VerticalClassComparesRows) {
   cv::Mat im = stepImage(12, 6).t();  // rising downwards at row 6
   EdgeMap map;
   sobelGradients(greyFloat(im), map);
-  EXPECT_NEAR(map.direction_deg.at<float>(5, 4), 90.f, 0.1f);
+  EdgeOptions raw;
+  raw.sigma_px = 0;
+  EXPECT_NEAR(detectEdges(im, raw).direction_deg.at<float>(5, 4), 90.f, 0.1f);  // rising downwards
   const cv::Mat nms = suppressNonMaxima(map.gx, map.gy, map.magnitude);
   EXPECT_EQ(nms.at<std::uint8_t>(5, 4), 255);
   EXPECT_EQ(nms.at<std::uint8_t>(6, 4), 0);
