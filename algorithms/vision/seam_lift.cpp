@@ -322,8 +322,8 @@ MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std:
   if (options.method == SeamMethod::Default) {
     const double limit = std::max(3 * out.fit.rms_mm, 0.1);
     std::vector<Vector3d> kept;
-    for (const Vector3d& x : ordered)
-      if ((out.fit.curve.eval(out.fit.curve.closestParameter(x)) - x).norm() <= limit) kept.push_back(x);
+    for (std::size_t i = 0; i < ordered.size(); ++i)  // the fit's parameters are the points' feet on the curve
+      if ((out.fit.curve.eval(out.fit.parameters[i]) - ordered[i]).norm() <= limit) kept.push_back(ordered[i]);
     out.rejected += ordered.size() - kept.size();
     if (kept.size() < ordered.size()) out.fit = traj::fitBSpline(kept, options.fit, source);
   }
