@@ -96,6 +96,22 @@ TEST(SeamAccuracy, OrthogonalPipeAgainstTruth) {
   }
 }
 
+TEST(SeamAccuracy, OtherPipesAndViews) {
+  // Not seed 001's case, so its Table 4 does not apply; the default method's goal does.
+  for (const nlohmann::json& params :
+       {nlohmann::json{{"seed", 4}, {"axis_angle_deg", 70}}, nlohmann::json{{"seed", 4}, {"view_azimuth_deg", -40}},
+        nlohmann::json{{"seed", 4}, {"main_radius_mm", 40}, {"branch_radius_mm", 25}}}) {
+    const SimulatedFrame f = simulateFrame("pipe", params);
+    const Truth truth = truthOf(f);
+    const Accuracy def = run(f, truth, "default");
+    std::cout << params.dump() << ": default RMS " << def.rms << " mm, max " << def.max << " mm, length " << def.length
+              << " of " << truth.visible_mm << " mm visible\n";
+    EXPECT_LE(def.rms, 0.09) << params.dump();
+    EXPECT_LE(def.max, 0.8) << params.dump();
+    EXPECT_GE(def.length, 0.6 * truth.visible_mm) << params.dump();
+  }
+}
+
 TEST(SeamAccuracy, NoSeamInAnEmptyRoiIsAnInputError) {
   const SimulatedFrame f = simulateFrame("pipe", {{"seed", 1}, {"spacing_mm", 0.3}});
   SeamOptions o;
