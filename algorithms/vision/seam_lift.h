@@ -19,13 +19,14 @@
 //             the depth map).
 // A chain is a seam chain when at least min_seam_fraction of its pixels lift
 // to a groove (the dark band of a seam has an edge on each side: both lift to
-// the same groove). A seam point farther than max_deviation_mm from the
-// median of its lifted neighbours along the chain (15 px either side; at
-// least two of them) is dropped. Pixels of a seam chain that do not lift (no depth there,
-// or no groove) are interpolated along the chain between lifted ones, over at
-// most max_interpolated_px, and counted. The points are ordered along the
-// curve; the longest run without a gap over max_gap_mm is fitted; the default method then drops points farther than
-// three RMS from the curve (at least 0.1 mm) and fits once more.
+// the same groove). A seam point farther than max_deviation_mm from the median
+// of its lifted neighbours along the chain (15 px either side; at least two of
+// them) is dropped. Pixels of a seam chain that do not lift (no depth there, or
+// no groove) are interpolated along the chain between lifted ones, over at most
+// max_interpolated_px, and counted. The points are ordered along the curve; the
+// longest run without a gap over max_gap_mm is fitted; the default method then
+// drops points farther than three RMS from the curve (at least 0.1 mm) and
+// fits once more. With an ROI, edges are computed round it only.
 #include <Eigen/Core>
 #include <map>
 #include <nlohmann/json.hpp>
