@@ -8,7 +8,8 @@ namespace wb::vision {
 namespace {
 
 double angleBetween(double a, double b) {
-  double d = std::fmod(std::abs(a - b), 360.0);
+  double d = std::abs(a - b);
+  if (d >= 360) d = std::fmod(d, 360.0);  // directions are in [0, 360) from detectEdges: rarely needed
   return d > 180 ? 360 - d : d;
 }
 

@@ -35,7 +35,7 @@ void edgeDirections(EdgeMap& map) {
 }
 }  // namespace
 
-cv::Mat suppressNonMaxima(const cv::Mat& gx, const cv::Mat& gy, const cv::Mat& magnitude) {
+cv::Mat suppressNonMaxima(const cv::Mat& gx, const cv::Mat& gy, const cv::Mat& magnitude, float floor) {
   cv::Mat out = cv::Mat::zeros(magnitude.size(), CV_8U);
   for (int y = 1; y + 1 < magnitude.rows; ++y) {
     const float* m = magnitude.ptr<float>(y);
@@ -45,7 +45,7 @@ cv::Mat suppressNonMaxima(const cv::Mat& gx, const cv::Mat& gy, const cv::Mat& m
     const float* ay = gy.ptr<float>(y);
     std::uint8_t* o = out.ptr<std::uint8_t>(y);
     for (int x = 1; x + 1 < magnitude.cols; ++x) {
-      if (m[x] <= 0) continue;
+      if (m[x] <= 0 || m[x] < floor) continue;
       const bool horizontal = std::abs(ax[x]) >= std::abs(ay[x]);
       const float before = horizontal ? m[x - 1] : up[x];
       const float after = horizontal ? m[x + 1] : down[x];
@@ -97,8 +97,8 @@ cv::Mat smooth(const cv::Mat& grey, double sigma) {
 EdgeMap detectEdges(const cv::Mat& image, const EdgeOptions& options) {
   EdgeMap map;
   sobelGradients(smooth(greyFloat(image), options.sigma_px), map);
-  map.edges = hysteresis(suppressNonMaxima(map.gx, map.gy, map.magnitude), map.magnitude, options.low_gradient,
-                         options.high_gradient);
+  map.edges = hysteresis(suppressNonMaxima(map.gx, map.gy, map.magnitude, static_cast<float>(options.low_gradient)),
+                         map.magnitude, options.low_gradient, options.high_gradient);
   edgeDirections(map);
   return map;
 }

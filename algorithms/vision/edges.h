@@ -29,7 +29,8 @@ void sobelGradients(const cv::Mat& smoothed, EdgeMap& map);
 // 255 where the magnitude is a maximum across the edge in its direction class:
 // larger than the neighbour before and not smaller than the one after
 // (cv::Canny's tie rule, so that a two-pixel plateau gives one pixel).
-cv::Mat suppressNonMaxima(const cv::Mat& gx, const cv::Mat& gy, const cv::Mat& magnitude);
+// Pixels under `floor` are skipped (detectEdges passes the lower threshold: hysteresis would drop them).
+cv::Mat suppressNonMaxima(const cv::Mat& gx, const cv::Mat& gy, const cv::Mat& magnitude, float floor = 0);
 // Candidates at or above `high`, and those at or above `low` 8-connected to them.
 cv::Mat hysteresis(const cv::Mat& candidates, const cv::Mat& magnitude, double low, double high);
 
