@@ -3,7 +3,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core calib3d imgproc imgcodecs aruco)
 
 wb_unit_test(test_calibration
-  SOURCES test_handeye.cpp test_pose_files.cpp test_handeye_images.cpp test_handeye_points.cpp
+  SOURCES test_handeye.cpp test_pose_files.cpp test_handeye_images.cpp test_handeye_points.cpp test_plan_frame.cpp
   LIBS weldbench_calibration ${OpenCV_LIBS})
 target_include_directories(test_calibration SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
