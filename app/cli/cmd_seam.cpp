@@ -1,6 +1,5 @@
 // weldbench-cli seam: the seam from one frame (image + organised cloud +
 // intrinsics; DESIGN §4.1, seed 001 §4.1-4.2).
-#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
@@ -12,13 +11,6 @@
 
 namespace wb::cli {
 namespace {
-
-// An output's folder must exist before the work starts (as simulate's and tjoint's).
-void checkOutput(const std::string& path) {
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty() && !std::filesystem::is_directory(parent))
-    throwInput(path, "cannot write the seam: folder " + parent.string() + " does not exist");
-}
 
 cv::Rect parseRoi(const std::string& text, const cv::Size& image) {
   std::vector<int> v;
@@ -73,8 +65,7 @@ int runSeam(const Args& args) {
   for (const auto* d : {&vision::monoSeamDecl(), &traj::bsplineFitDecl()})
     for (const auto& p : d->params) allowed.push_back(p.key);
   args.checkKnownOptions(allowed);
-  if (!args.positional.empty())
-    throwInput("seam", "unexpected argument '" + args.positional[0] + "' (see weldbench-cli seam --help)");
+  args.checkPositionalCount(0);
   for (const char* k : {"image", "cloud", "intrinsics"})
     if (!args.has(k)) throwInput("seam", std::string("missing --") + k);
   if (!args.has("output")) throwInput("seam", "missing -o SEAM.csv");
@@ -83,13 +74,14 @@ int runSeam(const Args& args) {
   const nlohmann::json fitParams =
       validateParams(traj::bsplineFitDecl(), args.declaredValues(traj::bsplineFitDecl()), "seam");
   const std::string out = args.get("output");
-  checkOutput(out);
+  checkOutputs(args, {{out, "-o"}});
 
   const vision::Frame frame = vision::readFrame(args.get("image"), args.get("cloud"), args.get("intrinsics"));
   vision::SeamOptions options = vision::seamOptionsFrom(params, fitParams);
   if (args.has("roi")) options.chains.roi = parseRoi(args.get("roi"), frame.image.size());
   const vision::MonoSeam seam = vision::findMonoSeam(frame, options, args.get("image"));
-  writeFileAtomically(out, seamCsv(seam.points));
+  AtomicFileSet files;  // the seam and the JSON, or neither
+  files.add(out, seamCsv(seam.points));
 
   nlohmann::json j;
   j["output"] = out;
@@ -113,7 +105,7 @@ int runSeam(const Args& args) {
   j["fit_max_mm"] = seam.fit.max_mm;
   j["length_mm"] = seam.length_mm;
   j["timing_ms"] = seam.timing_ms;
-  emitJson(args, j);
+  emitJson(args, j, files);
   return kExitOk;
 }
 
