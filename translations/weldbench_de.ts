@@ -2688,6 +2688,386 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Cones with a larger half-angle are rejected (near 90 a cone is a plane).</source>
         <translation>Kegel mit größerem halben Öffnungswinkel werden verworfen (nahe 90 ist ein Kegel eine Ebene).</translation>
     </message>
+    <message>
+        <source>Exposure</source>
+        <translation>Belichtung</translation>
+    </message>
+    <message>
+        <source>Exposure relative to a normal capture (seed 004&apos;s high grey-expectation capture is about 2-2.5: the plates saturate, the seam stays dark).</source>
+        <translation>Belichtung relativ zu einer normalen Aufnahme (die Aufnahme mit hohem Grauwert aus Seed 004 liegt bei etwa 2–2,5: die Bleche sättigen, die Naht bleibt dunkel).</translation>
+    </message>
+    <message>
+        <source>Lamp offset</source>
+        <translation>Lampenversatz</translation>
+    </message>
+    <message>
+        <source>Distance of the point lamp from the camera centre, towards the image&apos;s top left.</source>
+        <translation>Abstand der Punktlampe vom Kamerazentrum, zur linken oberen Bildecke hin.</translation>
+    </message>
+    <message>
+        <source>Ambient light</source>
+        <translation>Umgebungslicht</translation>
+    </message>
+    <message>
+        <source>Share of the light that reaches every surface, shadowed or not.</source>
+        <translation>Anteil des Lichts, der jede Fläche erreicht, ob beschattet oder nicht.</translation>
+    </message>
+    <message>
+        <source>Specular strength</source>
+        <translation>Glanzstärke</translation>
+    </message>
+    <message>
+        <source>Height of the Blinn-Phong lobe on the metal (pipes, plates, beads).</source>
+        <translation>Höhe der Blinn-Phong-Glanzkeule auf dem Metall (Rohre, Bleche, Raupen).</translation>
+    </message>
+    <message>
+        <source>Shininess</source>
+        <translation>Glanzschärfe</translation>
+    </message>
+    <message>
+        <source>Blinn-Phong exponent: higher is a smaller, sharper highlight.</source>
+        <translation>Blinn-Phong-Exponent: höher ergibt einen kleineren, schärferen Glanzpunkt.</translation>
+    </message>
+    <message>
+        <source>Texture</source>
+        <translation>Textur</translation>
+    </message>
+    <message>
+        <source>Amplitude of the albedo&apos;s noise texture (mill scale, stains).</source>
+        <translation>Amplitude der Rauschtextur der Albedo (Zunder, Flecken).</translation>
+    </message>
+    <message>
+        <source>Scratches</source>
+        <translation>Kratzer</translation>
+    </message>
+    <message>
+        <source>Density and contrast of brushing streaks and scratches on the metal.</source>
+        <translation>Dichte und Kontrast von Schleifspuren und Kratzern auf dem Metall.</translation>
+    </message>
+    <message>
+        <source>Seam contrast</source>
+        <translation>Nahtkontrast</translation>
+    </message>
+    <message>
+        <source>How much darker the seam band is than the metal beside it (negative: brighter, a polished bead).</source>
+        <translation>Wie viel dunkler der Nahtstreifen als das Metall daneben ist (negativ: heller, eine polierte Raupe).</translation>
+    </message>
+    <message>
+        <source>Shadows</source>
+        <translation>Schatten</translation>
+    </message>
+    <message>
+        <source>Cast shadows from the lamp.</source>
+        <translation>Schlagschatten der Lampe.</translation>
+    </message>
+    <message>
+        <source>Vignetting</source>
+        <translation>Vignettierung</translation>
+    </message>
+    <message>
+        <source>Share of the brightness lost at the image corners.</source>
+        <translation>Anteil der Helligkeit, der in den Bildecken verloren geht.</translation>
+    </message>
+    <message>
+        <source>Read noise</source>
+        <translation>Ausleserauschen</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the Gaussian noise added to every pixel.</source>
+        <translation>Standardabweichung des Gaußschen Rauschens, das jedem Pixel hinzugefügt wird.</translation>
+    </message>
+    <message>
+        <source>Shot noise</source>
+        <translation>Schrotrauschen</translation>
+    </message>
+    <message>
+        <source>Variance of the photon noise per grey value (variance = this x value).</source>
+        <translation>Varianz des Photonenrauschens je Grauwert (Varianz = dieser Wert x Grauwert).</translation>
+    </message>
+    <message>
+        <source>Motion blur</source>
+        <translation>Bewegungsunschärfe</translation>
+    </message>
+    <message>
+        <source>Length of the motion blur during the exposure; 0 = none.</source>
+        <translation>Länge der Bewegungsunschärfe während der Belichtung; 0 = keine.</translation>
+    </message>
+    <message>
+        <source>Motion blur direction</source>
+        <translation>Richtung der Bewegungsunschärfe</translation>
+    </message>
+    <message>
+        <source>Direction of the motion in the image, from +u towards +v.</source>
+        <translation>Richtung der Bewegung im Bild, von +u nach +v.</translation>
+    </message>
+    <message>
+        <source>Radial distortion k1</source>
+        <translation>Radiale Verzeichnung k1</translation>
+    </message>
+    <message>
+        <source>OpenCV&apos;s k1 of the frame&apos;s lens (written to the YAML); 0 = an ideal pinhole, as the scan&apos;s camera.</source>
+        <translation>OpenCVs k1 des Objektivs (in die YAML geschrieben); 0 = ideale Lochkamera wie die Kamera des Scans.</translation>
+    </message>
+    <message>
+        <source>Radial distortion k2</source>
+        <translation>Radiale Verzeichnung k2</translation>
+    </message>
+    <message>
+        <source>OpenCV&apos;s k2 of the frame&apos;s lens.</source>
+        <translation>OpenCVs k2 des Objektivs.</translation>
+    </message>
+    <message>
+        <source>Stereo baseline</source>
+        <translation>Stereobasis</translation>
+    </message>
+    <message>
+        <source>Distance between the two cameras of a stereo pair, placed either side of the scan&apos;s camera along its x axis.</source>
+        <translation>Abstand der beiden Kameras eines Stereopaars, zu beiden Seiten der Scan-Kamera entlang ihrer x-Achse.</translation>
+    </message>
+    <message>
+        <source>Stereo toe-in</source>
+        <translation>Stereo-Einwärtsdrehung</translation>
+    </message>
+    <message>
+        <source>Angle by which the two cameras of a pair turn towards each other (half each).</source>
+        <translation>Winkel, um den sich die beiden Kameras eines Paars zueinander drehen (je die Hälfte).</translation>
+    </message>
+    <message>
+        <source>Rendered frame</source>
+        <translation>Gerendertes Bild</translation>
+    </message>
+    <message>
+        <source>A grey image of the simulated part from the scan&apos;s camera, with its organised cloud, pixel labels and the seams in 3-D and in pixels.</source>
+        <translation>Ein Graubild des simulierten Bauteils aus der Kamera des Scans, mit organisierter Punktwolke, Pixel-Labels und den Nähten in 3-D und in Pixeln.</translation>
+    </message>
+    <message>
+        <source>Root gap at the end</source>
+        <translation>Wurzelspalt am Ende</translation>
+    </message>
+    <message>
+        <source>Root gap at the groove&apos;s far end; it changes linearly from root_gap_mm, so the width and area vary along the groove.</source>
+        <translation>Wurzelspalt am fernen Ende der Fuge; er ändert sich linear ab root_gap_mm, sodass Breite und Fläche entlang der Fuge variieren.</translation>
+    </message>
+    <message>
+        <source>Curve amplitude</source>
+        <translation>Krümmungsamplitude</translation>
+    </message>
+    <message>
+        <source>Sideways amplitude of the groove&apos;s centre line (one sine period over its length).</source>
+        <translation>Seitliche Amplitude der Fugenmittellinie (eine Sinusperiode über ihre Länge).</translation>
+    </message>
+    <message>
+        <source>Seam path</source>
+        <translation>Nahtverlauf</translation>
+    </message>
+    <message>
+        <source>straight or s_curve (one sine period over the seam&apos;s length).</source>
+        <translation>straight oder s_curve (eine Sinusperiode über die Nahtlänge).</translation>
+    </message>
+    <message>
+        <source>Width of the gap between the two plates&apos; edges.</source>
+        <translation>Breite des Spalts zwischen den Kanten der beiden Bleche.</translation>
+    </message>
+    <message>
+        <source>S amplitude</source>
+        <translation>S-Amplitude</translation>
+    </message>
+    <message>
+        <source>Sideways amplitude of the S-shaped seam.</source>
+        <translation>Seitliche Amplitude der S-förmigen Naht.</translation>
+    </message>
+    <message>
+        <source>Seam length</source>
+        <translation>Nahtlänge</translation>
+    </message>
+    <message>
+        <source>Length of the plates along the seam.</source>
+        <translation>Länge der Bleche entlang der Naht.</translation>
+    </message>
+    <message>
+        <source>Width of each plate, from the seam outwards.</source>
+        <translation>Breite jedes Blechs, von der Naht nach außen.</translation>
+    </message>
+    <message>
+        <source>Plate thickness</source>
+        <translation>Blechdicke</translation>
+    </message>
+    <message>
+        <source>Thickness of both plates.</source>
+        <translation>Dicke beider Bleche.</translation>
+    </message>
+    <message>
+        <source>Axis angle</source>
+        <translation>Achswinkel</translation>
+    </message>
+    <message>
+        <source>Angle between the two pipes&apos; axes (90 = orthogonal; less = oblique).</source>
+        <translation>Winkel zwischen den Achsen der beiden Rohre (90 = rechtwinklig; weniger = schräg).</translation>
+    </message>
+    <message>
+        <source>Axis offset</source>
+        <translation>Achsversatz</translation>
+    </message>
+    <message>
+        <source>Distance between the two axes along their common perpendicular (0 = they meet); |offset| + branch radius &lt;= main radius.</source>
+        <translation>Abstand der beiden Achsen entlang ihres gemeinsamen Lots (0 = sie schneiden sich); |Versatz| + Abzweigradius &lt;= Hauptradius.</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>orthogonal, oblique, offset or oblique_offset, checked against the axis angle and offset; auto = whichever they make.</source>
+        <translation>orthogonal, oblique, offset oder oblique_offset, geprüft gegen Achswinkel und Versatz; auto = was sich daraus ergibt.</translation>
+    </message>
+    <message>
+        <source>Seam width</source>
+        <translation>Nahtbreite</translation>
+    </message>
+    <message>
+        <source>Width of the seam along the intersection in the image (0.3-0.5 for seed 004&apos;s saddle-shaped narrow butt seam).</source>
+        <translation>Breite der Naht entlang der Verschneidung im Bild (0,3–0,5 für die sattelförmige schmale Stumpfnaht aus Seed 004).</translation>
+    </message>
+    <message>
+        <source>Seam from one frame</source>
+        <translation>Naht aus einem Bild</translation>
+    </message>
+    <message>
+        <source>Edges, edge chains and lifting to 3-D through the organised cloud (seed 001 §4.1-4.2).</source>
+        <translation>Kanten, Kantenketten und Anheben in 3-D über die organisierte Punktwolke (Seed 001 §4.1–4.2).</translation>
+    </message>
+    <message>
+        <source>default: the seam point where two lines fitted to the depth profile meet; paper001: the deepest pixel of the profile.</source>
+        <translation>default: der Nahtpunkt, in dem sich zwei an das Tiefenprofil angepasste Geraden schneiden; paper001: das tiefste Pixel des Profils.</translation>
+    </message>
+    <message>
+        <source>Smoothing</source>
+        <translation>Glättung</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the Gaussian smoothing (0 = none).</source>
+        <translation>Standardabweichung der Gaußglättung (0 = keine).</translation>
+    </message>
+    <message>
+        <source>Lower gradient threshold</source>
+        <translation>Untere Gradientenschwelle</translation>
+    </message>
+    <message>
+        <source>Hysteresis lower threshold on the Sobel magnitude (seed 001: 10).</source>
+        <translation>Untere Hystereseschwelle auf dem Sobel-Betrag (Seed 001: 10).</translation>
+    </message>
+    <message>
+        <source>Upper gradient threshold</source>
+        <translation>Obere Gradientenschwelle</translation>
+    </message>
+    <message>
+        <source>Hysteresis upper threshold (seed 001: 20).</source>
+        <translation>Obere Hystereseschwelle (Seed 001: 20).</translation>
+    </message>
+    <message>
+        <source>Link distance x</source>
+        <translation>Verknüpfungsabstand x</translation>
+    </message>
+    <message>
+        <source>Largest column difference of linked edge pixels (seed 001: 2).</source>
+        <translation>Größter Spaltenabstand verknüpfter Kantenpixel (Seed 001: 2).</translation>
+    </message>
+    <message>
+        <source>Link distance y</source>
+        <translation>Verknüpfungsabstand y</translation>
+    </message>
+    <message>
+        <source>Largest row difference of linked edge pixels (seed 001: 2).</source>
+        <translation>Größter Zeilenabstand verknüpfter Kantenpixel (Seed 001: 2).</translation>
+    </message>
+    <message>
+        <source>Link angle</source>
+        <translation>Verknüpfungswinkel</translation>
+    </message>
+    <message>
+        <source>Gradient directions of linked pixels differ by less (seed 001: 60).</source>
+        <translation>Die Gradientenrichtungen verknüpfter Pixel unterscheiden sich um weniger (Seed 001: 60).</translation>
+    </message>
+    <message>
+        <source>Shortest chain</source>
+        <translation>Kürzeste Kette</translation>
+    </message>
+    <message>
+        <source>Chains with fewer pixels are noise.</source>
+        <translation>Ketten mit weniger Pixeln sind Rauschen.</translation>
+    </message>
+    <message>
+        <source>Profile length</source>
+        <translation>Profillänge</translation>
+    </message>
+    <message>
+        <source>Length of the segment across each edge pixel along which the depth profile is read.</source>
+        <translation>Länge der Strecke quer zu jedem Kantenpixel, entlang der das Tiefenprofil gelesen wird.</translation>
+    </message>
+    <message>
+        <source>Largest depth step</source>
+        <translation>Größter Tiefensprung</translation>
+    </message>
+    <message>
+        <source>A larger jump between neighbouring profile points is a silhouette, not a seam.</source>
+        <translation>Ein größerer Sprung zwischen benachbarten Profilpunkten ist eine Silhouette, keine Naht.</translation>
+    </message>
+    <message>
+        <source>Smallest groove turn</source>
+        <translation>Kleinste Fugenknickung</translation>
+    </message>
+    <message>
+        <source>The two faces of a groove turn by at least this.</source>
+        <translation>Die beiden Flanken einer Fuge knicken mindestens um diesen Winkel.</translation>
+    </message>
+    <message>
+        <source>Smallest face angle</source>
+        <translation>Kleinster Flankenwinkel</translation>
+    </message>
+    <message>
+        <source>Each face of a groove makes at least this angle with the viewing rays.</source>
+        <translation>Jede Flanke einer Fuge bildet mindestens diesen Winkel mit den Sehstrahlen.</translation>
+    </message>
+    <message>
+        <source>Seam chain share</source>
+        <translation>Anteil der Nahtkette</translation>
+    </message>
+    <message>
+        <source>A seam chain has at least this share of its pixels on a groove.</source>
+        <translation>Eine Nahtkette hat mindestens diesen Anteil ihrer Pixel auf einer Fuge.</translation>
+    </message>
+    <message>
+        <source>Longest interpolation</source>
+        <translation>Längste Interpolation</translation>
+    </message>
+    <message>
+        <source>Longest run of chain pixels without a seam point that is interpolated along the chain.</source>
+        <translation>Längster Abschnitt von Kettenpixeln ohne Nahtpunkt, der entlang der Kette interpoliert wird.</translation>
+    </message>
+    <message>
+        <source>Largest deviation</source>
+        <translation>Größte Abweichung</translation>
+    </message>
+    <message>
+        <source>A seam point farther than this from the median of its neighbours along the chain (15 px either side) is dropped.</source>
+        <translation>Ein Nahtpunkt, der weiter als dieser Wert vom Median seiner Nachbarn entlang der Kette (je 15 px) entfernt ist, wird verworfen.</translation>
+    </message>
+    <message>
+        <source>Largest gap</source>
+        <translation>Größte Lücke</translation>
+    </message>
+    <message>
+        <source>Only the longest run of seam points without a gap over this is fitted.</source>
+        <translation>Nur der längste Abschnitt von Nahtpunkten ohne eine Lücke über diesem Wert wird angepasst.</translation>
+    </message>
+    <message>
+        <source>Output spacing</source>
+        <translation>Ausgabeabstand</translation>
+    </message>
+    <message>
+        <source>Distance between the output points along the curve.</source>
+        <translation>Abstand der Ausgabepunkte entlang der Kurve.</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -3139,6 +3519,14 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Choose from the list</source>
         <translation>Aus der Liste wählen</translation>
+    </message>
+    <message>
+        <source>%1 = %2 is not a %3</source>
+        <translation>%1 = %2 ist kein Wert vom Typ %3</translation>
+    </message>
+    <message>
+        <source>Not applied, kept the previous value: %1</source>
+        <translation>Nicht übernommen, der vorige Wert bleibt: %1</translation>
     </message>
 </context>
 <context>

@@ -2687,6 +2687,386 @@ Save it anyway, with the warning in its header?</source>
         <source>Cones with a larger half-angle are rejected (near 90 a cone is a plane).</source>
         <translation>半锥角更大的圆锥被舍弃（接近 90 时圆锥即平面）。</translation>
     </message>
+    <message>
+        <source>Exposure</source>
+        <translation>曝光</translation>
+    </message>
+    <message>
+        <source>Exposure relative to a normal capture (seed 004&apos;s high grey-expectation capture is about 2-2.5: the plates saturate, the seam stays dark).</source>
+        <translation>相对于正常采集的曝光（seed 004 的高灰度期望采集约为 2–2.5：钢板饱和，焊缝保持暗色）。</translation>
+    </message>
+    <message>
+        <source>Lamp offset</source>
+        <translation>灯偏移</translation>
+    </message>
+    <message>
+        <source>Distance of the point lamp from the camera centre, towards the image&apos;s top left.</source>
+        <translation>点光源到相机中心的距离，朝图像左上方。</translation>
+    </message>
+    <message>
+        <source>Ambient light</source>
+        <translation>环境光</translation>
+    </message>
+    <message>
+        <source>Share of the light that reaches every surface, shadowed or not.</source>
+        <translation>到达每个表面的光的比例，无论是否处于阴影中。</translation>
+    </message>
+    <message>
+        <source>Specular strength</source>
+        <translation>镜面反射强度</translation>
+    </message>
+    <message>
+        <source>Height of the Blinn-Phong lobe on the metal (pipes, plates, beads).</source>
+        <translation>金属（管道、钢板、焊道）上 Blinn-Phong 高光瓣的高度。</translation>
+    </message>
+    <message>
+        <source>Shininess</source>
+        <translation>光泽度</translation>
+    </message>
+    <message>
+        <source>Blinn-Phong exponent: higher is a smaller, sharper highlight.</source>
+        <translation>Blinn-Phong 指数：越高，高光越小越锐利。</translation>
+    </message>
+    <message>
+        <source>Texture</source>
+        <translation>纹理</translation>
+    </message>
+    <message>
+        <source>Amplitude of the albedo&apos;s noise texture (mill scale, stains).</source>
+        <translation>反照率噪声纹理（氧化皮、污渍）的幅度。</translation>
+    </message>
+    <message>
+        <source>Scratches</source>
+        <translation>划痕</translation>
+    </message>
+    <message>
+        <source>Density and contrast of brushing streaks and scratches on the metal.</source>
+        <translation>金属上打磨纹和划痕的密度和对比度。</translation>
+    </message>
+    <message>
+        <source>Seam contrast</source>
+        <translation>焊缝对比度</translation>
+    </message>
+    <message>
+        <source>How much darker the seam band is than the metal beside it (negative: brighter, a polished bead).</source>
+        <translation>焊缝带比旁边金属暗多少（负值：更亮，即抛光的焊道）。</translation>
+    </message>
+    <message>
+        <source>Shadows</source>
+        <translation>阴影</translation>
+    </message>
+    <message>
+        <source>Cast shadows from the lamp.</source>
+        <translation>灯光投射的阴影。</translation>
+    </message>
+    <message>
+        <source>Vignetting</source>
+        <translation>暗角</translation>
+    </message>
+    <message>
+        <source>Share of the brightness lost at the image corners.</source>
+        <translation>图像角落损失的亮度比例。</translation>
+    </message>
+    <message>
+        <source>Read noise</source>
+        <translation>读出噪声</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the Gaussian noise added to every pixel.</source>
+        <translation>添加到每个像素的高斯噪声的标准差。</translation>
+    </message>
+    <message>
+        <source>Shot noise</source>
+        <translation>散粒噪声</translation>
+    </message>
+    <message>
+        <source>Variance of the photon noise per grey value (variance = this x value).</source>
+        <translation>每个灰度值的光子噪声方差（方差 = 此值 x 灰度值）。</translation>
+    </message>
+    <message>
+        <source>Motion blur</source>
+        <translation>运动模糊</translation>
+    </message>
+    <message>
+        <source>Length of the motion blur during the exposure; 0 = none.</source>
+        <translation>曝光期间运动模糊的长度；0 = 无。</translation>
+    </message>
+    <message>
+        <source>Motion blur direction</source>
+        <translation>运动模糊方向</translation>
+    </message>
+    <message>
+        <source>Direction of the motion in the image, from +u towards +v.</source>
+        <translation>图像中运动的方向，从 +u 转向 +v。</translation>
+    </message>
+    <message>
+        <source>Radial distortion k1</source>
+        <translation>径向畸变 k1</translation>
+    </message>
+    <message>
+        <source>OpenCV&apos;s k1 of the frame&apos;s lens (written to the YAML); 0 = an ideal pinhole, as the scan&apos;s camera.</source>
+        <translation>该帧镜头的 OpenCV k1（写入 YAML）；0 = 理想针孔相机，与扫描的相机相同。</translation>
+    </message>
+    <message>
+        <source>Radial distortion k2</source>
+        <translation>径向畸变 k2</translation>
+    </message>
+    <message>
+        <source>OpenCV&apos;s k2 of the frame&apos;s lens.</source>
+        <translation>该帧镜头的 OpenCV k2。</translation>
+    </message>
+    <message>
+        <source>Stereo baseline</source>
+        <translation>立体基线</translation>
+    </message>
+    <message>
+        <source>Distance between the two cameras of a stereo pair, placed either side of the scan&apos;s camera along its x axis.</source>
+        <translation>立体相机对中两台相机之间的距离，沿扫描相机的 x 轴分置两侧。</translation>
+    </message>
+    <message>
+        <source>Stereo toe-in</source>
+        <translation>立体内倾角</translation>
+    </message>
+    <message>
+        <source>Angle by which the two cameras of a pair turn towards each other (half each).</source>
+        <translation>相机对中两台相机相向转动的角度（各占一半）。</translation>
+    </message>
+    <message>
+        <source>Rendered frame</source>
+        <translation>渲染帧</translation>
+    </message>
+    <message>
+        <source>A grey image of the simulated part from the scan&apos;s camera, with its organised cloud, pixel labels and the seams in 3-D and in pixels.</source>
+        <translation>从扫描相机看到的模拟工件灰度图像，附带有序点云、像素标签以及三维和像素中的焊缝。</translation>
+    </message>
+    <message>
+        <source>Root gap at the end</source>
+        <translation>末端根部间隙</translation>
+    </message>
+    <message>
+        <source>Root gap at the groove&apos;s far end; it changes linearly from root_gap_mm, so the width and area vary along the groove.</source>
+        <translation>坡口远端的根部间隙；它从 root_gap_mm 线性变化，因此宽度和面积沿坡口变化。</translation>
+    </message>
+    <message>
+        <source>Curve amplitude</source>
+        <translation>弯曲幅度</translation>
+    </message>
+    <message>
+        <source>Sideways amplitude of the groove&apos;s centre line (one sine period over its length).</source>
+        <translation>坡口中心线的侧向幅度（全长一个正弦周期）。</translation>
+    </message>
+    <message>
+        <source>Seam path</source>
+        <translation>焊缝路径</translation>
+    </message>
+    <message>
+        <source>straight or s_curve (one sine period over the seam&apos;s length).</source>
+        <translation>straight 或 s_curve（焊缝全长一个正弦周期）。</translation>
+    </message>
+    <message>
+        <source>Width of the gap between the two plates&apos; edges.</source>
+        <translation>两块钢板边缘之间的间隙宽度。</translation>
+    </message>
+    <message>
+        <source>S amplitude</source>
+        <translation>S 幅度</translation>
+    </message>
+    <message>
+        <source>Sideways amplitude of the S-shaped seam.</source>
+        <translation>S 形焊缝的侧向幅度。</translation>
+    </message>
+    <message>
+        <source>Seam length</source>
+        <translation>焊缝长度</translation>
+    </message>
+    <message>
+        <source>Length of the plates along the seam.</source>
+        <translation>钢板沿焊缝方向的长度。</translation>
+    </message>
+    <message>
+        <source>Width of each plate, from the seam outwards.</source>
+        <translation>每块钢板从焊缝向外的宽度。</translation>
+    </message>
+    <message>
+        <source>Plate thickness</source>
+        <translation>板厚</translation>
+    </message>
+    <message>
+        <source>Thickness of both plates.</source>
+        <translation>两块钢板的厚度。</translation>
+    </message>
+    <message>
+        <source>Axis angle</source>
+        <translation>轴线夹角</translation>
+    </message>
+    <message>
+        <source>Angle between the two pipes&apos; axes (90 = orthogonal; less = oblique).</source>
+        <translation>两根管道轴线之间的夹角（90 = 正交；更小 = 斜交）。</translation>
+    </message>
+    <message>
+        <source>Axis offset</source>
+        <translation>轴线偏距</translation>
+    </message>
+    <message>
+        <source>Distance between the two axes along their common perpendicular (0 = they meet); |offset| + branch radius &lt;= main radius.</source>
+        <translation>两轴线沿公垂线的距离（0 = 相交）；|偏距| + 支管半径 &lt;= 主管半径。</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <source>orthogonal, oblique, offset or oblique_offset, checked against the axis angle and offset; auto = whichever they make.</source>
+        <translation>orthogonal、oblique、offset 或 oblique_offset，按轴线夹角和偏距检查；auto = 由二者决定。</translation>
+    </message>
+    <message>
+        <source>Seam width</source>
+        <translation>焊缝宽度</translation>
+    </message>
+    <message>
+        <source>Width of the seam along the intersection in the image (0.3-0.5 for seed 004&apos;s saddle-shaped narrow butt seam).</source>
+        <translation>图像中沿相贯线的焊缝宽度（seed 004 的马鞍形窄对接焊缝为 0.3–0.5）。</translation>
+    </message>
+    <message>
+        <source>Seam from one frame</source>
+        <translation>单帧焊缝</translation>
+    </message>
+    <message>
+        <source>Edges, edge chains and lifting to 3-D through the organised cloud (seed 001 §4.1-4.2).</source>
+        <translation>边缘、边缘链以及通过有序点云提升到三维（seed 001 §4.1–4.2）。</translation>
+    </message>
+    <message>
+        <source>default: the seam point where two lines fitted to the depth profile meet; paper001: the deepest pixel of the profile.</source>
+        <translation>default：深度剖面上拟合的两条直线的交点为焊缝点；paper001：剖面最深的像素。</translation>
+    </message>
+    <message>
+        <source>Smoothing</source>
+        <translation>平滑</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the Gaussian smoothing (0 = none).</source>
+        <translation>高斯平滑的标准差（0 = 无）。</translation>
+    </message>
+    <message>
+        <source>Lower gradient threshold</source>
+        <translation>梯度下阈值</translation>
+    </message>
+    <message>
+        <source>Hysteresis lower threshold on the Sobel magnitude (seed 001: 10).</source>
+        <translation>Sobel 幅值的滞后下阈值（seed 001：10）。</translation>
+    </message>
+    <message>
+        <source>Upper gradient threshold</source>
+        <translation>梯度上阈值</translation>
+    </message>
+    <message>
+        <source>Hysteresis upper threshold (seed 001: 20).</source>
+        <translation>滞后上阈值（seed 001：20）。</translation>
+    </message>
+    <message>
+        <source>Link distance x</source>
+        <translation>连接距离 x</translation>
+    </message>
+    <message>
+        <source>Largest column difference of linked edge pixels (seed 001: 2).</source>
+        <translation>相连边缘像素的最大列差（seed 001：2）。</translation>
+    </message>
+    <message>
+        <source>Link distance y</source>
+        <translation>连接距离 y</translation>
+    </message>
+    <message>
+        <source>Largest row difference of linked edge pixels (seed 001: 2).</source>
+        <translation>相连边缘像素的最大行差（seed 001：2）。</translation>
+    </message>
+    <message>
+        <source>Link angle</source>
+        <translation>连接角度</translation>
+    </message>
+    <message>
+        <source>Gradient directions of linked pixels differ by less (seed 001: 60).</source>
+        <translation>相连像素的梯度方向之差小于此值（seed 001：60）。</translation>
+    </message>
+    <message>
+        <source>Shortest chain</source>
+        <translation>最短链</translation>
+    </message>
+    <message>
+        <source>Chains with fewer pixels are noise.</source>
+        <translation>像素更少的链视为噪声。</translation>
+    </message>
+    <message>
+        <source>Profile length</source>
+        <translation>剖面长度</translation>
+    </message>
+    <message>
+        <source>Length of the segment across each edge pixel along which the depth profile is read.</source>
+        <translation>横跨每个边缘像素读取深度剖面的线段长度。</translation>
+    </message>
+    <message>
+        <source>Largest depth step</source>
+        <translation>最大深度跳变</translation>
+    </message>
+    <message>
+        <source>A larger jump between neighbouring profile points is a silhouette, not a seam.</source>
+        <translation>相邻剖面点之间更大的跳变是轮廓，不是焊缝。</translation>
+    </message>
+    <message>
+        <source>Smallest groove turn</source>
+        <translation>最小坡口转角</translation>
+    </message>
+    <message>
+        <source>The two faces of a groove turn by at least this.</source>
+        <translation>坡口的两个面至少转过此角度。</translation>
+    </message>
+    <message>
+        <source>Smallest face angle</source>
+        <translation>最小面角</translation>
+    </message>
+    <message>
+        <source>Each face of a groove makes at least this angle with the viewing rays.</source>
+        <translation>坡口的每个面与视线至少成此角度。</translation>
+    </message>
+    <message>
+        <source>Seam chain share</source>
+        <translation>焊缝链比例</translation>
+    </message>
+    <message>
+        <source>A seam chain has at least this share of its pixels on a groove.</source>
+        <translation>焊缝链至少有此比例的像素位于坡口上。</translation>
+    </message>
+    <message>
+        <source>Longest interpolation</source>
+        <translation>最长插值</translation>
+    </message>
+    <message>
+        <source>Longest run of chain pixels without a seam point that is interpolated along the chain.</source>
+        <translation>沿链插值的、没有焊缝点的链像素的最长连续段。</translation>
+    </message>
+    <message>
+        <source>Largest deviation</source>
+        <translation>最大偏差</translation>
+    </message>
+    <message>
+        <source>A seam point farther than this from the median of its neighbours along the chain (15 px either side) is dropped.</source>
+        <translation>距其沿链邻点（两侧各 15 px）中位数超过此值的焊缝点被丢弃。</translation>
+    </message>
+    <message>
+        <source>Largest gap</source>
+        <translation>最大间隙</translation>
+    </message>
+    <message>
+        <source>Only the longest run of seam points without a gap over this is fitted.</source>
+        <translation>只拟合没有超过此间隙的最长焊缝点连续段。</translation>
+    </message>
+    <message>
+        <source>Output spacing</source>
+        <translation>输出间距</translation>
+    </message>
+    <message>
+        <source>Distance between the output points along the curve.</source>
+        <translation>曲线上输出点之间的距离。</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -3138,6 +3518,14 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Choose from the list</source>
         <translation>从列表中选择</translation>
+    </message>
+    <message>
+        <source>%1 = %2 is not a %3</source>
+        <translation>%1 = %2 不是 %3</translation>
+    </message>
+    <message>
+        <source>Not applied, kept the previous value: %1</source>
+        <translation>未应用，保留先前的值：%1</translation>
     </message>
 </context>
 <context>
