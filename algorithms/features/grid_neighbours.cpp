@@ -505,7 +505,9 @@ struct GridNeighbours::Impl {
     const std::size_t want = std::size_t(k);
     if (c.points < want) return kInf;
     const std::size_t segs = c.segments();
-    if (s.boxD2.size() < segs) s.boxD2.resize(segs), s.list.resize(segs);
+    // One slot of slack in `list`: the loop below writes each segment's entry
+    // before it knows whether it is fresh, one past the end once all are done.
+    if (s.boxD2.size() < segs) s.boxD2.resize(segs), s.list.resize(segs + 1);
     s.reserveSelection(c.size());
     boxDistances(q, c, s.boxD2.data());
     float* pd = s.pd.data();
