@@ -1,8 +1,15 @@
 #include "algorithms/vision/frame_io.h"
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -42,11 +49,51 @@ std::string typeText(int type) {
 
 // ---- FileStorage -----------------------------------------------------------
 
+// OpenCV 4.6's YAML parser can loop forever on malformed text (fuzz_frame_files
+// found two such files, one with text after a "---" marker). So the text is
+// first parsed in a child process with a time limit, and parsed here only when
+// that child finished: a hostile file costs at most the limit, never a hang.
+// These files are a few hundred bytes; the second parse costs microseconds.
+bool fileStorageFinishes(std::string_view text) {
+  constexpr int kLimitMs = 2000;
+  int fds[2];
+  if (::pipe(fds) != 0) return true;  // no pipe, no check: parse as OpenCV does
+  const std::string copy(text);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]), ::close(fds[1]);
+    return true;
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    try {
+      cv::FileStorage fs(copy, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    } catch (...) {
+    }
+    const char done = 1;
+    const ssize_t wrote = ::write(fds[1], &done, 1);
+    ::_exit(wrote == 1 ? 0 : 1);
+  }
+  ::close(fds[1]);
+  pollfd p{fds[0], POLLIN, 0};
+  int ready;
+  do ready = ::poll(&p, 1, kLimitMs);
+  while (ready < 0 && errno == EINTR);
+  char done = 0;
+  const bool finished = ready > 0 && ::read(fds[0], &done, 1) == 1 && done == 1;  // EOF: the parser crashed
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  ::close(fds[0]);
+  return finished;
+}
+
 // Parses FileStorage text (YAML; FileStorage's XML or JSON also work) and
 // hands its root to `read`; OpenCV's own errors become one-line InputErrors.
 template <class F>
 auto withFileStorage(std::string_view text, const std::string& source, const F& read) {
   if (text.empty()) throwInput(source, "file is empty");
+  if (!fileStorageFinishes(text))
+    throwInput(source, "not a valid OpenCV FileStorage (YAML) file: OpenCV's parser did not finish on it");
   try {
     cv::FileStorage fs(std::string(text), cv::FileStorage::READ | cv::FileStorage::MEMORY);
     if (!fs.isOpened()) throwInput(source, "not an OpenCV FileStorage (YAML) file");

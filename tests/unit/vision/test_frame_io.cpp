@@ -47,6 +47,13 @@ void expectOneLine(const std::string& message, const std::string& mention) {
   EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
 
+// OpenCV 4.6's parser never returns on these (found by fuzz_frame_files):
+// one line after the time limit, not a hang.
+TEST(Stereo, FilesOpenCvsParserHangsOnAreRefused) {
+  expectOneLine(inputErrorOf([] { parseStereo("%YAML:1.\n---t:3\nK --\ng", "s.yaml"); }), "did not finish");
+  expectOneLine(inputErrorOf([] { parseIntrinsics("%YAML:1.0\n--- t:3\nK --\ng", "i.yaml"); }), "i.yaml");
+}
+
 TEST(Intrinsics, ReadsOpenCvsLayout) {
   const CameraIntrinsics c = parseIntrinsics(kCamYaml, "cam.yaml");
   EXPECT_EQ(c.fx(), 500);
