@@ -15,6 +15,7 @@
 #include "algorithms/core/error.h"
 #include "algorithms/simulation/frame_simulator.h"
 #include "algorithms/simulation/scan_simulator.h"
+#include "truth_json.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -26,22 +27,14 @@ using nlohmann::json;
 
 namespace {
 
-Vector3d vec(const json& j) { return Vector3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); }
+using wb::test::pose;
+using wb::test::vec;
 
 Eigen::Matrix3d mat3(const json& m) {
   Eigen::Matrix3d a;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) a(r, c) = m[r][c].get<double>();
   return a;
-}
-
-Eigen::Isometry3d pose(const json& m) {
-  Eigen::Matrix4d a;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) a(r, c) = m[r][c].get<double>();
-  Eigen::Isometry3d t;
-  t.matrix() = a;
-  return t;
 }
 
 // The pinhole by hand: u = fx x / z + cx, v = fy y / z + cy.

@@ -11,6 +11,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/simulation/scan_simulator.h"
+#include "truth_json.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -23,16 +24,8 @@ namespace {
 
 constexpr double kDeg = M_PI / 180;
 
-Vector3d vec(const json& j) { return Vector3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); }
-
-Eigen::Isometry3d pose(const json& m) {
-  Eigen::Matrix4d a;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) a(r, c) = m[r][c].get<double>();
-  Eigen::Isometry3d t;
-  t.matrix() = a;
-  return t;
-}
+using wb::test::pose;
+using wb::test::vec;
 
 double planeDistance(const json& plane, const Vector3d& p) {
   return plane[0].get<double>() * p.x() + plane[1].get<double>() * p.y() + plane[2].get<double>() * p.z() +
