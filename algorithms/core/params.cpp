@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "algorithms/core/error.h"
 
@@ -48,6 +49,133 @@ std::string ParamDecl::describeRange() const {
   }
   if (!unit.empty()) s += " " + unit;
   return s;
+}
+
+std::string fieldUnit(const std::string& field) { return field == "x" || field == "y" || field == "z" ? "mm" : ""; }
+
+std::string ParamDecl::unitIn(const nlohmann::json& params) const {
+  if (unit_from.empty()) return unit;
+  auto it = params.find(unit_from);
+  return it != params.end() && it->is_string() ? fieldUnit(it->get<std::string>()) : unit;
+}
+
+Param::Param(std::string key, ParamType type) {
+  d_.key = std::move(key);
+  d_.type = type;
+}
+Param Param::real(std::string key) { return Param(std::move(key), ParamType::Real); }
+Param Param::integer(std::string key) {
+  Param p(std::move(key), ParamType::Integer);
+  p.d_.step = 1;
+  return p;
+}
+Param Param::boolean(std::string key) {
+  Param p(std::move(key), ParamType::Boolean);
+  p.d_.min = p.d_.max = 0;
+  return p;
+}
+Param Param::choice(std::string key, std::vector<std::string> choices) {
+  Param p(std::move(key), ParamType::Choice);
+  p.d_.min = p.d_.max = 0;
+  p.d_.choices = std::move(choices);
+  if (!p.d_.choices.empty()) p.d_.default_value = p.d_.choices.front();
+  return p;
+}
+Param Param::text(std::string key) {
+  Param p(std::move(key), ParamType::Text);
+  p.d_.min = p.d_.max = 0;
+  p.d_.default_value = "";
+  return p;
+}
+Param Param::vector3(std::string key) { return Param(std::move(key), ParamType::Vector3); }
+Param Param::matrix4(std::string key) {
+  Param p(std::move(key), ParamType::Matrix4);
+  p.d_.min = p.d_.max = 0;
+  p.d_.default_value = {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}, {0.0, 0.0, 0.0, 1.0}};
+  return p;
+}
+Param& Param::label(const char* text) {
+  d_.label = text;
+  return *this;
+}
+Param& Param::help(const char* text) {
+  d_.help = text;
+  return *this;
+}
+Param& Param::unit(std::string unit) {
+  d_.unit = std::move(unit);
+  return *this;
+}
+Param& Param::range(double lo, double hi, Bound lower) {
+  d_.min = lo;
+  d_.max = hi;
+  d_.min_exclusive = lower == Bound::Exclusive;
+  return *this;
+}
+Param& Param::step(double step) {
+  d_.step = step;
+  return *this;
+}
+Param& Param::byDefault(nlohmann::json value) {
+  d_.default_value = std::move(value);
+  return *this;
+}
+Param& Param::role(ParamRole role) {
+  d_.role = role;
+  return *this;
+}
+Param& Param::unitFrom(std::string fieldKey) {
+  d_.unit_from = std::move(fieldKey);
+  return *this;
+}
+Param& Param::choiceLabels(std::vector<const char*> labels) {
+  d_.choice_labels = std::move(labels);
+  return *this;
+}
+Param& Param::choiceHelp(std::vector<const char*> help) {
+  d_.choice_help = std::move(help);
+  return *this;
+}
+Param& Param::key(std::string key) {
+  d_.key = std::move(key);
+  return *this;
+}
+
+Param Param::from(const ParamDecl& decl) {
+  Param p(decl.key, decl.type);
+  p.d_ = decl;
+  return p;
+}
+
+Param ParamGroup::take(const std::string& innerKey, const std::string& outerKey) {
+  const ParamDecl* d = inner_->find(innerKey);
+  if (!d) throw std::logic_error("ParamGroup: stage '" + inner_->type + "' has no key '" + innerKey + "'");
+  keys_.emplace_back(innerKey, outerKey);
+  Param p = Param::from(*d).key(outerKey);
+  p.unitFrom("");  // unless the field it follows is in the group too
+  if (!d->unit_from.empty()) {
+    for (const auto& k : keys_)
+      if (k.first == d->unit_from) p.unitFrom(k.second);
+  }
+  return p;
+}
+
+nlohmann::json ParamGroup::values(const nlohmann::json& outer) const {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& k : keys_) out[k.first] = outer.at(k.second);
+  return out;
+}
+
+const ParamDecl& StageDecl::at(const std::string& key) const {
+  const ParamDecl* p = find(key);
+  if (!p) throw std::logic_error("stage '" + type + "' declares no key '" + key + "'");
+  return *p;
+}
+
+const ParamDecl* StageDecl::findRole(ParamRole role) const {
+  for (const auto& p : params)
+    if (p.role == role) return &p;
+  return nullptr;
 }
 
 const ParamDecl* StageDecl::find(const std::string& key) const {
@@ -131,6 +259,32 @@ nlohmann::json checkValue(const StageDecl& decl, const ParamDecl& p, const nlohm
   return v;
 }
 
+std::string valueText(const nlohmann::json& v) {
+  if (v.is_number()) return formatNumber(v.get<double>());
+  if (!v.is_array()) return v.dump();
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + valueText(v[i]);
+  return s + "]";
+}
+
+void checkConstraint(const StageDecl& decl, const ParamConstraint& c, const nlohmann::json& values,
+                     const std::string& source) {
+  const nlohmann::json& lo = values.at(c.lesser);
+  const nlohmann::json& hi = values.at(c.greater);
+  auto fail = [&](const std::string& tail) {
+    throwInput(source, "stage '" + decl.type + "': " + c.lesser + " " + valueText(lo) + " is greater than " +
+                           c.greater + " " + valueText(hi) + tail);
+  };
+  if (lo.is_array() && hi.is_array()) {
+    static const char* const kAxes[] = {"x", "y", "z", "w"};
+    for (std::size_t i = 0; i < lo.size() && i < hi.size() && i < 4; ++i)
+      if (lo[i].get<double>() > hi[i].get<double>())
+        fail(std::string(" in ") + kAxes[i] + " (" + valueText(lo[i]) + " > " + valueText(hi[i]) + ")");
+  } else if (lo.is_number() && hi.is_number() && lo.get<double>() > hi.get<double>()) {
+    fail("");
+  }
+}
+
 }  // namespace
 
 nlohmann::json validateParams(const StageDecl& decl, const nlohmann::json& given, const std::string& source,
@@ -150,8 +304,15 @@ nlohmann::json validateParams(const StageDecl& decl, const nlohmann::json& given
   nlohmann::json out = nlohmann::json::object();
   for (const auto& p : decl.params) {
     auto it = given.find(p.key);
-    out[p.key] = checkValue(decl, p, it == given.end() ? p.default_value : *it, source);
+    if (p.unit_from.empty()) {
+      out[p.key] = checkValue(decl, p, it == given.end() ? p.default_value : *it, source);
+    } else {  // the range is reported in the unit of the field the stage cuts
+      ParamDecl inField = p;
+      inField.unit = p.unitIn(given.contains(p.unit_from) ? given : decl.defaults());
+      out[p.key] = checkValue(decl, inField, it == given.end() ? p.default_value : *it, source);
+    }
   }
+  for (const auto& c : decl.constraints) checkConstraint(decl, c, out, source);
   return out;
 }
 

@@ -3,6 +3,8 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/params.h"
 
+using wb::Bound;
+using wb::Param;
 using wb::ParamDecl;
 using wb::ParamType;
 
@@ -11,10 +13,10 @@ wb::StageDecl sampleDecl() {
   return {"voxel_grid",
           "Voxel grid",
           "",
-          {{"leaf_mm", "Leaf", "mm", ParamType::Real, 0, 100, true, 0.1, 1.0, ""},
-           {"k", "K", "", ParamType::Integer, 1, 1000, false, 1, 50, ""},
-           {"keep", "Keep", "", ParamType::Choice, 0, 0, false, 0, "inliers", "", {"inliers", "outliers"}},
-           {"min", "Min", "mm", ParamType::Vector3, -10, 10, false, 0, nlohmann::json::array({0, 0, 0}), ""}}};
+          {Param::real("leaf_mm").label("Leaf").unit("mm").range(0, 100, Bound::Exclusive).step(0.1).byDefault(1.0),
+           Param::integer("k").label("K").range(1, 1000).byDefault(50),
+           Param::choice("keep", {"inliers", "outliers"}).label("Keep").byDefault("inliers"),
+           Param::vector3("min").label("Min").unit("mm").range(-10, 10).byDefault(nlohmann::json::array({0, 0, 0}))}};
 }
 std::string messageOf(const nlohmann::json& given) {
   try {
@@ -68,4 +70,121 @@ TEST(Params, DescribeRange) {
   EXPECT_EQ(d.params[0].describeRange(), "(0, 100] mm");
   EXPECT_EQ(d.params[1].describeRange(), "[1, 1000]");
   EXPECT_EQ(d.params[2].describeRange(), "one of inliers, outliers");
+}
+
+// ---- the builder, roles, constraints, field units, groups, typed options ----
+
+TEST(ParamBuilder, SetsEveryFieldItNames) {
+  const ParamDecl d = wb::Param::real("distance_mm")
+                          .label("Distance")
+                          .unit("mm")
+                          .range(0, 1000, wb::Bound::Exclusive)
+                          .step(0.1)
+                          .byDefault(1.0)
+                          .help("Inlier distance.")
+                          .role(wb::ParamRole::InlierThreshold);
+  EXPECT_EQ(d.key, "distance_mm");
+  EXPECT_STREQ(d.label, "Distance");
+  EXPECT_EQ(d.unit, "mm");
+  EXPECT_EQ(d.type, ParamType::Real);
+  EXPECT_EQ(d.min, 0);
+  EXPECT_EQ(d.max, 1000);
+  EXPECT_TRUE(d.min_exclusive);
+  EXPECT_EQ(d.step, 0.1);
+  EXPECT_EQ(d.default_value, 1.0);
+  EXPECT_STREQ(d.help, "Inlier distance.");
+  EXPECT_EQ(d.role, wb::ParamRole::InlierThreshold);
+  EXPECT_EQ(d.describeRange(), "(0, 1000] mm");
+  // A choice defaults to its first value, an integer steps by one.
+  const ParamDecl c = wb::Param::choice("keep", {"inliers", "outliers"});
+  EXPECT_EQ(c.default_value, "inliers");
+  EXPECT_EQ(wb::ParamDecl(wb::Param::integer("k")).step, 1);
+}
+
+namespace {
+wb::StageDecl rangeDecl() {
+  return {
+      "cut",
+      "Cut",
+      "",
+      {wb::Param::text("field").role(wb::ParamRole::RangeField).byDefault("z"),
+       wb::Param::real("lo").role(wb::ParamRole::RangeMin).unit("mm").unitFrom("field").range(-100, 100).byDefault(-1),
+       wb::Param::real("hi").role(wb::ParamRole::RangeMax).unit("mm").unitFrom("field").range(-100, 100).byDefault(1),
+       wb::Param::vector3("box_lo").range(-10, 10).byDefault({0, 0, 0}),
+       wb::Param::vector3("box_hi").range(-10, 10).byDefault({1, 1, 1})},
+      {{"lo", "hi"}, {"box_lo", "box_hi"}}};
+}
+std::string rangeMessage(const nlohmann::json& given) {
+  try {
+    wb::validateParams(rangeDecl(), given, "r.json");
+  } catch (const wb::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(ParamConstraints, LesserAboveGreaterIsRefusedBeforeAnyRun) {
+  EXPECT_EQ(rangeMessage({{"lo", 5}, {"hi", 2}}), "r.json: stage 'cut': lo 5 is greater than hi 2");
+  EXPECT_EQ(rangeMessage({{"lo", 2}, {"hi", 2}}), "");  // equal is a valid (empty-width) range
+  EXPECT_EQ(rangeMessage({{"box_lo", {0, 5, 0}}, {"box_hi", {3, 3, 3}}}),
+            "r.json: stage 'cut': box_lo [0, 5, 0] is greater than box_hi [3, 3, 3] in y (5 > 3)");
+}
+
+TEST(ParamRoles, FindByRole) {
+  const auto d = rangeDecl();
+  ASSERT_TRUE(d.findRole(wb::ParamRole::RangeMin));
+  EXPECT_EQ(d.findRole(wb::ParamRole::RangeMin)->key, "lo");
+  EXPECT_EQ(d.findRole(wb::ParamRole::RangeField)->key, "field");
+  EXPECT_EQ(d.findRole(wb::ParamRole::BoxPose), nullptr);
+  EXPECT_THROW(d.at("nope"), std::logic_error);
+}
+
+TEST(ParamUnits, FollowTheFieldTheRangeCuts) {
+  const auto d = rangeDecl();
+  EXPECT_EQ(d.at("lo").unitIn({{"field", "z"}}), "mm");
+  EXPECT_EQ(d.at("lo").unitIn({{"field", "intensity"}}), "");
+  // The message gives the range in the field's unit: none for intensity.
+  EXPECT_EQ(rangeMessage({{"field", "intensity"}, {"lo", -500}}),
+            "r.json: stage 'cut': key 'lo' = -500 is out of range [-100, 100]");
+  EXPECT_EQ(rangeMessage({{"field", "x"}, {"lo", -500}}),
+            "r.json: stage 'cut': key 'lo' = -500 is out of range [-100, 100] mm");
+}
+
+TEST(ParamGroups, MembersKeepTheInnerRangeAndHandBackInnerKeys) {
+  static const wb::StageDecl inner = rangeDecl();
+  wb::ParamGroup g(inner);
+  const wb::StageDecl outer{"outer",
+                            "",
+                            "",
+                            {g.take("field", "paper_field").byDefault("x"), g.take("lo", "paper_lo").byDefault(-10),
+                             g.take("hi", "paper_hi").byDefault(40)}};
+  EXPECT_EQ(outer.at("paper_lo").min, -100);  // the inner declaration's range
+  EXPECT_EQ(outer.at("paper_lo").unit_from, "paper_field");
+  const auto p = wb::validateParams(outer, {{"paper_hi", 50}}, "r.json");
+  EXPECT_EQ(g.values(p), (nlohmann::json{{"field", "x"}, {"lo", -10.0}, {"hi", 50.0}}));
+  EXPECT_THROW(g.take("nope", "paper_nope"), std::logic_error);
+}
+
+namespace {
+struct FitOptions {
+  double distance_mm = 2.5;
+  int iterations = 100;
+  std::string keep = "outliers";
+};
+}  // namespace
+
+TEST(OptionsDecl, DefaultsComeFromTheStructAndReadFillsIt) {
+  wb::OptionsDecl<FitOptions> o;
+  o.bind(&FitOptions::distance_mm, wb::Param::real("distance_mm").range(0, 10))
+      .bind(&FitOptions::iterations, wb::Param::integer("iterations").range(1, 1000))
+      .bind(&FitOptions::keep, wb::Param::choice("keep", {"inliers", "outliers"}).byDefault("outliers"));
+  ASSERT_EQ(o.params().size(), 3u);
+  EXPECT_EQ(o.params()[0].default_value, 2.5);
+  EXPECT_EQ(o.params()[1].default_value, 100);
+  const wb::StageDecl decl{"fit", "", "", o.params()};
+  const FitOptions f = o.read(wb::validateParams(decl, {{"iterations", 7}, {"keep", "inliers"}}, "r.json"));
+  EXPECT_EQ(f.distance_mm, 2.5);
+  EXPECT_EQ(f.iterations, 7);
+  EXPECT_EQ(f.keep, "inliers");
 }
