@@ -406,11 +406,11 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Seed 002 pipeline (for comparison)</source>
-        <translation>Seed-002-Pipeline (zum Vergleich)</translation>
+        <translation type="vanished">Seed-002-Pipeline (zum Vergleich)</translation>
     </message>
     <message>
         <source>Default (no hand-set ranges)</source>
-        <translation>Standard (keine von Hand gesetzten Bereiche)</translation>
+        <translation type="vanished">Standard (keine von Hand gesetzten Bereiche)</translation>
     </message>
     <message>
         <source>not given</source>
@@ -1166,7 +1166,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Points this close to the plane are its inliers.</source>
-        <translation>Punkte, die so nah an der Ebene liegen, sind ihre Inlier.</translation>
+        <translation type="vanished">Punkte, die so nah an der Ebene liegen, sind ihre Inlier.</translation>
     </message>
     <message>
         <source>Maximum iterations</source>
@@ -1174,7 +1174,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Upper limit on the plane hypotheses drawn (fewer when the plane is clear).</source>
-        <translation>Obergrenze der gezogenen Ebenenhypothesen (weniger, wenn die Ebene eindeutig ist).</translation>
+        <translation type="vanished">Obergrenze der gezogenen Ebenenhypothesen (weniger, wenn die Ebene eindeutig ist).</translation>
     </message>
     <message>
         <source>Keep</source>
@@ -1182,7 +1182,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>inliers: keep the plane&apos;s points; outliers: remove the plane.</source>
-        <translation>inliers: die Punkte der Ebene behalten; outliers: die Ebene entfernen.</translation>
+        <translation type="vanished">inliers: die Punkte der Ebene behalten; outliers: die Ebene entfernen.</translation>
     </message>
     <message>
         <source>fast: subset scoring, early stop and least-squares refinement; pcl: pcl::SACSegmentation as the papers use it (for comparison).</source>
@@ -1194,7 +1194,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Seed of the random sampling; the same seed gives the same plane.</source>
-        <translation>Startwert der Zufallsauswahl; derselbe Startwert ergibt dieselbe Ebene.</translation>
+        <translation type="vanished">Startwert der Zufallsauswahl; derselbe Startwert ergibt dieselbe Ebene.</translation>
     </message>
     <message>
         <source>The plane&apos;s normal points towards this side (the camera), so distances are signed.</source>
@@ -2658,11 +2658,11 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>How many planes to extract one after another, each from the points the earlier ones left; each gets its own id.</source>
-        <translation>Wie viele Ebenen nacheinander gesucht werden, jede in den Punkten, die die vorigen übrig ließen; jede erhält eine eigene Nummer.</translation>
+        <translation type="vanished">Wie viele Ebenen nacheinander gesucht werden, jede in den Punkten, die die vorigen übrig ließen; jede erhält eine eigene Nummer.</translation>
     </message>
     <message>
         <source>A second or later plane with fewer inliers ends the search.</source>
-        <translation>Eine zweite oder spätere Ebene mit weniger Inliern beendet die Suche.</translation>
+        <translation type="vanished">Eine zweite oder spätere Ebene mit weniger Inliern beendet die Suche.</translation>
     </message>
     <message>
         <source>RANSAC cone</source>
@@ -3067,6 +3067,30 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Distance between the output points along the curve.</source>
         <translation>Abstand der Ausgabepunkte entlang der Kurve.</translation>
+    </message>
+    <message>
+        <source>Default (no hand-set ranges)</source>
+        <translation>Standard (keine von Hand gesetzten Bereiche)</translation>
+    </message>
+    <message>
+        <source>Seed 002 pipeline (for comparison)</source>
+        <translation>Seed-002-Pipeline (zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>Vendor (KUKA, Fanuc, Yaskawa)</source>
+        <translation>Hersteller (KUKA, Fanuc, Yaskawa)</translation>
+    </message>
+    <message>
+        <source>Paper (seed 003)</source>
+        <translation>Paper (Seed 003)</translation>
+    </message>
+    <message>
+        <source>Origin PA, X towards PB, Z = (PB−PA) × (PC−PA), Y = Z × X: the robot&apos;s three-point user frame.</source>
+        <translation>Ursprung PA, X Richtung PB, Z = (PB−PA) × (PC−PA), Y = Z × X: das Dreipunkt-Benutzerkoordinatensystem des Roboters.</translation>
+    </message>
+    <message>
+        <source>Z = (PC−PA) × (PB−PA), as seed 003 writes it: the vendor frame turned 180° about X (Z and Y flipped).</source>
+        <translation>Z = (PC−PA) × (PB−PA), wie Seed 003 es schreibt: das Herstellerkoordinatensystem um 180° um X gedreht (Z und Y gespiegelt).</translation>
     </message>
 </context>
 <context>
@@ -3946,11 +3970,11 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Vendor (KUKA, Fanuc, Yaskawa)</source>
-        <translation>Hersteller (KUKA, Fanuc, Yaskawa)</translation>
+        <translation type="vanished">Hersteller (KUKA, Fanuc, Yaskawa)</translation>
     </message>
     <message>
         <source>Paper (seed 003)</source>
-        <translation>Paper (Seed 003)</translation>
+        <translation type="vanished">Paper (Seed 003)</translation>
     </message>
     <message>
         <source>Points after PC are checkpoints (not in the fit)</source>
@@ -4074,11 +4098,11 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Z = (PC−PA) × (PB−PA), as seed 003 writes it: the vendor frame turned 180° about X (Z and Y flipped).</source>
-        <translation>Z = (PC−PA) × (PB−PA), wie Seed 003 es schreibt: das Herstellerkoordinatensystem um 180° um X gedreht (Z und Y gespiegelt).</translation>
+        <translation type="vanished">Z = (PC−PA) × (PB−PA), wie Seed 003 es schreibt: das Herstellerkoordinatensystem um 180° um X gedreht (Z und Y gespiegelt).</translation>
     </message>
     <message>
         <source>Origin PA, X towards PB, Z = (PB−PA) × (PC−PA), Y = Z × X: the robot&apos;s three-point user frame.</source>
-        <translation>Ursprung PA, X Richtung PB, Z = (PB−PA) × (PC−PA), Y = Z × X: das Dreipunkt-Benutzerkoordinatensystem des Roboters.</translation>
+        <translation type="vanished">Ursprung PA, X Richtung PB, Z = (PB−PA) × (PC−PA), Y = Z × X: das Dreipunkt-Benutzerkoordinatensystem des Roboters.</translation>
     </message>
     <message>
         <source>%1: %2 points, %3 × %4 × %5 mm</source>

@@ -406,11 +406,11 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Seed 002 pipeline (for comparison)</source>
-        <translation>seed 002 流程（用于对比）</translation>
+        <translation type="vanished">seed 002 流程（用于对比）</translation>
     </message>
     <message>
         <source>Default (no hand-set ranges)</source>
-        <translation>默认（无手工设定范围）</translation>
+        <translation type="vanished">默认（无手工设定范围）</translation>
     </message>
     <message>
         <source>not given</source>
@@ -1165,7 +1165,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Points this close to the plane are its inliers.</source>
-        <translation>与平面距离在此范围内的点为其内点。</translation>
+        <translation type="vanished">与平面距离在此范围内的点为其内点。</translation>
     </message>
     <message>
         <source>Maximum iterations</source>
@@ -1173,7 +1173,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Upper limit on the plane hypotheses drawn (fewer when the plane is clear).</source>
-        <translation>抽取的平面假设数上限（平面明确时会更少）。</translation>
+        <translation type="vanished">抽取的平面假设数上限（平面明确时会更少）。</translation>
     </message>
     <message>
         <source>Keep</source>
@@ -1181,7 +1181,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>inliers: keep the plane&apos;s points; outliers: remove the plane.</source>
-        <translation>inliers：保留平面上的点；outliers：去除平面。</translation>
+        <translation type="vanished">inliers：保留平面上的点；outliers：去除平面。</translation>
     </message>
     <message>
         <source>fast: subset scoring, early stop and least-squares refinement; pcl: pcl::SACSegmentation as the papers use it (for comparison).</source>
@@ -1193,7 +1193,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Seed of the random sampling; the same seed gives the same plane.</source>
-        <translation>随机采样的种子；相同的种子得到相同的平面。</translation>
+        <translation type="vanished">随机采样的种子；相同的种子得到相同的平面。</translation>
     </message>
     <message>
         <source>The plane&apos;s normal points towards this side (the camera), so distances are signed.</source>
@@ -2657,11 +2657,11 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>How many planes to extract one after another, each from the points the earlier ones left; each gets its own id.</source>
-        <translation>依次提取的平面数量，每个平面都从前面剩下的点中提取；每个平面有自己的编号。</translation>
+        <translation type="vanished">依次提取的平面数量，每个平面都从前面剩下的点中提取；每个平面有自己的编号。</translation>
     </message>
     <message>
         <source>A second or later plane with fewer inliers ends the search.</source>
-        <translation>第二个或之后的平面若内点少于此数，则结束搜索。</translation>
+        <translation type="vanished">第二个或之后的平面若内点少于此数，则结束搜索。</translation>
     </message>
     <message>
         <source>RANSAC cone</source>
@@ -3066,6 +3066,30 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Distance between the output points along the curve.</source>
         <translation>曲线上输出点之间的距离。</translation>
+    </message>
+    <message>
+        <source>Default (no hand-set ranges)</source>
+        <translation>默认（无手工设定范围）</translation>
+    </message>
+    <message>
+        <source>Seed 002 pipeline (for comparison)</source>
+        <translation>seed 002 流程（用于对比）</translation>
+    </message>
+    <message>
+        <source>Vendor (KUKA, Fanuc, Yaskawa)</source>
+        <translation>厂商（KUKA、Fanuc、Yaskawa）</translation>
+    </message>
+    <message>
+        <source>Paper (seed 003)</source>
+        <translation>论文 (seed 003)</translation>
+    </message>
+    <message>
+        <source>Origin PA, X towards PB, Z = (PB−PA) × (PC−PA), Y = Z × X: the robot&apos;s three-point user frame.</source>
+        <translation>原点 PA，X 指向 PB，Z = (PB−PA) × (PC−PA)，Y = Z × X：机器人的三点用户坐标系。</translation>
+    </message>
+    <message>
+        <source>Z = (PC−PA) × (PB−PA), as seed 003 writes it: the vendor frame turned 180° about X (Z and Y flipped).</source>
+        <translation>Z = (PC−PA) × (PB−PA)，按 seed 003 的写法：厂商坐标系绕 X 旋转 180°（Z 和 Y 反向）。</translation>
     </message>
 </context>
 <context>
@@ -3945,11 +3969,11 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Vendor (KUKA, Fanuc, Yaskawa)</source>
-        <translation>厂商（KUKA、Fanuc、Yaskawa）</translation>
+        <translation type="vanished">厂商（KUKA、Fanuc、Yaskawa）</translation>
     </message>
     <message>
         <source>Paper (seed 003)</source>
-        <translation>论文 (seed 003)</translation>
+        <translation type="vanished">论文 (seed 003)</translation>
     </message>
     <message>
         <source>Points after PC are checkpoints (not in the fit)</source>
@@ -4073,11 +4097,11 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Z = (PC−PA) × (PB−PA), as seed 003 writes it: the vendor frame turned 180° about X (Z and Y flipped).</source>
-        <translation>Z = (PC−PA) × (PB−PA)，按 seed 003 的写法：厂商坐标系绕 X 旋转 180°（Z 和 Y 反向）。</translation>
+        <translation type="vanished">Z = (PC−PA) × (PB−PA)，按 seed 003 的写法：厂商坐标系绕 X 旋转 180°（Z 和 Y 反向）。</translation>
     </message>
     <message>
         <source>Origin PA, X towards PB, Z = (PB−PA) × (PC−PA), Y = Z × X: the robot&apos;s three-point user frame.</source>
-        <translation>原点 PA，X 指向 PB，Z = (PB−PA) × (PC−PA)，Y = Z × X：机器人的三点用户坐标系。</translation>
+        <translation type="vanished">原点 PA，X 指向 PB，Z = (PB−PA) × (PC−PA)，Y = Z × X：机器人的三点用户坐标系。</translation>
     </message>
     <message>
         <source>%1: %2 points, %3 × %4 × %5 mm</source>

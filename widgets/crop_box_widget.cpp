@@ -54,11 +54,14 @@ void CropBoxWidget::setPanel(StagePanel* panel) {
   panel_ = panel;
   minKey_.clear(), maxKey_.clear(), poseKey_.clear();
   if (panel) {
-    for (const ParamDecl& p : panel->decl().params) {
-      if (p.type == ParamType::Vector3) (minKey_.empty() ? minKey_ : maxKey_) = p.key;
-      if (p.type == ParamType::Matrix4 && poseKey_.empty()) poseKey_ = p.key;
+    const StageDecl& decl = panel->decl();
+    const ParamDecl *lo = decl.findRole(ParamRole::BoxMin), *hi = decl.findRole(ParamRole::BoxMax),
+                    *pose = decl.findRole(ParamRole::BoxPose);
+    if (lo && hi && pose) {
+      minKey_ = lo->key, maxKey_ = hi->key, poseKey_ = pose->key;
+    } else {
+      panel_ = nullptr;  // not a box's panel
     }
-    if (maxKey_.empty() || poseKey_.empty()) panel_ = nullptr;  // not a box's panel
   }
   if (!panel_) {
     setActive(false);

@@ -152,8 +152,6 @@ QDoubleSpinBox* spinFor(const ParamDecl& d, QWidget* parent) {
   return s;
 }
 
-const ParamDecl& declOf(const StageDecl& decl, const char* key) { return *decl.find(key); }
-
 QString badgeStyle(const std::string& verdict, bool required) {
   const QColor c = verdictColour(verdict);
   return QStringLiteral(
@@ -177,9 +175,7 @@ InspectionPage::~InspectionPage() {
 }
 
 void InspectionPage::buildUi() {
-  const StageDecl& tj = tjointDecl();
-  const StageDecl& gr = gradingDecl();
-  auto label = [](const ParamDecl& d) { return QCoreApplication::translate(WB_PARAM_SCOPE, d.label); };
+  auto label = [](const char* text) { return QCoreApplication::translate(WB_PARAM_SCOPE, text); };
 
   auto* inputs = new QGroupBox(tr("Inspection"), this);
   auto* grid = new QGridLayout(inputs);
@@ -191,12 +187,13 @@ void InspectionPage::buildUi() {
 
   methodBox_ = new QComboBox(inputs);
   methodBox_->setObjectName(QStringLiteral("methodBox"));
-  const ParamDecl& method = declOf(tj, "method");
-  for (const std::string& c : method.choices)
-    methodBox_->addItem(c == "paper" ? tr("Seed 002 pipeline (for comparison)") : tr("Default (no hand-set ranges)"),
-                        QString::fromStdString(c));
+  const ParamDecl& method = tjoint_params::method();
+  for (std::size_t i = 0; i < method.choices.size(); ++i)
+    methodBox_->addItem(
+        i < method.choice_labels.size() ? label(method.choice_labels[i]) : QString::fromStdString(method.choices[i]),
+        QString::fromStdString(method.choices[i]));
   methodBox_->setToolTip(QCoreApplication::translate(WB_PARAM_SCOPE, method.help));
-  stepSpin_ = spinFor(declOf(tj, "slice_step_mm"), inputs);
+  stepSpin_ = spinFor(tjoint_params::sliceStep(), inputs);
   stepSpin_->setObjectName(QStringLiteral("sliceStepSpin"));
   standardBox_ = new QComboBox(inputs);
   standardBox_->setObjectName(QStringLiteral("standardBox"));
@@ -206,14 +203,14 @@ void InspectionPage::buildUi() {
                         QStringLiteral("aws"));
   levelBox_ = new QComboBox(inputs);
   levelBox_->setObjectName(QStringLiteral("levelBox"));
-  const ParamDecl& level = declOf(gr, "level");
+  const ParamDecl& level = grading_params::level();
   for (const std::string& c : level.choices) levelBox_->addItem(QString::fromStdString(c));
   levelBox_->setCurrentText(QString::fromStdString(level.default_value.get<std::string>()));
   levelBox_->setToolTip(QCoreApplication::translate(WB_PARAM_SCOPE, level.help));
-  throatSpin_ = spinFor(declOf(gr, "nominal_throat_mm"), inputs);
+  throatSpin_ = spinFor(grading_params::nominalThroat(), inputs);
   throatSpin_->setObjectName(QStringLiteral("nominalThroatSpin"));
   throatSpin_->setSpecialValueText(tr("not given"));
-  legSpin_ = spinFor(declOf(gr, "nominal_leg_mm"), inputs);
+  legSpin_ = spinFor(grading_params::nominalLeg(), inputs);
   legSpin_->setObjectName(QStringLiteral("nominalLegSpin"));
   legSpin_->setSpecialValueText(tr("not given"));
 
@@ -224,13 +221,13 @@ void InspectionPage::buildUi() {
     grid->addWidget(new QLabel(text, inputs), row, col++, Qt::AlignRight);
     grid->addWidget(w, row, col++);
   };
-  add(label(method), methodBox_);
-  add(label(declOf(tj, "slice_step_mm")), stepSpin_);
+  add(label(method.label), methodBox_);
+  add(label(tjoint_params::sliceStep().label), stepSpin_);
   add(tr("Standard"), standardBox_);
-  add(label(level), levelBox_);
+  add(label(level.label), levelBox_);
   row = 2, col = 0;
-  add(label(declOf(gr, "nominal_throat_mm")), throatSpin_);
-  add(label(declOf(gr, "nominal_leg_mm")), legSpin_);
+  add(label(grading_params::nominalThroat().label), throatSpin_);
+  add(label(grading_params::nominalLeg().label), legSpin_);
 
   runButton_ = new QPushButton(tr("Run"), inputs);
   runButton_->setObjectName(QStringLiteral("runButton"));
@@ -514,13 +511,14 @@ void InspectionPage::run() {
     emit finished(false);
     return;
   }
-  const bool paper = methodBox_->currentData().toString() == QLatin1String("paper");
+  const bool paper = isPaperMethod(methodBox_->currentData().toString().toStdString());
   nlohmann::json params;
   try {
     if (paper)
-      params = validateParams(tjointPaperDecl(), {{"paper_slice_step_mm", stepSpin_->value()}}, "inspection page");
+      params = validateParams(tjointPaperDecl(), {{tjoint_params::paperSliceStep().key, stepSpin_->value()}},
+                              "inspection page");
     else
-      params = validateParams(tjointDecl(), {{"slice_step_mm", stepSpin_->value()}}, "inspection page");
+      params = validateParams(tjointDecl(), {{tjoint_params::sliceStep().key, stepSpin_->value()}}, "inspection page");
   } catch (const std::exception& e) {
     setStatus(QString::fromStdString(e.what()), true);
     emit finished(false);

@@ -73,20 +73,20 @@ void addPlanePatch(const Cloud& cloud, const StageResult& r, double t, const Eig
 
 }  // namespace
 
-Overlay modelOverlay(const Cloud& cloud, const StageResult& r, const nlohmann::json& params) {
+Overlay modelOverlay(const Cloud& cloud, const StageResult& r, double inlierThresholdMm) {
   Overlay o;
   const QColor colour = modelOverlayColour();
-  if (r.model.contains("planes") && params.contains("distance_mm")) {
+  if (r.model.contains("planes")) {
     int k = 0;
     for (const auto& m : r.model["planes"]) {
       const auto& p = m["plane"];
-      addPlanePatch(cloud, r, params["distance_mm"].get<double>(), Eigen::Vector4d(p[0], p[1], p[2], p[3]), o, k++);
+      addPlanePatch(cloud, r, inlierThresholdMm, Eigen::Vector4d(p[0], p[1], p[2], p[3]), o, k++);
     }
     return o;
   }
-  if (r.model.contains("plane") && params.contains("distance_mm")) {
+  if (r.model.contains("plane")) {
     const auto p = r.model["plane"];
-    addPlanePatch(cloud, r, params["distance_mm"].get<double>(), Eigen::Vector4d(p[0], p[1], p[2], p[3]), o);
+    addPlanePatch(cloud, r, inlierThresholdMm, Eigen::Vector4d(p[0], p[1], p[2], p[3]), o);
     return o;
   }
   if (!r.model.contains("models")) return o;

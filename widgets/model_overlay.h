@@ -20,9 +20,10 @@ namespace wb {
 // (saturation 0.85) nor the removed grey produce, so the model stands out.
 inline QColor modelOverlayColour() { return QColor(255, 255, 255); }
 
-// `result` came from running a "ransac_*" stage on every point of `cloud`
-// with `params`; empty for other stages or a result without a model.
-Overlay modelOverlay(const Cloud& cloud, const StageResult& result, const nlohmann::json& params);
+// `result` came from running a model-fitting stage on every point of `cloud`
+// with the inlier threshold `inlierThresholdMm` (the parameter whose role is
+// ParamRole::InlierThreshold); empty for a result without a model.
+Overlay modelOverlay(const Cloud& cloud, const StageResult& result, double inlierThresholdMm);
 
 // The fitted values, one line per model, for the panel: "Cylinder 1: radius
 // 6.000 mm, axis (…), through (…), length 120.0 mm, 7200 inliers, RMS 0.05 mm".

@@ -522,7 +522,7 @@ void PlanningPage::onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<P
                 .arg(mesh_->crossings.size())
                 .arg(spot)
                 .arg(int(mesh_->crossings.size()) - spot)
-                .arg(num(params_->params()["spot_max_gap_mm"].get<double>(), 1)),
+                .arg(num(meshWeldOptions(params_->params()).spot_max_gap_mm, 1)),
             false);
   QStringList warnings;
   for (const auto& w : mesh_->warnings) warnings << QString::fromStdString(w);

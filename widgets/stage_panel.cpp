@@ -152,7 +152,11 @@ void StagePanel::buildRow(const ParamDecl& p, int index) {
     }
     case ParamType::Choice: {
       auto* combo = new QComboBox(this);
-      for (const std::string& c : p.choices) combo->addItem(QString::fromStdString(c), QString::fromStdString(c));
+      for (std::size_t i = 0; i < p.choices.size(); ++i) {
+        const QString value = QString::fromStdString(p.choices[i]);
+        combo->addItem(i < p.choice_labels.size() ? paramText(p.choice_labels[i]) : value, value);
+        if (i < p.choice_help.size()) combo->setItemData(int(i), paramText(p.choice_help[i]), Qt::ToolTipRole);
+      }
       connect(combo, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { onEdited(); });
       editor = combo;
       break;

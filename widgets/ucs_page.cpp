@@ -80,7 +80,6 @@ QString triple(const Eigen::Vector3d& v, int decimals) {
 }
 
 // A parameter's label and help from its declaration (ucsDecl): one declaration per parameter.
-const ParamDecl& decl(const char* key) { return *ucs::ucsDecl().find(key); }
 QString paramText(const char* text) { return QCoreApplication::translate(WB_PARAM_SCOPE, text); }
 
 QString matrixText(const char* name, const Eigen::Isometry3d& t) {
@@ -158,7 +157,7 @@ void UcsPage::buildUi() {
   taughtPreview_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   form->addRow(QString(), taughtPreview_);
 
-  const ParamDecl& blocks = decl("blocks");
+  const ParamDecl& blocks = ucs::params::blocks();
   blocksSpin_ = new QSpinBox(inputs);
   blocksSpin_->setObjectName(QStringLiteral("blocksSpin"));
   blocksSpin_->setRange(int(blocks.min), int(blocks.max));
@@ -167,7 +166,7 @@ void UcsPage::buildUi() {
   blocksSpin_->setToolTip(paramText(blocks.help));
   form->addRow(paramText(blocks.label), blocksSpin_);
 
-  const ParamDecl& angle = decl("half_angle_deg");
+  const ParamDecl& angle = ucs::params::halfAngle();
   auto* angleRow = new QHBoxLayout;
   fixAngleCheck_ = new QCheckBox(tr("Fix the machined half-angle at"), inputs);
   fixAngleCheck_->setObjectName(QStringLiteral("fixAngleCheck"));
@@ -184,11 +183,13 @@ void UcsPage::buildUi() {
   angleRow->addWidget(angleSpin_, 1);
   form->addRow(paramText(angle.label), angleRow);
 
-  const ParamDecl& zRule = decl("z_rule");
+  const ParamDecl& zRule = ucs::params::zRule();
   zRuleBox_ = new QComboBox(inputs);
   zRuleBox_->setObjectName(QStringLiteral("zRuleBox"));
-  zRuleBox_->addItem(tr("Vendor (KUKA, Fanuc, Yaskawa)"), QStringLiteral("vendor"));
-  zRuleBox_->addItem(tr("Paper (seed 003)"), QStringLiteral("paper"));
+  for (std::size_t i = 0; i < zRule.choices.size(); ++i)
+    zRuleBox_->addItem(
+        i < zRule.choice_labels.size() ? paramText(zRule.choice_labels[i]) : QString::fromStdString(zRule.choices[i]),
+        QString::fromStdString(zRule.choices[i]));
   zRuleBox_->setToolTip(paramText(zRule.help));
   form->addRow(paramText(zRule.label), zRuleBox_);
   zRuleHelp_ = new QLabel(inputs);
@@ -198,7 +199,7 @@ void UcsPage::buildUi() {
 
   checkpointsCheck_ = new QCheckBox(tr("Points after PC are checkpoints (not in the fit)"), inputs);
   checkpointsCheck_->setObjectName(QStringLiteral("checkpointsCheck"));
-  checkpointsCheck_->setToolTip(paramText(decl("fit_points").help));
+  checkpointsCheck_->setToolTip(paramText(ucs::params::fitPoints().help));
   form->addRow(tr("Checkpoints"), checkpointsCheck_);
 
   auto* buttons = new QHBoxLayout;
@@ -308,12 +309,9 @@ void UcsPage::buildUi() {
 }
 
 void UcsPage::updateZRuleHelp() {
-  if (zRuleBox_->currentData().toString() == QLatin1String("paper"))
-    zRuleHelp_->setText(
-        tr("Z = (PC−PA) × (PB−PA), as seed 003 writes it: the vendor frame turned 180° about X (Z and Y flipped)."));
-  else
-    zRuleHelp_->setText(
-        tr("Origin PA, X towards PB, Z = (PB−PA) × (PC−PA), Y = Z × X: the robot's three-point user frame."));
+  const ParamDecl& zRule = ucs::params::zRule();
+  const std::size_t at = std::size_t(std::max(0, zRuleBox_->currentIndex()));
+  zRuleHelp_->setText(at < zRule.choice_help.size() ? paramText(zRule.choice_help[at]) : QString());
 }
 
 // ---- Inputs -----------------------------------------------------------------
@@ -458,10 +456,10 @@ void UcsPage::browseTaught() {
 
 nlohmann::json UcsPage::paramsFromControls() const {
   nlohmann::json p = nlohmann::json::object();
-  p[decl("blocks").key] = blocksSpin_->value();
-  p[decl("half_angle_deg").key] = fixAngleCheck_->isChecked() ? angleSpin_->value() : 0.0;
-  p[decl("z_rule").key] = zRuleBox_->currentData().toString().toStdString();
-  p[decl("fit_points").key] = checkpointsCheck_->isChecked() ? 3 : 0;
+  p[ucs::params::blocks().key] = blocksSpin_->value();
+  p[ucs::params::halfAngle().key] = fixAngleCheck_->isChecked() ? angleSpin_->value() : 0.0;
+  p[ucs::params::zRule().key] = zRuleBox_->currentData().toString().toStdString();
+  p[ucs::params::fitPoints().key] = checkpointsCheck_->isChecked() ? 3 : 0;
   return p;
 }
 

@@ -24,57 +24,111 @@ const StageDecl& exportOptionsDecl() {
                         "Writes a plan as a robot program with approach and retreat moves, arc on/off "
                         "around arc welds and an arc spot at spot welds."),
       {
-          {"name", QT_TRANSLATE_NOOP("wb::Params", "Program name"), "", ParamType::Text, 0, 0, false, 0, "",
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Program name; empty = the output file name. Sanitised to the "
-                             "controller's rules (characters, length).")},
-          {"approach_mm", QT_TRANSLATE_NOOP("wb::Params", "Approach distance"), "mm", ParamType::Real, 0, 1000, true, 1,
-           50,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Approach and retreat points lie this far from the first and last pose "
-                             "of each weld, along the tool's -Z.")},
-          {"travel_speed_mm_s", QT_TRANSLATE_NOOP("wb::Params", "Travel speed"), "mm/s", ParamType::Real, 0, 2000, true,
-           10, 100, QT_TRANSLATE_NOOP("wb::Params", "Speed of the linear approach and retreat moves.")},
-          {"joint_speed_percent", QT_TRANSLATE_NOOP("wb::Params", "Joint speed"), "%", ParamType::Real, 0, 100, true, 1,
-           20, QT_TRANSLATE_NOOP("wb::Params", "Speed of the joint moves to the approach points, in percent.")},
-          {"spot_time_s", QT_TRANSLATE_NOOP("wb::Params", "Spot time"), "s", ParamType::Real, 0, 10, true, 0.1, 0.5,
-           QT_TRANSLATE_NOOP("wb::Params", "Arc-on dwell of a spot weld.")},
-          {"weld_blend_mm", QT_TRANSLATE_NOOP("wb::Params", "Weld blending"), "mm", ParamType::Real, 0, 10, false, 0.1,
-           1,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Corner blending between the inner poses of an arc weld (ABB zone, KUKA "
-                             "C_DIS, UR blend radius; Fanuc CNT100, Yaskawa PL=1); 0 = stop at "
-                             "every pose.")},
-          {"tool_number", QT_TRANSLATE_NOOP("wb::Params", "Tool number"), "", ParamType::Integer, 0, 63, false, 1, 1,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Fanuc UT / Yaskawa TOOL number that holds the plan's tool on the "
-                             "controller.")},
-          {"user_frame", QT_TRANSLATE_NOOP("wb::Params", "User frame"), "", ParamType::Integer, 0, 63, false, 1, 0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Fanuc UF / Yaskawa USER number that holds the plan's frame; 0 = write "
-                             "the poses in the robot base frame.")},
-          {"weld_schedule", QT_TRANSLATE_NOOP("wb::Params", "Weld schedule"), "", ParamType::Integer, 1, 99, false, 1,
-           1, QT_TRANSLATE_NOOP("wb::Params", "Fanuc Arc Start[n], Yaskawa ASF#/AEF#(n), ABB arcdata schedule.")},
-          {"arc_output", QT_TRANSLATE_NOOP("wb::Params", "Arc output"), "", ParamType::Integer, 0, 4096, false, 1, 1,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Digital output that switches the arc in the KUKA ($OUT[n]) and UR "
-                             "(standard digital out n) programs.")},
-          {"kuka_status", QT_TRANSLATE_NOOP("wb::Params", "KUKA S"), "", ParamType::Integer, 0, 7, false, 1, 2,
-           QT_TRANSLATE_NOOP("wb::Params", "KUKA Status of the PTP approach points (LIN ignores S and T).")},
-          {"kuka_turn", QT_TRANSLATE_NOOP("wb::Params", "KUKA T"), "", ParamType::Integer, 0, 63, false, 1, 2,
-           QT_TRANSLATE_NOOP("wb::Params", "KUKA Turn of the PTP approach points.")},
-          {"fanuc_config", QT_TRANSLATE_NOOP("wb::Params", "Fanuc CONFIG"), "", ParamType::Text, 0, 0, false, 0,
-           "N U T, 0, 0, 0", QT_TRANSLATE_NOOP("wb::Params", "Fanuc configuration string of every position.")},
-          {"yaskawa_rconf", QT_TRANSLATE_NOOP("wb::Params", "Yaskawa RCONF"), "", ParamType::Text, 0, 0, false, 0,
-           "0,0,0,0,0,0,0,0", QT_TRANSLATE_NOOP("wb::Params", "Yaskawa ///RCONF values (0/1, comma separated).")},
-          {"tool_mass_kg", QT_TRANSLATE_NOOP("wb::Params", "Tool mass"), "kg", ParamType::Real, 0, 100, true, 0.1, 1,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Torch mass in the ABB tooldata (centre of gravity half way to the "
-                             "TCP).")},
-          {"date", QT_TRANSLATE_NOOP("wb::Params", "Date"), "", ParamType::Text, 0, 0, false, 0, "",
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Date written into JBI and Fanuc headers, YYYY-MM-DD HH:MM; empty = "
-                             "now.")},
+          Param::text("name")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Program name"))
+              .byDefault("")
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Program name; empty = the output file name. Sanitised to the "
+                                      "controller's rules (characters, length).")),
+          Param::real("approach_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Approach distance"))
+              .unit("mm")
+              .range(0, 1000, Bound::Exclusive)
+              .step(1)
+              .byDefault(50)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Approach and retreat points lie this far from the first and last pose "
+                                      "of each weld, along the tool's -Z.")),
+          Param::real("travel_speed_mm_s")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Travel speed"))
+              .unit("mm/s")
+              .range(0, 2000, Bound::Exclusive)
+              .step(10)
+              .byDefault(100)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Speed of the linear approach and retreat moves.")),
+          Param::real("joint_speed_percent")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Joint speed"))
+              .unit("%")
+              .range(0, 100, Bound::Exclusive)
+              .step(1)
+              .byDefault(20)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Speed of the joint moves to the approach points, in percent.")),
+          Param::real("spot_time_s")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Spot time"))
+              .unit("s")
+              .range(0, 10, Bound::Exclusive)
+              .step(0.1)
+              .byDefault(0.5)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Arc-on dwell of a spot weld.")),
+          Param::real("weld_blend_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Weld blending"))
+              .unit("mm")
+              .range(0, 10)
+              .step(0.1)
+              .byDefault(1)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Corner blending between the inner poses of an arc weld (ABB zone, KUKA "
+                                      "C_DIS, UR blend radius; Fanuc CNT100, Yaskawa PL=1); 0 = stop at "
+                                      "every pose.")),
+          Param::integer("tool_number")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Tool number"))
+              .range(0, 63)
+              .byDefault(1)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Fanuc UT / Yaskawa TOOL number that holds the plan's tool on the "
+                                      "controller.")),
+          Param::integer("user_frame")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "User frame"))
+              .range(0, 63)
+              .byDefault(0)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Fanuc UF / Yaskawa USER number that holds the plan's frame; 0 = write "
+                                      "the poses in the robot base frame.")),
+          Param::integer("weld_schedule")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Weld schedule"))
+              .range(1, 99)
+              .byDefault(1)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Fanuc Arc Start[n], Yaskawa ASF#/AEF#(n), ABB arcdata schedule.")),
+          Param::integer("arc_output")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Arc output"))
+              .range(0, 4096)
+              .byDefault(1)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Digital output that switches the arc in the KUKA ($OUT[n]) and UR "
+                                      "(standard digital out n) programs.")),
+          Param::integer("kuka_status")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "KUKA S"))
+              .range(0, 7)
+              .byDefault(2)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "KUKA Status of the PTP approach points (LIN ignores S and T).")),
+          Param::integer("kuka_turn")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "KUKA T"))
+              .range(0, 63)
+              .byDefault(2)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "KUKA Turn of the PTP approach points.")),
+          Param::text("fanuc_config")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Fanuc CONFIG"))
+              .byDefault("N U T, 0, 0, 0")
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Fanuc configuration string of every position.")),
+          Param::text("yaskawa_rconf")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Yaskawa RCONF"))
+              .byDefault("0,0,0,0,0,0,0,0")
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Yaskawa ///RCONF values (0/1, comma separated).")),
+          Param::real("tool_mass_kg")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Tool mass"))
+              .unit("kg")
+              .range(0, 100, Bound::Exclusive)
+              .step(0.1)
+              .byDefault(1)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Torch mass in the ABB tooldata (centre of gravity half way to the "
+                                      "TCP).")),
+          Param::text("date")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Date"))
+              .byDefault("")
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Date written into JBI and Fanuc headers, YYYY-MM-DD HH:MM; empty = "
+                                      "now.")),
       }};
   return d;
 }

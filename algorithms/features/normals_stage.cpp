@@ -26,33 +26,34 @@ const StageDecl& NormalsStage::decl() const {
       QT_TRANSLATE_NOOP("wb::Params", "Normals"),
       QT_TRANSLATE_NOOP("wb::Params", "Estimates a surface normal at every point, oriented towards the viewpoint."),
       {
-          {"k", QT_TRANSLATE_NOOP("wb::Params", "Neighbours"), "", ParamType::Integer, 3, 1000, false, 1, 30,
-           QT_TRANSLATE_NOOP("wb::Params", "How many nearest neighbours each normal is fitted to (when radius is 0).")},
-          {"radius_mm", QT_TRANSLATE_NOOP("wb::Params", "Radius"), "mm", ParamType::Real, 0, 1000, false, 0.1, 0.0,
-           QT_TRANSLATE_NOOP("wb::Params", "When above 0, fit each normal to every neighbour within this distance.")},
-          {"viewpoint",
-           QT_TRANSLATE_NOOP("wb::Params", "Viewpoint"),
-           "mm",
-           ParamType::Vector3,
-           -1e6,
-           1e6,
-           false,
-           1,
-           {0.0, 0.0, 0.0},
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Normals are flipped to face this point (the camera; the origin of a scan).")},
-          {"method",
-           QT_TRANSLATE_NOOP("wb::Params", "Method"),
-           "",
-           ParamType::Choice,
-           0,
-           0,
-           false,
-           0,
-           "fast",
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "fast: our parallel loop, cancellable; pcl: pcl::NormalEstimationOMP (for comparison)."),
-           {"fast", "pcl"}},
+          Param::integer("k")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Neighbours"))
+              .range(3, 1000)
+              .byDefault(30)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "How many nearest neighbours each normal is fitted to (when radius is 0).")),
+          Param::real("radius_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Radius"))
+              .unit("mm")
+              .range(0, 1000)
+              .step(0.1)
+              .byDefault(0.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "When above 0, fit each normal to every neighbour within this distance.")),
+          Param::vector3("viewpoint")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Viewpoint"))
+              .unit("mm")
+              .range(-1e6, 1e6)
+              .step(1)
+              .byDefault({0.0, 0.0, 0.0})
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Normals are flipped to face this point (the camera; the origin of a scan).")),
+          Param::choice("method", {"fast", "pcl"})
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
+              .byDefault("fast")
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params",
+                  "fast: our parallel loop, cancellable; pcl: pcl::NormalEstimationOMP (for comparison).")),
       }};
   return d;
 }

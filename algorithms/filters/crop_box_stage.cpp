@@ -9,9 +9,6 @@ namespace wb {
 
 namespace {
 nlohmann::json identity4() { return {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}; }
-std::string vecText(const Eigen::Vector3d& v) {
-  return "[" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + "]";
-}
 }  // namespace
 
 const StageDecl& CropBoxStage::decl() const {
@@ -20,32 +17,35 @@ const StageDecl& CropBoxStage::decl() const {
       QT_TRANSLATE_NOOP("wb::Params", "Crop box"),
       QT_TRANSLATE_NOOP("wb::Params", "Keeps the points inside an oriented box."),
       {
-          {"min",
-           QT_TRANSLATE_NOOP("wb::Params", "Box minimum"),
-           "mm",
-           ParamType::Vector3,
-           -1e6,
-           1e6,
-           false,
-           0.1,
-           {-1e6, -1e6, -1e6},
-           QT_TRANSLATE_NOOP("wb::Params", "Lower corner of the box, in the box's frame.")},
-          {"max",
-           QT_TRANSLATE_NOOP("wb::Params", "Box maximum"),
-           "mm",
-           ParamType::Vector3,
-           -1e6,
-           1e6,
-           false,
-           0.1,
-           {1e6, 1e6, 1e6},
-           QT_TRANSLATE_NOOP("wb::Params", "Upper corner of the box, in the box's frame.")},
-          {"pose", QT_TRANSLATE_NOOP("wb::Params", "Box pose"), "mm", ParamType::Matrix4, 0, 0, false, 0, identity4(),
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "The box's frame in cloud coordinates (cloud_T_box, 4x4 row-major, rigid).")},
-          {"negative", QT_TRANSLATE_NOOP("wb::Params", "Keep outside"), "", ParamType::Boolean, 0, 0, false, 0, false,
-           QT_TRANSLATE_NOOP("wb::Params", "Keep the points outside the box instead of inside.")},
-      }};
+          Param::vector3("min")
+              .role(ParamRole::BoxMin)
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Box minimum"))
+              .unit("mm")
+              .range(-1e6, 1e6)
+              .step(0.1)
+              .byDefault({-1e6, -1e6, -1e6})
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Lower corner of the box, in the box's frame.")),
+          Param::vector3("max")
+              .role(ParamRole::BoxMax)
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Box maximum"))
+              .unit("mm")
+              .range(-1e6, 1e6)
+              .step(0.1)
+              .byDefault({1e6, 1e6, 1e6})
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Upper corner of the box, in the box's frame.")),
+          Param::matrix4("pose")
+              .role(ParamRole::BoxPose)
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Box pose"))
+              .unit("mm")
+              .byDefault(identity4())
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "The box's frame in cloud coordinates (cloud_T_box, 4x4 row-major, rigid).")),
+          Param::boolean("negative")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Keep outside"))
+              .byDefault(false)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Keep the points outside the box instead of inside.")),
+      },
+      {{"min", "max"}}};
   return d;
 }
 
@@ -57,11 +57,6 @@ StageResult CropBoxStage::run(const InputPoints& input, const nlohmann::json& pa
   const Cloud& cloud = input.cloud();
   requirePoints(input, "crop_box", 1);
   const Eigen::Vector3d lo = vec3(params["min"]), hi = vec3(params["max"]);
-  const char* axis = "xyz";
-  for (int a = 0; a < 3; ++a)
-    if (lo[a] > hi[a])
-      throwInput(cloud.source, "crop_box: min " + vecText(lo) + " is greater than max " + vecText(hi) + " in " +
-                                   axis[a] + " (" + formatNumber(lo[a]) + " > " + formatNumber(hi[a]) + ")");
   const Eigen::Matrix4d cloud_T_box = mat4(params["pose"]);
   const Eigen::Matrix3d R = cloud_T_box.topLeftCorner<3, 3>();
   const double orthogonality = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();

@@ -10,15 +10,35 @@ const StageDecl& PassThroughStage::decl() const {
       QT_TRANSLATE_NOOP("wb::Params", "Pass-through"),
       QT_TRANSLATE_NOOP("wb::Params", "Keeps the points whose field value lies between the limits."),
       {
-          {"field", QT_TRANSLATE_NOOP("wb::Params", "Field"), "", ParamType::Text, 0, 0, false, 0, "z",
-           QT_TRANSLATE_NOOP("wb::Params", "The field to cut: x, y, z, intensity, r, g, b or normal_x/y/z.")},
-          {"min", QT_TRANSLATE_NOOP("wb::Params", "Minimum"), "mm", ParamType::Real, -1e6, 1e6, false, 0.1, -1e6,
-           QT_TRANSLATE_NOOP("wb::Params", "Lower limit (inclusive), in the field's unit.")},
-          {"max", QT_TRANSLATE_NOOP("wb::Params", "Maximum"), "mm", ParamType::Real, -1e6, 1e6, false, 0.1, 1e6,
-           QT_TRANSLATE_NOOP("wb::Params", "Upper limit (inclusive), in the field's unit.")},
-          {"negative", QT_TRANSLATE_NOOP("wb::Params", "Keep outside"), "", ParamType::Boolean, 0, 0, false, 0, false,
-           QT_TRANSLATE_NOOP("wb::Params", "Keep the points outside the limits instead of inside.")},
-      }};
+          Param::text("field")
+              .role(ParamRole::RangeField)
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Field"))
+              .byDefault("z")
+              .help(QT_TRANSLATE_NOOP("wb::Params", "The field to cut: x, y, z, intensity, r, g, b or normal_x/y/z.")),
+          Param::real("min")
+              .role(ParamRole::RangeMin)
+              .unitFrom("field")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Minimum"))
+              .unit("mm")
+              .range(-1e6, 1e6)
+              .step(0.1)
+              .byDefault(-1e6)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Lower limit (inclusive), in the field's unit.")),
+          Param::real("max")
+              .role(ParamRole::RangeMax)
+              .unitFrom("field")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Maximum"))
+              .unit("mm")
+              .range(-1e6, 1e6)
+              .step(0.1)
+              .byDefault(1e6)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Upper limit (inclusive), in the field's unit.")),
+          Param::boolean("negative")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Keep outside"))
+              .byDefault(false)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Keep the points outside the limits instead of inside.")),
+      },
+      {{"min", "max"}}};
   return d;
 }
 
@@ -37,8 +57,6 @@ StageResult PassThroughStage::run(const InputPoints& input, const nlohmann::json
   }
   const double lo = params["min"].get<double>();
   const double hi = params["max"].get<double>();
-  if (lo > hi)
-    throwInput(cloud.source, "pass_through: min " + formatNumber(lo) + " is greater than max " + formatNumber(hi));
   const bool negative = params["negative"].get<bool>();
   const float flo = static_cast<float>(lo), fhi = static_cast<float>(hi);
 

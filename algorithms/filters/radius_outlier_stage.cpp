@@ -18,23 +18,23 @@ const StageDecl& RadiusOutlierStage::decl() const {
       QT_TRANSLATE_NOOP("wb::Params", "Radius outlier removal"),
       QT_TRANSLATE_NOOP("wb::Params", "Removes points with too few neighbours within a radius."),
       {
-          {"radius_mm", QT_TRANSLATE_NOOP("wb::Params", "Radius"), "mm", ParamType::Real, 0, 1000, true, 0.1, 2.5,
-           QT_TRANSLATE_NOOP("wb::Params", "Neighbours are counted within this distance.")},
-          {"min_neighbors", QT_TRANSLATE_NOOP("wb::Params", "Minimum neighbours"), "", ParamType::Integer, 1, 1000,
-           false, 1, 12,
-           QT_TRANSLATE_NOOP("wb::Params", "A point with fewer other points within the radius is removed.")},
-          {"method",
-           QT_TRANSLATE_NOOP("wb::Params", "Method"),
-           "",
-           ParamType::Choice,
-           0,
-           0,
-           false,
-           0,
-           "fast",
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "fast: parallel neighbour search; pcl: pcl::RadiusOutlierRemoval (for comparison)."),
-           {"fast", "pcl"}},
+          Param::real("radius_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Radius"))
+              .unit("mm")
+              .range(0, 1000, Bound::Exclusive)
+              .step(0.1)
+              .byDefault(2.5)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Neighbours are counted within this distance.")),
+          Param::integer("min_neighbors")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Minimum neighbours"))
+              .range(1, 1000)
+              .byDefault(12)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "A point with fewer other points within the radius is removed.")),
+          Param::choice("method", {"fast", "pcl"})
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
+              .byDefault("fast")
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params", "fast: parallel neighbour search; pcl: pcl::RadiusOutlierRemoval (for comparison).")),
       }};
   return d;
 }

@@ -21,25 +21,26 @@ const StageDecl& StatisticalOutlierStage::decl() const {
       QT_TRANSLATE_NOOP("wb::Params",
                         "Removes points whose mean distance to their k nearest neighbours is unusually large."),
       {
-          {"k", QT_TRANSLATE_NOOP("wb::Params", "Neighbours"), "", ParamType::Integer, 1, 1000, false, 1, 50,
-           QT_TRANSLATE_NOOP("wb::Params", "How many nearest neighbours each point's mean distance is taken over.")},
-          {"std_mul", QT_TRANSLATE_NOOP("wb::Params", "Standard deviations"), "", ParamType::Real, 0, 100, false, 0.1,
-           1.0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "A point is removed when its mean distance exceeds the mean of all by this many "
-                             "standard deviations.")},
-          {"method",
-           QT_TRANSLATE_NOOP("wb::Params", "Method"),
-           "",
-           ParamType::Choice,
-           0,
-           0,
-           false,
-           0,
-           "fast",
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "fast: parallel neighbour search; pcl: pcl::StatisticalOutlierRemoval (for comparison)."),
-           {"fast", "pcl"}},
+          Param::integer("k")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Neighbours"))
+              .range(1, 1000)
+              .byDefault(50)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "How many nearest neighbours each point's mean distance is taken over.")),
+          Param::real("std_mul")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Standard deviations"))
+              .range(0, 100)
+              .step(0.1)
+              .byDefault(1.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "A point is removed when its mean distance exceeds the mean of all by this many "
+                                      "standard deviations.")),
+          Param::choice("method", {"fast", "pcl"})
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
+              .byDefault("fast")
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params",
+                  "fast: parallel neighbour search; pcl: pcl::StatisticalOutlierRemoval (for comparison).")),
       }};
   return d;
 }

@@ -21,22 +21,23 @@ const StageDecl& VoxelGridStage::decl() const {
       QT_TRANSLATE_NOOP("wb::Params", "Voxel grid"),
       QT_TRANSLATE_NOOP("wb::Params", "Replaces the points in each cubic voxel by their centroid."),
       {
-          {"leaf_mm", QT_TRANSLATE_NOOP("wb::Params", "Voxel size"), "mm", ParamType::Real, 0, 1000, true, 0.1, 1.0,
-           QT_TRANSLATE_NOOP("wb::Params", "Edge length of the cubic voxels.")},
-          {"min_points", QT_TRANSLATE_NOOP("wb::Params", "Minimum points per voxel"), "", ParamType::Integer, 1, 1e6,
-           false, 1, 1, QT_TRANSLATE_NOOP("wb::Params", "Voxels holding fewer points are dropped.")},
-          {"method",
-           QT_TRANSLATE_NOOP("wb::Params", "Method"),
-           "",
-           ParamType::Choice,
-           0,
-           0,
-           false,
-           0,
-           "fast",
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "fast: a hash of occupied voxels; pcl: pcl::VoxelGrid (for comparison). Same voxels."),
-           {"fast", "pcl"}},
+          Param::real("leaf_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Voxel size"))
+              .unit("mm")
+              .range(0, 1000, Bound::Exclusive)
+              .step(0.1)
+              .byDefault(1.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Edge length of the cubic voxels.")),
+          Param::integer("min_points")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Minimum points per voxel"))
+              .range(1, 1e6)
+              .byDefault(1)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Voxels holding fewer points are dropped.")),
+          Param::choice("method", {"fast", "pcl"})
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
+              .byDefault("fast")
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params", "fast: a hash of occupied voxels; pcl: pcl::VoxelGrid (for comparison). Same voxels.")),
       }};
   return d;
 }

@@ -16,6 +16,34 @@
 
 namespace wb {
 
+namespace tjoint_params {
+const ParamDecl& method() {
+  static const ParamDecl d =
+      Param::choice("method", {"default", "paper"})
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
+          .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default (no hand-set ranges)"),
+                         QT_TRANSLATE_NOOP("wb::Params", "Seed 002 pipeline (for comparison)")})
+          .byDefault("default")
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "default: plates found in any camera frame, every slice along the weld; paper: seed "
+                                  "002 as published (hand-set pass-through ranges, FPFH weld line), for comparison."));
+  return d;
+}
+const ParamDecl& sliceStep() {
+  static const ParamDecl d =
+      Param::real("slice_step_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Slice step"))
+          .unit("mm")
+          .range(0.05, 1000)
+          .step(0.1)
+          .byDefault(1.0)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Distance between neighbouring slices along the weld."));
+  return d;
+}
+}  // namespace tjoint_params
+
+bool isPaperMethod(const std::string& method) { return method == tjoint_params::method().choices.at(1); }
+
 const StageDecl& tjointDecl() {
   static const StageDecl d{
       "tjoint",
@@ -24,63 +52,74 @@ const StageDecl& tjointDecl() {
                         "Finds the base and the rib plate in a raw scan, the root line where they meet, and measures "
                         "the fillet weld in slices along its whole length."),
       {
-          {"method",
-           QT_TRANSLATE_NOOP("wb::Params", "Method"),
-           "",
-           ParamType::Choice,
-           0,
-           0,
-           false,
-           0,
-           "default",
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "default: plates found in any camera frame, every slice along the weld; paper: seed "
-                             "002 as published (hand-set pass-through ranges, FPFH weld line), for comparison."),
-           {"default", "paper"}},
-          {"slice_step_mm", QT_TRANSLATE_NOOP("wb::Params", "Slice step"), "mm", ParamType::Real, 0.05, 1000, false,
-           0.1, 1.0, QT_TRANSLATE_NOOP("wb::Params", "Distance between neighbouring slices along the weld.")},
-          {"slice_width_mm", QT_TRANSLATE_NOOP("wb::Params", "Slice width"), "mm", ParamType::Real, 0, 100, false, 0.1,
-           0.0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Thickness of the band of points measured in each slice; 0 = the slice step.")},
-          {"toe_k_sigma", QT_TRANSLATE_NOOP("wb::Params", "Toe threshold"), "", ParamType::Real, 1, 100, false, 0.5,
-           4.0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "The profile leaves a plate where it rises more than this many noise sigmas (of the "
-                             "plate fit) above it.")},
-          {"toe_sustain_mm", QT_TRANSLATE_NOOP("wb::Params", "Toe sustain length"), "mm", ParamType::Real, 0.05, 20,
-           false, 0.1, 0.5,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "A departure from the plate counts as the toe only when it lasts this long towards the "
-                             "root (single outliers do not).")},
-          {"plane_distance_mm", QT_TRANSLATE_NOOP("wb::Params", "Plane distance"), "mm", ParamType::Real, 0, 100, false,
-           0.05, 0.0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "RANSAC inlier distance when finding the plates; 0 = six times the noise measured on the "
-                             "largest plane.")},
-          {"base",
-           QT_TRANSLATE_NOOP("wb::Params", "Base plate"),
-           "",
-           ParamType::Choice,
-           0,
-           0,
-           false,
-           0,
-           "auto",
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Which plate is the base: auto (the plate with a surface behind it, such as the table, "
-                             "or reaching beyond the rib), or the plate whose normal is nearest this scan axis."),
-           {"auto", "+x", "-x", "+y", "-y", "+z", "-z"}},
-          {"max_planes", QT_TRANSLATE_NOOP("wb::Params", "Planes sought"), "", ParamType::Integer, 2, 30, false, 1, 8,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "How many dominant planes (plates, table, plate edges) are extracted before the joint "
-                             "is chosen among them.")},
-          {"sample_points", QT_TRANSLATE_NOOP("wb::Params", "Detection sample"), "", ParamType::Integer, 5000, 1e7,
-           false, 1000, 60000,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Points of the scan used to find the plates; the measurement itself uses every point.")},
-          {"seed", QT_TRANSLATE_NOOP("wb::Params", "Random seed"), "", ParamType::Integer, 0, 2147483647, false, 1, 1,
-           QT_TRANSLATE_NOOP("wb::Params", "Seed of the RANSAC sampling; the same seed gives the same result.")},
+          tjoint_params::method(),
+          tjoint_params::sliceStep(),
+          Param::real("slice_width_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Slice width"))
+              .unit("mm")
+              .range(0, 100)
+              .step(0.1)
+              .byDefault(0.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Thickness of the band of points measured in each slice; 0 = the slice step.")),
+          Param::real("toe_k_sigma")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Toe threshold"))
+              .range(1, 100)
+              .step(0.5)
+              .byDefault(4.0)
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params",
+                  "The profile leaves a plate where it rises more than this many noise sigmas (of the "
+                  "plate fit) above it.")),
+          Param::real("toe_sustain_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Toe sustain length"))
+              .unit("mm")
+              .range(0.05, 20)
+              .step(0.1)
+              .byDefault(0.5)
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params",
+                  "A departure from the plate counts as the toe only when it lasts this long towards the "
+                  "root (single outliers do not).")),
+          Param::real("plane_distance_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Plane distance"))
+              .unit("mm")
+              .range(0, 100)
+              .step(0.05)
+              .byDefault(0.0)
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params",
+                  "RANSAC inlier distance when finding the plates; 0 = six times the noise measured on the "
+                  "largest plane.")),
+          Param::choice("base", {"auto", "+x", "-x", "+y", "-y", "+z", "-z"})
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Base plate"))
+              .byDefault("auto")
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params",
+                  "Which plate is the base: auto (the plate with a surface behind it, such as the table, "
+                  "or reaching beyond the rib), or the plate whose normal is nearest this scan axis.")),
+          Param::integer("max_planes")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Planes sought"))
+              .range(2, 30)
+              .byDefault(8)
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params",
+                  "How many dominant planes (plates, table, plate edges) are extracted before the joint "
+                  "is chosen among them.")),
+          Param::integer("sample_points")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Detection sample"))
+              .range(5000, 1e7)
+              .step(1000)
+              .byDefault(60000)
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params",
+                  "Points of the scan used to find the plates; the measurement itself uses every point.")),
+          Param::integer("seed")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Random seed"))
+              .range(0, 2147483647)
+              .byDefault(1)
+              .help(
+                  QT_TRANSLATE_NOOP("wb::Params", "Seed of the RANSAC sampling; the same seed gives the same result.")),
       }};
   return d;
 }

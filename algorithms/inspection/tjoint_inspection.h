@@ -38,6 +38,14 @@ namespace wb {
 const StageDecl& tjointDecl();
 // The seed 002 pipeline's parameters (type "tjoint_paper"); its defaults are the paper's values.
 const StageDecl& tjointPaperDecl();
+// The parameters the inspection page shows with controls of its own.
+namespace tjoint_params {
+const ParamDecl& method();          // tjointDecl()'s "default" or the paper pipeline
+const ParamDecl& sliceStep();       // tjointDecl()
+const ParamDecl& paperSliceStep();  // tjointPaperDecl()
+}  // namespace tjoint_params
+// Whether a tjoint method value selects seed 002's pipeline (tjointPaperDecl()).
+bool isPaperMethod(const std::string& method);
 
 struct TJointSlice {
   double s_mm = 0;     // along the joint line from its point

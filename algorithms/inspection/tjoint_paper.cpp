@@ -19,27 +19,22 @@
 
 namespace wb {
 
+namespace tjoint_params {
+const ParamDecl& paperSliceStep() {
+  static const ParamDecl d =
+      Param::real("paper_slice_step_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Slice positions"))
+          .unit("mm")
+          .range(0.01, 1000)
+          .byDefault(1.0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Distance between the positions along the weld where the paper's thin slices are "
+                                  "taken (it measures at several locations and averages)."));
+  return d;
+}
+}  // namespace tjoint_params
+
 const StageDecl& tjointPaperDecl() {
-  auto real = [](const char* key, const char* label, const char* unit, double lo, double hi, double def,
-                 const char* help) {
-    ParamDecl d;
-    d.key = key;
-    d.label = label;
-    d.unit = unit;
-    d.type = ParamType::Real;
-    d.min = lo;
-    d.max = hi;
-    d.default_value = def;
-    d.help = help;
-    return d;
-  };
-  auto integer = [&](const char* key, const char* label, double lo, double hi, long long def, const char* help) {
-    ParamDecl d = real(key, label, "", lo, hi, 0, help);
-    d.type = ParamType::Integer;
-    d.step = 1;
-    d.default_value = def;
-    return d;
-  };
   static const StageDecl d{
       "tjoint_paper",
       QT_TRANSLATE_NOOP("wb::Params", "T-joint inspection, seed 002"),
@@ -47,61 +42,113 @@ const StageDecl& tjointPaperDecl() {
                         "Seed 002's pipeline with its published values: pass-through, 1 mm voxel grid, region "
                         "growing, FPFH weld line, RANSAC planes, thin slices with farthest-point endpoints."),
       {
-          [] {
-            ParamDecl d;
-            d.key = "pose";
-            d.label = QT_TRANSLATE_NOOP("wb::Params", "Scan to paper frame");
-            d.unit = "mm";
-            d.type = ParamType::Matrix4;
-            d.min = -1e6;
-            d.max = 1e6;
-            d.default_value = {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}, {0.0, 0.0, 0.0, 1.0}};
-            d.help = QT_TRANSLATE_NOOP("wb::Params",
-                                       "Rigid transform (4x4, row-major) from the scan into the paper's frame (weld "
-                                       "along x, base towards +y, z up) applied before the pass-through; results are "
-                                       "given back in the scan frame.");
-            return d;
-          }(),
-          real("pass_x_min", QT_TRANSLATE_NOOP("wb::Params", "Pass-through x min"), "mm", -1e6, 1e6, -90,
-               QT_TRANSLATE_NOOP("wb::Params", "Lower x limit of the paper's pass-through (Sect. 3.1).")),
-          real("pass_x_max", QT_TRANSLATE_NOOP("wb::Params", "Pass-through x max"), "mm", -1e6, 1e6, 90,
-               QT_TRANSLATE_NOOP("wb::Params", "Upper x limit of the pass-through.")),
-          real("pass_y_min", QT_TRANSLATE_NOOP("wb::Params", "Pass-through y min"), "mm", -1e6, 1e6, -5,
-               QT_TRANSLATE_NOOP("wb::Params", "Lower y limit of the pass-through.")),
-          real("pass_y_max", QT_TRANSLATE_NOOP("wb::Params", "Pass-through y max"), "mm", -1e6, 1e6, 15,
-               QT_TRANSLATE_NOOP("wb::Params", "Upper y limit of the pass-through.")),
-          real("pass_z_min", QT_TRANSLATE_NOOP("wb::Params", "Pass-through z min"), "mm", -1e6, 1e6, -5,
-               QT_TRANSLATE_NOOP("wb::Params", "Lower z limit of the pass-through.")),
-          real("pass_z_max", QT_TRANSLATE_NOOP("wb::Params", "Pass-through z max"), "mm", -1e6, 1e6, 33,
-               QT_TRANSLATE_NOOP("wb::Params", "Upper z limit of the pass-through.")),
-          real("voxel_leaf_mm", QT_TRANSLATE_NOOP("wb::Params", "Voxel size"), "mm", 0.01, 100, 1.0,
-               QT_TRANSLATE_NOOP("wb::Params", "Voxel grid edge before region growing.")),
-          integer("rg_neighbours", QT_TRANSLATE_NOOP("wb::Params", "Region growing neighbours"), 3, 1000, 30,
-                  QT_TRANSLATE_NOOP("wb::Params", "N_neighbor of the region growing.")),
-          real("rg_smoothness_deg", QT_TRANSLATE_NOOP("wb::Params", "Region growing smoothness"), "deg", 0.01, 180, 3.0,
-               QT_TRANSLATE_NOOP("wb::Params", "H_smooth of the region growing.")),
-          real("rg_curvature", QT_TRANSLATE_NOOP("wb::Params", "Region growing curvature"), "", 0, 1e6, 1.0,
-               QT_TRANSLATE_NOOP("wb::Params", "Z_curvature of the region growing.")),
-          integer("rg_min_size", QT_TRANSLATE_NOOP("wb::Params", "Region growing minimum size"), 1, 1e9, 50,
-                  QT_TRANSLATE_NOOP("wb::Params", "S_number: smallest region kept.")),
-          integer("fpfh_normal_neighbours", QT_TRANSLATE_NOOP("wb::Params", "FPFH normal neighbours"), 3, 1000, 100,
-                  QT_TRANSLATE_NOOP("wb::Params", "N1: neighbours of the normals the FPFH uses.")),
-          real("fpfh_radius_factor", QT_TRANSLATE_NOOP("wb::Params", "FPFH radius factor"), "", 0.1, 1000, 10,
-               QT_TRANSLATE_NOOP("wb::Params", "FPFH search radius r = factor x d1 (Eq. 3).")),
-          integer("fpfh_bin", QT_TRANSLATE_NOOP("wb::Params", "FPFH bin"), 0, 32, 16,
-                  QT_TRANSLATE_NOOP("wb::Params", "The FPFH bin that separates weld-line points.")),
-          real("fpfh_threshold", QT_TRANSLATE_NOOP("wb::Params", "FPFH threshold"), "", 0, 100, 50,
-               QT_TRANSLATE_NOOP("wb::Params", "beta: a point whose bin value is below it is on the weld line.")),
-          real("ransac_distance_mm", QT_TRANSLATE_NOOP("wb::Params", "RANSAC distance"), "mm", 1e-6, 100, 0.01,
-               QT_TRANSLATE_NOOP("wb::Params", "T_dis of the plates' RANSAC planes.")),
-          integer("ransac_iterations", QT_TRANSLATE_NOOP("wb::Params", "RANSAC iterations"), 1, 1e7, 10000,
-                  QT_TRANSLATE_NOOP("wb::Params", "m_iter of the plates' RANSAC planes.")),
-          real("slice_factor", QT_TRANSLATE_NOOP("wb::Params", "Slice thickness factor"), "", 0.001, 1000, 0.1,
-               QT_TRANSLATE_NOOP("wb::Params", "Slice thickness delta = factor x d1 (Eq. 5).")),
-          real("paper_slice_step_mm", QT_TRANSLATE_NOOP("wb::Params", "Slice positions"), "mm", 0.01, 1000, 1.0,
-               QT_TRANSLATE_NOOP("wb::Params",
-                                 "Distance between the positions along the weld where the paper's thin slices are "
-                                 "taken (it measures at several locations and averages).")),
+          Param::matrix4("pose")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Scan to paper frame"))
+              .unit("mm")
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Rigid transform (4x4, row-major) from the scan into the paper's frame (weld "
+                                      "along x, base towards +y, z up) applied before the pass-through; results are "
+                                      "given back in the scan frame.")),
+          Param::real("pass_x_min")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Pass-through x min"))
+              .unit("mm")
+              .range(-1e6, 1e6)
+              .byDefault(-90)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Lower x limit of the paper's pass-through (Sect. 3.1).")),
+          Param::real("pass_x_max")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Pass-through x max"))
+              .unit("mm")
+              .range(-1e6, 1e6)
+              .byDefault(90)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Upper x limit of the pass-through.")),
+          Param::real("pass_y_min")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Pass-through y min"))
+              .unit("mm")
+              .range(-1e6, 1e6)
+              .byDefault(-5)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Lower y limit of the pass-through.")),
+          Param::real("pass_y_max")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Pass-through y max"))
+              .unit("mm")
+              .range(-1e6, 1e6)
+              .byDefault(15)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Upper y limit of the pass-through.")),
+          Param::real("pass_z_min")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Pass-through z min"))
+              .unit("mm")
+              .range(-1e6, 1e6)
+              .byDefault(-5)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Lower z limit of the pass-through.")),
+          Param::real("pass_z_max")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Pass-through z max"))
+              .unit("mm")
+              .range(-1e6, 1e6)
+              .byDefault(33)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Upper z limit of the pass-through.")),
+          Param::real("voxel_leaf_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Voxel size"))
+              .unit("mm")
+              .range(0.01, 100)
+              .byDefault(1.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Voxel grid edge before region growing.")),
+          Param::integer("rg_neighbours")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Region growing neighbours"))
+              .range(3, 1000)
+              .byDefault(30)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "N_neighbor of the region growing.")),
+          Param::real("rg_smoothness_deg")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Region growing smoothness"))
+              .unit("deg")
+              .range(0.01, 180)
+              .byDefault(3.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "H_smooth of the region growing.")),
+          Param::real("rg_curvature")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Region growing curvature"))
+              .range(0, 1e6)
+              .byDefault(1.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Z_curvature of the region growing.")),
+          Param::integer("rg_min_size")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Region growing minimum size"))
+              .range(1, 1e9)
+              .byDefault(50)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "S_number: smallest region kept.")),
+          Param::integer("fpfh_normal_neighbours")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "FPFH normal neighbours"))
+              .range(3, 1000)
+              .byDefault(100)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "N1: neighbours of the normals the FPFH uses.")),
+          Param::real("fpfh_radius_factor")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "FPFH radius factor"))
+              .range(0.1, 1000)
+              .byDefault(10)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "FPFH search radius r = factor x d1 (Eq. 3).")),
+          Param::integer("fpfh_bin")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "FPFH bin"))
+              .range(0, 32)
+              .byDefault(16)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "The FPFH bin that separates weld-line points.")),
+          Param::real("fpfh_threshold")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "FPFH threshold"))
+              .range(0, 100)
+              .byDefault(50)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "beta: a point whose bin value is below it is on the weld line.")),
+          Param::real("ransac_distance_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "RANSAC distance"))
+              .unit("mm")
+              .range(1e-6, 100)
+              .byDefault(0.01)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "T_dis of the plates' RANSAC planes.")),
+          Param::integer("ransac_iterations")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "RANSAC iterations"))
+              .range(1, 1e7)
+              .byDefault(10000)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "m_iter of the plates' RANSAC planes.")),
+          Param::real("slice_factor")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Slice thickness factor"))
+              .range(0.001, 1000)
+              .byDefault(0.1)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Slice thickness delta = factor x d1 (Eq. 5).")),
+          tjoint_params::paperSliceStep(),
       }};
   return d;
 }

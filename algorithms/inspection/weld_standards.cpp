@@ -13,38 +13,64 @@ namespace wb {
 extern const char* const kIso5817FilletJson;
 extern const char* const kAwsD11FilletJson;
 
+namespace grading_params {
+const ParamDecl& level() {
+  static const ParamDecl d =
+      Param::choice("level", {"B", "C", "D"})
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Quality level"))
+          .byDefault("C")
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "The ISO 5817 quality level on the drawing; the verdict is given at it."));
+  return d;
+}
+const ParamDecl& nominalThroat() {
+  static const ParamDecl d =
+      Param::real("nominal_throat_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Nominal throat"))
+          .unit("mm")
+          .range(0, 100)
+          .step(0.1)
+          .byDefault(0.0)
+          .help(
+              QT_TRANSLATE_NOOP("wb::Params",
+                                "Throat thickness a on the drawing, for ISO 5817's throat checks; 0 = not given (those "
+                                "checks are skipped)."));
+  return d;
+}
+const ParamDecl& nominalLeg() {
+  static const ParamDecl d =
+      Param::real("nominal_leg_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Nominal leg"))
+          .unit("mm")
+          .range(0, 100)
+          .step(0.1)
+          .byDefault(0.0)
+          .help(QT_TRANSLATE_NOOP(
+              "wb::Params", "Fillet weld size (leg) on the drawing, for AWS D1.1's undersize check; 0 = not given."));
+  return d;
+}
+}  // namespace grading_params
+
 const StageDecl& gradingDecl() {
   static const StageDecl d{
       "weld_grading",
       QT_TRANSLATE_NOOP("wb::Params", "Weld grading"),
       QT_TRANSLATE_NOOP("wb::Params", "Grades the measured weld against ISO 5817 and AWS D1.1 limit tables."),
       {
-          {"level",
-           QT_TRANSLATE_NOOP("wb::Params", "Quality level"),
-           "",
-           ParamType::Choice,
-           0,
-           0,
-           false,
-           0,
-           "C",
-           QT_TRANSLATE_NOOP("wb::Params", "The ISO 5817 quality level on the drawing; the verdict is given at it."),
-           {"B", "C", "D"}},
-          {"nominal_throat_mm", QT_TRANSLATE_NOOP("wb::Params", "Nominal throat"), "mm", ParamType::Real, 0, 100, false,
-           0.1, 0.0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Throat thickness a on the drawing, for ISO 5817's throat checks; 0 = not given (those "
-                             "checks are skipped).")},
-          {"tolerance_mm", QT_TRANSLATE_NOOP("wb::Params", "Imperfection tolerance"), "mm", ParamType::Real, 0, 10,
-           false, 0.01, 0.1,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Deviations up to this size (the measurement's uncertainty) are not imperfections: a "
-                             "throat this much under the nominal is not too small and adds no short-imperfection "
-                             "length.")},
-          {"nominal_leg_mm", QT_TRANSLATE_NOOP("wb::Params", "Nominal leg"), "mm", ParamType::Real, 0, 100, false, 0.1,
-           0.0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Fillet weld size (leg) on the drawing, for AWS D1.1's undersize check; 0 = not given.")},
+          grading_params::level(),
+          grading_params::nominalThroat(),
+          Param::real("tolerance_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Imperfection tolerance"))
+              .unit("mm")
+              .range(0, 10)
+              .step(0.01)
+              .byDefault(0.1)
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params",
+                  "Deviations up to this size (the measurement's uncertainty) are not imperfections: a "
+                  "throat this much under the nominal is not too small and adds no short-imperfection "
+                  "length.")),
+          grading_params::nominalLeg(),
       }};
   return d;
 }

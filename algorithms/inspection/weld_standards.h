@@ -31,6 +31,12 @@ namespace wb {
 // The grading options, declared once (type "weld_grading"): level,
 // nominal_throat_mm, tolerance_mm, nominal_leg_mm.
 const StageDecl& gradingDecl();
+// The parameters the inspection page shows with controls of its own.
+namespace grading_params {
+const ParamDecl& level();
+const ParamDecl& nominalThroat();  // 0 = not given
+const ParamDecl& nominalLeg();     // 0 = not given
+}  // namespace grading_params
 
 struct GradingOptions {
   std::string level = "C";       // the ISO 5817 level required by the drawing

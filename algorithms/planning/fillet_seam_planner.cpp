@@ -11,44 +11,71 @@ using Eigen::Vector3d;
 using nlohmann::json;
 
 const StageDecl& filletSeamDecl() {
-  auto real = [](const char* key, const char* label, const char* unit, double lo, double hi, bool lo_excl, double step,
-                 double def, const char* help) {
-    return ParamDecl{key, label, unit, ParamType::Real, lo, hi, lo_excl, step, def, help, {}};
-  };
   static const StageDecl d{
       "fillet_seam",
       QT_TRANSLATE_NOOP("wb::Params", "Fillet seam path"),
       QT_TRANSLATE_NOOP("wb::Params", "A torch path along the root line of a T-joint."),
       {
-          real("standoff_mm", QT_TRANSLATE_NOOP("wb::Params", "Stand-off"), "mm", 0, 50, false, 0.5, 1,
-               QT_TRANSLATE_NOOP("wb::Params", "Distance of the tool centre point from the root, up the torch axis.")),
-          real("work_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Work angle"), "deg", 0, 180, false, 1, 0,
-               QT_TRANSLATE_NOOP("wb::Params",
-                                 "Angle of the torch from the base plate towards the rib; 0 = on the bisector of "
-                                 "the joint.")),
-          real("travel_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Travel angle"), "deg", -60, 60, false, 1, 10,
-               QT_TRANSLATE_NOOP("wb::Params",
-                                 "Tilt of the torch along the travel: positive pushes (the wire points ahead), "
-                                 "negative drags.")),
-          {"reverse",
-           QT_TRANSLATE_NOOP("wb::Params", "Reverse travel"),
-           "",
-           ParamType::Boolean,
-           0,
-           0,
-           false,
-           0,
-           false,
-           QT_TRANSLATE_NOOP("wb::Params", "Weld from the end of the root line back to its start."),
-           {}},
-          real("pose_spacing_mm", QT_TRANSLATE_NOOP("wb::Params", "Pose spacing"), "mm", 0, 1000, false, 1, 10,
-               QT_TRANSLATE_NOOP("wb::Params", "Distance between the poses along the weld; 0 = start and end only.")),
-          real("approach_mm", QT_TRANSLATE_NOOP("wb::Params", "Approach distance"), "mm", 0, 1000, false, 1, 20,
-               QT_TRANSLATE_NOOP("wb::Params", "The approach point lies this far up the torch axis from the start.")),
-          real("retreat_mm", QT_TRANSLATE_NOOP("wb::Params", "Retreat distance"), "mm", 0, 1000, false, 1, 20,
-               QT_TRANSLATE_NOOP("wb::Params", "The retreat point lies this far up the torch axis from the end.")),
-          real("speed_mm_s", QT_TRANSLATE_NOOP("wb::Params", "Welding speed"), "mm/s", 0, 500, true, 0.5, 6,
-               QT_TRANSLATE_NOOP("wb::Params", "Travel speed while welding.")),
+          Param::real("standoff_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Stand-off"))
+              .unit("mm")
+              .range(0, 50)
+              .step(0.5)
+              .byDefault(1)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Distance of the tool centre point from the root, up the torch axis.")),
+          Param::real("work_angle_deg")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Work angle"))
+              .unit("deg")
+              .range(0, 180)
+              .step(1)
+              .byDefault(0)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Angle of the torch from the base plate towards the rib; 0 = on the bisector of "
+                                      "the joint.")),
+          Param::real("travel_angle_deg")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Travel angle"))
+              .unit("deg")
+              .range(-60, 60)
+              .step(1)
+              .byDefault(10)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Tilt of the torch along the travel: positive pushes (the wire points ahead), "
+                                      "negative drags.")),
+          Param::boolean("reverse")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Reverse travel"))
+              .byDefault(false)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Weld from the end of the root line back to its start.")),
+          Param::real("pose_spacing_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Pose spacing"))
+              .unit("mm")
+              .range(0, 1000)
+              .step(1)
+              .byDefault(10)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Distance between the poses along the weld; 0 = start and end only.")),
+          Param::real("approach_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Approach distance"))
+              .unit("mm")
+              .range(0, 1000)
+              .step(1)
+              .byDefault(20)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "The approach point lies this far up the torch axis from the start.")),
+          Param::real("retreat_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Retreat distance"))
+              .unit("mm")
+              .range(0, 1000)
+              .step(1)
+              .byDefault(20)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "The retreat point lies this far up the torch axis from the end.")),
+          Param::real("speed_mm_s")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Welding speed"))
+              .unit("mm/s")
+              .range(0, 500, Bound::Exclusive)
+              .step(0.5)
+              .byDefault(6)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Travel speed while welding.")),
       }};
   return d;
 }

@@ -97,28 +97,26 @@ MeshResult planMeshPaper(const Cloud& cloud, const json& p, Progress& progress) 
   progress.setStep("pass-through");
   auto t0 = std::chrono::steady_clock::now();
   PassThroughStage pass;
-  const json pass_params = validateParams(
-      pass.decl(), {{"field", p["paper_pass_field"]}, {"min", p["paper_pass_min"]}, {"max", p["paper_pass_max"]}},
-      "mesh --method paper");
+  meshPlannerDecl();  // declares the groups' members (p was validated against it already)
+  const MeshPaperGroups& groups = meshPaperGroups();
+  const json pass_params = validateParams(pass.decl(), groups.pass.values(p), "mesh --method paper");
   const Indices passed = pass.run(InputPoints(cloud), pass_params, progress).kept;
   r.diagnostics["ms_pass_through"] = msSince(t0);
   r.diagnostics["points_pass_through"] = passed.size();
   if (passed.size() < min_points)
-    throwInput(src, "mesh: no bars found: the pass-through " + p["paper_pass_field"].get<std::string>() + " in [" +
-                        formatNumber(p["paper_pass_min"].get<double>()) + ", " +
-                        formatNumber(p["paper_pass_max"].get<double>()) + "] leaves " + std::to_string(passed.size()) +
+    throwInput(src, "mesh: no bars found: the pass-through " + pass_params["field"].get<std::string>() + " in [" +
+                        formatNumber(pass_params["min"].get<double>()) + ", " +
+                        formatNumber(pass_params["max"].get<double>()) + "] leaves " + std::to_string(passed.size()) +
                         " points");
 
   // 3.2 background plane removal.
   progress.setStep("background plane");
   t0 = std::chrono::steady_clock::now();
   RansacPlaneStage ransac;
-  const json plane_params = validateParams(ransac.decl(),
-                                           {{"distance_mm", p["paper_plane_distance_mm"]},
-                                            {"max_iterations", p["paper_plane_iterations"]},
-                                            {"keep", "outliers"},
-                                            {"method", "pcl"}},
-                                           "mesh --method paper");
+  json plane_given = groups.plane.values(p);
+  plane_given["keep"] = "outliers";
+  plane_given["method"] = "pcl";
+  const json plane_params = validateParams(ransac.decl(), plane_given, "mesh --method paper");
   const StageResult plane = ransac.run(InputPoints(cloud, &passed), plane_params, progress);
   Indices remaining = plane.kept;
   Eigen::Vector4d pl;
@@ -171,10 +169,9 @@ MeshResult planMeshPaper(const Cloud& cloud, const json& p, Progress& progress) 
   progress.setStep("radius outlier removal and SVD lines");
   t0 = std::chrono::steady_clock::now();
   RadiusOutlierStage radius;
-  const json radius_params = validateParams(
-      radius.decl(),
-      {{"radius_mm", p["paper_radius_mm"]}, {"min_neighbors", p["paper_min_neighbors"]}, {"method", "pcl"}},
-      "mesh --method paper");
+  json radius_given = groups.radius.values(p);
+  radius_given["method"] = "pcl";
+  const json radius_params = validateParams(radius.decl(), radius_given, "mesh --method paper");
   std::vector<PaperLine> lines;
   for (const auto& c : clusters) {
     const Indices kept = radius.run(InputPoints(cloud, &c), radius_params, progress).kept;
@@ -239,7 +236,7 @@ MeshResult planMeshPaper(const Cloud& cloud, const json& p, Progress& progress) 
         new_id[k] = b.id, dirs[b.id] = b.direction;
 
   // 4.4 gap and welding points.
-  const WeldOptions wo = weldOptionsFrom(p);
+  const MeshWeldOptions wo = meshWeldOptions(p);
   for (const auto& pr : pairs) {
     const bool a_upper = lines[pr.a].family == upper_family;
     const PaperLine& up = a_upper ? lines[pr.a] : lines[pr.b];

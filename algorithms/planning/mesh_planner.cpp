@@ -9,6 +9,8 @@
 #include <map>
 
 #include "algorithms/core/error.h"
+#include "algorithms/filters/pass_through_stage.h"
+#include "algorithms/filters/radius_outlier_stage.h"
 #include "algorithms/planning/cylinder_fit.h"
 #include "algorithms/planning/mesh_planner_internal.h"
 #include "algorithms/segmentation/ransac_plane_stage.h"
@@ -19,14 +21,16 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 using nlohmann::json;
 
+mesh_detail::MeshPaperGroups& mesh_detail::meshPaperGroups() {
+  static MeshPaperGroups g{ParamGroup(PassThroughStage().decl()), ParamGroup(RansacPlaneStage().decl()),
+                           ParamGroup(RadiusOutlierStage().decl())};
+  return g;
+}
+
 const StageDecl& meshPlannerDecl() {
-  auto real = [](const char* key, const char* label, const char* unit, double lo, double hi, bool lo_excl, double step,
-                 double def, const char* help) {
-    return ParamDecl{key, label, unit, ParamType::Real, lo, hi, lo_excl, step, def, help, {}};
-  };
-  auto integer = [](const char* key, const char* label, double lo, double hi, long long def, const char* help) {
-    return ParamDecl{key, label, "", ParamType::Integer, lo, hi, false, 1, def, help, {}};
-  };
+  ParamGroup& pass = mesh_detail::meshPaperGroups().pass;
+  ParamGroup& plane = mesh_detail::meshPaperGroups().plane;
+  ParamGroup& radius = mesh_detail::meshPaperGroups().radius;
   static const StageDecl d{
       "mesh",
       QT_TRANSLATE_NOOP("wb::Params", "Steel mesh planner"),
@@ -34,114 +38,196 @@ const StageDecl& meshPlannerDecl() {
                         "Finds the bars of a steel mesh, every crossing, its gap and process, and the welding "
                         "points P, E1, F1, G1, H1 (seed 000)."),
       {
-          {"method",
-           QT_TRANSLATE_NOOP("wb::Params", "Method"),
-           "",
-           ParamType::Choice,
-           0,
-           0,
-           false,
-           0,
-           "default",
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "default: bars fitted as cylinders, gap = axis distance - both radii; paper: seed "
-                             "000's chain (RANSAC lines, SVD lines, gap = D_MN - d_up), for comparison."),
-           {"default", "paper"}},
-          real("upper_diameter_mm", QT_TRANSLATE_NOOP("wb::Params", "Upper bar diameter"), "mm", 0, 100, false, 0.1, 0,
-               QT_TRANSLATE_NOOP("wb::Params",
-                                 "Measured diameter of the upper bars; 0 = fit it from the scan (the paper's "
-                                 "method needs it).")),
-          real("lower_diameter_mm", QT_TRANSLATE_NOOP("wb::Params", "Lower bar diameter"), "mm", 0, 100, false, 0.1, 0,
-               QT_TRANSLATE_NOOP("wb::Params",
-                                 "Measured diameter of the lower bars; 0 = fit it from the scan (the paper's "
-                                 "method needs it).")),
-          real("spot_max_gap_mm", QT_TRANSLATE_NOOP("wb::Params", "Spot welding gap limit"), "mm", 0, 50, true, 0.1, 2,
-               QT_TRANSLATE_NOOP("wb::Params",
-                                 "Crossings with a gap under this are spot welded, the others arc "
-                                 "welded (seed 000: 2 mm).")),
-          real("large_gap_mm", QT_TRANSLATE_NOOP("wb::Params", "Large gap"), "mm", 0, 50, false, 0.1, 3,
-               QT_TRANSLATE_NOOP("wb::Params", "Arc welds with a gap over this get large_gap_passes passes.")),
-          integer("arc_passes", QT_TRANSLATE_NOOP("wb::Params", "Arc passes"), 1, 10, 1,
+          Param::choice("method", {"default", "paper"})
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
+              .byDefault("default")
+              .help(
                   QT_TRANSLATE_NOOP("wb::Params",
-                                    "Passes of an arc weld (H1 -> E1 -> G1, then back) when the gap is not large.")),
-          integer("large_gap_passes", QT_TRANSLATE_NOOP("wb::Params", "Large-gap passes"), 1, 10, 2,
-                  QT_TRANSLATE_NOOP("wb::Params", "Passes of an arc weld whose gap is over large_gap_mm.")),
-          real("torch_tilt_deg", QT_TRANSLATE_NOOP("wb::Params", "Torch tilt"), "deg", 0, 80, false, 1, 30,
-               QT_TRANSLATE_NOOP("wb::Params",
-                                 "Tilt of the torch from straight down, away from the upper bar (towards E1's "
-                                 "side).")),
-          real("arc_speed_mm_s", QT_TRANSLATE_NOOP("wb::Params", "Arc welding speed"), "mm/s", 0, 500, true, 0.5, 5,
-               QT_TRANSLATE_NOOP("wb::Params", "Travel speed of the arc welds in the plan.")),
-          real("background_distance_mm", QT_TRANSLATE_NOOP("wb::Params", "Background distance"), "mm", 0, 100, true,
-               0.5, 3,
-               QT_TRANSLATE_NOOP("wb::Params",
-                                 "Points this close to the dominant background plane (the table) are removed.")),
-          real("max_height_mm", QT_TRANSLATE_NOOP("wb::Params", "Maximum height"), "mm", 0, 10000, true, 10, 300,
-               QT_TRANSLATE_NOOP("wb::Params", "Points farther than this above the background plane are ignored.")),
-          real("max_bar_diameter_mm", QT_TRANSLATE_NOOP("wb::Params", "Largest bar diameter"), "mm", 1, 200, false, 1,
-               40,
-               QT_TRANSLATE_NOOP("wb::Params", "No bar is thicker than this (it separates bars from broader things).")),
-          real("fit_tolerance_mm", QT_TRANSLATE_NOOP("wb::Params", "Cylinder fit tolerance"), "mm", 0, 10, true, 0.05,
-               0.5,
-               QT_TRANSLATE_NOOP("wb::Params",
-                                 "Points within this distance of a bar's cylinder belong to the bar (a few times "
-                                 "the scan noise).")),
-          integer("min_bar_points", QT_TRANSLATE_NOOP("wb::Params", "Minimum points per bar"), 10, 1e9, 200,
-                  QT_TRANSLATE_NOOP("wb::Params", "A bar needs at least this many points.")),
-          real("min_bar_length_mm", QT_TRANSLATE_NOOP("wb::Params", "Minimum bar length"), "mm", 0, 10000, false, 1, 20,
-               QT_TRANSLATE_NOOP("wb::Params", "A bar's points must span at least this length (and three diameters).")),
-          real(
-              "min_crossing_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Minimum crossing angle"), "deg", 5, 90, false,
-              1, 20,
-              QT_TRANSLATE_NOOP("wb::Params", "Bars closer than this to parallel belong to the same layer direction.")),
-          integer("seed", QT_TRANSLATE_NOOP("wb::Params", "Random seed"), 0, 2147483647, 1,
+                                    "default: bars fitted as cylinders, gap = axis distance - both radii; paper: seed "
+                                    "000's chain (RANSAC lines, SVD lines, gap = D_MN - d_up), for comparison.")),
+          Param::real("upper_diameter_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Upper bar diameter"))
+              .unit("mm")
+              .range(0, 100)
+              .step(0.1)
+              .byDefault(0)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Measured diameter of the upper bars; 0 = fit it from the scan (the paper's "
+                                      "method needs it).")),
+          Param::real("lower_diameter_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Lower bar diameter"))
+              .unit("mm")
+              .range(0, 100)
+              .step(0.1)
+              .byDefault(0)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Measured diameter of the lower bars; 0 = fit it from the scan (the paper's "
+                                      "method needs it).")),
+          Param::real("spot_max_gap_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Spot welding gap limit"))
+              .unit("mm")
+              .range(0, 50, Bound::Exclusive)
+              .step(0.1)
+              .byDefault(2)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Crossings with a gap under this are spot welded, the others arc "
+                                      "welded (seed 000: 2 mm).")),
+          Param::real("large_gap_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Large gap"))
+              .unit("mm")
+              .range(0, 50)
+              .step(0.1)
+              .byDefault(3)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Arc welds with a gap over this get large_gap_passes passes.")),
+          Param::integer("arc_passes")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Arc passes"))
+              .range(1, 10)
+              .byDefault(1)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Passes of an arc weld (H1 -> E1 -> G1, then back) when the gap is not large.")),
+          Param::integer("large_gap_passes")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Large-gap passes"))
+              .range(1, 10)
+              .byDefault(2)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Passes of an arc weld whose gap is over large_gap_mm.")),
+          Param::real("torch_tilt_deg")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Torch tilt"))
+              .unit("deg")
+              .range(0, 80)
+              .step(1)
+              .byDefault(30)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Tilt of the torch from straight down, away from the upper bar (towards E1's "
+                                      "side).")),
+          Param::real("arc_speed_mm_s")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Arc welding speed"))
+              .unit("mm/s")
+              .range(0, 500, Bound::Exclusive)
+              .step(0.5)
+              .byDefault(5)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Travel speed of the arc welds in the plan.")),
+          Param::real("background_distance_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Background distance"))
+              .unit("mm")
+              .range(0, 100, Bound::Exclusive)
+              .step(0.5)
+              .byDefault(3)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Points this close to the dominant background plane (the table) are removed.")),
+          Param::real("max_height_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Maximum height"))
+              .unit("mm")
+              .range(0, 10000, Bound::Exclusive)
+              .step(10)
+              .byDefault(300)
+              .help(
+                  QT_TRANSLATE_NOOP("wb::Params", "Points farther than this above the background plane are ignored.")),
+          Param::real("max_bar_diameter_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Largest bar diameter"))
+              .unit("mm")
+              .range(1, 200)
+              .step(1)
+              .byDefault(40)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "No bar is thicker than this (it separates bars from broader things).")),
+          Param::real("fit_tolerance_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Cylinder fit tolerance"))
+              .unit("mm")
+              .range(0, 10, Bound::Exclusive)
+              .step(0.05)
+              .byDefault(0.5)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Points within this distance of a bar's cylinder belong to the bar (a few times "
+                                      "the scan noise).")),
+          Param::integer("min_bar_points")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Minimum points per bar"))
+              .range(10, 1e9)
+              .byDefault(200)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "A bar needs at least this many points.")),
+          Param::real("min_bar_length_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Minimum bar length"))
+              .unit("mm")
+              .range(0, 10000)
+              .step(1)
+              .byDefault(20)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "A bar's points must span at least this length (and three diameters).")),
+          Param::real("min_crossing_angle_deg")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Minimum crossing angle"))
+              .unit("deg")
+              .range(5, 90)
+              .step(1)
+              .byDefault(20)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Bars closer than this to parallel belong to the same layer direction.")),
+          Param::integer("seed")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Random seed"))
+              .range(0, 2147483647)
+              .byDefault(1)
+              .help(
                   QT_TRANSLATE_NOOP("wb::Params", "Seed of the random samples (the same seed gives the same result).")),
-          {"paper_pass_field",
-           QT_TRANSLATE_NOOP("wb::Params", "Paper: pass-through field"),
-           "",
-           ParamType::Text,
-           0,
-           0,
-           false,
-           0,
-           "x",
-           QT_TRANSLATE_NOOP("wb::Params", "paper method: the field its pass-through cuts (seed 000: x)."),
-           {}},
-          real("paper_pass_min", QT_TRANSLATE_NOOP("wb::Params", "Paper: pass-through minimum"), "mm", -1e6, 1e6, false,
-               1, -10, QT_TRANSLATE_NOOP("wb::Params", "paper method: pass-through lower limit (seed 000: -10).")),
-          real("paper_pass_max", QT_TRANSLATE_NOOP("wb::Params", "Paper: pass-through maximum"), "mm", -1e6, 1e6, false,
-               1, 140, QT_TRANSLATE_NOOP("wb::Params", "paper method: pass-through upper limit (seed 000: 140).")),
-          real("paper_plane_distance_mm", QT_TRANSLATE_NOOP("wb::Params", "Paper: plane threshold"), "mm", 0, 1000,
-               true, 0.5, 6,
-               QT_TRANSLATE_NOOP("wb::Params",
-                                 "paper method: RANSAC plane threshold, the outliers are kept (seed 000: 6).")),
-          integer("paper_plane_iterations", QT_TRANSLATE_NOOP("wb::Params", "Paper: plane iterations"), 1, 1e7, 1000,
-                  QT_TRANSLATE_NOOP("wb::Params", "paper method: RANSAC plane iterations.")),
-          real("paper_line_distance_mm", QT_TRANSLATE_NOOP("wb::Params", "Paper: line threshold"), "mm", 0, 1000, true,
-               0.5, 10,
-               QT_TRANSLATE_NOOP("wb::Params", "paper method: RANSAC line clustering threshold (seed 000: 10).")),
-          integer("paper_line_iterations", QT_TRANSLATE_NOOP("wb::Params", "Paper: line iterations"), 1, 1e7, 1000,
-                  QT_TRANSLATE_NOOP("wb::Params", "paper method: RANSAC line iterations per bar.")),
-          real("paper_radius_mm", QT_TRANSLATE_NOOP("wb::Params", "Paper: outlier radius"), "mm", 0, 1000, true, 0.1,
-               2.5,
-               QT_TRANSLATE_NOOP("wb::Params", "paper method: radius outlier removal radius per bar (seed 000: 2.5).")),
-          integer("paper_min_neighbors", QT_TRANSLATE_NOOP("wb::Params", "Paper: outlier neighbours"), 1, 1000, 12,
-                  QT_TRANSLATE_NOOP("wb::Params",
-                                    "paper method: radius outlier removal minimum neighbours (seed 000: 12).")),
+          pass.take("field", "paper_pass_field")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Paper: pass-through field"))
+              .byDefault("x")
+              .help(QT_TRANSLATE_NOOP("wb::Params", "paper method: the field its pass-through cuts (seed 000: x).")),
+          pass.take("min", "paper_pass_min")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Paper: pass-through minimum"))
+              .step(1)
+              .byDefault(-10)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "paper method: pass-through lower limit (seed 000: -10).")),
+          pass.take("max", "paper_pass_max")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Paper: pass-through maximum"))
+              .step(1)
+              .byDefault(140)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "paper method: pass-through upper limit (seed 000: 140).")),
+          plane.take("distance_mm", "paper_plane_distance_mm")
+              .role(ParamRole::None)
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Paper: plane threshold"))
+              .step(0.5)
+              .byDefault(6)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "paper method: RANSAC plane threshold, the outliers are kept (seed 000: 6).")),
+          plane.take("max_iterations", "paper_plane_iterations")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Paper: plane iterations"))
+              .step(1)
+              .byDefault(1000)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "paper method: RANSAC plane iterations.")),
+          Param::real("paper_line_distance_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Paper: line threshold"))
+              .unit("mm")
+              .range(0, 1000, Bound::Exclusive)
+              .step(0.5)
+              .byDefault(10)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "paper method: RANSAC line clustering threshold (seed 000: 10).")),
+          Param::integer("paper_line_iterations")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Paper: line iterations"))
+              .range(1, 1e7)
+              .byDefault(1000)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "paper method: RANSAC line iterations per bar.")),
+          radius.take("radius_mm", "paper_radius_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Paper: outlier radius"))
+              .byDefault(2.5)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "paper method: radius outlier removal radius per bar (seed 000: 2.5).")),
+          radius.take("min_neighbors", "paper_min_neighbors")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Paper: outlier neighbours"))
+              .byDefault(12)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "paper method: radius outlier removal minimum neighbours (seed 000: 12).")),
       }};
   return d;
 }
 
-namespace mesh_detail {
-
-WeldOptions weldOptionsFrom(const json& p) {
-  WeldOptions o;
+MeshWeldOptions meshWeldOptions(const json& p) {
+  MeshWeldOptions o;
   o.spot_max_gap_mm = p["spot_max_gap_mm"].get<double>();
   o.large_gap_mm = p["large_gap_mm"].get<double>();
   o.arc_passes = p["arc_passes"].get<int>();
   o.large_gap_passes = p["large_gap_passes"].get<int>();
   return o;
 }
+
+namespace mesh_detail {
 
 bool commonPerpendicular(const Vector3d& pa, const Vector3d& da, const Vector3d& pb, const Vector3d& db, double& ta,
                          double& tb) {
@@ -966,7 +1052,7 @@ MeshResult planMeshDefault(const Cloud& cloud, const json& p, Progress& progress
         for (const auto& rb : r.bars)
           if ((rb.point - b.bar.point).norm() < 1e-9) b.bar.id = rb.id, b.bar.direction = rb.direction;
   }
-  const WeldOptions wo = weldOptionsFrom(p);
+  const MeshWeldOptions wo = meshWeldOptions(p);
   for (const auto& a : ups)
     for (const auto& b : lows) {
       double ta, tb;

@@ -53,6 +53,16 @@ namespace wb {
 // declared once: the CLI's flags and help, the GUI's panel.
 const StageDecl& meshPlannerDecl();
 
+// How the crossings are welded, read from parameters validated against
+// meshPlannerDecl().
+struct MeshWeldOptions {
+  double spot_max_gap_mm = 2;
+  double large_gap_mm = 3;
+  int arc_passes = 1;
+  int large_gap_passes = 2;
+};
+MeshWeldOptions meshWeldOptions(const nlohmann::json& params);
+
 struct MeshBar {
   int id = 0;
   std::string layer;                                     // "upper" or "lower"

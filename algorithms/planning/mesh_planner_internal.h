@@ -8,13 +8,12 @@
 
 namespace wb::mesh_detail {
 
-struct WeldOptions {
-  double spot_max_gap_mm = 2;
-  double large_gap_mm = 3;
-  int arc_passes = 1;
-  int large_gap_passes = 2;
+// Seed 000's pass-through, background plane and radius outlier removal,
+// offered as the planner's paper_* keys (declared by meshPlannerDecl()).
+struct MeshPaperGroups {
+  ParamGroup pass, plane, radius;
 };
-WeldOptions weldOptionsFrom(const nlohmann::json& p);
+MeshPaperGroups& meshPaperGroups();
 
 // Feet of the common perpendicular of the lines (pa, da) and (pb, db):
 // on_a = pa + ta da, on_b = pb + tb db. False when they are parallel.

@@ -18,13 +18,27 @@ const StageDecl& EuclideanClustersStage::decl() const {
                         "Splits the points into clusters separated by gaps and keeps the clusters "
                         "of the given sizes."),
       {
-          {"tolerance_mm", QT_TRANSLATE_NOOP("wb::Params", "Gap"), "mm", ParamType::Real, 0, 1000, true, 0.1, 2.0,
-           QT_TRANSLATE_NOOP("wb::Params", "Points closer than this belong to the same cluster.")},
-          {"min_size", QT_TRANSLATE_NOOP("wb::Params", "Minimum size"), "", ParamType::Integer, 1, 1e9, false, 10, 100,
-           QT_TRANSLATE_NOOP("wb::Params", "Clusters with fewer points are dropped.")},
-          {"max_size", QT_TRANSLATE_NOOP("wb::Params", "Maximum size"), "", ParamType::Integer, 1, 1e9, false, 1000,
-           1000000000, QT_TRANSLATE_NOOP("wb::Params", "Clusters with more points are dropped.")},
-      }};
+          Param::real("tolerance_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Gap"))
+              .unit("mm")
+              .range(0, 1000, Bound::Exclusive)
+              .step(0.1)
+              .byDefault(2.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Points closer than this belong to the same cluster.")),
+          Param::integer("min_size")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Minimum size"))
+              .range(1, 1e9)
+              .step(10)
+              .byDefault(100)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Clusters with fewer points are dropped.")),
+          Param::integer("max_size")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Maximum size"))
+              .range(1, 1e9)
+              .step(1000)
+              .byDefault(1000000000)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Clusters with more points are dropped.")),
+      },
+      {{"min_size", "max_size"}}};
   return d;
 }
 
@@ -180,9 +194,6 @@ StageResult EuclideanClustersStage::run(const InputPoints& input, const nlohmann
   const Cloud& cloud = input.cloud();
   requirePoints(input, "euclidean_clusters", 1);
   const long long min_size = params["min_size"].get<long long>(), max_size = params["max_size"].get<long long>();
-  if (min_size > max_size)
-    throwInput(cloud.source, "euclidean_clusters: min_size " + std::to_string(min_size) + " is greater than max_size " +
-                                 std::to_string(max_size));
   progress.checkCancelled();
   progress.setStep("euclidean clusters");
   std::vector<Indices> clusters =

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "algorithms/filters/stage_support.h"
+#include "algorithms/segmentation/ransac_params.h"
 #include "algorithms/segmentation/ransac_rng.h"
 
 #ifdef _OPENMP
@@ -20,61 +21,29 @@
 namespace wb {
 
 const StageDecl& RansacPlaneStage::decl() const {
-  static const StageDecl d{
-      "ransac_plane",
-      QT_TRANSLATE_NOOP("wb::Params", "RANSAC plane"),
-      QT_TRANSLATE_NOOP("wb::Params", "Finds the dominant plane and keeps its inliers or the other points."),
-      {
-          {"distance_mm", QT_TRANSLATE_NOOP("wb::Params", "Distance threshold"), "mm", ParamType::Real, 0, 1000, true,
-           0.1, 1.0, QT_TRANSLATE_NOOP("wb::Params", "Points this close to the plane are its inliers.")},
-          {"max_iterations", QT_TRANSLATE_NOOP("wb::Params", "Maximum iterations"), "", ParamType::Integer, 1, 1e7,
-           false, 100, 1000,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Upper limit on the plane hypotheses drawn (fewer when the plane is clear).")},
-          {"keep",
-           QT_TRANSLATE_NOOP("wb::Params", "Keep"),
-           "",
-           ParamType::Choice,
-           0,
-           0,
-           false,
-           0,
-           "inliers",
-           QT_TRANSLATE_NOOP("wb::Params", "inliers: keep the plane's points; outliers: remove the plane."),
-           {"inliers", "outliers"}},
-          {"max_models", QT_TRANSLATE_NOOP("wb::Params", "Models"), "", ParamType::Integer, 1, 100, false, 1, 1,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "How many planes to extract one after another, each from the points the earlier ones "
-                             "left; each gets its own id.")},
-          {"min_inliers", QT_TRANSLATE_NOOP("wb::Params", "Minimum inliers"), "", ParamType::Integer, 1, 1e9, false, 10,
-           100, QT_TRANSLATE_NOOP("wb::Params", "A second or later plane with fewer inliers ends the search.")},
-          {"method",
-           QT_TRANSLATE_NOOP("wb::Params", "Method"),
-           "",
-           ParamType::Choice,
-           0,
-           0,
-           false,
-           0,
-           "fast",
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "fast: subset scoring, early stop and least-squares refinement; pcl: "
-                             "pcl::SACSegmentation as the papers use it (for comparison)."),
-           {"fast", "pcl"}},
-          {"seed", QT_TRANSLATE_NOOP("wb::Params", "Random seed"), "", ParamType::Integer, 0, 2147483647, false, 1, 1,
-           QT_TRANSLATE_NOOP("wb::Params", "Seed of the random sampling; the same seed gives the same plane.")},
-          {"viewpoint",
-           QT_TRANSLATE_NOOP("wb::Params", "Viewpoint"),
-           "mm",
-           ParamType::Vector3,
-           -1e6,
-           1e6,
-           false,
-           1,
-           {0.0, 0.0, 0.0},
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "The plane's normal points towards this side (the camera), so distances are signed.")},
-      }};
+  static const StageDecl d = [] {
+    StageDecl s;
+    s.type = "ransac_plane";
+    s.label = QT_TRANSLATE_NOOP("wb::Params", "RANSAC plane");
+    s.help = QT_TRANSLATE_NOOP("wb::Params", "Finds the dominant plane and keeps its inliers or the other points.");
+    s.params = ransacParams(1.0);
+    s.params.push_back(
+        Param::choice("method", {"fast", "pcl"})
+            .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
+            .help(QT_TRANSLATE_NOOP("wb::Params",
+                                    "fast: subset scoring, early stop and least-squares refinement; "
+                                    "pcl: pcl::SACSegmentation as the papers use it (for comparison).")));
+    s.params.push_back(Param::vector3("viewpoint")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Viewpoint"))
+                           .unit("mm")
+                           .range(-1e6, 1e6)
+                           .step(1)
+                           .byDefault({0.0, 0.0, 0.0})
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "The plane's normal points towards this side (the camera), so "
+                                                   "distances are signed.")));
+    return s;
+  }();
   return d;
 }
 

@@ -13,6 +13,7 @@
 
 #include "algorithms/filters/stage_support.h"
 #include "algorithms/segmentation/cone_geometry.h"
+#include "algorithms/segmentation/ransac_params.h"
 #include "algorithms/segmentation/ransac_rng.h"
 
 namespace wb {
@@ -773,63 +774,54 @@ const StageDecl& RansacShapeStage::decl() const {
                                    "their normals and keeps their points or the other points.");
         break;
     }
-    d.params.push_back({"distance_mm", QT_TRANSLATE_NOOP("wb::Params", "Distance threshold"), "mm", ParamType::Real, 0,
-                        1000, true, 0.1, kind == ShapeKind::Line ? 10.0 : 1.0,
-                        QT_TRANSLATE_NOOP("wb::Params", "Points this close to the model are its inliers.")});
-    d.params.push_back({"max_iterations", QT_TRANSLATE_NOOP("wb::Params", "Maximum iterations"), "", ParamType::Integer,
-                        1, 1e7, false, 100, 1000,
-                        QT_TRANSLATE_NOOP("wb::Params",
-                                          "Upper limit on the hypotheses drawn per model (fewer when the model is "
-                                          "clear).")});
-    d.params.push_back(
-        {"keep",
-         QT_TRANSLATE_NOOP("wb::Params", "Keep"),
-         "",
-         ParamType::Choice,
-         0,
-         0,
-         false,
-         0,
-         "inliers",
-         QT_TRANSLATE_NOOP("wb::Params", "inliers: keep the models' points; outliers: remove the models."),
-         {"inliers", "outliers"}});
-    d.params.push_back({"max_models", QT_TRANSLATE_NOOP("wb::Params", "Models"), "", ParamType::Integer, 1, 100, false,
-                        1, 1,
-                        QT_TRANSLATE_NOOP("wb::Params",
-                                          "How many models to extract one after another, each from the points the "
-                                          "earlier ones left; each gets its own id.")});
-    d.params.push_back(
-        {"min_inliers", QT_TRANSLATE_NOOP("wb::Params", "Minimum inliers"), "", ParamType::Integer, 1, 1e9, false, 10,
-         100, QT_TRANSLATE_NOOP("wb::Params", "A second or later model with fewer inliers ends the search.")});
+    d.params = ransacParams(kind == ShapeKind::Line ? 10.0 : 1.0);
     if (hasRadius(kind)) {
-      d.params.push_back({"min_radius_mm", QT_TRANSLATE_NOOP("wb::Params", "Minimum radius"), "mm", ParamType::Real, 0,
-                          1e5, false, 0.5, 0.0,
-                          QT_TRANSLATE_NOOP("wb::Params", "Models with a smaller radius are rejected.")});
-      d.params.push_back({"max_radius_mm", QT_TRANSLATE_NOOP("wb::Params", "Maximum radius"), "mm", ParamType::Real, 0,
-                          1e5, true, 1, 1000.0,
-                          QT_TRANSLATE_NOOP("wb::Params", "Models with a larger radius are rejected.")});
+      d.params.push_back(Param::real("min_radius_mm")
+                             .label(QT_TRANSLATE_NOOP("wb::Params", "Minimum radius"))
+                             .unit("mm")
+                             .range(0, 1e5)
+                             .step(0.5)
+                             .byDefault(0.0)
+                             .help(QT_TRANSLATE_NOOP("wb::Params", "Models with a smaller radius are rejected.")));
+      d.params.push_back(Param::real("max_radius_mm")
+                             .label(QT_TRANSLATE_NOOP("wb::Params", "Maximum radius"))
+                             .unit("mm")
+                             .range(0, 1e5, Bound::Exclusive)
+                             .step(1)
+                             .byDefault(1000.0)
+                             .help(QT_TRANSLATE_NOOP("wb::Params", "Models with a larger radius are rejected.")));
     }
+    if (hasRadius(kind)) d.constraints.push_back({"min_radius_mm", "max_radius_mm"});
     if (kind == ShapeKind::Cone) {
-      d.params.push_back({"min_half_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Minimum half-angle"), "deg",
-                          ParamType::Real, 0.5, 89.5, false, 1, 5.0,
-                          QT_TRANSLATE_NOOP("wb::Params",
-                                            "Cones with a smaller half-angle are rejected (near 0 a cone is a "
-                                            "cylinder).")});
-      d.params.push_back({"max_half_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Maximum half-angle"), "deg",
-                          ParamType::Real, 0.5, 89.5, false, 1, 80.0,
-                          QT_TRANSLATE_NOOP("wb::Params",
-                                            "Cones with a larger half-angle are rejected (near 90 a cone is a "
-                                            "plane).")});
+      d.constraints.push_back({"min_half_angle_deg", "max_half_angle_deg"});
+      d.params.push_back(Param::real("min_half_angle_deg")
+                             .label(QT_TRANSLATE_NOOP("wb::Params", "Minimum half-angle"))
+                             .unit("deg")
+                             .range(0.5, 89.5)
+                             .step(1)
+                             .byDefault(5.0)
+                             .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                     "Cones with a smaller half-angle are rejected (near 0 a cone is a "
+                                                     "cylinder).")));
+      d.params.push_back(Param::real("max_half_angle_deg")
+                             .label(QT_TRANSLATE_NOOP("wb::Params", "Maximum half-angle"))
+                             .unit("deg")
+                             .range(0.5, 89.5)
+                             .step(1)
+                             .byDefault(80.0)
+                             .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                     "Cones with a larger half-angle are rejected (near 90 a cone is a "
+                                                     "plane).")));
     }
     if (needsNormals(kind))
-      d.params.push_back({"normal_neighbours", QT_TRANSLATE_NOOP("wb::Params", "Normal neighbours"), "",
-                          ParamType::Integer, 3, 1000, false, 1, 20,
-                          QT_TRANSLATE_NOOP("wb::Params",
-                                            "Neighbours for the normals of the sampled points when the cloud has "
-                                            "no normals.")});
-    d.params.push_back(
-        {"seed", QT_TRANSLATE_NOOP("wb::Params", "Random seed"), "", ParamType::Integer, 0, 2147483647, false, 1, 1,
-         QT_TRANSLATE_NOOP("wb::Params", "Seed of the random sampling; the same seed gives the same model.")});
+      d.params.push_back(
+          Param::integer("normal_neighbours")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Normal neighbours"))
+              .range(3, 1000)
+              .byDefault(20)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Neighbours for the normals of the sampled points when the cloud has "
+                                      "no normals.")));
     return d;
   };
   static const StageDecl line = make(ShapeKind::Line), circle = make(ShapeKind::Circle),

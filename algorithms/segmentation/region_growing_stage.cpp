@@ -17,19 +17,42 @@ const StageDecl& RegionGrowingStage::decl() const {
       QT_TRANSLATE_NOOP("wb::Params", "Region growing"),
       QT_TRANSLATE_NOOP("wb::Params", "Splits the points into smooth surfaces (e.g. the plates of a joint)."),
       {
-          {"neighbours", QT_TRANSLATE_NOOP("wb::Params", "Neighbours"), "", ParamType::Integer, 3, 1000, false, 1, 30,
-           QT_TRANSLATE_NOOP("wb::Params", "Neighbours each point is compared with (and normals are fitted to).")},
-          {"smoothness_deg", QT_TRANSLATE_NOOP("wb::Params", "Smoothness"), "deg", ParamType::Real, 0, 180, true, 0.1,
-           3.0, QT_TRANSLATE_NOOP("wb::Params", "Largest angle between neighbouring normals within one region.")},
-          {"curvature", QT_TRANSLATE_NOOP("wb::Params", "Curvature"), "", ParamType::Real, 0, 1e6, false, 0.01, 1.0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Points of higher curvature join a region but do not grow it further (PCL's curvature, "
-                             "at most 1/3; tested only when normals are estimated here).")},
-          {"min_size", QT_TRANSLATE_NOOP("wb::Params", "Minimum size"), "", ParamType::Integer, 1, 1e9, false, 10, 50,
-           QT_TRANSLATE_NOOP("wb::Params", "Regions with fewer points are dropped.")},
-          {"max_size", QT_TRANSLATE_NOOP("wb::Params", "Maximum size"), "", ParamType::Integer, 1, 1e9, false, 1000,
-           1000000000, QT_TRANSLATE_NOOP("wb::Params", "Regions with more points are dropped.")},
-      }};
+          Param::integer("neighbours")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Neighbours"))
+              .range(3, 1000)
+              .byDefault(30)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Neighbours each point is compared with (and normals are fitted to).")),
+          Param::real("smoothness_deg")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Smoothness"))
+              .unit("deg")
+              .range(0, 180, Bound::Exclusive)
+              .step(0.1)
+              .byDefault(3.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Largest angle between neighbouring normals within one region.")),
+          Param::real("curvature")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Curvature"))
+              .range(0, 1e6)
+              .step(0.01)
+              .byDefault(1.0)
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params",
+                  "Points of higher curvature join a region but do not grow it further (PCL's curvature, "
+                  "at most 1/3; tested only when normals are estimated here).")),
+          Param::integer("min_size")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Minimum size"))
+              .range(1, 1e9)
+              .step(10)
+              .byDefault(50)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Regions with fewer points are dropped.")),
+          Param::integer("max_size")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Maximum size"))
+              .range(1, 1e9)
+              .step(1000)
+              .byDefault(1000000000)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Regions with more points are dropped.")),
+      },
+      {{"min_size", "max_size"}}};
   return d;
 }
 
@@ -112,9 +135,6 @@ StageResult RegionGrowingStage::run(const InputPoints& input, const nlohmann::js
     throwInput(cloud.source, "region_growing: neighbours = " + std::to_string(neighbours) + " needs at least " +
                                  std::to_string(neighbours) + " points, the input has " + std::to_string(input.size()));
   const long long min_size = params["min_size"].get<long long>(), max_size = params["max_size"].get<long long>();
-  if (min_size > max_size)
-    throwInput(cloud.source, "region_growing: min_size " + std::to_string(min_size) + " is greater than max_size " +
-                                 std::to_string(max_size));
 
   RegionGrowingOptions opt;
   opt.neighbours = neighbours;

@@ -25,69 +25,132 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr double kGain = 180;
 
 std::vector<ParamDecl> renderParams() {
-  using sim::boolParam;
-  using sim::realParam;
   return {
-      realParam("exposure", QT_TRANSLATE_NOOP("wb::Params", "Exposure"), "", 0.01, 50, 1,
-                QT_TRANSLATE_NOOP("wb::Params",
+      Param::real("exposure")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Exposure"))
+          .range(0.01, 50, Bound::Exclusive)
+          .step(0.1)
+          .byDefault(1)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Exposure relative to a normal capture (seed 004's high grey-expectation capture "
-                                  "is about 2-2.5: the plates saturate, the seam stays dark)."),
-                true, 0.1),
-      realParam("light_offset_mm", QT_TRANSLATE_NOOP("wb::Params", "Lamp offset"), "mm", 0, 2000, 120,
-                QT_TRANSLATE_NOOP("wb::Params",
-                                  "Distance of the point lamp from the camera centre, towards the image's top left."),
-                false, 10),
-      realParam("ambient", QT_TRANSLATE_NOOP("wb::Params", "Ambient light"), "", 0, 1, 0.12,
-                QT_TRANSLATE_NOOP("wb::Params", "Share of the light that reaches every surface, shadowed or not."),
-                false, 0.01),
-      realParam("specular", QT_TRANSLATE_NOOP("wb::Params", "Specular strength"), "", 0, 10, 0.5,
-                QT_TRANSLATE_NOOP("wb::Params", "Height of the Blinn-Phong lobe on the metal (pipes, plates, beads)."),
-                false, 0.1),
-      realParam("shininess", QT_TRANSLATE_NOOP("wb::Params", "Shininess"), "", 1, 5000, 60,
-                QT_TRANSLATE_NOOP("wb::Params", "Blinn-Phong exponent: higher is a smaller, sharper highlight."), false,
-                5),
-      realParam("texture", QT_TRANSLATE_NOOP("wb::Params", "Texture"), "", 0, 1, 0.15,
-                QT_TRANSLATE_NOOP("wb::Params", "Amplitude of the albedo's noise texture (mill scale, stains)."), false,
-                0.01),
-      realParam("scratches", QT_TRANSLATE_NOOP("wb::Params", "Scratches"), "", 0, 1, 0.3,
-                QT_TRANSLATE_NOOP("wb::Params", "Density and contrast of brushing streaks and scratches on the metal."),
-                false, 0.05),
-      realParam("seam_contrast", QT_TRANSLATE_NOOP("wb::Params", "Seam contrast"), "", -1, 1, 0.8,
-                QT_TRANSLATE_NOOP("wb::Params",
+                                  "is about 2-2.5: the plates saturate, the seam stays dark).")),
+      Param::real("light_offset_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Lamp offset"))
+          .unit("mm")
+          .range(0, 2000)
+          .step(10)
+          .byDefault(120)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Distance of the point lamp from the camera centre, towards the image's top left.")),
+      Param::real("ambient")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Ambient light"))
+          .range(0, 1)
+          .step(0.01)
+          .byDefault(0.12)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Share of the light that reaches every surface, shadowed or not.")),
+      Param::real("specular")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Specular strength"))
+          .range(0, 10)
+          .step(0.1)
+          .byDefault(0.5)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Height of the Blinn-Phong lobe on the metal (pipes, plates, beads).")),
+      Param::real("shininess")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Shininess"))
+          .range(1, 5000)
+          .step(5)
+          .byDefault(60)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Blinn-Phong exponent: higher is a smaller, sharper highlight.")),
+      Param::real("texture")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Texture"))
+          .range(0, 1)
+          .step(0.01)
+          .byDefault(0.15)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Amplitude of the albedo's noise texture (mill scale, stains).")),
+      Param::real("scratches")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Scratches"))
+          .range(0, 1)
+          .step(0.05)
+          .byDefault(0.3)
+          .help(
+              QT_TRANSLATE_NOOP("wb::Params", "Density and contrast of brushing streaks and scratches on the metal.")),
+      Param::real("seam_contrast")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Seam contrast"))
+          .range(-1, 1)
+          .step(0.05)
+          .byDefault(0.8)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "How much darker the seam band is than the metal beside it (negative: brighter, "
-                                  "a polished bead)."),
-                false, 0.05),
-      boolParam("shadows", QT_TRANSLATE_NOOP("wb::Params", "Shadows"), true,
-                QT_TRANSLATE_NOOP("wb::Params", "Cast shadows from the lamp.")),
-      realParam("vignetting", QT_TRANSLATE_NOOP("wb::Params", "Vignetting"), "", 0, 1, 0.3,
-                QT_TRANSLATE_NOOP("wb::Params", "Share of the brightness lost at the image corners."), false, 0.05),
-      realParam("read_noise", QT_TRANSLATE_NOOP("wb::Params", "Read noise"), "DN", 0, 50, 1.5,
-                QT_TRANSLATE_NOOP("wb::Params", "Standard deviation of the Gaussian noise added to every pixel."),
-                false, 0.5),
-      realParam(
-          "shot_noise", QT_TRANSLATE_NOOP("wb::Params", "Shot noise"), "DN", 0, 20, 0.4,
-          QT_TRANSLATE_NOOP("wb::Params", "Variance of the photon noise per grey value (variance = this x value)."),
-          false, 0.1),
-      realParam("motion_blur_px", QT_TRANSLATE_NOOP("wb::Params", "Motion blur"), "px", 0, 100, 0,
-                QT_TRANSLATE_NOOP("wb::Params", "Length of the motion blur during the exposure; 0 = none."), false, 1),
-      realParam("motion_blur_deg", QT_TRANSLATE_NOOP("wb::Params", "Motion blur direction"), "deg", -180, 180, 0,
-                QT_TRANSLATE_NOOP("wb::Params", "Direction of the motion in the image, from +u towards +v."), false, 5),
-      realParam("distortion_k1", QT_TRANSLATE_NOOP("wb::Params", "Radial distortion k1"), "", -1, 1, 0,
-                QT_TRANSLATE_NOOP("wb::Params",
+                                  "a polished bead).")),
+      Param::boolean("shadows")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Shadows"))
+          .byDefault(true)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Cast shadows from the lamp.")),
+      Param::real("vignetting")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Vignetting"))
+          .range(0, 1)
+          .step(0.05)
+          .byDefault(0.3)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Share of the brightness lost at the image corners.")),
+      Param::real("read_noise")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Read noise"))
+          .unit("DN")
+          .range(0, 50)
+          .step(0.5)
+          .byDefault(1.5)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Standard deviation of the Gaussian noise added to every pixel.")),
+      Param::real("shot_noise")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Shot noise"))
+          .unit("DN")
+          .range(0, 20)
+          .step(0.1)
+          .byDefault(0.4)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Variance of the photon noise per grey value (variance = this x value).")),
+      Param::real("motion_blur_px")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Motion blur"))
+          .unit("px")
+          .range(0, 100)
+          .step(1)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Length of the motion blur during the exposure; 0 = none.")),
+      Param::real("motion_blur_deg")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Motion blur direction"))
+          .unit("deg")
+          .range(-180, 180)
+          .step(5)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Direction of the motion in the image, from +u towards +v.")),
+      Param::real("distortion_k1")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Radial distortion k1"))
+          .range(-1, 1)
+          .step(0.01)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "OpenCV's k1 of the frame's lens (written to the YAML); 0 = an ideal pinhole, as "
-                                  "the scan's camera."),
-                false, 0.01),
-      realParam("distortion_k2", QT_TRANSLATE_NOOP("wb::Params", "Radial distortion k2"), "", -1, 1, 0,
-                QT_TRANSLATE_NOOP("wb::Params", "OpenCV's k2 of the frame's lens."), false, 0.01),
-      realParam("baseline_mm", QT_TRANSLATE_NOOP("wb::Params", "Stereo baseline"), "mm", 1, 2000, 80,
-                QT_TRANSLATE_NOOP("wb::Params",
+                                  "the scan's camera.")),
+      Param::real("distortion_k2")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Radial distortion k2"))
+          .range(-1, 1)
+          .step(0.01)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "OpenCV's k2 of the frame's lens.")),
+      Param::real("baseline_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Stereo baseline"))
+          .unit("mm")
+          .range(1, 2000, Bound::Exclusive)
+          .step(5)
+          .byDefault(80)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Distance between the two cameras of a stereo pair, placed either side of the "
-                                  "scan's camera along its x axis."),
-                true, 5),
-      realParam("toe_in_deg", QT_TRANSLATE_NOOP("wb::Params", "Stereo toe-in"), "deg", -30, 30, 6,
-                QT_TRANSLATE_NOOP("wb::Params",
-                                  "Angle by which the two cameras of a pair turn towards each other (half each)."),
-                false, 0.5),
+                                  "scan's camera along its x axis.")),
+      Param::real("toe_in_deg")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Stereo toe-in"))
+          .unit("deg")
+          .range(-30, 30)
+          .step(0.5)
+          .byDefault(6)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Angle by which the two cameras of a pair turn towards each other (half each).")),
   };
 }
 

@@ -43,50 +43,6 @@ int ShapeBuild::addLabel(const std::string& name) {
   return static_cast<int>(labels.size()) - 1;
 }
 
-ParamDecl realParam(const char* key, const char* label, const char* unit, double min, double max, double def,
-                    const char* help, bool min_exclusive, double step) {
-  ParamDecl d;
-  d.key = key;
-  d.label = label;
-  d.unit = unit;
-  d.type = ParamType::Real;
-  d.min = min;
-  d.max = max;
-  d.min_exclusive = min_exclusive;
-  d.step = step;
-  d.default_value = def;
-  d.help = help;
-  return d;
-}
-
-ParamDecl intParam(const char* key, const char* label, double min, double max, long long def, const char* help) {
-  ParamDecl d = realParam(key, label, "", min, max, 0, help, false, 1);
-  d.type = ParamType::Integer;
-  d.default_value = def;
-  return d;
-}
-
-ParamDecl boolParam(const char* key, const char* label, bool def, const char* help) {
-  ParamDecl d;
-  d.key = key;
-  d.label = label;
-  d.type = ParamType::Boolean;
-  d.default_value = def;
-  d.help = help;
-  return d;
-}
-
-ParamDecl textParam(const char* key, const char* label, const char* unit, const char* def, const char* help) {
-  ParamDecl d;
-  d.key = key;
-  d.label = label;
-  d.unit = unit;
-  d.type = ParamType::Text;
-  d.default_value = def;
-  d.help = help;
-  return d;
-}
-
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 double uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * uniform01(rng); }
 
@@ -150,59 +106,112 @@ const std::vector<ShapeInfo>& shapes() {
 // depend on the shape.
 std::vector<ParamDecl> commonParams(const ViewDefaults& v) {
   return {
-      intParam("seed", QT_TRANSLATE_NOOP("wb::Params", "Seed"), 0, 9007199254740992.0, 1,
-               QT_TRANSLATE_NOOP("wb::Params", "Random seed: the same seed gives the same scan.")),
-      realParam("noise_mm", QT_TRANSLATE_NOOP("wb::Params", "Range noise"), "mm", 0, 5, 0.03,
-                QT_TRANSLATE_NOOP("wb::Params", "Standard deviation of the Gaussian noise along each viewing ray."),
-                false, 0.01),
-      realParam("outlier_fraction", QT_TRANSLATE_NOOP("wb::Params", "Outlier fraction"), "", 0, 0.5, 0.01,
-                QT_TRANSLATE_NOOP("wb::Params",
+      Param::integer("seed")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Seed"))
+          .range(0, 9007199254740992.0)
+          .byDefault(1)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Random seed: the same seed gives the same scan.")),
+      Param::real("noise_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Range noise"))
+          .unit("mm")
+          .range(0, 5)
+          .step(0.01)
+          .byDefault(0.03)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Standard deviation of the Gaussian noise along each viewing ray.")),
+      Param::real("outlier_fraction")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Outlier fraction"))
+          .range(0, 0.5)
+          .step(0.001)
+          .byDefault(0.01)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Fraction of the returns moved along their ray, in front of or behind the surface "
-                                  "(a tenth of them far away)."),
-                false, 0.001),
-      realParam("spacing_mm", QT_TRANSLATE_NOOP("wb::Params", "Point spacing"), "mm", 0.01, 20, 0.15,
-                QT_TRANSLATE_NOOP("wb::Params",
+                                  "(a tenth of them far away).")),
+      Param::real("spacing_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Point spacing"))
+          .unit("mm")
+          .range(0.01, 20)
+          .step(0.01)
+          .byDefault(0.15)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Pixel footprint at the working distance (the papers' scanners: "
-                                  "0.1-0.2 mm)."),
-                false, 0.01),
-      realParam("distance_mm", QT_TRANSLATE_NOOP("wb::Params", "Working distance"), "mm", 50, 5000, v.distance_mm,
-                QT_TRANSLATE_NOOP("wb::Params", "Distance from the camera to the point it looks at."), false, 10),
-      realParam("fov_width_mm", QT_TRANSLATE_NOOP("wb::Params", "Field of view width"), "mm", 0, 5000, 0,
-                QT_TRANSLATE_NOOP("wb::Params",
+                                  "0.1-0.2 mm).")),
+      Param::real("distance_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Working distance"))
+          .unit("mm")
+          .range(50, 5000)
+          .step(10)
+          .byDefault(v.distance_mm)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Distance from the camera to the point it looks at.")),
+      Param::real("fov_width_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Field of view width"))
+          .unit("mm")
+          .range(0, 5000)
+          .step(10)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Width of the image at the working distance (along the image rows); 0 = fit the "
-                                  "part."),
-                false, 10),
-      realParam("fov_height_mm", QT_TRANSLATE_NOOP("wb::Params", "Field of view height"), "mm", 0, 5000, 0,
-                QT_TRANSLATE_NOOP("wb::Params",
+                                  "part.")),
+      Param::real("fov_height_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Field of view height"))
+          .unit("mm")
+          .range(0, 5000)
+          .step(10)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Height of the image at the working distance (along the image columns); 0 = fit "
-                                  "the part."),
-                false, 10),
-      realParam("view_tilt_deg", QT_TRANSLATE_NOOP("wb::Params", "View tilt"), "deg", 0, 80, v.tilt_deg,
-                QT_TRANSLATE_NOOP("wb::Params", "Angle between the optical axis and the part's vertical."), false, 1),
-      realParam("view_azimuth_deg", QT_TRANSLATE_NOOP("wb::Params", "View azimuth"), "deg", -360, 360, v.azimuth_deg,
-                QT_TRANSLATE_NOOP("wb::Params",
-                                  "Direction (from the part's +x, about its +z) from which the tilted camera looks."),
-                false, 5),
-      boolParam("background", QT_TRANSLATE_NOOP("wb::Params", "Table"), true,
-                QT_TRANSLATE_NOOP("wb::Params", "A table plane below the part.")),
-      realParam("table_gap_mm", QT_TRANSLATE_NOOP("wb::Params", "Table gap"), "mm", 0, 1000, v.table_gap_mm,
-                QT_TRANSLATE_NOOP("wb::Params",
-                                  "Gap between the part's underside and the table (a fixture, support blocks)."),
-                false, 1),
-      boolParam("random_pose", QT_TRANSLATE_NOOP("wb::Params", "Random pose"), false,
-                QT_TRANSLATE_NOOP("wb::Params",
+                                  "the part.")),
+      Param::real("view_tilt_deg")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "View tilt"))
+          .unit("deg")
+          .range(0, 80)
+          .step(1)
+          .byDefault(v.tilt_deg)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Angle between the optical axis and the part's vertical.")),
+      Param::real("view_azimuth_deg")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "View azimuth"))
+          .unit("deg")
+          .range(-360, 360)
+          .step(5)
+          .byDefault(v.azimuth_deg)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Direction (from the part's +x, about its +z) from which the tilted camera looks.")),
+      Param::boolean("background")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Table"))
+          .byDefault(true)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "A table plane below the part.")),
+      Param::real("table_gap_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Table gap"))
+          .unit("mm")
+          .range(0, 1000)
+          .step(1)
+          .byDefault(v.table_gap_mm)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Gap between the part's underside and the table (a fixture, support blocks).")),
+      Param::boolean("random_pose")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Random pose"))
+          .byDefault(false)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Give the scan in the camera frame of a randomly rolled, slightly jittered camera "
                                   "instead of the part frame.")),
-      boolParam("dropout", QT_TRANSLATE_NOOP("wb::Params", "Incidence dropout"), true,
-                QT_TRANSLATE_NOOP("wb::Params",
+      Param::boolean("dropout")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Incidence dropout"))
+          .byDefault(true)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Keep a return with probability cos(incidence)^power and none beyond the maximum "
                                   "incidence.")),
-      realParam("dropout_power", QT_TRANSLATE_NOOP("wb::Params", "Dropout power"), "", 0, 20, 1,
-                QT_TRANSLATE_NOOP("wb::Params", "Exponent of cos(incidence) in the probability of keeping a return."),
-                false, 0.1),
-      realParam("max_incidence_deg", QT_TRANSLATE_NOOP("wb::Params", "Maximum incidence"), "deg", 0, 90, 80,
-                QT_TRANSLATE_NOOP("wb::Params", "No return where the ray meets the surface more obliquely than this."),
-                true, 1),
+      Param::real("dropout_power")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Dropout power"))
+          .range(0, 20)
+          .step(0.1)
+          .byDefault(1)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Exponent of cos(incidence) in the probability of keeping a return.")),
+      Param::real("max_incidence_deg")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Maximum incidence"))
+          .unit("deg")
+          .range(0, 90, Bound::Exclusive)
+          .step(1)
+          .byDefault(80)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "No return where the ray meets the surface more obliquely than this.")),
   };
 }
 

@@ -11,22 +11,58 @@ namespace wb::sim {
 
 std::vector<ParamDecl> conesParams() {
   return {
-      intParam("count", QT_TRANSLATE_NOOP("wb::Params", "Blocks"), 3, 12, 3,
-               QT_TRANSLATE_NOOP("wb::Params", "Number of cone blocks.")),
-      realParam("block_radius_mm", QT_TRANSLATE_NOOP("wb::Params", "Block radius"), "mm", 2, 200, 20,
-                QT_TRANSLATE_NOOP("wb::Params", "Radius of the cylindrical blocks."), false, 1),
-      realParam("block_height_mm", QT_TRANSLATE_NOOP("wb::Params", "Block height"), "mm", 2, 500, 30,
-                QT_TRANSLATE_NOOP("wb::Params", "Height of the blocks (bottom to the top face)."), false, 1),
-      realParam("half_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Cone half-angle"), "deg", 10, 80, 45,
-                QT_TRANSLATE_NOOP("wb::Params", "Half of the cone's apex angle."), false, 1),
-      realParam("cone_depth_mm", QT_TRANSLATE_NOOP("wb::Params", "Cone depth"), "mm", 0.5, 500, 12,
-                QT_TRANSLATE_NOOP("wb::Params", "Depth of the apex below the top face."), false, 1),
-      realParam("area_width_mm", QT_TRANSLATE_NOOP("wb::Params", "Area width"), "mm", 20, 5000, 300,
-                QT_TRANSLATE_NOOP("wb::Params", "Size along x of the area the seed places the blocks in."), false, 10),
-      realParam("area_depth_mm", QT_TRANSLATE_NOOP("wb::Params", "Area depth"), "mm", 20, 5000, 200,
-                QT_TRANSLATE_NOOP("wb::Params", "Size along y of the area the seed places the blocks in."), false, 10),
-      textParam("positions", QT_TRANSLATE_NOOP("wb::Params", "Block positions"), "mm", "",
-                QT_TRANSLATE_NOOP("wb::Params",
+      Param::integer("count")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Blocks"))
+          .range(3, 12)
+          .byDefault(3)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Number of cone blocks.")),
+      Param::real("block_radius_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Block radius"))
+          .unit("mm")
+          .range(2, 200)
+          .step(1)
+          .byDefault(20)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Radius of the cylindrical blocks.")),
+      Param::real("block_height_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Block height"))
+          .unit("mm")
+          .range(2, 500)
+          .step(1)
+          .byDefault(30)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Height of the blocks (bottom to the top face).")),
+      Param::real("half_angle_deg")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Cone half-angle"))
+          .unit("deg")
+          .range(10, 80)
+          .step(1)
+          .byDefault(45)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Half of the cone's apex angle.")),
+      Param::real("cone_depth_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Cone depth"))
+          .unit("mm")
+          .range(0.5, 500)
+          .step(1)
+          .byDefault(12)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Depth of the apex below the top face.")),
+      Param::real("area_width_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Area width"))
+          .unit("mm")
+          .range(20, 5000)
+          .step(10)
+          .byDefault(300)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Size along x of the area the seed places the blocks in.")),
+      Param::real("area_depth_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Area depth"))
+          .unit("mm")
+          .range(20, 5000)
+          .step(10)
+          .byDefault(200)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Size along y of the area the seed places the blocks in.")),
+      Param::text("positions")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Block positions"))
+          .unit("mm")
+          .byDefault("")
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Block centres as x,y pairs separated by ';' (e.g. '0,0;120,10;40,90'); empty = "
                                   "chosen from the seed in the area, forming a scalene triangle.")),
   };

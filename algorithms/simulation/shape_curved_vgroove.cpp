@@ -15,16 +15,24 @@ namespace wb::sim {
 
 std::vector<ParamDecl> curvedVGrooveParams() {
   std::vector<ParamDecl> p = vgrooveParams();  // angle, depth, root face and gap, plate width, length
-  p.push_back(realParam("root_gap_end_mm", QT_TRANSLATE_NOOP("wb::Params", "Root gap at the end"), "mm", 0, 50, 3,
-                        QT_TRANSLATE_NOOP("wb::Params",
+  p.push_back(Param::real("root_gap_end_mm")
+                  .label(QT_TRANSLATE_NOOP("wb::Params", "Root gap at the end"))
+                  .unit("mm")
+                  .range(0, 50)
+                  .step(0.5)
+                  .byDefault(3)
+                  .help(QT_TRANSLATE_NOOP("wb::Params",
                                           "Root gap at the groove's far end; it changes linearly from root_gap_mm, so "
-                                          "the width and area vary along the groove."),
-                        false, 0.5));
-  p.push_back(realParam("curve_amplitude_mm", QT_TRANSLATE_NOOP("wb::Params", "Curve amplitude"), "mm", 0, 500, 10,
-                        QT_TRANSLATE_NOOP("wb::Params",
+                                          "the width and area vary along the groove.")));
+  p.push_back(Param::real("curve_amplitude_mm")
+                  .label(QT_TRANSLATE_NOOP("wb::Params", "Curve amplitude"))
+                  .unit("mm")
+                  .range(0, 500)
+                  .step(1)
+                  .byDefault(10)
+                  .help(QT_TRANSLATE_NOOP("wb::Params",
                                           "Sideways amplitude of the groove's centre line (one sine period over its "
-                                          "length)."),
-                        false, 1));
+                                          "length).")));
   return p;
 }
 

@@ -30,33 +30,75 @@ namespace wb::sim {
 
 std::vector<ParamDecl> meshParams() {
   return {
-      intParam("upper_bars", QT_TRANSLATE_NOOP("wb::Params", "Upper bars"), 1, 20, 2,
-               QT_TRANSLATE_NOOP("wb::Params", "Number of bars in the upper layer.")),
-      intParam("lower_bars", QT_TRANSLATE_NOOP("wb::Params", "Lower bars"), 1, 20, 2,
-               QT_TRANSLATE_NOOP("wb::Params", "Number of bars in the lower layer.")),
-      realParam("upper_diameter_mm", QT_TRANSLATE_NOOP("wb::Params", "Upper bar diameter"), "mm", 1, 100, 10,
-                QT_TRANSLATE_NOOP("wb::Params", "Diameter of the upper bars."), false, 0.5),
-      realParam("lower_diameter_mm", QT_TRANSLATE_NOOP("wb::Params", "Lower bar diameter"), "mm", 1, 100, 12,
-                QT_TRANSLATE_NOOP("wb::Params", "Diameter of the lower bars."), false, 0.5),
-      realParam("upper_spacing_mm", QT_TRANSLATE_NOOP("wb::Params", "Upper bar spacing"), "mm", 5, 1000, 70,
-                QT_TRANSLATE_NOOP("wb::Params", "Distance between neighbouring upper bars."), false, 5),
-      realParam("lower_spacing_mm", QT_TRANSLATE_NOOP("wb::Params", "Lower bar spacing"), "mm", 5, 1000, 70,
-                QT_TRANSLATE_NOOP("wb::Params", "Distance between neighbouring lower bars."), false, 5),
-      realParam("overhang_mm", QT_TRANSLATE_NOOP("wb::Params", "Overhang"), "mm", 0, 1000, 40,
-                QT_TRANSLATE_NOOP("wb::Params", "How far each bar reaches beyond its outermost crossing."), false, 5),
-      realParam("crossing_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Crossing angle"), "deg", 30, 150, 90,
-                QT_TRANSLATE_NOOP("wb::Params", "Angle between the upper and the lower bars, seen from above."), false,
-                1),
-      textParam("gaps_mm", QT_TRANSLATE_NOOP("wb::Params", "Gaps"), "mm", "",
-                QT_TRANSLATE_NOOP("wb::Params",
+      Param::integer("upper_bars")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Upper bars"))
+          .range(1, 20)
+          .byDefault(2)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Number of bars in the upper layer.")),
+      Param::integer("lower_bars")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Lower bars"))
+          .range(1, 20)
+          .byDefault(2)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Number of bars in the lower layer.")),
+      Param::real("upper_diameter_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Upper bar diameter"))
+          .unit("mm")
+          .range(1, 100)
+          .step(0.5)
+          .byDefault(10)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Diameter of the upper bars.")),
+      Param::real("lower_diameter_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Lower bar diameter"))
+          .unit("mm")
+          .range(1, 100)
+          .step(0.5)
+          .byDefault(12)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Diameter of the lower bars.")),
+      Param::real("upper_spacing_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Upper bar spacing"))
+          .unit("mm")
+          .range(5, 1000)
+          .step(5)
+          .byDefault(70)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Distance between neighbouring upper bars.")),
+      Param::real("lower_spacing_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Lower bar spacing"))
+          .unit("mm")
+          .range(5, 1000)
+          .step(5)
+          .byDefault(70)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Distance between neighbouring lower bars.")),
+      Param::real("overhang_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Overhang"))
+          .unit("mm")
+          .range(0, 1000)
+          .step(5)
+          .byDefault(40)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "How far each bar reaches beyond its outermost crossing.")),
+      Param::real("crossing_angle_deg")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Crossing angle"))
+          .unit("deg")
+          .range(30, 150)
+          .step(1)
+          .byDefault(90)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Angle between the upper and the lower bars, seen from above.")),
+      Param::text("gaps_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Gaps"))
+          .unit("mm")
+          .byDefault("")
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Gap at each crossing, comma-separated, upper bar by upper bar (for each upper bar "
                                   "its gaps over the lower bars in order); they must change linearly along an upper "
                                   "bar. Empty = chosen from the seed, some under 2 mm and some over.")),
-      realParam("support_size_mm", QT_TRANSLATE_NOOP("wb::Params", "Support block size"), "mm", 1, 500, 30,
-                QT_TRANSLATE_NOOP("wb::Params",
+      Param::real("support_size_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Support block size"))
+          .unit("mm")
+          .range(1, 500)
+          .step(5)
+          .byDefault(30)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Side of the square support blocks under both ends of every lower bar (their "
-                                  "height is table_gap_mm)."),
-                false, 5),
+                                  "height is table_gap_mm).")),
   };
 }
 

@@ -17,18 +17,45 @@ namespace wb::sim {
 
 std::vector<ParamDecl> narrowSeamParams() {
   return {
-      textParam("path", QT_TRANSLATE_NOOP("wb::Params", "Seam path"), "", "straight",
-                QT_TRANSLATE_NOOP("wb::Params", "straight or s_curve (one sine period over the seam's length).")),
-      realParam("gap_mm", QT_TRANSLATE_NOOP("wb::Params", "Gap"), "mm", 0, 5, 0.3,
-                QT_TRANSLATE_NOOP("wb::Params", "Width of the gap between the two plates' edges."), false, 0.05),
-      realParam("s_amplitude_mm", QT_TRANSLATE_NOOP("wb::Params", "S amplitude"), "mm", 0, 500, 12,
-                QT_TRANSLATE_NOOP("wb::Params", "Sideways amplitude of the S-shaped seam."), false, 1),
-      realParam("seam_length_mm", QT_TRANSLATE_NOOP("wb::Params", "Seam length"), "mm", 10, 2000, 150,
-                QT_TRANSLATE_NOOP("wb::Params", "Length of the plates along the seam."), false, 10),
-      realParam("plate_width_mm", QT_TRANSLATE_NOOP("wb::Params", "Plate width"), "mm", 5, 2000, 60,
-                QT_TRANSLATE_NOOP("wb::Params", "Width of each plate, from the seam outwards."), false, 5),
-      realParam("plate_thickness_mm", QT_TRANSLATE_NOOP("wb::Params", "Plate thickness"), "mm", 0.5, 100, 4,
-                QT_TRANSLATE_NOOP("wb::Params", "Thickness of both plates."), false, 0.5),
+      Param::text("path")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Seam path"))
+          .byDefault("straight")
+          .help(QT_TRANSLATE_NOOP("wb::Params", "straight or s_curve (one sine period over the seam's length).")),
+      Param::real("gap_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Gap"))
+          .unit("mm")
+          .range(0, 5)
+          .step(0.05)
+          .byDefault(0.3)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Width of the gap between the two plates' edges.")),
+      Param::real("s_amplitude_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "S amplitude"))
+          .unit("mm")
+          .range(0, 500)
+          .step(1)
+          .byDefault(12)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Sideways amplitude of the S-shaped seam.")),
+      Param::real("seam_length_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Seam length"))
+          .unit("mm")
+          .range(10, 2000)
+          .step(10)
+          .byDefault(150)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Length of the plates along the seam.")),
+      Param::real("plate_width_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Plate width"))
+          .unit("mm")
+          .range(5, 2000)
+          .step(5)
+          .byDefault(60)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Width of each plate, from the seam outwards.")),
+      Param::real("plate_thickness_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Plate thickness"))
+          .unit("mm")
+          .range(0.5, 100)
+          .step(0.5)
+          .byDefault(4)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Thickness of both plates.")),
   };
 }
 

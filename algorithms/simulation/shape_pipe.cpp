@@ -53,24 +53,38 @@ std::string kindOf(double angle_deg, double offset) {
 
 std::vector<ParamDecl> pipeParams() {
   std::vector<ParamDecl> p = saddleParams();  // radii and lengths, declared once there
-  p.push_back(
-      realParam("axis_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Axis angle"), "deg", 20, 90, 90,
-                QT_TRANSLATE_NOOP("wb::Params", "Angle between the two pipes' axes (90 = orthogonal; less = oblique)."),
-                false, 1));
-  p.push_back(realParam("offset_mm", QT_TRANSLATE_NOOP("wb::Params", "Axis offset"), "mm", -1000, 1000, 0,
-                        QT_TRANSLATE_NOOP("wb::Params",
+  p.push_back(Param::real("axis_angle_deg")
+                  .label(QT_TRANSLATE_NOOP("wb::Params", "Axis angle"))
+                  .unit("deg")
+                  .range(20, 90)
+                  .step(1)
+                  .byDefault(90)
+                  .help(QT_TRANSLATE_NOOP("wb::Params",
+                                          "Angle between the two pipes' axes (90 = orthogonal; less = oblique).")));
+  p.push_back(Param::real("offset_mm")
+                  .label(QT_TRANSLATE_NOOP("wb::Params", "Axis offset"))
+                  .unit("mm")
+                  .range(-1000, 1000)
+                  .step(1)
+                  .byDefault(0)
+                  .help(QT_TRANSLATE_NOOP("wb::Params",
                                           "Distance between the two axes along their common perpendicular (0 = they "
-                                          "meet); |offset| + branch radius <= main radius."),
-                        false, 1));
-  p.push_back(textParam("kind", QT_TRANSLATE_NOOP("wb::Params", "Kind"), "", "auto",
-                        QT_TRANSLATE_NOOP("wb::Params",
+                                          "meet); |offset| + branch radius <= main radius.")));
+  p.push_back(Param::text("kind")
+                  .label(QT_TRANSLATE_NOOP("wb::Params", "Kind"))
+                  .byDefault("auto")
+                  .help(QT_TRANSLATE_NOOP("wb::Params",
                                           "orthogonal, oblique, offset or oblique_offset, checked against the axis "
                                           "angle and offset; auto = whichever they make.")));
-  p.push_back(realParam("seam_width_mm", QT_TRANSLATE_NOOP("wb::Params", "Seam width"), "mm", 0, 20, 1.5,
-                        QT_TRANSLATE_NOOP("wb::Params",
+  p.push_back(Param::real("seam_width_mm")
+                  .label(QT_TRANSLATE_NOOP("wb::Params", "Seam width"))
+                  .unit("mm")
+                  .range(0, 20)
+                  .step(0.1)
+                  .byDefault(1.5)
+                  .help(QT_TRANSLATE_NOOP("wb::Params",
                                           "Width of the seam along the intersection in the image (0.3-0.5 for seed "
-                                          "004's saddle-shaped narrow butt seam)."),
-                        false, 0.1));
+                                          "004's saddle-shaped narrow butt seam).")));
   return p;
 }
 

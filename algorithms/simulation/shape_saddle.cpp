@@ -13,15 +13,34 @@ namespace wb::sim {
 
 std::vector<ParamDecl> saddleParams() {
   return {
-      realParam("main_radius_mm", QT_TRANSLATE_NOOP("wb::Params", "Main pipe radius"), "mm", 2, 1000, 50,
-                QT_TRANSLATE_NOOP("wb::Params", "Outer radius R of the main (horizontal) pipe."), false, 1),
-      realParam("branch_radius_mm", QT_TRANSLATE_NOOP("wb::Params", "Branch pipe radius"), "mm", 1, 1000, 30,
-                QT_TRANSLATE_NOOP("wb::Params", "Outer radius r <= R of the branch (vertical) pipe."), false, 1),
-      realParam("main_length_mm", QT_TRANSLATE_NOOP("wb::Params", "Main pipe length"), "mm", 10, 5000, 300,
-                QT_TRANSLATE_NOOP("wb::Params", "Length of the main pipe (closed ends)."), false, 10),
-      realParam("branch_length_mm", QT_TRANSLATE_NOOP("wb::Params", "Branch pipe length"), "mm", 5, 5000, 120,
-                QT_TRANSLATE_NOOP("wb::Params", "Height of the branch pipe's closed end above the main pipe's axis."),
-                false, 10),
+      Param::real("main_radius_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Main pipe radius"))
+          .unit("mm")
+          .range(2, 1000)
+          .step(1)
+          .byDefault(50)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Outer radius R of the main (horizontal) pipe.")),
+      Param::real("branch_radius_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Branch pipe radius"))
+          .unit("mm")
+          .range(1, 1000)
+          .step(1)
+          .byDefault(30)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Outer radius r <= R of the branch (vertical) pipe.")),
+      Param::real("main_length_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Main pipe length"))
+          .unit("mm")
+          .range(10, 5000)
+          .step(10)
+          .byDefault(300)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Length of the main pipe (closed ends).")),
+      Param::real("branch_length_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Branch pipe length"))
+          .unit("mm")
+          .range(5, 5000)
+          .step(10)
+          .byDefault(120)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Height of the branch pipe's closed end above the main pipe's axis.")),
   };
 }
 

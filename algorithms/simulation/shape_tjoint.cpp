@@ -10,50 +10,100 @@ namespace wb::sim {
 
 std::vector<ParamDecl> tjointParams() {
   return {
-      realParam("weld_length_mm", QT_TRANSLATE_NOOP("wb::Params", "Weld length"), "mm", 10, 2000, 150,
-                QT_TRANSLATE_NOOP("wb::Params", "Length of the plates and of the weld along the joint."), false, 10),
-      realParam("base_width_mm", QT_TRANSLATE_NOOP("wb::Params", "Base plate width"), "mm", 10, 2000, 120,
-                QT_TRANSLATE_NOOP("wb::Params",
+      Param::real("weld_length_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Weld length"))
+          .unit("mm")
+          .range(10, 2000)
+          .step(10)
+          .byDefault(150)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Length of the plates and of the weld along the joint.")),
+      Param::real("base_width_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Base plate width"))
+          .unit("mm")
+          .range(10, 2000)
+          .step(5)
+          .byDefault(120)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Width of the base plate across the joint (the rib stands in its "
-                                  "middle)."),
-                false, 5),
-      realParam("base_thickness_mm", QT_TRANSLATE_NOOP("wb::Params", "Base plate thickness"), "mm", 0.5, 200, 8,
-                QT_TRANSLATE_NOOP("wb::Params", "Thickness of the base plate."), false, 0.5),
-      realParam("rib_height_mm", QT_TRANSLATE_NOOP("wb::Params", "Rib plate height"), "mm", 2, 1000, 60,
-                QT_TRANSLATE_NOOP("wb::Params", "Height of the rib plate above the base, along the rib."), false, 5),
-      realParam("rib_thickness_mm", QT_TRANSLATE_NOOP("wb::Params", "Rib plate thickness"), "mm", 0.5, 200, 8,
-                QT_TRANSLATE_NOOP("wb::Params", "Thickness of the rib plate."), false, 0.5),
-      realParam(
-          "angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Welding angle"), "deg", 60, 120, 90,
-          QT_TRANSLATE_NOOP("wb::Params", "Angle between the rib and the base on the weld side (90 = square joint)."),
-          false, 0.5),
-      realParam("leg_height_mm", QT_TRANSLATE_NOOP("wb::Params", "Leg height"), "mm", 0.2, 100, 6,
-                QT_TRANSLATE_NOOP("wb::Params",
+                                  "middle).")),
+      Param::real("base_thickness_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Base plate thickness"))
+          .unit("mm")
+          .range(0.5, 200)
+          .step(0.5)
+          .byDefault(8)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Thickness of the base plate.")),
+      Param::real("rib_height_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Rib plate height"))
+          .unit("mm")
+          .range(2, 1000)
+          .step(5)
+          .byDefault(60)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Height of the rib plate above the base, along the rib.")),
+      Param::real("rib_thickness_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Rib plate thickness"))
+          .unit("mm")
+          .range(0.5, 200)
+          .step(0.5)
+          .byDefault(8)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Thickness of the rib plate.")),
+      Param::real("angle_deg")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Welding angle"))
+          .unit("deg")
+          .range(60, 120)
+          .step(0.5)
+          .byDefault(90)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Angle between the rib and the base on the weld side (90 = square joint).")),
+      Param::real("leg_height_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Leg height"))
+          .unit("mm")
+          .range(0.2, 100)
+          .step(0.1)
+          .byDefault(6)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Leg height h at the start of the weld: root line to the toe on the rib, along "
-                                  "the rib."),
-                false, 0.1),
-      realParam("leg_width_mm", QT_TRANSLATE_NOOP("wb::Params", "Leg width"), "mm", 0.2, 100, 6,
-                QT_TRANSLATE_NOOP("wb::Params",
+                                  "the rib.")),
+      Param::real("leg_width_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Leg width"))
+          .unit("mm")
+          .range(0.2, 100)
+          .step(0.1)
+          .byDefault(6)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Leg width b at the start of the weld: root line to the toe on the base, along "
-                                  "the base."),
-                false, 0.1),
-      realParam("leg_height_end_mm", QT_TRANSLATE_NOOP("wb::Params", "Leg height at the end"), "mm", 0, 100, 0,
-                QT_TRANSLATE_NOOP("wb::Params",
+                                  "the base.")),
+      Param::real("leg_height_end_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Leg height at the end"))
+          .unit("mm")
+          .range(0, 100)
+          .step(0.1)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Leg height at the end of the weld, varying linearly from the start; 0 = same as "
-                                  "at the start."),
-                false, 0.1),
-      realParam("leg_width_end_mm", QT_TRANSLATE_NOOP("wb::Params", "Leg width at the end"), "mm", 0, 100, 0,
-                QT_TRANSLATE_NOOP("wb::Params",
+                                  "at the start.")),
+      Param::real("leg_width_end_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Leg width at the end"))
+          .unit("mm")
+          .range(0, 100)
+          .step(0.1)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Leg width at the end of the weld, varying linearly from the start; 0 = same as at "
-                                  "the start."),
-                false, 0.1),
-      realParam("convexity_mm", QT_TRANSLATE_NOOP("wb::Params", "Convexity"), "mm", -20, 20, 0.5,
-                QT_TRANSLATE_NOOP("wb::Params",
+                                  "the start.")),
+      Param::real("convexity_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Convexity"))
+          .unit("mm")
+          .range(-20, 20)
+          .step(0.1)
+          .byDefault(0.5)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "How far the bead's circular arc through the two toes bulges out beyond their "
-                                  "straight line at its middle; negative = concave."),
-                false, 0.1),
-      boolParam("both_sides", QT_TRANSLATE_NOOP("wb::Params", "Beads on both sides"), false,
-                QT_TRANSLATE_NOOP("wb::Params", "Weld the far side of the rib too (with the same legs).")),
+                                  "straight line at its middle; negative = concave.")),
+      Param::boolean("both_sides")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Beads on both sides"))
+          .byDefault(false)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Weld the far side of the rib too (with the same legs).")),
   };
 }
 

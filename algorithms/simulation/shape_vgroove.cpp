@@ -11,22 +11,50 @@ namespace wb::sim {
 
 std::vector<ParamDecl> vgrooveParams() {
   return {
-      realParam("opening_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Opening angle"), "deg", 5, 150, 45,
-                QT_TRANSLATE_NOOP("wb::Params", "Included angle between the two bevels."), false, 1),
-      realParam("depth_mm", QT_TRANSLATE_NOOP("wb::Params", "Groove depth"), "mm", 0.5, 200, 10,
-                QT_TRANSLATE_NOOP("wb::Params", "Depth of the bevels, from the plate top to the root faces."), false,
-                0.5),
-      realParam("root_face_mm", QT_TRANSLATE_NOOP("wb::Params", "Root face"), "mm", 0, 100, 2,
-                QT_TRANSLATE_NOOP("wb::Params",
+      Param::real("opening_angle_deg")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Opening angle"))
+          .unit("deg")
+          .range(5, 150)
+          .step(1)
+          .byDefault(45)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Included angle between the two bevels.")),
+      Param::real("depth_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Groove depth"))
+          .unit("mm")
+          .range(0.5, 200)
+          .step(0.5)
+          .byDefault(10)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Depth of the bevels, from the plate top to the root faces.")),
+      Param::real("root_face_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Root face"))
+          .unit("mm")
+          .range(0, 100)
+          .step(0.5)
+          .byDefault(2)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Height of the vertical root faces below the bevels (plate thickness = depth + root "
-                                  "face)."),
-                false, 0.5),
-      realParam("root_gap_mm", QT_TRANSLATE_NOOP("wb::Params", "Root gap"), "mm", 0, 50, 1,
-                QT_TRANSLATE_NOOP("wb::Params", "Gap between the two root faces."), false, 0.5),
-      realParam("plate_width_mm", QT_TRANSLATE_NOOP("wb::Params", "Plate width"), "mm", 5, 2000, 60,
-                QT_TRANSLATE_NOOP("wb::Params", "Width of each plate, from its root face outwards."), false, 5),
-      realParam("weld_length_mm", QT_TRANSLATE_NOOP("wb::Params", "Weld length"), "mm", 10, 2000, 150,
-                QT_TRANSLATE_NOOP("wb::Params", "Length of the plates along the groove."), false, 10),
+                                  "face).")),
+      Param::real("root_gap_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Root gap"))
+          .unit("mm")
+          .range(0, 50)
+          .step(0.5)
+          .byDefault(1)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Gap between the two root faces.")),
+      Param::real("plate_width_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Plate width"))
+          .unit("mm")
+          .range(5, 2000)
+          .step(5)
+          .byDefault(60)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Width of each plate, from its root face outwards.")),
+      Param::real("weld_length_mm")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Weld length"))
+          .unit("mm")
+          .range(10, 2000)
+          .step(10)
+          .byDefault(150)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "Length of the plates along the groove.")),
   };
 }
 

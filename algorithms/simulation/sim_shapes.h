@@ -90,13 +90,6 @@ ShapeBuild buildPipe(const nlohmann::json& p, std::mt19937_64& rng, const std::s
 ShapeBuild buildNarrowSeam(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
 ShapeBuild buildCurvedVGroove(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source);
 
-// Declaration helpers (labels and help must be QT_TRANSLATE_NOOP literals).
-ParamDecl realParam(const char* key, const char* label, const char* unit, double min, double max, double def,
-                    const char* help, bool min_exclusive = false, double step = 0);
-ParamDecl intParam(const char* key, const char* label, double min, double max, long long def, const char* help);
-ParamDecl boolParam(const char* key, const char* label, bool def, const char* help);
-ParamDecl textParam(const char* key, const char* label, const char* unit, const char* def, const char* help);
-
 // Our own distributions, so results do not depend on the standard library.
 double uniform01(std::mt19937_64& rng);                      // [0, 1)
 double uniform(std::mt19937_64& rng, double lo, double hi);  // [lo, hi)

@@ -12,30 +12,6 @@ namespace {
 
 using Eigen::Vector3d;
 
-ParamDecl real(const char* key, const char* label, const char* unit, double min, double max, double def,
-               const char* help, bool minExclusive = false) {
-  ParamDecl d;
-  d.key = key;
-  d.label = label;
-  d.unit = unit;
-  d.type = ParamType::Real;
-  d.min = min;
-  d.max = max;
-  d.min_exclusive = minExclusive;
-  d.default_value = def;
-  d.help = help;
-  return d;
-}
-
-ParamDecl integer(const char* key, const char* label, const char* unit, double min, double max, int def,
-                  const char* help) {
-  ParamDecl d = real(key, label, unit, min, max, 0, help);
-  d.type = ParamType::Integer;
-  d.step = 1;
-  d.default_value = def;
-  return d;
-}
-
 double elapsedMs(std::chrono::steady_clock::time_point& t) {
   const auto now = std::chrono::steady_clock::now();
   const double ms = std::chrono::duration<double, std::milli>(now - t).count();
@@ -65,79 +41,129 @@ const StageDecl& monoSeamDecl() {
     s.label = QT_TRANSLATE_NOOP("wb::Params", "Seam from one frame");
     s.help = QT_TRANSLATE_NOOP(
         "wb::Params", "Edges, edge chains and lifting to 3-D through the organised cloud (seed 001 §4.1-4.2).");
-    ParamDecl method;
-    method.key = "method";
-    method.label = QT_TRANSLATE_NOOP("wb::Params", "Method");
-    method.type = ParamType::Choice;
-    method.choices = {"default", "paper001"};
-    method.default_value = "default";
-    method.help = QT_TRANSLATE_NOOP("wb::Params",
-                                    "default: the seam point where two lines fitted to the depth profile meet; "
-                                    "paper001: the deepest pixel of the profile.");
-    s.params.push_back(method);
+    s.params.push_back(Param::choice("method", {"default", "paper001"})
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "default: the seam point where two lines fitted to the depth "
+                                                   "profile meet; paper001: the deepest pixel of the profile.")));
     s.params.push_back(
-        real("sigma_px", QT_TRANSLATE_NOOP("wb::Params", "Smoothing"), "px", 0, 20, 1.0,
-             QT_TRANSLATE_NOOP("wb::Params", "Standard deviation of the Gaussian smoothing (0 = none).")));
-    s.params.push_back(real("low_gradient", QT_TRANSLATE_NOOP("wb::Params", "Lower gradient threshold"), "", 0, 1e5, 10,
-                            QT_TRANSLATE_NOOP("wb::Params",
-                                              "Hysteresis lower threshold on the Sobel magnitude "
-                                              "(seed 001: 10).")));
-    s.params.push_back(real("high_gradient", QT_TRANSLATE_NOOP("wb::Params", "Upper gradient threshold"), "", 0, 1e5,
-                            20, QT_TRANSLATE_NOOP("wb::Params", "Hysteresis upper threshold (seed 001: 20).")));
-    s.params.push_back(integer("link_dx_px", QT_TRANSLATE_NOOP("wb::Params", "Link distance x"), "px", 1, 10, 2,
-                               QT_TRANSLATE_NOOP("wb::Params",
-                                                 "Largest column difference of linked edge pixels "
-                                                 "(seed 001: 2).")));
-    s.params.push_back(integer("link_dy_px", QT_TRANSLATE_NOOP("wb::Params", "Link distance y"), "px", 1, 10, 2,
-                               QT_TRANSLATE_NOOP("wb::Params",
-                                                 "Largest row difference of linked edge pixels "
-                                                 "(seed 001: 2).")));
-    s.params.push_back(real("link_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Link angle"), "deg", 0, 180, 60,
-                            QT_TRANSLATE_NOOP("wb::Params",
-                                              "Gradient directions of linked pixels differ by less "
-                                              "(seed 001: 60)."),
-                            true));
-    s.params.push_back(integer("min_chain_px", QT_TRANSLATE_NOOP("wb::Params", "Shortest chain"), "px", 1, 1000000, 30,
-                               QT_TRANSLATE_NOOP("wb::Params", "Chains with fewer pixels are noise.")));
-    s.params.push_back(integer("segment_px", QT_TRANSLATE_NOOP("wb::Params", "Profile length"), "px", 8, 1000, 30,
-                               QT_TRANSLATE_NOOP("wb::Params",
-                                                 "Length of the segment across each edge pixel along "
-                                                 "which the depth profile is read.")));
-    s.params.push_back(real("max_step_mm", QT_TRANSLATE_NOOP("wb::Params", "Largest depth step"), "mm", 0, 1000, 2,
-                            QT_TRANSLATE_NOOP("wb::Params",
-                                              "A larger jump between neighbouring profile points is a "
-                                              "silhouette, not a seam."),
-                            true));
-    s.params.push_back(real("min_groove_deg", QT_TRANSLATE_NOOP("wb::Params", "Smallest groove turn"), "deg", 0, 180,
-                            10, QT_TRANSLATE_NOOP("wb::Params", "The two faces of a groove turn by at least this.")));
-    s.params.push_back(real("min_face_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Smallest face angle"), "deg", 0, 90,
-                            15,
-                            QT_TRANSLATE_NOOP("wb::Params",
-                                              "Each face of a groove makes at least this angle with "
-                                              "the viewing rays.")));
-    s.params.push_back(real("min_seam_fraction", QT_TRANSLATE_NOOP("wb::Params", "Seam chain share"), "", 0, 1, 0.3,
-                            QT_TRANSLATE_NOOP("wb::Params",
-                                              "A seam chain has at least this share of its pixels on a "
-                                              "groove.")));
-    s.params.push_back(integer("max_interpolated_px", QT_TRANSLATE_NOOP("wb::Params", "Longest interpolation"), "px", 0,
-                               100000, 20,
-                               QT_TRANSLATE_NOOP("wb::Params",
-                                                 "Longest run of chain pixels without a seam point "
-                                                 "that is interpolated along the chain.")));
-    s.params.push_back(real("max_deviation_mm", QT_TRANSLATE_NOOP("wb::Params", "Largest deviation"), "mm", 0, 1000,
-                            0.5,
-                            QT_TRANSLATE_NOOP("wb::Params",
-                                              "A seam point farther than this from the median of its "
-                                              "neighbours along the chain (15 px either side) is "
-                                              "dropped."),
-                            true));
-    s.params.push_back(real("max_gap_mm", QT_TRANSLATE_NOOP("wb::Params", "Largest gap"), "mm", 0, 1e6, 6,
-                            QT_TRANSLATE_NOOP("wb::Params",
-                                              "Only the longest run of seam points without a gap over "
-                                              "this is fitted."),
-                            true));
-    s.params.push_back(real("spacing_mm", QT_TRANSLATE_NOOP("wb::Params", "Output spacing"), "mm", 0.01, 1000, 1,
-                            QT_TRANSLATE_NOOP("wb::Params", "Distance between the output points along the curve.")));
+        Param::real("sigma_px")
+            .label(QT_TRANSLATE_NOOP("wb::Params", "Smoothing"))
+            .unit("px")
+            .range(0, 20)
+            .byDefault(1.0)
+            .help(QT_TRANSLATE_NOOP("wb::Params", "Standard deviation of the Gaussian smoothing (0 = none).")));
+    s.params.push_back(Param::real("low_gradient")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Lower gradient threshold"))
+                           .range(0, 1e5)
+                           .byDefault(10)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "Hysteresis lower threshold on the Sobel magnitude "
+                                                   "(seed 001: 10).")));
+    s.params.push_back(Param::real("high_gradient")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Upper gradient threshold"))
+                           .range(0, 1e5)
+                           .byDefault(20)
+                           .help(QT_TRANSLATE_NOOP("wb::Params", "Hysteresis upper threshold (seed 001: 20).")));
+    s.params.push_back(Param::integer("link_dx_px")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Link distance x"))
+                           .unit("px")
+                           .range(1, 10)
+                           .byDefault(2)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "Largest column difference of linked edge pixels "
+                                                   "(seed 001: 2).")));
+    s.params.push_back(Param::integer("link_dy_px")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Link distance y"))
+                           .unit("px")
+                           .range(1, 10)
+                           .byDefault(2)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "Largest row difference of linked edge pixels "
+                                                   "(seed 001: 2).")));
+    s.params.push_back(Param::real("link_angle_deg")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Link angle"))
+                           .unit("deg")
+                           .range(0, 180, Bound::Exclusive)
+                           .byDefault(60)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "Gradient directions of linked pixels differ by less "
+                                                   "(seed 001: 60).")));
+    s.params.push_back(Param::integer("min_chain_px")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Shortest chain"))
+                           .unit("px")
+                           .range(1, 1000000)
+                           .byDefault(30)
+                           .help(QT_TRANSLATE_NOOP("wb::Params", "Chains with fewer pixels are noise.")));
+    s.params.push_back(Param::integer("segment_px")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Profile length"))
+                           .unit("px")
+                           .range(8, 1000)
+                           .byDefault(30)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "Length of the segment across each edge pixel along "
+                                                   "which the depth profile is read.")));
+    s.params.push_back(Param::real("max_step_mm")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Largest depth step"))
+                           .unit("mm")
+                           .range(0, 1000, Bound::Exclusive)
+                           .byDefault(2)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "A larger jump between neighbouring profile points is a "
+                                                   "silhouette, not a seam.")));
+    s.params.push_back(Param::real("min_groove_deg")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Smallest groove turn"))
+                           .unit("deg")
+                           .range(0, 180)
+                           .byDefault(10)
+                           .help(QT_TRANSLATE_NOOP("wb::Params", "The two faces of a groove turn by at least this.")));
+    s.params.push_back(Param::real("min_face_angle_deg")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Smallest face angle"))
+                           .unit("deg")
+                           .range(0, 90)
+                           .byDefault(15)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "Each face of a groove makes at least this angle with "
+                                                   "the viewing rays.")));
+    s.params.push_back(Param::real("min_seam_fraction")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Seam chain share"))
+                           .range(0, 1)
+                           .byDefault(0.3)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "A seam chain has at least this share of its pixels on a "
+                                                   "groove.")));
+    s.params.push_back(Param::integer("max_interpolated_px")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Longest interpolation"))
+                           .unit("px")
+                           .range(0, 100000)
+                           .byDefault(20)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "Longest run of chain pixels without a seam point "
+                                                   "that is interpolated along the chain.")));
+    s.params.push_back(Param::real("max_deviation_mm")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Largest deviation"))
+                           .unit("mm")
+                           .range(0, 1000, Bound::Exclusive)
+                           .byDefault(0.5)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "A seam point farther than this from the median of its "
+                                                   "neighbours along the chain (15 px either side) is "
+                                                   "dropped.")));
+    s.params.push_back(Param::real("max_gap_mm")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Largest gap"))
+                           .unit("mm")
+                           .range(0, 1e6, Bound::Exclusive)
+                           .byDefault(6)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "Only the longest run of seam points without a gap over "
+                                                   "this is fitted.")));
+    s.params.push_back(
+        Param::real("spacing_mm")
+            .label(QT_TRANSLATE_NOOP("wb::Params", "Output spacing"))
+            .unit("mm")
+            .range(0.01, 1000)
+            .byDefault(1)
+            .help(QT_TRANSLATE_NOOP("wb::Params", "Distance between the output points along the curve.")));
     return s;
   }();
   return d;

@@ -69,6 +69,9 @@ calib::PoseCsv readTargetCsv(const std::string& path, std::optional<PoseConventi
 }  // namespace
 
 std::string helpHandeye() {
+  const calib::HandEyeOptions d;  // the defaults, printed from the one place they are set
+  const auto yes = [](bool b) { return std::string(b ? "true" : "false"); };
+  const auto pair = [](double a, double b) { return formatNumber(a) + "," + formatNumber(b); };
   return "usage: weldbench-cli handeye --setup eye-in-hand|eye-to-hand --robot R.csv (--target T.csv | --images "
          "LIST.txt --grid G)\n"
          "                             [--convention C] [--method M] [--export PREFIX] [--json FILE|-]\n\n"
@@ -111,10 +114,18 @@ std::string helpHandeye() {
          "  --target-convention <name>     convention of the target file; default: from its header, else --convention\n"
          "  --method <name>                start: auto (best by residual, default), tsai, park, horaud, andreff,\n"
          "                                 daniilidis, shah, li\n"
-         "  --refine <bool>                Ceres refinement after the closed form (default true)\n"
-         "  --reject-outliers <bool>       recompute without the poses that fail the residual test (default true)\n"
-         "  --robot-noise <DEG,MM>         one sigma of the robot poses, rotation and translation (default 0.01,0.05)\n"
-         "  --target-noise <DEG,MM>        one sigma of the target poses (default 0.05,0.2)\n"
+         "  --refine <bool>                Ceres refinement after the closed form (default " +
+         yes(d.refine) +
+         ")\n"
+         "  --reject-outliers <bool>       recompute without the poses that fail the residual test (default " +
+         yes(d.reject_outliers) +
+         ")\n"
+         "  --robot-noise <DEG,MM>         one sigma of the robot poses, rotation and translation (default " +
+         pair(d.noise.robot_rotation_deg, d.noise.robot_translation_mm) +
+         ")\n"
+         "  --target-noise <DEG,MM>        one sigma of the target poses (default " +
+         pair(d.noise.target_rotation_deg, d.noise.target_translation_mm) +
+         ")\n"
          "  --export <prefix>              also write PREFIX.yaml (OpenCV FileStorage), PREFIX_abb.txt (tooldata/\n"
          "                                 wobjdata), PREFIX_kuka.txt (TOOL_DATA/BASE_DATA), PREFIX_fanuc.txt\n"
          "                                 (UTOOL/UFRAME), PREFIX_ur.txt (set_tcp / frame pose)\n"
@@ -145,18 +156,19 @@ int runHandeye(const Args& args) {
   const calib::HandEyeSetup setup = calib::parseSetup(args.get("setup"), "--setup");
   const auto robot_conv = conventionOption(args, "convention");
   const auto target_conv = conventionOption(args, "target_convention");
-  calib::HandEyeOptions options;
-  options.method = args.get("method", "auto");
+  calib::HandEyeOptions options;  // its initialisers are the defaults (the help text prints them)
+  options.method = args.get("method", options.method);
   std::transform(options.method.begin(), options.method.end(), options.method.begin(),
                  [](unsigned char c) { return std::tolower(c); });
   if (options.method != "auto" && std::find(calib::closedFormNames().begin(), calib::closedFormNames().end(),
                                             options.method) == calib::closedFormNames().end())
     throwInput("--method", "unknown method '" + args.get("method") +
                                "' (expected auto, tsai, park, horaud, andreff, daniilidis, shah or li)");
-  options.refine = parseBool(args, "refine", true);
-  options.reject_outliers = parseBool(args, "reject_outliers", true);
-  const auto rn = parseNoise(args, "robot_noise", {0.01, 0.05}, false);
-  const auto tn = parseNoise(args, "target_noise", {0.05, 0.2}, true);
+  options.refine = parseBool(args, "refine", options.refine);
+  options.reject_outliers = parseBool(args, "reject_outliers", options.reject_outliers);
+  const calib::PoseNoise& n0 = options.noise;
+  const auto rn = parseNoise(args, "robot_noise", {n0.robot_rotation_deg, n0.robot_translation_mm}, false);
+  const auto tn = parseNoise(args, "target_noise", {n0.target_rotation_deg, n0.target_translation_mm}, true);
   options.noise = {rn.first, rn.second, tn.first, tn.second};
   std::optional<calib::GridSpec> grid;
   if (args.has("grid")) grid = calib::parseGridSpec(args.get("grid"), "--grid");

@@ -144,7 +144,7 @@ int runTJoint(const Args& args) {
     recipe_ms = std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
   }
 
-  const bool paper = params["tjoint"]["method"] == "paper";
+  const bool paper = isPaperMethod(params["tjoint"][tjoint_params::method().key].get<std::string>());
   TJointResult result =
       paper ? inspectTJointPaper(*cloud, params["tjoint_paper"]) : inspectTJoint(*cloud, params["tjoint"]);
   const auto t2 = Clock::now();

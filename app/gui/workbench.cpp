@@ -47,11 +47,27 @@ const ClassColours& maskColours() {
   return colours;
 }
 
+// The views bind to what a parameter is (its role), never to a stage's key.
+const std::string& roleKey(const StageDecl& decl, ParamRole role) {
+  static const std::string none;
+  const ParamDecl* p = decl.findRole(role);
+  return p ? p->key : none;
+}
+
+// Stages that cut a field to a range (pass-through): the range histogram.
+bool isRangeStage(const StageDecl& decl) {
+  return decl.findRole(ParamRole::RangeField) && decl.findRole(ParamRole::RangeMin) &&
+         decl.findRole(ParamRole::RangeMax);
+}
+
 // Stages that fit a model with an inlier threshold (ransac_plane, ransac_line,
 // ...): the distance histogram, its threshold, the distance colours.
 bool isModelStage(const std::string& type) {
   const Stage* stage = builtinStages().find(type);
-  return type.rfind("ransac_", 0) == 0 && stage && stage->decl().find("distance_mm");
+  return stage && stage->decl().findRole(ParamRole::InlierThreshold);
+}
+double inlierThreshold(const StageDecl& decl, const nlohmann::json& params) {
+  return params[roleKey(decl, ParamRole::InlierThreshold)].get<double>();
 }
 
 // A stack as tall as its current page: QStackedLayout takes its tallest
@@ -194,13 +210,23 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, QWidget* parent, bool pe
   });
   connect(histogram_, &HistogramWidget::rangeEdited, this, [this](double lo, double hi) {
     StagePanel* panel = currentPanel();
-    if (!panel || panel->decl().type != "pass_through") return;
-    panel->setValue("min", lo);
-    panel->setValue("max", hi);
+    if (!panel || !isRangeStage(panel->decl())) return;
+    // In the order that keeps min <= max after each step (validation refuses
+    // a range upside down, even for a moment).
+    const std::string &minKey = roleKey(panel->decl(), ParamRole::RangeMin),
+                      &maxKey = roleKey(panel->decl(), ParamRole::RangeMax);
+    if (lo > panel->params()[maxKey].get<double>()) {
+      panel->setValue(maxKey, hi);
+      panel->setValue(minKey, lo);
+    } else {
+      panel->setValue(minKey, lo);
+      panel->setValue(maxKey, hi);
+    }
   });
   connect(histogram_, &HistogramWidget::thresholdEdited, this, [this](double t) {
     StagePanel* panel = currentPanel();
-    if (panel && isModelStage(panel->decl().type)) panel->setValue("distance_mm", t);
+    if (panel && isModelStage(panel->decl().type))
+      panel->setValue(roleKey(panel->decl(), ParamRole::InlierThreshold), t);
   });
   connect(suggestButton_, &QPushButton::clicked, this, &Workbench::suggestThreshold);
   connect(applyButton_, &QPushButton::clicked, this, &Workbench::apply);
@@ -212,7 +238,7 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, QWidget* parent, bool pe
 
 void Workbench::showCropBox() {
   StagePanel* panel = currentPanel();
-  cropBox_->setPanel(panel && panel->decl().type == "crop_box" ? panel : nullptr);
+  cropBox_->setPanel(panel && panel->decl().findRole(ParamRole::BoxPose) ? panel : nullptr);
 }
 
 double Workbench::lastPreviewMs() const { return last_ ? last_->ms : -1.0; }
@@ -432,11 +458,14 @@ void Workbench::onParamsChanged() {
   StagePanel* panel = currentPanel();
   if (!panel) return;
   const nlohmann::json& p = panel->params();
-  if (panel->decl().type == "pass_through") {
-    if (QString::fromStdString(p["field"].get<std::string>()) != histogramField_) updateHistogramValues();
-    histogram_->setRange(p["min"].get<double>(), p["max"].get<double>());
-  } else if (isModelStage(panel->decl().type)) {
-    histogram_->setThreshold(p["distance_mm"].get<double>());
+  const StageDecl& decl = panel->decl();
+  if (isRangeStage(decl)) {
+    if (QString::fromStdString(p[roleKey(decl, ParamRole::RangeField)].get<std::string>()) != histogramField_)
+      updateHistogramValues();
+    histogram_->setRange(p[roleKey(decl, ParamRole::RangeMin)].get<double>(),
+                         p[roleKey(decl, ParamRole::RangeMax)].get<double>());
+  } else if (isModelStage(decl.type)) {
+    histogram_->setThreshold(inlierThreshold(decl, p));
   }
   schedulePreview();
 }
@@ -445,7 +474,7 @@ void Workbench::updateHistogramValues() {
   StagePanel* panel = currentPanel();
   const CloudPtr cloud = workingCloud();
   const std::string type = panel ? panel->decl().type : std::string();
-  const bool pass = type == "pass_through", ransac = isModelStage(type);
+  const bool pass = panel && isRangeStage(panel->decl()), ransac = isModelStage(type);
   histogram_->setVisible(pass || ransac);
   suggestButton_->setVisible(ransac);
   histogramField_.clear();
@@ -453,8 +482,11 @@ void Workbench::updateHistogramValues() {
   if (pass) {
     QStringList fields;
     for (const std::string& name : cloud->fieldNames()) fields << QString::fromStdString(name);
-    panel->setSuggestions("field", fields);
-    const std::string field = panel->params()["field"].get<std::string>();
+    const StageDecl& decl = panel->decl();
+    const std::string& fieldKey = roleKey(decl, ParamRole::RangeField);
+    const std::string &minKey = roleKey(decl, ParamRole::RangeMin), &maxKey = roleKey(decl, ParamRole::RangeMax);
+    panel->setSuggestions(fieldKey, fields);
+    const std::string field = panel->params()[fieldKey].get<std::string>();
     std::vector<float> values;
     if (cloud->hasField(field)) {
       values.resize(cloud->size());
@@ -462,14 +494,14 @@ void Workbench::updateHistogramValues() {
     }
     histogramField_ = QString::fromStdString(field);
     histogram_->setValues(std::move(values), HistogramWidget::Mode::Range);
-    histogram_->setRange(panel->params()["min"].get<double>(), panel->params()["max"].get<double>());
+    histogram_->setRange(panel->params()[minKey].get<double>(), panel->params()[maxKey].get<double>());
     // The sliders span the field's range, not the declared ±1e6 mm.
     if (!histogram_->bins().empty()) {
-      panel->setSliderRange("min", histogram_->axisMin(), histogram_->axisMax());
-      panel->setSliderRange("max", histogram_->axisMin(), histogram_->axisMax());
+      panel->setSliderRange(minKey, histogram_->axisMin(), histogram_->axisMax());
+      panel->setSliderRange(maxKey, histogram_->axisMin(), histogram_->axisMax());
     }
   } else {
-    histogram_->setThreshold(panel->params()["distance_mm"].get<double>());
+    histogram_->setThreshold(inlierThreshold(panel->decl(), panel->params()));
     histogram_->setValues(last_ && last_->stage == currentStage() ? last_->result.scalar : std::vector<float>(),
                           HistogramWidget::Mode::Threshold);
   }
@@ -515,7 +547,7 @@ void Workbench::startPreview() {
       } else if (isModelStage(outcome->stage->decl().type) && r.scalar.size() == n) {
         // Signed distances over [-3t, 3t] through the height colour map;
         // unsigned ones (lines, circles) over [0, 3t].
-        const double t = outcome->params["distance_mm"].get<double>();
+        const double t = inlierThreshold(outcome->stage->decl(), outcome->params);
         const bool signedDistance = std::any_of(r.scalar.begin(), r.scalar.end(), [](float d) { return d < 0; });
         const double lo = signedDistance ? -3 * t : 0, hi = 3 * t;
         outcome->distanceColours = true;
@@ -531,7 +563,7 @@ void Workbench::startPreview() {
       }
       if (!r.produced && !r.preview_only) {
         if (isModelStage(outcome->stage->decl().type))
-          outcome->overlay = modelOverlay(*outcome->cloud, r, outcome->params);
+          outcome->overlay = modelOverlay(*outcome->cloud, r, inlierThreshold(outcome->stage->decl(), outcome->params));
         if (r.labels.size() == n) outcome->clusters = clusterStats(*outcome->cloud, r.labels);
       }
     } catch (const Cancelled&) {
@@ -648,7 +680,7 @@ void Workbench::suggestThreshold() {
     panel->setStatus(tr("No suggestion: the distances show no noise level (too few points near the model)."), true);
     return;
   }
-  panel->setValue("distance_mm", s.threshold);
+  panel->setValue(roleKey(panel->decl(), ParamRole::InlierThreshold), s.threshold);
   const QLocale locale = Language::locale();
   panel->setStatus(s.valley > 0 ? tr("Suggested %1 mm (noise sigma %2 mm, valley at %3 mm)")
                                       .arg(locale.toString(s.threshold, 'f', 3), locale.toString(s.sigma, 'f', 3),

@@ -10,6 +10,60 @@
 
 namespace wb::ucs {
 
+namespace params {
+const ParamDecl& blocks() {
+  static const ParamDecl d =
+      Param::integer("blocks")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Blocks"))
+          .range(0, 100)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Number of blocks expected in the scan; 0 = as many as are found (at "
+                                  "least 3)."));
+  return d;
+}
+const ParamDecl& halfAngle() {
+  static const ParamDecl d =
+      Param::real("half_angle_deg")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Fixed half-angle"))
+          .unit("deg")
+          .range(0, 89)
+          .step(0.5)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params", "The cones' machined half-angle, held fixed in the fit; 0 = fitted."));
+  return d;
+}
+const ParamDecl& zRule() {
+  static const ParamDecl d =
+      Param::choice("z_rule", {"vendor", "paper"})
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Z rule"))
+          .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Vendor (KUKA, Fanuc, Yaskawa)"),
+                         QT_TRANSLATE_NOOP("wb::Params", "Paper (seed 003)")})
+          .choiceHelp({QT_TRANSLATE_NOOP("wb::Params",
+                                         "Origin PA, X towards PB, Z = (PB−PA) × (PC−PA), Y = Z × X: "
+                                         "the robot's three-point user frame."),
+                       QT_TRANSLATE_NOOP("wb::Params",
+                                         "Z = (PC−PA) × (PB−PA), as seed 003 writes it: the vendor "
+                                         "frame turned 180° about X (Z and Y flipped).")})
+          .byDefault("vendor")
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "vendor: Z = (PB-PA) x (PC-PA) as KUKA, Fanuc and Yaskawa teach a user frame; paper: "
+                                  "Z = (PC-PA) x (PB-PA) as seed 003 writes it (Z and Y flipped)."));
+  return d;
+}
+const ParamDecl& fitPoints() {
+  static const ParamDecl d =
+      Param::integer("fit_points")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Fitted taught points"))
+          .range(0, 1000)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Taught points used in the camera fit: 0 = all; n = the first n (at least "
+                                  "3), the others are checkpoints."));
+  return d;
+}
+}  // namespace params
+
 const StageDecl& ucsDecl() {
   static const StageDecl d{
       "ucs",
@@ -18,86 +72,111 @@ const StageDecl& ucsDecl() {
                         "Finds the cone calibration blocks, fits each cone's apex and builds the three-point user "
                         "frame; with taught points, the camera's pose in the robot base."),
       {
-          {"blocks", QT_TRANSLATE_NOOP("wb::Params", "Blocks"), "", ParamType::Integer, 0, 100, false, 1, 0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Number of blocks expected in the scan; 0 = as many as are found (at "
-                             "least 3).")},
-          {"block_diameter_mm", QT_TRANSLATE_NOOP("wb::Params", "Block diameter"), "mm", ParamType::Real, 0, 2000,
-           false, 1, 0,
-           QT_TRANSLATE_NOOP("wb::Params", "Diameter of the blocks; 0 = measured from the round clusters.")},
-          {"plane_distance_mm", QT_TRANSLATE_NOOP("wb::Params", "Table band"), "mm", ParamType::Real, 0, 50, true, 0.1,
-           1.0, QT_TRANSLATE_NOOP("wb::Params", "Points this close to the table plane are removed with it.")},
-          {"cluster_tolerance_mm", QT_TRANSLATE_NOOP("wb::Params", "Cluster gap"), "mm", ParamType::Real, 0, 100, false,
-           0.1, 0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Points closer than this belong to the same block; 0 = 4.5 x the surfaces' "
-                             "point spacing.")},
-          {"min_points", QT_TRANSLATE_NOOP("wb::Params", "Minimum points"), "", ParamType::Integer, 10, 1e9, false, 10,
-           200, QT_TRANSLATE_NOOP("wb::Params", "Clusters with fewer points are not blocks.")},
-          {"half_angle_deg", QT_TRANSLATE_NOOP("wb::Params", "Fixed half-angle"), "deg", ParamType::Real, 0, 89, false,
-           0.5, 0,
-           QT_TRANSLATE_NOOP("wb::Params", "The cones' machined half-angle, held fixed in the fit; 0 = fitted.")},
-          {"noise_mm", QT_TRANSLATE_NOOP("wb::Params", "Sensor noise"), "mm", ParamType::Real, 0, 10, false, 0.01, 0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "The scanner's noise (1 sigma) that scales the robust loss; 0 = estimated "
-                             "from each cone's residuals.")},
-          {"loss_scale", QT_TRANSLATE_NOOP("wb::Params", "Robust loss scale"), "", ParamType::Real, 0, 100, true, 0.5,
-           2.0,
-           QT_TRANSLATE_NOOP("wb::Params", "Residuals beyond this many noise sigmas count linearly (Huber loss).")},
-          {"trim_tip_mm", QT_TRANSLATE_NOOP("wb::Params", "Tip trim"), "mm", ParamType::Real, 0, 100, false, 0.1, 1.0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Points closer than this to the apex (along the surface) are not "
-                             "fitted.")},
-          {"trim_rim_mm", QT_TRANSLATE_NOOP("wb::Params", "Rim trim"), "mm", ParamType::Real, 0, 100, false, 0.1, 1.0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Points closer than this to the cone's rim (along the surface) are not "
-                             "fitted.")},
-          {"ransac_distance_mm", QT_TRANSLATE_NOOP("wb::Params", "RANSAC band"), "mm", ParamType::Real, 0, 20, true,
-           0.05, 0.5, QT_TRANSLATE_NOOP("wb::Params", "Inlier band of the RANSAC start.")},
-          {"ransac_iterations", QT_TRANSLATE_NOOP("wb::Params", "RANSAC iterations"), "", ParamType::Integer, 1, 1e6,
-           false, 100, 1000,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Upper limit on the cone hypotheses per block (fewer when the cone is "
-                             "clear).")},
-          {"z_rule",
-           QT_TRANSLATE_NOOP("wb::Params", "Z rule"),
-           "",
-           ParamType::Choice,
-           0,
-           0,
-           false,
-           0,
-           "vendor",
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "vendor: Z = (PB-PA) x (PC-PA) as KUKA, Fanuc and Yaskawa teach a user frame; paper: "
-                             "Z = (PC-PA) x (PB-PA) as seed 003 writes it (Z and Y flipped)."),
-           {"vendor", "paper"}},
-          {"frame_fit",
-           QT_TRANSLATE_NOOP("wb::Params", "Camera fit"),
-           "",
-           ParamType::Choice,
-           0,
-           0,
-           false,
-           0,
-           "least_squares",
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "least_squares: rigid fit over the taught points; three_point: the paper's composition "
-                             "of the two three-point frames (PA, PB, PC only)."),
-           {"least_squares", "three_point"}},
-          {"fit_points", QT_TRANSLATE_NOOP("wb::Params", "Fitted taught points"), "", ParamType::Integer, 0, 1000,
-           false, 1, 0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Taught points used in the camera fit: 0 = all; n = the first n (at least "
-                             "3), the others are checkpoints.")},
-          {"match_tolerance_mm", QT_TRANSLATE_NOOP("wb::Params", "Match tolerance"), "mm", ParamType::Real, 0, 100,
-           true, 0.1, 2.0,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Largest RMS side-length difference of the taught and the fitted "
-                             "triangle, and largest distance of a further taught point from its "
-                             "apex.")},
-          {"seed", QT_TRANSLATE_NOOP("wb::Params", "Random seed"), "", ParamType::Integer, 0, 2147483647, false, 1, 1,
-           QT_TRANSLATE_NOOP("wb::Params", "Seed of the RANSAC sampling; the same seed gives the same result.")},
+          params::blocks(),
+          Param::real("block_diameter_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Block diameter"))
+              .unit("mm")
+              .range(0, 2000)
+              .step(1)
+              .byDefault(0)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Diameter of the blocks; 0 = measured from the round clusters.")),
+          Param::real("plane_distance_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Table band"))
+              .unit("mm")
+              .range(0, 50, Bound::Exclusive)
+              .step(0.1)
+              .byDefault(1.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Points this close to the table plane are removed with it.")),
+          Param::real("cluster_tolerance_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Cluster gap"))
+              .unit("mm")
+              .range(0, 100)
+              .step(0.1)
+              .byDefault(0)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Points closer than this belong to the same block; 0 = 4.5 x the surfaces' "
+                                      "point spacing.")),
+          Param::integer("min_points")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Minimum points"))
+              .range(10, 1e9)
+              .step(10)
+              .byDefault(200)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Clusters with fewer points are not blocks.")),
+          params::halfAngle(),
+          Param::real("noise_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Sensor noise"))
+              .unit("mm")
+              .range(0, 10)
+              .step(0.01)
+              .byDefault(0)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "The scanner's noise (1 sigma) that scales the robust loss; 0 = estimated "
+                                      "from each cone's residuals.")),
+          Param::real("loss_scale")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Robust loss scale"))
+              .range(0, 100, Bound::Exclusive)
+              .step(0.5)
+              .byDefault(2.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Residuals beyond this many noise sigmas count linearly (Huber loss).")),
+          Param::real("trim_tip_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Tip trim"))
+              .unit("mm")
+              .range(0, 100)
+              .step(0.1)
+              .byDefault(1.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Points closer than this to the apex (along the surface) are not "
+                                      "fitted.")),
+          Param::real("trim_rim_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Rim trim"))
+              .unit("mm")
+              .range(0, 100)
+              .step(0.1)
+              .byDefault(1.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Points closer than this to the cone's rim (along the surface) are not "
+                                      "fitted.")),
+          Param::real("ransac_distance_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "RANSAC band"))
+              .unit("mm")
+              .range(0, 20, Bound::Exclusive)
+              .step(0.05)
+              .byDefault(0.5)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Inlier band of the RANSAC start.")),
+          Param::integer("ransac_iterations")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "RANSAC iterations"))
+              .range(1, 1e6)
+              .step(100)
+              .byDefault(1000)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Upper limit on the cone hypotheses per block (fewer when the cone is "
+                                      "clear).")),
+          params::zRule(),
+          Param::choice("frame_fit", {"least_squares", "three_point"})
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Camera fit"))
+              .byDefault("least_squares")
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params",
+                  "least_squares: rigid fit over the taught points; three_point: the paper's composition "
+                  "of the two three-point frames (PA, PB, PC only).")),
+          params::fitPoints(),
+          Param::real("match_tolerance_mm")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Match tolerance"))
+              .unit("mm")
+              .range(0, 100, Bound::Exclusive)
+              .step(0.1)
+              .byDefault(2.0)
+              .help(QT_TRANSLATE_NOOP("wb::Params",
+                                      "Largest RMS side-length difference of the taught and the fitted "
+                                      "triangle, and largest distance of a further taught point from its "
+                                      "apex.")),
+          Param::integer("seed")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Random seed"))
+              .range(0, 2147483647)
+              .byDefault(1)
+              .help(
+                  QT_TRANSLATE_NOOP("wb::Params", "Seed of the RANSAC sampling; the same seed gives the same result.")),
       }};
   return d;
 }

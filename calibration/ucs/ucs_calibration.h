@@ -41,6 +41,14 @@ namespace wb::ucs {
 // Every option of the calibration, declared once (the CLI's flags, the GUI's
 // panel, the result's "params").
 const StageDecl& ucsDecl();
+// The parameters the UCS page shows with controls of its own, declared once
+// here and part of ucsDecl().
+namespace params {
+const ParamDecl& blocks();
+const ParamDecl& halfAngle();  // 0 = fitted
+const ParamDecl& zRule();
+const ParamDecl& fitPoints();  // 0 = all taught points; n = the first n, the rest are checkpoints
+}  // namespace params
 
 struct UcsInput {
   CloudPtr scan;

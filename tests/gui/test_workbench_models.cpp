@@ -189,7 +189,7 @@ class WorkbenchModelsTest : public QObject {
     const wb::Stage* stage = wb::builtinStages().find("ransac_plane");
     const nlohmann::json params = wb::validateParams(stage->decl(), {{"distance_mm", 0.5}}, "test");
     const wb::StageResult r = stage->run(wb::InputPoints(*cloud), params, wb::Progress::none());
-    const wb::Overlay o = wb::modelOverlay(*cloud, r, params);
+    const wb::Overlay o = wb::modelOverlay(*cloud, r, params["distance_mm"].get<double>());
     QCOMPARE(int(o.patches.size()), 1);
     Eigen::Vector3d lo = o.patches[0].corners[0], hi = lo;
     for (const auto& c : o.patches[0].corners) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
@@ -210,7 +210,7 @@ class WorkbenchModelsTest : public QObject {
     const wb::Stage* stage = wb::builtinStages().find("ransac_plane");
     const nlohmann::json params = wb::validateParams(stage->decl(), {{"distance_mm", 0.5}, {"max_models", 2}}, "test");
     const wb::StageResult r = stage->run(wb::InputPoints(*cloud), params, wb::Progress::none());
-    const wb::Overlay o = wb::modelOverlay(*cloud, r, params);
+    const wb::Overlay o = wb::modelOverlay(*cloud, r, params["distance_mm"].get<double>());
     QCOMPARE(int(o.patches.size()), 2);
     // The larger grid first; each patch within one 1 mm step of its grid.
     const Eigen::Vector3d expectLo[2] = {{0, 0, 0}, {120, 0, 10}}, expectHi[2] = {{100, 50, 0}, {120, 50, 40}};

@@ -174,52 +174,28 @@ const StageDecl& bsplineFitDecl() {
       QT_TRANSLATE_NOOP("wb::Params", "B-spline fit"),
       QT_TRANSLATE_NOOP("wb::Params", "Least-squares B-spline through noisy seam points (seed 001, seed 004)."),
       {
-          {"control_points",
-           QT_TRANSLATE_NOOP("wb::Params", "Control points"),
-           "",
-           ParamType::Integer,
-           2,
-           1000,
-           false,
-           1,
-           10,
-           QT_TRANSLATE_NOOP("wb::Params", "Number of control points (seed 001: 10)."),
-           {}},
-          {"degree",
-           QT_TRANSLATE_NOOP("wb::Params", "Degree"),
-           "",
-           ParamType::Integer,
-           1,
-           5,
-           false,
-           1,
-           3,
-           QT_TRANSLATE_NOOP("wb::Params", "Polynomial degree of the spans (3 = cubic)."),
-           {}},
-          {"closed",
-           QT_TRANSLATE_NOOP("wb::Params", "Closed"),
-           "",
-           ParamType::Boolean,
-           0,
-           0,
-           false,
-           0,
-           false,
-           QT_TRANSLATE_NOOP("wb::Params", "A closed loop (a pipe saddle) instead of an open seam."),
-           {}},
-          {"parameter_iterations",
-           QT_TRANSLATE_NOOP("wb::Params", "Parameter corrections"),
-           "",
-           ParamType::Integer,
-           0,
-           50,
-           false,
-           1,
-           5,
-           QT_TRANSLATE_NOOP("wb::Params",
-                             "Times the points' curve parameters are moved to their nearest curve points and the "
-                             "control points solved again."),
-           {}},
+          Param::integer("control_points")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Control points"))
+              .range(2, 1000)
+              .byDefault(10)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Number of control points (seed 001: 10).")),
+          Param::integer("degree")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Degree"))
+              .range(1, 5)
+              .byDefault(3)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "Polynomial degree of the spans (3 = cubic).")),
+          Param::boolean("closed")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Closed"))
+              .byDefault(false)
+              .help(QT_TRANSLATE_NOOP("wb::Params", "A closed loop (a pipe saddle) instead of an open seam.")),
+          Param::integer("parameter_iterations")
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Parameter corrections"))
+              .range(0, 50)
+              .byDefault(5)
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params",
+                  "Times the points' curve parameters are moved to their nearest curve points and the "
+                  "control points solved again.")),
       }};
   return d;
 }

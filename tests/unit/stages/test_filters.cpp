@@ -77,7 +77,9 @@ TEST(CropBox, RotatedPose) {
 TEST(CropBox, BadBoxesAreInputErrors) {
   auto c = unitGrid();
   const auto msg = inputErrorOf("crop_box", {{"min", {0, 5, 0}}, {"max", {3, 3, 3}}}, *c);
-  EXPECT_NE(msg.find("test.pcd: crop_box: min [0, 5, 0] is greater than max [3, 3, 3] in y"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("test recipe: stage 'crop_box': min [0, 5, 0] is greater than max [3, 3, 3] in y (5 > 3)"),
+            std::string::npos)
+      << msg;
   json skew = {{1, 0.5, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
   EXPECT_NE(inputErrorOf("crop_box", {{"pose", skew}}, *c).find("crop_box: key 'pose' is not a rigid transform"),
             std::string::npos);

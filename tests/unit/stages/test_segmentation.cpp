@@ -207,7 +207,7 @@ TEST(EuclideanClusters, ThreeSeparatedBlobs) {
   EXPECT_EQ(rn.model["clusters"][3]["size"], 1);
   EXPECT_EQ(rn.labels[600], 3);
   EXPECT_NE(inputErrorOf("euclidean_clusters", {{"min_size", 10}, {"max_size", 5}}, *c)
-                .find("euclidean_clusters: min_size 10 is greater than max_size 5"),
+                .find("stage 'euclidean_clusters': min_size 10 is greater than max_size 5"),
             std::string::npos);
 }
 
