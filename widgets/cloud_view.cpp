@@ -31,8 +31,10 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <QCoreApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QPainter>
 #include <QSignalBlocker>
 #include <algorithm>
 #include <cmath>
@@ -878,6 +880,21 @@ void CloudView::render() {
   else
     vtk_->renderer->ResetCameraClippingRange();
   vtk_->window->Render();
+}
+
+QImage grabWithViews(QWidget* widget) {
+  // Texts set just now may not be laid out yet; the picture should show the current state.
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+  QImage image = widget->grab().toImage().convertToFormat(QImage::Format_RGB32);
+  QPainter painter(&image);
+  for (CloudView* view : widget->findChildren<CloudView*>()) {
+    if (!view->isVisibleTo(widget)) continue;
+    const QImage viewImage = view->renderToImage();
+    if (viewImage.isNull()) continue;
+    const QRect target(view->mapTo(widget, QPoint(0, 0)), view->size() * image.devicePixelRatio());
+    painter.drawImage(target, viewImage);
+  }
+  return image;
 }
 
 }  // namespace wb

@@ -212,4 +212,9 @@ class CloudView : public QVTKOpenGLNativeWidget {
   int colourUploads_ = 0;
 };
 
+// What `widget` shows, the OpenGL content of every CloudView inside it
+// painted in (QWidget::grab leaves those views blank or stale): for
+// screenshots and the image regression tests.
+QImage grabWithViews(QWidget* widget);
+
 }  // namespace wb

@@ -650,18 +650,7 @@ void MainWindow::onBusyChanged(bool busy) {
   if (busy) progressBar_->setValue(0);
 }
 
-QImage MainWindow::grabWindowImage() {
-  // Texts set just now may not be laid out yet; the picture should show the current state.
-  QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
-  QImage image = grab().toImage().convertToFormat(QImage::Format_RGB32);
-  const QImage viewImage = view_->renderToImage();
-  if (!viewImage.isNull()) {
-    QPainter painter(&image);
-    const QRect target(view_->mapTo(this, QPoint(0, 0)), view_->size() * image.devicePixelRatio());
-    painter.drawImage(target, viewImage);
-  }
-  return image;
-}
+QImage MainWindow::grabWindowImage() { return grabWithViews(this); }
 
 void MainWindow::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) retranslateUi();

@@ -83,3 +83,9 @@ wb_add_gui_test(gui_inspection_page $<TARGET_FILE:test_gui_inspection_page>)
 # View comfort: point picking and distances, the scale bar (issue 3, item 8).
 wb_gui_test_executable(test_gui_view_comfort test_view_comfort.cpp gui_test_support.cpp gui_test_support.h view_projection.h)
 wb_add_gui_test(gui_view_comfort $<TARGET_FILE:test_gui_view_comfort>)
+
+# Image regression tests: the main window's view directions and each tool page against
+# tests/gui/baselines/*.png (refresh on purpose with tests/gui/update-baselines).
+wb_gui_test_executable(test_gui_baselines test_baselines.cpp gui_test_support.cpp gui_test_support.h)
+target_compile_definitions(test_gui_baselines PRIVATE WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+wb_add_gui_test(gui_baselines $<TARGET_FILE:test_gui_baselines>)
