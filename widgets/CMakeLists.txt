@@ -38,6 +38,8 @@ add_library(weldbench_widgets STATIC
   crop_box_widget.h
   message_label.cpp
   message_label.h
+  job_runner.cpp
+  job_runner.h
 )
 set_target_properties(weldbench_widgets PROPERTIES AUTOMOC ON)
 target_link_libraries(weldbench_widgets

@@ -25,7 +25,6 @@
 #include <QPushButton>
 #include <QSplitter>
 #include <QTableWidget>
-#include <QThread>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -167,24 +166,7 @@ class ResidualChart : public QWidget {
   std::vector<calib::PoseResidual> residuals_;
 };
 
-// ---- Progress from the worker thread ---------------------------------------
-
 namespace {
-
-class RelayProgress : public Progress {
- public:
-  RelayProgress(QProgressBar* bar, std::shared_ptr<std::atomic<bool>> cancel) : bar_(bar), cancel_(std::move(cancel)) {}
-  void setProgress(double f) override {
-    QProgressBar* bar = bar_;
-    QMetaObject::invokeMethod(
-        bar, [bar, f] { bar->setValue(static_cast<int>(std::lround(f * 1000))); }, Qt::QueuedConnection);
-  }
-  bool isCancelled() const override { return cancel_->load(); }
-
- private:
-  QProgressBar* bar_;
-  std::shared_ptr<std::atomic<bool>> cancel_;
-};
 
 std::optional<PoseConvention> conventionOf(const QString& name) {
   if (name == QLatin1String("auto")) return std::nullopt;
@@ -199,12 +181,7 @@ QString num(double v, int decimals) { return QString::number(v, 'f', decimals); 
 
 HandEyePage::HandEyePage(QWidget* parent) : QWidget(parent) { buildUi(); }
 
-HandEyePage::~HandEyePage() {
-  if (worker_) {
-    cancel();
-    worker_->wait();
-  }
-}
+HandEyePage::~HandEyePage() { jobs_.cancelAndWait(); }
 
 void HandEyePage::buildUi() {
   auto* inputs = new QGroupBox(tr("Inputs"), this);
@@ -305,6 +282,9 @@ void HandEyePage::buildUi() {
 
   connect(runButton_, &QPushButton::clicked, this, &HandEyePage::run);
   connect(cancelButton_, &QPushButton::clicked, this, &HandEyePage::cancel);
+  connect(&jobs_, &JobRunner::progressChanged, progress_, &QProgressBar::setValue);
+  connect(&jobs_, &JobRunner::failed, this, [this](const QString& message) { onFinished(nullptr, message); });
+  connect(&jobs_, &JobRunner::cancelled, this, [this] { onFinished(nullptr, tr("Cancelled.")); });
   connect(robotEdit_, &QLineEdit::editingFinished, this, &HandEyePage::updatePreview);
   connect(conventionBox_, &QComboBox::currentTextChanged, this, &HandEyePage::updatePreview);
   connect(saveButton_, &QPushButton::clicked, this, [this] {
@@ -348,7 +328,7 @@ void HandEyePage::setConvention(const QString& name) {
 void HandEyePage::setGrid(const QString& grid) { gridEdit_->setText(grid); }
 void HandEyePage::setIntrinsics(const QString& intrinsics) { intrinsicsEdit_->setText(intrinsics); }
 QString HandEyePage::posePreview() const { return previewLabel_->text(); }
-bool HandEyePage::isRunning() const { return worker_ != nullptr; }
+bool HandEyePage::isRunning() const { return jobs_.isBusy(); }
 
 void HandEyePage::browseRobot() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Robot poses"), QString(), tr("CSV (*.csv *.txt)"));
@@ -390,80 +370,62 @@ void HandEyePage::updatePreview() {
 }
 
 void HandEyePage::run() {
-  if (worker_) return;
+  if (jobs_.isBusy()) return;
   // Everything the worker needs, copied from the controls on this thread.
   const std::string robot = robotEdit_->text().toStdString(), target = targetEdit_->text().toStdString();
   const std::string setupText = setupBox_->currentData().toString().toStdString();
   const std::string convention = conventionBox_->currentText().toStdString();
   const std::string grid = gridEdit_->text().toStdString(), intrinsics = intrinsicsEdit_->text().toStdString();
   const auto kind = static_cast<TargetKind>(targetKindBox_->currentIndex());
-  cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
-  auto cancel = cancelFlag_;
-  QProgressBar* bar = progress_;
   runButton_->setEnabled(false);
   cancelButton_->setEnabled(true);
   progress_->setValue(0);
   summaryLabel_->setText(tr("Calibrating…"));
   warningsLabel_->clear();
 
-  worker_ = QThread::create([this, robot, target, setupText, convention, grid, intrinsics, kind, cancel, bar] {
-    std::shared_ptr<calib::HandEyeResult> result;
-    calib::PoseList poses;
-    QString error;
-    try {
-      RelayProgress progress(bar, cancel);
-      const calib::HandEyeSetup setup = calib::parseSetup(setupText, "setup");
-      std::optional<PoseConvention> conv;
-      if (convention != "auto") conv = parsePoseConvention(convention, "convention");
-      if (robot.empty()) throwInput("", "choose the robot pose file");
-      if (target.empty()) throwInput("", "choose the observation file");
-      const calib::PoseCsv robotCsv = calib::readPoseCsv(robot, conv);
-      poses = robotCsv.poses;
-      if (kind == TargetKind::PoseCsv) {
-        calib::HandEyeData data;
-        data.setup = setup;
-        data.base_T_gripper = robotCsv.poses;
-        data.camera_T_target = calib::readPoseCsv(target).poses;
-        data.source = robot;
-        result = std::make_shared<calib::HandEyeResult>(calib::solveHandEye(data, {}, progress));
-      } else if (kind == TargetKind::Images) {
-        calib::ImageHandEyeData data;
-        data.setup = setup;
-        data.base_T_gripper = robotCsv.poses;
-        data.image_paths = calib::readImageList(target, &data.list_lines);
-        data.grid = calib::parseGridSpec(grid, "grid");
-        if (!intrinsics.empty()) data.intrinsics = calib::parseIntrinsics(intrinsics, "intrinsics");
-        data.source = target;
-        result = std::make_shared<calib::HandEyeResult>(calib::solveHandEyeFromImages(data, {}, progress).result);
-      } else {
-        const auto obs = calib::readPointObservationsCsv(target, robotCsv.poses.size());
-        result = std::make_shared<calib::HandEyeResult>(
-            calib::solveHandEyeFromPoints(setup, robotCsv.poses, obs, {}, target, progress).result);
-      }
-    } catch (const Cancelled&) {
-      error = tr("Cancelled.");
-    } catch (const std::exception& e) {
-      error = QString::fromStdString(e.what());
-    }
-    QMetaObject::invokeMethod(
-        this,
-        [this, result, error, poses] {
+  jobs_.start(
+      tr("Calibrating…"),
+      [this, robot, target, setupText, convention, grid, intrinsics, kind](Progress& progress) -> JobRunner::Finish {
+        std::shared_ptr<calib::HandEyeResult> result;
+        calib::PoseList poses;
+        const calib::HandEyeSetup setup = calib::parseSetup(setupText, "setup");
+        std::optional<PoseConvention> conv;
+        if (convention != "auto") conv = parsePoseConvention(convention, "convention");
+        if (robot.empty()) throwInput("", "choose the robot pose file");
+        if (target.empty()) throwInput("", "choose the observation file");
+        const calib::PoseCsv robotCsv = calib::readPoseCsv(robot, conv);
+        poses = robotCsv.poses;
+        if (kind == TargetKind::PoseCsv) {
+          calib::HandEyeData data;
+          data.setup = setup;
+          data.base_T_gripper = robotCsv.poses;
+          data.camera_T_target = calib::readPoseCsv(target).poses;
+          data.source = robot;
+          result = std::make_shared<calib::HandEyeResult>(calib::solveHandEye(data, {}, progress));
+        } else if (kind == TargetKind::Images) {
+          calib::ImageHandEyeData data;
+          data.setup = setup;
+          data.base_T_gripper = robotCsv.poses;
+          data.image_paths = calib::readImageList(target, &data.list_lines);
+          data.grid = calib::parseGridSpec(grid, "grid");
+          if (!intrinsics.empty()) data.intrinsics = calib::parseIntrinsics(intrinsics, "intrinsics");
+          data.source = target;
+          result = std::make_shared<calib::HandEyeResult>(calib::solveHandEyeFromImages(data, {}, progress).result);
+        } else {
+          const auto obs = calib::readPointObservationsCsv(target, robotCsv.poses.size());
+          result = std::make_shared<calib::HandEyeResult>(
+              calib::solveHandEyeFromPoints(setup, robotCsv.poses, obs, {}, target, progress).result);
+        }
+        return [this, result, poses] {
           robotPoses_ = poses;
-          onFinished(result, error);
-        },
-        Qt::QueuedConnection);
-  });
-  connect(worker_, &QThread::finished, worker_, &QObject::deleteLater);
-  worker_->start();
+          onFinished(result, QString());
+        };
+      });
 }
 
-void HandEyePage::cancel() {
-  if (cancelFlag_) cancelFlag_->store(true);
-}
+void HandEyePage::cancel() { jobs_.cancel(); }
 
 void HandEyePage::onFinished(std::shared_ptr<calib::HandEyeResult> result, QString error) {
-  if (worker_) worker_->wait();
-  worker_ = nullptr;
   runButton_->setEnabled(true);
   cancelButton_->setEnabled(false);
   progress_->setValue(result ? 1000 : 0);

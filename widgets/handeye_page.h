@@ -8,10 +8,10 @@
 // Self-contained: the main window only has to add it as a page.
 #include <QImage>
 #include <QWidget>
-#include <atomic>
 #include <memory>
 
 #include "calibration/handeye/handeye.h"
+#include "widgets/job_runner.h"
 
 class QComboBox;
 class QLabel;
@@ -19,7 +19,6 @@ class QLineEdit;
 class QProgressBar;
 class QPushButton;
 class QTableWidget;
-class QThread;
 
 namespace wb {
 
@@ -91,8 +90,7 @@ class HandEyePage : public QWidget {
   ResidualChart* chart_ = nullptr;
   FramesView* frames_ = nullptr;
 
-  QThread* worker_ = nullptr;
-  std::shared_ptr<std::atomic<bool>> cancelFlag_;
+  JobRunner jobs_;
   std::shared_ptr<calib::HandEyeResult> result_;
   calib::PoseList robotPoses_;  // of the last run, for the 3D view
   QString lastError_;

@@ -18,7 +18,6 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
-#include <QThread>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -112,30 +111,6 @@ class SizeChartView : public QWidget {
 
 namespace {
 
-class RelayProgress : public Progress {
- public:
-  RelayProgress(QProgressBar* bar, QLabel* status, std::shared_ptr<std::atomic<bool>> cancel)
-      : bar_(bar), status_(status), cancel_(std::move(cancel)) {}
-  void setProgress(double f) override {
-    QProgressBar* bar = bar_;
-    QMetaObject::invokeMethod(
-        bar, [bar, f] { bar->setValue(static_cast<int>(std::lround(f * 1000))); }, Qt::QueuedConnection);
-  }
-  void setStep(const std::string& what) override {
-    QLabel* status = status_;
-    const QString text = QString::fromStdString(what);
-    QMetaObject::invokeMethod(
-        status, [status, text] { status->setText(InspectionPage::tr("Inspecting: %1…").arg(text)); },
-        Qt::QueuedConnection);
-  }
-  bool isCancelled() const override { return cancel_->load(); }
-
- private:
-  QProgressBar* bar_;
-  QLabel* status_;
-  std::shared_ptr<std::atomic<bool>> cancel_;
-};
-
 QString num(double v, int decimals) {
   return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("–");
 }
@@ -169,11 +144,8 @@ QString badgeStyle(const std::string& verdict, bool required) {
 InspectionPage::InspectionPage(QWidget* parent) : QWidget(parent) { buildUi(); }
 
 InspectionPage::~InspectionPage() {
-  if (worker_) {
-    cancel();
-    worker_->wait();
-  }
-  if (loader_) loader_->wait();
+  jobs_.cancelAndWait();
+  loader_.cancelAndWait();
 }
 
 void InspectionPage::buildUi() {
@@ -384,6 +356,11 @@ void InspectionPage::buildUi() {
   connect(openButton_, &QPushButton::clicked, this, &InspectionPage::browseScan);
   connect(runButton_, &QPushButton::clicked, this, &InspectionPage::run);
   connect(cancelButton_, &QPushButton::clicked, this, &InspectionPage::cancel);
+  connect(&jobs_, &JobRunner::progressChanged, progress_, &QProgressBar::setValue);
+  connect(&jobs_, &JobRunner::stepChanged, this,
+          [this](const QString& step) { statusLabel_->setText(tr("Inspecting: %1…").arg(step)); });
+  connect(&jobs_, &JobRunner::failed, this, [this](const QString& message) { onFinished(nullptr, message); });
+  connect(&jobs_, &JobRunner::cancelled, this, [this] { onFinished(nullptr, tr("Cancelled."), true); });
   connect(sliceSlider_, &QSlider::valueChanged, this, &InspectionPage::showSlice);
   connect(sliceSpin_, qOverload<int>(&QSpinBox::valueChanged), sliceSlider_, &QSlider::setValue);
   // Grading options regrade the last result; they need no new run.
@@ -441,7 +418,7 @@ void InspectionPage::setStatus(const QString& text, bool error) {
 }
 
 void InspectionPage::setScan(CloudPtr cloud, const QString& name) {
-  if (worker_) return;  // the page keeps the scan it is measuring
+  if (jobs_.isBusy()) return;  // the page keeps the scan it is measuring
   cloud_ = std::move(cloud);
   scanName_ = name;
   view_->setCloud(cloud_);
@@ -468,12 +445,12 @@ void InspectionPage::browseScan() {
 }
 
 void InspectionPage::openScan(const QString& path) {
-  if (worker_ || loader_) return;
+  if (jobs_.isBusy() || loader_.isBusy()) return;
   const std::string file = path.toStdString();
   openButton_->setEnabled(false);
   runButton_->setEnabled(false);
   setStatus(tr("Reading %1…").arg(path), false);
-  loader_ = QThread::create([this, file, path] {
+  loader_.start(path, [this, file, path](Progress&) -> JobRunner::Finish {
     std::shared_ptr<const Cloud> cloud;
     QString error;
     try {
@@ -483,32 +460,25 @@ void InspectionPage::openScan(const QString& path) {
     } catch (const std::exception& e) {
       error = QString::fromStdString(e.what());
     }
-    QMetaObject::invokeMethod(
-        this,
-        [this, cloud, error, path] {
-          loader_->wait();
-          loader_ = nullptr;
-          openButton_->setEnabled(true);
-          runButton_->setEnabled(true);
-          if (!cloud) {
-            // The scan shown before stays.
-            setStatus(error, true);
-            emit scanLoaded(false);
-            return;
-          }
-          setScan(cloud, QFileInfo(path).fileName());
-          emit scanLoaded(true);
-        },
-        Qt::QueuedConnection);
+    return [this, cloud, error, path] {
+      openButton_->setEnabled(true);
+      runButton_->setEnabled(true);
+      if (!cloud) {
+        // The scan shown before stays.
+        setStatus(error, true);
+        emit scanLoaded(false);
+        return;
+      }
+      setScan(cloud, QFileInfo(path).fileName());
+      emit scanLoaded(true);
+    };
   });
-  connect(loader_, &QThread::finished, loader_, &QObject::deleteLater);
-  loader_->start();
 }
 
 // ---- Running --------------------------------------------------------------------------
 
 void InspectionPage::run() {
-  if (worker_ || loader_) return;
+  if (jobs_.isBusy() || loader_.isBusy()) return;
   if (!cloud_) {
     setStatus(tr("No scan: open a scan of a T-joint first."), true);
     emit finished(false);
@@ -526,62 +496,43 @@ void InspectionPage::run() {
     emit finished(false);
     return;
   }
-  cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
-  auto cancel = cancelFlag_;
   CloudPtr cloud = cloud_;
   // Messages name the scan the user opened.
   std::string source = scanName_.toStdString();
-  QProgressBar* bar = progress_;
-  QLabel* status = statusLabel_;
   runButton_->setEnabled(false);
   openButton_->setEnabled(false);
   cancelButton_->setEnabled(true);
   progress_->setValue(0);
   setStatus(tr("Inspecting %1…").arg(scanName_), false);
 
-  worker_ = QThread::create([this, cloud, params, paper, cancel, bar, status, source] {
-    std::shared_ptr<TJointResult> result;
-    QString error;
-    try {
-      RelayProgress progress(bar, status, cancel);
-      std::shared_ptr<Cloud> named;
-      const Cloud* input = cloud.get();
-      if (cloud->source != source && !source.empty()) {
-        // The library names cloud.source in its messages; a loaded cloud
-        // carries its full path already, a handed-over one may not.
-        if (cloud->source.empty()) {
-          named = std::make_shared<Cloud>(*cloud);
-          named->source = source;
-          input = named.get();
-        }
-      }
-      result = std::make_shared<TJointResult>(paper ? inspectTJointPaper(*input, params, progress)
-                                                    : inspectTJoint(*input, params, progress));
-    } catch (const Cancelled&) {
-      error = tr("Cancelled.");
-    } catch (const std::exception& e) {
-      error = QString::fromStdString(e.what());
-    }
-    QMetaObject::invokeMethod(
-        this, [this, result, error] { onFinished(result, error); }, Qt::QueuedConnection);
-  });
-  connect(worker_, &QThread::finished, worker_, &QObject::deleteLater);
-  worker_->start();
+  jobs_.start(tr("Inspecting %1…").arg(scanName_),
+              [this, cloud, params, paper, source](Progress& progress) -> JobRunner::Finish {
+                std::shared_ptr<TJointResult> result;
+                std::shared_ptr<Cloud> named;
+                const Cloud* input = cloud.get();
+                if (cloud->source != source && !source.empty()) {
+                  // The library names cloud.source in its messages; a loaded cloud
+                  // carries its full path already, a handed-over one may not.
+                  if (cloud->source.empty()) {
+                    named = std::make_shared<Cloud>(*cloud);
+                    named->source = source;
+                    input = named.get();
+                  }
+                }
+                result = std::make_shared<TJointResult>(paper ? inspectTJointPaper(*input, params, progress)
+                                                              : inspectTJoint(*input, params, progress));
+                return [this, result] { onFinished(result, QString()); };
+              });
 }
 
-void InspectionPage::cancel() {
-  if (cancelFlag_) cancelFlag_->store(true);
-}
+void InspectionPage::cancel() { jobs_.cancel(); }
 
-void InspectionPage::onFinished(std::shared_ptr<TJointResult> result, QString error) {
-  if (worker_) worker_->wait();
-  worker_ = nullptr;
+void InspectionPage::onFinished(std::shared_ptr<TJointResult> result, QString error, bool cancelled) {
   runButton_->setEnabled(true);
   openButton_->setEnabled(true);
   cancelButton_->setEnabled(false);
   progress_->setValue(result ? 1000 : 0);
   if (!result) {
-    const bool cancelled = cancelFlag_ && cancelFlag_->load();
     if (!cancelled) clearResult();  // no numbers for a scan that could not be measured
     setStatus(cancelled ? tr("Cancelled; the last result stays.") : tr("Not measured: %1").arg(error), !cancelled);
     emit finished(false);

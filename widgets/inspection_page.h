@@ -11,13 +11,13 @@
 // Self-contained: the main window only opens it.
 #include <QImage>
 #include <QWidget>
-#include <atomic>
 #include <map>
 #include <memory>
 
 #include "algorithms/core/cloud.h"
 #include "algorithms/inspection/tjoint_inspection.h"
 #include "algorithms/inspection/tjoint_report.h"
+#include "widgets/job_runner.h"
 #include "widgets/tjoint_drawing.h"
 
 class QComboBox;
@@ -27,7 +27,6 @@ class QProgressBar;
 class QPushButton;
 class QSlider;
 class QSpinBox;
-class QThread;
 
 namespace wb {
 
@@ -61,7 +60,7 @@ class InspectionPage : public QWidget {
   // Starts the inspection on a worker thread; finished() follows.
   void run();
   void cancel();
-  bool isRunning() const { return worker_ != nullptr; }
+  bool isRunning() const { return jobs_.isBusy(); }
 
   // The last result (null before the first success, and after a failure).
   const TJointResult* result() const { return result_.get(); }
@@ -87,7 +86,7 @@ class InspectionPage : public QWidget {
  private:
   void buildUi();
   void browseScan();
-  void onFinished(std::shared_ptr<TJointResult> result, QString error);
+  void onFinished(std::shared_ptr<TJointResult> result, QString error, bool cancelled = false);
   void regrade();
   void showResult();
   void clearResult();
@@ -129,9 +128,8 @@ class InspectionPage : public QWidget {
 
   CloudPtr cloud_;
   QString scanName_;
-  QThread* worker_ = nullptr;
-  QThread* loader_ = nullptr;
-  std::shared_ptr<std::atomic<bool>> cancelFlag_;
+  JobRunner jobs_;    // the inspection
+  JobRunner loader_;  // reading a scan
   std::shared_ptr<TJointResult> result_;
   std::shared_ptr<TJointGrades> grades_;
 };

@@ -16,7 +16,6 @@
 #include <QSplitter>
 #include <QTabWidget>
 #include <QTableWidget>
-#include <QThread>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -40,31 +39,6 @@ const QString kPathOverlay = QStringLiteral("planning_path");
 const QString kHighlightOverlay = QStringLiteral("planning_highlight");
 
 constexpr double kPi = 3.14159265358979323846;
-
-// Progress of a worker job, relayed to the GUI thread as queued calls.
-class RelayProgress : public Progress {
- public:
-  RelayProgress(QProgressBar* bar, QLabel* status, std::shared_ptr<std::atomic<bool>> cancel)
-      : bar_(bar), status_(status), cancel_(std::move(cancel)) {}
-  void setProgress(double f) override {
-    QProgressBar* bar = bar_;
-    QMetaObject::invokeMethod(
-        bar, [bar, f] { bar->setValue(static_cast<int>(std::lround(std::clamp(f, 0.0, 1.0) * 1000))); },
-        Qt::QueuedConnection);
-  }
-  void setStep(const std::string& what) override {
-    QLabel* status = status_;
-    const QString text = PlanningPage::tr("Planning… %1").arg(QString::fromStdString(what));
-    QMetaObject::invokeMethod(
-        status, [status, text] { status->setText(text); }, Qt::QueuedConnection);
-  }
-  bool isCancelled() const override { return cancel_->load(); }
-
- private:
-  QProgressBar* bar_;
-  QLabel* status_;
-  std::shared_ptr<std::atomic<bool>> cancel_;
-};
 
 // The scan in grey by height: the shape stays readable and the path's
 // colours are the only colours in the view.
@@ -133,9 +107,9 @@ PlanningPage::PlanningPage(QWidget* parent) : QWidget(parent) {
 }
 
 PlanningPage::~PlanningPage() {
-  cancel();
-  // Every worker (the planner, scan jobs) is a child thread: none may outlive the page.
-  for (QThread* t : findChildren<QThread*>()) t->wait();
+  // No job (the planner, scan jobs) may outlive the page.
+  jobs_.cancelAndWait();
+  scanJobs_.cancelAndWait();
 }
 
 void PlanningPage::buildUi() {
@@ -309,6 +283,20 @@ void PlanningPage::buildUi() {
   connect(openScanButton_, &QPushButton::clicked, this, &PlanningPage::browseScan);
   connect(runButton_, &QPushButton::clicked, this, &PlanningPage::run);
   connect(cancelButton_, &QPushButton::clicked, this, &PlanningPage::cancel);
+  connect(&jobs_, &JobRunner::progressChanged, progress_, &QProgressBar::setValue);
+  connect(&jobs_, &JobRunner::stepChanged, this,
+          [this](const QString& step) { status_->setText(tr("Planning… %1").arg(step)); });
+  connect(&jobs_, &JobRunner::failed, this, [this](const QString& message) {
+    onPlanned(nullptr, nullptr,
+              planGeneration_ != scanGeneration_ ? tr("The scan changed while planning: plan it again.") : message,
+              false);
+  });
+  connect(&jobs_, &JobRunner::cancelled, this, [this] {
+    if (planGeneration_ != scanGeneration_)
+      onPlanned(nullptr, nullptr, tr("The scan changed while planning: plan it again."), false);
+    else
+      onPlanned(nullptr, nullptr, QString(), true);
+  });
   connect(openPlanButton_, &QPushButton::clicked, this, &PlanningPage::browsePlan);
   connect(savePlanButton_, &QPushButton::clicked, this, &PlanningPage::browseSave);
   connect(exportButton_, &QPushButton::clicked, this, &PlanningPage::showExportDialog);
@@ -349,7 +337,7 @@ void PlanningPage::setStatus(const QString& text, bool error) {
 }
 
 void PlanningPage::updateButtons() {
-  const bool busy = worker_ != nullptr;
+  const bool busy = jobs_.isBusy();
   runButton_->setEnabled(!busy && scan_ != nullptr && params_->isValid());
   cancelButton_->setEnabled(busy);
   openScanButton_->setEnabled(!busy);
@@ -377,7 +365,7 @@ void PlanningPage::startScanJob(const QString& path, CloudPtr cloud) {
     return;
   }
   if (!path.isEmpty()) scanLabel_->setText(tr("Reading %1…").arg(path));
-  QThread* job = QThread::create([this, path, cloud, generation] {
+  scanJobs_.start(path, [this, path, cloud, generation](Progress&) -> JobRunner::Finish {
     CloudPtr scan = cloud;
     std::shared_ptr<CloudGeometry> geometry;
     std::vector<std::uint8_t> greys;
@@ -393,37 +381,31 @@ void PlanningPage::startScanJob(const QString& path, CloudPtr cloud) {
     } catch (const std::exception& e) {
       error = QString::fromStdString(e.what());
     }
-    QMetaObject::invokeMethod(
-        this,
-        [this, scan, geometry, greys, error, generation, path] {
-          if (generation != scanGeneration_) return;
-          if (!error.isEmpty()) {
-            setStatus(error, true);  // the shown scan and plan stay
-            scanLabel_->setText(scan_ ? QString::fromStdString(scan_->source) : tr("No scan."));
-            emit scanLoaded(false);
-            return;
-          }
-          scan_ = scan;
-          const QString name = scan->source.empty() ? tr("(unnamed)") : QString::fromStdString(scan->source);
-          scanLabel_->setText(tr("Scan: %1 (%2 points)").arg(QFileInfo(name).fileName()).arg(scan->size()));
-          scanLabel_->setToolTip(name);
-          view_->setGeometry(geometry);
-          view_->setPointColours(greys);
-          // A plan of the mesh belongs to the scan it was planned on; a plan file stays.
-          if (source_ == Source::Mesh) {
-            clearPlan();
-            setStatus(tr("New scan: plan it again."), false);
-          } else {
-            drawPlan();
-          }
-          updateButtons();
-          if (!path.isEmpty()) emit scanLoaded(true);
-        },
-        Qt::QueuedConnection);
+    return [this, scan, geometry, greys, error, generation, path] {
+      if (generation != scanGeneration_) return;
+      if (!error.isEmpty()) {
+        setStatus(error, true);  // the shown scan and plan stay
+        scanLabel_->setText(scan_ ? QString::fromStdString(scan_->source) : tr("No scan."));
+        emit scanLoaded(false);
+        return;
+      }
+      scan_ = scan;
+      const QString name = scan->source.empty() ? tr("(unnamed)") : QString::fromStdString(scan->source);
+      scanLabel_->setText(tr("Scan: %1 (%2 points)").arg(QFileInfo(name).fileName()).arg(scan->size()));
+      scanLabel_->setToolTip(name);
+      view_->setGeometry(geometry);
+      view_->setPointColours(greys);
+      // A plan of the mesh belongs to the scan it was planned on; a plan file stays.
+      if (source_ == Source::Mesh) {
+        clearPlan();
+        setStatus(tr("New scan: plan it again."), false);
+      } else {
+        drawPlan();
+      }
+      updateButtons();
+      if (!path.isEmpty()) emit scanLoaded(true);
+    };
   });
-  job->setParent(this);
-  connect(job, &QThread::finished, job, &QObject::deleteLater);
-  job->start();
 }
 
 void PlanningPage::browseScan() {
@@ -435,61 +417,33 @@ void PlanningPage::browseScan() {
 // ---- The mesh planner ---------------------------------------------------------
 
 void PlanningPage::run() {
-  if (worker_ || !scan_ || !params_->isValid()) return;
+  if (jobs_.isBusy() || !scan_ || !params_->isValid()) return;
   const nlohmann::json params = params_->params();
   const CloudPtr cloud = scan_;
   const int generation = scanGeneration_;
-  cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
-  auto cancelFlag = cancelFlag_;
-  QProgressBar* bar = progress_;
-  QLabel* status = status_;
+  planGeneration_ = generation;
   progress_->setValue(0);
   setStatus(tr("Planning…"), false);
   warnings_->clear();
-  worker_ = QThread::create([this, params, cloud, cancelFlag, bar, status, generation] {
-    std::shared_ptr<MeshResult> mesh;
-    std::shared_ptr<Plan> plan;
-    QString error;
-    bool cancelled = false;
-    try {
-      RelayProgress progress(bar, status, cancelFlag);
-      progress.checkCancelled();
-      mesh = std::make_shared<MeshResult>(planMesh(*cloud, params, progress));
-      // The plan in the scan's (camera) frame; placeShownPlan() puts it into the chosen frame.
-      plan = std::make_shared<Plan>(meshPlan(*mesh, params));
-    } catch (const Cancelled&) {
-      mesh.reset();
-      plan.reset();
-      cancelled = true;
-    } catch (const std::exception& e) {
-      mesh.reset();
-      plan.reset();
-      error = QString::fromStdString(e.what());
-    }
-    QMetaObject::invokeMethod(
-        this,
-        [this, mesh, plan, error, generation, cancelled] {
-          if (generation != scanGeneration_)
-            onPlanned(nullptr, nullptr, tr("The scan changed while planning: plan it again."), false);
-          else
-            onPlanned(mesh, plan, error, cancelled);
-        },
-        Qt::QueuedConnection);
+  jobs_.start(tr("Planning…"), [this, params, cloud, generation](Progress& progress) -> JobRunner::Finish {
+    progress.checkCancelled();
+    auto mesh = std::make_shared<MeshResult>(planMesh(*cloud, params, progress));
+    // The plan in the scan's (camera) frame; placeShownPlan() puts it into the chosen frame.
+    auto plan = std::make_shared<Plan>(meshPlan(*mesh, params));
+    return [this, mesh, plan, generation] {
+      if (generation != scanGeneration_)
+        onPlanned(nullptr, nullptr, tr("The scan changed while planning: plan it again."), false);
+      else
+        onPlanned(mesh, plan, QString(), false);
+    };
   });
-  worker_->setParent(this);
-  connect(worker_, &QThread::finished, worker_, &QObject::deleteLater);
-  worker_->start();
   updateButtons();
 }
 
-void PlanningPage::cancel() {
-  if (cancelFlag_) cancelFlag_->store(true);
-}
+void PlanningPage::cancel() { jobs_.cancel(); }
 
 void PlanningPage::onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<Plan> plan, QString error,
                              bool cancelled) {
-  if (worker_) worker_->wait();
-  worker_ = nullptr;
   progress_->setValue(mesh ? 1000 : 0);
   if (cancelled) {
     // Nothing changes: the shown plan (if any) is still the one of this scan.

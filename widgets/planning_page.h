@@ -18,12 +18,12 @@
 #include <QImage>
 #include <QPointer>
 #include <QWidget>
-#include <atomic>
 #include <memory>
 
 #include "algorithms/core/cloud.h"
 #include "algorithms/planning/mesh_planner.h"
 #include "algorithms/planning/plan.h"
+#include "widgets/job_runner.h"
 
 class QComboBox;
 class QGroupBox;
@@ -33,7 +33,6 @@ class QProgressBar;
 class QPushButton;
 class QTabWidget;
 class QTableWidget;
-class QThread;
 
 namespace wb {
 
@@ -66,7 +65,7 @@ class PlanningPage : public QWidget {
   // Runs the mesh planner on the scan, on a worker thread; finished() follows.
   void run();
   void cancel();
-  bool isRunning() const { return worker_ != nullptr; }
+  bool isRunning() const { return jobs_.isBusy(); }
 
   Source source() const { return source_; }
   // The shown plan / mesh result (null when there is none).
@@ -170,9 +169,10 @@ class PlanningPage : public QWidget {
   QString planFile_;          // the file the shown plan was read from or saved to
   int highlighted_ = -1;
   bool statusIsError_ = false;
-  QThread* worker_ = nullptr;  // the mesh planner; scan jobs run on threads of their own
-  std::shared_ptr<std::atomic<bool>> cancelFlag_;
+  JobRunner jobs_;          // the mesh planner
+  JobRunner scanJobs_;      // reading and preparing a scan; a newer one supersedes an older one
   int scanGeneration_ = 0;  // a scan prepared for an older setScan is dropped
+  int planGeneration_ = 0;  // the scan generation the running plan was started on
 };
 
 }  // namespace wb

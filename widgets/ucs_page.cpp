@@ -15,13 +15,11 @@
 #include <QLineEdit>
 #include <QPainter>
 #include <QPlainTextEdit>
-#include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
-#include <QThread>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -41,34 +39,6 @@ const QColor UcsPage::kApexColour = QColor(255, 0, 255);
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// Progress and the current step from the worker thread, posted to the page
-// only when the shown value changes (a fit reports far more often than a bar can show).
-class RelayProgress : public Progress {
- public:
-  RelayProgress(QProgressBar* bar, QLabel* step, std::shared_ptr<std::atomic<bool>> cancel)
-      : bar_(bar), step_(step), cancel_(std::move(cancel)) {}
-  void setProgress(double f) override {
-    const int value = static_cast<int>(std::lround(std::clamp(f, 0.0, 1.0) * 1000));
-    if (value == last_.exchange(value)) return;
-    QPointer<QProgressBar> bar = bar_;
-    QMetaObject::invokeMethod(
-        bar_, [bar, value] { bar->setValue(value); }, Qt::QueuedConnection);
-  }
-  void setStep(const std::string& what) override {
-    QPointer<QLabel> step = step_;
-    const QString text = QString::fromStdString(what);
-    QMetaObject::invokeMethod(
-        step_, [step, text] { step->setText(text); }, Qt::QueuedConnection);
-  }
-  bool isCancelled() const override { return cancel_->load(); }
-
- private:
-  QProgressBar* bar_;
-  QLabel* step_;
-  std::shared_ptr<std::atomic<bool>> cancel_;
-  std::atomic<int> last_{-1};
-};
 
 // Fixed decimals, and no "-0.000" for a value that rounds to zero.
 QString num(double v, int decimals) {
@@ -120,10 +90,8 @@ void setRow(QTableWidget* table, int row, const QStringList& cells, const QColor
 UcsPage::UcsPage(QWidget* parent) : QWidget(parent) { buildUi(); }
 
 UcsPage::~UcsPage() {
-  if (worker_) {
-    cancel();
-    worker_->wait();
-  }
+  jobs_.cancelAndWait();
+  scanReader_.cancelAndWait();
 }
 
 void UcsPage::buildUi() {
@@ -302,6 +270,14 @@ void UcsPage::buildUi() {
   connect(zRuleBox_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &UcsPage::updateZRuleHelp);
   connect(runButton_, &QPushButton::clicked, this, &UcsPage::run);
   connect(cancelButton_, &QPushButton::clicked, this, &UcsPage::cancel);
+  for (JobRunner* jobs : {&jobs_, &scanReader_}) {
+    connect(jobs, &JobRunner::progressChanged, progress_, &QProgressBar::setValue);
+    connect(jobs, &JobRunner::stepChanged, stepLabel_, &QLabel::setText);
+  }
+  connect(&jobs_, &JobRunner::failed, this, [this](const QString& message) { onFinished(nullptr, message); });
+  connect(&jobs_, &JobRunner::cancelled, this, [this] { onFinished(nullptr, tr("Cancelled.")); });
+  connect(&scanReader_, &JobRunner::failed, this, [this](const QString& message) { onScanRead(nullptr, message); });
+  connect(&scanReader_, &JobRunner::cancelled, this, [this] { onScanRead(nullptr, tr("Cancelled.")); });
   connect(saveButton_, &QPushButton::clicked, this, &UcsPage::saveDialog);
   updateZRuleHelp();
   updateTaughtPreview();
@@ -356,39 +332,20 @@ void UcsPage::offerLoadedScan(CloudPtr scan) {
 }
 
 void UcsPage::openScanFile(const QString& path) {
-  if (worker_) return;
+  if (isRunning()) return;
   scanEdit_->setText(path);
-  cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
-  auto cancel = cancelFlag_;
   setBusy(true);
   statusLabel_->setText(tr("Reading %1…").arg(path));
   errorLabel_->hide();
   const std::string file = path.toStdString();
-  QProgressBar* bar = progress_;
-  QLabel* step = stepLabel_;
-  worker_ = QThread::create([this, file, cancel, bar, step] {
-    CloudPtr cloud;
-    QString error;
-    try {
-      RelayProgress progress(bar, step, cancel);
-      auto read = readCloud(file, {}, progress);
-      if (read->empty()) throwInput(file, "the cloud has no finite points");
-      cloud = read;
-    } catch (const Cancelled&) {
-      error = tr("Cancelled.");
-    } catch (const std::exception& e) {
-      error = QString::fromStdString(e.what());
-    }
-    QMetaObject::invokeMethod(
-        this, [this, cloud, error] { onScanRead(cloud, error); }, Qt::QueuedConnection);
+  scanReader_.start(path, [this, file](Progress& progress) -> JobRunner::Finish {
+    CloudPtr cloud = readCloud(file, {}, progress);
+    if (cloud->empty()) throwInput(file, "the cloud has no finite points");
+    return [this, cloud] { onScanRead(cloud, QString()); };
   });
-  connect(worker_, &QThread::finished, worker_, &QObject::deleteLater);
-  worker_->start();
 }
 
 void UcsPage::onScanRead(CloudPtr scan, QString error) {
-  if (worker_) worker_->wait();
-  worker_ = nullptr;
   setBusy(false);
   progress_->setValue(0);
   stepLabel_->clear();
@@ -476,7 +433,7 @@ void UcsPage::setBusy(bool busy) {
 // ---- Running ----------------------------------------------------------------
 
 void UcsPage::run() {
-  if (worker_) return;
+  if (isRunning()) return;
   errorLabel_->hide();
   if (!scan_) {
     lastError_ = tr("No scan: open the scan of the cone blocks first.");
@@ -491,51 +448,31 @@ void UcsPage::run() {
   input.params = paramsFromControls();
   const QString taught = taughtEdit_->text().trimmed();
   input.taught_source = taught.toStdString();
-  cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
-  auto cancel = cancelFlag_;
-  QProgressBar* bar = progress_;
-  QLabel* step = stepLabel_;
   setBusy(true);
   progress_->setValue(0);
   statusLabel_->setText(tr("Finding the blocks and fitting the cones…"));
 
-  worker_ = QThread::create([this, input, cancel, bar, step, taught]() mutable {
-    std::shared_ptr<ucs::UcsResult> result;
-    QString error;
-    try {
-      RelayProgress progress(bar, step, cancel);
-      if (!input.taught_source.empty()) input.taught = ucs::readTaughtPoints(input.taught_source);
-      result = std::make_shared<ucs::UcsResult>(ucs::calibrateUcs(input, progress));
-    } catch (const Cancelled&) {
-      error = tr("Cancelled.");
-    } catch (const std::exception& e) {
-      error = QString::fromStdString(e.what());
-    }
-    CloudPtr scan = input.scan;
-    QMetaObject::invokeMethod(
-        this,
-        [this, result, error, scan, taught] {
-          if (result) {
-            resultScan_ = scan;
-            resultTaught_ = taught;
-          }
-          onFinished(result, error);
-        },
-        Qt::QueuedConnection);
-  });
-  connect(worker_, &QThread::finished, worker_, &QObject::deleteLater);
-  worker_->start();
+  jobs_.start(tr("Finding the blocks and fitting the cones…"),
+              [this, input, taught](Progress& progress) mutable -> JobRunner::Finish {
+                if (!input.taught_source.empty()) input.taught = ucs::readTaughtPoints(input.taught_source);
+                auto result = std::make_shared<ucs::UcsResult>(ucs::calibrateUcs(input, progress));
+                CloudPtr scan = input.scan;
+                return [this, result, scan, taught] {
+                  resultScan_ = scan;
+                  resultTaught_ = taught;
+                  onFinished(result, QString());
+                };
+              });
 }
 
 void UcsPage::cancel() {
-  if (cancelFlag_) cancelFlag_->store(true);
+  jobs_.cancel();
+  scanReader_.cancel();
 }
 
-bool UcsPage::isRunning() const { return worker_ != nullptr; }
+bool UcsPage::isRunning() const { return jobs_.isBusy() || scanReader_.isBusy(); }
 
 void UcsPage::onFinished(std::shared_ptr<ucs::UcsResult> result, QString error) {
-  if (worker_) worker_->wait();
-  worker_ = nullptr;
   stepLabel_->clear();
   lastError_ = error;
   if (!result) {

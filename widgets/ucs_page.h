@@ -12,11 +12,11 @@
 // Self-contained: the main window only has to open it.
 #include <QImage>
 #include <QWidget>
-#include <atomic>
 #include <memory>
 
 #include "algorithms/core/cloud.h"
 #include "calibration/ucs/ucs_calibration.h"
+#include "widgets/job_runner.h"
 
 class QCheckBox;
 class QComboBox;
@@ -28,7 +28,6 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
-class QThread;
 
 namespace wb {
 
@@ -128,8 +127,8 @@ class UcsPage : public QWidget {
 
   CloudPtr scan_;
   bool scanFromFile_ = false;  // opened here: the main window's scan does not replace it
-  QThread* worker_ = nullptr;
-  std::shared_ptr<std::atomic<bool>> cancelFlag_;
+  JobRunner jobs_;             // the calibration
+  JobRunner scanReader_;       // reading the scan file
   std::shared_ptr<ucs::UcsResult> result_;
   CloudPtr resultScan_;   // the scan the result was computed from
   QString resultTaught_;  // the taught file of the result ("" without)

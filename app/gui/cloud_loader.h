@@ -1,17 +1,17 @@
 #pragma once
 // Loads clouds on a worker thread so that the event loop never blocks
-// (DESIGN §2). Progress and results come back to the GUI thread as queued
-// calls; a newer job makes older ones stale (their results are ignored).
+// (DESIGN §2), through the GUI's JobRunner: progress at most once a frame,
+// results on the GUI thread; a newer job makes older ones stale (their
+// results are ignored).
 #include <QMetaType>
 #include <QObject>
 #include <QString>
-#include <QThreadPool>
-#include <atomic>
 #include <functional>
 #include <memory>
 
 #include "algorithms/core/cloud.h"
 #include "algorithms/core/progress.h"
+#include "widgets/job_runner.h"
 
 namespace wb {
 
@@ -42,7 +42,7 @@ class CloudLoader : public QObject {
   // names it in messages.
   void run(const QString& what, Job job);
   void cancel();
-  bool isBusy() const { return busy_; }
+  bool isBusy() const { return jobs_.isBusy(); }
 
  signals:
   void started(const QString& what);
@@ -55,13 +55,7 @@ class CloudLoader : public QObject {
   void busyChanged(bool busy);
 
  private:
-  class JobProgress;
-  void finishJob(int id);
-
-  QThreadPool pool_;
-  std::shared_ptr<JobProgress> current_;
-  int nextId_ = 1;
-  bool busy_ = false;
+  JobRunner jobs_;
 };
 
 }  // namespace wb

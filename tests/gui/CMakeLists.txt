@@ -29,6 +29,10 @@ function(wb_gui_test_executable name)
   target_compile_definitions(${name} PRIVATE WB_GUI_SCREENSHOT_DIR="${WB_GUI_SCREENSHOT_DIR}")
 endfunction()
 
+# The job runner every page starts its work with: finish, failure, cancel, throttled progress.
+wb_gui_test_executable(test_gui_job_runner test_job_runner.cpp)
+wb_add_gui_test(gui_job_runner $<TARGET_FILE:test_gui_job_runner>)
+
 wb_gui_test_executable(test_gui_cloud_view test_cloud_view.cpp gui_test_support.cpp gui_test_support.h)
 wb_add_gui_test(gui_cloud_view $<TARGET_FILE:test_gui_cloud_view>)
 wb_gui_test_executable(test_gui_mainwindow test_main_window.cpp gui_test_support.cpp gui_test_support.h)
