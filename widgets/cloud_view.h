@@ -19,6 +19,7 @@
 #include <optional>
 #include <vector>
 
+#include "algorithms/core/camera_state.h"
 #include "algorithms/core/cloud.h"
 #include "widgets/cloud_colours.h"
 #include "widgets/cloud_overlay.h"
@@ -31,15 +32,8 @@ namespace wb {
 // interaction sample). Built by CloudView::prepare, on any thread.
 struct CloudGeometry;
 
-// Where the camera is, so that a session can put it back (mm, degrees).
-struct CameraState {
-  double position[3] = {0, 0, 1};
-  double focalPoint[3] = {0, 0, 0};
-  double viewUp[3] = {0, 1, 0};
-  double viewAngleDeg = 30;
-  bool parallel = false;
-  double parallelScale = 1;
-};
+// Where the camera is (CameraState, algorithms/core/camera_state.h), so
+// that a session can put it back (mm, degrees).
 
 class CloudView : public QVTKOpenGLNativeWidget {
   Q_OBJECT

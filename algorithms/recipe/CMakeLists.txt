@@ -1,2 +1,2 @@
-add_library(weldbench_recipe STATIC recipe.cpp builtin_stages.cpp)
+add_library(weldbench_recipe STATIC recipe.cpp builtin_stages.cpp session.cpp)
 target_link_libraries(weldbench_recipe PUBLIC weldbench_core weldbench_stages PRIVATE weldbench_warnings)

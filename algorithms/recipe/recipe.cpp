@@ -51,6 +51,12 @@ void saveRecipe(const Recipe& recipe, const std::string& path) {
   writeFileAtomically(path, recipeToJson(recipe).dump(2) + "\n");
 }
 
+void requirePointsLeft(const StageRun& run, std::size_t number, const std::string& source,
+                       const std::string& consequence) {
+  if (run.points_out == 0)
+    throwInput(source, "stage " + std::to_string(number) + " (" + run.type + ") left no points" + consequence);
+}
+
 RecipeRun runRecipe(const Recipe& recipe, CloudPtr input, const StageRegistry& registry, Progress& progress) {
   RecipeRun run;
   CloudPtr current = std::move(input);

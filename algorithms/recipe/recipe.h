@@ -50,6 +50,13 @@ struct RecipeRun {
 RecipeRun runRecipe(const Recipe& recipe, CloudPtr input, const StageRegistry& registry,
                     Progress& progress = Progress::none());
 
+// The rule the CLI and the GUI share: a stage that leaves no point is an
+// error (there is nothing to write, to show or to run the next stage on).
+// Throws InputError "<source>: stage <number> (<type>) left no points<consequence>"
+// when `run` kept none.
+void requirePointsLeft(const StageRun& run, std::size_t number, const std::string& source,
+                       const std::string& consequence = "");
+
 // The `stages` array of the CLI's `filter` JSON.
 nlohmann::json stageRunsToJson(const std::vector<StageRun>& runs);
 

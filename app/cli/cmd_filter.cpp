@@ -55,9 +55,7 @@ int runFilter(const Args& args) {
                          std::to_string(cloud->size()) + " points");
   const RecipeRun run = runRecipe(recipe, cloud, builtinStages());
   for (std::size_t i = 0; i < run.stages.size(); ++i) {
-    if (run.stages[i].points_out == 0)
-      throwInput(recipePath,
-                 "stage " + std::to_string(i + 1) + " (" + run.stages[i].type + ") left no points; nothing written");
+    requirePointsLeft(run.stages[i], i + 1, recipePath, "; nothing written");
     if (keepOrganised && !run.stages[i].grid_kept)
       throwInput(recipePath, "stage " + std::to_string(i + 1) + " (" + run.stages[i].type +
                                  ") makes new points, which have no pixels: --keep-organized cannot keep the grid");

@@ -135,9 +135,7 @@ int runTJoint(const Args& args) {
   if (!recipe.preprocessing.stages.empty()) {
     const auto t1 = Clock::now();
     const RecipeRun run = runRecipe(recipe.preprocessing, cloud, builtinStages());
-    for (std::size_t i = 0; i < run.stages.size(); ++i)
-      if (run.stages[i].points_out == 0)
-        throwInput(recipe_path, "stage " + std::to_string(i + 1) + " (" + run.stages[i].type + ") left no points");
+    for (std::size_t i = 0; i < run.stages.size(); ++i) requirePointsLeft(run.stages[i], i + 1, recipe_path);
     auto kept = std::make_shared<Cloud>(*run.cloud);
     kept->source = path;  // messages name the scan
     cloud = kept;
