@@ -1,6 +1,6 @@
 # The weldbench GUI. Everything but main() is in weldbench_gui so that the GUI
 # tests (tests/gui) drive the same MainWindow as the application.
-find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Concurrent)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets)
 
 # The papers' recipes (resources/presets/*.json) as Qt resources under
 # :/presets, for the Presets menu: found wherever the executable is. The .qrc
@@ -18,6 +18,8 @@ qt5_add_resources(WB_PRESET_RESOURCES ${CMAKE_CURRENT_BINARY_DIR}/presets.qrc)
 add_library(weldbench_gui STATIC
   cloud_loader.cpp
   cloud_loader.h
+  document.cpp
+  document.h
   gui_setup.cpp
   gui_setup.h
   language.cpp
@@ -36,7 +38,7 @@ add_library(weldbench_gui STATIC
 )
 set_target_properties(weldbench_gui PROPERTIES AUTOMOC ON)
 target_link_libraries(weldbench_gui
-  PUBLIC weldbench_widgets weldbench_algorithms weldbench_translations Qt5::Widgets Qt5::Concurrent
+  PUBLIC weldbench_widgets weldbench_algorithms weldbench_translations Qt5::Widgets
   PRIVATE weldbench_warnings)
 target_compile_definitions(weldbench_gui PRIVATE
   WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -11,12 +11,10 @@
 #include <QSpinBox>
 #include <QToolButton>
 #include <QTreeWidget>
-#include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "app/gui/document.h"
 #include "app/gui/language.h"
-#include "app/gui/layer_commands.h"
-#include "app/gui/workbench.h"
 
 namespace wb {
 
@@ -33,7 +31,7 @@ bool isPrefix(const std::vector<RecipeStep>& a, const std::vector<RecipeStep>& b
 
 }  // namespace
 
-LayerTree::LayerTree(Workbench* bench) : QWidget(bench), bench_(bench) {
+LayerTree::LayerTree(const Document* document, QWidget* parent) : QWidget(parent), document_(document) {
   setObjectName(QStringLiteral("layerTreePanel"));
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 0);
@@ -71,33 +69,33 @@ LayerTree::LayerTree(Workbench* bench) : QWidget(bench), bench_(bench) {
   connect(tree_, &QTreeWidget::itemChanged, this, &LayerTree::onItemChanged);
   connect(tree_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
     if (updating_ || !item) return;
-    bench_->selectLayer(item->data(0, kLayerRole).toInt());
+    emit layerSelected(item->data(0, kLayerRole).toInt());
     updateControls();
   });
   connect(colouring_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
     const int layer = currentLayer();
-    if (layer >= 0) bench_->setLayerColouring(layer, LayerColouring(index));
+    if (layer >= 0) emit colouringChosen(layer, LayerColouring(index));
     updateControls();
   });
   connect(pointSize_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int pixels) {
     const int layer = currentLayer();
-    if (!updating_ && layer >= 0) bench_->setLayerPointSize(layer, float(pixels));
+    if (!updating_ && layer >= 0) emit pointSizeChosen(layer, float(pixels));
   });
   connect(colourButton_, &QToolButton::clicked, this, [this] {
     const int layer = currentLayer();
     if (layer < 0) return;
     // Window-modal but not blocking: the event loop goes on.
-    auto* dialog = new QColorDialog(bench_->layers()[std::size_t(layer)].colour, this);
+    auto* dialog = new QColorDialog(document_->layers()[std::size_t(layer)].colour, this);
     dialog->setObjectName(QStringLiteral("layerColourDialog"));
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &QColorDialog::colorSelected, this, [this, layer](const QColor& colour) {
-      bench_->setLayerColour(layer, colour);
-      bench_->setLayerColouring(layer, LayerColouring::Single);
+      emit colourChosen(layer, colour);
+      emit colouringChosen(layer, LayerColouring::Single);
       updateControls();
     });
     dialog->open();
   });
-  connect(deleteButton_, &QPushButton::clicked, this, [this] { bench_->deleteLayer(currentLayer()); });
+  connect(deleteButton_, &QPushButton::clicked, this, [this] { emit deleteRequested(currentLayer()); });
   retranslate();
   updateControls();
 }
@@ -151,7 +149,7 @@ int LayerTree::currentLayer() const {
   QTreeWidgetItem* item = tree_->currentItem();
   if (!item) return -1;
   const int layer = item->data(0, kLayerRole).toInt();
-  return layer >= 0 && layer < int(bench_->layers().size()) ? layer : -1;
+  return layer >= 0 && layer < int(document_->layers().size()) ? layer : -1;
 }
 
 QTreeWidgetItem* LayerTree::itemOf(int layer) const {
@@ -161,24 +159,23 @@ QTreeWidgetItem* LayerTree::itemOf(int layer) const {
 void LayerTree::onItemChanged(QTreeWidgetItem* item, int column) {
   if (updating_ || column != 0) return;
   const int at = item->data(0, kLayerRole).toInt();
-  if (at < 0 || at >= int(bench_->layers().size())) return;
-  const Layer& layer = bench_->layers()[std::size_t(at)];
+  if (at < 0 || at >= int(document_->layers().size())) return;
+  const Layer& layer = document_->layers()[std::size_t(at)];
   const QString name = item->text(0).trimmed();
   const bool visible = item->checkState(0) == Qt::Checked;
   // The tree is rebuilt by what follows; not from inside its own signal.
   if (name != layer.name) {
     if (name.isEmpty()) {
       QMetaObject::invokeMethod(
-          this, [this] { refresh(bench_->layers(), bench_->shownLayer()); }, Qt::QueuedConnection);
+          this, [this] { refresh(document_->layers(), document_->shownLayer()); }, Qt::QueuedConnection);
       return;
     }
     const QString before = layer.name;
     QMetaObject::invokeMethod(
-        this, [this, at, before, name] { bench_->undoStack()->push(new RenameLayerCommand(bench_, at, before, name)); },
-        Qt::QueuedConnection);
+        this, [this, at, before, name] { emit renameRequested(at, before, name); }, Qt::QueuedConnection);
   } else if (visible != layer.visible) {
     QMetaObject::invokeMethod(
-        this, [this, at, visible] { bench_->setLayerVisible(at, visible); }, Qt::QueuedConnection);
+        this, [this, at, visible] { emit visibilityChosen(at, visible); }, Qt::QueuedConnection);
   }
 }
 
@@ -190,7 +187,7 @@ void LayerTree::updateControls() {
   colourButton_->setEnabled(have);
   deleteButton_->setEnabled(layer > 0);
   if (!have) return;
-  const Layer& l = bench_->layers()[std::size_t(layer)];
+  const Layer& l = document_->layers()[std::size_t(layer)];
   const bool was = updating_;
   updating_ = true;
   colouring_->setCurrentIndex(int(l.colouring));
@@ -218,7 +215,7 @@ void LayerTree::retranslate() {
   pointSize_->setToolTip(tr("Point size of the selected layer"));
   deleteButton_->setText(tr("Delete"));
   deleteButton_->setToolTip(tr("Deletes the selected layer (Ctrl+Z brings it back); the scan stays."));
-  if (!items_.empty()) refresh(bench_->layers(), bench_->shownLayer());
+  if (!items_.empty()) refresh(document_->layers(), document_->shownLayer());
 }
 
 }  // namespace wb

@@ -4,9 +4,13 @@
 // recipe's chain reads top to bottom. A check box shows or hides a layer, the
 // name is edited in place (undoable), and the row below sets the shown
 // layer's colouring (stage preview, height, single colour), point size and
-// deletes it (undoable).
+// deletes it (undoable). It reads the document's layers and asks for every
+// change by a signal (the workbench, the layers' editor, makes it).
+#include <QColor>
 #include <QWidget>
 #include <vector>
+
+#include "algorithms/recipe/session.h"
 
 class QComboBox;
 class QPushButton;
@@ -17,14 +21,14 @@ class QTreeWidgetItem;
 
 namespace wb {
 
-class Workbench;
+class Document;
 struct Layer;
 
 class LayerTree : public QWidget {
   Q_OBJECT
 
  public:
-  explicit LayerTree(Workbench* bench);
+  LayerTree(const Document* document, QWidget* parent);
 
   // Rebuilds the tree from the layers; `current` is selected.
   void refresh(const std::vector<Layer>& layers, int current);
@@ -37,6 +41,16 @@ class LayerTree : public QWidget {
   // The index of `layer`'s parent in the tree, -1 at the top.
   static int parentOf(const std::vector<Layer>& layers, int layer);
 
+ signals:
+  void layerSelected(int layer);
+  void visibilityChosen(int layer, bool visible);
+  void colouringChosen(int layer, wb::LayerColouring colouring);
+  void colourChosen(int layer, const QColor& colour);
+  void pointSizeChosen(int layer, float pixels);
+  void deleteRequested(int layer);
+  // An undoable rename from `before` to `name`.
+  void renameRequested(int layer, const QString& before, const QString& name);
+
  protected:
   void changeEvent(QEvent* event) override;
 
@@ -45,7 +59,7 @@ class LayerTree : public QWidget {
   void updateControls();
   void onItemChanged(QTreeWidgetItem* item, int column);
 
-  Workbench* bench_;
+  const Document* document_;
   QTreeWidget* tree_ = nullptr;
   QComboBox* colouring_ = nullptr;
   QToolButton* colourButton_ = nullptr;

@@ -42,6 +42,7 @@
 
 #include "algorithms/io/cloud_io.h"
 #include "app/gui/cloud_loader.h"
+#include "app/gui/document.h"
 #include "app/gui/gui_setup.h"
 #include "app/gui/language.h"
 #include "app/gui/session.h"
@@ -104,6 +105,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   view_ = new CloudView(this);
   view_->setObjectName(QStringLiteral("cloudView"));
   setCentralWidget(view_);
+  document_ = new Document(this);
   loader_ = new CloudLoader(this);
   undoStack_ = new QUndoStack(this);
 
@@ -119,8 +121,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createInfoPanel();
   createStatusBar();
   createWorkbench();
-  session_ = new SessionManager(this);
+  session_ = new SessionManager(this, document_, workbench_, view_);
   session_->addToFileMenu(fileMenu_, saveRecipeAction_);
+  connect(session_, &SessionManager::scanRestored, this, &MainWindow::showLoadedScan);
   setAcceptDrops(true);
 
   connect(loader_, &CloudLoader::started, this, &MainWindow::onLoadStarted);
@@ -137,6 +140,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() = default;
+
+QString MainWindow::currentFile() const { return document_->scanPath(); }
+bool MainWindow::scanScaled() const { return document_->scanScaled(); }
 
 void MainWindow::createActions() {
   openAction_ = new QAction(this);
@@ -338,7 +344,7 @@ void MainWindow::createWorkbench() {
   workbenchDock_ = new QDockWidget(this);
   workbenchDock_->setObjectName(QStringLiteral("workbenchDock"));
   workbenchDock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  workbench_ = new Workbench(view_, undoStack_, workbenchDock_);
+  workbench_ = new Workbench(view_, undoStack_, document_, workbenchDock_);
   // Scrolls when the panel, the model values and the cluster table outgrow the window.
   auto* workbenchScroll = new PanelScrollArea(workbenchDock_);
   workbenchScroll->setWidgetResizable(true);
@@ -435,8 +441,8 @@ void MainWindow::updateInfo() {
     unitWarning_->hide();
     return;
   }
-  const QFileInfo info(currentFile_);
-  fileLabel_->setText(scaled_ ? tr("%1 (scaled ×1000)").arg(info.fileName()) : info.fileName());
+  const QFileInfo info(currentFile());
+  fileLabel_->setText(scanScaled() ? tr("%1 (scaled ×1000)").arg(info.fileName()) : info.fileName());
   fileLabel_->setToolTip(QDir::toNativeSeparators(info.absoluteFilePath()));
 
   const std::size_t n = view_->pointCount();
@@ -461,7 +467,7 @@ void MainWindow::updateInfo() {
                              ? tr("no NaN/Inf points")
                              : tr("%1 NaN/Inf points").arg(locale.toString(qulonglong(cloud->dropped))));
 
-  const bool metres = !scaled_ && b.extent() < kMetreExtent;
+  const bool metres = !scanScaled() && b.extent() < kMetreExtent;
   if (metres)
     unitWarningLabel_->setText(tr("The scan is only %1 units across: it is probably in metres. Scale it by 1000 to "
                                   "millimetres?")
@@ -493,10 +499,10 @@ void MainWindow::updateRecentMenu() {
 }
 
 void MainWindow::updateWindowTitle() {
-  if (currentFile_.isEmpty())
+  if (currentFile().isEmpty())
     setWindowTitle(QStringLiteral("WeldBench"));
   else
-    setWindowTitle(tr("%1 — WeldBench").arg(QFileInfo(currentFile_).fileName()));
+    setWindowTitle(tr("%1 — WeldBench").arg(QFileInfo(currentFile()).fileName()));
 }
 
 void MainWindow::addRecentFile(const QString& path) {
@@ -569,7 +575,7 @@ void MainWindow::scaleToMillimetres() {
   if (!cloud) return;
   pendingJob_ = PendingJob::Scale;
   unitWarning_->hide();
-  loader_->run(currentFile_, [cloud](Progress& progress) -> std::shared_ptr<const Cloud> {
+  loader_->run(currentFile(), [cloud](Progress& progress) -> std::shared_ptr<const Cloud> {
     auto scaled = std::make_shared<Cloud>(*cloud);  // attributes and the dropped count stay
     scaled->points.reset(new pcl::PointCloud<pcl::PointXYZ>(*cloud->points));
     const std::size_t n = scaled->size();
@@ -595,15 +601,17 @@ void MainWindow::onLoadStarted(const QString& what) {
 }
 
 void MainWindow::onLoaded(const LoadedCloud& result) {
-  if (pendingJob_ == PendingJob::File) {
-    currentFile_ = result.path;
-    scaled_ = false;
+  const bool file = pendingJob_ == PendingJob::File;
+  showScan(result, !file, file);
+}
+
+void MainWindow::showScan(const LoadedCloud& result, bool scaled, bool newFile) {
+  if (newFile) {
     unitWarningDismissed_ = false;
     addRecentFile(result.path);
-  } else {
-    scaled_ = true;
   }
   view_->setGeometry(result.geometry);
+  document_->setScan(result.path, view_->cloud(), scaled ? Document::kMetresToMillimetres : 1.0);
   workbench_->setScan(view_->cloud(), QFileInfo(result.path).fileName());
   updateInfo();
   updateWindowTitle();
@@ -616,9 +624,7 @@ void MainWindow::onLoaded(const LoadedCloud& result) {
 
 void MainWindow::showLoadedScan(const LoadedCloud& result, bool scaled) {
   pendingJob_ = PendingJob::File;
-  onLoaded(result);
-  scaled_ = scaled;
-  updateInfo();
+  showScan(result, scaled, true);
 }
 
 void MainWindow::onLoadFailed(const QString& what, const QString& message) {
@@ -716,8 +722,9 @@ PlanningPage* MainWindow::showPlanningPage() {
     planningWindow_ = new PlanningPage(this);
     planningWindow_->setWindowFlag(Qt::Window);
     planningWindow_->resize(1500, 950);
-    planningWindow_->setScan(view_->cloud());
-    connect(this, &MainWindow::cloudShown, planningWindow_, [this] { planningWindow_->setScan(view_->cloud()); });
+    planningWindow_->setScan(view_->cloud());  // the shown layer
+    connect(document_, &Document::scanChanged, planningWindow_,
+            [this] { planningWindow_->setScan(document_->scan()); });
   }
   planningWindow_->setWindowTitle(tr("Weld path planning"));
   planningWindow_->show();
@@ -749,7 +756,7 @@ QWidget* MainWindow::showInspectionPage() {
   }
   // Opened on the scan shown now (unless the page is busy or has it already).
   const CloudPtr cloud = view_->cloud();
-  if (cloud && cloud != page->scan() && !page->isRunning()) page->setScan(cloud, QFileInfo(currentFile_).fileName());
+  if (cloud && cloud != page->scan() && !page->isRunning()) page->setScan(cloud, QFileInfo(currentFile()).fileName());
   page->setWindowTitle(tr("T-joint inspection"));
   page->show();
   page->raise();

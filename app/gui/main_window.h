@@ -26,6 +26,7 @@ namespace wb {
 
 class CloudLoader;
 class CloudView;
+class Document;
 class Workbench;
 class ExportDialog;
 class PlanningPage;
@@ -65,11 +66,13 @@ class MainWindow : public QMainWindow {
   CloudLoader* loader() const { return loader_; }
   Workbench* workbench() const { return workbench_; }
   QUndoStack* undoStack() const { return undoStack_; }
-  QString currentFile() const { return currentFile_; }
+  // The scan, its file and its scale (app/gui/document.h).
+  Document* document() const { return document_; }
+  QString currentFile() const;
   // Recipes, presets, sessions, autosave and recovery (app/gui/session.h).
   SessionManager* session() const { return session_; }
   // The shown scan was scaled from metres to millimetres.
-  bool scanScaled() const { return scaled_; }
+  bool scanScaled() const;
   // Shows a scan loaded elsewhere (a session) as if File > Open had loaded it.
   void showLoadedScan(const LoadedCloud& result, bool scaled);
 
@@ -115,11 +118,14 @@ class MainWindow : public QMainWindow {
   void scaleToMillimetres();
   void onLoadStarted(const QString& what);
   void onLoaded(const LoadedCloud& result);
+  // Shows a loaded scan (scaled: from metres); `newFile` for a file just opened (not a rescaled scan).
+  void showScan(const LoadedCloud& result, bool scaled, bool newFile);
   void onLoadFailed(const QString& what, const QString& message);
   void onLoadCancelled(const QString& what);
   void onBusyChanged(bool busy);
 
   CloudView* view_ = nullptr;
+  Document* document_ = nullptr;
   CloudLoader* loader_ = nullptr;
   Workbench* workbench_ = nullptr;
   SessionManager* session_ = nullptr;
@@ -178,10 +184,8 @@ class MainWindow : public QMainWindow {
   QToolButton* cancelButton_ = nullptr;
   QPointer<QMessageBox> errorBox_;
 
-  QString currentFile_;  // the file of the shown cloud
   QString loadingWhat_;  // the file being loaded, for messages
   PendingJob pendingJob_ = PendingJob::File;
-  bool scaled_ = false;  // the shown cloud was scaled from metres to mm
   bool unitWarningDismissed_ = false;
   bool persistSettings_ = true;
   bool showErrorDialogs_ = true;

@@ -9,15 +9,15 @@
 //
 // Sessions: a JSON file with the scan's path, every layer as its recipe from
 // the scan (re-run on open, with progress), the shown layer and the camera,
-// written atomically. Autosaved every minute and after every undoable change
-// into QStandardPaths::AppDataLocation; a marker file says a run is going on,
-// so the next start can tell a crash from a clean exit and offers the
-// autosave in a bar at the top of the window (never a modal dialog at start-up).
+// written atomically. The file and the re-running are Qt-free
+// (algorithms/recipe/session.h); this is the menu, the job and the autosave. Autosaved every minute and after every
+// undoable change into QStandardPaths::AppDataLocation; a marker file says a run is going on, so the next start can
+// tell a crash from a clean exit and offers the autosave in a bar at the top of the window (never a modal dialog at
+// start-up).
 #include <QColor>
 #include <QObject>
 #include <QPointer>
 #include <QString>
-#include <QThreadPool>
 #include <QTimer>
 #include <functional>
 #include <memory>
@@ -26,11 +26,16 @@
 
 #include "algorithms/core/progress.h"
 #include "algorithms/recipe/recipe.h"
+#include "algorithms/recipe/session.h"
+#include "app/gui/cloud_loader.h"
+#include "app/gui/document.h"
 #include "app/gui/workbench.h"
 #include "widgets/cloud_view.h"
+#include "widgets/job_runner.h"
 
 class QAction;
 class QLabel;
+class QMainWindow;
 class QMenu;
 class QProgressBar;
 class QToolBar;
@@ -38,49 +43,16 @@ class QToolButton;
 
 namespace wb {
 
-class MainWindow;
-
-struct SessionLayer {
-  QString name;
-  std::vector<RecipeStep> recipe;  // from the scan; empty for the scan itself
-  bool visible = true;
-  LayerColouring colouring = LayerColouring::Preview;
-  QColor colour = QColor(235, 235, 235);
-  float pointSize = 2.0f;
-};
-
-struct SessionData {
-  static constexpr int kVersion = 1;
-  QString scanPath;        // absolute
-  double scanScale = 1.0;  // 1000 when the scan was scaled from metres
-  std::vector<SessionLayer> layers;
-  int shownLayer = 0;
-  bool hasCamera = false;
-  CameraState camera;
-  QString savedAt;  // ISO 8601, for the recovery bar
-};
-
-// The session file's JSON; the scan is stored relative to `sessionPath`'s
-// folder as well as absolute, so a folder of scan + session can move.
-nlohmann::json sessionToJson(const SessionData& session, const QString& sessionPath);
-// Parses and validates a session file's text: every recipe through the
-// recipe parser, the camera, the layer indices. Throws InputError starting
-// with `sessionPath`.
-SessionData parseSession(const std::string& text, const QString& sessionPath);
-
-// Runs `steps` one at a time from `base`, materialising each step's result
-// (the layer it makes). A stage's own error, or a step that leaves no point,
-// throws InputError starting with `source` and the step's number.
-std::vector<CloudPtr> runRecipeSteps(CloudPtr base, const std::vector<RecipeStep>& steps, const std::string& source,
-                                     Progress& progress);
-
 class SessionManager : public QObject {
   Q_OBJECT
 
  public:
   static constexpr int kAutosaveIntervalMs = 60000;
 
-  explicit SessionManager(MainWindow* window);
+  // Its bars and messages go into `window`; it saves `document` (the scan and
+  // its layers) with the camera of `view`, and adds a recipe's layers through
+  // `bench` (one undoable command).
+  SessionManager(QMainWindow* window, Document* document, Workbench* bench, CloudView* view);
   ~SessionManager() override;
 
   // Puts Open/Save session, Open recipe and Presets into `file` before `before`.
@@ -109,7 +81,7 @@ class SessionManager : public QObject {
   QString recoveryPath() const;
   QToolBar* recoveryBar() const { return recoveryBar_; }
 
-  bool isBusy() const { return job_ != nullptr; }
+  bool isBusy() const { return jobs_.isBusy(); }
   void cancel();
   // The last message shown in the status line (also for tests).
   QString lastMessage() const { return lastMessage_; }
@@ -117,10 +89,12 @@ class SessionManager : public QObject {
  signals:
   // A recipe or session job has ended; `ok` false when it failed or was cancelled.
   void jobFinished(bool ok);
+  // An opened session's scan, to be shown as if File > Open had loaded it;
+  // its layers and camera follow at once (connect directly).
+  void scanRestored(const wb::LoadedCloud& scan, bool scaled);
 
  private:
-  class JobProgress;
-  using Finish = std::function<void()>;
+  using Finish = JobRunner::Finish;
   void showMessage(const QString& text, bool error);
   void startJob(const QString& what, std::function<Finish(Progress&)> work);
   void loadPresets();
@@ -130,10 +104,11 @@ class SessionManager : public QObject {
   void offerRecovery();
   QString dataDir() const;
 
-  MainWindow* window_;
-  QThreadPool pool_;
-  std::shared_ptr<JobProgress> job_;
-  QTimer progressTimer_;
+  QMainWindow* window_;
+  Document* document_;
+  QPointer<Workbench> bench_;
+  CloudView* view_;
+  JobRunner jobs_;
   QTimer autosaveTimer_;
   QTimer autosaveSoon_;  // coalesces the autosaves after undoable changes
   bool autosaving_ = false;

@@ -80,6 +80,21 @@ class ApplyCommand : public QUndoCommand {
   int at_;
 };
 
+class RenameLayerCommand : public QUndoCommand {
+ public:
+  RenameLayerCommand(Workbench* bench, int at, QString before, QString after)
+      : bench_(bench), at_(at), before_(std::move(before)), after_(std::move(after)) {
+    setText(QCoreApplication::translate("wb::LayerTree", "Rename layer %1 to %2").arg(before_, after_));
+  }
+  void redo() override { bench_->renameLayer(at_, after_); }
+  void undo() override { bench_->renameLayer(at_, before_); }
+
+ private:
+  Workbench* bench_;
+  int at_;
+  QString before_, after_;
+};
+
 class DeleteLayerCommand : public QUndoCommand {
  public:
   DeleteLayerCommand(Workbench* bench, int at) : bench_(bench), at_(at) {
@@ -118,10 +133,15 @@ struct Workbench::Outcome {
   bool cancelled = false;
 };
 
-Workbench::Workbench(CloudView* view, QUndoStack* undo, QWidget* parent, bool persist)
-    : QWidget(parent), view_(view), undo_(undo), persist_(persist) {
+Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWidget* parent, bool persist)
+    : QWidget(parent),
+      view_(view),
+      undo_(undo),
+      persist_(persist),
+      document_(document),
+      layers_(document->layers_),
+      shown_(document->shownLayer_) {
   setObjectName(QStringLiteral("workbench"));
-  pool_.setMaxThreadCount(2);  // a cancelled run may still be winding down beside the new one
   auto* outer = new QVBoxLayout(this);
   stageCombo_ = new QComboBox(this);
   stageCombo_->setObjectName(QStringLiteral("stageCombo"));
@@ -140,7 +160,7 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, QWidget* parent, bool pe
     connect(panel, &StagePanel::paramsInvalid, this, [this] {
       // A stale preview must not land after the error message.
       ++generation_;
-      if (runningProgress_) runningProgress_->cancel();
+      previewJobs_.cancel();
       debounce_.stop();
       pending_ = false;
       countsLabel_->clear();
@@ -177,7 +197,16 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, QWidget* parent, bool pe
 
   layersCaption_ = new QLabel(this);
   outer->addWidget(layersCaption_);
-  layerTree_ = new LayerTree(this);
+  layerTree_ = new LayerTree(document_, this);
+  connect(layerTree_, &LayerTree::layerSelected, this, &Workbench::selectLayer);
+  connect(layerTree_, &LayerTree::visibilityChosen, this, &Workbench::setLayerVisible);
+  connect(layerTree_, &LayerTree::colouringChosen, this, &Workbench::setLayerColouring);
+  connect(layerTree_, &LayerTree::colourChosen, this, &Workbench::setLayerColour);
+  connect(layerTree_, &LayerTree::pointSizeChosen, this, &Workbench::setLayerPointSize);
+  connect(layerTree_, &LayerTree::deleteRequested, this, &Workbench::deleteLayer);
+  connect(layerTree_, &LayerTree::renameRequested, this, [this](int at, const QString& before, const QString& name) {
+    undo_->push(new RenameLayerCommand(this, at, before, name));
+  });
   outer->addWidget(layerTree_);
   outer->addStretch(1);  // spare height goes here, not into the panels
 
@@ -217,10 +246,7 @@ void Workbench::showCropBox() {
 
 double Workbench::lastPreviewMs() const { return last_ ? last_->ms : -1.0; }
 
-Workbench::~Workbench() {
-  if (runningProgress_) runningProgress_->cancel();
-  pool_.waitForDone();
-}
+Workbench::~Workbench() { previewJobs_.cancelAndWait(); }
 
 void Workbench::retranslate() {
   const auto stages = builtinStages().all();
@@ -285,10 +311,14 @@ void Workbench::showLayer(int index) {
   layerTree_->setCurrentLayer(index);
   updateHistogramValues();
   emit layerShown();
+  emit document_->layersChanged();
   schedulePreview();
 }
 
-void Workbench::refreshLayerList() { layerTree_->refresh(layers_, shown_); }
+void Workbench::refreshLayerList() {
+  layerTree_->refresh(layers_, shown_);
+  emit document_->layersChanged();
+}
 
 void Workbench::showBaseColours() {
   if (shown_ < 0 || !view_->cloud() || view_->cloud() != workingCloud()) return;
@@ -487,23 +517,19 @@ void Workbench::startPreview() {
   const Stage* stage = currentStage();
   const CloudPtr cloud = workingCloud();
   if (!panel || !stage || !cloud || !panel->isValid()) return;
-  // A newer request makes the running one stale: cancel it.
-  if (runningProgress_) runningProgress_->cancel();
-  auto progress = std::make_shared<CancellableProgress>();
-  runningProgress_ = progress;
+  // A newer request makes the running one stale: starting it cancels that one.
   auto outcome = std::make_shared<Outcome>();
   outcome->generation = ++generation_;
   outcome->stage = stage;
   outcome->params = panel->params();
   outcome->cloud = cloud;
   auto height = heightColours_;
-  ++running_;
-  pool_.start([this, outcome, progress, height] {
+  previewJobs_.start(QString(), [this, outcome, height](Progress& progress) -> JobRunner::Finish {
     QElapsedTimer timer;
     timer.start();
     try {
       const InputPoints input(*outcome->cloud);
-      outcome->result = outcome->stage->preview(input, outcome->params, *progress);
+      outcome->result = outcome->stage->preview(input, outcome->params, progress);
       outcome->ms = double(timer.nsecsElapsed()) * 1e-6;
       const StageResult& r = outcome->result;
       const std::size_t n = outcome->cloud->size();
@@ -539,33 +565,28 @@ void Workbench::startPreview() {
     } catch (const std::exception& e) {
       outcome->error = QString::fromStdString(e.what());
     }
-    if (outcome->cancelled || !outcome->error.isEmpty() || !outcome->result.preview_only) {
-      QMetaObject::invokeMethod(
-          this, [this, outcome] { onPreviewDone(outcome); }, Qt::QueuedConnection);
-      return;
-    }
+    if (outcome->cancelled || !outcome->error.isEmpty() || !outcome->result.preview_only)
+      return [this, outcome] { onPreviewDone(outcome); };
     // The counts are shown now; the new points (voxel centroids), which only
     // apply needs, are made behind them in this job, cancelled by a newer preview.
     QMetaObject::invokeMethod(
-        this, [this, outcome] { onPreviewDone(outcome, true); }, Qt::QueuedConnection);
+        this, [this, outcome] { onPreviewDone(outcome); }, Qt::QueuedConnection);
     auto made = std::make_shared<StageResult>();
     QString error;
     try {
-      *made = outcome->stage->run(InputPoints(*outcome->cloud), outcome->params, *progress);
+      *made = outcome->stage->run(InputPoints(*outcome->cloud), outcome->params, progress);
     } catch (const Cancelled&) {
       made.reset();
     } catch (const std::exception& e) {
       made.reset();
       error = QString::fromStdString(e.what());
     }
-    QMetaObject::invokeMethod(
-        this, [this, outcome, made, error] { onPointsMade(outcome, made, error); }, Qt::QueuedConnection);
+    return [this, outcome, made, error] { onPointsMade(outcome, made, error); };
   });
 }
 
 void Workbench::onPointsMade(std::shared_ptr<Outcome> outcome, std::shared_ptr<StageResult> made,
                              const QString& error) {
-  --running_;
   if (outcome != last_) return;  // a newer preview (or none) is shown
   if (!error.isEmpty()) {
     if (StagePanel* panel = currentPanel()) panel->setStatus(error, true);
@@ -577,8 +598,7 @@ void Workbench::onPointsMade(std::shared_ptr<Outcome> outcome, std::shared_ptr<S
   emit previewFinished();
 }
 
-void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome, bool pointsToCome) {
-  if (!pointsToCome) --running_;
+void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome) {
   if (outcome->cancelled || outcome->generation != generation_) return;
   StagePanel* panel = currentPanel();
   if (!panel || outcome->stage != currentStage() || outcome->cloud != workingCloud()) return;

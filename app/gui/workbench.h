@@ -7,7 +7,6 @@
 #include <QColor>
 #include <QPointer>
 #include <QString>
-#include <QThreadPool>
 #include <QTimer>
 #include <QWidget>
 #include <cstdint>
@@ -16,6 +15,8 @@
 
 #include "algorithms/core/stage.h"
 #include "algorithms/recipe/recipe.h"
+#include "app/gui/document.h"
+#include "widgets/job_runner.h"
 
 class QComboBox;
 class QLabel;
@@ -33,23 +34,6 @@ class HistogramWidget;
 class LayerTree;
 class StagePanel;
 
-// How a layer's points are coloured when it is shown.
-enum class LayerColouring {
-  Preview,  // the live preview of the chosen stage (kept/removed, distance, clusters)
-  Height,   // the height colour map, whatever the stage
-  Single,   // one colour (Layer::colour)
-};
-
-struct Layer {
-  QString name;
-  CloudPtr cloud;
-  std::vector<RecipeStep> recipe;  // the applied stages that made it from the scan
-  bool visible = true;
-  LayerColouring colouring = LayerColouring::Preview;
-  QColor colour = QColor(235, 235, 235);
-  float pointSize = 2.0f;  // pixels
-};
-
 class Workbench : public QWidget {
   Q_OBJECT
 
@@ -57,7 +41,8 @@ class Workbench : public QWidget {
   // Debounce of the preview after the last change.
   static constexpr int kPreviewDelayMs = 150;
 
-  Workbench(CloudView* view, QUndoStack* undo, QWidget* parent = nullptr, bool persist = true);
+  // Edits the layers of `document` (which outlives it).
+  Workbench(CloudView* view, QUndoStack* undo, Document* document, QWidget* parent = nullptr, bool persist = true);
   ~Workbench() override;
 
   // A newly loaded scan: one layer "Scan", the undo history cleared.
@@ -103,7 +88,7 @@ class Workbench : public QWidget {
   LayerTree* layerTree() const { return layerTree_; }
 
   // The last finished preview, for tests.
-  bool previewBusy() const { return pending_ || running_ > 0; }
+  bool previewBusy() const { return pending_ || previewJobs_.isBusy(); }
   // The stage's compute time of the last finished preview (ms), -1 before any.
   double lastPreviewMs() const;
 
@@ -121,8 +106,8 @@ class Workbench : public QWidget {
   void onParamsChanged();
   void schedulePreview();
   void startPreview();
-  // pointsToCome: the job goes on making the points of a preview_only result.
-  void onPreviewDone(std::shared_ptr<Outcome> outcome, bool pointsToCome = false);
+  // For a preview_only result the job goes on making the points (previewBusy() stays true).
+  void onPreviewDone(std::shared_ptr<Outcome> outcome);
   void onPointsMade(std::shared_ptr<Outcome> outcome, std::shared_ptr<StageResult> made, const QString& error);
   void updateHistogramValues();
   void showCropBox();
@@ -152,15 +137,14 @@ class Workbench : public QWidget {
   LayerTree* layerTree_ = nullptr;
   CropBoxWidget* cropBox_ = nullptr;
 
-  std::vector<Layer> layers_;
-  int shown_ = -1;
+  Document* document_;
+  std::vector<Layer>& layers_;                                      // the document's
+  int& shown_;                                                      // the document's shown layer
   std::shared_ptr<const std::vector<std::uint8_t>> heightColours_;  // of the shown layer
 
   QTimer debounce_;
-  QThreadPool pool_;
-  std::shared_ptr<CancellableProgress> runningProgress_;
+  JobRunner previewJobs_;  // a newer preview supersedes the running one
   int generation_ = 0;
-  int running_ = 0;
   bool pending_ = false;
   std::shared_ptr<Outcome> last_;  // the newest finished preview
   QString histogramField_;

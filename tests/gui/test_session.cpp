@@ -390,7 +390,7 @@ class SessionTest : public QObject {
     failsRunning("empty.json",
                  "{\"version\": 1, \"stages\": [{\"type\": \"pass_through\", \"field\": \"z\", \"min\": 500, "
                  "\"max\": 600}]}",
-                 "stage 1 (pass_through): left no points");
+                 "stage 1 (pass_through) left no points");
 
     QVERIFY(summary(bench) == before);
     QCOMPARE(window_->undoStack()->count(), undoCount);
