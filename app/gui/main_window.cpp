@@ -611,8 +611,8 @@ void MainWindow::showScan(const LoadedCloud& result, bool scaled, bool newFile) 
     addRecentFile(result.path);
   }
   view_->setGeometry(result.geometry);
+  // The workbench follows: one layer "Scan", the undo history cleared.
   document_->setScan(result.path, view_->cloud(), scaled ? Document::kMetresToMillimetres : 1.0);
-  workbench_->setScan(view_->cloud(), QFileInfo(result.path).fileName());
   updateInfo();
   updateWindowTitle();
   statusBar()->showMessage(tr("Loaded %1 in %2 s")

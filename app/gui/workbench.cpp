@@ -234,6 +234,8 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
   connect(suggestButton_, &QPushButton::clicked, this, &Workbench::suggestThreshold);
   connect(applyButton_, &QPushButton::clicked, this, &Workbench::apply);
   cropBox_ = new CropBoxWidget(view_);
+  connect(document_, &Document::scanChanged, this,
+          [this] { setScan(document_->scan(), QFileInfo(document_->scanPath()).fileName()); });
   retranslate();
   updateHistogramValues();
   showCropBox();

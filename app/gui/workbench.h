@@ -45,7 +45,8 @@ class Workbench : public QWidget {
   Workbench(CloudView* view, QUndoStack* undo, Document* document, QWidget* parent = nullptr, bool persist = true);
   ~Workbench() override;
 
-  // A newly loaded scan: one layer "Scan", the undo history cleared.
+  // A newly loaded scan: one layer "Scan", the undo history cleared (called
+  // when the document's scan changes).
   void setScan(CloudPtr cloud, const QString& name);
 
   // Chooses the stage by recipe type ("pass_through"); false when unknown.
