@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
   wb::CloudView view;
   view.resize(1280, 800);
   QUndoStack undo;
-  wb::Workbench bench(&view, &undo, nullptr, false);
+  wb::Document document;
+  wb::Workbench bench(&view, &undo, &document, nullptr, false);
   view.show();
   QApplication::processEvents();
   bench.setScan(scan.cloud, QStringLiteral("bench"));
