@@ -18,10 +18,11 @@
 
 #include <cmath>
 
+#include "algorithms/core/math_constants.h"
+
 namespace wb {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kSegments = 48;  // around a cone or cylinder
 
 vtkSmartPointer<vtkActor> actorFor(vtkSmartPointer<vtkPolyData> poly, const QColor& colour, double opacity, bool lit) {

@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/math_constants.h"
 
 namespace wb {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
 struct NamedConvention {

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/math_constants.h"
 #include "algorithms/core/pose_convention.h"
 #include "algorithms/export/export_common.h"
 
@@ -23,8 +24,6 @@ namespace wb {
 namespace {
 
 using namespace exporting;
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::string urPose(const Eigen::Isometry3d& t) {
   const auto v = poseToValues(t, PoseConvention::UR);

@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/math_constants.h"
 #include "calibration/handeye/handeye_ceres.h"  // silenceSolverLog
 #include "calibration/ucs/cone_fit.h"
 
@@ -19,7 +20,6 @@ namespace wb::ucs {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 double toRad(double deg) { return deg * kPi / 180.0; }
 double toDeg(double rad) { return rad * 180.0 / kPi; }
 
