@@ -23,7 +23,7 @@ add_library(weldbench_inspection STATIC
   tjoint_report.cpp
   "${_wb_standards_cpp}"
 )
-target_link_libraries(weldbench_inspection PUBLIC weldbench_core PRIVATE weldbench_stages weldbench_warnings)
+target_link_libraries(weldbench_inspection PUBLIC weldbench_core weldbench_geometry PRIVATE weldbench_stages weldbench_warnings)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(weldbench_inspection PRIVATE OpenMP::OpenMP_CXX)
 endif()

@@ -11,8 +11,9 @@
 #include <cmath>
 
 #include "algorithms/core/error.h"
+#include "algorithms/geometry/plane_model.h"
+#include "algorithms/geometry/ransac.h"
 #include "algorithms/inspection/weld_profile.h"
-#include "algorithms/segmentation/ransac_rng.h"
 
 namespace wb {
 
@@ -140,23 +141,8 @@ constexpr double kDeg = M_PI / 180.0;
 
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-struct Plane {
-  Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
-  double d = 0;
-  double dist(const Eigen::Vector3d& p) const { return n.dot(p) + d; }
-};
-
-// Sums for a least-squares plane, relative to an origin near the data.
-struct Moments {
-  double count = 0;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-  void add(const Eigen::Vector3d& q) {
-    count += 1;
-    sum += q;
-    outer += q * q.transpose();
-  }
-};
+using Plane = geometry::PlaneModel;
+using Moments = geometry::PlaneMoments;  // relative to an origin near the data
 
 struct PlaneLsq {
   bool ok = false;
@@ -169,15 +155,12 @@ struct PlaneLsq {
 PlaneLsq fitMoments(const Moments& m, const Eigen::Vector3d& origin, const Eigen::Vector3d& orient) {
   PlaneLsq r;
   if (m.count < 10) return r;
-  const Eigen::Vector3d mean = m.sum / m.count;
-  r.cov = m.outer / m.count - mean * mean.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(r.cov);
-  if (es.info() != Eigen::Success || es.eigenvalues()(1) <= 0) return r;
-  Eigen::Vector3d n = es.eigenvectors().col(0).normalized();
+  Plane local;
+  if (!geometry::planeFromMoments(m, local, &r.sigma, &r.cov)) return r;
+  Eigen::Vector3d n = local.n;
   if (n.dot(orient) < 0) n = -n;
   r.plane.n = n;
-  r.plane.d = -n.dot(mean + origin);
-  r.sigma = std::sqrt(std::max(0.0, es.eigenvalues()(0)));
+  r.plane.d = -n.dot(m.sum / m.count + origin);
   r.count = m.count;
   r.ok = true;
   return r;
@@ -204,62 +187,50 @@ class SampleRansac {
     if (n < 3) return none;
     const std::size_t m = std::min<std::size_t>(n, 2048);
     std::vector<Eigen::Vector3d> sub(m);
-    for (std::size_t k = 0; k < m; ++k) sub[k] = pts_[std::size_t(idx[m == n ? k : below(n)])];
-    struct Cand {
-      Plane pl;
-      std::size_t score = 0;
-    };
-    std::vector<Cand> best;
-    const std::size_t keep = 3;
-    long long needed = 2000;
-    for (long long it = 0; it < needed; ++it) {
-      const Eigen::Vector3d& a = sub[below(m)];
-      const Eigen::Vector3d u = sub[below(m)] - a, v = sub[below(m)] - a;
-      Eigen::Vector3d nrm = u.cross(v);
-      const double len = nrm.norm();
-      if (!(len > 1e-9 * u.norm() * v.norm()) || len == 0) continue;
-      nrm /= len;
-      Cand c;
-      c.pl.n = nrm;
-      c.pl.d = -nrm.dot(a);
-      for (const auto& q : sub) c.score += std::abs(c.pl.dist(q)) <= t;
-      if (best.size() == keep && c.score <= best.back().score) continue;
-      auto pos = std::find_if(best.begin(), best.end(), [&](const Cand& q) { return q.score < c.score; });
-      const bool top = pos == best.begin();
-      best.insert(pos, c);
-      if (best.size() > keep) best.pop_back();
-      if (top) {
-        const double w = double(c.score) / double(m), p_good = w * w * w;
-        if (p_good >= 1)
-          needed = it + 1;
-        else if (p_good > 0)
-          needed = std::min<long long>(needed, (long long)std::ceil(std::log(1e-3) / std::log1p(-p_good)));
-      }
-    }
-    if (best.empty()) return none;
-    Plane pick = best[0].pl;
-    std::size_t pick_score = 0;
-    for (const auto& c : best) {
+    const std::vector<std::uint32_t> subset = geometry::drawSubset(rng_, n, m);
+    for (std::size_t k = 0; k < m; ++k) sub[k] = pts_[std::size_t(idx[subset[k]])];
+    geometry::RansacOptions ro;
+    ro.maxIterations = 2000;
+    ro.confidence = 0.999;
+    ro.sampleSize = 3;
+    ro.candidates = 3;
+    const auto search = geometry::Ransac<Plane>(ro).search(
+        rng_, m,
+        [&](geometry::RansacRng& r, auto&& emit) {
+          std::uint32_t i[3];
+          Plane pl;
+          if (geometry::drawSample(r, m, 3, i) && geometry::planeFromPoints(sub[i[0]], sub[i[1]], sub[i[2]], pl))
+            emit(pl);
+        },
+        [&](const Plane& pl, double) {
+          std::size_t score = 0;
+          for (const auto& q : sub) score += std::abs(pl.distance(q)) <= t;
+          return geometry::RansacScore{double(score), score};
+        });
+    if (search.empty()) return none;
+    std::vector<std::size_t> full;
+    for (const auto& c : search.best) {
       std::size_t s = 0;
-      for (int i : idx) s += std::abs(c.pl.dist(pts_[std::size_t(i)])) <= t;
-      if (s > pick_score) pick_score = s, pick = c.pl;
+      for (int i : idx) s += std::abs(c.model.distance(pts_[std::size_t(i)])) <= t;
+      full.push_back(s);
     }
-    for (int r = 0; r < 3; ++r) {
+    Plane pick = search.best[geometry::bestOf(full)].model;
+    geometry::refine(pick, 3, [&](const Plane& current, Plane& next) {
       Moments mo;
       const Eigen::Vector3d o = pts_[std::size_t(idx[0])];
       for (int i : idx)
-        if (std::abs(pick.dist(pts_[std::size_t(i)])) <= t) mo.add(pts_[std::size_t(i)] - o);
-      const PlaneLsq f = fitMoments(mo, o, pick.n);
-      if (!f.ok) break;
-      pick = f.plane;
-    }
+        if (std::abs(current.distance(pts_[std::size_t(i)])) <= t) mo.add(pts_[std::size_t(i)] - o);
+      const PlaneLsq f = fitMoments(mo, o, current.n);
+      if (!f.ok) return geometry::RefitStep::Stop;
+      next = f.plane;
+      return geometry::RefitStep::Continue;
+    });
     return pick;
   }
 
  private:
-  std::size_t below(std::size_t n) { return rng_.below(std::uint32_t(n)); }
   const std::vector<Eigen::Vector3d>& pts_;
-  RansacRng rng_;
+  geometry::RansacRng rng_;
 };
 
 // A plane found by RANSAC on the detection sample, with its inliers.
@@ -401,7 +372,7 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
     const Plane probe = ransac.fit(all, 1.0);
     std::vector<double> dev;
     for (const auto& q : sp) {
-      const double dd = std::abs(probe.dist(q));
+      const double dd = std::abs(probe.distance(q));
       if (dd <= 1.0) dev.push_back(dd);
     }
     probe_sigma = 1.4826 * quantile(dev, 0.5);
@@ -414,23 +385,25 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
     for (std::size_t k = 0; k < m; ++k) remaining[k] = int(k);
     const std::size_t min_inliers = std::max<std::size_t>(30, m / 50);
     const int max_planes = p["max_planes"].get<int>();
-    while (int(found.size()) < max_planes && remaining.size() >= min_inliers) {
+    geometry::fitInRow(max_planes, [&](int) {
+      if (remaining.size() < min_inliers) return false;
       progress.checkCancelled();
       Found fp;
       fp.plane = ransac.fit(remaining, t_plane);
       std::vector<int> rest;
       rest.reserve(remaining.size());
       for (int i : remaining) {
-        if (std::abs(fp.plane.dist(sp[std::size_t(i)])) <= t_plane)
+        if (std::abs(fp.plane.distance(sp[std::size_t(i)])) <= t_plane)
           fp.members.push_back(i);
         else
           rest.push_back(i);
       }
-      if (fp.members.size() < min_inliers) break;
+      if (fp.members.size() < min_inliers) return false;
       for (int i : fp.members) label[std::size_t(i)] = int(found.size());
       found.push_back(std::move(fp));
       remaining.swap(rest);
-    }
+      return true;
+    });
   }
   res.diagnostics["plane_distance_mm"] = t_plane;
   if (probe_sigma > 0) res.diagnostics["probe_noise_mm"] = probe_sigma;
@@ -582,7 +555,7 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
         Eigen::Vector3d c = Eigen::Vector3d::Zero();
         for (int i : found[k].members) c += sp[std::size_t(i)];
         c /= double(found[k].members.size());
-        const double off = front * P.dist(c);
+        const double off = front * P.distance(c);
         if (off < -t_plane && off > -300) return true;
       }
       return false;
@@ -592,7 +565,7 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
       const double front = own_ray.dot(O.n) > 0 ? 1 : -1;
       int count = 0;
       for (int i : found[std::size_t(plate)].members)
-        if (front * O.dist(sp[std::size_t(i)]) < -2 * t_plane) ++count;
+        if (front * O.distance(sp[std::size_t(i)]) < -2 * t_plane) ++count;
       return count >= std::max<int>(20, int(found[std::size_t(plate)].members.size() / 20));
     };
     const bool behind_a = behind(corner.a, corner.rb), behind_b = behind(corner.b, corner.ra);

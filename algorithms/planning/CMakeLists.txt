@@ -12,4 +12,4 @@ add_library(weldbench_planning STATIC
 )
 # weldbench_stages: the background plane (RANSAC), and the paper's chain
 # runs our pass-through, RANSAC plane and radius outlier stages.
-target_link_libraries(weldbench_planning PUBLIC weldbench_core PRIVATE weldbench_stages weldbench_warnings)
+target_link_libraries(weldbench_planning PUBLIC weldbench_core weldbench_geometry PRIVATE weldbench_stages weldbench_warnings)

@@ -5,6 +5,10 @@
 #include <cmath>
 #include <random>
 
+#include "algorithms/core/math_constants.h"
+#include "algorithms/geometry/circle_model.h"
+#include "algorithms/geometry/ransac.h"
+
 namespace wb {
 namespace {
 
@@ -33,86 +37,7 @@ std::pair<double, double> trimmedRange(std::vector<double> v, double f) {
   return {lo, v[b]};
 }
 
-double cost(const std::vector<Eigen::Vector3d>& pts, const CylinderModel& m) {
-  double s = 0;
-  for (const auto& x : pts) {
-    const double e = m.residual(x);
-    s += e * e;
-  }
-  return s;
-}
-
 }  // namespace
-
-double CylinderModel::residual(const Eigen::Vector3d& x) const {
-  const Eigen::Vector3d w = x - point;
-  return (w - w.dot(direction) * direction).norm() - radius;
-}
-
-double refineCylinder(const std::vector<Eigen::Vector3d>& pts, CylinderModel& m, bool fixed_radius,
-                      int max_iterations) {
-  if (pts.size() < 5) return std::sqrt(cost(pts, m) / double(std::max<std::size_t>(1, pts.size())));
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& x : pts) mean += x;
-  mean /= double(pts.size());
-  // Keep the axis point near the data so that the direction and position
-  // parameters are not correlated through a long lever arm.
-  auto recentre = [&](CylinderModel& c) {
-    c.direction.normalize();
-    c.point += (mean - c.point).dot(c.direction) * c.direction;
-  };
-  recentre(m);
-  const int np = fixed_radius ? 4 : 5;
-  double current = cost(pts, m);
-  double lambda = 1e-3;
-  for (int it = 0; it < max_iterations; ++it) {
-    Eigen::Vector3d u, v;
-    basisAround(m.direction, u, v);
-    Eigen::Matrix<double, 5, 5> JtJ = Eigen::Matrix<double, 5, 5>::Zero();
-    Eigen::Matrix<double, 5, 1> Jte = Eigen::Matrix<double, 5, 1>::Zero();
-    for (const auto& x : pts) {
-      const Eigen::Vector3d w = x - m.point;
-      const double along = w.dot(m.direction);
-      const Eigen::Vector3d perp = w - along * m.direction;
-      const double rho = perp.norm();
-      if (rho < 1e-12) continue;
-      const Eigen::Vector3d n = perp / rho;
-      // d(rho)/d(direction tilt a, b), d(rho)/d(axis shift c, e), d(e)/d(r).
-      Eigen::Matrix<double, 5, 1> J;
-      J << -along * n.dot(u), -along * n.dot(v), -n.dot(u), -n.dot(v), -1.0;
-      const double e = rho - m.radius;
-      JtJ.noalias() += J * J.transpose();
-      Jte.noalias() += J * e;
-    }
-    const Eigen::MatrixXd A = JtJ.topLeftCorner(np, np);
-    const Eigen::VectorXd g = Jte.head(np);
-    bool improved = false;
-    for (int tries = 0; tries < 10 && !improved; ++tries) {
-      Eigen::MatrixXd Ad = A;
-      for (int k = 0; k < np; ++k) Ad(k, k) += lambda * std::max(A(k, k), 1e-9);
-      const Eigen::VectorXd delta = Ad.ldlt().solve(-g);
-      if (!delta.allFinite()) break;
-      CylinderModel trial = m;
-      trial.direction = (m.direction + delta(0) * u + delta(1) * v).normalized();
-      trial.point = m.point + delta(2) * u + delta(3) * v;
-      if (!fixed_radius) trial.radius = m.radius + delta(4);
-      recentre(trial);
-      const double c = cost(pts, trial);
-      if (c < current) {
-        const double gain = current - c;
-        m = trial;
-        current = c;
-        lambda = std::max(lambda * 0.3, 1e-9);
-        improved = true;
-        if (gain < 1e-12 * std::max(1.0, current) && delta.norm() < 1e-10) return std::sqrt(current / pts.size());
-      } else {
-        lambda *= 10;
-      }
-    }
-    if (!improved) break;
-  }
-  return std::sqrt(current / double(pts.size()));
-}
 
 CylinderFit fitCylinder(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& hint,
                         const CylinderFitOptions& o) {
@@ -203,53 +128,50 @@ CylinderFit fitCylinder(const std::vector<Eigen::Vector3d>& points, const Eigen:
     for (int k : strideSample(chunk.size(), 1200)) sample.push_back(chunk[k]);
     std::vector<Eigen::Vector2d> q(sample.size());
     for (std::size_t k = 0; k < sample.size(); ++k) q[k] = {points[sample[k]].dot(u), points[sample[k]].dot(v)};
-    auto pick = [&]() { return int(rng() % q.size()); };
     Eigen::Vector2d up2(o.view.dot(u), o.view.dot(v));
     const bool up2_ok = use_view && up2.norm() > 0.5;
     if (up2_ok) up2.normalize();
-    Eigen::Vector2d best_c(0, 0);
-    double best_r = 0, best_score = 0;
-    std::size_t best_count = 0;
-    for (int h = 0; h < o.ransac_hypotheses; ++h) {
-      std::vector<std::pair<Eigen::Vector2d, double>> circles;
-      if (fixed) {
-        const Eigen::Vector2d a = q[pick()], b = q[pick()];
-        const double c = (b - a).norm();
-        if (c < 0.2 * o.radius || c >= 2 * o.radius) continue;
-        const Eigen::Vector2d mid = 0.5 * (a + b), perp = Eigen::Vector2d(a.y() - b.y(), b.x() - a.x()) / c;
-        const double hgt = std::sqrt(o.radius * o.radius - 0.25 * c * c);
-        circles.push_back({mid + hgt * perp, o.radius});
-        circles.push_back({mid - hgt * perp, o.radius});
-      } else {
-        const Eigen::Vector2d a = q[pick()], b = q[pick()], c = q[pick()];
-        const double den = 2 * (a.x() * (b.y() - c.y()) + b.x() * (c.y() - a.y()) + c.x() * (a.y() - b.y()));
-        if (std::abs(den) < 1e-9) continue;
-        const double a2 = a.squaredNorm(), b2 = b.squaredNorm(), c2 = c.squaredNorm();
-        const Eigen::Vector2d ctr((a2 * (b.y() - c.y()) + b2 * (c.y() - a.y()) + c2 * (a.y() - b.y())) / den,
-                                  (a2 * (c.x() - b.x()) + b2 * (a.x() - c.x()) + c2 * (b.x() - a.x())) / den);
-        const double r = (a - ctr).norm();
-        if (r < o.min_radius || r > o.max_radius) continue;
-        circles.push_back({ctr, r});
-      }
-      for (const auto& [ctr, r] : circles) {
-        // MSAC: a truncated quadratic rewards the circle the points hug, not
-        // one that merely passes through a thick band of them.
-        double score = 0;
-        std::size_t count = 0;
-        for (const auto& p : q) {
-          const double e = (p - ctr).norm() - r;
-          if (std::abs(e) < band0 && (!up2_ok || (p - ctr).dot(up2) >= -0.2 * r))
-            score += band0 * band0 - e * e, ++count;
-        }
-        if (score > best_score) {
-          best_score = score;
-          best_count = count;
-          best_c = ctr;
-          best_r = r;
-        }
-      }
-    }
+    struct Circle2 {
+      Eigen::Vector2d c;
+      double r;
+    };
+    geometry::RansacOptions ro;
+    ro.maxIterations = o.ransac_hypotheses;
+    ro.confidence = 0;  // a fixed number of hypotheses
+    ro.sampleSize = fixed ? 2 : 3;
+    const auto search = geometry::Ransac<Circle2>(ro).search(
+        rng, q.size(),
+        [&](std::mt19937_64& r, auto&& emit) {
+          std::uint32_t i[3];
+          geometry::drawSample(r, q.size(), fixed ? 2 : 3, i);
+          if (fixed) {
+            Eigen::Vector2d c[2];
+            if (!geometry::circlesFromChord2(q[i[0]], q[i[1]], o.radius, 0.2 * o.radius, c)) return;
+            emit(Circle2{c[0], o.radius});
+            emit(Circle2{c[1], o.radius});
+          } else {
+            Circle2 c;
+            if (!geometry::circleFromPoints2(q[i[0]], q[i[1]], q[i[2]], c.c, c.r)) return;
+            if (c.r < o.min_radius || c.r > o.max_radius) return;
+            emit(c);
+          }
+        },
+        [&](const Circle2& c, double) {
+          // MSAC: a truncated quadratic rewards the circle the points hug, not
+          // one that merely passes through a thick band of them.
+          double score = 0;
+          std::size_t count = 0;
+          for (const auto& p : q) {
+            const double e = (p - c.c).norm() - c.r;
+            if (std::abs(e) < band0 && (!up2_ok || (p - c.c).dot(up2) >= -0.2 * c.r))
+              score += band0 * band0 - e * e, ++count;
+          }
+          return geometry::RansacScore{score, count};
+        });
+    const std::size_t best_count = search.empty() ? 0 : search.best[0].score.inliers;
     if (best_count < 10) return false;
+    const Eigen::Vector2d best_c = search.best[0].model.c;
+    const double best_r = search.best[0].model.r;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (int k : sample) mean += points[k];
     mean /= double(sample.size());
@@ -262,9 +184,9 @@ CylinderFit fitCylinder(const std::vector<Eigen::Vector3d>& points, const Eigen:
     for (double band : bands) {
       sel.clear();
       for (int k : fitset)
-        if (std::abs(m.residual(points[k])) <= band && nearSide(points[k], m)) sel.push_back(points[k]);
+        if (std::abs(m.distance(points[k])) <= band && nearSide(points[k], m)) sel.push_back(points[k]);
       if (sel.size() < 10) return false;
-      refineCylinder(sel, m, fixed);
+      geometry::refitCylinder(sel, m, fixed);
       if (!fixed && (m.radius < o.min_radius || m.radius > o.max_radius)) return false;
     }
     return true;
@@ -282,7 +204,7 @@ CylinderFit fitCylinder(const std::vector<Eigen::Vector3d>& points, const Eigen:
     double score = 0, ss = 0;
     std::size_t support = 0;
     for (int k : fitset) {
-      const double e = c.residual(points[k]);
+      const double e = c.distance(points[k]);
       if (e * e <= tol2 && nearSide(points[k], c)) score += tol2 - e * e, ss += e * e, ++support;
     }
     if (score > best_score) best_score = score, best_support = support, m = c;
@@ -300,13 +222,13 @@ CylinderFit fitCylinder(const std::vector<Eigen::Vector3d>& points, const Eigen:
   std::vector<int> bins(36, 0);
   double ss = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double e = m.residual(points[i]);
+    const double e = m.distance(points[i]);
     if (std::abs(e) > o.tolerance_mm || !nearSide(points[i], m)) continue;
     out.inliers.push_back(int(i));
     ss += e * e;
     const Eigen::Vector3d w = points[i] - m.point;
     ts.push_back(w.dot(m.direction));
-    const double ang = std::atan2(w.dot(b), w.dot(a)) * 180 / M_PI + 180;
+    const double ang = std::atan2(w.dot(b), w.dot(a)) * 180 / kPi + 180;
     bins[std::min(35, int(ang / 10))]++;
   }
   if (out.inliers.size() < 10) return out;

@@ -8,15 +8,12 @@
 #include <cstdint>
 #include <vector>
 
+#include "algorithms/geometry/cylinder_model.h"
+
 namespace wb {
 
-struct CylinderModel {
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();       // on the axis
-  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // unit
-  double radius = 0;
-  // Signed distance of x to the surface (positive outside).
-  double residual(const Eigen::Vector3d& x) const;
-};
+// The cylinder model is the geometry module's (distance, the least-squares refit).
+using geometry::CylinderModel;
 
 struct CylinderFitOptions {
   double radius = 0;        // > 0: fixed (given); 0: fitted
@@ -50,10 +47,5 @@ struct CylinderFit {
 // model.direction has a non-negative dot product with direction_hint.
 CylinderFit fitCylinder(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& direction_hint,
                         const CylinderFitOptions& options);
-
-// Levenberg-Marquardt refinement of `model` on `points` (all weighted
-// equally). Returns the RMS residual.
-double refineCylinder(const std::vector<Eigen::Vector3d>& points, CylinderModel& model, bool fixed_radius,
-                      int max_iterations = 30);
 
 }  // namespace wb

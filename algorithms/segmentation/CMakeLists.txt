@@ -1,6 +1,5 @@
 target_sources(weldbench_stages PRIVATE
   cluster_labels.cpp
-  cone_geometry.cpp
   ransac_plane_stage.cpp
   ransac_shape_stage.cpp
   euclidean_clusters_stage.cpp

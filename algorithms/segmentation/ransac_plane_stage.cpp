@@ -11,7 +11,8 @@
 #include <cmath>
 
 #include "algorithms/filters/stage_support.h"
-#include "algorithms/segmentation/ransac_rng.h"
+#include "algorithms/geometry/plane_model.h"
+#include "algorithms/geometry/ransac.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -142,19 +143,14 @@ std::vector<std::size_t> countInliers(const InputPoints& input, const Eigen::Vec
   return total;
 }
 
-struct Moments {
-  double count = 0;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();  // sum of p p^T (upper triangle used)
-  double sq_dist = 0;                               // sum of squared distances to the scoring plane
-};
+using geometry::PlaneMoments;
 
 // Moments of the inliers of `pl` (relative to c0).
-Moments inlierMoments(const InputPoints& input, const Eigen::Vector3f& c0, const LocalPlane& pl, float t,
-                      Progress& progress) {
+PlaneMoments inlierMoments(const InputPoints& input, const Eigen::Vector3f& c0, const LocalPlane& pl, float t,
+                           Progress& progress) {
   const std::size_t n = input.size();
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<Moments> partial(chunks);
+  std::vector<PlaneMoments> partial(chunks);
   forChunks(n, progress, [&](std::size_t c, std::size_t b, std::size_t e) {
     // Per-chunk sums in double: 2^16 points of |coordinate| < 1e6 mm lose nothing that matters.
     double cnt = 0, sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0, sd = 0;
@@ -167,33 +163,23 @@ Moments inlierMoments(const InputPoints& input, const Eigen::Vector3f& c0, const
       sxx += X * X, sxy += X * Y, sxz += X * Z, syy += Y * Y, syz += Y * Z, szz += Z * Z;
       sd += double(dist) * dist;
     });
-    Moments& m = partial[c];
+    PlaneMoments& m = partial[c];
     m.count = cnt;
     m.sum = Eigen::Vector3d(sx, sy, sz);
     m.outer << sxx, sxy, sxz, sxy, syy, syz, sxz, syz, szz;
-    m.sq_dist = sd;
+    m.sqDist = sd;
   });
-  Moments total;
-  for (const auto& m : partial) {
-    total.count += m.count;
-    total.sum += m.sum;
-    total.outer += m.outer;
-    total.sq_dist += m.sq_dist;
-  }
+  PlaneMoments total;
+  for (const auto& m : partial) total.merge(m);
   return total;
 }
 
 // Least-squares plane (PCA) of the moments; false when degenerate.
-bool planeOfMoments(const Moments& m, LocalPlane& out) {
-  if (m.count < 3) return false;
-  const Eigen::Vector3d mean = m.sum / m.count;
-  const Eigen::Matrix3d cov = m.outer / m.count - mean * mean.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-  if (es.info() != Eigen::Success) return false;
-  const Eigen::Vector3d nrm = es.eigenvectors().col(0);  // smallest eigenvalue first
-  if (!nrm.allFinite() || es.eigenvalues()(1) <= 0) return false;
-  out.n = nrm.normalized().cast<float>();
-  out.d = float(-nrm.normalized().dot(mean));
+bool planeOfMoments(const PlaneMoments& m, LocalPlane& out) {
+  geometry::PlaneModel pl;
+  if (!geometry::planeFromMoments(m, pl)) return false;
+  out.n = pl.n.cast<float>();
+  out.d = float(pl.d);
   return true;
 }
 
@@ -218,89 +204,69 @@ PlaneFit fitPlaneFast(const InputPoints& input, const PlaneFitOptions& opt, Prog
   const std::size_t n = input.size();
   const auto& pts = *cloud.points;
   const float t = static_cast<float>(opt.distance_mm);
-  RansacRng rng(opt.seed);
+  geometry::RansacRng rng(opt.seed);
 
   // The fixed scoring subset, as structure-of-arrays relative to its first
   // point so that float arithmetic stays accurate far from the origin.
   const std::size_t m = std::min<std::size_t>(n, std::size_t(std::max(opt.sample_size, 3)));
   std::vector<float> sx(m), sy(m), sz(m);
-  const Eigen::Vector3f c0 = pts[input[m == n ? 0 : rng.below(std::uint32_t(n))]].getVector3fMap();
+  const Eigen::Vector3f c0 = pts[input[m == n ? 0 : geometry::drawIndex(rng, n)]].getVector3fMap();
+  const std::vector<std::uint32_t> subset = geometry::drawSubset(rng, n, m);
   for (std::size_t s = 0; s < m; ++s) {
-    const auto& p = pts[input[m == n ? s : rng.below(std::uint32_t(n))]];
+    const auto& p = pts[input[subset[s]]];
     sx[s] = p.x - c0.x();
     sy[s] = p.y - c0.y();
     sz[s] = p.z - c0.z();
   }
 
-  struct Candidate {
-    LocalPlane plane;
-    std::size_t score = 0;
-  };
-  const std::size_t keep = std::size_t(std::max(opt.candidates, 1));
-  std::vector<Candidate> best;  // descending score
-  const double log_fail = std::log(1.0 - std::clamp(opt.confidence, 0.5, 0.999999));
-  long long needed = opt.max_iterations;
-  int it = 0;
-  for (; it < needed; ++it) {
-    if ((it & 255) == 0) progress.checkCancelled();
-    const std::uint32_t a = rng.below(std::uint32_t(m));
-    std::uint32_t b = rng.below(std::uint32_t(m)), c = rng.below(std::uint32_t(m));
-    if (a == b || a == c || b == c) continue;
-    const Eigen::Vector3d pa(sx[a], sy[a], sz[a]), pb(sx[b], sy[b], sz[b]), pc(sx[c], sy[c], sz[c]);
-    const Eigen::Vector3d u = pb - pa, v = pc - pa;
-    const Eigen::Vector3d nrm = u.cross(v);
-    const double len = nrm.norm();
-    if (!(len > 1e-9 * u.norm() * v.norm()) || len == 0) continue;  // collinear sample
-    LocalPlane pl;
-    pl.n = (nrm / len).cast<float>();
-    pl.d = float(-(nrm / len).dot(pa));
-    std::size_t score = 0;
-    const float a0 = pl.n.x(), a1 = pl.n.y(), a2 = pl.n.z(), a3 = pl.d;
-    for (std::size_t s = 0; s < m; ++s) score += std::fabs(a0 * sx[s] + a1 * sy[s] + a2 * sz[s] + a3) <= t;
-    if (best.size() == keep && score <= best.back().score) continue;
-    auto pos = std::find_if(best.begin(), best.end(), [&](const Candidate& q) { return q.score < score; });
-    const bool new_best = pos == best.begin();
-    best.insert(pos, Candidate{pl, score});
-    if (best.size() > keep) best.pop_back();
-    if (new_best) {
-      // Standard RANSAC bound: iterations for `confidence` of one all-inlier sample.
-      const double w = double(score) / double(m);
-      const double p_good = w * w * w;
-      if (p_good >= 1.0)
-        needed = std::min<long long>(needed, it + 1);
-      else if (p_good > 0)
-        needed = std::min<long long>(opt.max_iterations, (long long)std::ceil(log_fail / std::log1p(-p_good)));
-    }
-  }
-  if (best.empty()) throwDegenerate(cloud);
+  geometry::RansacOptions ro;
+  ro.maxIterations = opt.max_iterations;
+  ro.confidence = opt.confidence;
+  ro.sampleSize = 3;
+  ro.candidates = opt.candidates;
+  const auto search = geometry::Ransac<LocalPlane>(ro).search(
+      rng, m,
+      [&](geometry::RansacRng& r, auto&& emit) {
+        std::uint32_t i[3];
+        if (!geometry::drawSample(r, m, 3, i)) return;
+        const Eigen::Vector3d pa(sx[i[0]], sy[i[0]], sz[i[0]]), pb(sx[i[1]], sy[i[1]], sz[i[1]]),
+            pc(sx[i[2]], sy[i[2]], sz[i[2]]);
+        geometry::PlaneModel pl;
+        if (!geometry::planeFromPoints(pa, pb, pc, pl)) return;  // collinear sample
+        emit(LocalPlane{pl.n.cast<float>(), float(pl.d)});
+      },
+      [&](const LocalPlane& pl, double) {
+        std::size_t score = 0;
+        const float a0 = pl.n.x(), a1 = pl.n.y(), a2 = pl.n.z(), a3 = pl.d;
+        for (std::size_t s = 0; s < m; ++s) score += std::fabs(a0 * sx[s] + a1 * sy[s] + a2 * sz[s] + a3) <= t;
+        return geometry::RansacScore{double(score), score};
+      },
+      progress);
+  if (search.empty()) throwDegenerate(cloud);
   progress.setProgress(0.3);
 
   // Re-score the best few on every point.
   std::vector<LocalPlane> planes;
-  for (const auto& c : best) planes.push_back(c.plane);
-  const std::vector<std::size_t> full = countInliers(input, c0, planes, t, progress);
-  const std::size_t pick = std::size_t(std::max_element(full.begin(), full.end()) - full.begin());
-  LocalPlane plane = planes[pick];
+  for (const auto& c : search.best) planes.push_back(c.model);
+  LocalPlane plane = planes[geometry::bestOf(countInliers(input, c0, planes, t, progress))];
   progress.setProgress(0.5);
 
   // Least-squares refinement on all inliers; each refit can admit new inliers.
-  Moments mom;
-  for (int r = 0; r < opt.refine_iterations; ++r) {
-    mom = inlierMoments(input, c0, plane, t, progress);
-    LocalPlane refined;
-    if (!planeOfMoments(mom, refined)) break;
-    if (refined.n.dot(plane.n) < 0) refined.n = -refined.n, refined.d = -refined.d;
-    const bool settled = (refined.n - plane.n).norm() < 1e-7f && std::fabs(refined.d - plane.d) < 1e-6f;
-    plane = refined;
-    if (settled) break;
-  }
+  PlaneMoments mom;
+  geometry::refine(plane, opt.refine_iterations, [&](const LocalPlane& current, LocalPlane& refined) {
+    mom = inlierMoments(input, c0, current, t, progress);
+    if (!planeOfMoments(mom, refined)) return geometry::RefitStep::Stop;
+    if (refined.n.dot(current.n) < 0) refined.n = -refined.n, refined.d = -refined.d;
+    const bool settled = (refined.n - current.n).norm() < 1e-7f && std::fabs(refined.d - current.d) < 1e-6f;
+    return settled ? geometry::RefitStep::Converged : geometry::RefitStep::Continue;
+  });
   // Inliers and their RMS for the final plane.
   mom = inlierMoments(input, c0, plane, t, progress);
   PlaneFit fit;
   fit.plane = toCloudPlane(plane, c0, opt.viewpoint);
   fit.inliers = std::size_t(mom.count);
-  fit.rms_mm = mom.count > 0 ? std::sqrt(mom.sq_dist / mom.count) : 0.0;
-  fit.iterations = it;
+  fit.rms_mm = mom.count > 0 ? std::sqrt(mom.sqDist / mom.count) : 0.0;
+  fit.iterations = search.iterations;
   progress.setProgress(0.9);
   return fit;
 }
@@ -330,11 +296,11 @@ PlaneFit fitPlanePcl(const InputPoints& input, const PlaneFitOptions& opt, Progr
   const Eigen::Vector3f c0 = (*cloud.points)[input[0]].getVector3fMap();
   pl.n = nrm.cast<float>();
   pl.d = float(d + nrm.dot(c0.cast<double>()));
-  const Moments mom = inlierMoments(input, c0, pl, float(opt.distance_mm), progress);
+  const PlaneMoments mom = inlierMoments(input, c0, pl, float(opt.distance_mm), progress);
   PlaneFit fit;
   fit.plane = toCloudPlane(pl, c0, opt.viewpoint);
   fit.inliers = std::size_t(mom.count);
-  fit.rms_mm = mom.count > 0 ? std::sqrt(mom.sq_dist / mom.count) : 0.0;
+  fit.rms_mm = mom.count > 0 ? std::sqrt(mom.sqDist / mom.count) : 0.0;
   fit.iterations = opt.max_iterations;  // PCL does not report how many it drew
   return fit;
 }
@@ -377,19 +343,10 @@ StageResult RansacPlaneStage::run(const InputPoints& input, const nlohmann::json
   Indices active;  // cloud indices of the points no plane has taken yet (from the second round)
   r.scalar.resize(n);
   int iterations = 0;
-  for (int q = 0; q < max_models; ++q) {
-    PlaneFit fit;
-    if (q == 0) {
-      fit = fitOn(input);
-    } else {
-      if (active.size() < min_inliers) break;
-      try {
-        fit = fitOn(InputPoints(cloud, &active));
-      } catch (const InputError&) {
-        break;  // the rest holds no further plane
-      }
-      if (fit.inliers < min_inliers) break;
-    }
+  geometry::fitInRow(max_models, [&](int q) {
+    if (q > 0 && active.size() < min_inliers) return false;
+    const PlaneFit fit = q == 0 ? fitOn(input) : fitOn(InputPoints(cloud, &active));
+    if (q > 0 && fit.inliers < min_inliers) return false;
     iterations += fit.iterations;
     // Signed distances of every input point to this plane (the first
     // plane's straight into the scalar: one plane costs one pass).
@@ -413,7 +370,8 @@ StageResult RansacPlaneStage::run(const InputPoints& input, const nlohmann::json
     fits.push_back(fit);
     counts.push_back(count);
     progress.setProgress(double(q + 1) / double(max_models));
-  }
+    return true;
+  });
   r.scalar_name = "distance_mm";
   const bool keep_inliers = params["keep"] == "inliers";
   std::size_t inliers = 0;

@@ -11,15 +11,20 @@
 #include <memory>
 #include <string>
 
+#include "algorithms/core/math_constants.h"
 #include "algorithms/filters/stage_support.h"
-#include "algorithms/segmentation/cone_geometry.h"
-#include "algorithms/segmentation/ransac_rng.h"
+#include "algorithms/geometry/circle_model.h"
+#include "algorithms/geometry/cone_model.h"
+#include "algorithms/geometry/cylinder_model.h"
+#include "algorithms/geometry/line_model.h"
+#include "algorithms/geometry/ransac.h"
+#include "algorithms/geometry/sphere_model.h"
 
 namespace wb {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using geometry::Cone;
 
 int minimalSample(ShapeKind k) {
   switch (k) {
@@ -57,19 +62,16 @@ inline float distanceOf(ShapeKind k, const Local& m, const Eigen::Vector3f& p) {
   const Eigen::Vector3f w = p - m.c;
   switch (k) {
     case ShapeKind::Line:
-      return w.cross(m.a).norm();
+      return geometry::lineDistance<float>(w, m.a);
     case ShapeKind::Cylinder:
-      return w.cross(m.a).norm() - m.r;
+      return geometry::cylinderDistance<float>(w, m.a, m.r);
     case ShapeKind::Sphere:
-      return w.norm() - m.r;
-    case ShapeKind::Circle: {
-      const float h = w.dot(m.a);
-      const float rho = (w - h * m.a).norm();
-      return std::sqrt(h * h + (rho - m.r) * (rho - m.r));
-    }
+      return geometry::sphereDistance<float>(w, m.r);
+    case ShapeKind::Circle:
+      return geometry::circleDistance<float>(w, m.a, m.r);
     case ShapeKind::Cone: {
       float d = 0, slant = 0;
-      coneDistanceSlant<float>(w, m.a, m.cos_half, m.sin_half, d, slant);
+      geometry::coneDistanceSlant<float>(w, m.a, m.cos_half, m.sin_half, d, slant);
       return d;
     }
   }
@@ -83,229 +85,100 @@ Local toLocal(const ShapeModel& s) {
 
 Cone coneOf(const ShapeModel& m) { return {m.centre, m.axis, m.half_angle_deg}; }
 
-// Minimal-sample solvers; false for a degenerate sample.
-bool solveLine(const Eigen::Vector3d* p, ShapeModel& m) {
-  const Eigen::Vector3d d = p[1] - p[0];
-  if (!(d.norm() > 1e-9)) return false;
-  m.centre = p[0];
-  m.axis = d.normalized();
-  return true;
+// The geometry models (algorithms/geometry) of a ShapeModel and back.
+geometry::LineModel lineOf(const ShapeModel& m) { return {m.centre, m.axis}; }
+geometry::CircleModel circleOf(const ShapeModel& m) { return {m.centre, m.axis, m.radius}; }
+geometry::SphereModel sphereOf(const ShapeModel& m) { return {m.centre, m.radius}; }
+geometry::CylinderModel cylinderOf(const ShapeModel& m) { return {m.centre, m.axis, m.radius}; }
+void assign(const geometry::LineModel& l, ShapeModel& m) { m.centre = l.point, m.axis = l.direction; }
+void assign(const geometry::CircleModel& c, ShapeModel& m) {
+  m.centre = c.centre, m.axis = c.normal, m.radius = c.radius;
 }
-
-bool solveCircle(const Eigen::Vector3d* p, ShapeModel& m) {
-  const Eigen::Vector3d a = p[0] - p[2], b = p[1] - p[2], axb = a.cross(b);
-  const double s = axb.squaredNorm();
-  if (!(s > 1e-12 * a.squaredNorm() * b.squaredNorm()) || s == 0) return false;
-  m.centre = p[2] + (a.squaredNorm() * b - b.squaredNorm() * a).cross(axb) / (2 * s);
-  m.axis = axb.normalized();
-  m.radius = (p[0] - m.centre).norm();
-  return std::isfinite(m.radius);
+void assign(const geometry::SphereModel& s, ShapeModel& m) { m.centre = s.centre, m.radius = s.radius; }
+void assign(const geometry::CylinderModel& c, ShapeModel& m) {
+  m.centre = c.point, m.axis = c.direction, m.radius = c.radius;
 }
+void assign(const Cone& c, ShapeModel& m) { m.centre = c.apex, m.axis = c.axis, m.half_angle_deg = c.half_angle_deg; }
 
-bool solveSphere(const Eigen::Vector3d* p, ShapeModel& m) {
-  Eigen::Matrix3d A;
-  Eigen::Vector3d rhs;
-  double scale = 1;
-  for (int i = 0; i < 3; ++i) {
-    const Eigen::Vector3d e = p[i + 1] - p[0];
-    A.row(i) = 2 * e.transpose();
-    rhs[i] = e.squaredNorm();  // centre relative to p[0]
-    scale *= 2 * e.norm();
-  }
-  const double det = A.determinant();
-  if (!(std::fabs(det) > 1e-9 * scale) || scale == 0) return false;  // coplanar sample
-  const Eigen::Vector3d c = A.partialPivLu().solve(rhs);
-  m.centre = p[0] + c;
-  m.radius = c.norm();
-  return m.centre.allFinite() && std::isfinite(m.radius);
-}
-
-bool solveCylinder(const Eigen::Vector3d* p, const Eigen::Vector3d* n, ShapeModel& m) {
-  Eigen::Vector3d a = n[0].cross(n[1]);
-  // Nearly parallel normals (the same side of the bar, or a plane) give a
-  // poorly defined axis: below 3 degrees apart the sample is dropped.
-  if (!(a.norm() > 0.05)) return false;
-  a.normalize();
-  Eigen::Vector3d q[2], d[2];
-  for (int i = 0; i < 2; ++i) {
-    q[i] = p[i] - p[i].dot(a) * a;
-    d[i] = (n[i] - n[i].dot(a) * a).normalized();
-  }
-  // q0 + s d0 = q1 + t d1, in the plane normal to a.
-  Eigen::Matrix<double, 3, 2> M;
-  M.col(0) = d[0];
-  M.col(1) = -d[1];
-  const Eigen::Vector2d st = (M.transpose() * M).ldlt().solve(M.transpose() * (q[1] - q[0]));
-  const Eigen::Vector3d c = 0.5 * (q[0] + st[0] * d[0] + q[1] + st[1] * d[1]);
-  const double r0 = (q[0] - c).norm(), r1 = (q[1] - c).norm();
-  m.centre = c;
-  m.axis = a;
-  m.radius = 0.5 * (r0 + r1);
-  return m.centre.allFinite() && std::isfinite(m.radius) && std::fabs(r0 - r1) <= 0.1 * m.radius + 1e-9;
-}
-
-bool solveCone(const Eigen::Vector3d* p, const Eigen::Vector3d* n, ShapeModel& m) {
-  Cone c;
-  if (!coneFromOrientedTriple(p, n, c)) return false;
-  m.centre = c.apex;
-  m.axis = c.axis;
-  m.half_angle_deg = c.half_angle_deg;
-  return m.centre.allFinite() && m.axis.allFinite() && std::isfinite(m.half_angle_deg);
-}
-
-// Levenberg-Marquardt on a few parameters with a numeric Jacobian; the
-// models have 4 to 6 parameters and the refinement runs on at most a few
-// thousand points, so forward differences are cheap and simple.
-template <typename Residuals>
-void levenbergMarquardt(Eigen::VectorXd& x, Residuals&& residuals, int iterations) {
-  Eigen::VectorXd r = residuals(x);
-  double cost = r.squaredNorm(), lambda = 1e-3;
-  const int np = int(x.size());
-  for (int it = 0; it < iterations; ++it) {
-    Eigen::MatrixXd J(r.size(), np);
-    for (int j = 0; j < np; ++j) {
-      Eigen::VectorXd xh = x;
-      const double h = 1e-6 * std::max(1.0, std::fabs(x[j]));
-      xh[j] += h;
-      J.col(j) = (residuals(xh) - r) / h;
+// The minimal-sample solver of `kind` (normals for cylinders and cones);
+// false for a degenerate sample.
+bool solve(ShapeKind kind, const Eigen::Vector3d* p, const Eigen::Vector3d* n, ShapeModel& m) {
+  bool ok = false;
+  switch (kind) {
+    case ShapeKind::Line: {
+      geometry::LineModel l;
+      ok = geometry::lineFromPoints(p[0], p[1], l);
+      assign(l, m);
+      break;
     }
-    const Eigen::MatrixXd JtJ = J.transpose() * J;
-    const Eigen::VectorXd g = J.transpose() * r;
-    bool improved = false;
-    for (int tries = 0; tries < 8 && !improved; ++tries) {
-      Eigen::MatrixXd A = JtJ;
-      A.diagonal() += lambda * JtJ.diagonal().cwiseMax(1e-12);
-      const Eigen::VectorXd step = A.ldlt().solve(-g);
-      if (!step.allFinite()) break;
-      const Eigen::VectorXd xn = x + step;
-      const Eigen::VectorXd rn = residuals(xn);
-      const double cn = rn.squaredNorm();
-      if (std::isfinite(cn) && cn < cost) {
-        const bool small = cost - cn < 1e-12 * cost;
-        x = xn, r = rn, cost = cn, lambda = std::max(lambda * 0.3, 1e-9), improved = true;
-        if (small) return;
-      } else {
-        lambda *= 10;
-      }
+    case ShapeKind::Circle: {
+      geometry::CircleModel c;
+      ok = geometry::circleFromPoints(p, c);
+      assign(c, m);
+      break;
     }
-    if (!improved) return;
+    case ShapeKind::Sphere: {
+      geometry::SphereModel s;
+      ok = geometry::sphereFromPoints(p, s);
+      assign(s, m);
+      break;
+    }
+    case ShapeKind::Cylinder: {
+      geometry::CylinderModel c;
+      ok = geometry::cylinderFromOrientedPair(p, n, c);
+      assign(c, m);
+      break;
+    }
+    case ShapeKind::Cone: {
+      Cone c;
+      ok = geometry::coneFromOrientedTriple(p, n, c);
+      assign(c, m);
+      ok = ok && m.centre.allFinite() && m.axis.allFinite() && std::isfinite(m.half_angle_deg);
+      break;
+    }
   }
-}
-
-// Two unit vectors orthogonal to a and to each other.
-void basisOf(const Eigen::Vector3d& a, Eigen::Vector3d& u, Eigen::Vector3d& v) {
-  u = a.unitOrthogonal();
-  v = a.cross(u);
+  return ok;
 }
 
 // Least-squares refit of `m` to the points (double, relative to the origin).
 bool refit(ShapeKind kind, const std::vector<Eigen::Vector3d>& pts, ShapeModel& m) {
-  const std::size_t n = pts.size();
-  if (n < minimalPoints(kind)) return false;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : pts) mean += p;
-  mean /= double(n);
-  if (kind == ShapeKind::Line || kind == ShapeKind::Circle) {
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov / double(n));
-    if (es.info() != Eigen::Success) return false;
-    if (kind == ShapeKind::Line) {
-      Eigen::Vector3d d = es.eigenvectors().col(2);
-      if (d.dot(m.axis) < 0) d = -d;
-      m.centre = mean;
-      m.axis = d.normalized();
-      return m.axis.allFinite();
+  if (pts.size() < minimalPoints(kind)) return false;
+  bool ok = false;
+  switch (kind) {
+    case ShapeKind::Line: {
+      geometry::LineModel l = lineOf(m);
+      ok = geometry::refitLine(pts, l);
+      assign(l, m);
+      break;
     }
-    // Circle: start from the PCA plane and the current centre in it.
-    Eigen::Vector3d nrm = es.eigenvectors().col(0);
-    if (nrm.dot(m.axis) < 0) nrm = -nrm;
-    m.axis = nrm.normalized();
-    m.centre -= (m.centre - mean).dot(m.axis) * m.axis;
+    case ShapeKind::Circle: {
+      geometry::CircleModel c = circleOf(m);
+      ok = geometry::refitCircle(pts, c);
+      assign(c, m);
+      break;
+    }
+    case ShapeKind::Sphere: {
+      geometry::SphereModel s = sphereOf(m);
+      ok = geometry::refitSphere(pts, s);
+      assign(s, m);
+      break;
+    }
+    case ShapeKind::Cylinder: {
+      geometry::CylinderModel c = cylinderOf(m);
+      geometry::refitCylinder(pts, c, false);
+      c.radius = std::fabs(c.radius);
+      assign(c, m);
+      ok = true;
+      break;
+    }
+    case ShapeKind::Cone: {
+      Cone c = coneOf(m);
+      ok = geometry::refitCone(pts, c);
+      assign(c, m);
+      break;
+    }
   }
-  Eigen::Vector3d u, v;
-  basisOf(m.axis, u, v);
-  const ShapeModel start = m;
-  // Axis tilt (q0, q1), centre shift across the axis (q2, q3) and, but for
-  // the cylinder (whose axis point may slide along it), along it (q4).
-  auto model = [&](const Eigen::VectorXd& q, Eigen::Vector3d& c, Eigen::Vector3d& a) {
-    a = (start.axis + q[0] * u + q[1] * v).normalized();
-    c = start.centre + q[2] * u + q[3] * v;
-    if (kind != ShapeKind::Cylinder) c += q[4] * start.axis;
-  };
-  Eigen::VectorXd x;
-  if (kind == ShapeKind::Sphere) {
-    x.resize(4);
-    x << m.centre, m.radius;
-    levenbergMarquardt(
-        x,
-        [&](const Eigen::VectorXd& q) {
-          Eigen::VectorXd r(n);
-          const Eigen::Vector3d c = q.head<3>();
-          for (std::size_t i = 0; i < n; ++i) r[Eigen::Index(i)] = (pts[i] - c).norm() - q[3];
-          return r;
-        },
-        15);
-    m.centre = x.head<3>();
-    m.radius = std::fabs(x[3]);
-  } else if (kind == ShapeKind::Cylinder) {
-    // Axis tilt (2), axis shift normal to it (2), radius.
-    x = Eigen::VectorXd::Zero(5);
-    x[4] = m.radius;
-    levenbergMarquardt(
-        x,
-        [&](const Eigen::VectorXd& q) {
-          Eigen::Vector3d c, a;
-          model(q, c, a);
-          Eigen::VectorXd r(n);
-          for (std::size_t i = 0; i < n; ++i) r[Eigen::Index(i)] = (pts[i] - c).cross(a).norm() - q[4];
-          return r;
-        },
-        15);
-    model(x, m.centre, m.axis);
-    m.radius = std::fabs(x[4]);
-  } else if (kind == ShapeKind::Cone) {
-    // Axis tilt (2), apex shift (3), half-angle change (radians); residual:
-    // the exact orthogonal distance (cone_geometry.h).
-    x = Eigen::VectorXd::Zero(6);
-    const double half0 = m.half_angle_deg * kPi / 180.0;
-    levenbergMarquardt(
-        x,
-        [&](const Eigen::VectorXd& q) {
-          Eigen::Vector3d c, a;
-          model(q, c, a);
-          const double cs = std::cos(half0 + q[5]), sn = std::sin(half0 + q[5]);
-          Eigen::VectorXd r(n);
-          double slant = 0;
-          for (std::size_t i = 0; i < n; ++i)
-            coneDistanceSlant<double>(pts[i] - c, a, cs, sn, r[Eigen::Index(i)], slant);
-          return r;
-        },
-        15);
-    model(x, m.centre, m.axis);
-    m.half_angle_deg = (half0 + x[5]) * 180.0 / kPi;
-  } else {  // circle: normal tilt (2), centre shift (3), radius; residuals out of the plane and in it
-    x = Eigen::VectorXd::Zero(6);
-    x[5] = m.radius;
-    levenbergMarquardt(
-        x,
-        [&](const Eigen::VectorXd& q) {
-          Eigen::Vector3d c, a;
-          model(q, c, a);
-          Eigen::VectorXd r(2 * n);
-          for (std::size_t i = 0; i < n; ++i) {
-            const Eigen::Vector3d w = pts[i] - c;
-            const double h = w.dot(a);
-            r[Eigen::Index(2 * i)] = h;
-            r[Eigen::Index(2 * i + 1)] = (w - h * a).norm() - q[5];
-          }
-          return r;
-        },
-        15);
-    model(x, m.centre, m.axis);
-    m.radius = std::fabs(x[5]);
-  }
-  return m.centre.allFinite() && m.axis.allFinite() && std::isfinite(m.radius);
+  return ok && m.centre.allFinite() && m.axis.allFinite() && std::isfinite(m.radius);
 }
 
 // Unit normal of the k nearest neighbours of point `i` (PCA); zero when degenerate.
@@ -340,7 +213,7 @@ struct Fitter {
   Eigen::Vector3d origin;          // working coordinates are relative to it (float accuracy far from 0)
   std::vector<Eigen::Vector3f> P;  // every input point, relative to origin
   std::unique_ptr<pcl::KdTreeFLANN<pcl::PointXYZ>> tree;  // cylinder, cone without cloud normals
-  RansacRng rng;
+  geometry::RansacRng rng;
   // Why hypotheses were rejected, for the message when none is left.
   std::size_t degenerate = 0, out_of_range = 0, no_normal = 0;
   // Cone: the centre and radius of the scoring subset. A cone whose apex
@@ -424,8 +297,8 @@ struct Fitter {
     const float t = float(opt.distance_mm);
     const int k = minimalSample(kind);
     const std::size_t m = std::min<std::size_t>(na, std::size_t(std::max(opt.sample_size, k)));
-    std::vector<std::uint32_t> subset(m);
-    for (std::size_t s = 0; s < m; ++s) subset[s] = active[m == na ? s : rng.below(std::uint32_t(na))];
+    std::vector<std::uint32_t> subset = geometry::drawSubset(rng, na, m);
+    for (auto& j : subset) j = active[j];
     std::vector<Eigen::Vector3d> subsetNormals;
     if (needsNormals(kind)) {
       subsetNormals.resize(m);
@@ -445,99 +318,66 @@ struct Fitter {
         subset_reach = std::max(subset_reach, (P[j].cast<double>() - subset_centre).norm());
     }
 
-    struct Candidate {
-      ShapeModel model;
-      std::size_t score = 0;
-    };
-    const std::size_t keep = std::size_t(std::max(opt.candidates, 1));
-    std::vector<Candidate> best;
-    const double log_fail = std::log(1.0 - std::clamp(opt.confidence, 0.5, 0.999999));
-    long long needed = opt.max_iterations;
-    int it = 0;
-    for (; it < needed; ++it) {
-      if ((it & 63) == 0) progress.checkCancelled();
-      std::uint32_t pick[4];
-      bool distinct = true;
-      for (int q = 0; q < k; ++q) {
-        pick[q] = rng.below(std::uint32_t(m));
-        for (int e = 0; e < q; ++e) distinct = distinct && pick[e] != pick[q];
-      }
-      if (!distinct) continue;
-      Eigen::Vector3d p[4], nrm[3];
-      for (int q = 0; q < k; ++q) p[q] = P[subset[pick[q]]].cast<double>();
-      ShapeModel model;
-      model.kind = kind;
-      bool ok = false;
-      switch (kind) {
-        case ShapeKind::Line:
-          ok = solveLine(p, model);
-          break;
-        case ShapeKind::Circle:
-          ok = solveCircle(p, model);
-          break;
-        case ShapeKind::Sphere:
-          ok = solveSphere(p, model);
-          break;
-        case ShapeKind::Cylinder:
-          nrm[0] = subsetNormals[pick[0]], nrm[1] = subsetNormals[pick[1]];
-          if (nrm[0].isZero() || nrm[1].isZero()) {
-            ++no_normal;
-            continue;
+    geometry::RansacOptions ro;
+    ro.maxIterations = opt.max_iterations;
+    ro.confidence = opt.confidence;
+    ro.sampleSize = k;
+    ro.candidates = opt.candidates;
+    ro.cancelMask = 63;
+    const auto search = geometry::Ransac<ShapeModel>(ro).search(
+        rng, m,
+        [&](geometry::RansacRng& r, auto&& emit) {
+          std::uint32_t pick[4];
+          if (!geometry::drawSample(r, m, k, pick)) return;
+          Eigen::Vector3d p[4], nrm[3];
+          for (int q = 0; q < k; ++q) p[q] = P[subset[pick[q]]].cast<double>();
+          if (needsNormals(kind)) {
+            for (int q = 0; q < k; ++q) {
+              nrm[q] = subsetNormals[pick[q]];
+              if (nrm[q].isZero()) {
+                ++no_normal;
+                return;
+              }
+            }
           }
-          ok = solveCylinder(p, nrm, model);
-          break;
-        case ShapeKind::Cone:
-          for (int q = 0; q < 3; ++q) nrm[q] = subsetNormals[pick[q]];
-          if (nrm[0].isZero() || nrm[1].isZero() || nrm[2].isZero()) {
-            ++no_normal;
-            continue;
+          ShapeModel model;
+          model.kind = kind;
+          if (!solve(kind, p, nrm, model)) {
+            ++degenerate;
+            return;
           }
-          ok = solveCone(p, nrm, model);
-          break;
-      }
-      if (!ok) {
-        ++degenerate;
-        continue;
-      }
-      if (!radiusOk(model)) {
-        ++out_of_range;
-        continue;
-      }
-      const Local lm = toLocal(model);
-      std::size_t score = 0;
-      for (std::size_t s = 0; s < m; ++s) score += std::fabs(distanceOf(kind, lm, P[subset[s]])) <= t;
-      if (best.size() == keep && score <= best.back().score) continue;
-      auto pos = std::find_if(best.begin(), best.end(), [&](const Candidate& c) { return c.score < score; });
-      const bool new_best = pos == best.begin();
-      best.insert(pos, Candidate{model, score});
-      if (best.size() > keep) best.pop_back();
-      if (new_best) {
-        const double w = double(score) / double(m);
-        const double p_good = std::pow(w, k);
-        if (p_good >= 1.0)
-          needed = std::min<long long>(needed, it + 1);
-        else if (p_good > 0)
-          needed = std::min<long long>(opt.max_iterations, (long long)std::ceil(log_fail / std::log1p(-p_good)));
-      }
-    }
-    if (best.empty()) fail();
+          if (!radiusOk(model)) {
+            ++out_of_range;
+            return;
+          }
+          emit(model);
+        },
+        [&](const ShapeModel& model, double) {
+          const Local lm = toLocal(model);
+          std::size_t score = 0;
+          for (std::size_t s = 0; s < m; ++s) score += std::fabs(distanceOf(kind, lm, P[subset[s]])) <= t;
+          return geometry::RansacScore{double(score), score};
+        },
+        progress);
+    if (search.empty()) fail();
+    const int it = search.iterations;
 
     // Re-score the best few on every active point.
-    std::size_t bestScore = 0;
-    ShapeModel model = best.front().model;
-    for (const auto& c : best) {
+    std::vector<std::size_t> full;
+    for (const auto& c : search.best) {
       const Local lm = toLocal(c.model);
       std::size_t score = 0;
       for (std::uint32_t j : active) score += std::fabs(distanceOf(kind, lm, P[j])) <= t;
-      if (score > bestScore) bestScore = score, model = c.model;
+      full.push_back(score);
     }
+    ShapeModel model = search.best[geometry::bestOf(full)].model;
     progress.checkCancelled();
 
     // Refine on the inliers (at most ~20000, an even stride, for the LM
     // rounds); each refit can admit new inliers.
     std::vector<Eigen::Vector3d> in;
-    for (int r = 0; r < opt.refine_iterations; ++r) {
-      const Local lm = toLocal(model);
+    geometry::refine(model, opt.refine_iterations, [&](const ShapeModel& current, ShapeModel& refined) {
+      const Local lm = toLocal(current);
       in.clear();
       for (std::uint32_t j : active)
         if (std::fabs(distanceOf(kind, lm, P[j])) <= t) in.push_back(P[j].cast<double>());
@@ -547,11 +387,10 @@ struct Fitter {
         for (std::size_t q = 0; q < in.size(); q += stride) in[w++] = in[q];
         in.resize(w);
       }
-      ShapeModel refined = model;
-      if (!refit(kind, in, refined) || !radiusOk(refined)) break;
-      model = refined;
+      if (!refit(kind, in, refined) || !radiusOk(refined)) return geometry::RefitStep::Stop;
       progress.checkCancelled();
-    }
+      return geometry::RefitStep::Continue;
+    });
 
     ShapeFit fit;
     fit.iterations = it;
@@ -584,20 +423,17 @@ struct Fitter {
 }  // namespace
 
 double ShapeModel::distance(const Eigen::Vector3d& p) const {
-  const Eigen::Vector3d w = p - centre;
   switch (kind) {
     case ShapeKind::Line:
-      return w.cross(axis).norm();
+      return lineOf(*this).distance(p);
     case ShapeKind::Cylinder:
-      return w.cross(axis).norm() - radius;
+      return cylinderOf(*this).distance(p);
     case ShapeKind::Sphere:
-      return w.norm() - radius;
-    case ShapeKind::Circle: {
-      const double h = w.dot(axis), rho = (w - h * axis).norm();
-      return std::sqrt(h * h + (rho - radius) * (rho - radius));
-    }
+      return sphereOf(*this).distance(p);
+    case ShapeKind::Circle:
+      return circleOf(*this).distance(p);
     case ShapeKind::Cone:
-      return coneCoordinates(coneOf(*this), p).distance_mm;
+      return coneOf(*this).distance(p);
   }
   return 0;
 }
@@ -685,19 +521,10 @@ ShapeFits fitShapes(ShapeKind kind, const InputPoints& input, const ShapeFitOpti
   std::vector<std::uint32_t> active(n);
   for (std::size_t j = 0; j < n; ++j) active[j] = std::uint32_t(j);
   const int models = std::max(opt.max_models, 1);
-  for (int q = 0; q < models; ++q) {
-    if (q > 0 && active.size() < std::max(opt.min_inliers, minimalPoints(kind))) break;
-    ShapeFit fit;
-    if (q == 0) {
-      fit = fitter.fitOne(active);
-    } else {
-      try {
-        fit = fitter.fitOne(active);
-      } catch (const InputError&) {
-        break;  // the rest holds no further model
-      }
-      if (fit.inliers < std::max<std::size_t>(opt.min_inliers, 1)) break;
-    }
+  geometry::fitInRow(models, [&](int q) {
+    if (q > 0 && active.size() < std::max(opt.min_inliers, minimalPoints(kind))) return false;
+    const ShapeFit fit = fitter.fitOne(active);
+    if (q > 0 && fit.inliers < std::max<std::size_t>(opt.min_inliers, 1)) return false;
     // Take this model's inliers out of the active points.
     const ShapeModel& m = fit.model;
     std::vector<std::uint32_t> rest;
@@ -712,7 +539,8 @@ ShapeFits fitShapes(ShapeKind kind, const InputPoints& input, const ShapeFitOpti
     active.swap(rest);
     out.fits.push_back(fit);
     progress.setProgress(double(q + 1) / double(models));
-  }
+    return true;
+  });
   // Distances: to a point's own model, or to the nearest one.
   out.distance.resize(n);
   std::vector<Local> local;

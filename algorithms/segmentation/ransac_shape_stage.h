@@ -23,7 +23,7 @@
 // normal_neighbours nearest points) for the scoring subset only, which is
 // far cheaper than normals for every point. Cones too: three points with
 // their normals give the apex (where the tangent planes meet) and the axis
-// (cone_geometry.h, shared with the UCS cone fit), 3 instead of 6; the
+// (algorithms/geometry/cone_model.h, shared with the UCS cone fit), 3 instead of 6; the
 // distance is the exact orthogonal one. A cone's apex must lie within twice
 // the points' radius of their centre: a wide cone with a distant apex is
 // locally a plane and would fit any flat face.

@@ -10,4 +10,4 @@ target_sources(weldbench_calibration PRIVATE
   ucs_calibration.cpp
 )
 # The stages (plane, clusters) and recipes (the paper's chain as a preset).
-target_link_libraries(weldbench_calibration PUBLIC weldbench_recipe weldbench_stages)
+target_link_libraries(weldbench_calibration PUBLIC weldbench_recipe weldbench_stages weldbench_geometry)

@@ -14,17 +14,18 @@
 #include <string>
 #include <vector>
 
-#include "algorithms/segmentation/cone_geometry.h"
+#include "algorithms/geometry/cone_model.h"
 
 namespace wb::ucs {
 
 using Points3d = std::vector<Eigen::Vector3d>;
 
-// The cone and its exact point-to-cone distance are the algorithms' own
-// (algorithms/segmentation/cone_geometry.h, shared with the ransac_cone stage).
-using wb::Cone;
-using wb::coneCoordinates;
-using wb::ConePointCoordinates;
+// The cone and its exact point-to-cone distance are the geometry module's
+// (algorithms/geometry/cone_model.h, shared with the ransac_cone stage).
+using geometry::Cone;
+using geometry::coneCoordinates;
+using geometry::coneFromOrientedTriple;
+using geometry::ConePointCoordinates;
 
 struct ConeFitOptions {
   std::string source = "cone fit";  // names the data in messages (file, cluster)

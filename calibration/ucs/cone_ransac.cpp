@@ -10,18 +10,20 @@
 #include <limits>
 #include <random>
 
+#include "algorithms/core/math_constants.h"
+#include "algorithms/geometry/ransac.h"
 #include "calibration/ucs/cone_fit.h"
 
 namespace wb::ucs {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 double toRad(double deg) { return deg * kPi / 180.0; }
 
-// Our own uniform index so that a seed means the same samples with any
-// standard library (std::uniform_int_distribution is implementation-defined).
-std::size_t uniformIndex(std::mt19937_64& rng, std::size_t n) { return static_cast<std::size_t>(rng() % n); }
+// Our own uniform index (geometry::drawIndex) so that a seed means the same
+// samples with any standard library (std::uniform_int_distribution is
+// implementation-defined).
+using geometry::drawIndex;
 
 struct OrientedSample {
   Points3d p;  // relative to `origin`
@@ -51,7 +53,7 @@ OrientedSample orientedSample(const Points3d& points, const Eigen::Vector3d& ori
     // Partial Fisher-Yates with our own index draw.
     std::vector<std::size_t> all(points.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-    for (std::size_t i = 0; i < m; ++i) std::swap(all[i], all[i + uniformIndex(rng, all.size() - i)]);
+    for (std::size_t i = 0; i < m; ++i) std::swap(all[i], all[i + drawIndex(rng, all.size() - i)]);
     pick.assign(all.begin(), all.begin() + m);
   }
 
@@ -88,22 +90,31 @@ std::optional<Eigen::Vector3d> removeDominantPlane(OrientedSample& s, double tau
   const std::size_t m = s.p.size();
   if (m < 10) return std::nullopt;
   const double cos_tol = std::cos(toRad(20));
-  std::size_t best_count = 0;
-  Eigen::Vector3d best_p = Eigen::Vector3d::Zero(), best_n = Eigen::Vector3d::UnitZ();
-  for (int it = 0; it < 60; ++it) {
-    const std::size_t k = uniformIndex(rng, m);
-    const Eigen::Vector3d& p = s.p[k];
-    const Eigen::Vector3d& n = s.n[k];
-    if (hint.squaredNorm() > 0 && std::abs(n.dot(hint)) < hint_cos) continue;
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < m; ++i)
-      if (std::abs(n.dot(s.p[i] - p)) < tau && std::abs(n.dot(s.n[i])) > cos_tol) ++count;
-    if (count > best_count) {
-      best_count = count;
-      best_p = p;
-      best_n = n;
-    }
-  }
+  // Planes from single oriented points, the one holding the most sample
+  // points (by distance and normal) wins; 60 hypotheses, no early stop.
+  struct OrientedPlane {
+    Eigen::Vector3d p, n;
+  };
+  geometry::RansacOptions ro;
+  ro.maxIterations = 60;
+  ro.confidence = 0;
+  ro.sampleSize = 1;
+  const auto search = geometry::Ransac<OrientedPlane>(ro).search(
+      rng, m,
+      [&](std::mt19937_64& r, auto&& emit) {
+        const std::size_t k = drawIndex(r, m);
+        if (hint.squaredNorm() > 0 && std::abs(s.n[k].dot(hint)) < hint_cos) return;
+        emit(OrientedPlane{s.p[k], s.n[k]});
+      },
+      [&](const OrientedPlane& pl, double) {
+        std::size_t count = 0;
+        for (std::size_t i = 0; i < m; ++i)
+          if (std::abs(pl.n.dot(s.p[i] - pl.p)) < tau && std::abs(pl.n.dot(s.n[i])) > cos_tol) ++count;
+        return geometry::RansacScore{double(count), count};
+      });
+  const std::size_t best_count = search.empty() ? 0 : search.best[0].score.inliers;
+  Eigen::Vector3d best_p = search.empty() ? Eigen::Vector3d::Zero() : search.best[0].model.p;
+  Eigen::Vector3d best_n = search.empty() ? Eigen::Vector3d::UnitZ() : search.best[0].model.n;
   if (best_count < m * 15 / 100) return std::nullopt;
   // Least-squares plane through the inliers by distance, twice.
   for (int refine = 0; refine < 2; ++refine) {
@@ -177,71 +188,71 @@ std::optional<Cone> ransacCone(const Points3d& points, const ConeFitOptions& o, 
   const bool fixed = o.fixed_half_angle_deg > 0;
   const double min_sep2 = std::pow(0.1 * extent, 2);
 
-  Cone best;
-  double best_cost = std::numeric_limits<double>::infinity();
-  std::size_t best_count = 0;
-  int needed = std::max(1, o.ransac_iterations);
-  int it = 0;
-  for (; it < needed && it < std::max(1, o.ransac_iterations); ++it) {
-    std::size_t idx[3];
-    idx[0] = uniformIndex(rng, m);
-    idx[1] = uniformIndex(rng, m);
-    idx[2] = uniformIndex(rng, m);
-    const Eigen::Vector3d p3[3] = {s.p[idx[0]], s.p[idx[1]], s.p[idx[2]]};
-    if ((p3[0] - p3[1]).squaredNorm() < min_sep2 || (p3[1] - p3[2]).squaredNorm() < min_sep2 ||
-        (p3[2] - p3[0]).squaredNorm() < min_sep2)
-      continue;
-    const Eigen::Vector3d n3[3] = {s.n[idx[0]], s.n[idx[1]], s.n[idx[2]]};
-    Cone c;
-    if (!coneFromOrientedTriple(p3, n3, c)) continue;
-    if (fixed) {
-      if (std::abs(c.half_angle_deg - o.fixed_half_angle_deg) > 10) continue;
-      c.half_angle_deg = o.fixed_half_angle_deg;
-    }
-    if (c.half_angle_deg < o.min_half_angle_deg || c.half_angle_deg > o.max_half_angle_deg) continue;
-    if (top && std::abs(c.axis.dot(*top)) < cos_axis) continue;
-    if (hinted && std::abs(c.axis.dot(hint)) < hint_cos) continue;
-    // A block's apex lies among its points (the sample is centred on their
-    // centroid); a flat patch or a cylinder (a block's side, seen from an
-    // angle) puts it far away.
-    if (c.apex.norm() > extent) continue;
-    const double t = toRad(c.half_angle_deg), ct = std::cos(t), st = std::sin(t);
-    double cost = 0;
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < m && cost < best_cost; ++i) {
-      const Eigen::Vector3d w = s.p[i] - c.apex;
-      const double h = w.dot(c.axis);
-      const Eigen::Vector3d radial = w - h * c.axis;
-      const double rho = radial.norm();
-      const double d = rho * ct - h * st;
-      const double slant = h * ct + rho * st;
-      bool in = slant > 0 && d * d < tau2 && rho > 1e-9;
-      if (in) {
-        const Eigen::Vector3d nc = ct * radial / rho - st * c.axis;
-        in = std::abs(nc.dot(s.n[i])) >= cos_normal;
-      }
-      if (in) {
-        cost += d * d;
-        ++count;
-      } else {
-        cost += tau2;
-      }
-    }
-    if (cost < best_cost) {
-      best_cost = cost;
-      best = c;
-      best_count = count;
-      // Adaptive stop at 99.9 % confidence of an all-inlier triple.
-      const double w = double(count) / double(m);
-      const double w3 = w * w * w;
-      if (w3 > 1e-9) {
-        const double n_needed = std::log(1 - 0.999) / std::log(std::max(1e-12, 1 - w3));
-        needed = std::max(200, static_cast<int>(std::ceil(n_needed)));
-      }
-    }
-  }
-  if (iterations_out) *iterations_out = it;
-  if (best_count < 3 || !std::isfinite(best_cost)) return std::nullopt;
+  // MSAC on the sample: a truncated quadratic cost, a point counting only
+  // when its normal agrees with the cone's; a hypothesis' sum stops as soon
+  // as it cannot beat the best. Adaptive stop at 99.9 % confidence of an
+  // all-inlier triple, never before 200 hypotheses.
+  geometry::RansacOptions ro;
+  ro.maxIterations = std::max(1, o.ransac_iterations);
+  ro.minIterations = 200;
+  ro.confidence = 0.999;
+  ro.minGoodProbability = 1e-9;
+  ro.sampleSize = 3;
+  const auto search = geometry::Ransac<Cone>(ro).search(
+      rng, m,
+      [&](std::mt19937_64& r, auto&& emit) {
+        std::uint32_t idx[3];
+        geometry::drawSample(r, m, 3, idx);
+        const Eigen::Vector3d p3[3] = {s.p[idx[0]], s.p[idx[1]], s.p[idx[2]]};
+        if ((p3[0] - p3[1]).squaredNorm() < min_sep2 || (p3[1] - p3[2]).squaredNorm() < min_sep2 ||
+            (p3[2] - p3[0]).squaredNorm() < min_sep2)
+          return;
+        const Eigen::Vector3d n3[3] = {s.n[idx[0]], s.n[idx[1]], s.n[idx[2]]};
+        Cone c;
+        if (!coneFromOrientedTriple(p3, n3, c)) return;
+        if (fixed) {
+          if (std::abs(c.half_angle_deg - o.fixed_half_angle_deg) > 10) return;
+          c.half_angle_deg = o.fixed_half_angle_deg;
+        }
+        if (c.half_angle_deg < o.min_half_angle_deg || c.half_angle_deg > o.max_half_angle_deg) return;
+        if (top && std::abs(c.axis.dot(*top)) < cos_axis) return;
+        if (hinted && std::abs(c.axis.dot(hint)) < hint_cos) return;
+        // A block's apex lies among its points (the sample is centred on their
+        // centroid); a flat patch or a cylinder (a block's side, seen from an
+        // angle) puts it far away.
+        if (c.apex.norm() > extent) return;
+        emit(c);
+      },
+      [&](const Cone& c, double bound) {
+        const double best_cost = -bound;
+        const double t = toRad(c.half_angle_deg), ct = std::cos(t), st = std::sin(t);
+        double cost = 0;
+        std::size_t count = 0;
+        for (std::size_t i = 0; i < m && cost < best_cost; ++i) {
+          const Eigen::Vector3d w = s.p[i] - c.apex;
+          const double h = w.dot(c.axis);
+          const Eigen::Vector3d radial = w - h * c.axis;
+          const double rho = radial.norm();
+          const double d = rho * ct - h * st;
+          const double slant = h * ct + rho * st;
+          bool in = slant > 0 && d * d < tau2 && rho > 1e-9;
+          if (in) {
+            const Eigen::Vector3d nc = ct * radial / rho - st * c.axis;
+            in = std::abs(nc.dot(s.n[i])) >= cos_normal;
+          }
+          if (in) {
+            cost += d * d;
+            ++count;
+          } else {
+            cost += tau2;
+          }
+        }
+        return geometry::RansacScore{-cost, count};
+      });
+  if (iterations_out) *iterations_out = search.iterations;
+  if (search.empty() || search.best[0].score.inliers < 3 || !std::isfinite(search.best[0].score.value))
+    return std::nullopt;
+  Cone best = search.best[0].model;
   best.apex += origin;
   if (inliers_out) {
     std::size_t count = 0;

@@ -1,13 +1,12 @@
-#include "algorithms/segmentation/cone_geometry.h"
+#include "algorithms/geometry/cone_model.h"
 
 #include <Eigen/LU>
 #include <limits>
 
-namespace wb {
+#include "algorithms/core/math_constants.h"
+#include "algorithms/geometry/least_squares.h"
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
+namespace wb::geometry {
 
 ConePointCoordinates coneCoordinates(const Cone& cone, const Eigen::Vector3d& p) {
   // Called for every point of a cluster with the same cone: sin and cos once.
@@ -52,4 +51,31 @@ bool coneFromOrientedTriple(const Eigen::Vector3d* p, const Eigen::Vector3d* n, 
   return true;
 }
 
-}  // namespace wb
+double Cone::distance(const Eigen::Vector3d& p) const { return coneCoordinates(*this, p).distance_mm; }
+
+bool refitCone(const std::vector<Eigen::Vector3d>& pts, Cone& m) {
+  const std::size_t n = pts.size();
+  if (n < 6) return false;
+  // Axis tilt (2), apex shift (3), half-angle change (radians); residual:
+  // the exact orthogonal distance.
+  const AxisParametrisation start(m.axis, m.apex);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(6);
+  const double half0 = m.half_angle_deg * kPi / 180.0;
+  levenbergMarquardt(
+      x,
+      [&](const Eigen::VectorXd& q) {
+        Eigen::Vector3d c, a;
+        start.apply(q, true, c, a);
+        const double cs = std::cos(half0 + q[5]), sn = std::sin(half0 + q[5]);
+        Eigen::VectorXd r(n);
+        double slant = 0;
+        for (std::size_t i = 0; i < n; ++i) coneDistanceSlant<double>(pts[i] - c, a, cs, sn, r[Eigen::Index(i)], slant);
+        return r;
+      },
+      15);
+  start.apply(x, true, m.apex, m.axis);
+  m.half_angle_deg = (half0 + x[5]) * 180.0 / kPi;
+  return m.apex.allFinite() && m.axis.allFinite() && std::isfinite(m.half_angle_deg);
+}
+
+}  // namespace wb::geometry

@@ -1,10 +1,10 @@
 #pragma once
-// The random numbers of the RANSAC stages: splitmix64, small, fast, and the
+// The random numbers of the RANSAC engine: splitmix64, small, fast, and the
 // same sequence on every platform (the standard distributions are not
 // specified bit for bit), so a seed gives the same model everywhere.
 #include <cstdint>
 
-namespace wb {
+namespace wb::geometry {
 
 struct RansacRng {
   std::uint64_t state;
@@ -19,4 +19,4 @@ struct RansacRng {
   std::uint32_t below(std::uint32_t n) { return std::uint32_t(((next() >> 32) * std::uint64_t(n)) >> 32); }
 };
 
-}  // namespace wb
+}  // namespace wb::geometry

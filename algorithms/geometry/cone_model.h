@@ -1,19 +1,25 @@
 #pragma once
-// The geometry of a (one-nappe) cone shared by the RANSAC cone stage and the
+// The cone model (one nappe), shared by the RANSAC cone stage and the
 // cone-block UCS fit (calibration/ucs/cone_fit.h): the exact orthogonal
-// point-to-cone distance (seed 003 §3.1, Eq. 7: PV·u = |PV| cos θ) and the
-// cone through three points with their surface normals (the minimal sample).
+// point-to-cone distance (seed 003 §3.1, Eq. 7: PV·u = |PV| cos θ), the
+// cone through three points with their surface normals (the minimal
+// sample) and a least-squares refit on that distance (the UCS fit refines
+// with Ceres instead: calibration/ucs/cone_refine.cpp).
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
-namespace wb {
+namespace wb::geometry {
 
 struct Cone {
   Eigen::Vector3d apex = Eigen::Vector3d::Zero();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, from the apex towards the opening
   double half_angle_deg = 45;
+  // Signed orthogonal distance of p to the surface (> 0 away from the axis).
+  double distance(const Eigen::Vector3d& p) const;
 };
+using ConeModel = Cone;
 
 // Where a point lies relative to a cone, in the half-plane through the axis.
 struct ConePointCoordinates {
@@ -49,4 +55,8 @@ ConePointCoordinates coneCoordinates(const Cone& cone, const Eigen::Vector3d& p)
 // define one (nearly coplanar normals: a plane, a cylinder; a point at the apex).
 bool coneFromOrientedTriple(const Eigen::Vector3d* p, const Eigen::Vector3d* n, Cone& cone);
 
-}  // namespace wb
+// Least-squares refit from `cone` on at least six points: Levenberg-Marquardt
+// on the axis tilt (2), the apex shift (3) and the half-angle; false when degenerate.
+bool refitCone(const std::vector<Eigen::Vector3d>& points, Cone& cone);
+
+}  // namespace wb::geometry
