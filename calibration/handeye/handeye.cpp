@@ -16,6 +16,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/pose_convention.h"
+#include "algorithms/geometry/ransac.h"
 
 namespace wb::calib {
 
@@ -435,30 +436,45 @@ HandEyeResult solveHandEye(const HandEyeData& data, const HandEyeOptions& option
     if (options.method == "auto" && options.lmeds_subsets > 0 && n >= 6) {
       // Least median of squares over random triplets: a start that one or two
       // corrupted poses cannot spoil (every closed form above uses all poses).
+      // The hypotheses are the Park closed forms of random triplets (a
+      // partial Fisher-Yates draw), scored by the median whitened error of
+      // every pose (lower is better); every subset is tried.
       std::mt19937 rng(options.seed);
+      struct Start {
+        Pose X, Z;
+      };
+      geometry::RansacOptions ro;
+      ro.maxIterations = options.lmeds_subsets;
+      ro.confidence = 0;
+      ro.sampleSize = 3;
+      WhiteningList W0;
+      const auto search = geometry::Ransac<Start>(ro).search(
+          rng, n,
+          [&](std::mt19937& r, auto&& emit) {
+            std::vector<int> idx(n);
+            std::iota(idx.begin(), idx.end(), 0);
+            for (std::size_t j = 0; j < 3; ++j) std::swap(idx[j], idx[j + r() % (n - j)]);
+            idx.resize(3);
+            Start start;
+            try {
+              runClosedForm("park", subset(m, idx), start.X, start.Z);
+            } catch (const std::exception&) {
+              return;
+            }
+            emit(start);
+          },
+          [&](const Start& start, double) {
+            if (W0.empty()) W0 = whitenings(data, start.X, start.Z, nz);  // weights vary little between starts
+            const double e = scorePoses(m, start.X, start.Z, W0).median_e;
+            const double inf = std::numeric_limits<double>::infinity();
+            return geometry::RansacScore{e < inf ? -e : -inf, 0};
+          });
       ClosedFormResult best;
       best.method = "lmeds";
-      double best_score = std::numeric_limits<double>::infinity();
-      WhiteningList W0;
-      for (int k = 0; k < options.lmeds_subsets; ++k) {
-        std::vector<int> idx(n);
-        std::iota(idx.begin(), idx.end(), 0);
-        for (int j = 0; j < 3; ++j) std::swap(idx[j], idx[j + rng() % (n - j)]);
-        idx.resize(3);
-        Pose X, Z;
-        try {
-          runClosedForm("park", subset(m, idx), X, Z);
-        } catch (const std::exception&) {
-          continue;
-        }
-        if (W0.empty()) W0 = whitenings(data, X, Z, nz);  // weights vary little between starts
-        const Scored s = scorePoses(m, X, Z, W0);
-        if (s.median_e < best_score) {
-          best_score = s.median_e;
-          best.hand_eye = X;
-          best.world = Z;
-          best.ok = true;
-        }
+      if (!search.empty() && search.best[0].score.value > -std::numeric_limits<double>::infinity()) {
+        best.hand_eye = search.best[0].model.X;
+        best.world = search.best[0].model.Z;
+        best.ok = true;
       }
       if (best.ok) {
         // Re-solve on the poses that agree with the best triplet.
