@@ -7,12 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/core/math_constants.h"
+
 namespace wb::calib {
 
 using Pose = Eigen::Isometry3d;
 using PoseList = std::vector<Pose, Eigen::aligned_allocator<Pose>>;
 
-constexpr double kPi = 3.14159265358979323846;
+using wb::kPi;  // algorithms/core/math_constants.h
 inline double deg(double rad) { return rad * 180.0 / kPi; }
 inline double rad(double deg) { return deg * kPi / 180.0; }
 

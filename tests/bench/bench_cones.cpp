@@ -21,13 +21,14 @@
 #include <map>
 #include <memory>
 
+#include "algorithms/core/math_constants.h"
 #include "algorithms/simulation/scan_simulator.h"
 #include "calibration/ucs/block_finder.h"
 #include "calibration/ucs/cone_fit.h"
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using wb::kPi;
 
 struct Scene {
   std::vector<wb::ucs::Points3d> clusters;

@@ -28,6 +28,7 @@
 #include <fstream>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/math_constants.h"
 #include "algorithms/io/cloud_io.h"
 #include "algorithms/simulation/scan_simulator.h"
 #include "app/gui/gui_setup.h"
@@ -39,7 +40,7 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using wb::kPi;
 
 Eigen::Vector3d vec(const nlohmann::json& j) {
   return Eigen::Vector3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());

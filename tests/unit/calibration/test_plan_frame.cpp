@@ -9,11 +9,12 @@
 #include <fstream>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/math_constants.h"
 #include "calibration/plan_frame.h"
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using wb::kPi;
 
 Eigen::Isometry3d transform(const Eigen::Vector3d& t, double deg, const Eigen::Vector3d& axis) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();

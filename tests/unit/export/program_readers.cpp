@@ -5,10 +5,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "algorithms/core/math_constants.h"
+
 namespace wbtest {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using wb::kPi;
 
 [[noreturn]] void bad(const std::string& format, const std::string& line) {
   throw std::runtime_error(format + " reader: cannot read line '" + line + "'");

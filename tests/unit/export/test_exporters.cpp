@@ -15,14 +15,15 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/math_constants.h"
 #include "algorithms/export/exporter.h"
 #include "program_readers.h"
 
 namespace {
 
+using wb::kPi;
 using wbtest::ParsedProgram;
 using wbtest::Step;
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Matrix3d aa(double deg, const Eigen::Vector3d& axis) {
   return Eigen::AngleAxisd(deg * kPi / 180, axis.normalized()).toRotationMatrix();

@@ -7,12 +7,13 @@
 #include <random>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/math_constants.h"
 #include "algorithms/core/pose_convention.h"
 
 namespace {
 
+using wb::kPi;
 using wb::PoseConvention;
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Isometry3d pose(const Eigen::Matrix3d& R, const Eigen::Vector3d& t = {12.5, -300.25, 1024.125}) {
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();

@@ -9,16 +9,17 @@
 #include <tuple>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/math_constants.h"
 #include "calibration/ucs/cone_fit.h"
 #include "calibration/ucs/ucs_calibration.h"
 #include "ucs_test_util.h"
 
 namespace {
 
+using wb::kPi;
 using wb::ucs::Cone;
 using wb::ucs::ConeFitOptions;
 using wb::ucs::Points3d;
-constexpr double kPi = 3.14159265358979323846;
 
 // Points on the cone's surface at slants s in [s0, s1], all round, plus the
 // block's flat top (an annulus at the rim, outside the cone) and a few

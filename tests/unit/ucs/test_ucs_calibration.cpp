@@ -9,6 +9,7 @@
 #include <random>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/math_constants.h"
 #include "algorithms/recipe/builtin_stages.h"
 #include "algorithms/recipe/recipe.h"
 #include "calibration/ucs/ucs_calibration.h"
@@ -20,7 +21,7 @@ using Eigen::Isometry3d;
 using Eigen::Vector3d;
 using wb::ucs::TaughtPoint;
 
-constexpr double kPi = 3.14159265358979323846;
+using wb::kPi;
 
 struct Scene {
   wb::SimulatedScan scan;
