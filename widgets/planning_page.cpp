@@ -21,6 +21,7 @@
 #include <cmath>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/math_constants.h"
 #include "algorithms/core/pose_convention.h"
 #include "algorithms/io/cloud_io.h"
 #include "calibration/plan_frame.h"
@@ -37,8 +38,6 @@ namespace {
 const QString kBarsOverlay = QStringLiteral("planning_bars");
 const QString kPathOverlay = QStringLiteral("planning_path");
 const QString kHighlightOverlay = QStringLiteral("planning_highlight");
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The scan in grey by height: the shape stays readable and the path's
 // colours are the only colours in the view.

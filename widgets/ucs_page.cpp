@@ -26,6 +26,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/math_constants.h"
 #include "algorithms/io/cloud_io.h"
 #include "widgets/cloud_view.h"
 #include "widgets/message_label.h"
@@ -37,8 +38,6 @@ const QString UcsPage::kFrameOverlay = QStringLiteral("ucs frame");
 const QColor UcsPage::kApexColour = QColor(255, 0, 255);
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Fixed decimals, and no "-0.000" for a value that rounds to zero.
 QString num(double v, int decimals) {
