@@ -1,5 +1,5 @@
-# The widgets library: the VTK cloud view and (later) parameter panels,
-# histograms, calibration and inspection pages. Qt and VTK are found here, not
+# The widgets library: the VTK cloud view, parameter panels, histograms and
+# the job runner every page uses. Qt and VTK are found here, not
 # at the top level, so that the core libraries never see them (DESIGN §2).
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets)
 find_package(VTK 9.1 REQUIRED COMPONENTS
@@ -14,28 +14,33 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   InteractionWidgets
   GUISupportQt)
 
+# Folders by role: view/ (the 3-D view and what is drawn in it), params/
+# (panels built from parameter declarations), charts/ (histogram, colour bar,
+# tables); job_runner and message_label serve every page. The tool pages live
+# in app/gui/tools/, so this library needs no calibration code (the top-level
+# CMakeLists.txt fails the configure step if it links it).
 add_library(weldbench_widgets STATIC
-  cloud_colours.cpp
-  cloud_colours.h
-  cloud_overlay.cpp
-  cloud_overlay.h
-  cloud_overlay_vtk.h
-  cloud_view.cpp
-  cloud_view.h
-  histogram_widget.cpp
-  histogram_widget.h
-  stage_panel.cpp
-  stage_panel.h
-  colour_bar.cpp
-  colour_bar.h
-  cluster_table.cpp
-  cluster_table.h
-  model_overlay.cpp
-  model_overlay.h
-  stage_presets.cpp
-  stage_presets.h
-  crop_box_widget.cpp
-  crop_box_widget.h
+  view/cloud_colours.cpp
+  view/cloud_colours.h
+  view/cloud_overlay.cpp
+  view/cloud_overlay.h
+  view/cloud_overlay_vtk.h
+  view/cloud_view.cpp
+  view/cloud_view.h
+  view/crop_box_widget.cpp
+  view/crop_box_widget.h
+  view/model_overlay.cpp
+  view/model_overlay.h
+  params/stage_panel.cpp
+  params/stage_panel.h
+  params/stage_presets.cpp
+  params/stage_presets.h
+  charts/histogram_widget.cpp
+  charts/histogram_widget.h
+  charts/colour_bar.cpp
+  charts/colour_bar.h
+  charts/cluster_table.cpp
+  charts/cluster_table.h
   message_label.cpp
   message_label.h
   job_runner.cpp
@@ -48,16 +53,3 @@ target_link_libraries(weldbench_widgets
 # Registers VTK's object factories (OpenGL2 render window, FreeType text, ...)
 # in the translation units of this library that include VTK headers.
 vtk_module_autoinit(TARGETS weldbench_widgets MODULES ${VTK_LIBRARIES})
-
-# The hand-eye calibration page (issue 4): a self-contained QWidget.
-target_sources(weldbench_widgets PRIVATE handeye_page.cpp handeye_page.h export_dialog.cpp export_dialog.h)
-target_link_libraries(weldbench_widgets PUBLIC weldbench_calibration)
-# The weld path planning page (issue 7): the mesh planner or a plan file, drawn over the scan.
-target_sources(weldbench_widgets PRIVATE planning_page.cpp planning_page.h)
-
-# The cone-block user-frame (UCS) page (issue 5): a self-contained QWidget.
-target_sources(weldbench_widgets PRIVATE ucs_page.cpp ucs_page.h)
-
-# The T-joint inspection page (issue 6), and the drawing and PDF report it shares.
-target_sources(weldbench_widgets PRIVATE inspection_page.cpp inspection_page.h tjoint_drawing.cpp tjoint_drawing.h
-  tjoint_pdf.cpp tjoint_pdf.h)

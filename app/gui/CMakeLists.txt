@@ -15,6 +15,8 @@ string(APPEND WB_PRESET_QRC "  </qresource>\n</RCC>\n")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/presets.qrc CONTENT "${WB_PRESET_QRC}" @ONLY)
 qt5_add_resources(WB_PRESET_RESOURCES ${CMAKE_CURRENT_BINARY_DIR}/presets.qrc)
 
+add_subdirectory(tools)
+
 add_library(weldbench_gui STATIC
   cloud_loader.cpp
   cloud_loader.h
@@ -38,7 +40,7 @@ add_library(weldbench_gui STATIC
 )
 set_target_properties(weldbench_gui PROPERTIES AUTOMOC ON)
 target_link_libraries(weldbench_gui
-  PUBLIC weldbench_widgets weldbench_algorithms weldbench_translations Qt5::Widgets
+  PUBLIC weldbench_tools weldbench_widgets weldbench_algorithms weldbench_translations Qt5::Widgets
   PRIVATE weldbench_warnings)
 target_compile_definitions(weldbench_gui PRIVATE
   WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

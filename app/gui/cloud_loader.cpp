@@ -4,7 +4,7 @@
 #include <new>
 
 #include "algorithms/io/cloud_io.h"
-#include "widgets/cloud_view.h"
+#include "widgets/view/cloud_view.h"
 
 namespace wb {
 

@@ -1,10 +1,10 @@
 #include "app/gui/main_window.h"
 
-#include "widgets/export_dialog.h"
-#include "widgets/handeye_page.h"
-#include "widgets/inspection_page.h"
-#include "widgets/planning_page.h"
-#include "widgets/ucs_page.h"
+#include "app/gui/tools/export/export_dialog.h"
+#include "app/gui/tools/handeye/handeye_page.h"
+#include "app/gui/tools/inspection/inspection_page.h"
+#include "app/gui/tools/planning/planning_page.h"
+#include "app/gui/tools/ucs/ucs_page.h"
 
 #include <vtkVersion.h>
 
@@ -47,7 +47,7 @@
 #include "app/gui/language.h"
 #include "app/gui/session.h"
 #include "app/gui/workbench.h"
-#include "widgets/cloud_view.h"
+#include "widgets/view/cloud_view.h"
 
 namespace wb {
 

@@ -30,8 +30,8 @@
 #include "app/gui/cloud_loader.h"
 #include "app/gui/document.h"
 #include "app/gui/workbench.h"
-#include "widgets/cloud_view.h"
 #include "widgets/job_runner.h"
+#include "widgets/view/cloud_view.h"
 
 class QAction;
 class QLabel;

@@ -19,14 +19,14 @@
 #include "algorithms/recipe/builtin_stages.h"
 #include "app/gui/language.h"
 #include "app/gui/layer_tree.h"
-#include "widgets/cloud_colours.h"
-#include "widgets/cloud_view.h"
-#include "widgets/cluster_table.h"
-#include "widgets/colour_bar.h"
-#include "widgets/crop_box_widget.h"
-#include "widgets/histogram_widget.h"
-#include "widgets/model_overlay.h"
-#include "widgets/stage_panel.h"
+#include "widgets/charts/cluster_table.h"
+#include "widgets/charts/colour_bar.h"
+#include "widgets/charts/histogram_widget.h"
+#include "widgets/params/stage_panel.h"
+#include "widgets/view/cloud_colours.h"
+#include "widgets/view/cloud_view.h"
+#include "widgets/view/crop_box_widget.h"
+#include "widgets/view/model_overlay.h"
 
 namespace wb {
 

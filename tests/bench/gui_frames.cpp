@@ -32,10 +32,10 @@
 #include "algorithms/simulation/scan_simulator.h"
 #include "app/gui/gui_setup.h"
 #include "app/gui/workbench.h"
-#include "widgets/cloud_colours.h"
-#include "widgets/cloud_view.h"
-#include "widgets/cluster_table.h"
-#include "widgets/stage_panel.h"
+#include "widgets/charts/cluster_table.h"
+#include "widgets/params/stage_panel.h"
+#include "widgets/view/cloud_colours.h"
+#include "widgets/view/cloud_view.h"
 
 namespace {
 

@@ -15,10 +15,10 @@
 #include "algorithms/io/cloud_io.h"
 #include "app/gui/gui_setup.h"
 #include "app/gui/main_window.h"
+#include "app/gui/tools/planning/planning_page.h"
 #include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
-#include "widgets/cloud_view.h"
-#include "widgets/planning_page.h"
+#include "widgets/view/cloud_view.h"
 
 using wb::MainWindow;
 

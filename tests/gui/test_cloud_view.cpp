@@ -10,9 +10,9 @@
 
 #include "app/gui/gui_setup.h"
 #include "tests/gui/gui_test_support.h"
-#include "widgets/cloud_colours.h"
-#include "widgets/cloud_view.h"
-#include "widgets/cluster_table.h"
+#include "widgets/charts/cluster_table.h"
+#include "widgets/view/cloud_colours.h"
+#include "widgets/view/cloud_view.h"
 
 using wb::CloudView;
 

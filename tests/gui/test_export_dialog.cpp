@@ -8,7 +8,7 @@
 
 #include "app/gui/gui_setup.h"
 #include "app/gui/main_window.h"
-#include "widgets/export_dialog.h"
+#include "app/gui/tools/export/export_dialog.h"
 
 namespace {
 const QString kData = QStringLiteral(WB_SOURCE_DIR "/tests/unit/export/data/");

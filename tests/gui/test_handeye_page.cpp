@@ -11,9 +11,9 @@
 #include <fstream>
 
 #include "app/gui/gui_setup.h"
+#include "app/gui/tools/handeye/handeye_page.h"
 #include "tests/gui/gui_test_support.h"
 #include "tests/unit/calibration/handeye_sim.h"
-#include "widgets/handeye_page.h"
 
 namespace {
 

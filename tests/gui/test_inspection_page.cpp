@@ -29,10 +29,10 @@
 #include "app/gui/gui_setup.h"
 #include "app/gui/language.h"
 #include "app/gui/main_window.h"
+#include "app/gui/tools/inspection/inspection_page.h"
 #include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
-#include "widgets/cloud_view.h"
-#include "widgets/inspection_page.h"
+#include "widgets/view/cloud_view.h"
 
 namespace {
 

@@ -25,7 +25,7 @@
 #include "app/gui/main_window.h"
 #include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
-#include "widgets/cloud_view.h"
+#include "widgets/view/cloud_view.h"
 
 using wb::MainWindow;
 

@@ -38,11 +38,11 @@
 #include "app/gui/gui_setup.h"
 #include "app/gui/language.h"
 #include "app/gui/main_window.h"
+#include "app/gui/tools/export/export_dialog.h"
+#include "app/gui/tools/planning/planning_page.h"
 #include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
-#include "widgets/cloud_view.h"
-#include "widgets/export_dialog.h"
-#include "widgets/planning_page.h"
+#include "widgets/view/cloud_view.h"
 
 namespace {
 

@@ -33,10 +33,10 @@
 #include "algorithms/simulation/scan_simulator.h"
 #include "app/gui/gui_setup.h"
 #include "app/gui/main_window.h"
+#include "app/gui/tools/ucs/ucs_page.h"
 #include "calibration/ucs/ucs_calibration.h"
 #include "tests/gui/gui_test_support.h"
-#include "widgets/cloud_view.h"
-#include "widgets/ucs_page.h"
+#include "widgets/view/cloud_view.h"
 
 namespace {
 

@@ -31,9 +31,9 @@
 #include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
 #include "tests/gui/view_projection.h"
-#include "widgets/cloud_view.h"
-#include "widgets/crop_box_widget.h"
-#include "widgets/stage_panel.h"
+#include "widgets/params/stage_panel.h"
+#include "widgets/view/cloud_view.h"
+#include "widgets/view/crop_box_widget.h"
 
 using wb::MainWindow;
 

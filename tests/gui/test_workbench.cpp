@@ -32,9 +32,9 @@
 #include "app/gui/workbench.h"
 #include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
-#include "widgets/cloud_view.h"
-#include "widgets/histogram_widget.h"
-#include "widgets/stage_panel.h"
+#include "widgets/charts/histogram_widget.h"
+#include "widgets/params/stage_panel.h"
+#include "widgets/view/cloud_view.h"
 
 using wb::MainWindow;
 

@@ -29,11 +29,11 @@
 #include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
 #include "tests/gui/view_projection.h"
-#include "widgets/cloud_view.h"
-#include "widgets/cluster_table.h"
-#include "widgets/colour_bar.h"
-#include "widgets/model_overlay.h"
-#include "widgets/stage_panel.h"
+#include "widgets/charts/cluster_table.h"
+#include "widgets/charts/colour_bar.h"
+#include "widgets/params/stage_panel.h"
+#include "widgets/view/cloud_view.h"
+#include "widgets/view/model_overlay.h"
 
 using wb::MainWindow;
 

@@ -5,7 +5,7 @@
 #include <QPointF>
 #include <cmath>
 
-#include "widgets/cloud_view.h"
+#include "widgets/view/cloud_view.h"
 
 namespace wb::test {
 

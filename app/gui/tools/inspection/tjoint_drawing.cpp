@@ -1,4 +1,4 @@
-#include "widgets/tjoint_drawing.h"
+#include "app/gui/tools/inspection/tjoint_drawing.h"
 
 #include <QCoreApplication>
 #include <QPainterPath>

@@ -1,4 +1,4 @@
-#include "widgets/planning_page.h"
+#include "app/gui/tools/planning/planning_page.h"
 
 #include <QComboBox>
 #include <QFileDialog>
@@ -24,12 +24,12 @@
 #include "algorithms/core/math_constants.h"
 #include "algorithms/core/pose_convention.h"
 #include "algorithms/io/cloud_io.h"
+#include "app/gui/tools/export/export_dialog.h"
 #include "calibration/plan_frame.h"
-#include "widgets/cloud_colours.h"
-#include "widgets/cloud_view.h"
-#include "widgets/export_dialog.h"
 #include "widgets/message_label.h"
-#include "widgets/stage_panel.h"
+#include "widgets/params/stage_panel.h"
+#include "widgets/view/cloud_colours.h"
+#include "widgets/view/cloud_view.h"
 
 namespace wb {
 

@@ -1,4 +1,4 @@
-#include "widgets/ucs_page.h"
+#include "app/gui/tools/ucs/ucs_page.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -28,8 +28,8 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/math_constants.h"
 #include "algorithms/io/cloud_io.h"
-#include "widgets/cloud_view.h"
 #include "widgets/message_label.h"
+#include "widgets/view/cloud_view.h"
 
 namespace wb {
 

@@ -1,4 +1,4 @@
-#include "widgets/model_overlay.h"
+#include "widgets/view/model_overlay.h"
 
 #include <Eigen/Eigenvalues>
 #include <QCoreApplication>

@@ -1,4 +1,4 @@
-#include "widgets/inspection_page.h"
+#include "app/gui/tools/inspection/inspection_page.h"
 
 #include <QComboBox>
 #include <QCoreApplication>
@@ -27,10 +27,10 @@
 #include "algorithms/core/params.h"
 #include "algorithms/inspection/weld_standards.h"
 #include "algorithms/io/cloud_io.h"
-#include "widgets/cloud_view.h"
+#include "app/gui/tools/inspection/tjoint_drawing.h"
+#include "app/gui/tools/inspection/tjoint_pdf.h"
 #include "widgets/message_label.h"
-#include "widgets/tjoint_drawing.h"
-#include "widgets/tjoint_pdf.h"
+#include "widgets/view/cloud_view.h"
 
 namespace wb {
 

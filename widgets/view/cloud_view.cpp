@@ -1,4 +1,4 @@
-#include "widgets/cloud_view.h"
+#include "widgets/view/cloud_view.h"
 
 #include <vtkActor.h>
 #include <vtkActor2D.h>
@@ -44,8 +44,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "widgets/cloud_colours.h"
-#include "widgets/cloud_overlay_vtk.h"
+#include "widgets/view/cloud_colours.h"
+#include "widgets/view/cloud_overlay_vtk.h"
 
 namespace wb {
 

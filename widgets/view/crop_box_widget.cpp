@@ -1,4 +1,4 @@
-#include "widgets/crop_box_widget.h"
+#include "widgets/view/crop_box_widget.h"
 
 #include <vtkBoxRepresentation.h>
 #include <vtkBoxWidget2.h>
@@ -17,8 +17,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "widgets/cloud_view.h"
-#include "widgets/stage_panel.h"
+#include "widgets/params/stage_panel.h"
+#include "widgets/view/cloud_view.h"
 
 namespace wb {
 

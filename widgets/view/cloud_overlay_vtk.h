@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "widgets/cloud_overlay.h"
+#include "widgets/view/cloud_overlay.h"
 
 namespace wb {
 

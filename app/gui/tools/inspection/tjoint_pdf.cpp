@@ -1,4 +1,4 @@
-#include "widgets/tjoint_pdf.h"
+#include "app/gui/tools/inspection/tjoint_pdf.h"
 
 #include <QBuffer>
 #include <QCoreApplication>
@@ -9,7 +9,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
-#include "widgets/tjoint_drawing.h"
+#include "app/gui/tools/inspection/tjoint_drawing.h"
 
 namespace wb {
 

@@ -1,4 +1,4 @@
-#include "widgets/histogram_widget.h"
+#include "widgets/charts/histogram_widget.h"
 
 #include <QMouseEvent>
 #include <QPainter>

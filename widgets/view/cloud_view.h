@@ -21,8 +21,8 @@
 
 #include "algorithms/core/camera_state.h"
 #include "algorithms/core/cloud.h"
-#include "widgets/cloud_colours.h"
-#include "widgets/cloud_overlay.h"
+#include "widgets/view/cloud_colours.h"
+#include "widgets/view/cloud_overlay.h"
 
 class vtkRenderer;
 

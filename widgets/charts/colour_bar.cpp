@@ -1,4 +1,4 @@
-#include "widgets/colour_bar.h"
+#include "widgets/charts/colour_bar.h"
 
 #include <QLinearGradient>
 #include <QLocale>
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "widgets/cloud_colours.h"
+#include "widgets/view/cloud_colours.h"
 
 namespace wb {
 

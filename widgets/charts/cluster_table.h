@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "algorithms/core/cloud.h"
-#include "widgets/cloud_colours.h"
+#include "widgets/view/cloud_colours.h"
 
 namespace wb {
 

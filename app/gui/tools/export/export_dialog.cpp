@@ -1,4 +1,4 @@
-#include "widgets/export_dialog.h"
+#include "app/gui/tools/export/export_dialog.h"
 
 #include <QComboBox>
 #include <QEvent>
@@ -21,7 +21,7 @@
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
 #include "widgets/message_label.h"
-#include "widgets/stage_panel.h"
+#include "widgets/params/stage_panel.h"
 
 namespace wb {
 

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "algorithms/core/stage.h"
-#include "widgets/cloud_overlay.h"
+#include "widgets/view/cloud_overlay.h"
 
 namespace wb {
 

@@ -1,4 +1,4 @@
-#include "widgets/handeye_page.h"
+#include "app/gui/tools/handeye/handeye_page.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkAxesActor.h>

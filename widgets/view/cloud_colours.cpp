@@ -1,4 +1,4 @@
-#include "widgets/cloud_colours.h"
+#include "widgets/view/cloud_colours.h"
 
 #include <algorithm>
 #include <cmath>

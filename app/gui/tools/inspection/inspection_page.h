@@ -17,8 +17,8 @@
 #include "algorithms/core/cloud.h"
 #include "algorithms/inspection/tjoint_inspection.h"
 #include "algorithms/inspection/tjoint_report.h"
+#include "app/gui/tools/inspection/tjoint_drawing.h"
 #include "widgets/job_runner.h"
-#include "widgets/tjoint_drawing.h"
 
 class QComboBox;
 class QDoubleSpinBox;

@@ -1,4 +1,4 @@
-#include "widgets/stage_presets.h"
+#include "widgets/params/stage_presets.h"
 
 #include <QComboBox>
 #include <QEvent>
@@ -9,7 +9,7 @@
 #include <QToolButton>
 #include <algorithm>
 
-#include "widgets/stage_panel.h"
+#include "widgets/params/stage_panel.h"
 
 namespace wb {
 

@@ -1,4 +1,4 @@
-#include "widgets/cloud_overlay_vtk.h"
+#include "widgets/view/cloud_overlay_vtk.h"
 
 #include <vtkActor.h>
 #include <vtkActor2D.h>

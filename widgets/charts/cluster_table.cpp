@@ -1,4 +1,4 @@
-#include "widgets/cluster_table.h"
+#include "widgets/charts/cluster_table.h"
 
 #include <QEvent>
 #include <QHeaderView>

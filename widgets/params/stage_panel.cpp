@@ -1,4 +1,4 @@
-#include "widgets/stage_panel.h"
+#include "widgets/params/stage_panel.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -27,7 +27,7 @@
 
 #include "algorithms/core/error.h"
 #include "widgets/message_label.h"
-#include "widgets/stage_presets.h"
+#include "widgets/params/stage_presets.h"
 
 namespace wb {
 

@@ -1,0 +1,28 @@
+# The tool pages, one folder each, and the robot program export dialog: the
+# workflows that need calibration and planning code, kept out of
+# weldbench_widgets (which holds only what every page draws with).
+add_library(weldbench_tools STATIC
+  # Hand-eye calibration (issue 4).
+  handeye/handeye_page.cpp
+  handeye/handeye_page.h
+  # Robot programs from a plan (issue 7).
+  export/export_dialog.cpp
+  export/export_dialog.h
+  # Weld path planning: the mesh planner or a plan file, drawn over the scan (issue 7).
+  planning/planning_page.cpp
+  planning/planning_page.h
+  # The cone-block user frame (issue 5).
+  ucs/ucs_page.cpp
+  ucs/ucs_page.h
+  # T-joint inspection, with the drawing and the PDF report it shares (issue 6).
+  inspection/inspection_page.cpp
+  inspection/inspection_page.h
+  inspection/tjoint_drawing.cpp
+  inspection/tjoint_drawing.h
+  inspection/tjoint_pdf.cpp
+  inspection/tjoint_pdf.h
+)
+set_target_properties(weldbench_tools PROPERTIES AUTOMOC ON)
+target_link_libraries(weldbench_tools
+  PUBLIC weldbench_widgets weldbench_calibration
+  PRIVATE weldbench_warnings)
