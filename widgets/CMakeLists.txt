@@ -45,6 +45,7 @@ add_library(weldbench_widgets STATIC
   message_label.h
   job_runner.cpp
   job_runner.h
+  number_text.h
 )
 set_target_properties(weldbench_widgets PROPERTIES AUTOMOC ON)
 target_link_libraries(weldbench_widgets

@@ -36,6 +36,7 @@
 #include "calibration/handeye/handeye_points.h"
 #include "calibration/pose/pose_csv.h"
 #include "widgets/message_label.h"
+#include "widgets/number_text.h"
 
 namespace wb {
 
@@ -172,8 +173,6 @@ std::optional<PoseConvention> conventionOf(const QString& name) {
   if (name == QLatin1String("auto")) return std::nullopt;
   return parsePoseConvention(name.toStdString(), "convention");
 }
-
-QString num(double v, int decimals) { return QString::number(v, 'f', decimals); }
 
 }  // namespace
 
@@ -360,10 +359,10 @@ void HandEyePage::updatePreview() {
             .arg(csv.poses.size())
             .arg(QString::fromStdString(poseConventionName(csv.convention)))
             .arg(csv.lines.front())
-            .arg(num(t.x(), 2), num(t.y(), 2), num(t.z(), 2))
-            .arg(num(z.x(), 3), num(z.y(), 3), num(z.z(), 3))
-            .arg(num(q[3], 4), num(q[4], 4), num(q[5], 4), num(q[6], 4))
-            .arg(num(rpy[3], 2), num(rpy[4], 2), num(rpy[5], 2)));
+            .arg(fixedText(t.x(), 2), fixedText(t.y(), 2), fixedText(t.z(), 2))
+            .arg(fixedText(z.x(), 3), fixedText(z.y(), 3), fixedText(z.z(), 3))
+            .arg(fixedText(q[3], 4), fixedText(q[4], 4), fixedText(q[5], 4), fixedText(q[6], 4))
+            .arg(fixedText(rpy[3], 2), fixedText(rpy[4], 2), fixedText(rpy[5], 2)));
   } catch (const std::exception& e) {
     setMessage(previewLabel_, QString::fromStdString(e.what()), MessageTone::Error);
   }
@@ -450,16 +449,16 @@ void HandEyePage::showResult() {
       tr("<b>%1</b> = translation (%2, %3, %4) mm, rotation %5 deg. Method %6. Residual RMS %7 deg, %8 mm over %9 "
          "poses, %10 outliers.<br>One sigma: translation (%11, %12, %13) mm, rotation (%14, %15, %16) deg.")
           .arg(QString::fromLatin1(calib::handEyeKey(r.setup)))
-          .arg(num(t.x(), 2), num(t.y(), 2), num(t.z(), 2))
-          .arg(num(calib::rotationAngleDeg(r.hand_eye.linear()), 3))
+          .arg(fixedText(t.x(), 2), fixedText(t.y(), 2), fixedText(t.z(), 2))
+          .arg(fixedText(calib::rotationAngleDeg(r.hand_eye.linear()), 3))
           .arg(QString::fromStdString(r.method))
-          .arg(num(r.rms_rotation_deg, 4), num(r.rms_translation_mm, 3))
+          .arg(fixedText(r.rms_rotation_deg, 4), fixedText(r.rms_translation_mm, 3))
           .arg(r.residuals.size() - r.outliers)
           .arg(r.outliers)
-          .arg(num(st.x(), 3), num(st.y(), 3), num(st.z(), 3))
-          .arg(num(sr.x(), 4), num(sr.y(), 4), num(sr.z(), 4));
-  if (r.reprojection_rms_px >= 0) text += tr("<br>Reprojection RMS %1 px.").arg(num(r.reprojection_rms_px, 3));
-  if (r.point_rms_mm >= 0) text += tr("<br>3-D point RMS %1 mm.").arg(num(r.point_rms_mm, 3));
+          .arg(fixedText(st.x(), 3), fixedText(st.y(), 3), fixedText(st.z(), 3))
+          .arg(fixedText(sr.x(), 4), fixedText(sr.y(), 4), fixedText(sr.z(), 4));
+  if (r.reprojection_rms_px >= 0) text += tr("<br>Reprojection RMS %1 px.").arg(fixedText(r.reprojection_rms_px, 3));
+  if (r.point_rms_mm >= 0) text += tr("<br>3-D point RMS %1 mm.").arg(fixedText(r.point_rms_mm, 3));
   summaryLabel_->setText(text);
   QStringList warnings;
   for (const auto& w : r.warnings) warnings << QString::fromStdString(w);
@@ -468,8 +467,9 @@ void HandEyePage::showResult() {
   table_->setRowCount(static_cast<int>(r.residuals.size()));
   for (std::size_t i = 0; i < r.residuals.size(); ++i) {
     const auto& p = r.residuals[i];
-    const QStringList cells = {QString::number(p.index >= 0 ? p.index + 1 : int(i) + 1), num(p.rotation_deg, 4),
-                               num(p.translation_mm, 3), num(p.normalized, 2), p.outlier ? tr("yes") : tr("no")};
+    const QStringList cells = {QString::number(p.index >= 0 ? p.index + 1 : int(i) + 1), fixedText(p.rotation_deg, 4),
+                               fixedText(p.translation_mm, 3), fixedText(p.normalized, 2),
+                               p.outlier ? tr("yes") : tr("no")};
     for (int c = 0; c < cells.size(); ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
       item->setTextAlignment(Qt::AlignCenter);

@@ -30,6 +30,7 @@
 #include "app/gui/tools/inspection/tjoint_drawing.h"
 #include "app/gui/tools/inspection/tjoint_pdf.h"
 #include "widgets/message_label.h"
+#include "widgets/number_text.h"
 #include "widgets/view/cloud_view.h"
 
 namespace wb {
@@ -110,10 +111,6 @@ class SizeChartView : public QWidget {
 // ---- Helpers ----------------------------------------------------------------
 
 namespace {
-
-QString num(double v, int decimals) {
-  return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("–");
-}
 
 // A spin box set up from a declared parameter (range, step, default, help).
 QDoubleSpinBox* spinFor(const ParamDecl& d, QWidget* parent) {
@@ -546,8 +543,8 @@ void InspectionPage::onFinished(std::shared_ptr<TJointResult> result, QString er
                 .arg(scanName_)
                 .arg(valid)
                 .arg(result_->slices.size())
-                .arg(num(result_->weld_length_mm, 1))
-                .arg(num(total, 0)),
+                .arg(fixedText(result_->weld_length_mm, 1))
+                .arg(fixedText(total, 0)),
             false);
   showResult();
   emit finished(true);
@@ -618,13 +615,14 @@ void InspectionPage::showResult() {
   sliceSpin_->setEnabled(n > 0);
   // The seed 002 pipeline states no uncertainty of its angle.
   const QString angle = std::isfinite(r.angle_uncertainty_deg) && r.angle_uncertainty_deg > 0
-                            ? tr("%1° ± %2°").arg(num(r.angle_deg, 3), num(r.angle_uncertainty_deg, 4))
-                            : tr("%1°").arg(num(r.angle_deg, 3));
-  angleLabel_->setText(tr("Welding angle %1 (from the two plate planes). Mean h %2 mm, b %3 mm, throat %4 mm.")
-                           .arg(angle)
-                           .arg(r.summary.count("leg_height_mm") ? num(r.summary.at("leg_height_mm").mean, 3) : "–")
-                           .arg(r.summary.count("leg_width_mm") ? num(r.summary.at("leg_width_mm").mean, 3) : "–")
-                           .arg(r.summary.count("throat_mm") ? num(r.summary.at("throat_mm").mean, 3) : "–"));
+                            ? tr("%1° ± %2°").arg(fixedText(r.angle_deg, 3), fixedText(r.angle_uncertainty_deg, 4))
+                            : tr("%1°").arg(fixedText(r.angle_deg, 3));
+  angleLabel_->setText(
+      tr("Welding angle %1 (from the two plate planes). Mean h %2 mm, b %3 mm, throat %4 mm.")
+          .arg(angle)
+          .arg(r.summary.count("leg_height_mm") ? fixedText(r.summary.at("leg_height_mm").mean, 3) : "–")
+          .arg(r.summary.count("leg_width_mm") ? fixedText(r.summary.at("leg_width_mm").mean, 3) : "–")
+          .arg(r.summary.count("throat_mm") ? fixedText(r.summary.at("throat_mm").mean, 3) : "–"));
   QStringList warnings;
   for (const auto& w : r.warnings) warnings << QString::fromStdString(w);
   warningsLabel_->setText(warnings.join('\n'));
@@ -716,23 +714,23 @@ void InspectionPage::showSlice(int index) {
     sliceSpin_->blockSignals(false);
   }
   sliceLabel_->setText(tr("s = %1 of %2 mm (slice %3 of %4)")
-                           .arg(num(s.s_mm, 1), num(r.weld_length_mm, 1))
+                           .arg(fixedText(s.s_mm, 1), fixedText(r.weld_length_mm, 1))
                            .arg(index + 1)
                            .arg(r.slices.size()));
   auto set = [&](const char* key, const QString& text) { values_[key]->setText(text); };
-  set("s", tr("%1 mm").arg(num(s.s_mm, 2)));
+  set("s", tr("%1 mm").arg(fixedText(s.s_mm, 2)));
   set("points", QString::number(s.points));
   const QString dash = QStringLiteral("–");
   if (s.valid) {
-    set("h", tr("%1 mm").arg(num(s.leg_height_mm, 3)));
-    set("b", tr("%1 mm").arg(num(s.leg_width_mm, 3)));
-    set("throat", tr("%1 mm").arg(num(s.throat_mm, 3)));
-    set("asymmetry", tr("%1 mm").arg(num(s.asymmetry_mm, 3)));
-    set("face", tr("%1 mm").arg(num(s.face_width_mm, 3)));
+    set("h", tr("%1 mm").arg(fixedText(s.leg_height_mm, 3)));
+    set("b", tr("%1 mm").arg(fixedText(s.leg_width_mm, 3)));
+    set("throat", tr("%1 mm").arg(fixedText(s.throat_mm, 3)));
+    set("asymmetry", tr("%1 mm").arg(fixedText(s.asymmetry_mm, 3)));
+    set("face", tr("%1 mm").arg(fixedText(s.face_width_mm, 3)));
     if (r.measures_face) {
-      set("convexity", tr("%1 mm").arg(num(s.convexity_mm, 3)));
-      set("toes", tr("%1° / %2°").arg(num(s.toe_angle_base_deg, 1), num(s.toe_angle_rib_deg, 1)));
-      set("area", tr("%1 mm²").arg(num(s.area_mm2, 2)));
+      set("convexity", tr("%1 mm").arg(fixedText(s.convexity_mm, 3)));
+      set("toes", tr("%1° / %2°").arg(fixedText(s.toe_angle_base_deg, 1), fixedText(s.toe_angle_rib_deg, 1)));
+      set("area", tr("%1 mm²").arg(fixedText(s.area_mm2, 2)));
     } else {
       for (const char* k : {"convexity", "toes", "area"}) {
         set(k, tr("not measured"));

@@ -10,13 +10,13 @@
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
 #include "app/gui/tools/inspection/tjoint_drawing.h"
+#include "widgets/number_text.h"
 
 namespace wb {
 
 namespace {
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
-QString num(double v, int decimals) { return std::isfinite(v) ? QString::number(v, 'f', decimals) : QString("–"); }
 
 // Logical page: A4 at 800 units across (1 unit = 0.2625 mm).
 constexpr double kPageW = 800, kPageH = 800 * 297.0 / 210.0, kMargin = 42;
@@ -198,11 +198,11 @@ QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const R
                         : QCoreApplication::translate("wb::TJointPdf", "default (WeldBench)")));
     f.text(QCoreApplication::translate("wb::TJointPdf",
                                        "Weld length: %1 mm in %2 slices    Nominal throat a: %3    Nominal leg: %4")
-               .arg(num(r.weld_length_mm, 1))
+               .arg(fixedText(r.weld_length_mm, 1))
                .arg(r.slices.size())
-               .arg(g.options.nominal_throat_mm > 0 ? num(g.options.nominal_throat_mm, 2) + " mm"
+               .arg(g.options.nominal_throat_mm > 0 ? fixedText(g.options.nominal_throat_mm, 2) + " mm"
                                                     : QCoreApplication::translate("wb::TJointPdf", "not given"))
-               .arg(g.options.nominal_leg_mm > 0 ? num(g.options.nominal_leg_mm, 2) + " mm"
+               .arg(g.options.nominal_leg_mm > 0 ? fixedText(g.options.nominal_leg_mm, 2) + " mm"
                                                  : QCoreApplication::translate("wb::TJointPdf", "not given")));
     f.advance(8);
     // The verdict at the required level.
@@ -217,7 +217,7 @@ QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const R
     f.font(11);
     f.text(qs(iso.value("reason", "")), QColor(80, 80, 80));
     f.text(QCoreApplication::translate("wb::TJointPdf", "Welding angle %1 ± %2 deg (from the two plate planes).")
-               .arg(num(r.angle_deg, 3), num(r.angle_uncertainty_deg, 4)));
+               .arg(fixedText(r.angle_deg, 3), fixedText(r.angle_uncertainty_deg, 4)));
     for (const auto& w : r.warnings)
       f.text(QCoreApplication::translate("wb::TJointPdf", "Warning: %1").arg(qs(w)), QColor(179, 92, 0));
 
@@ -246,14 +246,14 @@ QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const R
         continue;
       }
       const MetricSummary& m = it->second;
-      cells.push_back({name, num(m.mean, 3), num(m.min, 3), num(m.max, 3), num(m.std, 3),
-                       num(m.n > 0 ? m.std / std::sqrt(double(m.n)) : 0, 4), QString::number(m.n)});
+      cells.push_back({name, fixedText(m.mean, 3), fixedText(m.min, 3), fixedText(m.max, 3), fixedText(m.std, 3),
+                       fixedText(m.n > 0 ? m.std / std::sqrt(double(m.n)) : 0, 4), QString::number(m.n)});
     }
     table(f, cells, {286, 70, 70, 70, 70, 70, 80});
     f.font(10);
     f.text(QCoreApplication::translate("wb::TJointPdf",
                                        "Plate noise %1 mm (RMS about the fitted planes), point spacing about %2 mm.")
-               .arg(num(r.noise_mm, 3), num(r.spacing_mm, 3)),
+               .arg(fixedText(r.noise_mm, 3), fixedText(r.spacing_mm, 3)),
            QColor(110, 110, 110));
     f.font(11);
 
@@ -282,17 +282,18 @@ QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const R
       paintCrossSection(p, QRectF(f.left(), top, 380, 370), r, *shown);
       const double x = f.left() + 400;
       const QStringList lines = {
-          QCoreApplication::translate("wb::TJointPdf", "leg height h: %1 mm").arg(num(shown->leg_height_mm, 3)),
-          QCoreApplication::translate("wb::TJointPdf", "leg width b: %1 mm").arg(num(shown->leg_width_mm, 3)),
-          QCoreApplication::translate("wb::TJointPdf", "throat a: %1 mm").arg(num(shown->throat_mm, 3)),
+          QCoreApplication::translate("wb::TJointPdf", "leg height h: %1 mm").arg(fixedText(shown->leg_height_mm, 3)),
+          QCoreApplication::translate("wb::TJointPdf", "leg width b: %1 mm").arg(fixedText(shown->leg_width_mm, 3)),
+          QCoreApplication::translate("wb::TJointPdf", "throat a: %1 mm").arg(fixedText(shown->throat_mm, 3)),
           r.measures_face
-              ? QCoreApplication::translate("wb::TJointPdf", "convexity: %1 mm").arg(num(shown->convexity_mm, 3))
+              ? QCoreApplication::translate("wb::TJointPdf", "convexity: %1 mm").arg(fixedText(shown->convexity_mm, 3))
               : QCoreApplication::translate("wb::TJointPdf", "convexity: not measured"),
           r.measures_face ? QCoreApplication::translate("wb::TJointPdf", "toe angles, base / rib: %1 / %2 deg")
-                                .arg(num(shown->toe_angle_base_deg, 1), num(shown->toe_angle_rib_deg, 1))
+                                .arg(fixedText(shown->toe_angle_base_deg, 1), fixedText(shown->toe_angle_rib_deg, 1))
                           : QString(),
-          r.measures_face ? QCoreApplication::translate("wb::TJointPdf", "area: %1 mm²").arg(num(shown->area_mm2, 2))
-                          : QString(),
+          r.measures_face
+              ? QCoreApplication::translate("wb::TJointPdf", "area: %1 mm²").arg(fixedText(shown->area_mm2, 2))
+              : QString(),
           QCoreApplication::translate("wb::TJointPdf", "points in the slice: %1").arg(shown->points)};
       for (const auto& l : lines)
         if (!l.isEmpty()) f.text(l, QColor(29, 31, 36), x, f.width() - 400);
@@ -322,12 +323,12 @@ QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const R
       if (i < g.iso.slices.size() && g.iso.slices[i].contains(level))
         v = g.iso.slices[i][level].value("verdict", "not measured");
       if (s.valid)
-        sl.push_back({num(s.s_mm, 1), num(s.leg_height_mm, 3), num(s.leg_width_mm, 3), num(s.throat_mm, 3),
-                      r.measures_face ? num(s.convexity_mm, 3) : QString(),
-                      r.measures_face ? num(std::min(s.toe_angle_base_deg, s.toe_angle_rib_deg), 1) : QString(),
+        sl.push_back({fixedText(s.s_mm, 1), fixedText(s.leg_height_mm, 3), fixedText(s.leg_width_mm, 3),
+                      fixedText(s.throat_mm, 3), r.measures_face ? fixedText(s.convexity_mm, 3) : QString(),
+                      r.measures_face ? fixedText(std::min(s.toe_angle_base_deg, s.toe_angle_rib_deg), 1) : QString(),
                       qs(v)});
       else
-        sl.push_back({num(s.s_mm, 1), "", "", "", "", "", qs(v)});
+        sl.push_back({fixedText(s.s_mm, 1), "", "", "", "", "", qs(v)});
       colours.push_back(verdictColour(v));
     }
     table(f, sl, {100, 100, 100, 100, 100, 110, 106}, colours);

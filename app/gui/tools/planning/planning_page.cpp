@@ -27,6 +27,7 @@
 #include "app/gui/tools/export/export_dialog.h"
 #include "calibration/plan_frame.h"
 #include "widgets/message_label.h"
+#include "widgets/number_text.h"
 #include "widgets/params/stage_panel.h"
 #include "widgets/view/cloud_colours.h"
 #include "widgets/view/cloud_view.h"
@@ -55,9 +56,8 @@ std::vector<std::uint8_t> greyByHeight(const Cloud& cloud) {
   return rgb;
 }
 
-QString num(double v, int decimals) { return QString::number(v, 'f', decimals); }
 QString point(const Eigen::Vector3d& p) {
-  return QStringLiteral("(%1, %2, %3)").arg(num(p.x(), 2), num(p.y(), 2), num(p.z(), 2));
+  return QStringLiteral("(%1, %2, %3)").arg(fixedText(p.x(), 2), fixedText(p.y(), 2), fixedText(p.z(), 2));
 }
 
 double weldLength(const PlanWeld& w) {
@@ -475,7 +475,7 @@ void PlanningPage::onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<P
                 .arg(mesh_->crossings.size())
                 .arg(spot)
                 .arg(int(mesh_->crossings.size()) - spot)
-                .arg(num(meshWeldOptions(params_->params()).spot_max_gap_mm, 1)),
+                .arg(fixedText(meshWeldOptions(params_->params()).spot_max_gap_mm, 1)),
             false);
   QStringList warnings;
   for (const auto& w : mesh_->warnings) warnings << QString::fromStdString(w);
@@ -694,8 +694,8 @@ void PlanningPage::fillTables() {
     process->setForeground(Qt::black);
     weldTable_->setItem(k, 2, process);
     weldTable_->setItem(k, 3, cell(QString::number(w.poses.size())));
-    weldTable_->setItem(k, 4, cell(num(weldLength(w), 1)));
-    weldTable_->setItem(k, 5, cell(w.speed_mm_s > 0 ? num(w.speed_mm_s, 1) : tr("—")));
+    weldTable_->setItem(k, 4, cell(fixedText(weldLength(w), 1)));
+    weldTable_->setItem(k, 5, cell(w.speed_mm_s > 0 ? fixedText(w.speed_mm_s, 1) : tr("—")));
   }
   weldTable_->blockSignals(false);
 
@@ -708,7 +708,7 @@ void PlanningPage::fillTables() {
     crossingTable_->setItem(k, 0, cell(QString::number(k + 1)));
     crossingTable_->setItem(k, 1, cell(QString::number(c.upper)));
     crossingTable_->setItem(k, 2, cell(QString::number(c.lower)));
-    crossingTable_->setItem(k, 3, cell(num(c.gap_mm, 2)));
+    crossingTable_->setItem(k, 3, cell(fixedText(c.gap_mm, 2)));
     auto* process = cell(spot ? tr("spot") : tr("arc"));
     process->setBackground(spot ? spotTint : arcTint);
     process->setForeground(Qt::black);

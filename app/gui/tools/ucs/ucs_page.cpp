@@ -29,6 +29,7 @@
 #include "algorithms/core/math_constants.h"
 #include "algorithms/io/cloud_io.h"
 #include "widgets/message_label.h"
+#include "widgets/number_text.h"
 #include "widgets/view/cloud_view.h"
 
 namespace wb {
@@ -40,12 +41,9 @@ const QColor UcsPage::kApexColour = QColor(255, 0, 255);
 namespace {
 
 // Fixed decimals, and no "-0.000" for a value that rounds to zero.
-QString num(double v, int decimals) {
-  const QString text = QString::number(v, 'f', decimals);
-  return text.startsWith(QLatin1Char('-')) && text.toDouble() == 0 ? text.mid(1) : text;
-}
 QString triple(const Eigen::Vector3d& v, int decimals) {
-  return QStringLiteral("%1, %2, %3").arg(num(v.x(), decimals), num(v.y(), decimals), num(v.z(), decimals));
+  return QStringLiteral("%1, %2, %3")
+      .arg(fixedText(v.x(), decimals), fixedText(v.y(), decimals), fixedText(v.z(), decimals));
 }
 
 // A parameter's label and help from its declaration (ucsDecl): one declaration per parameter.
@@ -310,11 +308,11 @@ void UcsPage::setScan(CloudPtr scan) {
                                                                        : Eigen::Vector3d(Eigen::Vector3d::UnitZ());
     view_->setViewFrom(-centre, up);
   }
-  scanInfo_->setText(
-      tr("%1: %2 points, %3 × %4 × %5 mm")
-          .arg(QString::fromStdString(scan_->source))
-          .arg(scan_->size())
-          .arg(num(b.max.x() - b.min.x(), 1), num(b.max.y() - b.min.y(), 1), num(b.max.z() - b.min.z(), 1)));
+  scanInfo_->setText(tr("%1: %2 points, %3 × %4 × %5 mm")
+                         .arg(QString::fromStdString(scan_->source))
+                         .arg(scan_->size())
+                         .arg(fixedText(b.max.x() - b.min.x(), 1), fixedText(b.max.y() - b.min.y(), 1),
+                              fixedText(b.max.z() - b.min.z(), 1)));
   if (b.extent() < 5.0f)  // DESIGN §3: never scale silently
     scanInfo_->setText(scanInfo_->text() + QLatin1Char('\n') +
                        tr("Under 5 mm across: probably in metres. Scale it to millimetres in the main window "
@@ -523,7 +521,7 @@ void UcsPage::showResult() {
         ++fitted;
       }
     status += tr("; base_T_camera from %n taught point(s), residual RMS %1 mm", "", fitted)
-                  .arg(num(fitted ? std::sqrt(ss / fitted) : 0.0, 3));
+                  .arg(fixedText(fitted ? std::sqrt(ss / fitted) : 0.0, 3));
   } else {
     status += tr("; no taught points: the user frame in the camera only");
   }
@@ -540,9 +538,10 @@ void UcsPage::showResult() {
     const auto& c = r.cones[i];
     const auto& f = c.fit;
     setRow(coneTable_, int(i),
-           {c.label.empty() ? tr("(unmatched)") : QString::fromStdString(c.label), num(f.cone.apex.x(), 3),
-            num(f.cone.apex.y(), 3), num(f.cone.apex.z(), 3), triple(f.cone.axis, 4), num(f.cone.half_angle_deg, 3),
-            num(f.rms_mm, 4), QString::number(f.points), triple(f.apex_std_mm, 4)});
+           {c.label.empty() ? tr("(unmatched)") : QString::fromStdString(c.label), fixedText(f.cone.apex.x(), 3),
+            fixedText(f.cone.apex.y(), 3), fixedText(f.cone.apex.z(), 3), triple(f.cone.axis, 4),
+            fixedText(f.cone.half_angle_deg, 3), fixedText(f.rms_mm, 4), QString::number(f.points),
+            triple(f.apex_std_mm, 4)});
   }
 
   // The residuals and checkpoints, then a summary row: RMS over the fitted
@@ -559,12 +558,13 @@ void UcsPage::showResult() {
     int fitted = 0;
     for (int i = 0; i < n; ++i) {
       const auto& e = r.residuals[std::size_t(i)];
-      setRow(residualTable_, i,
-             {QString::fromStdString(e.label), e.checkpoint ? tr("checkpoint") : tr("fit"), num(e.camera_ucs.x(), 3),
-              num(e.camera_ucs.y(), 3), num(e.camera_ucs.z(), 3), num(e.robot_ucs.x(), 3), num(e.robot_ucs.y(), 3),
-              num(e.robot_ucs.z(), 3), num(e.error_ucs_mm.x(), 3), num(e.error_ucs_mm.y(), 3),
-              num(e.error_ucs_mm.z(), 3), num(e.distance_mm, 3)},
-             e.checkpoint ? QColor(235, 242, 255) : QColor());
+      setRow(
+          residualTable_, i,
+          {QString::fromStdString(e.label), e.checkpoint ? tr("checkpoint") : tr("fit"), fixedText(e.camera_ucs.x(), 3),
+           fixedText(e.camera_ucs.y(), 3), fixedText(e.camera_ucs.z(), 3), fixedText(e.robot_ucs.x(), 3),
+           fixedText(e.robot_ucs.y(), 3), fixedText(e.robot_ucs.z(), 3), fixedText(e.error_ucs_mm.x(), 3),
+           fixedText(e.error_ucs_mm.y(), 3), fixedText(e.error_ucs_mm.z(), 3), fixedText(e.distance_mm, 3)},
+          e.checkpoint ? QColor(235, 242, 255) : QColor());
       if (e.checkpoint) {
         sum += e.error_ucs_mm.cwiseAbs();
         sumDistance += e.distance_mm;
@@ -580,12 +580,14 @@ void UcsPage::showResult() {
       const Eigen::Vector3d m = sum / checks;
       summary << tr("Checkpoints") << tr("mean |Δ|");
       for (int k = 0; k < 6; ++k) summary << QString();
-      summary << num(m.x(), 3) << num(m.y(), 3) << num(m.z(), 3) << num(sumDistance / checks, 3);
+      summary << fixedText(m.x(), 3) << fixedText(m.y(), 3) << fixedText(m.z(), 3)
+              << fixedText(sumDistance / checks, 3);
     } else {
       const Eigen::Vector3d m = (ss / std::max(fitted, 1)).cwiseSqrt();
       summary << tr("Fit") << tr("RMS");
       for (int k = 0; k < 6; ++k) summary << QString();
-      summary << num(m.x(), 3) << num(m.y(), 3) << num(m.z(), 3) << num(std::sqrt(ssDistance / std::max(fitted, 1)), 3);
+      summary << fixedText(m.x(), 3) << fixedText(m.y(), 3) << fixedText(m.z(), 3)
+              << fixedText(std::sqrt(ssDistance / std::max(fitted, 1)), 3);
     }
     setRow(residualTable_, n, summary, QColor(240, 240, 240));
     for (int c = 0; c < summary.size(); ++c) {
