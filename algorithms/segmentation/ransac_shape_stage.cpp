@@ -569,6 +569,7 @@ ShapeFits fitShapes(ShapeKind kind, const InputPoints& input, const ShapeFitOpti
 
 const StageDecl& RansacShapeStage::decl() const {
   auto make = [](ShapeKind kind) {
+    const ShapeFitOptions kApi;  // the defaults fitShapes' callers get, shared where the stage agrees
     StageDecl d;
     d.type = shapeStageType(kind);
     switch (kind) {
@@ -609,14 +610,14 @@ const StageDecl& RansacShapeStage::decl() const {
                              .unit("mm")
                              .range(0, 1e5)
                              .step(0.5)
-                             .byDefault(0.0)
+                             .byDefault(kApi.min_radius_mm)
                              .help(QT_TRANSLATE_NOOP("wb::Params", "Models with a smaller radius are rejected.")));
       d.params.push_back(Param::real("max_radius_mm")
                              .label(QT_TRANSLATE_NOOP("wb::Params", "Maximum radius"))
                              .unit("mm")
                              .range(0, 1e5, Bound::Exclusive)
                              .step(1)
-                             .byDefault(1000.0)
+                             .byDefault(1000.0)  // tighter than the API's 1e6: a stage in a recipe rejects absurd radii
                              .help(QT_TRANSLATE_NOOP("wb::Params", "Models with a larger radius are rejected.")));
     }
     if (hasRadius(kind)) d.constraints.push_back({"min_radius_mm", "max_radius_mm"});
@@ -627,7 +628,7 @@ const StageDecl& RansacShapeStage::decl() const {
                              .unit("deg")
                              .range(0.5, 89.5)
                              .step(1)
-                             .byDefault(5.0)
+                             .byDefault(kApi.min_half_angle_deg)
                              .help(QT_TRANSLATE_NOOP("wb::Params",
                                                      "Cones with a smaller half-angle are rejected (near 0 a cone is a "
                                                      "cylinder).")));
@@ -636,7 +637,7 @@ const StageDecl& RansacShapeStage::decl() const {
                              .unit("deg")
                              .range(0.5, 89.5)
                              .step(1)
-                             .byDefault(80.0)
+                             .byDefault(kApi.max_half_angle_deg)
                              .help(QT_TRANSLATE_NOOP("wb::Params",
                                                      "Cones with a larger half-angle are rejected (near 90 a cone is a "
                                                      "plane).")));
@@ -646,7 +647,7 @@ const StageDecl& RansacShapeStage::decl() const {
           Param::integer("normal_neighbours")
               .label(QT_TRANSLATE_NOOP("wb::Params", "Normal neighbours"))
               .range(3, 1000)
-              .byDefault(20)
+              .byDefault(kApi.normal_neighbours)
               .help(QT_TRANSLATE_NOOP("wb::Params",
                                       "Neighbours for the normals of the sampled points when the cloud has "
                                       "no normals.")));
