@@ -121,12 +121,13 @@ void emitJson(const Args& args, const nlohmann::json& result) {
   emitJson(args, result, none);
 }
 
-std::string describeOptions(const StageDecl& decl) {
+std::string describeOptions(const StageDecl& decl, KeyStyle style) {
   std::ostringstream o;
   for (const auto& p : decl.params) {
     std::string flag = p.key;
     std::replace(flag.begin(), flag.end(), '_', '-');
-    std::string head = "  --" + flag + " <" + paramTypeName(p.type) + ">";
+    std::string head = style == KeyStyle::Flag ? "  --" + flag + " <" + paramTypeName(p.type) + ">"
+                                               : "  \"" + p.key + "\": <" + paramTypeName(p.type) + ">";
     if (head.size() < 30) head.resize(30, ' ');
     o << head << " " << p.label << "; " << p.describeRange() << " (default " << p.default_value.dump() << ")";
     if (p.help && *p.help) o << ". " << p.help;

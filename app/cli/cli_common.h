@@ -57,8 +57,12 @@ void emitJson(const Args& args, const nlohmann::json& result);
 // Prints `text` on stdout; InputError "stdout: ..." when it cannot be written.
 void printStdout(const std::string& text);
 
+// How a declaration's keys are given: as command-line flags or as keys of a
+// recipe stage's JSON object.
+enum class KeyStyle { Flag, RecipeKey };
 // "  --leaf-mm <number>   Leaf size, (0, 100] mm (default 1). Help text."
-std::string describeOptions(const StageDecl& decl);
+// With KeyStyle::RecipeKey: "  \"leaf_mm\": <number>   ..." (filter reads them from the recipe only).
+std::string describeOptions(const StageDecl& decl, KeyStyle style = KeyStyle::Flag);
 
 // Eigen-free JSON helpers.
 nlohmann::json vec3(double x, double y, double z);

@@ -19,10 +19,12 @@ std::string helpFilter() {
       "  --output, -o <file>            the result cloud, .pcd (binary) or .ply (binary) (required)\n"
       "  --keep-organized               write an organised input's grid: WIDTH x HEIGHT as read, removed points\n"
       "                                 as NaN (PCL's convention); .pcd only, and only stages that keep pixels\n" +
-      readOptionsHelp() + "\nrecipe stages and their keys:\n";
+      readOptionsHelp() +
+      "\nrecipe stages and their keys (in the stage's JSON object, e.g. {\"type\": \"voxel_grid\", \"leaf_mm\": "
+      "0.5}; they are not command-line options of filter):\n";
   for (const Stage* s : builtinStages().all()) {
     h += "\n" + s->decl().type + ": " + s->decl().label + ". " + s->decl().help + "\n";
-    h += describeOptions(s->decl());
+    h += describeOptions(s->decl(), KeyStyle::RecipeKey);
   }
   return h;
 }

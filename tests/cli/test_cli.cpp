@@ -309,9 +309,15 @@ TEST_F(CliTest, BadOptions) {
 TEST_F(CliTest, HelpListsDeclaredParameters) {
   auto r = cli("filter --help");
   EXPECT_EQ(r.code, 0);
-  for (const char* k : {"pass_through", "--leaf-mm", "voxel_grid", "(0,", "mm", "ransac_plane", "--distance-mm",
-                        "statistical_outlier", "--std-mul", "radius_outlier", "euclidean_clusters", "crop_box"})
+  for (const char* k :
+       {"pass_through", "\"leaf_mm\": <number>", "voxel_grid", "(0,", "mm", "ransac_plane", "\"distance_mm\": <number>",
+        "statistical_outlier", "\"std_mul\"", "radius_outlier", "euclidean_clusters", "crop_box"})
     EXPECT_NE(r.out.find(k), std::string::npos) << k;
+  // The recipe's keys are not offered as flags that filter would refuse.
+  for (const char* flag : {"--leaf-mm", "--distance-mm", "--std-mul"}) {
+    EXPECT_EQ(r.out.find(flag), std::string::npos) << flag;
+    EXPECT_EQ(cli(std::string("filter a.pcd --recipe r.json -o b.pcd ") + flag + " 1").code, 2) << flag;
+  }
   r = cli("simulate --help");
   EXPECT_EQ(r.code, 0);
   for (const char* k : {"tjoint", "mesh", "cones", "saddle", "vgroove", "pipe", "narrow-seam", "--noise-mm", "--seed",
