@@ -304,12 +304,13 @@ nlohmann::json validateParams(const StageDecl& decl, const nlohmann::json& given
   nlohmann::json out = nlohmann::json::object();
   for (const auto& p : decl.params) {
     auto it = given.find(p.key);
+    const nlohmann::json& value = it == given.end() ? p.default_value : *it;
     if (p.unit_from.empty()) {
-      out[p.key] = checkValue(decl, p, it == given.end() ? p.default_value : *it, source);
-    } else {  // the range is reported in the unit of the field the stage cuts
+      out[p.key] = checkValue(decl, p, value, source);
+    } else {  // the range is reported in the unit of the field the stage cuts, checked (and so in `out`) before it
       ParamDecl inField = p;
-      inField.unit = p.unitIn(given.contains(p.unit_from) ? given : decl.defaults());
-      out[p.key] = checkValue(decl, inField, it == given.end() ? p.default_value : *it, source);
+      inField.unit = p.unitIn(out);
+      out[p.key] = checkValue(decl, inField, value, source);
     }
   }
   for (const auto& c : decl.constraints) checkConstraint(decl, c, out, source);

@@ -52,6 +52,9 @@ OptionsDecl<RansacParams> ransacOptions(double distanceDefaultMm) {
 
 std::vector<ParamDecl> ransacParams(double distanceDefaultMm) { return ransacOptions(distanceDefaultMm).params(); }
 
-RansacParams readRansacParams(const nlohmann::json& validated) { return ransacOptions(1.0).read(validated); }
+RansacParams readRansacParams(const nlohmann::json& validated) {
+  static const OptionsDecl<RansacParams> reader = ransacOptions(1.0);  // the setters; defaults do not matter here
+  return reader.read(validated);
+}
 
 }  // namespace wb
