@@ -65,7 +65,6 @@ struct ParamDecl {
   ParamRole role = ParamRole::None;
   // When set, the unit is that of the point field named by this other
   // parameter's value (pass-through on intensity is not in mm): see unitIn().
-  // That parameter is declared before this one.
   std::string unit_from;
 
   // "(0, 100] mm", "one of inliers, outliers", ... for messages and --help.
