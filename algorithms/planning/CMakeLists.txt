@@ -1,11 +1,15 @@
 # Path planning: the plan data model (DESIGN §4), the steel-mesh planner
-# (seed 000), the fillet seam planner and the trajectory tools (seed 001).
+# (seed 000), the fillet seam planner, the pipe-saddle planner and the
+# trajectory tools (seed 001).
 add_library(weldbench_planning STATIC
   plan.cpp
   cylinder_fit.cpp
   mesh_planner.cpp
   mesh_paper_chain.cpp
   fillet_seam_planner.cpp
+  torch_frame.cpp
+  pipe_intersection.cpp
+  saddle_planner.cpp
   trajectory/bspline.cpp
   trajectory/squad.cpp
   trajectory/saddle_curve.cpp

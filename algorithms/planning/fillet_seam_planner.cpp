@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "algorithms/core/error.h"
+#include "algorithms/planning/torch_frame.h"
 
 namespace wb {
 
@@ -135,11 +136,10 @@ FilletSeamPath planFilletSeam(const FilletSeamInput& in, const json& params) {
     throwInput(src, "fillet seam: the rib and base planes are (nearly) parallel: no root line");
   d.normalize();
   if (d.dot(in.root_direction) < 0) d = -d;
-  Vector3d u_base = d.cross(nb).normalized();
-  if (u_base.dot(nr) < 0) u_base = -u_base;
-  Vector3d u_rib = d.cross(nr).normalized();
-  if (u_rib.dot(nb) < 0) u_rib = -u_rib;
-  const double phi = std::acos(std::clamp(u_base.dot(u_rib), -1.0, 1.0));
+  SeamCorner corner;
+  if (!seamCorner(d, nb, nr, corner))
+    throwInput(src, "fillet seam: the rib and base planes are (nearly) parallel: no root line");
+  const double phi = corner.opening_rad;
 
   FilletSeamPath out;
   out.joint_angle_deg = phi * 180 / M_PI;
@@ -154,16 +154,9 @@ FilletSeamPath planFilletSeam(const FilletSeamInput& in, const json& params) {
   const bool reverse = p["reverse"].get<bool>();
   const Vector3d t = reverse ? Vector3d(-d) : d;
   out.travel_direction = t;
-  const Vector3d v = (u_rib - u_rib.dot(u_base) * u_base).normalized();
-  const Vector3d a = (std::cos(tau) * (std::cos(w) * u_base + std::sin(w) * v) - std::sin(tau) * t).normalized();
+  const Vector3d a = torchAxis(corner, t, w, tau);
   out.torch_axis = a;
-  const Vector3d z = -a;
-  const Vector3d x = (t - t.dot(z) * z).normalized();
-  Eigen::Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  const Eigen::Quaterniond q(R);
+  const Eigen::Quaterniond q = toolOrientation(a, t);
 
   // Root from the given point, measured along d (its projection keeps the
   // start where the inspection put it even if the direction was refined).

@@ -12,6 +12,8 @@ add_executable(weldbench-cli
   cmd_mesh.cpp
   cmd_ucs.cpp
   cmd_seam.cpp
+  cmd_saddle.cpp
+  plan_frame_options.cpp
 )
 target_link_libraries(weldbench-cli PRIVATE weldbench_algorithms weldbench_warnings)
 target_link_libraries(weldbench-cli PRIVATE weldbench_calibration)

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "algorithms/io/cloud_io.h"
+#include "algorithms/planning/plan.h"
 #include "app/cli/cli_common.h"
 
 namespace wb::cli {
@@ -35,10 +36,21 @@ int runUcs(const Args&);
 std::string helpUcs();
 int runSeam(const Args&);
 std::string helpSeam();
+int runSaddle(const Args&);
+std::string helpSaddle();
 
 // Options shared by every command that reads a cloud.
 std::string readOptionsHelp();
 extern const std::vector<std::string> kReadOptionKeys;
 CloudReadOptions readOptionsFrom(const Args& args);
+
+// Options shared by every planning command: --plan, and --hand-eye with
+// --pose, or --ucs, which place the plan in the robot's frames. `plan_text`
+// says what the plan holds ("the welds as a plan (DESIGN §4)").
+extern const std::vector<std::string> kPlanFrameKeys;
+std::string planFrameHelp(const std::string& plan_text);
+// The plan's frame (the camera without a calibration), every combination
+// checked before any file is read. InputError naming `command`.
+PlanFrame planFrameFrom(const Args& args, const std::string& command);
 
 }  // namespace wb::cli

@@ -28,6 +28,8 @@ const std::vector<wb::cli::Command>& commands() {
        helpTransform},
       {"mesh", "steel-mesh crossings: bars, gaps, spot/arc, welding points, plan", runMesh, helpMesh},
       {"seam", "seam from one frame (image + organised cloud): edges, chains, 3-D points, B-spline", runSeam, helpSeam},
+      {"saddle", "pipe intersection: both pipes, the kind, the intersection curve, torch path, plan", runSaddle,
+       helpSaddle},
       {"ucs", "cone-block user frame: cone apexes, camera_T_ucs, with taught points base_T_camera", runUcs, helpUcs},
   };
   return table;

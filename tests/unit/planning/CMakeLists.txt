@@ -1,8 +1,18 @@
 # Path planning (issue 7): steel-mesh crossings against the simulator's truth,
 # the paper's chain beside ours, fillet seam paths, B-splines, Squad.
 wb_unit_test(test_planning
-  SOURCES test_mesh_planner.cpp test_mesh_scenes.cpp test_trajectory.cpp test_fillet_seam.cpp
+  SOURCES test_mesh_planner.cpp test_mesh_scenes.cpp test_trajectory.cpp test_fillet_seam.cpp test_saddle.cpp
   LIBS weldbench_planning weldbench_simulation weldbench_export)
+
+# The pipe-saddle planner against the simulator's truth, every kind, three
+# radius ratios, two noise levels (label "accuracy": the release build only,
+# not the sanitizer run).
+add_executable(test_saddle_accuracy test_saddle_accuracy.cpp)
+target_link_libraries(test_saddle_accuracy PRIVATE weldbench_planning weldbench_simulation GTest::gtest GTest::gtest_main
+                      weldbench_warnings)
+target_include_directories(test_saddle_accuracy PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME saddle_accuracy COMMAND test_saddle_accuracy)
+set_tests_properties(saddle_accuracy PROPERTIES LABELS accuracy)
 
 # weldbench-cli mesh end to end (label "cli"): runs the real binary.
 if(TARGET weldbench-cli)
@@ -14,4 +24,13 @@ if(TARGET weldbench-cli)
   add_dependencies(test_cli_mesh weldbench-cli)
   add_test(NAME cli_mesh COMMAND test_cli_mesh)
   set_tests_properties(cli_mesh PROPERTIES LABELS cli)
+
+  add_executable(test_cli_saddle test_cli_saddle.cpp)
+  target_link_libraries(test_cli_saddle PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+                        weldbench_warnings)
+  target_include_directories(test_cli_saddle PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(test_cli_saddle PRIVATE WB_CLI="$<TARGET_FILE:weldbench-cli>")
+  add_dependencies(test_cli_saddle weldbench-cli)
+  add_test(NAME cli_saddle COMMAND test_cli_saddle)
+  set_tests_properties(cli_saddle PROPERTIES LABELS cli)
 endif()
