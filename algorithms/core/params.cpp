@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/number_text.h"
+#include "algorithms/core/param_flags.h"
 
 namespace wb {
 
@@ -192,7 +194,13 @@ nlohmann::json StageDecl::defaults() const {
 
 namespace {
 
-std::string where(const StageDecl& decl, const ParamDecl& p) {
+// How a message names a parameter: as the recipe's JSON key, or as the flag the user typed.
+enum class Naming { RecipeKey, Flag };
+
+std::string nameOf(const std::string& key, Naming naming) { return naming == Naming::Flag ? flagName(key) : key; }
+
+std::string where(const StageDecl& decl, const ParamDecl& p, Naming naming) {
+  if (naming == Naming::Flag) return flagName(p.key);
   return "stage '" + decl.type + "': key '" + p.key + "'";
 }
 
@@ -202,9 +210,9 @@ bool inRange(const ParamDecl& p, double v) {
   return v <= p.max;
 }
 
-nlohmann::json checkValue(const StageDecl& decl, const ParamDecl& p, const nlohmann::json& v,
-                          const std::string& source) {
-  auto bad = [&](const std::string& why) { throwInput(source, where(decl, p) + " " + why); };
+nlohmann::json checkValue(const StageDecl& decl, const ParamDecl& p, const nlohmann::json& v, const std::string& source,
+                          Naming naming) {
+  auto bad = [&](const std::string& why) { throwInput(source, where(decl, p, naming) + " " + why); };
   auto expect = [&](const char* what) { bad("= " + v.dump() + " is not " + std::string(what)); };
   switch (p.type) {
     case ParamType::Real: {
@@ -268,12 +276,13 @@ std::string valueText(const nlohmann::json& v) {
 }
 
 void checkConstraint(const StageDecl& decl, const ParamConstraint& c, const nlohmann::json& values,
-                     const std::string& source) {
+                     const std::string& source, Naming naming) {
   const nlohmann::json& lo = values.at(c.lesser);
   const nlohmann::json& hi = values.at(c.greater);
   auto fail = [&](const std::string& tail) {
-    throwInput(source, "stage '" + decl.type + "': " + c.lesser + " " + valueText(lo) + " is greater than " +
-                           c.greater + " " + valueText(hi) + tail);
+    const std::string stage = naming == Naming::Flag ? "" : "stage '" + decl.type + "': ";
+    throwInput(source, stage + nameOf(c.lesser, naming) + " " + valueText(lo) + " is greater than " +
+                           nameOf(c.greater, naming) + " " + valueText(hi) + tail);
   };
   if (lo.is_array() && hi.is_array()) {
     static const char* const kAxes[] = {"x", "y", "z", "w"};
@@ -285,16 +294,15 @@ void checkConstraint(const StageDecl& decl, const ParamConstraint& c, const nloh
   }
 }
 
-}  // namespace
-
-nlohmann::json validateParams(const StageDecl& decl, const nlohmann::json& given, const std::string& source,
-                              const std::vector<std::string>& ignore) {
+nlohmann::json validate(const StageDecl& decl, const nlohmann::json& given, const std::string& source,
+                        const std::vector<std::string>& ignore, Naming naming) {
   if (!given.is_object()) throwInput(source, "stage '" + decl.type + "': parameters are not a JSON object");
   for (auto it = given.begin(); it != given.end(); ++it) {
     bool skip = false;
     for (const auto& k : ignore) skip = skip || k == it.key();
     if (skip) continue;
     if (!decl.find(it.key())) {
+      if (naming == Naming::Flag) throwInput(source, "unknown option " + flagName(it.key()));
       std::string known;
       for (const auto& p : decl.params) known += (known.empty() ? "" : ", ") + p.key;
       throwInput(source, "stage '" + decl.type + "': unknown key '" + it.key() +
@@ -306,28 +314,39 @@ nlohmann::json validateParams(const StageDecl& decl, const nlohmann::json& given
     auto it = given.find(p.key);
     const nlohmann::json& value = it == given.end() ? p.default_value : *it;
     if (p.unit_from.empty()) {
-      out[p.key] = checkValue(decl, p, value, source);
+      out[p.key] = checkValue(decl, p, value, source, naming);
     } else {  // the range is reported in the unit of the field the stage cuts, checked (and so in `out`) before it
       ParamDecl inField = p;
       inField.unit = p.unitIn(out);
-      out[p.key] = checkValue(decl, inField, value, source);
+      out[p.key] = checkValue(decl, inField, value, source, naming);
     }
   }
-  for (const auto& c : decl.constraints) checkConstraint(decl, c, out, source);
+  for (const auto& c : decl.constraints) checkConstraint(decl, c, out, source, naming);
   return out;
 }
 
+}  // namespace
+
+nlohmann::json validateParams(const StageDecl& decl, const nlohmann::json& given, const std::string& source,
+                              const std::vector<std::string>& ignore) {
+  return validate(decl, given, source, ignore, Naming::RecipeKey);
+}
+
+std::string flagName(std::string key) {
+  for (char& c : key)
+    if (c == '_') c = '-';
+  return "--" + key;
+}
+
+nlohmann::json validateFlags(const StageDecl& decl, const nlohmann::json& given, const std::string& source) {
+  return validate(decl, given, source, {}, Naming::Flag);
+}
+
 nlohmann::json parseParamText(const ParamDecl& p, const std::string& text, const std::string& source) {
-  auto fail = [&](const char* what) { throwInput(source, "--" + p.key + " '" + text + "' is not " + what); };
+  auto fail = [&](const char* what) { throwInput(source, flagName(p.key) + " '" + text + "' is not " + what); };
   auto number = [&](const std::string& s) {
-    std::size_t pos = 0;
-    double d = 0;
-    try {
-      d = std::stod(s, &pos);
-    } catch (const std::exception&) {
-      fail("a number");
-    }
-    if (pos != s.size()) fail("a number");
+    double d = 0;  // read as the cloud files read numbers: no hex; an underflow is 0 or the denormal
+    if (!parseNumberText(s, d)) fail("a number");
     return d;
   };
   switch (p.type) {
@@ -348,7 +367,10 @@ nlohmann::json parseParamText(const ParamDecl& p, const std::string& text, const
       std::vector<double> vals;
       std::stringstream ss(text);
       std::string item;
-      while (std::getline(ss, item, ',')) vals.push_back(number(item));
+      while (std::getline(ss, item, ',')) {  // "1, 2, 3": spaces around a value are what people type after a comma
+        const std::size_t first = item.find_first_not_of(' '), last = item.find_last_not_of(' ');
+        vals.push_back(number(first == std::string::npos ? "" : item.substr(first, last - first + 1)));
+      }
       if (p.type == ParamType::Vector3) {
         if (vals.size() != 3) fail("three comma-separated numbers");
         return nlohmann::json(vals);

@@ -9,6 +9,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/math_constants.h"
+#include "algorithms/core/number_text.h"
 
 namespace wb {
 namespace {
@@ -239,9 +240,9 @@ Eigen::Isometry3d poseFromText(const std::string& text, std::optional<PoseConven
   while (std::getline(in, field, ',')) {
     // Spaces around a value are what people type after a comma.
     while (!field.empty() && std::isspace(static_cast<unsigned char>(field.back()))) field.pop_back();
-    char* end = nullptr;
-    const double v = std::strtod(field.c_str(), &end);
-    if (field.empty() || *end != '\0')
+    while (!field.empty() && std::isspace(static_cast<unsigned char>(field.front()))) field.erase(0, 1);
+    double v = 0;  // as the files read numbers: no hex
+    if (!parseNumberText(field, v))
       throwInput(source, "'" + field +
                              "' is not a number (expected comma-separated values, e.g. "
                              "\"-272.08,647.67,419.28,-174.76,3.37,20.09\")");

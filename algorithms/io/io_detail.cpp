@@ -1,7 +1,6 @@
 #include "algorithms/io/io_detail.h"
 
 #include <fcntl.h>
-#include <locale.h>
 #include <stdlib.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -114,11 +113,6 @@ void adviseHugePages(const void* data, std::size_t bytes) {
   (void)data;
   (void)bytes;
 #endif
-}
-
-double strtodC(const std::string& s) {
-  static const locale_t c = ::newlocale(LC_ALL_MASK, "C", locale_t(0));
-  return ::strtod_l(s.c_str(), nullptr, c);
 }
 
 std::string quote(std::string_view s, std::size_t max) {

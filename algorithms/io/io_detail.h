@@ -13,6 +13,7 @@
 
 #include "algorithms/core/cloud.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/number_text.h"
 #include "algorithms/core/progress.h"
 
 namespace wb::io_detail {
@@ -46,27 +47,10 @@ void reserveLarge(Vector& v, std::size_t n) {
   adviseHugePages(v.data(), n * sizeof(typename Vector::value_type));
 }
 
-// strtod in the C locale (the GUI's locale may use a decimal comma).
-double strtodC(const std::string& s);
-
-// Number parsing in the C locale, whole token only. Accepts a leading '+',
-// "nan" and "inf" (the caller decides what non-finite values mean).
-inline bool parseDouble(std::string_view s, double& out) {
-  if (!s.empty() && s.front() == '+') {
-    s.remove_prefix(1);
-    if (!s.empty() && (s.front() == '+' || s.front() == '-')) return false;
-  }
-  if (s.empty()) return false;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-  if (r.ec == std::errc::result_out_of_range) {
-    // Values beyond float range ("1e400", denormals): from_chars refuses them; strtod's answer (inf, 0 or the
-    // denormal) is what was meant.
-    if (r.ptr != s.data() + s.size()) return false;
-    out = strtodC(std::string(s));
-    return true;
-  }
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
+// Number parsing in the C locale, whole token only (the one parser of numbers as text: see
+// algorithms/core/number_text.h). Accepts a leading '+', "nan" and "inf" (the caller decides what non-finite
+// values mean).
+inline bool parseDouble(std::string_view s, double& out) { return parseNumberText(s, out); }
 inline bool parseFloat(std::string_view s, float& out) {
   double d;
   if (!parseDouble(s, d)) return false;

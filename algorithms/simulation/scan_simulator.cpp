@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/number_text.h"
 #include "algorithms/simulation/sim_scene.h"
 
 #ifdef _OPENMP
@@ -62,17 +63,8 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
   while (std::getline(ss, item, ',')) {
     const std::size_t b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
     const std::string trimmed = b == std::string::npos ? "" : item.substr(b, e - b + 1);
-    std::size_t pos = 0;
-    double v = 0;
-    bool ok = !trimmed.empty();
-    if (ok) {
-      try {
-        v = std::stod(trimmed, &pos);
-      } catch (const std::exception&) {
-        ok = false;
-      }
-    }
-    if (!ok || pos != trimmed.size() || !std::isfinite(v))
+    double v = 0;  // as the files read numbers: no hex
+    if (!parseNumberText(trimmed, v) || !std::isfinite(v))
       throwInput(source, "key '" + key + "': '" + text + "' at character " + std::to_string(offset + 1) +
                              ": expected a number, got '" + trimmed + "'");
     out.push_back(v);

@@ -8,6 +8,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/param_flags.h"
 
 namespace wb::cli {
 
@@ -29,11 +30,8 @@ void Args::checkPositionalCount(std::size_t n) const {
 void Args::checkKnownOptions(const std::vector<std::string>& allowed) const {
   for (const auto& [key, value] : options) {
     if (key == "json") continue;
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      std::string dashed = key;
-      std::replace(dashed.begin(), dashed.end(), '_', '-');
-      throwInput(command, "unknown option --" + dashed + " (see weldbench-cli " + command + " --help)");
-    }
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      throwInput(command, "unknown option " + flagName(key) + " (see weldbench-cli " + command + " --help)");
   }
 }
 
@@ -44,6 +42,10 @@ nlohmann::json Args::declaredValues(const StageDecl& decl) const {
     if (it != options.end()) out[p.key] = parseParamText(p, it->second, command);
   }
   return out;
+}
+
+nlohmann::json Args::validatedValues(const StageDecl& decl, const std::string& source) const {
+  return validateFlags(decl, declaredValues(decl), source);
 }
 
 bool isFlagOption(std::string key) {
@@ -57,9 +59,7 @@ bool Args::flag(const std::string& key) const {
   if (it == options.end()) return false;
   if (it->second == "true" || it->second == "1" || it->second == "yes") return true;
   if (it->second == "false" || it->second == "0" || it->second == "no") return false;
-  std::string dashed = key;
-  std::replace(dashed.begin(), dashed.end(), '_', '-');
-  throwInput(command, "--" + dashed + "=" + it->second + ": expected true or false");
+  throwInput(command, flagName(key) + "=" + it->second + ": expected true or false");
 }
 
 Args parseArgs(int argc, char** argv) {

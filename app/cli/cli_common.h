@@ -34,6 +34,9 @@ struct Args {
   void checkKnownOptions(const std::vector<std::string>& allowed) const;
   // The options that belong to a declaration, parsed into JSON of the declared types.
   nlohmann::json declaredValues(const StageDecl& decl) const;
+  // Those options validated against the declaration (defaults filled in), every
+  // message naming the flag as typed (--slice-step-mm): InputError naming `source`.
+  nlohmann::json validatedValues(const StageDecl& decl, const std::string& source) const;
 };
 
 // Options that take no value ("--drop-zeros"); "--key=false" still works.

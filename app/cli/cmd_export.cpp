@@ -63,7 +63,7 @@ int runExport(const Args& args) {
   const std::string mainExt = exporter.extensions().front();
   if (lower(ext) != mainExt || stem.empty())
     throwInput(out, std::string("a ") + exporter.format() + " file must end in " + mainExt);
-  nlohmann::json params = validateParams(decl, args.declaredValues(decl), "export");
+  nlohmann::json params = args.validatedValues(decl, "export");
   ExportOptions options = exportOptionsFromJson(params);
   if (options.name.empty()) options.name = stem;
   if (exporter.fileNameIsProgramName()) {

@@ -4,6 +4,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/number_text.h"
 #include "app/cli/commands.h"
 #include "calibration/handeye/handeye.h"
 #include "calibration/handeye/handeye_images.h"
@@ -34,11 +35,9 @@ std::pair<double, double> parseNoise(const Args& args, const std::string& key, s
   std::string flag = key;
   std::replace(flag.begin(), flag.end(), '_', '-');
   const auto comma = text.find(',');
-  char* end1 = nullptr;
-  char* end2 = nullptr;
   const std::string a = text.substr(0, comma), b = comma == std::string::npos ? "" : text.substr(comma + 1);
-  const double deg = std::strtod(a.c_str(), &end1), mm = std::strtod(b.c_str(), &end2);
-  if (comma == std::string::npos || a.empty() || b.empty() || *end1 || *end2 || !std::isfinite(deg) ||
+  double deg = 0, mm = 0;
+  if (comma == std::string::npos || !parseNumberText(a, deg) || !parseNumberText(b, mm) || !std::isfinite(deg) ||
       !std::isfinite(mm) || deg < 0 || mm < 0 || (positive && (deg == 0 || mm == 0)))
     throwInput(args.command, "--" + flag + " '" + text + "': expected DEG,MM (one standard deviation, " +
                                  (positive ? "both > 0" : "both >= 0") + "), e.g. 0.05,0.2");

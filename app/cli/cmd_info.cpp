@@ -2,6 +2,7 @@
 #include <cstdlib>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/number_text.h"
 #include "algorithms/features/cloud_spacing.h"
 #include "algorithms/io/cloud_io.h"
 #include "algorithms/vision/frame_io.h"
@@ -35,9 +36,7 @@ CloudReadOptions readOptionsFrom(const Args& args) {
     throwInput(args.command, "--delimiter '" + d + "' is not one character, tab or space");
   if (args.has("max_coordinate")) {
     const std::string t = args.get("max_coordinate");
-    char* end = nullptr;
-    o.max_coordinate = std::strtod(t.c_str(), &end);
-    if (t.empty() || *end != '\0' || !(o.max_coordinate > 0))
+    if (!parseNumberText(t, o.max_coordinate) || !(o.max_coordinate > 0))
       throwInput(args.command, "--max-coordinate '" + t + "' is not a positive number");
   }
   o.drop_zeros = args.flag("drop_zeros");

@@ -48,7 +48,7 @@ int runMesh(const Args& args) {
   const std::string path = args.requirePositional(0, "SCAN");
   args.checkPositionalCount(1);
   // Everything the user gave is checked before the scan is read.
-  const nlohmann::json params = validateParams(decl, args.declaredValues(decl), "mesh");
+  const nlohmann::json params = args.validatedValues(decl, "mesh");
   const std::string plan_path = args.get("plan");
   if (args.has("plan") && plan_path.empty()) throwInput("mesh", "--plan needs a file name");
   if ((args.has("pose") || args.has("hand_eye") || args.has("convention") || args.has("ucs")) && !args.has("plan"))

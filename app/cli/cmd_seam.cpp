@@ -69,10 +69,8 @@ int runSeam(const Args& args) {
   for (const char* k : {"image", "cloud", "intrinsics"})
     if (!args.has(k)) throwInput("seam", std::string("missing --") + k);
   if (!args.has("output")) throwInput("seam", "missing -o SEAM.csv");
-  const nlohmann::json params =
-      validateParams(vision::monoSeamDecl(), args.declaredValues(vision::monoSeamDecl()), "seam");
-  const nlohmann::json fitParams =
-      validateParams(traj::bsplineFitDecl(), args.declaredValues(traj::bsplineFitDecl()), "seam");
+  const nlohmann::json params = args.validatedValues(vision::monoSeamDecl(), "seam");
+  const nlohmann::json fitParams = args.validatedValues(traj::bsplineFitDecl(), "seam");
   const std::string out = args.get("output");
   checkOutputs(args, {{out, "-o"}});
 

@@ -5,6 +5,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/param_flags.h"
 #include "algorithms/io/cloud_io.h"
 #include "algorithms/simulation/frame_simulator.h"
 #include "algorithms/simulation/scan_simulator.h"
@@ -75,11 +76,11 @@ int runSimulate(const Args& args) {
   const int modes = args.has("output") + args.has("frame") + args.has("stereo");
   if (modes == 0) throwInput("simulate", "missing -o SCAN.pcd, --frame PREFIX or --stereo PREFIX");
   if (modes > 1) throwInput("simulate", "give one of -o, --frame and --stereo");
-  const nlohmann::json params = validateParams(decl, args.declaredValues(decl), "simulate " + shape);
+  const nlohmann::json params = args.validatedValues(decl, "simulate " + shape);
 
   if (args.has("output")) {
     for (const auto& p : render.params)
-      if (args.has(p.key)) throwInput("simulate", "--" + p.key + " applies to --frame and --stereo only");
+      if (args.has(p.key)) throwInput("simulate", flagName(p.key) + " applies to --frame and --stereo only");
     if (!args.has("truth")) throwInput("simulate", "missing --truth TRUTH.json");
     const std::string out = args.get("output"), truthPath = args.get("truth");
     checkCloudOutputName(out);
@@ -99,7 +100,7 @@ int runSimulate(const Args& args) {
   const std::string prefix = args.get(stereo ? "stereo" : "frame");
   if (prefix.empty()) throwInput("simulate", what + " needs a prefix");
   nlohmann::json all = params;
-  all.update(validateParams(render, args.declaredValues(render), "simulate " + shape));
+  all.update(args.validatedValues(render, "simulate " + shape));
   const std::string truthPath = args.has("truth") ? args.get("truth") : outputName(prefix, "truth.json");
   std::vector<std::string> files;
   if (stereo) {

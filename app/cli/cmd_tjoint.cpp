@@ -6,6 +6,7 @@
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/json_input.h"
+#include "algorithms/core/param_flags.h"
 #include "algorithms/inspection/tjoint_inspection.h"
 #include "algorithms/inspection/tjoint_report.h"
 #include "algorithms/inspection/weld_standards.h"
@@ -112,10 +113,13 @@ int runTJoint(const Args& args) {
   if (args.has("recipe")) recipe = loadTJointRecipe(recipe_path);
   std::map<std::string, nlohmann::json> params;
   for (const StageDecl* d : tjointDecls()) {
-    nlohmann::json given = recipe.blocks.count(d->type) ? recipe.blocks[d->type] : nlohmann::json::object();
+    // The recipe's values are checked alone first, so that a bad one is named by its JSON key in the recipe;
+    // then the flags over them, a bad one named by its flag.
+    nlohmann::json given = recipe.blocks.count(d->type) ? validateParams(*d, recipe.blocks[d->type], recipe_path)
+                                                        : nlohmann::json::object();
     const nlohmann::json flags = args.declaredValues(*d);
     for (const auto& [k, v] : flags.items()) given[k] = v;
-    params[d->type] = validateParams(*d, given, args.has("recipe") ? recipe_path : std::string("tjoint"));
+    params[d->type] = validateFlags(*d, given, "tjoint");
   }
   const std::string csv = args.get("csv"), report = args.get("report");
   std::vector<NamedOutput> outputs;

@@ -48,7 +48,7 @@ int runUcs(const Args& args) {
   checkOutputs(args);
   // Everything that can be checked is checked before the scan is read.
   ucs::UcsInput in;
-  in.params = validateParams(ucs::ucsDecl(), args.declaredValues(ucs::ucsDecl()), "ucs");
+  in.params = args.validatedValues(ucs::ucsDecl(), "ucs");
   if (args.has("recipe")) {
     in.recipe_source = args.get("recipe");
     in.recipe = loadRecipe(in.recipe_source, builtinStages());

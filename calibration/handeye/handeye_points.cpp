@@ -8,6 +8,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/number_text.h"
 #include "calibration/handeye/handeye_ceres.h"
 #include "calibration/pose/pose_csv.h"
 
@@ -136,10 +137,8 @@ std::vector<PointObservation> parsePointObservationsCsv(const std::string& text,
                              std::to_string(header.size()) + " columns");
     double v[7];
     for (int k = 0; k < 7; ++k) {
-      char* e = nullptr;
       const std::string& f = fields[col[k]];
-      v[k] = std::strtod(f.c_str(), &e);
-      if (f.empty() || *e != '\0' || !std::isfinite(v[k]))
+      if (!parseNumberText(f, v[k]) || !std::isfinite(v[k]))
         throwInput(source, where + ", column " + names[k] + ": '" + f + "' is not a finite number");
       if (std::abs(v[k]) > kMaxPoseTranslationMm)
         throwInput(source, where + ", column " + names[k] + ": " + f + " mm is beyond the " +

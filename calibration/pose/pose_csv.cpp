@@ -10,6 +10,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/number_text.h"
 
 namespace wb::calib {
 
@@ -29,13 +30,9 @@ std::string trim(const std::string& s) {
   return t;
 }
 
-bool parseNumber(const std::string& text, double& v) {
-  if (text.empty()) return false;
-  errno = 0;
-  char* end = nullptr;
-  v = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && errno != ERANGE;
-}
+// As the cloud files read numbers (no hex; an underflow is 0 or the denormal, an overflow inf, which the pose's
+// own checks refuse).
+bool parseNumber(const std::string& text, double& v) { return parseNumberText(text, v); }
 
 std::string joined(const std::vector<std::string>& v) {
   std::string s;

@@ -14,6 +14,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/number_text.h"
 
 namespace wb::calib {
 
@@ -23,12 +24,7 @@ const char* kGridForm =
     "expected KIND:ROWSxCOLS:PITCH_MM[:MARKER_MM[:DICTIONARY]] with KIND circles, acircles, modified, chessboard or "
     "charuco, e.g. modified:10x10:25.4";
 
-bool toNumber(const std::string& s, double& v) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && std::isfinite(v);
-}
+bool toNumber(const std::string& s, double& v) { return parseNumberText(s, v) && std::isfinite(v); }
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;

@@ -8,6 +8,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/number_text.h"
 
 namespace wb::ucs {
 
@@ -95,10 +96,8 @@ std::vector<TaughtPoint> parseTaughtPoints(const std::string& text, const std::s
     const int cols[3] = {col_x, col_y, col_z};
     for (int k = 0; k < 3; ++k) {
       const std::string& f = fields[std::size_t(cols[k])];
-      char* stop = nullptr;
-      errno = 0;
-      const double v = std::strtod(f.c_str(), &stop);
-      if (f.empty() || stop != f.c_str() + f.size() || errno == ERANGE || !std::isfinite(v))
+      double v = 0;
+      if (!parseNumberText(f, v) || !std::isfinite(v))
         throw InputError(where + ", column " + std::to_string(cols[k] + 1) + " (" + "xyz"[k] +
                          "): expected a finite number in mm, got '" + f + "'");
       p.position(k) = v;

@@ -144,6 +144,50 @@ TEST_F(CliTest, TruncatedPcd) {
                  p("o.pcd"));
 }
 
+// Issue 20 §5: numbers on the command line are read as the cloud files read them: hex refused (one line naming
+// the flag), an underflowing value read as strtod gives it (0 or the denormal), never "not a number".
+TEST_F(CliTest, CommandLineNumbersReadAsFilesReadThem) {
+  expectBadInput(cli(std::string(kSmallTjoint) + " --angle-deg 0x58 -o " + p("hex.pcd") + " --truth " + p("hex.json")),
+                 "simulate: --angle-deg '0x58' is not a number", p("hex.pcd"));
+  json(cli(std::string(kSmallTjoint) + " -o " + p("scan.pcd") + " --truth " + p("t.json")));
+  expectBadInput(cli("info " + p("scan.pcd") + " --max-coordinate 0x10 --json " + p("i.json")),
+                 "--max-coordinate '0x10' is not a positive number", p("i.json"));
+  expectBadInput(cli("transform --points " + p("none.csv") + " --hand-eye " + p("none.json") +
+                     " --pose 0x10,0,0,0,0,0 -o " + p("b.csv")),
+                 "'0x10' is not a number", p("b.csv"));
+  // 1e-400 is 0: out of the slice step's range, and the message says so.
+  auto r = cli("tjoint " + p("scan.pcd") + " --slice-step-mm 1e-400 --json " + p("tj.json"));
+  expectBadInput(r, "tjoint: --slice-step-mm = 0 is out of range", p("tj.json"));
+  EXPECT_EQ(r.err.find("not a number"), std::string::npos) << r.err;
+  // Where 0 is in range, the command runs with it.
+  const auto sim = json(
+      cli(std::string(kSmallTjoint) + " --noise-mm 1e-400 -o " + p("z.pcd") + " --truth " + p("z.json") + " --json -"));
+  EXPECT_EQ(sim["params"]["noise_mm"].get<double>(), 0.0);
+}
+
+// Issue 20 §5: a message about an option's value names the option as it is typed (--slice-step-mm, not
+// slice_step_mm); a recipe's value is still named by its JSON key.
+TEST_F(CliTest, MessagesNameOptionsAsTyped) {
+  json(cli(std::string(kSmallTjoint) + " -o " + p("scan.pcd") + " --truth " + p("t.json")));
+  auto r = cli("tjoint " + p("scan.pcd") + " --slice-step-mm 0 --json " + p("tj.json"));
+  expectBadInput(r, "weldbench-cli tjoint: tjoint: --slice-step-mm = 0 is out of range [0.05, 1000] mm", p("tj.json"));
+  EXPECT_EQ(r.err.find("slice_step_mm"), std::string::npos) << r.err;
+  r = cli("simulate tjoint --angle-deg 200 -o " + p("s.pcd") + " --truth " + p("s.json"));
+  expectBadInput(r, "--angle-deg = 200 is out of range [60, 120] deg", p("s.pcd"));
+  EXPECT_EQ(r.err.find("angle_deg"), std::string::npos) << r.err;
+  r = cli("simulate tjoint --light-offset-mm 3 -o " + p("s.pcd") + " --truth " + p("s.json"));
+  expectBadInput(r, "--light-offset-mm applies to --frame and --stereo only", p("s.pcd"));
+  r = cli("tjoint " + p("scan.pcd") + " --slice-step-mm 1.5mm --json " + p("tj.json"));
+  expectBadInput(r, "--slice-step-mm '1.5mm' is not a number", p("tj.json"));
+  // The recipe path keeps the JSON keys, and a flag over a recipe is still named as a flag.
+  write("r.json", R"({"version": 1, "stages": [{"type": "tjoint", "slice_step_mm": 0}]})");
+  r = cli("tjoint " + p("scan.pcd") + " --recipe " + p("r.json") + " --json " + p("tj.json"));
+  expectBadInput(r, p("r.json") + ": stage 'tjoint': key 'slice_step_mm' = 0 is out of range", p("tj.json"));
+  write("ok.json", R"({"version": 1, "stages": [{"type": "tjoint", "slice_step_mm": 2}]})");
+  r = cli("tjoint " + p("scan.pcd") + " --recipe " + p("ok.json") + " --slice-step-mm 0 --json " + p("tj.json"));
+  expectBadInput(r, "tjoint: --slice-step-mm = 0 is out of range", p("tj.json"));
+}
+
 TEST_F(CliTest, RecipeErrors) {
   json(cli(std::string(kSmallTjoint) + " -o " + p("scan.pcd") + " --truth " + p("t.json")));
   write("unknown.json", R"({"version": 1, "stages": [{"type": "smooth_everything"}]})");

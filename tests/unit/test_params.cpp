@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "algorithms/core/error.h"
+#include "algorithms/core/param_flags.h"
 #include "algorithms/core/params.h"
 
 using wb::Bound;
@@ -63,6 +66,63 @@ TEST(Params, ParseText) {
   EXPECT_EQ(wb::parseParamText(d.params[3], "1,2,3", "cli"), nlohmann::json::array({1.0, 2.0, 3.0}));
   EXPECT_THROW(wb::parseParamText(d.params[0], "2.5mm", "cli"), wb::InputError);
   EXPECT_THROW(wb::parseParamText(d.params[3], "1,2", "cli"), wb::InputError);
+}
+
+std::string textMessage(const ParamDecl& p, const std::string& text) {
+  try {
+    wb::parseParamText(p, text, "cli");
+  } catch (const wb::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Issue 20 §5: the command line reads numbers as the cloud files do: no hex, and an underflowing value is read
+// (as strtod gives it), not called "not a number".
+TEST(Params, ParseTextReadsNumbersAsFilesDo) {
+  const auto d = sampleDecl();
+  EXPECT_EQ(textMessage(d.params[0], "0x10"), "cli: --leaf-mm '0x10' is not a number");
+  EXPECT_EQ(textMessage(d.params[0], "0X1p4"), "cli: --leaf-mm '0X1p4' is not a number");
+  EXPECT_EQ(textMessage(d.params[3], "1,0x2,3"), "cli: --min '1,0x2,3' is not a number");
+  EXPECT_EQ(textMessage(d.params[0], " 2"), "cli: --leaf-mm ' 2' is not a number");
+  EXPECT_EQ(wb::parseParamText(d.params[0], "1e-400", "cli").get<double>(), 0.0);
+  const double denormal = wb::parseParamText(d.params[0], "1e-310", "cli").get<double>();
+  EXPECT_GT(denormal, 0.0);
+  EXPECT_LT(denormal, std::numeric_limits<double>::min());
+  EXPECT_EQ(wb::parseParamText(d.params[0], "+2.5", "cli").get<double>(), 2.5);
+  EXPECT_EQ(wb::parseParamText(d.params[3], "1, 2 ,3", "cli"), nlohmann::json::array({1.0, 2.0, 3.0}));
+  // The underflow is then a value like any other: out of (0, 100] as 0.
+  try {
+    wb::validateFlags(sampleDecl(), {{"leaf_mm", wb::parseParamText(d.params[0], "1e-400", "cli")}}, "cli");
+    ADD_FAILURE() << "0 accepted in (0, 100]";
+  } catch (const wb::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "cli: --leaf-mm = 0 is out of range (0, 100] mm");
+  }
+}
+
+// Issue 20 §5: values given as flags are named as the user types them; a recipe's keep their JSON keys.
+TEST(Params, ValidateFlagsNamesTheFlag) {
+  auto flagMessage = [](const wb::StageDecl& decl, const nlohmann::json& given) {
+    try {
+      wb::validateFlags(decl, given, "tjoint");
+    } catch (const wb::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(flagMessage(sampleDecl(), {{"leaf_mm", -1}}), "tjoint: --leaf-mm = -1 is out of range (0, 100] mm");
+  EXPECT_EQ(flagMessage(sampleDecl(), {{"k", 2.5}}), "tjoint: --k = 2.5 is not an integer");
+  EXPECT_EQ(flagMessage(sampleDecl(), {{"min", {1, 2, 11}}}),
+            "tjoint: --min component 11 is out of range [-10, 10] mm");
+  EXPECT_EQ(flagMessage(sampleDecl(), {{"no_such_key", 1}}), "tjoint: unknown option --no-such-key");
+  wb::StageDecl pair = {
+      "pair", "", "", {Param::real("min_radius_mm").byDefault(1), Param::real("max_radius_mm").byDefault(2)}};
+  pair.constraints.push_back({"min_radius_mm", "max_radius_mm"});
+  EXPECT_EQ(flagMessage(pair, {{"min_radius_mm", 3}}), "tjoint: --min-radius-mm 3 is greater than --max-radius-mm 2");
+  EXPECT_EQ(wb::validateFlags(sampleDecl(), {{"leaf_mm", 2}}, "cli"),
+            wb::validateParams(sampleDecl(), {{"leaf_mm", 2}}, "cli"));
+  EXPECT_EQ(messageOf({{"leaf_mm", -1}}), "r.json: stage 'voxel_grid': key 'leaf_mm' = -1 is out of range (0, 100] mm");
+  EXPECT_EQ(wb::flagName("slice_step_mm"), "--slice-step-mm");
 }
 
 TEST(Params, DescribeRange) {

@@ -145,7 +145,8 @@ TEST_F(TJointCli, BadInputs) {
   expectBadInput(cli("tjoint " + p("plate.xyz") + outputs), "plate.xyz: tjoint: found only one plane", outs);
   // An option that does not exist, a value out of range, a report that is not HTML.
   expectBadInput(cli("tjoint " + p("scan.pcd") + " --slice-width 3" + outputs), "unknown option --slice-width", outs);
-  expectBadInput(cli("tjoint " + p("scan.pcd") + " --slice-step-mm 0" + outputs), "slice_step_mm", outs);
+  expectBadInput(cli("tjoint " + p("scan.pcd") + " --slice-step-mm 0" + outputs), "--slice-step-mm = 0 is out of range",
+                 outs);
   expectBadInput(cli("tjoint " + p("scan.pcd") + " --report " + p("report.pdf")), "report.pdf", {p("report.pdf")});
   // A recipe with an unknown stage.
   std::ofstream(p("bad_recipe.json")) << R"({"version": 1, "stages": [{"type": "sharpen"}]})";

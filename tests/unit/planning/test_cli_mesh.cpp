@@ -204,7 +204,8 @@ TEST_F(MeshCli, BadInput) {
   expectBadInput(cli("mesh " + p("mesh.pcd") + " --method paper --plan " + p("bad2.json")), "--upper-diameter-mm",
                  p("bad2.json"));
   expectBadInput(cli("mesh " + p("nothere.pcd") + " --plan " + p("bad3.json")), "nothere.pcd", p("bad3.json"));
-  expectBadInput(cli("mesh " + p("mesh.pcd") + " --upper-diameter-mm -3"), "upper_diameter_mm", "");
+  expectBadInput(cli("mesh " + p("mesh.pcd") + " --upper-diameter-mm -3"), "--upper-diameter-mm = -3 is out of range",
+                 "");
   expectBadInput(cli("mesh " + p("mesh.pcd") + " --method magic"), "method", "");
   expectBadInput(cli("mesh " + p("mesh.pcd") + " --no-such-option 1"), "--no-such-option", "");
   // Pose without hand-eye, hand-eye without pose, a bad pose value, a hand-eye file without the key.

@@ -146,7 +146,8 @@ TEST_F(UcsCli, BadInputExitsTwoWithOneLineAndNoFile) {
   write("line.csv", "x,y,z\n0,0,0\n100,0,0\n200,1,0\n");
   expectBadInput(cli("ucs " + p("scan.pcd") + " --robot " + p("line.csv") + " --json " + p("line.json")),
                  "line.csv: the taught points PA, PB, PC: the three points are nearly in a line", p("line.json"));
-  expectBadInput(cli("ucs " + p("scan.pcd") + " --z-rule sideways --json " + p("z.json")), "z_rule", p("z.json"));
+  expectBadInput(cli("ucs " + p("scan.pcd") + " --z-rule sideways --json " + p("z.json")),
+                 "--z-rule = \"sideways\" is not one of vendor, paper", p("z.json"));
   expectBadInput(cli("ucs " + p("missing.pcd") + " --json " + p("m.json")), "missing.pcd", p("m.json"));
   write("camera_only.json", "{\"camera_T_ucs\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}");
   write("taught3.csv", "x,y,z\n0,0,0\n100,0,0\n0,80,0\n");
