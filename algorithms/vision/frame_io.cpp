@@ -304,6 +304,31 @@ void checkPng(std::string_view bytes, const std::string& source) {
   }
 }
 
+// A checked PNG (checkPng) with only the chunks that make its pixels (IHDR, PLTE, tRNS, IDAT, IEND), or empty
+// when it has no others. libpng prints its own warnings on stderr about ancillary chunks ("libpng warning: gAMA:
+// gamma value out of range", "iCCP: known incorrect sRGB profile") that OpenCV does not use for the pixels anyway.
+std::string pngPixelChunks(std::string_view bytes) {
+  const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+  auto isPixelChunk = [&](std::size_t pos) {
+    for (const char* t : {"IHDR", "PLTE", "tRNS", "IDAT", "IEND"})
+      if (std::memcmp(b + pos + 4, t, 4) == 0) return true;
+    return false;
+  };
+  bool other = false;
+  for (std::size_t pos = 8;; pos += 12 + std::size_t(loadBe32(b + pos))) {
+    other = other || !isPixelChunk(pos);
+    if (std::memcmp(b + pos + 4, "IEND", 4) == 0) break;
+  }
+  if (!other) return {};
+  std::string kept(bytes.substr(0, 8));
+  for (std::size_t pos = 8;; pos += 12 + std::size_t(loadBe32(b + pos))) {
+    const std::size_t size = 12 + std::size_t(loadBe32(b + pos));
+    if (isPixelChunk(pos)) kept.append(bytes.substr(pos, size));
+    if (std::memcmp(b + pos + 4, "IEND", 4) == 0) break;
+  }
+  return kept;
+}
+
 // TIFF: the size from the first IFD's ImageWidth (256) and ImageLength (257) tags.
 void checkTiff(std::string_view bytes, const std::string& source) {
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
@@ -336,12 +361,16 @@ cv::Mat decodeRaw(std::string_view bytes, const std::string& source) {
   // PNG and TIFF only: their sizes are checked before decoding, and OpenCV's
   // other decoders (PxM, EXR, HDR, ...) are kept away from user files.
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
-  if (bytes.size() >= 8 && std::memcmp(b, "\x89PNG\r\n\x1a\n", 8) == 0)
+  std::string pixelChunks;
+  if (bytes.size() >= 8 && std::memcmp(b, "\x89PNG\r\n\x1a\n", 8) == 0) {
     checkPng(bytes, source);
-  else if (bytes.size() >= 4 && (std::memcmp(b, "II", 2) == 0 || std::memcmp(b, "MM", 2) == 0))
+    pixelChunks = pngPixelChunks(bytes);
+    if (!pixelChunks.empty()) bytes = pixelChunks;
+  } else if (bytes.size() >= 4 && (std::memcmp(b, "II", 2) == 0 || std::memcmp(b, "MM", 2) == 0)) {
     checkTiff(bytes, source);
-  else
+  } else {
     throwInput(source, "not a PNG or TIFF file");
+  }
   if (bytes.size() > std::size_t(std::numeric_limits<int>::max()))
     throwInput(source, "image file of " + std::to_string(bytes.size()) + " bytes is larger than 2 GB");
   cv::Mat m;

@@ -2,6 +2,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <pcl/console/print.h>
 #include <cerrno>
 #include <iostream>
 #include <opencv2/core/utils/logger.hpp>
@@ -85,8 +86,11 @@ int main(int argc, char** argv) {
     }
     return kExitOk;
   }
-  // Bad input is one line from us: OpenCV's decoders would add their own warnings on stderr.
+  // Bad input is one line from us: OpenCV's decoders would add their own warnings on stderr, and PCL prints
+  // PCL_ERROR lines on success (RANSAC method pcl: "Sample points too similar or collinear!" for every sample
+  // that hit a duplicate point). Ceres is silenced where its options are built (calib::silenceSolverLog).
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   for (const auto& c : commands()) {
     if (name != c.name) continue;
     try {

@@ -188,6 +188,23 @@ TEST_F(CliTest, MessagesNameOptionsAsTyped) {
   expectBadInput(r, "tjoint: --slice-step-mm = 0 is out of range", p("tj.json"));
 }
 
+// Issue 20 §5: stderr is ours alone. PCL's RANSAC prints "[pcl::SampleConsensusModelPlane::isSampleGood] Sample
+// points too similar or collinear!" for every sample that draws two copies of one point (12 lines on this
+// cloud: five plane points, each 400 times, over 2000 points above the plane); on success nothing is printed.
+TEST_F(CliTest, PclMethodsPrintNothingOnStderr) {
+  {
+    std::ofstream f(p("dup.xyz"));
+    const int corners[5][2] = {{0, 0}, {40, 0}, {0, 40}, {40, 40}, {20, 10}};
+    for (int i = 0; i < 2000; ++i) f << corners[i % 5][0] << " " << corners[i % 5][1] << " 0\n";
+    for (int i = 0; i < 2000; ++i) f << (i * 13) % 50 << " " << (i * 29) % 50 << " " << 5 + (i * 37) % 45 << "\n";
+  }
+  write("pcl.json", R"({"version": 1, "stages": [{"type": "ransac_plane", "method": "pcl", "distance_mm": 0.5}]})");
+  const auto r = cli("filter " + p("dup.xyz") + " --recipe " + p("pcl.json") + " -o " + p("plane.pcd") + " --json -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(nlohmann::json::parse(r.out)["points_out"].get<std::size_t>(), 2000u);  // the plane's points
+}
+
 TEST_F(CliTest, RecipeErrors) {
   json(cli(std::string(kSmallTjoint) + " -o " + p("scan.pcd") + " --truth " + p("t.json")));
   write("unknown.json", R"({"version": 1, "stages": [{"type": "smooth_everything"}]})");

@@ -73,6 +73,21 @@ TEST_F(CliFrames, TruncatedImage) {
   expectBadInput(r, p("cut.png") + ": truncated PNG", p("out.json"));
 }
 
+// Issue 20 §5: libpng's own warnings never reach stderr. A gAMA chunk of gamma 0 (after IHDR, its CRC
+// 0x8b25604d) made libpng print "libpng warning: gAMA: gamma value out of range"; the frame is read silently.
+TEST_F(CliFrames, PngAncillaryChunkWarningsStayOffStderr) {
+  const std::string png = slurp(p("f.png"));
+  const std::string gama("\0\0\0\x04gAMA\0\0\0\0\x8b\x25\x60\x4d", 16);
+  write("gamma.png", png.substr(0, 33) + gama + png.substr(33));
+  const auto r = cli("info --image " + p("gamma.png") + " --depth " + p("f_depth.png") + " --intrinsics " +
+                     p("cam.yaml") + " --json -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["image_type"], "grey8");
+  EXPECT_EQ(j["points"], 11);
+}
+
 TEST_F(CliFrames, IntrinsicsWithoutCameraMatrix) {
   std::string yaml = kCamYaml;
   yaml.replace(yaml.find("camera_matrix"), 13, "K");
