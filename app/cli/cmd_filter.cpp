@@ -50,7 +50,7 @@ int runFilter(const Args& args) {
   if (keepOrganised && ext != ".pcd") throwInput(out, "--keep-organized writes an organised PCD; a .ply has no grid");
 
   const auto t0 = std::chrono::steady_clock::now();
-  const auto cloud = readCloud(path, readOptionsFrom(args));
+  const auto cloud = readScan(args, path);
   if (cloud->empty()) throwInput(path, "the cloud has no finite points");
   if (keepOrganised && !cloud->isOrganised())
     throwInput(path, "--keep-organized needs an organised cloud (a PCD with HEIGHT > 1); this one is a list of " +
@@ -71,6 +71,7 @@ int runFilter(const Args& args) {
 
   nlohmann::json j;
   j["file"] = path;
+  j.update(unitJson(args));
   j["recipe"] = recipePath;
   j["output"] = out;
   j["points_in"] = cloud->size();

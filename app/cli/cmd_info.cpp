@@ -10,7 +10,13 @@
 
 namespace wb::cli {
 
-const std::vector<std::string> kReadOptionKeys = {"columns", "delimiter", "format", "max_coordinate", "drop_zeros"};
+const std::vector<std::string> kReadOptionKeys = {"columns",        "delimiter",  "format",
+                                                  "max_coordinate", "drop_zeros", "unit"};
+
+namespace {
+// The length units a cloud may be written in, and their millimetres.
+const std::vector<std::pair<std::string, double>> kUnits = {{"m", 1000.0}, {"cm", 10.0}, {"mm", 1.0}, {"in", 25.4}};
+}  // namespace
 
 std::string readOptionsHelp() {
   return "  --columns <list>               text clouds: column order, e.g. x,y,z,intensity (skip = ignore)\n"
@@ -18,7 +24,9 @@ std::string readOptionsHelp() {
          "  --format <name>                pcd, ply, xyz, csv, asc, pts, txt; by extension by default\n"
          "  --max-coordinate <number>      points with a coordinate beyond this (file units) are dropped and counted\n"
          "                                 (default 1e7)\n"
-         "  --drop-zeros                   drop points at exactly (0, 0, 0), the invalid-pixel value of many cameras\n";
+         "  --drop-zeros                   drop points at exactly (0, 0, 0), the invalid-pixel value of many cameras\n"
+         "  --unit <m|cm|mm|in>            the cloud's length unit: its points are scaled to mm on reading (default\n"
+         "                                 mm); the JSON says it (unit, unit_scale)\n";
 }
 
 CloudReadOptions readOptionsFrom(const Args& args) {
@@ -43,14 +51,37 @@ CloudReadOptions readOptionsFrom(const Args& args) {
   return o;
 }
 
+double unitScaleFrom(const Args& args) {
+  if (!args.has("unit")) return 1.0;
+  for (const auto& [name, mm] : kUnits)
+    if (args.get("unit") == name) return mm;
+  throwInput(args.command, "--unit '" + args.get("unit") + "' is not a length unit (expected m, cm, mm or in)");
+}
+
+std::shared_ptr<Cloud> readScan(const Args& args, const std::string& path) {
+  const double scale = unitScaleFrom(args);  // checked before the file is read
+  auto cloud = readCloud(path, readOptionsFrom(args));
+  if (scale != 1.0)
+    for (auto& p : cloud->points->points) {
+      p.x = float(p.x * scale);
+      p.y = float(p.y * scale);
+      p.z = float(p.z * scale);
+    }
+  return cloud;
+}
+
+nlohmann::json unitJson(const Args& args) {
+  return {{"unit", args.has("unit") ? args.get("unit") : "mm"}, {"unit_scale", unitScaleFrom(args)}};
+}
+
 std::string helpInfo() {
   return "usage: weldbench-cli info SCAN [--json FILE|-]\n"
          "       weldbench-cli info --image I.png (--cloud ORG.pcd | --depth D.png|D.tiff) --intrinsics CAM.yaml\n"
          "       weldbench-cli info --left L.png --right R.png --stereo STEREO.yaml\n\n"
          "Counts, bounds (mm), fields, mean nearest-neighbour spacing d1 (mm), non-finite points dropped,\n"
          "and a unit guess (a cloud whose extent is under 5 is probably in metres).\n"
-         "JSON keys: file, points, dropped, bounds_min, bounds_max, extent_mm, spacing_mm, fields, unit_guess,\n"
-         "organized (and width, height when organised), warnings, read_ms.\n"
+         "JSON keys: file, unit, unit_scale, points, dropped, bounds_min, bounds_max, extent_mm, spacing_mm, fields,\n"
+         "unit_guess, organized (and width, height when organised), warnings, read_ms.\n"
          "A frame (DESIGN 4.1; every size must agree): image, width, height, image_type, points, dropped\n"
          "(pixels without a point), bounds_min, bounds_max, camera_matrix. A stereo pair: width, height,\n"
          "baseline_mm (|T|), R, T.\n\noptions:\n" +
@@ -127,17 +158,21 @@ int runInfo(const Args& args) {
   std::vector<std::string> allowed = kReadOptionKeys;
   allowed.insert(allowed.end(), {"image", "cloud", "depth", "intrinsics", "left", "right", "stereo"});
   args.checkKnownOptions(allowed);
-  if (args.has("image")) return infoFrame(args);
-  if (args.has("left") || args.has("right") || args.has("stereo")) return infoStereo(args);
+  const bool frame = args.has("image"), stereo = args.has("left") || args.has("right") || args.has("stereo");
+  if ((frame || stereo) && args.has("unit"))
+    throwInput("info", "--unit applies to a SCAN: a frame's organised cloud and depth are in mm");
+  if (frame) return infoFrame(args);
+  if (stereo) return infoStereo(args);
   const std::string path = args.requirePositional(0, "SCAN");
   args.checkPositionalCount(1);
   checkOutputs(args);
   const auto t0 = std::chrono::steady_clock::now();
-  const auto cloud = readCloud(path, readOptionsFrom(args));
+  const auto cloud = readScan(args, path);
   const auto t1 = std::chrono::steady_clock::now();
   const Bounds b = computeBounds(*cloud);
   nlohmann::json j;
   j["file"] = path;
+  j.update(unitJson(args));
   j["points"] = cloud->size();
   j["dropped"] = cloud->dropped;
   j["dropped_far"] = cloud->dropped_far;
@@ -165,7 +200,7 @@ int runInfo(const Args& args) {
     warnings.push_back("the cloud has no finite points");
   else if (guessUnit(b) == "m")
     warnings.push_back("the cloud's extent is " + formatNumber(b.extent()) +
-                       ", under 5 units: it is probably in metres (scale by 1000 to get mm)");
+                       ", under 5 units: it is probably in metres (--unit m reads it in mm)");
   j["warnings"] = warnings;
   emitJson(args, j);
   return kExitOk;

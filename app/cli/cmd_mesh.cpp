@@ -73,11 +73,12 @@ int runMesh(const Args& args) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const auto cloud = readCloud(path, readOptionsFrom(args));
+  const auto cloud = readScan(args, path);
   if (cloud->empty()) throwInput(path, "the cloud has no finite points");
   const MeshResult r = planMesh(*cloud, params);
   nlohmann::json j = meshResultToJson(r);
   j["file"] = path;
+  j.update(unitJson(args));
   AtomicFileSet files;  // no result, no plan: never one output without the other
   if (!plan_path.empty()) {
     const Plan plan = meshPlan(r, params, frame);

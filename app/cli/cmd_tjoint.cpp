@@ -132,7 +132,7 @@ int runTJoint(const Args& args) {
   checkOutputs(args, outputs);
 
   const auto t0 = Clock::now();
-  std::shared_ptr<const Cloud> cloud = readCloud(path, readOptionsFrom(args));
+  std::shared_ptr<const Cloud> cloud = readScan(args, path);
   if (cloud->empty()) throwInput(path, "the cloud has no finite points");
   const double read_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   double recipe_ms = 0;
@@ -155,6 +155,7 @@ int runTJoint(const Args& args) {
 
   nlohmann::json j = tjointToJson(result, grades);
   j["file"] = path;
+  j.update(unitJson(args));
   if (args.has("recipe")) j["recipe"] = recipe_path;
   j["parameters"] = params[paper ? "tjoint_paper" : "tjoint"];
   j["parameters"]["method"] = params["tjoint"]["method"];

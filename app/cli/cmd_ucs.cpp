@@ -65,7 +65,7 @@ int runUcs(const Args& args) {
     if (!saved->has_robot) throwInput(check, "has no base_T_camera: calibrate with --robot before checking");
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const auto cloud = readCloud(path, readOptionsFrom(args));
+  const auto cloud = readScan(args, path);
   if (cloud->empty()) throwInput(path, "the cloud has no finite points");
   in.scan = cloud;
   const ucs::UcsResult r = saved ? ucs::checkUcs(in, *saved, check) : ucs::calibrateUcs(in);
@@ -73,6 +73,7 @@ int runUcs(const Args& args) {
 
   nlohmann::json j = ucs::ucsResultToJson(r);
   j["file"] = path;
+  j.update(unitJson(args));
   j["points"] = cloud->size();
   if (args.has("robot")) j["robot"] = in.taught_source;
   if (args.has("recipe")) j["recipe"] = in.recipe_source;

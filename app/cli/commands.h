@@ -40,5 +40,11 @@ std::string helpSeam();
 std::string readOptionsHelp();
 extern const std::vector<std::string> kReadOptionKeys;
 CloudReadOptions readOptionsFrom(const Args& args);
+// The cloud's length unit (--unit m|cm|mm|in, default mm) as millimetres per unit; InputError for another.
+double unitScaleFrom(const Args& args);
+// The scan at `path` read with the read options, its points scaled to mm by --unit.
+std::shared_ptr<Cloud> readScan(const Args& args, const std::string& path);
+// What --unit said, for the command's JSON: {"unit": "m", "unit_scale": 1000} (mm and 1 without it).
+nlohmann::json unitJson(const Args& args);
 
 }  // namespace wb::cli

@@ -205,6 +205,56 @@ TEST_F(CliTest, PclMethodsPrintNothingOnStderr) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["points_out"].get<std::size_t>(), 2000u);  // the plane's points
 }
 
+// Issue 20 §7: a cloud in metres, centimetres or inches is read with --unit, scaled to mm on reading, and the JSON
+// says so; info then gives the mm cloud's extents.
+TEST_F(CliTest, UnitScalesACloudToMillimetres) {
+  const std::vector<std::pair<std::string, double>> units = {{"mm", 1.0}, {"m", 1000.0}, {"cm", 10.0}, {"in", 25.4}};
+  for (const auto& [unit, mm] : units) {
+    std::ofstream f(p(unit + ".xyz"));
+    f.precision(17);
+    for (int a = 0; a < 10; ++a)
+      for (int b = 0; b < 6; ++b) f << 2.0 * a / mm << " " << 1.5 * b / mm << " " << 0.5 * (a + b) / mm << "\n";
+  }
+  const auto ref = json(cli("info " + p("mm.xyz") + " --json -"));
+  EXPECT_EQ(ref["unit"], "mm");
+  EXPECT_EQ(ref["unit_scale"], 1.0);
+  const double kMax[3] = {18, 7.5, 7};
+  for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(ref["bounds_max"][k].get<double>(), kMax[k]);
+  for (const auto& [unit, mm] : units) {
+    const auto j = json(cli("info " + p(unit + ".xyz") + " --unit " + unit + " --json -"));
+    EXPECT_EQ(j["unit"], unit);
+    EXPECT_DOUBLE_EQ(j["unit_scale"].get<double>(), mm);
+    EXPECT_EQ(j["unit_guess"], "mm") << unit;
+    EXPECT_EQ(j["points"], ref["points"]);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(j["bounds_min"][k].get<double>(), ref["bounds_min"][k].get<double>(), 1e-4) << unit;
+      EXPECT_NEAR(j["bounds_max"][k].get<double>(), ref["bounds_max"][k].get<double>(), 1e-4) << unit;
+    }
+    EXPECT_NEAR(j["extent_mm"].get<double>(), ref["extent_mm"].get<double>(), 1e-4) << unit;
+    EXPECT_NEAR(j["spacing_mm"].get<double>(), ref["spacing_mm"].get<double>(), 1e-4) << unit;
+  }
+  // Without --unit the metre cloud is read as it is, and the guess says metres.
+  const auto raw = json(cli("info " + p("m.xyz") + " --json -"));
+  EXPECT_EQ(raw["unit"], "mm");
+  EXPECT_EQ(raw["unit_guess"], "m");
+  EXPECT_NEAR(raw["extent_mm"].get<double>(), 0.018, 1e-9);
+  // A recipe in mm runs on the scaled cloud: the same points kept from the metre file as from the mm file.
+  write("z.json", R"({"version": 1, "stages": [{"type": "pass_through", "field": "z", "min": 3, "max": 100}]})");
+  const auto fmm = json(cli("filter " + p("mm.xyz") + " --recipe " + p("z.json") + " -o " + p("a.pcd") + " --json -"));
+  const auto fm =
+      json(cli("filter " + p("m.xyz") + " --unit m --recipe " + p("z.json") + " -o " + p("b.pcd") + " --json -"));
+  EXPECT_EQ(fm["points_out"], fmm["points_out"]);
+  EXPECT_EQ(fm["unit"], "m");
+  EXPECT_EQ(fm["unit_scale"], 1000.0);
+  // Every command that reads a cloud offers it; another unit is refused with one line naming the option.
+  for (const char* command : {"info", "filter", "tjoint", "mesh", "ucs"})
+    EXPECT_NE(cli(std::string(command) + " --help").out.find("--unit <m|cm|mm|in>"), std::string::npos) << command;
+  expectBadInput(cli("info " + p("m.xyz") + " --unit km --json " + p("k.json")),
+                 "info: --unit 'km' is not a length unit (expected m, cm, mm or in)", p("k.json"));
+  expectBadInput(cli("filter " + p("m.xyz") + " --unit feet --recipe " + p("z.json") + " -o " + p("c.pcd")),
+                 "--unit 'feet'", p("c.pcd"));
+}
+
 TEST_F(CliTest, RecipeErrors) {
   json(cli(std::string(kSmallTjoint) + " -o " + p("scan.pcd") + " --truth " + p("t.json")));
   write("unknown.json", R"({"version": 1, "stages": [{"type": "smooth_everything"}]})");
