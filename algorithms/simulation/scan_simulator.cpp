@@ -65,7 +65,7 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
     const std::string trimmed = b == std::string::npos ? "" : item.substr(b, e - b + 1);
     double v = 0;  // as the files read numbers: no hex
     if (!parseNumberText(trimmed, v) || !std::isfinite(v))
-      throwInput(source, "key '" + key + "': '" + text + "' at character " + std::to_string(offset + 1) +
+      throwInput(source, key + " '" + text + "' at character " + std::to_string(offset + 1) +
                              ": expected a number, got '" + trimmed + "'");
     out.push_back(v);
     offset += item.size() + 1;

@@ -1,6 +1,7 @@
 #include "app/cli/cli_common.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -46,6 +47,26 @@ nlohmann::json Args::declaredValues(const StageDecl& decl) const {
 
 nlohmann::json Args::validatedValues(const StageDecl& decl, const std::string& source) const {
   return validateFlags(decl, declaredValues(decl), source);
+}
+
+std::string flagsNamedIn(const std::string& message, const std::vector<const StageDecl*>& decls) {
+  auto wordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; };
+  std::string out = message;
+  for (const StageDecl* d : decls)
+    for (const auto& p : d->params) {
+      if (p.key.find('_') == std::string::npos) continue;
+      const std::string flag = flagName(p.key);
+      for (std::size_t at = out.find(p.key); at != std::string::npos; at = out.find(p.key, at)) {
+        const std::size_t end = at + p.key.size();
+        if ((at > 0 && wordChar(out[at - 1])) || (end < out.size() && wordChar(out[end]))) {
+          at = end;
+          continue;
+        }
+        out.replace(at, p.key.size(), flag);
+        at += flag.size();
+      }
+    }
+  return out;
 }
 
 bool isFlagOption(std::string key) {

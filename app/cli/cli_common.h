@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "algorithms/core/atomic_file.h"
+#include "algorithms/core/error.h"
 #include "algorithms/core/params.h"
 
 namespace wb::cli {
@@ -66,6 +67,22 @@ enum class KeyStyle { Flag, RecipeKey };
 // "  --leaf-mm <number>   Leaf size, (0, 100] mm (default 1). Help text."
 // With KeyStyle::RecipeKey: "  \"leaf_mm\": <number>   ..." (filter reads them from the recipe only).
 std::string describeOptions(const StageDecl& decl, KeyStyle style = KeyStyle::Flag);
+
+// `message` with every key of `decls` that has an underscore (cone_depth_mm), standing as a word, spelled as the
+// flag that gives it (--cone-depth-mm).
+std::string flagsNamedIn(const std::string& message, const std::vector<const StageDecl*>& decls);
+
+// Runs `work` (the simulator) whose messages name the keys it reads ("cone_depth_mm = 12 must be ..."), its
+// InputError naming the flags instead (flagsNamedIn). Only for work whose messages hold no file name, which
+// could hold a key's letters.
+template <class Work>
+auto namingFlags(const std::vector<const StageDecl*>& decls, Work&& work) -> decltype(work()) {
+  try {
+    return work();
+  } catch (const InputError& e) {
+    throw InputError(flagsNamedIn(e.what(), decls));
+  }
+}
 
 // Eigen-free JSON helpers.
 nlohmann::json vec3(double x, double y, double z);

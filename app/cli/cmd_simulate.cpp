@@ -85,7 +85,7 @@ int runSimulate(const Args& args) {
     const std::string out = args.get("output"), truthPath = args.get("truth");
     checkCloudOutputName(out);
     checkOutputs(args, {{out, "-o"}, {truthPath, "--truth"}});
-    const SimulatedScan scan = simulate(shape, params);
+    const SimulatedScan scan = namingFlags({&decl}, [&] { return simulate(shape, params); });
     AtomicFileSet files;  // the scan, its truth and the JSON, or none of them
     writeCloud(*scan.cloud, out, files);
     files.add(truthPath, scan.truth.dump(2) + "\n");
@@ -120,7 +120,7 @@ int runSimulate(const Args& args) {
   AtomicFileSet staged;
   nlohmann::json j = {{"shape", shape}, {"truth", truthPath}, {"files", files}, {"params", params}};
   if (stereo) {
-    SimulatedStereo pair = simulateStereo(shape, all);
+    SimulatedStereo pair = namingFlags({&decl, &render}, [&] { return simulateStereo(shape, all); });
     pair.truth["images"] = {{"left", baseName(files[0])}, {"right", baseName(files[1])}};
     pair.truth["labels_images"] = {{"left", baseName(files[3])}, {"right", baseName(files[4])}};
     staged.add(files[3], png(pair.left.labels, files[3]));
@@ -140,7 +140,7 @@ int runSimulate(const Args& args) {
     j["stereo"] = prefix;
     vision::writeStereoPair(out, files[0], files[1], files[2]);
   } else {
-    SimulatedFrame frame = simulateFrame(shape, all);
+    SimulatedFrame frame = namingFlags({&decl, &render}, [&] { return simulateFrame(shape, all); });
     frame.truth["image"] = baseName(files[0]);
     frame.truth["labels_image"] = baseName(files[3]);
     staged.add(files[3], png(frame.labels, files[3]));

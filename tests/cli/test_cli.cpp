@@ -179,6 +179,12 @@ TEST_F(CliTest, MessagesNameOptionsAsTyped) {
   expectBadInput(r, "--light-offset-mm applies to --frame and --stereo only", p("s.pcd"));
   r = cli("tjoint " + p("scan.pcd") + " --slice-step-mm 1.5mm --json " + p("tj.json"));
   expectBadInput(r, "--slice-step-mm '1.5mm' is not a number", p("tj.json"));
+  // The simulator's own checks of its values together name the flags too.
+  r = cli("simulate cones --block-height-mm 10 --cone-depth-mm 9.8 -o " + p("c.pcd") + " --truth " + p("c.json"));
+  expectBadInput(r, "simulate cones: --cone-depth-mm = 9.8 must be at least 0.5 mm less than --block-height-mm = 10",
+                 p("c.pcd"));
+  r = cli("simulate mesh --gaps-mm 1,0x2 -o " + p("m.pcd") + " --truth " + p("m.json"));
+  expectBadInput(r, "--gaps-mm '1,0x2' at character 3: expected a number, got '0x2'", p("m.pcd"));
   // The recipe path keeps the JSON keys, and a flag over a recipe is still named as a flag.
   write("r.json", R"({"version": 1, "stages": [{"type": "tjoint", "slice_step_mm": 0}]})");
   r = cli("tjoint " + p("scan.pcd") + " --recipe " + p("r.json") + " --json " + p("tj.json"));
