@@ -95,7 +95,7 @@ const StageDecl& saddlePlannerDecl() {
                            .help(QT_TRANSLATE_NOOP("wb::Params",
                                                    "Control points of the closed cubic B-spline through the seam "
                                                    "(seed 001: 10 for an open seam).")));
-    s.params.push_back(Param::integer("interpolated")
+    s.params.push_back(Param::integer("interpolated_poses")
                            .label(QT_TRANSLATE_NOOP("wb::Params", "Interpolated poses"))
                            .range(0, 100)
                            .byDefault(10)
@@ -578,7 +578,7 @@ SaddleResult planSaddle(const Cloud& cloud, const json& params, const std::vecto
   const double work = p["work_angle_deg"].get<double>() * kDegToRad;
   const double travel = p["travel_angle_deg"].get<double>() * kDegToRad;
   const double standoff = p["standoff_mm"].get<double>();
-  const int per = p["interpolated"].get<int>();
+  const int per = p["interpolated_poses"].get<int>();
   const double max_step = p["max_step_deg"].get<double>();
   // Normals at an angle: linear between the neighbouring samples.
   auto normalsAt = [&](double phi, Vector3d& nm, Vector3d& nb) {

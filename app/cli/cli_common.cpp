@@ -1,6 +1,7 @@
 #include "app/cli/cli_common.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -8,6 +9,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/param_flags.h"
 
 namespace wb::cli {
 
@@ -29,11 +31,8 @@ void Args::checkPositionalCount(std::size_t n) const {
 void Args::checkKnownOptions(const std::vector<std::string>& allowed) const {
   for (const auto& [key, value] : options) {
     if (key == "json") continue;
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      std::string dashed = key;
-      std::replace(dashed.begin(), dashed.end(), '_', '-');
-      throwInput(command, "unknown option --" + dashed + " (see weldbench-cli " + command + " --help)");
-    }
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      throwInput(command, "unknown option " + flagName(key) + " (see weldbench-cli " + command + " --help)");
   }
 }
 
@@ -43,6 +42,30 @@ nlohmann::json Args::declaredValues(const StageDecl& decl) const {
     auto it = options.find(p.key);
     if (it != options.end()) out[p.key] = parseParamText(p, it->second, command);
   }
+  return out;
+}
+
+nlohmann::json Args::validatedValues(const StageDecl& decl, const std::string& source) const {
+  return validateFlags(decl, declaredValues(decl), source);
+}
+
+std::string flagsNamedIn(const std::string& message, const std::vector<const StageDecl*>& decls) {
+  auto wordChar = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; };
+  std::string out = message;
+  for (const StageDecl* d : decls)
+    for (const auto& p : d->params) {
+      if (p.key.find('_') == std::string::npos) continue;
+      const std::string flag = flagName(p.key);
+      for (std::size_t at = out.find(p.key); at != std::string::npos; at = out.find(p.key, at)) {
+        const std::size_t end = at + p.key.size();
+        if ((at > 0 && wordChar(out[at - 1])) || (end < out.size() && wordChar(out[end]))) {
+          at = end;
+          continue;
+        }
+        out.replace(at, p.key.size(), flag);
+        at += flag.size();
+      }
+    }
   return out;
 }
 
@@ -57,9 +80,7 @@ bool Args::flag(const std::string& key) const {
   if (it == options.end()) return false;
   if (it->second == "true" || it->second == "1" || it->second == "yes") return true;
   if (it->second == "false" || it->second == "0" || it->second == "no") return false;
-  std::string dashed = key;
-  std::replace(dashed.begin(), dashed.end(), '_', '-');
-  throwInput(command, "--" + dashed + "=" + it->second + ": expected true or false");
+  throwInput(command, flagName(key) + "=" + it->second + ": expected true or false");
 }
 
 Args parseArgs(int argc, char** argv) {

@@ -36,17 +36,18 @@ int runMesh(const Args& args) {
   const std::string path = args.requirePositional(0, "SCAN");
   args.checkPositionalCount(1);
   // Everything the user gave is checked before the scan is read.
-  const nlohmann::json params = validateParams(decl, args.declaredValues(decl), "mesh");
+  const nlohmann::json params = args.validatedValues(decl, "mesh");
   const PlanFrame frame = planFrameFrom(args, "mesh");
   const std::string plan_path = args.get("plan");
   checkOutputs(args, plan_path.empty() ? std::vector<NamedOutput>{} : std::vector<NamedOutput>{{plan_path, "--plan"}});
 
   const auto t0 = std::chrono::steady_clock::now();
-  const auto cloud = readCloud(path, readOptionsFrom(args));
+  const auto cloud = readScan(args, path);
   if (cloud->empty()) throwInput(path, "the cloud has no finite points");
   const MeshResult r = planMesh(*cloud, params);
   nlohmann::json j = meshResultToJson(r);
   j["file"] = path;
+  j.update(unitJson(args));
   AtomicFileSet files;  // no result, no plan: never one output without the other
   if (!plan_path.empty()) {
     const Plan plan = meshPlan(r, params, frame);

@@ -1,12 +1,11 @@
 // weldbench-cli saddle: pipe intersections (DESIGN §4.1, seed 001 §4-5).
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/number_text.h"
 #include "algorithms/io/cloud_io.h"
 #include "algorithms/planning/saddle_planner.h"
 #include "app/cli/commands.h"
@@ -32,10 +31,8 @@ std::vector<Eigen::Vector3d> readSeamCsv(const std::string& path) {
     int k = 0;
     while (std::getline(fields, f, ',')) {
       if (k == 3) throwInput(path, "line " + std::to_string(n) + ": more than three values (expected x,y,z)");
-      char* end = nullptr;
-      errno = 0;
-      const double v = std::strtod(f.c_str(), &end);
-      if (f.empty() || *end != '\0' || !std::isfinite(v))
+      double v = 0;
+      if (!parseNumberText(f, v) || !std::isfinite(v))
         throwInput(path, "line " + std::to_string(n) + ": '" + f + "' is not a finite number");
       p(k++) = v;
     }
@@ -77,7 +74,7 @@ int runSaddle(const Args& args) {
   const std::string path = args.requirePositional(0, "SCAN");
   args.checkPositionalCount(1);
   // Everything the user gave is checked before the scan is read.
-  const nlohmann::json params = validateParams(decl, args.declaredValues(decl), "saddle");
+  const nlohmann::json params = args.validatedValues(decl, "saddle");
   const PlanFrame frame = planFrameFrom(args, "saddle");
   const std::string plan_path = args.get("plan");
   if (args.has("seam") && args.get("seam").empty()) throwInput("saddle", "--seam needs a file name");
@@ -85,12 +82,13 @@ int runSaddle(const Args& args) {
   const std::vector<Eigen::Vector3d> seam =
       args.has("seam") ? readSeamCsv(args.get("seam")) : std::vector<Eigen::Vector3d>{};
 
-  const auto cloud = readCloud(path, readOptionsFrom(args));
+  const auto cloud = readScan(args, path);
   if (cloud->empty()) throwInput(path, "the cloud has no finite points");
   Progress progress;
   const SaddleResult r = planSaddle(*cloud, params, seam, path, progress);
   nlohmann::json j = saddleResultToJson(r);
   j["file"] = path;
+  j.update(unitJson(args));
   if (!seam.empty()) j["seam"] = args.get("seam");
   AtomicFileSet files;  // no result, no plan
   if (!plan_path.empty()) {

@@ -5,6 +5,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/param_flags.h"
 #include "algorithms/io/cloud_io.h"
 #include "algorithms/simulation/frame_simulator.h"
 #include "algorithms/simulation/scan_simulator.h"
@@ -75,16 +76,16 @@ int runSimulate(const Args& args) {
   const int modes = args.has("output") + args.has("frame") + args.has("stereo");
   if (modes == 0) throwInput("simulate", "missing -o SCAN.pcd, --frame PREFIX or --stereo PREFIX");
   if (modes > 1) throwInput("simulate", "give one of -o, --frame and --stereo");
-  const nlohmann::json params = validateParams(decl, args.declaredValues(decl), "simulate " + shape);
+  const nlohmann::json params = args.validatedValues(decl, "simulate " + shape);
 
   if (args.has("output")) {
     for (const auto& p : render.params)
-      if (args.has(p.key)) throwInput("simulate", "--" + p.key + " applies to --frame and --stereo only");
+      if (args.has(p.key)) throwInput("simulate", flagName(p.key) + " applies to --frame and --stereo only");
     if (!args.has("truth")) throwInput("simulate", "missing --truth TRUTH.json");
     const std::string out = args.get("output"), truthPath = args.get("truth");
     checkCloudOutputName(out);
     checkOutputs(args, {{out, "-o"}, {truthPath, "--truth"}});
-    const SimulatedScan scan = simulate(shape, params);
+    const SimulatedScan scan = namingFlags({&decl}, [&] { return simulate(shape, params); });
     AtomicFileSet files;  // the scan, its truth and the JSON, or none of them
     writeCloud(*scan.cloud, out, files);
     files.add(truthPath, scan.truth.dump(2) + "\n");
@@ -99,7 +100,7 @@ int runSimulate(const Args& args) {
   const std::string prefix = args.get(stereo ? "stereo" : "frame");
   if (prefix.empty()) throwInput("simulate", what + " needs a prefix");
   nlohmann::json all = params;
-  all.update(validateParams(render, args.declaredValues(render), "simulate " + shape));
+  all.update(args.validatedValues(render, "simulate " + shape));
   const std::string truthPath = args.has("truth") ? args.get("truth") : outputName(prefix, "truth.json");
   std::vector<std::string> files;
   if (stereo) {
@@ -119,7 +120,7 @@ int runSimulate(const Args& args) {
   AtomicFileSet staged;
   nlohmann::json j = {{"shape", shape}, {"truth", truthPath}, {"files", files}, {"params", params}};
   if (stereo) {
-    SimulatedStereo pair = simulateStereo(shape, all);
+    SimulatedStereo pair = namingFlags({&decl, &render}, [&] { return simulateStereo(shape, all); });
     pair.truth["images"] = {{"left", baseName(files[0])}, {"right", baseName(files[1])}};
     pair.truth["labels_images"] = {{"left", baseName(files[3])}, {"right", baseName(files[4])}};
     staged.add(files[3], png(pair.left.labels, files[3]));
@@ -139,7 +140,7 @@ int runSimulate(const Args& args) {
     j["stereo"] = prefix;
     vision::writeStereoPair(out, files[0], files[1], files[2]);
   } else {
-    SimulatedFrame frame = simulateFrame(shape, all);
+    SimulatedFrame frame = namingFlags({&decl, &render}, [&] { return simulateFrame(shape, all); });
     frame.truth["image"] = baseName(files[0]);
     frame.truth["labels_image"] = baseName(files[3]);
     staged.add(files[3], png(frame.labels, files[3]));

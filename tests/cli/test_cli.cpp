@@ -144,6 +144,123 @@ TEST_F(CliTest, TruncatedPcd) {
                  p("o.pcd"));
 }
 
+// Issue 20 §5: numbers on the command line are read as the cloud files read them: hex refused (one line naming
+// the flag), an underflowing value read as strtod gives it (0 or the denormal), never "not a number".
+TEST_F(CliTest, CommandLineNumbersReadAsFilesReadThem) {
+  expectBadInput(cli(std::string(kSmallTjoint) + " --angle-deg 0x58 -o " + p("hex.pcd") + " --truth " + p("hex.json")),
+                 "simulate: --angle-deg '0x58' is not a number", p("hex.pcd"));
+  json(cli(std::string(kSmallTjoint) + " -o " + p("scan.pcd") + " --truth " + p("t.json")));
+  expectBadInput(cli("info " + p("scan.pcd") + " --max-coordinate 0x10 --json " + p("i.json")),
+                 "--max-coordinate '0x10' is not a positive number", p("i.json"));
+  expectBadInput(cli("transform --points " + p("none.csv") + " --hand-eye " + p("none.json") +
+                     " --pose 0x10,0,0,0,0,0 -o " + p("b.csv")),
+                 "'0x10' is not a number", p("b.csv"));
+  // 1e-400 is 0: out of the slice step's range, and the message says so.
+  auto r = cli("tjoint " + p("scan.pcd") + " --slice-step-mm 1e-400 --json " + p("tj.json"));
+  expectBadInput(r, "tjoint: --slice-step-mm = 0 is out of range", p("tj.json"));
+  EXPECT_EQ(r.err.find("not a number"), std::string::npos) << r.err;
+  // Where 0 is in range, the command runs with it.
+  const auto sim = json(
+      cli(std::string(kSmallTjoint) + " --noise-mm 1e-400 -o " + p("z.pcd") + " --truth " + p("z.json") + " --json -"));
+  EXPECT_EQ(sim["params"]["noise_mm"].get<double>(), 0.0);
+}
+
+// Issue 20 §5: a message about an option's value names the option as it is typed (--slice-step-mm, not
+// slice_step_mm); a recipe's value is still named by its JSON key.
+TEST_F(CliTest, MessagesNameOptionsAsTyped) {
+  json(cli(std::string(kSmallTjoint) + " -o " + p("scan.pcd") + " --truth " + p("t.json")));
+  auto r = cli("tjoint " + p("scan.pcd") + " --slice-step-mm 0 --json " + p("tj.json"));
+  expectBadInput(r, "weldbench-cli tjoint: tjoint: --slice-step-mm = 0 is out of range [0.05, 1000] mm", p("tj.json"));
+  EXPECT_EQ(r.err.find("slice_step_mm"), std::string::npos) << r.err;
+  r = cli("simulate tjoint --angle-deg 200 -o " + p("s.pcd") + " --truth " + p("s.json"));
+  expectBadInput(r, "--angle-deg = 200 is out of range [60, 120] deg", p("s.pcd"));
+  EXPECT_EQ(r.err.find("angle_deg"), std::string::npos) << r.err;
+  r = cli("simulate tjoint --light-offset-mm 3 -o " + p("s.pcd") + " --truth " + p("s.json"));
+  expectBadInput(r, "--light-offset-mm applies to --frame and --stereo only", p("s.pcd"));
+  r = cli("tjoint " + p("scan.pcd") + " --slice-step-mm 1.5mm --json " + p("tj.json"));
+  expectBadInput(r, "--slice-step-mm '1.5mm' is not a number", p("tj.json"));
+  // The simulator's own checks of its values together name the flags too.
+  r = cli("simulate cones --block-height-mm 10 --cone-depth-mm 9.8 -o " + p("c.pcd") + " --truth " + p("c.json"));
+  expectBadInput(r, "simulate cones: --cone-depth-mm = 9.8 must be at least 0.5 mm less than --block-height-mm = 10",
+                 p("c.pcd"));
+  r = cli("simulate mesh --gaps-mm 1,0x2 -o " + p("m.pcd") + " --truth " + p("m.json"));
+  expectBadInput(r, "--gaps-mm '1,0x2' at character 3: expected a number, got '0x2'", p("m.pcd"));
+  // The recipe path keeps the JSON keys, and a flag over a recipe is still named as a flag.
+  write("r.json", R"({"version": 1, "stages": [{"type": "tjoint", "slice_step_mm": 0}]})");
+  r = cli("tjoint " + p("scan.pcd") + " --recipe " + p("r.json") + " --json " + p("tj.json"));
+  expectBadInput(r, p("r.json") + ": stage 'tjoint': key 'slice_step_mm' = 0 is out of range", p("tj.json"));
+  write("ok.json", R"({"version": 1, "stages": [{"type": "tjoint", "slice_step_mm": 2}]})");
+  r = cli("tjoint " + p("scan.pcd") + " --recipe " + p("ok.json") + " --slice-step-mm 0 --json " + p("tj.json"));
+  expectBadInput(r, "tjoint: --slice-step-mm = 0 is out of range", p("tj.json"));
+}
+
+// Issue 20 §5: stderr is ours alone. PCL's RANSAC prints "[pcl::SampleConsensusModelPlane::isSampleGood] Sample
+// points too similar or collinear!" for every sample that draws two copies of one point (12 lines on this
+// cloud: five plane points, each 400 times, over 2000 points above the plane); on success nothing is printed.
+TEST_F(CliTest, PclMethodsPrintNothingOnStderr) {
+  {
+    std::ofstream f(p("dup.xyz"));
+    const int corners[5][2] = {{0, 0}, {40, 0}, {0, 40}, {40, 40}, {20, 10}};
+    for (int i = 0; i < 2000; ++i) f << corners[i % 5][0] << " " << corners[i % 5][1] << " 0\n";
+    for (int i = 0; i < 2000; ++i) f << (i * 13) % 50 << " " << (i * 29) % 50 << " " << 5 + (i * 37) % 45 << "\n";
+  }
+  write("pcl.json", R"({"version": 1, "stages": [{"type": "ransac_plane", "method": "pcl", "distance_mm": 0.5}]})");
+  const auto r = cli("filter " + p("dup.xyz") + " --recipe " + p("pcl.json") + " -o " + p("plane.pcd") + " --json -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(nlohmann::json::parse(r.out)["points_out"].get<std::size_t>(), 2000u);  // the plane's points
+}
+
+// Issue 20 §7: a cloud in metres, centimetres or inches is read with --unit, scaled to mm on reading, and the JSON
+// says so; info then gives the mm cloud's extents.
+TEST_F(CliTest, UnitScalesACloudToMillimetres) {
+  const std::vector<std::pair<std::string, double>> units = {{"mm", 1.0}, {"m", 1000.0}, {"cm", 10.0}, {"in", 25.4}};
+  for (const auto& [unit, mm] : units) {
+    std::ofstream f(p(unit + ".xyz"));
+    f.precision(17);
+    for (int a = 0; a < 10; ++a)
+      for (int b = 0; b < 6; ++b) f << 2.0 * a / mm << " " << 1.5 * b / mm << " " << 0.5 * (a + b) / mm << "\n";
+  }
+  const auto ref = json(cli("info " + p("mm.xyz") + " --json -"));
+  EXPECT_EQ(ref["unit"], "mm");
+  EXPECT_EQ(ref["unit_scale"], 1.0);
+  const double kMax[3] = {18, 7.5, 7};
+  for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(ref["bounds_max"][k].get<double>(), kMax[k]);
+  for (const auto& [unit, mm] : units) {
+    const auto j = json(cli("info " + p(unit + ".xyz") + " --unit " + unit + " --json -"));
+    EXPECT_EQ(j["unit"], unit);
+    EXPECT_DOUBLE_EQ(j["unit_scale"].get<double>(), mm);
+    EXPECT_EQ(j["unit_guess"], "mm") << unit;
+    EXPECT_EQ(j["points"], ref["points"]);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(j["bounds_min"][k].get<double>(), ref["bounds_min"][k].get<double>(), 1e-4) << unit;
+      EXPECT_NEAR(j["bounds_max"][k].get<double>(), ref["bounds_max"][k].get<double>(), 1e-4) << unit;
+    }
+    EXPECT_NEAR(j["extent_mm"].get<double>(), ref["extent_mm"].get<double>(), 1e-4) << unit;
+    EXPECT_NEAR(j["spacing_mm"].get<double>(), ref["spacing_mm"].get<double>(), 1e-4) << unit;
+  }
+  // Without --unit the metre cloud is read as it is, and the guess says metres.
+  const auto raw = json(cli("info " + p("m.xyz") + " --json -"));
+  EXPECT_EQ(raw["unit"], "mm");
+  EXPECT_EQ(raw["unit_guess"], "m");
+  EXPECT_NEAR(raw["extent_mm"].get<double>(), 0.018, 1e-9);
+  // A recipe in mm runs on the scaled cloud: the same points kept from the metre file as from the mm file.
+  write("z.json", R"({"version": 1, "stages": [{"type": "pass_through", "field": "z", "min": 3, "max": 100}]})");
+  const auto fmm = json(cli("filter " + p("mm.xyz") + " --recipe " + p("z.json") + " -o " + p("a.pcd") + " --json -"));
+  const auto fm =
+      json(cli("filter " + p("m.xyz") + " --unit m --recipe " + p("z.json") + " -o " + p("b.pcd") + " --json -"));
+  EXPECT_EQ(fm["points_out"], fmm["points_out"]);
+  EXPECT_EQ(fm["unit"], "m");
+  EXPECT_EQ(fm["unit_scale"], 1000.0);
+  // Every command that reads a cloud offers it; another unit is refused with one line naming the option.
+  for (const char* command : {"info", "filter", "tjoint", "mesh", "ucs"})
+    EXPECT_NE(cli(std::string(command) + " --help").out.find("--unit <m|cm|mm|in>"), std::string::npos) << command;
+  expectBadInput(cli("info " + p("m.xyz") + " --unit km --json " + p("k.json")),
+                 "info: --unit 'km' is not a length unit (expected m, cm, mm or in)", p("k.json"));
+  expectBadInput(cli("filter " + p("m.xyz") + " --unit feet --recipe " + p("z.json") + " -o " + p("c.pcd")),
+                 "--unit 'feet'", p("c.pcd"));
+}
+
 TEST_F(CliTest, RecipeErrors) {
   json(cli(std::string(kSmallTjoint) + " -o " + p("scan.pcd") + " --truth " + p("t.json")));
   write("unknown.json", R"({"version": 1, "stages": [{"type": "smooth_everything"}]})");

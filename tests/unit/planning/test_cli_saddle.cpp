@@ -95,7 +95,7 @@ TEST_F(SaddleCli, BadInputsExit2WithOneLine) {
   }
   expectBadInput(cli("saddle " + p("pipe.pcd") + " --seam " + p("broken.csv")), p("broken.csv") + ": line 2", "");
   expectBadInput(cli("saddle " + p("pipe.pcd") + " --pose 1,2,3"), "--plan", "");
-  expectBadInput(cli("saddle " + p("pipe.pcd") + " --max-step-deg 0"), "max_step_deg", "");
+  expectBadInput(cli("saddle " + p("pipe.pcd") + " --max-step-deg 0"), "--max-step-deg", "");
 }
 
 }  // namespace
