@@ -957,6 +957,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>T-joint inspection</source>
         <translation>T-Stoß-Prüfung</translation>
     </message>
+    <message>
+        <source>Pipe &amp;intersection…</source>
+        <translation>Rohr&amp;verschneidung…</translation>
+    </message>
 </context>
 <context>
     <name>wb::Params</name>
@@ -3092,6 +3096,90 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Z = (PC−PA) × (PB−PA), as seed 003 writes it: the vendor frame turned 180° about X (Z and Y flipped).</source>
         <translation>Z = (PC−PA) × (PB−PA), wie Seed 003 es schreibt: das Herstellerkoordinatensystem um 180° um X gedreht (Z und Y gespiegelt).</translation>
     </message>
+    <message>
+        <source>Pipe intersection</source>
+        <translation>Rohrverschneidung</translation>
+    </message>
+    <message>
+        <source>Both pipes fitted, the intersection curve, the seam and the torch path round it.</source>
+        <translation>Beide Rohre eingepasst, die Verschneidungskurve, die Naht und die Brennerbahn um sie herum.</translation>
+    </message>
+    <message>
+        <source>Default (any kind, local normals corrected)</source>
+        <translation>Standard (jede Art, lokale Normalen korrigiert)</translation>
+    </message>
+    <message>
+        <source>Seed 001 (orthogonal, plane normals; for comparison)</source>
+        <translation>Seed 001 (orthogonal, Ebenennormalen; zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>default: the general intersection curve of any kind, torch normals from the local points corrected by the pipes&apos; curvature; paper001: seed 001&apos;s Eqs. 4-7 (orthogonal pipes only) and the local points&apos; plane normals.</source>
+        <translation>default: die allgemeine Verschneidungskurve jeder Art, Brennernormalen aus den lokalen Punkten, korrigiert um die Krümmung der Rohre; paper001: Gl. 4-7 von Seed 001 (nur orthogonale Rohre) und die Ebenennormalen der lokalen Punkte.</translation>
+    </message>
+    <message>
+        <source>Orthogonal within</source>
+        <translation>Orthogonal innerhalb</translation>
+    </message>
+    <message>
+        <source>Axes this close to 90 deg make an orthogonal intersection, further an oblique one.</source>
+        <translation>Achsen so nahe an 90 Grad ergeben eine orthogonale Verschneidung, weiter entfernt eine schräge.</translation>
+    </message>
+    <message>
+        <source>Offset from</source>
+        <translation>Versatz ab</translation>
+    </message>
+    <message>
+        <source>Axes further apart than this make an offset intersection.</source>
+        <translation>Achsen, die weiter als dies voneinander entfernt sind, ergeben eine versetzte Verschneidung.</translation>
+    </message>
+    <message>
+        <source>Seam band</source>
+        <translation>Nahtband</translation>
+    </message>
+    <message>
+        <source>Points within this distance of the model curve, on each pipe, place the observed seam and its normals.</source>
+        <translation>Punkte innerhalb dieses Abstands von der Modellkurve, auf jedem Rohr, bestimmen die beobachtete Naht und ihre Normalen.</translation>
+    </message>
+    <message>
+        <source>Seam sampling</source>
+        <translation>Nahtabtastung</translation>
+    </message>
+    <message>
+        <source>Spacing of the model curve&apos;s samples where the seam is observed.</source>
+        <translation>Abstand der Abtastpunkte der Modellkurve, an denen die Naht beobachtet wird.</translation>
+    </message>
+    <message>
+        <source>Control points of the closed cubic B-spline through the seam (seed 001: 10 for an open seam).</source>
+        <translation>Kontrollpunkte des geschlossenen kubischen B-Splines durch die Naht (Seed 001: 10 für eine offene Naht).</translation>
+    </message>
+    <message>
+        <source>Interpolated poses</source>
+        <translation>Interpolierte Posen</translation>
+    </message>
+    <message>
+        <source>Poses between neighbouring key frames: B-spline positions, Squad orientations (seed 001 §5: 10).</source>
+        <translation>Posen zwischen benachbarten Schlüsselposen: B-Spline-Positionen, Squad-Orientierungen (Seed 001 §5: 10).</translation>
+    </message>
+    <message>
+        <source>Largest torch step</source>
+        <translation>Größter Brennerschritt</translation>
+    </message>
+    <message>
+        <source>Key frames are added until the torch axis turns by no more than this between neighbouring poses (seed 001 §5.1: 0.2).</source>
+        <translation>Schlüsselposen werden hinzugefügt, bis sich die Brennerachse zwischen benachbarten Posen um nicht mehr als diesen Wert dreht (Seed 001 §5.1: 0,2).</translation>
+    </message>
+    <message>
+        <source>Overlap</source>
+        <translation>Überlappung</translation>
+    </message>
+    <message>
+        <source>The closed weld runs on past its start by this angle round the branch.</source>
+        <translation>Die geschlossene Naht läuft um diesen Winkel um das Abzweigrohr über ihren Anfang hinaus.</translation>
+    </message>
+    <message>
+        <source>Angle of the torch from the main pipe towards the branch; 0 = on the bisector of the two surfaces.</source>
+        <translation>Winkel des Brenners vom Hauptrohr zum Abzweigrohr; 0 = auf der Winkelhalbierenden der beiden Flächen.</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -3101,11 +3189,11 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Plan a steel mesh from the scan, or open a plan file.</source>
-        <translation>Planen Sie eine Stahlmatte aus dem Scan oder öffnen Sie eine Plandatei.</translation>
+        <translation type="vanished">Planen Sie eine Stahlmatte aus dem Scan oder öffnen Sie eine Plandatei.</translation>
     </message>
     <message>
         <source>Steel mesh from the scan</source>
-        <translation>Stahlmatte aus dem Scan</translation>
+        <translation type="vanished">Stahlmatte aus dem Scan</translation>
     </message>
     <message>
         <source>Open scan…</source>
@@ -3414,6 +3502,118 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Calibration not used: %1</source>
         <translation>Kalibrierung nicht verwendet: %1</translation>
+    </message>
+    <message>
+        <source>Plan a steel mesh or a pipe intersection from the scan, or open a plan file.</source>
+        <translation>Planen Sie eine Stahlmatte oder eine Rohrverschneidung aus dem Scan oder öffnen Sie eine Plandatei.</translation>
+    </message>
+    <message>
+        <source>Plan from the scan</source>
+        <translation>Planen aus dem Scan</translation>
+    </message>
+    <message>
+        <source>Steel mesh (crossings, spot and arc welds)</source>
+        <translation>Stahlmatte (Kreuzungen, Punkt- und Lichtbogennähte)</translation>
+    </message>
+    <message>
+        <source>Pipe intersection (saddle seam round the branch)</source>
+        <translation>Rohrverschneidung (Sattelnaht um das Abzweigrohr)</translation>
+    </message>
+    <message>
+        <source>Torch tilt from the main pipe&apos;s normal</source>
+        <translation>Brennerneigung gegen die Normale des Hauptrohrs</translation>
+    </message>
+    <message>
+        <source>angle round the branch (deg)</source>
+        <translation>Winkel um das Abzweigrohr (Grad)</translation>
+    </message>
+    <message>
+        <source>tilt (deg)</source>
+        <translation>Neigung (Grad)</translation>
+    </message>
+    <message>
+        <source>Plan a pipe intersection to see the torch along the saddle.</source>
+        <translation>Planen Sie eine Rohrverschneidung, um den Brenner entlang des Sattels zu sehen.</translation>
+    </message>
+    <message>
+        <source>Observed seam&apos;s distance to the model curve</source>
+        <translation>Abstand der beobachteten Naht zur Modellkurve</translation>
+    </message>
+    <message>
+        <source>distance (mm)</source>
+        <translation>Abstand (mm)</translation>
+    </message>
+    <message>
+        <source>Where the camera saw the seam, its distance to the fitted pipes&apos; curve.</source>
+        <translation>Wo die Kamera die Naht gesehen hat, ihr Abstand zur Kurve der eingepassten Rohre.</translation>
+    </message>
+    <message>
+        <source>Pipe intersection</source>
+        <translation>Rohrverschneidung</translation>
+    </message>
+    <message>
+        <source>%1 arc weld (path) &amp;nbsp; %2 main pipe &amp;nbsp; %3 branch pipe &amp;nbsp; %4 model curve &amp;nbsp; %5 observed seam &amp;nbsp; torch frames: x red, y green, z blue (towards the work); cone: the torch at the start</source>
+        <translation>%1 Lichtbogennaht (Bahn) &amp;nbsp; %2 Hauptrohr &amp;nbsp; %3 Abzweigrohr &amp;nbsp; %4 Modellkurve &amp;nbsp; %5 beobachtete Naht &amp;nbsp; Brennerkoordinatensysteme: x rot, y grün, z blau (zum Werkstück); Kegel: der Brenner am Anfang</translation>
+    </message>
+    <message>
+        <source>Pipe intersection: %1, %2 poses round the saddle, the torch turning by at most %3° between neighbours.</source>
+        <translation>Rohrverschneidung: %1, %2 Posen um den Sattel, der Brenner dreht sich zwischen Nachbarn um höchstens %3°.</translation>
+    </message>
+    <message>
+        <source>(the planned pipe intersection)</source>
+        <translation>(die geplante Rohrverschneidung)</translation>
+    </message>
+    <message>
+        <source>orthogonal</source>
+        <translation>orthogonal</translation>
+    </message>
+    <message>
+        <source>oblique</source>
+        <translation>schräg</translation>
+    </message>
+    <message>
+        <source>offset</source>
+        <translation>versetzt</translation>
+    </message>
+    <message>
+        <source>oblique and offset</source>
+        <translation>schräg und versetzt</translation>
+    </message>
+    <message>
+        <source>Kind: %1</source>
+        <translation>Art: %1</translation>
+    </message>
+    <message>
+        <source>Main pipe: radius %1 mm (%2 points, %3 mm RMS)</source>
+        <translation>Hauptrohr: Radius %1 mm (%2 Punkte, %3 mm RMS)</translation>
+    </message>
+    <message>
+        <source>Branch pipe: radius %1 mm (%2 points, %3 mm RMS)</source>
+        <translation>Abzweigrohr: Radius %1 mm (%2 Punkte, %3 mm RMS)</translation>
+    </message>
+    <message>
+        <source>Axis angle: %1°   offset: %2 mm</source>
+        <translation>Achswinkel: %1°   Versatz: %2 mm</translation>
+    </message>
+    <message>
+        <source>Seam length: %1 mm</source>
+        <translation>Nahtlänge: %1 mm</translation>
+    </message>
+    <message>
+        <source>Seam to the model: %1 mm RMS (seen on %2 % of the curve)</source>
+        <translation>Naht zum Modell: %1 mm RMS (auf %2 % der Kurve gesehen)</translation>
+    </message>
+    <message>
+        <source>Poses: %1 (%2 key frames), largest torch step %3°</source>
+        <translation>Posen: %1 (%2 Schlüsselposen), größter Brennerschritt %3°</translation>
+    </message>
+    <message>
+        <source>Against the model (seed 001 Eqs. 15-16): position %1 mm RMS, attitude %2 rad RMS, %3 rad max</source>
+        <translation>Gegen das Modell (Seed 001 Gl. 15-16): Position %1 mm RMS, Lage %2 rad RMS, %3 rad max</translation>
+    </message>
+    <message>
+        <source>Method: %1</source>
+        <translation>Methode: %1</translation>
     </message>
 </context>
 <context>

@@ -956,6 +956,10 @@ Save it anyway, with the warning in its header?</source>
         <source>T-joint inspection</source>
         <translation>T 形接头检测</translation>
     </message>
+    <message>
+        <source>Pipe &amp;intersection…</source>
+        <translation>管道相贯线(&amp;I)…</translation>
+    </message>
 </context>
 <context>
     <name>wb::Params</name>
@@ -3091,6 +3095,90 @@ Save it anyway, with the warning in its header?</source>
         <source>Z = (PC−PA) × (PB−PA), as seed 003 writes it: the vendor frame turned 180° about X (Z and Y flipped).</source>
         <translation>Z = (PC−PA) × (PB−PA)，按 seed 003 的写法：厂商坐标系绕 X 旋转 180°（Z 和 Y 反向）。</translation>
     </message>
+    <message>
+        <source>Pipe intersection</source>
+        <translation>管道相贯</translation>
+    </message>
+    <message>
+        <source>Both pipes fitted, the intersection curve, the seam and the torch path round it.</source>
+        <translation>拟合两根管道，求相贯线、焊缝及绕其一周的焊枪路径。</translation>
+    </message>
+    <message>
+        <source>Default (any kind, local normals corrected)</source>
+        <translation>默认（任意类型，局部法向经校正）</translation>
+    </message>
+    <message>
+        <source>Seed 001 (orthogonal, plane normals; for comparison)</source>
+        <translation>Seed 001（正交，平面法向；用于对比）</translation>
+    </message>
+    <message>
+        <source>default: the general intersection curve of any kind, torch normals from the local points corrected by the pipes&apos; curvature; paper001: seed 001&apos;s Eqs. 4-7 (orthogonal pipes only) and the local points&apos; plane normals.</source>
+        <translation>default：任意类型的一般相贯线，焊枪法向取自局部点并按管道曲率校正；paper001：seed 001 的式 4-7（仅正交管道）及局部点的平面法向。</translation>
+    </message>
+    <message>
+        <source>Orthogonal within</source>
+        <translation>正交容差</translation>
+    </message>
+    <message>
+        <source>Axes this close to 90 deg make an orthogonal intersection, further an oblique one.</source>
+        <translation>轴线夹角与 90 度相差在此范围内为正交相贯，超出则为斜交。</translation>
+    </message>
+    <message>
+        <source>Offset from</source>
+        <translation>偏置阈值</translation>
+    </message>
+    <message>
+        <source>Axes further apart than this make an offset intersection.</source>
+        <translation>两轴线距离大于此值为偏置相贯。</translation>
+    </message>
+    <message>
+        <source>Seam band</source>
+        <translation>焊缝带宽</translation>
+    </message>
+    <message>
+        <source>Points within this distance of the model curve, on each pipe, place the observed seam and its normals.</source>
+        <translation>每根管道上距模型曲线此距离内的点用于确定观测焊缝及其法向。</translation>
+    </message>
+    <message>
+        <source>Seam sampling</source>
+        <translation>焊缝采样间距</translation>
+    </message>
+    <message>
+        <source>Spacing of the model curve&apos;s samples where the seam is observed.</source>
+        <translation>观测焊缝时模型曲线采样点的间距。</translation>
+    </message>
+    <message>
+        <source>Control points of the closed cubic B-spline through the seam (seed 001: 10 for an open seam).</source>
+        <translation>穿过焊缝的闭合三次 B 样条的控制点数（seed 001：开放焊缝为 10）。</translation>
+    </message>
+    <message>
+        <source>Interpolated poses</source>
+        <translation>插值位姿数</translation>
+    </message>
+    <message>
+        <source>Poses between neighbouring key frames: B-spline positions, Squad orientations (seed 001 §5: 10).</source>
+        <translation>相邻关键帧之间的位姿数：位置用 B 样条，姿态用 Squad（seed 001 §5：10）。</translation>
+    </message>
+    <message>
+        <source>Largest torch step</source>
+        <translation>最大焊枪步进角</translation>
+    </message>
+    <message>
+        <source>Key frames are added until the torch axis turns by no more than this between neighbouring poses (seed 001 §5.1: 0.2).</source>
+        <translation>不断增加关键帧，直到相邻位姿间焊枪轴的转角不超过此值（seed 001 §5.1：0.2）。</translation>
+    </message>
+    <message>
+        <source>Overlap</source>
+        <translation>搭接</translation>
+    </message>
+    <message>
+        <source>The closed weld runs on past its start by this angle round the branch.</source>
+        <translation>闭合焊缝绕支管越过起点继续焊接的角度。</translation>
+    </message>
+    <message>
+        <source>Angle of the torch from the main pipe towards the branch; 0 = on the bisector of the two surfaces.</source>
+        <translation>焊枪从主管向支管的角度；0 = 两表面的角平分线上。</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -3100,11 +3188,11 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Plan a steel mesh from the scan, or open a plan file.</source>
-        <translation>从扫描规划钢筋网，或打开规划文件。</translation>
+        <translation type="vanished">从扫描规划钢筋网，或打开规划文件。</translation>
     </message>
     <message>
         <source>Steel mesh from the scan</source>
-        <translation>由扫描得到的钢筋网</translation>
+        <translation type="vanished">由扫描得到的钢筋网</translation>
     </message>
     <message>
         <source>Open scan…</source>
@@ -3413,6 +3501,118 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Calibration not used: %1</source>
         <translation>未使用标定：%1</translation>
+    </message>
+    <message>
+        <source>Plan a steel mesh or a pipe intersection from the scan, or open a plan file.</source>
+        <translation>根据扫描规划钢筋网或管道相贯焊缝，或打开计划文件。</translation>
+    </message>
+    <message>
+        <source>Plan from the scan</source>
+        <translation>根据扫描规划</translation>
+    </message>
+    <message>
+        <source>Steel mesh (crossings, spot and arc welds)</source>
+        <translation>钢筋网（交叉点、点焊与弧焊）</translation>
+    </message>
+    <message>
+        <source>Pipe intersection (saddle seam round the branch)</source>
+        <translation>管道相贯（绕支管的马鞍形焊缝）</translation>
+    </message>
+    <message>
+        <source>Torch tilt from the main pipe&apos;s normal</source>
+        <translation>焊枪相对主管法向的倾角</translation>
+    </message>
+    <message>
+        <source>angle round the branch (deg)</source>
+        <translation>绕支管的角度（度）</translation>
+    </message>
+    <message>
+        <source>tilt (deg)</source>
+        <translation>倾角（度）</translation>
+    </message>
+    <message>
+        <source>Plan a pipe intersection to see the torch along the saddle.</source>
+        <translation>规划管道相贯后可查看沿马鞍线的焊枪姿态。</translation>
+    </message>
+    <message>
+        <source>Observed seam&apos;s distance to the model curve</source>
+        <translation>观测焊缝到模型曲线的距离</translation>
+    </message>
+    <message>
+        <source>distance (mm)</source>
+        <translation>距离（mm）</translation>
+    </message>
+    <message>
+        <source>Where the camera saw the seam, its distance to the fitted pipes&apos; curve.</source>
+        <translation>相机看到焊缝处，焊缝到拟合管道相贯线的距离。</translation>
+    </message>
+    <message>
+        <source>Pipe intersection</source>
+        <translation>管道相贯</translation>
+    </message>
+    <message>
+        <source>%1 arc weld (path) &amp;nbsp; %2 main pipe &amp;nbsp; %3 branch pipe &amp;nbsp; %4 model curve &amp;nbsp; %5 observed seam &amp;nbsp; torch frames: x red, y green, z blue (towards the work); cone: the torch at the start</source>
+        <translation>%1 弧焊（路径） &amp;nbsp; %2 主管 &amp;nbsp; %3 支管 &amp;nbsp; %4 模型曲线 &amp;nbsp; %5 观测焊缝 &amp;nbsp; 焊枪坐标系：x 红、y 绿、z 蓝（指向工件）；圆锥：起点处的焊枪</translation>
+    </message>
+    <message>
+        <source>Pipe intersection: %1, %2 poses round the saddle, the torch turning by at most %3° between neighbours.</source>
+        <translation>管道相贯：%1，绕马鞍线 %2 个位姿，相邻位姿间焊枪转角最大 %3°。</translation>
+    </message>
+    <message>
+        <source>(the planned pipe intersection)</source>
+        <translation>（已规划的管道相贯）</translation>
+    </message>
+    <message>
+        <source>orthogonal</source>
+        <translation>正交</translation>
+    </message>
+    <message>
+        <source>oblique</source>
+        <translation>斜交</translation>
+    </message>
+    <message>
+        <source>offset</source>
+        <translation>偏置</translation>
+    </message>
+    <message>
+        <source>oblique and offset</source>
+        <translation>斜交且偏置</translation>
+    </message>
+    <message>
+        <source>Kind: %1</source>
+        <translation>类型：%1</translation>
+    </message>
+    <message>
+        <source>Main pipe: radius %1 mm (%2 points, %3 mm RMS)</source>
+        <translation>主管：半径 %1 mm（%2 个点，%3 mm RMS）</translation>
+    </message>
+    <message>
+        <source>Branch pipe: radius %1 mm (%2 points, %3 mm RMS)</source>
+        <translation>支管：半径 %1 mm（%2 个点，%3 mm RMS）</translation>
+    </message>
+    <message>
+        <source>Axis angle: %1°   offset: %2 mm</source>
+        <translation>轴线夹角：%1°   偏置：%2 mm</translation>
+    </message>
+    <message>
+        <source>Seam length: %1 mm</source>
+        <translation>焊缝长度：%1 mm</translation>
+    </message>
+    <message>
+        <source>Seam to the model: %1 mm RMS (seen on %2 % of the curve)</source>
+        <translation>焊缝到模型：%1 mm RMS（在曲线的 %2 % 上可见）</translation>
+    </message>
+    <message>
+        <source>Poses: %1 (%2 key frames), largest torch step %3°</source>
+        <translation>位姿：%1（%2 个关键帧），最大焊枪步进 %3°</translation>
+    </message>
+    <message>
+        <source>Against the model (seed 001 Eqs. 15-16): position %1 mm RMS, attitude %2 rad RMS, %3 rad max</source>
+        <translation>相对模型（seed 001 式 15-16）：位置 %1 mm RMS，姿态 %2 rad RMS，最大 %3 rad</translation>
+    </message>
+    <message>
+        <source>Method: %1</source>
+        <translation>方法：%1</translation>
     </message>
 </context>
 <context>

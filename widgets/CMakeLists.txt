@@ -41,6 +41,8 @@ add_library(weldbench_widgets STATIC
   charts/colour_bar.h
   charts/cluster_table.cpp
   charts/cluster_table.h
+  charts/series_chart.cpp
+  charts/series_chart.h
   message_label.cpp
   message_label.h
   job_runner.cpp

@@ -476,7 +476,7 @@ SaddleResult planSaddle(const Cloud& cloud, const json& params, const std::vecto
     side_dist[side][k].push_back(side == 0 ? dm : db);
   }
   std::vector<Vector3d> n_main(samples), n_branch(samples), tangents(samples);
-  constexpr std::size_t kMinSide = 20;
+  constexpr std::size_t kMinSide = 10;
   const int max_half = int(std::ceil(3.0 / p["sample_spacing_mm"].get<double>()));
   r.observed = r.model_samples;
   r.seen.assign(samples, false);

@@ -204,6 +204,9 @@ void MainWindow::createActions() {
   planningAction_ = new QAction(this);
   planningAction_->setObjectName(QStringLiteral("planningAction"));
   connect(planningAction_, &QAction::triggered, this, &MainWindow::showPlanningPage);
+  saddleAction_ = new QAction(this);
+  saddleAction_->setObjectName(QStringLiteral("saddleAction"));
+  connect(saddleAction_, &QAction::triggered, this, &MainWindow::showSaddlePage);
   ucsAction_ = new QAction(this);
   ucsAction_->setObjectName(QStringLiteral("ucsAction"));
   connect(ucsAction_, &QAction::triggered, this, &MainWindow::showUcsPage);
@@ -262,6 +265,7 @@ void MainWindow::createMenus() {
   toolsMenu_->setObjectName(QStringLiteral("toolsMenu"));
   toolsMenu_->addAction(handEyeAction_);
   toolsMenu_->addAction(planningAction_);
+  toolsMenu_->addAction(saddleAction_);
   toolsMenu_->addAction(ucsAction_);
   toolsMenu_->addAction(inspectionAction_);
 
@@ -391,6 +395,7 @@ void MainWindow::retranslateUi() {
   exportProgramAction_->setText(tr("&Export robot program…"));
   handEyeAction_->setText(tr("&Hand-eye calibration…"));
   planningAction_->setText(tr("&Plan weld paths…"));
+  saddleAction_->setText(tr("Pipe &intersection…"));
   ucsAction_->setText(tr("&User frame from cone blocks…"));
   inspectionAction_->setText(tr("&T-joint inspection…"));
   toolsMenu_->setTitle(tr("&Tools"));
@@ -703,6 +708,12 @@ QWidget* MainWindow::showHandEyePage() {
   handEyeWindow_->show();
   handEyeWindow_->raise();
   return handEyeWindow_;
+}
+
+PlanningPage* MainWindow::showSaddlePage() {
+  PlanningPage* page = showPlanningPage();
+  page->setPlanner(PlanningPage::Planner::Saddle);
+  return page;
 }
 
 PlanningPage* MainWindow::showPlanningPage() {

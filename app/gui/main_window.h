@@ -43,6 +43,8 @@ class MainWindow : public QMainWindow {
   QWidget* showHandEyePage();
   // Tools > Plan weld paths…: the planning page in its own window, on the shown scan.
   PlanningPage* showPlanningPage();
+  // The planning page with the pipe-intersection planner chosen (Tools > Pipe intersection).
+  PlanningPage* showSaddlePage();
   // Tools > User frame from cone blocks…: the UCS page in its own window, offered the loaded scan.
   QWidget* showUcsPage();
   // Tools > T-joint inspection…: the inspection page on the shown scan, in its own window.
@@ -138,6 +140,7 @@ class MainWindow : public QMainWindow {
   QAction* exportProgramAction_ = nullptr;
   QAction* handEyeAction_ = nullptr;
   QAction* planningAction_ = nullptr;
+  QAction* saddleAction_ = nullptr;
   QMenu* toolsMenu_ = nullptr;
   ExportDialog* exportDialog_ = nullptr;
   QWidget* handEyeWindow_ = nullptr;

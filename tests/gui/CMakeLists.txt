@@ -69,6 +69,12 @@ wb_gui_test_executable(test_gui_planning_page test_planning_page.cpp gui_test_su
 target_compile_definitions(test_gui_planning_page PRIVATE WB_CLI_PATH="$<TARGET_FILE:weldbench-cli>")
 add_dependencies(test_gui_planning_page weldbench-cli)
 wb_add_gui_test(gui_planning_page $<TARGET_FILE:test_gui_planning_page>)
+# The pipe-intersection planner on the planning page: the bundled pipe frame, the kind against its truth, the CLI's numbers.
+wb_gui_test_executable(test_gui_saddle_page test_saddle_page.cpp gui_test_support.cpp gui_test_support.h)
+target_compile_definitions(test_gui_saddle_page PRIVATE WB_CLI_PATH="$<TARGET_FILE:weldbench-cli>"
+  WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_gui_saddle_page weldbench-cli)
+wb_add_gui_test(gui_saddle_page $<TARGET_FILE:test_gui_saddle_page>)
 # The cone-block UCS page: a simulated scene calibrated through the controls, the tables, the drawing, saving, refusals.
 wb_gui_test_executable(test_gui_ucs_page test_ucs_page.cpp gui_test_support.cpp gui_test_support.h)
 target_link_libraries(test_gui_ucs_page PRIVATE weldbench_simulation)

@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QStackedWidget>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -26,6 +27,7 @@
 #include "algorithms/io/cloud_io.h"
 #include "app/gui/tools/export/export_dialog.h"
 #include "calibration/plan_frame.h"
+#include "widgets/charts/series_chart.h"
 #include "widgets/message_label.h"
 #include "widgets/number_text.h"
 #include "widgets/params/stage_panel.h"
@@ -39,6 +41,11 @@ namespace {
 const QString kBarsOverlay = QStringLiteral("planning_bars");
 const QString kPathOverlay = QStringLiteral("planning_path");
 const QString kHighlightOverlay = QStringLiteral("planning_highlight");
+const QString kSaddleOverlay = QStringLiteral("planning_saddle");
+
+// The saddle's colours: the fitted pipes, the model curve, the observed seam.
+const QColor kMainPipeColour(110, 160, 235), kBranchPipeColour(120, 205, 140);
+const QColor kModelCurveColour(90, 220, 255), kObservedSeamColour(255, 235, 80);
 
 // The scan in grey by height: the shape stays readable and the path's
 // colours are the only colours in the view.
@@ -102,7 +109,7 @@ PlanningPage::PlanningPage(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("planningPage"));
   buildUi();
   updateButtons();
-  setStatus(tr("Plan a steel mesh from the scan, or open a plan file."), false);
+  setStatus(tr("Plan a steel mesh or a pipe intersection from the scan, or open a plan file."), false);
 }
 
 PlanningPage::~PlanningPage() {
@@ -113,8 +120,13 @@ PlanningPage::~PlanningPage() {
 
 void PlanningPage::buildUi() {
   // The mesh planner: scan, parameters (from the planner's declaration), run.
-  auto* meshGroup = new QGroupBox(tr("Steel mesh from the scan"), this);
+  auto* meshGroup = new QGroupBox(tr("Plan from the scan"), this);
   auto* meshLayout = new QVBoxLayout(meshGroup);
+  plannerCombo_ = new QComboBox(meshGroup);
+  plannerCombo_->setObjectName(QStringLiteral("plannerCombo"));
+  plannerCombo_->addItem(tr("Steel mesh (crossings, spot and arc welds)"));
+  plannerCombo_->addItem(tr("Pipe intersection (saddle seam round the branch)"));
+  meshLayout->addWidget(plannerCombo_);
   auto* scanRow = new QHBoxLayout;
   scanLabel_ = new QLabel(meshGroup);
   scanLabel_->setObjectName(QStringLiteral("scanLabel"));
@@ -125,11 +137,18 @@ void PlanningPage::buildUi() {
   scanRow->addWidget(openScanButton_);
   meshLayout->addLayout(scanRow);
   params_ = new StagePanel(meshPlannerDecl(), meshGroup, /*persist=*/true);
-  auto* paramsScroll = new QScrollArea(meshGroup);
-  paramsScroll->setWidget(params_);
-  paramsScroll->setWidgetResizable(true);
-  paramsScroll->setMinimumHeight(220);
-  meshLayout->addWidget(paramsScroll, 1);
+  saddleParams_ = new StagePanel(saddlePlannerDecl(), meshGroup, /*persist=*/true);
+  saddleParams_->setObjectName(QStringLiteral("saddleParams"));
+  // One scroll area per planner: a stack inside one area would be as wide as the widest panel.
+  paramStack_ = new QStackedWidget(meshGroup);
+  for (StagePanel* panel : {params_, saddleParams_}) {
+    auto* paramsScroll = new QScrollArea(paramStack_);
+    paramsScroll->setWidget(panel);
+    paramsScroll->setWidgetResizable(true);
+    paramsScroll->setMinimumHeight(220);
+    paramStack_->addWidget(paramsScroll);
+  }
+  meshLayout->addWidget(paramStack_, 1);
   auto* runRow = new QHBoxLayout;
   runButton_ = new QPushButton(tr("Plan"), meshGroup);
   runButton_->setObjectName(QStringLiteral("planButton"));
@@ -238,14 +257,6 @@ void PlanningPage::buildUi() {
   legend_ = new QLabel(this);
   legend_->setObjectName(QStringLiteral("planningLegend"));
   legend_->setWordWrap(true);
-  const auto swatch = [](const QColor& c) {
-    return QStringLiteral("<span style=\"color:%1; font-size:large\">&#9632;</span>").arg(c.name());
-  };
-  legend_->setText(tr("%1 spot weld &nbsp; %2 arc weld (path) &nbsp; %3 upper bar &nbsp; %4 lower bar &nbsp; "
-                      "torch frame at each pose: x red, y green, z blue (towards the work); cone: the torch at "
-                      "the start; numbers: weld order")
-                       .arg(swatch(spotColour()), swatch(arcColour()), swatch(QColor(110, 160, 235)),
-                            swatch(QColor(120, 205, 140))));
   auto* viewBox = new QWidget(this);
   auto* viewLayout = new QVBoxLayout(viewBox);
   viewLayout->setContentsMargins(0, 0, 0, 0);
@@ -264,6 +275,39 @@ void PlanningPage::buildUi() {
   tables_->setObjectName(QStringLiteral("planningTables"));
   tables_->addTab(crossingTable_, tr("Crossings"));
   tables_->addTab(weldTable_, tr("Welds"));
+  saddleTab_ = new QWidget(this);
+  saddleTab_->setObjectName(QStringLiteral("saddleTab"));
+  auto* saddleLayout = new QHBoxLayout(saddleTab_);
+  auto* saddleText = new QVBoxLayout;
+  saddleKind_ = new QLabel(saddleTab_);
+  saddleKind_->setObjectName(QStringLiteral("saddleKindLabel"));
+  QFont kindFont = saddleKind_->font();
+  kindFont.setBold(true);
+  kindFont.setPointSizeF(kindFont.pointSizeF() * 1.2);
+  saddleKind_->setFont(kindFont);
+  saddleSummary_ = new QLabel(saddleTab_);
+  saddleSummary_->setObjectName(QStringLiteral("saddleSummaryLabel"));
+  saddleSummary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  saddleSummary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  saddleSummary_->setWordWrap(true);  // the charts beside need the width
+  saddleText->addWidget(saddleKind_);
+  saddleText->addWidget(saddleSummary_, 1);
+  auto* charts = new QVBoxLayout;
+  torchChart_ = new SeriesChart(saddleTab_);
+  torchChart_->setObjectName(QStringLiteral("torchChart"));
+  torchChart_->setLabels(tr("Torch tilt from the main pipe's normal"), tr("angle round the branch (deg)"),
+                         tr("tilt (deg)"));
+  torchChart_->setEmptyText(tr("Plan a pipe intersection to see the torch along the saddle."));
+  seamChart_ = new SeriesChart(saddleTab_);
+  seamChart_->setObjectName(QStringLiteral("seamChart"));
+  seamChart_->setLabels(tr("Observed seam's distance to the model curve"), tr("angle round the branch (deg)"),
+                        tr("distance (mm)"));
+  seamChart_->setEmptyText(tr("Where the camera saw the seam, its distance to the fitted pipes' curve."));
+  charts->addWidget(torchChart_, 1);
+  charts->addWidget(seamChart_, 1);
+  saddleLayout->addLayout(saddleText, 1);
+  saddleLayout->addLayout(charts, 1);
+  tables_->addTab(saddleTab_, tr("Pipe intersection"));
 
   auto* right = new QSplitter(Qt::Vertical, this);
   right->addWidget(viewBox);
@@ -286,15 +330,15 @@ void PlanningPage::buildUi() {
   connect(&jobs_, &JobRunner::stepChanged, this,
           [this](const QString& step) { status_->setText(tr("Planning… %1").arg(step)); });
   connect(&jobs_, &JobRunner::failed, this, [this](const QString& message) {
-    onPlanned(nullptr, nullptr,
+    onPlanned(nullptr, nullptr, nullptr,
               planGeneration_ != scanGeneration_ ? tr("The scan changed while planning: plan it again.") : message,
               false);
   });
   connect(&jobs_, &JobRunner::cancelled, this, [this] {
     if (planGeneration_ != scanGeneration_)
-      onPlanned(nullptr, nullptr, tr("The scan changed while planning: plan it again."), false);
+      onPlanned(nullptr, nullptr, nullptr, tr("The scan changed while planning: plan it again."), false);
     else
-      onPlanned(nullptr, nullptr, QString(), true);
+      onPlanned(nullptr, nullptr, nullptr, QString(), true);
   });
   connect(openPlanButton_, &QPushButton::clicked, this, &PlanningPage::browsePlan);
   connect(savePlanButton_, &QPushButton::clicked, this, &PlanningPage::browseSave);
@@ -312,6 +356,16 @@ void PlanningPage::buildUi() {
     updateButtons();
   });
   connect(params_, &StagePanel::paramsChanged, this, [this] { updateButtons(); });
+  connect(saddleParams_, &StagePanel::paramsInvalid, this, [this](const QString& why) {
+    setStatus(why, true);
+    updateButtons();
+  });
+  connect(saddleParams_, &StagePanel::paramsChanged, this, [this] { updateButtons(); });
+  connect(plannerCombo_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this](int index) {
+    paramStack_->setCurrentIndex(index);
+    showLegend();
+    updateButtons();
+  });
   // A crossing is weld k of the mesh plan: both tables select the same weld.
   connect(weldTable_, &QTableWidget::itemSelectionChanged, this, [this] {
     const auto rows = weldTable_->selectionModel()->selectedRows();
@@ -323,7 +377,34 @@ void PlanningPage::buildUi() {
   });
   scanLabel_->setText(tr("No scan: open one, or load one in the main window."));
   planFileLabel_->setText(tr("(none)"));
+  showLegend();
   updateFrame();
+}
+
+void PlanningPage::setPlanner(Planner planner) { plannerCombo_->setCurrentIndex(planner == Planner::Saddle ? 1 : 0); }
+
+PlanningPage::Planner PlanningPage::planner() const {
+  return plannerCombo_->currentIndex() == 1 ? Planner::Saddle : Planner::Mesh;
+}
+
+StagePanel* PlanningPage::activeParams() const { return planner() == Planner::Saddle ? saddleParams_ : params_; }
+
+void PlanningPage::showLegend() {
+  const auto swatch = [](const QColor& c) {
+    return QStringLiteral("<span style=\"color:%1; font-size:large\">&#9632;</span>").arg(c.name());
+  };
+  if (planner() == Planner::Saddle)
+    legend_->setText(tr("%1 arc weld (path) &nbsp; %2 main pipe &nbsp; %3 branch pipe &nbsp; %4 model curve &nbsp; "
+                        "%5 observed seam &nbsp; torch frames: x red, y green, z blue (towards the work); cone: the "
+                        "torch at the start")
+                         .arg(swatch(arcColour()), swatch(kMainPipeColour), swatch(kBranchPipeColour),
+                              swatch(kModelCurveColour), swatch(kObservedSeamColour)));
+  else
+    legend_->setText(tr("%1 spot weld &nbsp; %2 arc weld (path) &nbsp; %3 upper bar &nbsp; %4 lower bar &nbsp; "
+                        "torch frame at each pose: x red, y green, z blue (towards the work); cone: the torch at "
+                        "the start; numbers: weld order")
+                         .arg(swatch(spotColour()), swatch(arcColour()), swatch(QColor(110, 160, 235)),
+                              swatch(QColor(120, 205, 140))));
 }
 
 QString PlanningPage::statusText() const { return status_->text(); }
@@ -337,7 +418,8 @@ void PlanningPage::setStatus(const QString& text, bool error) {
 
 void PlanningPage::updateButtons() {
   const bool busy = jobs_.isBusy();
-  runButton_->setEnabled(!busy && scan_ != nullptr && params_->isValid());
+  runButton_->setEnabled(!busy && scan_ != nullptr && activeParams()->isValid());
+  plannerCombo_->setEnabled(!busy);
   cancelButton_->setEnabled(busy);
   openScanButton_->setEnabled(!busy);
   openPlanButton_->setEnabled(!busy);
@@ -359,7 +441,7 @@ void PlanningPage::startScanJob(const QString& path, CloudPtr cloud) {
     scan_.reset();
     view_->setCloud(nullptr);
     scanLabel_->setText(tr("No scan: open one, or load one in the main window."));
-    if (source_ == Source::Mesh) clearPlan();
+    if (source_ == Source::Mesh || source_ == Source::Saddle) clearPlan();
     updateButtons();
     return;
   }
@@ -395,7 +477,7 @@ void PlanningPage::startScanJob(const QString& path, CloudPtr cloud) {
       view_->setGeometry(geometry);
       view_->setPointColours(greys);
       // A plan of the mesh belongs to the scan it was planned on; a plan file stays.
-      if (source_ == Source::Mesh) {
+      if (source_ == Source::Mesh || source_ == Source::Saddle) {
         clearPlan();
         setStatus(tr("New scan: plan it again."), false);
       } else {
@@ -416,14 +498,31 @@ void PlanningPage::browseScan() {
 // ---- The mesh planner ---------------------------------------------------------
 
 void PlanningPage::run() {
-  if (jobs_.isBusy() || !scan_ || !params_->isValid()) return;
-  const nlohmann::json params = params_->params();
+  if (jobs_.isBusy() || !scan_ || !activeParams()->isValid()) return;
+  const nlohmann::json params = activeParams()->params();
   const CloudPtr cloud = scan_;
   const int generation = scanGeneration_;
   planGeneration_ = generation;
   progress_->setValue(0);
   setStatus(tr("Planning…"), false);
   warnings_->clear();
+  if (planner() == Planner::Saddle) {
+    jobs_.start(tr("Planning…"), [this, params, cloud, generation](Progress& progress) -> JobRunner::Finish {
+      progress.checkCancelled();
+      const std::string source = cloud->source.empty() ? "scan" : cloud->source;
+      auto saddle = std::make_shared<SaddleResult>(planSaddle(*cloud, params, {}, source, progress));
+      // The plan in the scan's (camera) frame; placeShownPlan() puts it into the chosen frame.
+      auto plan = std::make_shared<Plan>(saddlePlan(*saddle, params, PlanFrame()));
+      return [this, saddle, plan, generation] {
+        if (generation != scanGeneration_)
+          onPlanned(nullptr, nullptr, nullptr, tr("The scan changed while planning: plan it again."), false);
+        else
+          onPlanned(nullptr, saddle, plan, QString(), false);
+      };
+    });
+    updateButtons();
+    return;
+  }
   jobs_.start(tr("Planning…"), [this, params, cloud, generation](Progress& progress) -> JobRunner::Finish {
     progress.checkCancelled();
     auto mesh = std::make_shared<MeshResult>(planMesh(*cloud, params, progress));
@@ -431,9 +530,9 @@ void PlanningPage::run() {
     auto plan = std::make_shared<Plan>(meshPlan(*mesh, params));
     return [this, mesh, plan, generation] {
       if (generation != scanGeneration_)
-        onPlanned(nullptr, nullptr, tr("The scan changed while planning: plan it again."), false);
+        onPlanned(nullptr, nullptr, nullptr, tr("The scan changed while planning: plan it again."), false);
       else
-        onPlanned(mesh, plan, QString(), false);
+        onPlanned(mesh, nullptr, plan, QString(), false);
     };
   });
   updateButtons();
@@ -441,9 +540,9 @@ void PlanningPage::run() {
 
 void PlanningPage::cancel() { jobs_.cancel(); }
 
-void PlanningPage::onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<Plan> plan, QString error,
-                             bool cancelled) {
-  progress_->setValue(mesh ? 1000 : 0);
+void PlanningPage::onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<SaddleResult> saddle,
+                             std::shared_ptr<Plan> plan, QString error, bool cancelled) {
+  progress_->setValue(mesh || saddle ? 1000 : 0);
   if (cancelled) {
     // Nothing changes: the shown plan (if any) is still the one of this scan.
     setStatus(plan_ ? tr("Cancelled: the plan shown is the previous one.") : tr("Cancelled."), false);
@@ -451,7 +550,7 @@ void PlanningPage::onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<P
     emit finished(false);
     return;
   }
-  if (!mesh || !plan) {
+  if ((!mesh && !saddle) || !plan) {
     // No numbers beside the message: what the tables showed belongs to another run.
     clearPlan();
     setStatus(tr("No plan: %1").arg(error), true);
@@ -459,6 +558,29 @@ void PlanningPage::onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<P
     emit finished(false);
     return;
   }
+  if (saddle) {
+    mesh_.reset();
+    saddle_ = std::move(saddle);
+    scanPlan_ = std::move(plan);
+    source_ = Source::Saddle;
+    planFile_.clear();
+    planFileLabel_->setText(tr("(none)"));
+    placeShownPlan();
+    showPlan();
+    setStatus(tr("Pipe intersection: %1, %2 poses round the saddle, the torch turning by at most %3° between "
+                 "neighbours.")
+                  .arg(saddleKindText())
+                  .arg(saddle_->poses.size())
+                  .arg(fixedText(saddle_->max_step_deg, 3)),
+              false);
+    QStringList warnings;
+    for (const auto& w : saddle_->warnings) warnings << QString::fromStdString(w);
+    warnings_->setText(warnings.join(QLatin1Char('\n')));
+    updateButtons();
+    emit finished(true);
+    return;
+  }
+  saddle_.reset();
   mesh_ = std::move(mesh);
   scanPlan_ = std::move(plan);
   source_ = Source::Mesh;
@@ -502,6 +624,7 @@ bool PlanningPage::openPlanFile(const QString& path) {
     plan_ = plan;
   }
   mesh_.reset();
+  saddle_.reset();
   source_ = Source::PlanFile;
   planFile_ = path;
   planFileLabel_->setText(QFileInfo(path).fileName());
@@ -549,7 +672,8 @@ void PlanningPage::browseSave() {
 ExportDialog* PlanningPage::showExportDialog() {
   if (!plan_) return nullptr;
   if (!exportDialog_) exportDialog_ = new ExportDialog(this);
-  const QString name = planFile_.isEmpty() ? tr("(the planned mesh)") : planFile_;
+  const QString name =
+      planFile_.isEmpty() ? (saddle_ ? tr("(the planned pipe intersection)") : tr("(the planned mesh)")) : planFile_;
   exportDialog_->setPlan(*plan_, name);
   exportDialog_->show();
   exportDialog_->raise();
@@ -620,7 +744,9 @@ void PlanningPage::placeShownPlan() {
   if (scanPlan_) {
     plan_ = std::make_shared<Plan>(wb::placePlan(*scanPlan_, frame_));
     if (exportDialog_ && exportDialog_->isVisible())
-      exportDialog_->setPlan(*plan_, planFile_.isEmpty() ? tr("(the planned mesh)") : planFile_);
+      exportDialog_->setPlan(*plan_, planFile_.isEmpty()
+                                         ? (saddle_ ? tr("(the planned pipe intersection)") : tr("(the planned mesh)"))
+                                         : planFile_);
   }
   showFrameText();
 }
@@ -655,6 +781,7 @@ void PlanningPage::clearPlan() {
   plan_.reset();
   scanPlan_.reset();
   mesh_.reset();
+  saddle_.reset();
   source_ = Source::None;
   planFile_.clear();
   planFileLabel_->setText(tr("(none)"));
@@ -667,16 +794,20 @@ void PlanningPage::clearPlan() {
   view_->removeOverlay(kBarsOverlay);
   view_->removeOverlay(kPathOverlay);
   view_->removeOverlay(kHighlightOverlay);
+  view_->removeOverlay(kSaddleOverlay);
+  fillSaddle();
 }
 
 void PlanningPage::showPlan() {
   highlighted_ = -1;
   view_->removeOverlay(kHighlightOverlay);
   fillTables();
+  fillSaddle();
   drawPlan();
   frameView();
   tables_->setTabEnabled(0, mesh_ != nullptr);
-  tables_->setCurrentIndex(mesh_ ? 0 : 1);
+  tables_->setTabEnabled(2, saddle_ != nullptr);
+  tables_->setCurrentIndex(mesh_ ? 0 : saddle_ ? 2 : 1);
 }
 
 void PlanningPage::fillTables() {
@@ -731,6 +862,7 @@ double PlanningPage::glyphSizeMm() const {
   if (drawnPlan())
     for (const auto& w : drawnPlan()->welds)
       for (const auto& p : w.poses) box.extend(p.p);
+  if (saddle_) return std::clamp(saddle_->branch.pipe.radius_mm / 5, 3.0, 40.0);
   if (box.isEmpty() || box.diagonal().norm() <= 0) return 10.0;
   return std::clamp(box.diagonal().norm() / 20.0, 3.0, 40.0);
 }
@@ -738,6 +870,7 @@ double PlanningPage::glyphSizeMm() const {
 void PlanningPage::drawPlan() {
   view_->removeOverlay(kBarsOverlay);
   view_->removeOverlay(kPathOverlay);
+  view_->removeOverlay(kSaddleOverlay);
   if (!plan_) return;
   const double s = glyphSizeMm();
   if (mesh_) {
@@ -759,6 +892,7 @@ void PlanningPage::drawPlan() {
     }
     view_->setOverlay(kBarsOverlay, bars);
   }
+  drawSaddle();
   Overlay path;
   const Plan& drawn = *drawnPlan();
   for (std::size_t k = 0; k < drawn.welds.size(); ++k) {
@@ -787,7 +921,10 @@ void PlanningPage::drawPlan() {
     start.radius_mm = 0.08 * s;
     start.colour = colour;
     path.markers.push_back(start);
-    for (const auto& p : w.poses) {
+    // A frame at every pose, or at 72 of them round a long path (a saddle has thousands).
+    const std::size_t frame_step = std::max<std::size_t>(1, w.poses.size() / 72);
+    for (std::size_t i = 0; i < w.poses.size(); i += frame_step) {
+      const PlanPose& p = w.poses[i];
       Overlay::Frame f;
       f.pose = p.frame_T_tcp();
       f.length_mm = 0.9 * s;  // long enough to show beside the bars
@@ -895,6 +1032,132 @@ void PlanningPage::highlightWeld(int index) {
   l.font_px = 15;
   glow.labels.push_back(l);
   view_->setOverlay(kHighlightOverlay, glow);
+}
+
+// ---- The pipe intersection -------------------------------------------------------
+
+QString PlanningPage::saddleKindText() const {
+  if (!saddle_) return QString();
+  switch (saddle_->kind) {
+    case PipeKind::Orthogonal:
+      return tr("orthogonal");
+    case PipeKind::Oblique:
+      return tr("oblique");
+    case PipeKind::Offset:
+      return tr("offset");
+    case PipeKind::ObliqueOffset:
+      return tr("oblique and offset");
+  }
+  return QString();
+}
+
+QString PlanningPage::saddleSummaryText() const { return saddleSummary_->text(); }
+
+void PlanningPage::fillSaddle() {
+  if (!saddle_) {
+    saddleKind_->clear();
+    saddleSummary_->clear();
+    torchChart_->clear();
+    seamChart_->clear();
+    return;
+  }
+  const SaddleResult& r = *saddle_;
+  saddleKind_->setText(tr("Kind: %1").arg(saddleKindText()));
+  QStringList lines;
+  lines << tr("Main pipe: radius %1 mm (%2 points, %3 mm RMS)")
+               .arg(fixedText(r.main.pipe.radius_mm, 3))
+               .arg(r.main.inliers)
+               .arg(fixedText(r.main.rms_mm, 3))
+        << tr("Branch pipe: radius %1 mm (%2 points, %3 mm RMS)")
+               .arg(fixedText(r.branch.pipe.radius_mm, 3))
+               .arg(r.branch.inliers)
+               .arg(fixedText(r.branch.rms_mm, 3))
+        << tr("Axis angle: %1°   offset: %2 mm")
+               .arg(fixedText(r.curve.axisAngleDeg(), 3), fixedText(r.curve.offsetMm(), 3))
+        << tr("Seam length: %1 mm").arg(fixedText(r.length_mm, 1))
+        << tr("Seam to the model: %1 mm RMS (seen on %2 % of the curve)")
+               .arg(fixedText(r.seam_rms_mm, 4), fixedText(100 * r.seen_fraction, 0))
+        << tr("Poses: %1 (%2 key frames), largest torch step %3°")
+               .arg(r.poses.size())
+               .arg(std::count_if(r.poses.begin(), r.poses.end(), [](const SaddlePose& p) { return p.key; }))
+               .arg(fixedText(r.max_step_deg, 3))
+        << tr("Against the model (seed 001 Eqs. 15-16): position %1 mm RMS, attitude %2 rad RMS, %3 rad max")
+               .arg(fixedText(r.position_rms_mm, 4), fixedText(r.attitude_rms_rad, 4), fixedText(r.attitude_max_rad, 4))
+        << tr("Method: %1").arg(QString::fromStdString(r.method));
+  saddleSummary_->setText(lines.join(QLatin1Char('\n')));
+  // Along the saddle, from its start: the torch's tilt from the main pipe's
+  // surface normal, and where the camera saw the seam, its distance to the model.
+  std::vector<QPointF> tilt, seam;
+  const std::size_t loop = std::min(
+      r.poses.size(), std::size_t(std::lround(r.poses.size() * 360.0 /
+                                              (360.0 + saddleParams_->params()["overlap_deg"].get<double>()))));
+  const double phi0 = r.poses.empty() ? 0 : r.poses.front().phi;
+  for (std::size_t i = 0; i < loop; ++i) {
+    const SaddlePose& p = r.poses[i];
+    double a = (p.phi - phi0) * kRadToDeg;
+    if (a < 0) a += 360;
+    const Eigen::Vector3d n = r.curve.mainNormal(p.phi);
+    tilt.emplace_back(a, std::atan2(n.cross(p.axis).norm(), n.dot(p.axis)) * kRadToDeg);
+  }
+  std::sort(tilt.begin(), tilt.end(), [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
+  const std::vector<double> phis = r.curve.equalArcLengthAngles(int(r.model_samples.size()));
+  for (std::size_t i = 0; i < r.model_samples.size(); ++i) {
+    if (!r.seen[i]) continue;
+    double a = (phis[i] - phi0) * kRadToDeg;
+    if (a < 0) a += 360;
+    seam.emplace_back(a, (r.observed[i] - r.model_samples[i]).norm());
+  }
+  std::sort(seam.begin(), seam.end(), [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
+  torchChart_->setSeries(std::move(tilt), arcColour());
+  seamChart_->setSeries(std::move(seam), kObservedSeamColour.darker(130), 5.0);
+}
+
+void PlanningPage::drawSaddle() {
+  view_->removeOverlay(kSaddleOverlay);
+  if (!saddle_) return;
+  const SaddleResult& r = *saddle_;
+  Overlay o;
+  const double R = r.main.pipe.radius_mm, rb = r.branch.pipe.radius_mm;
+  Overlay::Cylinder main;
+  main.p0 = r.main.pipe.point - (R + rb + 40) * r.main.pipe.axis;
+  main.p1 = r.main.pipe.point + (R + rb + 40) * r.main.pipe.axis;
+  main.radius_mm = R;
+  main.colour = kMainPipeColour;
+  main.opacity = 0.15;
+  Overlay::Cylinder branch;
+  branch.p0 = r.branch.pipe.point;
+  branch.p1 = r.branch.pipe.point + (R + 60) * r.branch.pipe.axis;
+  branch.radius_mm = rb;
+  branch.colour = kBranchPipeColour;
+  branch.opacity = 0.15;
+  o.cylinders = {main, branch};
+  Overlay::Polyline model;
+  model.points = r.model_samples;
+  model.closed = true;
+  model.colour = kModelCurveColour;
+  model.width_px = 2;
+  model.on_top = true;
+  o.polylines.push_back(model);
+  // The observed seam: its seen stretches, each its own line.
+  Overlay::Polyline run;
+  run.colour = kObservedSeamColour;
+  run.width_px = 3;
+  run.on_top = true;
+  for (std::size_t i = 0; i <= r.observed.size(); ++i) {
+    if (i < r.observed.size() && r.seen[i]) {
+      run.points.push_back(r.observed[i]);
+      continue;
+    }
+    if (run.points.size() >= 2) o.polylines.push_back(run);
+    run.points.clear();
+  }
+  Overlay::Label kind;
+  kind.position = r.branch.pipe.point + (R + 70) * r.branch.pipe.axis;
+  kind.text = saddleKindText();
+  kind.colour = QColor(230, 235, 245);
+  kind.font_px = 15;
+  o.labels.push_back(kind);
+  view_->setOverlay(kSaddleOverlay, o);
 }
 
 QImage PlanningPage::renderToImage() {

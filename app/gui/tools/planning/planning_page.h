@@ -1,7 +1,10 @@
 #pragma once
-// The weld path planning page (issue 7 item 4): a plan from the steel-mesh
-// planner run on a scan (on a worker thread, with progress and cancel, the
-// parameters from meshPlannerDecl()) or a plan file, drawn over the scan in a
+// The weld path planning page (issue 7 item 4): a plan from a planner run on
+// a scan — the steel-mesh planner or the pipe-saddle planner (issue 16:
+// both pipes drawn, the model curve and the observed seam, the kind and the
+// numbers, charts of the torch and the seam along the saddle), on a worker
+// thread with progress and cancel, the parameters from each planner's
+// declaration — or a plan file, drawn over the scan in a
 // CloudView (the path of every weld in its process colour, a torch frame at
 // each pose and a torch cone at each weld's start, the weld numbers, the bars
 // as cylinders), a table of the welds and, for the mesh, of the crossings;
@@ -23,6 +26,7 @@
 #include "algorithms/core/cloud.h"
 #include "algorithms/planning/mesh_planner.h"
 #include "algorithms/planning/plan.h"
+#include "algorithms/planning/saddle_planner.h"
 #include "widgets/job_runner.h"
 
 class QComboBox;
@@ -30,6 +34,7 @@ class QGroupBox;
 class QLabel;
 class QLineEdit;
 class QProgressBar;
+class QStackedWidget;
 class QPushButton;
 class QTabWidget;
 class QTableWidget;
@@ -37,6 +42,7 @@ class QTableWidget;
 namespace wb {
 
 class CloudView;
+class SeriesChart;
 class ExportDialog;
 class StagePanel;
 struct CloudGeometry;
@@ -46,7 +52,9 @@ class PlanningPage : public QWidget {
 
  public:
   // Where the shown plan came from.
-  enum class Source { None, Mesh, PlanFile };
+  enum class Source { None, Mesh, Saddle, PlanFile };
+  // The planner run on the scan.
+  enum class Planner { Mesh, Saddle };
 
   explicit PlanningPage(QWidget* parent = nullptr);
   ~PlanningPage() override;
@@ -62,7 +70,11 @@ class PlanningPage : public QWidget {
   // the library's message and changes nothing; returns false then.
   bool openPlanFile(const QString& path);
 
-  // Runs the mesh planner on the scan, on a worker thread; finished() follows.
+  // Chooses the planner (the combo box at the top); the shown plan stays.
+  void setPlanner(Planner planner);
+  Planner planner() const;
+
+  // Runs the chosen planner on the scan, on a worker thread; finished() follows.
   void run();
   void cancel();
   bool isRunning() const { return jobs_.isBusy(); }
@@ -71,6 +83,10 @@ class PlanningPage : public QWidget {
   // The shown plan / mesh result (null when there is none).
   const Plan* plan() const { return plan_.get(); }
   const MeshResult* meshResult() const { return mesh_.get(); }
+  const SaddleResult* saddleResult() const { return saddle_.get(); }
+  // The saddle's kind and numbers as the page shows them.
+  QString saddleKindText() const;
+  QString saddleSummaryText() const;
   // The status line: what is shown, or the last error.
   QString statusText() const;
   // The frame a plan from the scan is placed in (the camera when the chosen
@@ -86,7 +102,10 @@ class PlanningPage : public QWidget {
   // Opens the export dialog (created once) on the shown plan.
   ExportDialog* showExportDialog();
 
-  StagePanel* parameters() const { return params_; }
+  StagePanel* parameters() const { return params_; }  // the mesh planner's
+  StagePanel* saddleParameters() const { return saddleParams_; }
+  SeriesChart* torchChart() const { return torchChart_; }
+  SeriesChart* seamChart() const { return seamChart_; }
   CloudView* view() const { return view_; }
   // The page as shown, with the 3D view's OpenGL content (QWidget::grab misses it).
   QImage renderToImage();
@@ -105,7 +124,12 @@ class PlanningPage : public QWidget {
   void buildUi();
   void showScanGeometry(std::shared_ptr<CloudGeometry> geometry, std::vector<std::uint8_t> greys);
   void startScanJob(const QString& path, CloudPtr cloud);
-  void onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<Plan> plan, QString error, bool cancelled);
+  void onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<SaddleResult> saddle, std::shared_ptr<Plan> plan,
+                 QString error, bool cancelled);
+  void fillSaddle();
+  void drawSaddle();
+  void showLegend();
+  StagePanel* activeParams() const;
   void showPlan();
   void clearPlan();
   void fillTables();
@@ -129,7 +153,10 @@ class PlanningPage : public QWidget {
   // Widgets.
   QLabel* scanLabel_ = nullptr;
   QPushButton* openScanButton_ = nullptr;
+  QComboBox* plannerCombo_ = nullptr;
+  QStackedWidget* paramStack_ = nullptr;
   StagePanel* params_ = nullptr;
+  StagePanel* saddleParams_ = nullptr;
   QPushButton* runButton_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
   QProgressBar* progress_ = nullptr;
@@ -155,12 +182,18 @@ class PlanningPage : public QWidget {
   QTabWidget* tables_ = nullptr;
   QTableWidget* weldTable_ = nullptr;
   QTableWidget* crossingTable_ = nullptr;
+  QWidget* saddleTab_ = nullptr;
+  QLabel* saddleKind_ = nullptr;
+  QLabel* saddleSummary_ = nullptr;
+  SeriesChart* torchChart_ = nullptr;
+  SeriesChart* seamChart_ = nullptr;
   QPointer<ExportDialog> exportDialog_;
 
   // State.
   CloudPtr scan_;
   Source source_ = Source::None;
   std::shared_ptr<const MeshResult> mesh_;
+  std::shared_ptr<const SaddleResult> saddle_;
   std::shared_ptr<const Plan> plan_;      // as saved and exported: in the plan's frame
   std::shared_ptr<const Plan> scanPlan_;  // the same in the camera frame of the scan (null: a plan file in its own)
   PlanFrame frame_;
