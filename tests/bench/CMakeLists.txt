@@ -50,6 +50,11 @@ add_test(NAME bench_mesh COMMAND bench_mesh)
 set_tests_properties(bench_mesh PROPERTIES LABELS bench)
 
 # RANSAC line and cylinder on a simulated mesh without its table, cones on simulated cone blocks: ours against PCL.
+add_executable(bench_saddle bench_saddle.cpp)
+target_link_libraries(bench_saddle PRIVATE weldbench_algorithms benchmark::benchmark weldbench_warnings)
+add_test(NAME bench_saddle COMMAND bench_saddle)
+set_tests_properties(bench_saddle PROPERTIES LABELS bench)
+
 add_executable(bench_ransac_shapes bench_ransac_shapes.cpp)
 target_link_libraries(bench_ransac_shapes PRIVATE weldbench_algorithms benchmark::benchmark weldbench_warnings)
 add_test(NAME bench_ransac_shapes COMMAND bench_ransac_shapes)
