@@ -74,6 +74,25 @@ TEST_F(SaddleCli, KeysAgainstTheTruthAndAPlanThatExportsToRapid) {
   EXPECT_NE(slurp(p("saddle.mod")).find("MoveL"), std::string::npos);
 }
 
+TEST_F(SaddleCli, ASeamGivenAsCsvPlacesThePath) {
+  // The simulator's true seam (the curve where the pipes meet, scan frame) as a seam from the images would give it.
+  const json truth = json::parse(slurp(p("truth.json")));
+  {
+    std::ofstream s(p("true_seam.csv"));
+    s << "x,y,z\n";
+    for (std::size_t i = 0; i < truth["curve"].size(); i += 10)
+      s << truth["curve"][i][0].get<double>() << "," << truth["curve"][i][1].get<double>() << ","
+        << truth["curve"][i][2].get<double>() << "\n";
+  }
+  const CliRun r = cli("saddle " + p("pipe.pcd") + " --seam " + p("true_seam.csv") + " --json -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["seam"], p("true_seam.csv"));
+  EXPECT_LT(j["seam_rms_mm"].get<double>(), 0.05);   // the true seam lies on the fitted pipes' curve
+  EXPECT_GT(j["seen_fraction"].get<double>(), 0.9);  // and reaches all round it
+  EXPECT_LT(j["position_rms_mm"].get<double>(), 0.05);
+}
+
 TEST_F(SaddleCli, BadInputsExit2WithOneLine) {
   // No pipes: a T-joint's plates.
   ASSERT_EQ(cli("simulate tjoint --seed 1 --spacing-mm 0.8 -o " + p("tjoint.pcd") + " --truth " + p("tj.json")).code,
@@ -95,6 +114,17 @@ TEST_F(SaddleCli, BadInputsExit2WithOneLine) {
   }
   expectBadInput(cli("saddle " + p("pipe.pcd") + " --seam " + p("broken.csv")), p("broken.csv") + ": line 2", "");
   expectBadInput(cli("saddle " + p("pipe.pcd") + " --pose 1,2,3"), "--plan", "");
+  // Two parallel pipes (by hand: radii 30 and 20 mm, axes along y, 120 mm apart).
+  {
+    std::ofstream s(p("parallel.xyz"));
+    for (int k = 0; k < 400; ++k)
+      for (int a = 0; a < 180; ++a) {
+        const double t = a * 3.14159265358979 / 179, y = -100 + 0.5 * k;
+        s << 30 * std::cos(t) << " " << y << " " << 30 * std::sin(t) << "\n";
+        s << 120 + 20 * std::cos(t) << " " << y << " " << 20 * std::sin(t) << "\n";
+      }
+  }
+  expectBadInput(cli("saddle " + p("parallel.xyz") + " --plan " + p("bad4.json")), "parallel", p("bad4.json"));
   expectBadInput(cli("saddle " + p("pipe.pcd") + " --max-step-deg 0"), "--max-step-deg", "");
 }
 
