@@ -2,7 +2,9 @@
 // Pipe-saddle tests' shared pieces: a simulated pipe scan, and the errors of
 // a saddle result against the simulator's truth (its pipes and its curve,
 // 3600 points computed by the simulator, not by the planner).
+#include <gtest/gtest.h>
 #include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -112,6 +114,19 @@ inline SaddleErrors saddleErrors(const wb::SaddleResult& r, const nlohmann::json
   e.path_sd_mm = std::sqrt(std::max(0.0, psq / n - e.path_mean_mm * e.path_mean_mm));
   e.attitude_rms_rad = std::sqrt(asq / n);
   return e;
+}
+
+// Issue 16's bounds, 2x better than seed 001 Table 4 (RMS 0.1789 mm, attitude 0.195 rad at the ends).
+inline void expectWithinIssue16Bounds(const wb::SaddleResult& r, const SaddleErrors& e, const nlohmann::json& truth) {
+  EXPECT_EQ(std::string(wb::pipeKindName(r.kind)), truth["kind"].get<std::string>());
+  EXPECT_LE(e.radius_mm, 0.05);
+  EXPECT_LE(e.axis_angle_deg, 0.05);
+  EXPECT_LE(e.offset_mm, 0.1);
+  EXPECT_LE(e.curve_rms_mm, 0.05);
+  EXPECT_LE(e.path_rms_mm, 0.09);
+  EXPECT_LE(e.attitude_rms_rad, 0.05);
+  EXPECT_LE(e.attitude_max_rad, 0.1);
+  EXPECT_LE(r.max_step_deg, 0.2);
 }
 
 }  // namespace wbtest

@@ -153,15 +153,7 @@ TEST(SaddlePlanner, OrthogonalScanAgainstTruth) {
   wb::Progress progress;
   const auto r = wb::planSaddle(*sc.cloud, json::object(), {}, "pipe.pcd", progress);
   const auto e = wbtest::saddleErrors(r, sc.truth, json::object());
-  EXPECT_EQ(std::string(wb::pipeKindName(r.kind)), sc.truth["kind"].get<std::string>());
-  EXPECT_LE(e.radius_mm, 0.05);
-  EXPECT_LE(e.axis_angle_deg, 0.05);
-  EXPECT_LE(e.offset_mm, 0.1);
-  EXPECT_LE(e.curve_rms_mm, 0.05);
-  EXPECT_LE(e.path_rms_mm, 0.09);
-  EXPECT_LE(e.attitude_rms_rad, 0.05);
-  EXPECT_LE(e.attitude_max_rad, 0.1);
-  EXPECT_LE(r.max_step_deg, 0.2);
+  wbtest::expectWithinIssue16Bounds(r, e, sc.truth);
   // Every pose: an orthonormal tool frame whose body stays outside both pipes.
   for (const auto& sp : r.poses) {
     const Eigen::Matrix3d R = sp.pose.q.toRotationMatrix();

@@ -30,15 +30,7 @@ TEST_P(SaddleAccuracy, WithinTheBounds) {
               sc.truth["kind"].get<std::string>().c_str(), c.r, noise, e.radius_mm, e.axis_angle_deg, e.offset_mm,
               e.curve_rms_mm, e.path_rms_mm, e.path_sd_mm, e.attitude_rms_rad, e.attitude_max_rad, r.max_step_deg,
               100 * r.seen_fraction);
-  EXPECT_EQ(std::string(wb::pipeKindName(r.kind)), sc.truth["kind"].get<std::string>());
-  EXPECT_LE(e.radius_mm, 0.05);
-  EXPECT_LE(e.axis_angle_deg, 0.05);
-  EXPECT_LE(e.offset_mm, 0.1);
-  EXPECT_LE(e.curve_rms_mm, 0.05);
-  EXPECT_LE(e.path_rms_mm, 0.09);
-  EXPECT_LE(e.attitude_rms_rad, 0.05);
-  EXPECT_LE(e.attitude_max_rad, 0.1);
-  EXPECT_LE(r.max_step_deg, 0.2);
+  wbtest::expectWithinIssue16Bounds(r, e, sc.truth);
 }
 
 // Every kind x three radius ratios x two noise levels.
