@@ -646,6 +646,7 @@ SaddleResult planSaddle(const Cloud& cloud, const json& params, const std::vecto
   // Once round from the first key, then on past it by the overlap.
   const std::size_t extra = std::size_t(std::lround(p["overlap_deg"].get<double>() / 360.0 * double(loop.size())));
   r.poses = loop;
+  r.loop_poses = loop.size();
   for (std::size_t k = 0; k <= extra && k < loop.size(); ++k) r.poses.push_back(loop[k]);
 
   // The torch must stay outside both pipes along its body (30 mm up the axis).

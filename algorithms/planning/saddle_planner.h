@@ -67,7 +67,8 @@ struct SaddleResult {
   double seam_rms_mm = 0;    // observed seam to the model curve, over the seen samples
   double seen_fraction = 0;  // of the samples
   std::vector<SaddlePose> poses;
-  double max_step_deg = 0;  // largest torch-axis change between neighbouring poses
+  std::size_t loop_poses = 0;  // poses once round; the rest run on over the start (overlap_deg)
+  double max_step_deg = 0;     // largest torch-axis change between neighbouring poses
   // Seed 001 Eqs. 15-16 against the model curve and its analytic torch axis.
   double position_rms_mm = 0, attitude_rms_rad = 0, attitude_max_rad = 0;
   double length_mm = 0;

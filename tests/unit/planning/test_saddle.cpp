@@ -166,7 +166,8 @@ TEST(SaddlePlanner, OrthogonalScanAgainstTruth) {
     }
   }
   // The weld closes on itself and runs on by the overlap (10 deg of the loop).
-  const std::size_t loop = r.poses.size() * 360 / 370;
+  const std::size_t loop = r.loop_poses;
+  EXPECT_NEAR(double(r.poses.size() - loop) / double(loop), 10.0 / 360.0, 0.002);
   EXPECT_GT(r.poses.size(), loop);
   EXPECT_LT((r.poses[loop].pose.p - r.poses[0].pose.p).norm(), 1.0);
 }

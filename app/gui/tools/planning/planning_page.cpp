@@ -1088,9 +1088,7 @@ void PlanningPage::fillSaddle() {
   // Along the saddle, from its start: the torch's tilt from the main pipe's
   // surface normal, and where the camera saw the seam, its distance to the model.
   std::vector<QPointF> tilt, seam;
-  const std::size_t loop = std::min(
-      r.poses.size(), std::size_t(std::lround(r.poses.size() * 360.0 /
-                                              (360.0 + saddleParams_->params()["overlap_deg"].get<double>()))));
+  const std::size_t loop = std::min(r.poses.size(), r.loop_poses);
   const double phi0 = r.poses.empty() ? 0 : r.poses.front().phi;
   for (std::size_t i = 0; i < loop; ++i) {
     const SaddlePose& p = r.poses[i];
