@@ -422,7 +422,11 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
   {
     std::vector<int> remaining(m);
     for (std::size_t k = 0; k < m; ++k) remaining[k] = int(k);
-    const std::size_t min_inliers = std::max<std::size_t>(30, m / 50);
+    // Small planes count: a base plate lying on a table that fills most of
+    // the view shows only the strip beside the bead (1-2 % of the sample),
+    // and the joint must still be found between it and the rib, with the
+    // table behind it, not between the table and the rib (issue 20 §1).
+    const std::size_t min_inliers = std::max<std::size_t>(30, m / 500);
     const int max_planes = p["max_planes"].get<int>();
     geometry::fitInRow(max_planes, [&](int) {
       if (remaining.size() < min_inliers) return false;

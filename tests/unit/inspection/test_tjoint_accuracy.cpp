@@ -2,7 +2,9 @@
 // angle within 0.05 deg, h and b within 0.1 mm, throat within 0.1 mm,
 // convexity within 0.15 mm, per-slice legs within 0.15 mm RMS, for noise
 // 0.02-0.05 mm, 1 % outliers, with and without a fixture table 2 mm below the
-// base, angles 83-92 deg, unequal and varying legs, and random camera frames.
+// base, angles 83-92 deg, unequal and varying legs, and random camera frames;
+// and (issue 20) a narrow base plate lying on a table that holds more points
+// than it, at gaps 0, 2 and 25 mm, with thin and thick plates.
 // The paper's pipeline runs on the same scans; its error is printed, not
 // bounded (it need not meet ours).
 #include <gtest/gtest.h>
@@ -22,7 +24,8 @@ namespace {
 
 struct Case {
   const char* name;
-  nlohmann::json options;  // simulator options (seed, shape, noise, ...)
+  nlohmann::json options;        // simulator options (seed, shape, noise, ...)
+  bool table_dominates = false;  // the table holds more points than the base plate (checked)
 };
 
 // Test scans are modest (spacing 0.25-0.3 mm) so that the suite stays fast.
@@ -91,6 +94,30 @@ std::vector<Case> cases() {
     auto o = base(6009);
     o.update({{"convexity_mm", 1.8}, {"noise_mm", 0.04}, {"table_gap_mm", 2.0}});
     c.push_back({"strongly convex 1.8, table 2 mm", o});
+  }
+  // Issue 20 §1: the base plate lies on a fixture table (a plane parallel to
+  // its top, one plate thickness plus the gap below it) that reaches beyond
+  // the plate on every side and holds more points than the plate: a narrow
+  // base plate in a wide field of view. Thin, standard and thick plates.
+  auto onTable = [&](int seed, double gap, double thickness) {
+    auto o = base(seed);
+    o.update({{"base_width_mm", 40.0},
+              {"fov_width_mm", 250.0},
+              {"fov_height_mm", 250.0},
+              {"spacing_mm", 0.3},
+              {"table_gap_mm", gap},
+              {"base_thickness_mm", thickness}});
+    return o;
+  };
+  c.push_back({"on a table, gap 0", onTable(6010, 0, 8), true});
+  c.push_back({"on a table, gap 2", onTable(6011, 2, 8), true});
+  c.push_back({"on a table, gap 25", onTable(6012, 25, 8), true});
+  c.push_back({"thin 2 mm plate on a table, gap 0", onTable(6013, 0, 2), true});
+  c.push_back({"thick 20 mm plate on a table, gap 0", onTable(6014, 0, 20), true});
+  {
+    auto o = onTable(6015, 2, 5);
+    o.update({{"angle_deg", 88.0}, {"leg_height_mm", 5.0}, {"leg_width_mm", 6.5}, {"random_pose", true}});
+    c.push_back({"88 deg, 5 mm plate on a table, gap 2, random frame", o, true});
   }
   return c;
 }
@@ -166,6 +193,21 @@ TEST_P(Accuracy, MeetsTheIssueBoundsAndReportsThePaper) {
   const Case c = cases()[std::size_t(GetParam())];
   const wb::SimulatedScan scan = wb::simulate("tjoint", c.options);
   const nlohmann::json& t = scan.truth;
+  if (c.table_dominates) {
+    // The scene is the one the issue describes: more table than plate in view.
+    const auto& names = t["labels"];
+    std::size_t table = 0, plate = 0;
+    for (int l : scan.labels) {
+      if (l < 0) continue;
+      table += names[std::size_t(l)] == "table";
+      plate += names[std::size_t(l)] == "base_plate";
+    }
+    ASSERT_GT(table, plate) << c.name;
+    const Eigen::Vector4d tp(t["table_plane"][0], t["table_plane"][1], t["table_plane"][2], t["table_plane"][3]);
+    const Eigen::Vector4d bp(t["base_plane"][0], t["base_plane"][1], t["base_plane"][2], t["base_plane"][3]);
+    ASSERT_GT(tp.head<3>().dot(bp.head<3>()), 1 - 1e-12) << "the table is parallel to the base plate";
+    ASSERT_NEAR(tp(3) - bp(3), t["base_thickness_mm"].get<double>() + c.options["table_gap_mm"].get<double>(), 1e-9);
+  }
   const auto params = wb::validateParams(wb::tjointDecl(), nlohmann::json::object(), "test");
   const wb::TJointResult r = wb::inspectTJoint(*scan.cloud, params);
   const Errors e = errorsOf(r, t);
