@@ -1093,7 +1093,37 @@ json jv(const Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 // plates and edges that fit as "bars" (a T-joint's plates do) cross with gaps
 // of tens of millimetres; when no crossing is bridgeable the scan is not a
 // mesh, and planning welds on it would be a silent wrong answer.
-void rejectIfNotAMesh(MeshResult& r, const std::string& source) {
+constexpr double kMinBarPointFraction = 0.2;
+
+void rejectIfNotAMesh(MeshResult& r, const Cloud& cloud, const json& p) {
+  const std::string& source = cloud.source;
+  // A steel mesh is bars over a table (or bars alone): the bars hold most of
+  // what stands above the background. A T-joint's plates, a box or a fixture
+  // are large surfaces of which a few strips or edges fit as "bars"; planning
+  // welds on them would be a silent wrong answer (issue 20 §1).
+  {
+    const double bg_dist = p["background_distance_mm"].get<double>(), max_h = p["max_height_mm"].get<double>();
+    std::size_t above = 0, on_bars = 0;
+    for (const auto& q : *cloud.points) {
+      if (r.background_plane) {
+        const double h =
+            r.background_plane->head<3>().dot(q.getVector3fMap().cast<double>()) + (*r.background_plane)(3);
+        if (h <= bg_dist || h > max_h) continue;
+      }
+      ++above;
+    }
+    for (const auto& b : r.bars) on_bars += b.points;
+    const double fraction = above > 0 ? double(on_bars) / double(above) : 0.0;
+    r.diagnostics["bar_point_fraction"] = fraction;
+    // Meshes give 0.4-0.7 (the rest: support blocks, outliers), a T-joint
+    // 0.04 with the default method.
+    if (fraction < kMinBarPointFraction)
+      throwInput(source,
+                 "mesh: not a steel mesh: the " + std::to_string(r.bars.size()) + " bar-like strips found hold " +
+                     formatNumber(std::round(1000 * fraction) / 10) + " % of the " + std::to_string(above) +
+                     " points " + (r.background_plane ? "above the background plane" : "of the scan") + " (at least " +
+                     formatNumber(100 * kMinBarPointFraction) + " % in a mesh); the rest is other surfaces (plates?)");
+  }
   const auto diameter = [&r](int id) {
     for (const auto& b : r.bars)
       if (b.id == id) return b.diameter_mm;
@@ -1127,7 +1157,7 @@ MeshResult planMesh(const Cloud& cloud, const json& params, Progress& progress) 
   MeshResult r = p["method"].get<std::string>() == "paper" ? planMeshPaper(cloud, p, progress)
                                                            : planMeshDefault(cloud, p, progress);
   r.diagnostics["ms_total"] = msSince(t0);
-  rejectIfNotAMesh(r, cloud.source);
+  rejectIfNotAMesh(r, cloud, p);
   return r;
 }
 

@@ -200,6 +200,12 @@ TEST_F(MeshCli, BadInput) {
       for (int k = 0; k < 200; ++k) f << i * 0.5 << " " << k * 0.5 << " 400\n";
   }
   expectBadInput(cli("mesh " + p("plate.xyz") + " --plan " + p("bad1.json")), "no bars found", p("bad1.json"));
+  // Not a steel mesh: a T-joint whose plate strips fit as bars crossing close together (issue 20 §1).
+  ASSERT_EQ(cli("simulate tjoint --seed 6 --spacing-mm 0.3 --random-pose true --angle-deg 100 --both-sides true -o " +
+                p("tjoint.pcd") + " --truth " + p("tjoint.json"))
+                .code,
+            0);
+  expectBadInput(cli("mesh " + p("tjoint.pcd") + " --plan " + p("bad0.json")), "not a steel mesh", p("bad0.json"));
   // The paper's method needs the measured diameters.
   expectBadInput(cli("mesh " + p("mesh.pcd") + " --method paper --plan " + p("bad2.json")), "--upper-diameter-mm",
                  p("bad2.json"));

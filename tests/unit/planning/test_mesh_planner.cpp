@@ -208,6 +208,23 @@ TEST(MeshPlanner, RefusesAScanThatIsNotAMesh) {
   }
 }
 
+// Strips of a T-joint's plates can also cross at a bridgeable gap (here a
+// 100 deg joint welded on both sides in a camera frame: three "bars", one
+// "spot weld"); they still hold only a few per cent of what stands above the
+// background, where a mesh's bars hold most of it (issue 20 §1).
+TEST(MeshPlanner, RefusesATJointWhoseStripsCrossCloseTogether) {
+  const wb::SimulatedScan tj = wb::simulate(
+      "tjoint",
+      json{{"seed", 6}, {"spacing_mm", 0.3}, {"random_pose", true}, {"angle_deg", 100.0}, {"both_sides", true}});
+  try {
+    const wb::MeshResult r = wb::planMesh(*tj.cloud, json::object());
+    FAIL() << "planned " << r.crossings.size() << " crossings on a T-joint";
+  } catch (const wb::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a steel mesh"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line";
+  }
+}
+
 TEST(MeshPlanner, WeldPointsByHand) {
   // Upper bar along x, lower along y, r_u = 5, r_l = 6, P = (0, 0, 10).
   wb::MeshCrossing c;
