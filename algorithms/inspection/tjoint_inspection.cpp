@@ -532,13 +532,17 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
           // when it lies mostly there and is inclined to both plates;
           // otherwise it is a surface (a plate, the table, a step) and the
           // corner is not the weld's.
+          // A parallel plane far smaller than both plates is no surface
+          // either: a band through the bead and the tops of spatter beside it.
           const double cos_inclined = std::cos(10 * kDeg);
+          const double smaller_plate = double(std::min(found[a].members.size(), found[b].members.size()));
           for (std::size_t k = 0; k < found.size(); ++k) {
             if (k == a || k == b || in_region_per_plane[k] < 20) continue;
             const double size = double(found[k].members.size()), inside = in_region_per_plane[k];
             const bool parallel = std::abs(found[k].plane.n.dot(A.n)) > cos_inclined ||
                                   std::abs(found[k].plane.n.dot(B.n)) > cos_inclined;
-            if (parallel || inside < 0.6 * size) {
+            const bool surface = parallel ? size >= smaller_plate / 20 : inside < 0.6 * size;
+            if (surface) {
               c.intruded = true;
               c.intruder = "plane " + std::to_string(k);
             } else {

@@ -267,14 +267,30 @@ ToeFit findToe(const std::vector<Eigen::Vector2d>& all, double sigma, const ToeO
   const std::size_t n = pts.size();
   std::vector<int> dep_prefix(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) dep_prefix[i + 1] = dep_prefix[i] + (pts[i].y() > thr ? 1 : 0);
-  std::size_t end = 0;
+  // A departure followed, nearer the root, by plate again (sustain_mm of
+  // mostly plate points) is an island on the plate (spatter, a tack, an
+  // outlier cluster), not the toe: the bead stays off the plate up to the root.
+  std::vector<std::size_t> window_end(n);
+  {
+    std::size_t end = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (end < i) end = i;
+      while (end < n && pts[end].x() >= pts[i].x() - opt.sustain_mm) ++end;
+      window_end[i] = end;
+    }
+  }
+  std::vector<char> plate_after(n + 1, 0);  // a plate window starts at some k >= i
+  for (std::size_t i = n; i-- > 0;) {
+    const int count = int(window_end[i] - i), departing = dep_prefix[window_end[i]] - dep_prefix[i];
+    const bool plate_window =
+        pts[i].y() <= thr && count >= opt.min_points && departing <= (1 - opt.min_fraction) * count;
+    plate_after[i] = plate_after[i + 1] || plate_window;
+  }
   std::ptrdiff_t found = -1;
   for (std::size_t i = 0; i < n; ++i) {
-    if (end < i) end = i;
-    while (end < n && pts[end].x() >= pts[i].x() - opt.sustain_mm) ++end;
     if (pts[i].y() <= thr) continue;
-    const int count = int(end - i), departing = dep_prefix[end] - dep_prefix[i];
-    if (count >= opt.min_points && departing >= opt.min_fraction * count) {
+    const int count = int(window_end[i] - i), departing = dep_prefix[window_end[i]] - dep_prefix[i];
+    if (count >= opt.min_points && departing >= opt.min_fraction * count && !plate_after[window_end[i]]) {
       found = std::ptrdiff_t(i);
       break;
     }

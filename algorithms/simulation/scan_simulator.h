@@ -55,7 +55,12 @@
 // its direction, `leg_height_mm`, `leg_width_mm`, `throat_mm`, `convexity_mm`,
 // `root`, `toe_rib`, `toe_base` points), `both_sides`, and for region tests
 // `rib_far_plane`, `rib_top_plane`, `base_bottom_plane`, `base_width_mm`,
-// `base_thickness_mm`, `rib_height_mm`, `rib_thickness_mm`.
+// `base_thickness_mm`, `rib_height_mm`, `rib_thickness_mm`. Clutter: `clamps`
+// pads on the base plate's weld-side edge and `spatter` balls on both plates
+// beyond the toes (surface labels `clamp` and `spatter`); with `background`
+// the table lies under the base plate (`table_gap_mm` = 0: the plate lies on
+// it) and fills the field of view (`fov_width_mm`, `fov_height_mm` wider than
+// the part show it on every side).
 //
 // mesh (part frame: z up, upper bars along +x, lower bars along the direction
 // at crossing_angle_deg from +x, lower bar axes at z = r_lower, the table at

@@ -100,6 +100,20 @@ std::vector<ParamDecl> tjointParams() {
           .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "How far the bead's circular arc through the two toes bulges out beyond their "
                                   "straight line at its middle; negative = concave.")),
+      Param::integer("clamps")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Clamps"))
+          .range(0, 10)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Clamp pads (20 mm along the weld, 25 mm across, 15 mm high) pressing the base "
+                                  "plate's edge on the weld side, spread evenly along the weld.")),
+      Param::integer("spatter")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Spatter"))
+          .range(0, 2000)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Weld spatter: this many half-buried balls (0.2-0.8 mm radius) on the base plate "
+                                  "and the rib beside the bead, at least 2 mm beyond its toes.")),
       Param::boolean("both_sides")
           .label(QT_TRANSLATE_NOOP("wb::Params", "Beads on both sides"))
           .byDefault(false)
@@ -107,7 +121,7 @@ std::vector<ParamDecl> tjointParams() {
   };
 }
 
-ShapeBuild buildTJoint(const nlohmann::json& p, std::mt19937_64& /*rng*/, const std::string& source) {
+ShapeBuild buildTJoint(const nlohmann::json& p, std::mt19937_64& rng, const std::string& source) {
   const double L = p["weld_length_mm"].get<double>();
   const double W = p["base_width_mm"].get<double>();
   const double tb = p["base_thickness_mm"].get<double>();
@@ -122,6 +136,8 @@ ShapeBuild buildTJoint(const nlohmann::json& p, std::mt19937_64& /*rng*/, const 
   const double conv = p["convexity_mm"].get<double>();
   const bool both = p["both_sides"].get<bool>();
   const double table_gap = p["table_gap_mm"].get<double>();
+  const int clamps = p["clamps"].get<int>();
+  const int spatter = p["spatter"].get<int>();
 
   const double ca = std::cos(a), sa = std::sin(a);
   const Vector3d u_rib(ca, 0, sa);     // up the rib face from the root line
@@ -140,6 +156,17 @@ ShapeBuild buildTJoint(const nlohmann::json& p, std::mt19937_64& /*rng*/, const 
                                formatNumber(W) + " leaves " + formatNumber(base_hi) + " mm beside the rib");
   if (both && bmax - std::min(0.0, hmax * ca) >= x_far_root - base_lo - 0.5)
     badCombination(source, "leg width " + formatNumber(bmax) + " mm does not fit on the far side of the base plate");
+  // Clamp pads overhang the weld side's edge by 5 mm and reach 20 mm onto the plate.
+  const double clamp_lo = base_hi - 20, clamp_len = 20;
+  if (clamps > 0 && clamp_lo < bmax + std::max(0.0, hmax * ca) + 5)
+    badCombination(source, "clamps need 5 mm of base plate between the bead's toe and the clamp pads, which reach " +
+                               formatNumber(20.0) + " mm onto the plate: base_width_mm = " + formatNumber(W) +
+                               " is too narrow");
+  if (clamps * clamp_len > L)
+    badCombination(source, std::to_string(clamps) + " clamps of " + formatNumber(clamp_len) +
+                               " mm do not fit along a weld of " + formatNumber(L) + " mm");
+  if (spatter > 0 && (base_hi - 2 - 0.8 < bmax + std::max(0.0, hmax * ca) + 2 || hr - 2 < hmax + 2))
+    badCombination(source, "no room for spatter beyond the toes on the plates");
   for (double s : {0.0, L}) {
     const double h = s == 0 ? h0 : h1, b = s == 0 ? b0 : b1;
     const double chord = std::sqrt(h * h + b * b - 2 * h * b * ca);
@@ -185,6 +212,29 @@ ShapeBuild buildTJoint(const nlohmann::json& p, std::mt19937_64& /*rng*/, const 
     far.side = -1;
     far.angle_rad = M_PI - a;
     out.scene.primitives.push_back(std::make_unique<FilletBead>(far_bead_label, far));
+  }
+
+  const int clamp_label = clamps > 0 ? out.addLabel("clamp") : -1;
+  for (int k = 0; k < clamps; ++k) {
+    const double yc = -0.5 * L + L * (k + 0.5) / clamps;
+    out.scene.primitives.push_back(makeBox(clamp_label, Vector3d(clamp_lo + 12.5, yc, 7.5), Eigen::Matrix3d::Identity(),
+                                           Vector3d(12.5, 0.5 * clamp_len, 7.5)));
+  }
+  // Spatter: balls centred on the plates' surfaces (half buried), on the weld
+  // side, from 2 mm beyond the toes to 2 mm short of the plates' far edges
+  // (and of the clamps), half on the base and half on the rib.
+  const int spatter_label = spatter > 0 ? out.addLabel("spatter") : -1;
+  for (int k = 0; k < spatter; ++k) {
+    const double r = uniform(rng, 0.2, 0.8);
+    const double y = uniform(rng, -0.5 * L + 2, 0.5 * L - 2);
+    Vector3d c;
+    if (k % 2 == 0) {
+      const double x_hi = clamps > 0 ? clamp_lo - 2 : base_hi - 2;
+      c = Vector3d(uniform(rng, bmax + std::max(0.0, hmax * ca) + 2, x_hi - r), y, 0);
+    } else {
+      c = uniform(rng, hmax + 2, hr - 2 - r) * u_rib + Vector3d(0, y, 0);
+    }
+    out.scene.primitives.push_back(std::make_unique<Sphere>(spatter_label, c, r));
   }
 
   out.target = Vector3d(0.5 * b0 * 1.0, 0, 0) + 0.5 * h0 * u_rib;

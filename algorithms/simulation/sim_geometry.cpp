@@ -108,6 +108,20 @@ bool Cylinder::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) con
   return true;
 }
 
+// ---- Sphere -------------------------------------------------------------------------------------------------------
+
+bool Sphere::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const {
+  const Vector3d w = ray.o - c_;
+  const double b = w.dot(ray.d), c = w.squaredNorm() - r_ * r_;
+  const double disc = b * b - c;
+  if (disc < 0) return false;
+  const double t0 = -b - std::sqrt(disc);  // the entry (the camera is outside)
+  if (t0 <= tmin || t0 >= tmax) return false;
+  hit.t = t0;
+  hit.n = (w + t0 * ray.d).normalized();
+  return true;
+}
+
 // ---- ConeBlock ----------------------------------------------------------------------------------------------------
 
 ConeBlock::ConeBlock(int label, const Vector3d& bottom_center, const Vector3d& axis, double radius, double height,

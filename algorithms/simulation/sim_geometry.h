@@ -66,6 +66,17 @@ class Cylinder : public Primitive {
   double r_, hl_;
 };
 
+// A solid sphere (weld spatter).
+class Sphere : public Primitive {
+ public:
+  Sphere(int label, const Vector3d& center, double radius) : Primitive(label), c_(center), r_(radius) {}
+  bool intersect(const Ray& ray, double tmin, double tmax, Hit& hit) const override;
+
+ private:
+  Vector3d c_;
+  double r_;
+};
+
 // A cone calibration block (seed 003 Fig. 26): a solid cylinder standing on
 // `bottom_center` along the unit `axis`, whose top face has a concave conical
 // cavity with its apex `depth` below the top and half-angle `half_angle_rad`

@@ -4,7 +4,8 @@
 // 0.02-0.05 mm, 1 % outliers, with and without a fixture table 2 mm below the
 // base, angles 83-92 deg, unequal and varying legs, and random camera frames;
 // and (issue 20) a narrow base plate lying on a table that holds more points
-// than it, at gaps 0, 2 and 25 mm, with thin and thick plates.
+// than it, at gaps 0, 2 and 25 mm, with thin and thick plates, clamps and
+// weld spatter.
 // The paper's pipeline runs on the same scans; its error is printed, not
 // bounded (it need not meet ours).
 #include <gtest/gtest.h>
@@ -118,6 +119,17 @@ std::vector<Case> cases() {
     auto o = onTable(6015, 2, 5);
     o.update({{"angle_deg", 88.0}, {"leg_height_mm", 5.0}, {"leg_width_mm", 6.5}, {"random_pose", true}});
     c.push_back({"88 deg, 5 mm plate on a table, gap 2, random frame", o, true});
+  }
+  // Clutter: clamp pads on the base plate's edge, weld spatter beside the bead.
+  {
+    auto o = base(6016);
+    o.update({{"clamps", 3}, {"fov_width_mm", 250.0}, {"fov_height_mm", 250.0}, {"spacing_mm", 0.3}});
+    c.push_back({"3 clamps, on a table, gap 0", o});
+  }
+  {
+    auto o = base(6019);
+    o.update({{"spatter", 500}, {"angle_deg", 86.0}, {"table_gap_mm", 2.0}, {"random_pose", true}});
+    c.push_back({"500 spatter balls, 86 deg, table 2 mm, random frame", o});
   }
   return c;
 }

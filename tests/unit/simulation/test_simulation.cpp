@@ -296,6 +296,51 @@ TEST(SimulatorTJoint, TablePlaneBelowTheBasePlate) {
   for (const auto& q : partPoints(none)) EXPECT_GT(q.z(), -8.5);
 }
 
+TEST(SimulatorTJoint, ClampsAndSpatterWhereDeclared) {
+  // Default base: 120 mm wide, its weld-side edge at x = 56 (rib 8 mm thick,
+  // centred): pads from x = 36 to 61, 15 mm high, 20 mm long, three along the
+  // 150 mm weld (centres y = -50, 0, 50); spatter from the toes + 2 mm.
+  auto s = wb::simulate("tjoint", tjointParams({{"spacing_mm", 0.4}, {"clamps", 3}, {"spatter", 200}}));
+  const auto& names = s.truth["labels"];
+  int clamp = -1, spatter = -1;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k] == "clamp") clamp = int(k);
+    if (names[k] == "spatter") spatter = int(k);
+  }
+  ASSERT_GE(clamp, 0);
+  ASSERT_GE(spatter, 0);
+  const auto pts = partPoints(s);
+  ASSERT_EQ(pts.size(), s.labels.size());
+  int on_clamps = 0, on_spatter = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Vector3d& q = pts[i];
+    if (s.labels[i] == clamp) {
+      ++on_clamps;
+      EXPECT_GT(q.x(), 36 - 0.2);
+      EXPECT_LT(q.x(), 61 + 0.2);
+      EXPECT_GT(q.z(), -0.2);
+      EXPECT_LT(q.z(), 15.2);
+      const double dy = std::min({std::abs(q.y() + 50), std::abs(q.y()), std::abs(q.y() - 50)});
+      EXPECT_LT(dy, 10.2);
+    }
+    if (s.labels[i] == spatter) {
+      ++on_spatter;
+      // On the base top beyond the toe (x >= 8), or on the rib face (x = 0) above its toe (z >= 8).
+      const bool on_base = q.z() > -0.2 && q.z() < 0.9 && q.x() > 8 - 0.9 && q.x() < 34.2;
+      const bool on_rib = q.x() > -0.2 && q.x() < 0.9 && q.z() > 8 - 0.9 && q.z() < 58.2;
+      EXPECT_TRUE(on_base || on_rib) << q.transpose();
+    }
+  }
+  EXPECT_GT(on_clamps, 1000);
+  EXPECT_GT(on_spatter, 100);
+  // None by default: the same scan as before, no extra labels.
+  const auto plain = wb::simulate("tjoint", tjointParams({{"spacing_mm", 0.4}}));
+  for (const auto& n : plain.truth["labels"]) EXPECT_TRUE(n != "clamp" && n != "spatter");
+  // Pads need plate beside the bead.
+  EXPECT_THROW(wb::simulate("tjoint", tjointParams({{"spacing_mm", 2}, {"clamps", 2}, {"base_width_mm", 30}})),
+               wb::InputError);
+}
+
 // ---- determinism and pose ---------------------------------------------------------------------------------------
 
 TEST(Simulator, SameSeedSameCloudOtherSeedOtherCloud) {
