@@ -806,6 +806,25 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
   po.toe.sustain_mm = p["toe_sustain_mm"].get<double>();
   po.toe.x_max_mm = reach;
   res.slices.resize(std::size_t(count));
+  auto setMetrics = [&](TJointSlice& sl, const ProfileMetrics& pm) {
+    sl.valid = pm.ok;
+    sl.problem = pm.problem;
+    sl.face.clear();
+    if (!pm.ok) return;
+    sl.leg_height_mm = pm.leg_height_mm;
+    sl.leg_width_mm = pm.leg_width_mm;
+    sl.throat_mm = pm.throat_mm;
+    sl.convexity_mm = pm.convexity_mm;
+    sl.face_width_mm = pm.face_width_mm;
+    sl.toe_angle_base_deg = pm.toe_angle_base_deg;
+    sl.toe_angle_rib_deg = pm.toe_angle_rib_deg;
+    sl.area_mm2 = pm.area_mm2;
+    sl.asymmetry_mm = pm.asymmetry_mm;
+    sl.bead_rms_mm = pm.bead_rms_mm;
+    sl.toe_base = sl.root + pm.leg_width_mm * e_base;
+    sl.toe_rib = sl.root + pm.leg_height_mm * e_rib;
+    for (const auto& c : pm.face.curve) sl.face.emplace_back(float(c.x()), float(c.y()));
+  };
   std::atomic<bool> cancelled{false};
 #ifdef _OPENMP
 #pragma omp parallel for schedule(dynamic, 4)
@@ -821,28 +840,47 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
     sl.s_mm = c0 + k * step;
     sl.points = int(b.size());
     sl.root = res.joint_point + sl.s_mm * u;
-    const ProfileMetrics pm = measureProfile(b, res.angle_deg, sigma_base, sigma_rib, po);
-    sl.valid = pm.ok;
-    sl.problem = pm.problem;
-    if (pm.ok) {
-      sl.leg_height_mm = pm.leg_height_mm;
-      sl.leg_width_mm = pm.leg_width_mm;
-      sl.throat_mm = pm.throat_mm;
-      sl.convexity_mm = pm.convexity_mm;
-      sl.face_width_mm = pm.face_width_mm;
-      sl.toe_angle_base_deg = pm.toe_angle_base_deg;
-      sl.toe_angle_rib_deg = pm.toe_angle_rib_deg;
-      sl.area_mm2 = pm.area_mm2;
-      sl.asymmetry_mm = pm.asymmetry_mm;
-      sl.bead_rms_mm = pm.bead_rms_mm;
-      sl.toe_base = sl.root + pm.leg_width_mm * e_base;
-      sl.toe_rib = sl.root + pm.leg_height_mm * e_rib;
-      for (const auto& c : pm.face.curve) sl.face.emplace_back(float(c.x()), float(c.y()));
-    }
+    setMetrics(sl, measureProfile(b, res.angle_deg, sigma_base, sigma_rib, po));
     const std::size_t keep = 400, stride = std::max<std::size_t>(1, (b.size() + keep - 1) / keep);
     for (std::size_t i = 0; i < b.size(); i += stride) sl.profile.emplace_back(float(b[i].x()), float(b[i].y()));
   }
   if (cancelled) throw Cancelled();
+  // Legs are continuous along a weld. Spatter or a tack close beside a toe
+  // can still pass for the toe in a slice (its leg jumps by millimetres): a
+  // slice whose leg is more than 1 mm from the median of its neighbours (5 mm
+  // either side) is measured again with the toes sought no farther than the
+  // neighbours' legs + 1 mm, and left unmeasured if it still jumps.
+  {
+    const std::vector<TJointSlice> first = res.slices;
+    int remeasured = 0, dropped = 0;
+    for (std::size_t k = 0; k < first.size(); ++k) {
+      if (!first[k].valid) continue;
+      std::vector<double> hs, bs;
+      for (std::size_t j = 0; j < first.size(); ++j)
+        if (j != k && first[j].valid && std::abs(first[j].s_mm - first[k].s_mm) <= 5.0 + 1e-9)
+          hs.push_back(first[j].leg_height_mm), bs.push_back(first[j].leg_width_mm);
+      if (hs.size() < 4) continue;
+      const double mh = quantile(hs, 0.5), mb = quantile(bs, 0.5);
+      const auto jumps = [&](const TJointSlice& sl) {
+        return std::abs(sl.leg_height_mm - mh) > 1.0 || std::abs(sl.leg_width_mm - mb) > 1.0;
+      };
+      if (!jumps(first[k])) continue;
+      ProfileOptions near_po = po;
+      near_po.toe.x_max_mm = std::min(reach, std::max(mh, mb) + 1.0);
+      TJointSlice& sl = res.slices[k];
+      setMetrics(sl, measureProfile(bucket[k], res.angle_deg, sigma_base, sigma_rib, near_po));
+      ++remeasured;
+      if (sl.valid && jumps(sl)) {
+        sl.valid = false;
+        sl.problem = "its legs (" + formatNumber(sl.leg_height_mm) + ", " + formatNumber(sl.leg_width_mm) +
+                     " mm) jump from its neighbours' (" + formatNumber(mh) + ", " + formatNumber(mb) +
+                     " mm): spatter or a tack beside the bead?";
+      }
+      if (!sl.valid) ++dropped;
+    }
+    res.diagnostics["slices_remeasured"] = remeasured;
+    res.diagnostics["slices_dropped_as_jumps"] = dropped;
+  }
   summarise(res);
   int valid = 0;
   std::string first_problem;

@@ -127,6 +127,21 @@ std::vector<Case> cases() {
     c.push_back({"3 clamps, on a table, gap 0", o});
   }
   {
+    auto o = base(6017);
+    o.update({{"clamps", 3},
+              {"spatter", 300},
+              {"fov_width_mm", 250.0},
+              {"fov_height_mm", 250.0},
+              {"spacing_mm", 0.3},
+              {"table_gap_mm", 2.0}});
+    c.push_back({"3 clamps, 300 spatter balls, on a table, gap 2", o});
+  }
+  {
+    auto o = onTable(6018, 25, 8);
+    o["spatter"] = 200;
+    c.push_back({"200 spatter balls, on a table, gap 25", o, true});
+  }
+  {
     auto o = base(6019);
     o.update({{"spatter", 500}, {"angle_deg", 86.0}, {"table_gap_mm", 2.0}, {"random_pose", true}});
     c.push_back({"500 spatter balls, 86 deg, table 2 mm, random frame", o});
