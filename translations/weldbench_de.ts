@@ -1797,6 +1797,22 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <translation>Wie weit der Kreisbogen der Raupe durch die beiden Nahtübergänge in der Mitte über deren Verbindungsgerade hinausragt; negativ = konkav.</translation>
     </message>
     <message>
+        <source>Clamps</source>
+        <translation>Spannpratzen</translation>
+    </message>
+    <message>
+        <source>Clamp pads (20 mm along the weld, 25 mm across, 15 mm high) pressing the base plate&apos;s edge on the weld side, spread evenly along the weld.</source>
+        <translation>Spannpratzen (20 mm entlang der Naht, 25 mm quer, 15 mm hoch), die den Rand der Grundplatte auf der Nahtseite niederhalten, gleichmäßig entlang der Naht verteilt.</translation>
+    </message>
+    <message>
+        <source>Spatter</source>
+        <translation>Schweißspritzer</translation>
+    </message>
+    <message>
+        <source>Weld spatter: this many half-buried balls (0.2-0.8 mm radius) on the base plate and the rib beside the bead, at least 2 mm beyond its toes.</source>
+        <translation>Schweißspritzer: so viele halb eingesunkene Kugeln (Radius 0,2-0,8 mm) auf Grundplatte und Steg neben der Naht, mindestens 2 mm jenseits ihrer Nahtübergänge.</translation>
+    </message>
+    <message>
         <source>Beads on both sides</source>
         <translation>Nähte auf beiden Seiten</translation>
     </message>

@@ -1796,6 +1796,22 @@ Save it anyway, with the warning in its header?</source>
         <translation>焊道经过两个焊趾的圆弧在中部凸出两焊趾连线的距离；负值表示内凹。</translation>
     </message>
     <message>
+        <source>Clamps</source>
+        <translation>压板</translation>
+    </message>
+    <message>
+        <source>Clamp pads (20 mm along the weld, 25 mm across, 15 mm high) pressing the base plate&apos;s edge on the weld side, spread evenly along the weld.</source>
+        <translation>压板（沿焊缝 20 mm、横向 25 mm、高 15 mm）压住焊接侧底板边缘，沿焊缝均匀分布。</translation>
+    </message>
+    <message>
+        <source>Spatter</source>
+        <translation>飞溅</translation>
+    </message>
+    <message>
+        <source>Weld spatter: this many half-buried balls (0.2-0.8 mm radius) on the base plate and the rib beside the bead, at least 2 mm beyond its toes.</source>
+        <translation>焊接飞溅：在焊道旁的底板和筋板上放置这么多半埋的小球（半径 0.2-0.8 mm），距焊趾至少 2 mm。</translation>
+    </message>
+    <message>
         <source>Beads on both sides</source>
         <translation>双面焊道</translation>
     </message>
