@@ -165,7 +165,7 @@ ShapeBuild buildTJoint(const nlohmann::json& p, std::mt19937_64& rng, const std:
   if (clamps * clamp_len > L)
     badCombination(source, std::to_string(clamps) + " clamps of " + formatNumber(clamp_len) +
                                " mm do not fit along a weld of " + formatNumber(L) + " mm");
-  if (spatter > 0 && (base_hi - 2 - 0.8 < bmax + std::max(0.0, hmax * ca) + 2 || hr - 2 < hmax + 2))
+  if (spatter > 0 && (base_hi - 2 - 0.8 < bmax + std::max(0.0, hmax * ca) + 2 || hr - 2 - 0.8 < hmax + 2))
     badCombination(source, "no room for spatter beyond the toes on the plates");
   for (double s : {0.0, L}) {
     const double h = s == 0 ? h0 : h1, b = s == 0 ? b0 : b1;
