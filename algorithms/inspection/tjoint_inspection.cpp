@@ -751,16 +751,35 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
   for (int h : hist)
     if (h > 0) nonzero.push_back(h);
   const double need = 0.3 * quantile(nonzero, 0.5);
+  // A stretch where the scan sees the base plate beside the bead no more
+  // than the bead itself (a clamp or another part in front of the joint hides
+  // both) does not end the weld: the bead runs on behind it. A run of bead
+  // bins may cross such hidden bins, not bins that show the plate near the
+  // root without a bead (the weld's end).
+  std::vector<int> plate_seen(static_cast<std::size_t>(nbins), 0);
+  for (const auto& q : near) {
+    if (q.s < s_lo || q.s > s_hi || q.y > off_base || q.x * sin_th - q.y * cos_th <= off_rib) continue;
+    plate_seen[std::size_t(std::min(nbins - 1, int(q.s - s_lo)))] += 1;
+  }
+  std::vector<double> plate_nonzero;
+  for (int c : plate_seen)
+    if (c > 0) plate_nonzero.push_back(c);
+  const double hidden_below = plate_nonzero.empty() ? 0.0 : 0.1 * quantile(plate_nonzero, 0.5);
+  const auto isBead = [&](int k) { return hist[std::size_t(k)] >= need; };
+  const auto isHidden = [&](int k) { return !isBead(k) && plate_seen[std::size_t(k)] < hidden_below; };
   int run_a = 0, run_len = 0;
   for (int k = 0; k < nbins;) {
-    if (hist[std::size_t(k)] < need) {
+    if (!isBead(k)) {
       ++k;
       continue;
     }
-    int e = k;
-    while (e < nbins && hist[std::size_t(e)] >= need) ++e;
-    if (e - k > run_len) run_a = k, run_len = e - k;
-    k = e;
+    int e = k, last_bead = k;
+    while (e < nbins && (isBead(e) || isHidden(e))) {
+      if (isBead(e)) last_bead = e;
+      ++e;
+    }
+    if (last_bead + 1 - k > run_len) run_a = k, run_len = last_bead + 1 - k;
+    k = last_bead + 1;
   }
   // The run's ends at the first and last bead point inside its end bins.
   const double bin_a = s_lo + run_a, bin_b = s_lo + run_a + run_len;

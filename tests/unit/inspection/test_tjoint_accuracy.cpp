@@ -307,4 +307,38 @@ TEST(Accuracy, VaryingLegsFollowedSliceBySlice) {
   EXPECT_NEAR(last.leg_width_mm - first.leg_width_mm, line.at(line.b, last.root) - line.at(line.b, first.root), 0.2);
 }
 
+// A clamp pad in front of the joint hides the bead's middle (its shadow
+// from the camera covers the root there): the weld runs on behind it, so the
+// whole weld is measured, the hidden slices left unmeasured (issue 20 §1).
+TEST(Accuracy, AClampHidingTheBeadDoesNotEndTheWeld) {
+  const nlohmann::json o = {{"seed", 6020},          {"spacing_mm", 0.3},     {"outlier_fraction", 0.01},
+                            {"noise_mm", 0.03},      {"base_width_mm", 71.0}, {"clamps", 1},
+                            {"fov_width_mm", 250.0}, {"fov_height_mm", 250.0}};
+  const wb::SimulatedScan scan = wb::simulate("tjoint", o);
+  const nlohmann::json& t = scan.truth;
+  const auto r = wb::inspectTJoint(*scan.cloud, wb::validateParams(wb::tjointDecl(), nlohmann::json::object(), "test"));
+  EXPECT_NEAR(r.weld_length_mm, t["weld_length_mm"].get<double>(), 2.0);
+  const Eigen::Vector3d tp = v3(t["joint_line"]["point"]), td = v3(t["joint_line"]["direction"]);
+  EXPECT_NEAR((r.joint_point - tp).dot(td), 0.0, 1.0) << "weld start";
+  // The clamp (20 mm long, centred on the weld) hides some slices; the rest are measured.
+  int valid = 0, hidden = 0;
+  for (const auto& sl : r.slices) {
+    if (sl.valid) {
+      ++valid;
+      continue;
+    }
+    ++hidden;
+    EXPECT_LT(std::abs((sl.root - tp).dot(td) - 0.5 * t["weld_length_mm"].get<double>()), 15.0) << sl.problem;
+  }
+  EXPECT_GT(hidden, 5);
+  EXPECT_GE(valid, int(r.slices.size()) - 25);
+  const Errors e = errorsOf(r, t);
+  printRow("ours", e);
+  EXPECT_LT(std::abs(e.angle), 0.05);
+  EXPECT_LT(std::abs(e.h), 0.1);
+  EXPECT_LT(std::abs(e.b), 0.1);
+  EXPECT_LE(e.h_rms, 0.15);
+  EXPECT_LE(e.b_rms, 0.15);
+}
+
 }  // namespace
