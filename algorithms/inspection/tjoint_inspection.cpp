@@ -422,7 +422,11 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
   {
     std::vector<int> remaining(m);
     for (std::size_t k = 0; k < m; ++k) remaining[k] = int(k);
-    const std::size_t min_inliers = std::max<std::size_t>(30, m / 50);
+    // Small planes count: a base plate lying on a table that fills most of
+    // the view shows only the strip beside the bead (1-2 % of the sample),
+    // and the joint must still be found between it and the rib, with the
+    // table behind it, not between the table and the rib (issue 20 §1).
+    const std::size_t min_inliers = std::max<std::size_t>(30, m / 500);
     const int max_planes = p["max_planes"].get<int>();
     geometry::fitInRow(max_planes, [&](int) {
       if (remaining.size() < min_inliers) return false;
@@ -528,13 +532,17 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
           // when it lies mostly there and is inclined to both plates;
           // otherwise it is a surface (a plate, the table, a step) and the
           // corner is not the weld's.
+          // A parallel plane far smaller than both plates is no surface
+          // either: a band through the bead and the tops of spatter beside it.
           const double cos_inclined = std::cos(10 * kDeg);
+          const double smaller_plate = double(std::min(found[a].members.size(), found[b].members.size()));
           for (std::size_t k = 0; k < found.size(); ++k) {
             if (k == a || k == b || in_region_per_plane[k] < 20) continue;
             const double size = double(found[k].members.size()), inside = in_region_per_plane[k];
             const bool parallel = std::abs(found[k].plane.n.dot(A.n)) > cos_inclined ||
                                   std::abs(found[k].plane.n.dot(B.n)) > cos_inclined;
-            if (parallel || inside < 0.6 * size) {
+            const bool surface = parallel ? size >= smaller_plate / 20 : inside < 0.6 * size;
+            if (surface) {
               c.intruded = true;
               c.intruder = "plane " + std::to_string(k);
             } else {
@@ -743,16 +751,35 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
   for (int h : hist)
     if (h > 0) nonzero.push_back(h);
   const double need = 0.3 * quantile(nonzero, 0.5);
+  // A stretch where the scan sees the base plate beside the bead no more
+  // than the bead itself (a clamp or another part in front of the joint hides
+  // both) does not end the weld: the bead runs on behind it. A run of bead
+  // bins may cross such hidden bins, not bins that show the plate near the
+  // root without a bead (the weld's end).
+  std::vector<int> plate_seen(static_cast<std::size_t>(nbins), 0);
+  for (const auto& q : near) {
+    if (q.s < s_lo || q.s > s_hi || q.y > off_base || q.x * sin_th - q.y * cos_th <= off_rib) continue;
+    plate_seen[std::size_t(std::min(nbins - 1, int(q.s - s_lo)))] += 1;
+  }
+  std::vector<double> plate_nonzero;
+  for (int c : plate_seen)
+    if (c > 0) plate_nonzero.push_back(c);
+  const double hidden_below = plate_nonzero.empty() ? 0.0 : 0.1 * quantile(plate_nonzero, 0.5);
+  const auto isBead = [&](int k) { return hist[std::size_t(k)] >= need; };
+  const auto isHidden = [&](int k) { return !isBead(k) && plate_seen[std::size_t(k)] < hidden_below; };
   int run_a = 0, run_len = 0;
   for (int k = 0; k < nbins;) {
-    if (hist[std::size_t(k)] < need) {
+    if (!isBead(k)) {
       ++k;
       continue;
     }
-    int e = k;
-    while (e < nbins && hist[std::size_t(e)] >= need) ++e;
-    if (e - k > run_len) run_a = k, run_len = e - k;
-    k = e;
+    int e = k, last_bead = k;
+    while (e < nbins && (isBead(e) || isHidden(e))) {
+      if (isBead(e)) last_bead = e;
+      ++e;
+    }
+    if (last_bead + 1 - k > run_len) run_a = k, run_len = last_bead + 1 - k;
+    k = last_bead + 1;
   }
   // The run's ends at the first and last bead point inside its end bins.
   const double bin_a = s_lo + run_a, bin_b = s_lo + run_a + run_len;
@@ -798,6 +825,25 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
   po.toe.sustain_mm = p["toe_sustain_mm"].get<double>();
   po.toe.x_max_mm = reach;
   res.slices.resize(std::size_t(count));
+  auto setMetrics = [&](TJointSlice& sl, const ProfileMetrics& pm) {
+    sl.valid = pm.ok;
+    sl.problem = pm.problem;
+    sl.face.clear();
+    if (!pm.ok) return;
+    sl.leg_height_mm = pm.leg_height_mm;
+    sl.leg_width_mm = pm.leg_width_mm;
+    sl.throat_mm = pm.throat_mm;
+    sl.convexity_mm = pm.convexity_mm;
+    sl.face_width_mm = pm.face_width_mm;
+    sl.toe_angle_base_deg = pm.toe_angle_base_deg;
+    sl.toe_angle_rib_deg = pm.toe_angle_rib_deg;
+    sl.area_mm2 = pm.area_mm2;
+    sl.asymmetry_mm = pm.asymmetry_mm;
+    sl.bead_rms_mm = pm.bead_rms_mm;
+    sl.toe_base = sl.root + pm.leg_width_mm * e_base;
+    sl.toe_rib = sl.root + pm.leg_height_mm * e_rib;
+    for (const auto& c : pm.face.curve) sl.face.emplace_back(float(c.x()), float(c.y()));
+  };
   std::atomic<bool> cancelled{false};
 #ifdef _OPENMP
 #pragma omp parallel for schedule(dynamic, 4)
@@ -813,28 +859,47 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
     sl.s_mm = c0 + k * step;
     sl.points = int(b.size());
     sl.root = res.joint_point + sl.s_mm * u;
-    const ProfileMetrics pm = measureProfile(b, res.angle_deg, sigma_base, sigma_rib, po);
-    sl.valid = pm.ok;
-    sl.problem = pm.problem;
-    if (pm.ok) {
-      sl.leg_height_mm = pm.leg_height_mm;
-      sl.leg_width_mm = pm.leg_width_mm;
-      sl.throat_mm = pm.throat_mm;
-      sl.convexity_mm = pm.convexity_mm;
-      sl.face_width_mm = pm.face_width_mm;
-      sl.toe_angle_base_deg = pm.toe_angle_base_deg;
-      sl.toe_angle_rib_deg = pm.toe_angle_rib_deg;
-      sl.area_mm2 = pm.area_mm2;
-      sl.asymmetry_mm = pm.asymmetry_mm;
-      sl.bead_rms_mm = pm.bead_rms_mm;
-      sl.toe_base = sl.root + pm.leg_width_mm * e_base;
-      sl.toe_rib = sl.root + pm.leg_height_mm * e_rib;
-      for (const auto& c : pm.face.curve) sl.face.emplace_back(float(c.x()), float(c.y()));
-    }
+    setMetrics(sl, measureProfile(b, res.angle_deg, sigma_base, sigma_rib, po));
     const std::size_t keep = 400, stride = std::max<std::size_t>(1, (b.size() + keep - 1) / keep);
     for (std::size_t i = 0; i < b.size(); i += stride) sl.profile.emplace_back(float(b[i].x()), float(b[i].y()));
   }
   if (cancelled) throw Cancelled();
+  // Legs are continuous along a weld. Spatter or a tack close beside a toe
+  // can still pass for the toe in a slice (its leg jumps by millimetres): a
+  // slice whose leg is more than 1 mm from the median of its neighbours (5 mm
+  // either side) is measured again with the toes sought no farther than the
+  // neighbours' legs + 1 mm, and left unmeasured if it still jumps.
+  {
+    const std::vector<TJointSlice> first = res.slices;
+    int remeasured = 0, dropped = 0;
+    for (std::size_t k = 0; k < first.size(); ++k) {
+      if (!first[k].valid) continue;
+      std::vector<double> hs, bs;
+      for (std::size_t j = 0; j < first.size(); ++j)
+        if (j != k && first[j].valid && std::abs(first[j].s_mm - first[k].s_mm) <= 5.0 + 1e-9)
+          hs.push_back(first[j].leg_height_mm), bs.push_back(first[j].leg_width_mm);
+      if (hs.size() < 4) continue;
+      const double mh = quantile(hs, 0.5), mb = quantile(bs, 0.5);
+      const auto jumps = [&](const TJointSlice& sl) {
+        return std::abs(sl.leg_height_mm - mh) > 1.0 || std::abs(sl.leg_width_mm - mb) > 1.0;
+      };
+      if (!jumps(first[k])) continue;
+      ProfileOptions near_po = po;
+      near_po.toe.x_max_mm = std::min(reach, std::max(mh, mb) + 1.0);
+      TJointSlice& sl = res.slices[k];
+      setMetrics(sl, measureProfile(bucket[k], res.angle_deg, sigma_base, sigma_rib, near_po));
+      ++remeasured;
+      if (sl.valid && jumps(sl)) {
+        sl.valid = false;
+        sl.problem = "its legs (" + formatNumber(sl.leg_height_mm) + ", " + formatNumber(sl.leg_width_mm) +
+                     " mm) jump from its neighbours' (" + formatNumber(mh) + ", " + formatNumber(mb) +
+                     " mm): spatter or a tack beside the bead?";
+      }
+      if (!sl.valid) ++dropped;
+    }
+    res.diagnostics["slices_remeasured"] = remeasured;
+    res.diagnostics["slices_dropped_as_jumps"] = dropped;
+  }
   summarise(res);
   int valid = 0;
   std::string first_problem;

@@ -2,7 +2,10 @@
 // angle within 0.05 deg, h and b within 0.1 mm, throat within 0.1 mm,
 // convexity within 0.15 mm, per-slice legs within 0.15 mm RMS, for noise
 // 0.02-0.05 mm, 1 % outliers, with and without a fixture table 2 mm below the
-// base, angles 83-92 deg, unequal and varying legs, and random camera frames.
+// base, angles 83-92 deg, unequal and varying legs, and random camera frames;
+// and (issue 20) a narrow base plate lying on a table that holds more points
+// than it, at gaps 0, 2 and 25 mm, with thin and thick plates, clamps and
+// weld spatter.
 // The paper's pipeline runs on the same scans; its error is printed, not
 // bounded (it need not meet ours).
 #include <gtest/gtest.h>
@@ -22,7 +25,8 @@ namespace {
 
 struct Case {
   const char* name;
-  nlohmann::json options;  // simulator options (seed, shape, noise, ...)
+  nlohmann::json options;        // simulator options (seed, shape, noise, ...)
+  bool table_dominates = false;  // the table holds more points than the base plate (checked)
 };
 
 // Test scans are modest (spacing 0.25-0.3 mm) so that the suite stays fast.
@@ -91,6 +95,56 @@ std::vector<Case> cases() {
     auto o = base(6009);
     o.update({{"convexity_mm", 1.8}, {"noise_mm", 0.04}, {"table_gap_mm", 2.0}});
     c.push_back({"strongly convex 1.8, table 2 mm", o});
+  }
+  // Issue 20 §1: the base plate lies on a fixture table (a plane parallel to
+  // its top, one plate thickness plus the gap below it) that reaches beyond
+  // the plate on every side and holds more points than the plate: a narrow
+  // base plate in a wide field of view. Thin, standard and thick plates.
+  auto onTable = [&](int seed, double gap, double thickness) {
+    auto o = base(seed);
+    o.update({{"base_width_mm", 40.0},
+              {"fov_width_mm", 250.0},
+              {"fov_height_mm", 250.0},
+              {"spacing_mm", 0.3},
+              {"table_gap_mm", gap},
+              {"base_thickness_mm", thickness}});
+    return o;
+  };
+  c.push_back({"on a table, gap 0", onTable(6010, 0, 8), true});
+  c.push_back({"on a table, gap 2", onTable(6011, 2, 8), true});
+  c.push_back({"on a table, gap 25", onTable(6012, 25, 8), true});
+  c.push_back({"thin 2 mm plate on a table, gap 0", onTable(6013, 0, 2), true});
+  c.push_back({"thick 20 mm plate on a table, gap 0", onTable(6014, 0, 20), true});
+  {
+    auto o = onTable(6015, 2, 5);
+    o.update({{"angle_deg", 88.0}, {"leg_height_mm", 5.0}, {"leg_width_mm", 6.5}, {"random_pose", true}});
+    c.push_back({"88 deg, 5 mm plate on a table, gap 2, random frame", o, true});
+  }
+  // Clutter: clamp pads on the base plate's edge, weld spatter beside the bead.
+  {
+    auto o = base(6016);
+    o.update({{"clamps", 3}, {"fov_width_mm", 250.0}, {"fov_height_mm", 250.0}, {"spacing_mm", 0.3}});
+    c.push_back({"3 clamps, on a table, gap 0", o});
+  }
+  {
+    auto o = base(6017);
+    o.update({{"clamps", 3},
+              {"spatter", 300},
+              {"fov_width_mm", 250.0},
+              {"fov_height_mm", 250.0},
+              {"spacing_mm", 0.3},
+              {"table_gap_mm", 2.0}});
+    c.push_back({"3 clamps, 300 spatter balls, on a table, gap 2", o});
+  }
+  {
+    auto o = onTable(6018, 25, 8);
+    o["spatter"] = 200;
+    c.push_back({"200 spatter balls, on a table, gap 25", o, true});
+  }
+  {
+    auto o = base(6019);
+    o.update({{"spatter", 500}, {"angle_deg", 86.0}, {"table_gap_mm", 2.0}, {"random_pose", true}});
+    c.push_back({"500 spatter balls, 86 deg, table 2 mm, random frame", o});
   }
   return c;
 }
@@ -166,6 +220,21 @@ TEST_P(Accuracy, MeetsTheIssueBoundsAndReportsThePaper) {
   const Case c = cases()[std::size_t(GetParam())];
   const wb::SimulatedScan scan = wb::simulate("tjoint", c.options);
   const nlohmann::json& t = scan.truth;
+  if (c.table_dominates) {
+    // The scene is the one the issue describes: more table than plate in view.
+    const auto& names = t["labels"];
+    std::size_t table = 0, plate = 0;
+    for (int l : scan.labels) {
+      if (l < 0) continue;
+      table += names[std::size_t(l)] == "table";
+      plate += names[std::size_t(l)] == "base_plate";
+    }
+    ASSERT_GT(table, plate) << c.name;
+    const Eigen::Vector4d tp(t["table_plane"][0], t["table_plane"][1], t["table_plane"][2], t["table_plane"][3]);
+    const Eigen::Vector4d bp(t["base_plane"][0], t["base_plane"][1], t["base_plane"][2], t["base_plane"][3]);
+    ASSERT_GT(tp.head<3>().dot(bp.head<3>()), 1 - 1e-12) << "the table is parallel to the base plate";
+    ASSERT_NEAR(tp(3) - bp(3), t["base_thickness_mm"].get<double>() + c.options["table_gap_mm"].get<double>(), 1e-9);
+  }
   const auto params = wb::validateParams(wb::tjointDecl(), nlohmann::json::object(), "test");
   const wb::TJointResult r = wb::inspectTJoint(*scan.cloud, params);
   const Errors e = errorsOf(r, t);
@@ -236,6 +305,40 @@ TEST(Accuracy, VaryingLegsFollowedSliceBySlice) {
   const auto& last = r.slices.back();
   EXPECT_NEAR(last.leg_height_mm - first.leg_height_mm, line.at(line.h, last.root) - line.at(line.h, first.root), 0.2);
   EXPECT_NEAR(last.leg_width_mm - first.leg_width_mm, line.at(line.b, last.root) - line.at(line.b, first.root), 0.2);
+}
+
+// A clamp pad in front of the joint hides the bead's middle (its shadow
+// from the camera covers the root there): the weld runs on behind it, so the
+// whole weld is measured, the hidden slices left unmeasured (issue 20 §1).
+TEST(Accuracy, AClampHidingTheBeadDoesNotEndTheWeld) {
+  const nlohmann::json o = {{"seed", 6020},          {"spacing_mm", 0.3},     {"outlier_fraction", 0.01},
+                            {"noise_mm", 0.03},      {"base_width_mm", 71.0}, {"clamps", 1},
+                            {"fov_width_mm", 250.0}, {"fov_height_mm", 250.0}};
+  const wb::SimulatedScan scan = wb::simulate("tjoint", o);
+  const nlohmann::json& t = scan.truth;
+  const auto r = wb::inspectTJoint(*scan.cloud, wb::validateParams(wb::tjointDecl(), nlohmann::json::object(), "test"));
+  EXPECT_NEAR(r.weld_length_mm, t["weld_length_mm"].get<double>(), 2.0);
+  const Eigen::Vector3d tp = v3(t["joint_line"]["point"]), td = v3(t["joint_line"]["direction"]);
+  EXPECT_NEAR((r.joint_point - tp).dot(td), 0.0, 1.0) << "weld start";
+  // The clamp (20 mm long, centred on the weld) hides some slices; the rest are measured.
+  int valid = 0, hidden = 0;
+  for (const auto& sl : r.slices) {
+    if (sl.valid) {
+      ++valid;
+      continue;
+    }
+    ++hidden;
+    EXPECT_LT(std::abs((sl.root - tp).dot(td) - 0.5 * t["weld_length_mm"].get<double>()), 15.0) << sl.problem;
+  }
+  EXPECT_GT(hidden, 5);
+  EXPECT_GE(valid, int(r.slices.size()) - 25);
+  const Errors e = errorsOf(r, t);
+  printRow("ours", e);
+  EXPECT_LT(std::abs(e.angle), 0.05);
+  EXPECT_LT(std::abs(e.h), 0.1);
+  EXPECT_LT(std::abs(e.b), 0.1);
+  EXPECT_LE(e.h_rms, 0.15);
+  EXPECT_LE(e.b_rms, 0.15);
 }
 
 }  // namespace
