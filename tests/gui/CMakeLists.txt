@@ -91,6 +91,9 @@ wb_gui_test_executable(test_gui_inspection_page test_inspection_page.cpp gui_tes
 wb_add_gui_test(gui_inspection_page $<TARGET_FILE:test_gui_inspection_page>)
 
 # View comfort: point picking and distances, the scale bar (issue 3, item 8).
+# A parameter panel as a hand uses it: the wheel changes an editor only when it has the focus (issue 21 item 4).
+wb_gui_test_executable(test_gui_stage_panel_input test_stage_panel_input.cpp)
+wb_add_gui_test(gui_stage_panel_input $<TARGET_FILE:test_gui_stage_panel_input>)
 wb_gui_test_executable(test_gui_view_comfort test_view_comfort.cpp gui_test_support.cpp gui_test_support.h view_projection.h)
 wb_add_gui_test(gui_view_comfort $<TARGET_FILE:test_gui_view_comfort>)
 

@@ -47,6 +47,33 @@ int decimalsFor(const ParamDecl& p) {
   return std::clamp(int(std::ceil(-std::log10(p.step))) + 1, 0, 6);
 }
 
+// The wheel over an editor that does not have the focus scrolls the panel
+// (its scroll area) instead of changing the value (issue 21 item 4: scrolling
+// the panel turned a seed from 1 to 28 and re-ran the preview). The editors
+// take the focus by click or Tab only, not by the wheel.
+class WheelOnlyWhenFocused : public QObject {
+ public:
+  using QObject::QObject;
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() != QEvent::Wheel) return false;
+    auto* w = qobject_cast<QWidget*>(watched);
+    if (!w || w->hasFocus() || !w->parentWidget()) return false;
+    // Up the parents until one takes it (the scroll area's viewport): Qt does
+    // not pass on a wheel event sent from code, so this walks as it would.
+    for (QWidget* p = w->parentWidget(); p; p = p->parentWidget()) {
+      event->ignore();
+      QCoreApplication::sendEvent(p, event);
+      if (event->isAccepted() || p->isWindow()) break;
+    }
+    return true;
+  }
+};
+
+void guardWheel(QWidget* editor, QObject* guard) {
+  editor->setFocusPolicy(Qt::StrongFocus);
+  editor->installEventFilter(guard);
+}
+
 QString vectorText(const nlohmann::json& v) {
   QStringList parts;
   if (v.is_array())
@@ -172,10 +199,15 @@ void StagePanel::buildRow(const ParamDecl& p, int index) {
   }
   editor->setObjectName(QStringLiteral("param_") + name);
   row.editor = editor;
+  if (!wheelGuard_) wheelGuard_ = new WheelOnlyWhenFocused(this);
+  if (p.type != ParamType::Boolean && p.type != ParamType::Text && p.type != ParamType::Vector3 &&
+      p.type != ParamType::Matrix4)
+    guardWheel(editor, wheelGuard_);
   if (p.type == ParamType::Real || p.type == ParamType::Integer) {
     row.slider = new QSlider(Qt::Horizontal, this);
     row.slider->setObjectName(QStringLiteral("slider_") + name);
     row.slider->setRange(0, kSliderSteps);
+    guardWheel(row.slider, wheelGuard_);
     // Unbounded ranges get a slider over a modest span until setSliderRange narrows it.
     row.sliderLo = std::isfinite(p.min) && p.min > -1e5 ? p.min : -1000;
     row.sliderHi = std::isfinite(p.max) && p.max < 1e5 ? p.max : std::max(row.sliderLo + 1, 1000.0);

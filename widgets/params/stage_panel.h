@@ -65,6 +65,7 @@ class StagePanel : public QWidget {
   void changeEvent(QEvent* event) override;
 
  private:
+  QObject* wheelGuard_ = nullptr;  // the wheel changes an editor only when it has the focus
   struct Row {
     const ParamDecl* decl = nullptr;
     QLabel* label = nullptr;
