@@ -3,6 +3,7 @@
 // focus scrolls the panel's scroll area and changes no value (scrolling the
 // RANSAC panel had turned a seed from 1 to 28 and re-run the preview); once
 // the editor is clicked (focused) the wheel changes it.
+#include <QtTest/qtestspontaneevent.h>
 #include <QApplication>
 #include <QComboBox>
 #include <QScrollArea>
@@ -12,7 +13,6 @@
 #include <QSpinBox>
 #include <QWheelEvent>
 #include <QtTest>
-#include <QtTest/qtestspontaneevent.h>
 
 #include "algorithms/segmentation/ransac_shape_stage.h"
 #include "app/gui/gui_setup.h"
