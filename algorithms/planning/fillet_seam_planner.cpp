@@ -143,9 +143,8 @@ FilletSeamPath planFilletSeam(const FilletSeamInput& in, const json& params) {
 
   FilletSeamPath out;
   out.joint_angle_deg = phi * 180 / M_PI;
-  double w = p["work_angle_deg"].get<double>() * M_PI / 180;
-  if (w == 0) w = 0.5 * phi;
-  if (w <= 0 || w >= phi)
+  double w = 0;
+  if (!workAngle(corner, p["work_angle_deg"].get<double>() * M_PI / 180, w))
     throwInput(src, "fillet seam: work_angle_deg = " + formatNumber(w * 180 / M_PI) +
                         " lies outside the joint's opening (0, " + formatNumber(out.joint_angle_deg) + ") deg");
   out.work_angle_deg = w * 180 / M_PI;

@@ -267,8 +267,8 @@ bool torchAt(const Vector3d& t, const Vector3d& n_main, const Vector3d& n_branch
              Vector3d& axis) {
   SeamCorner c;
   if (!seamCorner(t, n_main, n_branch, c)) return false;
-  const double w = work_rad == 0 ? 0.5 * c.opening_rad : work_rad;
-  if (w <= 0 || w >= c.opening_rad) return false;
+  double w = 0;
+  if (!workAngle(c, work_rad, w)) return false;
   axis = torchAxis(c, t, w, travel_rad);
   return true;
 }
@@ -446,7 +446,8 @@ SaddleResult planSaddle(const Cloud& cloud, const json& params, const std::vecto
   };
   r.length_mm = curve.length();
   const int samples = std::max(36, int(std::ceil(r.length_mm / p["sample_spacing_mm"].get<double>())));
-  const std::vector<double> phis = curve.equalArcLengthAngles(samples);
+  r.sample_angles = curve.equalArcLengthAngles(samples);
+  const std::vector<double>& phis = r.sample_angles;
   r.model_samples.resize(samples);
   for (int i = 0; i < samples; ++i) r.model_samples[i] = modelPoint(phis[i]);
 

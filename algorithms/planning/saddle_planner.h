@@ -63,6 +63,7 @@ struct SaddleResult {
   // The observed seam: per model sample (equal arc length), where the
   // camera saw both surfaces (or the given seam reached).
   std::vector<Eigen::Vector3d> model_samples, observed;
+  std::vector<double> sample_angles;  // of each model sample round the branch (rad)
   std::vector<bool> seen;
   double seam_rms_mm = 0;    // observed seam to the model curve, over the seen samples
   double seen_fraction = 0;  // of the samples

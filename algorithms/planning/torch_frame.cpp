@@ -22,6 +22,11 @@ bool seamCorner(const Vector3d& t, const Vector3d& n_first, const Vector3d& n_se
   return true;
 }
 
+bool workAngle(const SeamCorner& corner, double work_rad, double& w) {
+  w = work_rad == 0 ? 0.5 * corner.opening_rad : work_rad;
+  return w > 0 && w < corner.opening_rad;
+}
+
 Vector3d torchAxis(const SeamCorner& corner, const Vector3d& t, double work_rad, double travel_rad) {
   const Vector3d& u1 = corner.u_first;
   const Vector3d v = (corner.u_second - corner.u_second.dot(u1) * u1).normalized();

@@ -28,6 +28,10 @@ struct SeamCorner {
 bool seamCorner(const Eigen::Vector3d& t, const Eigen::Vector3d& n_first, const Eigen::Vector3d& n_second,
                 SeamCorner& out);
 
+// The work angle to use (radians): `work_rad`, or the bisector when it is 0.
+// False when it lies outside the opening (0, phi); `w` is set either way.
+bool workAngle(const SeamCorner& corner, double work_rad, double& w);
+
 // The torch axis a for work angle w and travel angle tau (radians).
 Eigen::Vector3d torchAxis(const SeamCorner& corner, const Eigen::Vector3d& t, double work_rad, double travel_rad);
 

@@ -1,49 +1,13 @@
 // weldbench-cli saddle: pipe intersections (DESIGN §4.1, seed 001 §4-5).
-#include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
-#include "algorithms/core/number_text.h"
 #include "algorithms/io/cloud_io.h"
 #include "algorithms/planning/saddle_planner.h"
 #include "app/cli/commands.h"
+#include "calibration/pose/pose_csv.h"
 
 namespace wb::cli {
-namespace {
-
-// A seam as `seam -o` writes it: a header "x,y,z", then one point per line (mm).
-std::vector<Eigen::Vector3d> readSeamCsv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throwInput(path, "cannot open the seam file");
-  std::vector<Eigen::Vector3d> pts;
-  std::string line;
-  std::size_t n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    if (n == 1 && line.find_first_of("xX") != std::string::npos) continue;  // the header
-    std::istringstream fields(line);
-    std::string f;
-    Eigen::Vector3d p;
-    int k = 0;
-    while (std::getline(fields, f, ',')) {
-      if (k == 3) throwInput(path, "line " + std::to_string(n) + ": more than three values (expected x,y,z)");
-      double v = 0;
-      if (!parseNumberText(f, v) || !std::isfinite(v))
-        throwInput(path, "line " + std::to_string(n) + ": '" + f + "' is not a finite number");
-      p(k++) = v;
-    }
-    if (k != 3) throwInput(path, "line " + std::to_string(n) + ": expected three values x,y,z");
-    pts.push_back(p);
-  }
-  if (pts.empty()) throwInput(path, "the seam file holds no points");
-  return pts;
-}
-
-}  // namespace
 
 std::string helpSaddle() {
   return "usage: weldbench-cli saddle SCAN [--seam SEAM.csv] [--method default|paper001] [--plan PLAN.json]\n"
@@ -80,7 +44,7 @@ int runSaddle(const Args& args) {
   if (args.has("seam") && args.get("seam").empty()) throwInput("saddle", "--seam needs a file name");
   checkOutputs(args, plan_path.empty() ? std::vector<NamedOutput>{} : std::vector<NamedOutput>{{plan_path, "--plan"}});
   const std::vector<Eigen::Vector3d> seam =
-      args.has("seam") ? readSeamCsv(args.get("seam")) : std::vector<Eigen::Vector3d>{};
+      args.has("seam") ? calib::readPointsCsv(args.get("seam")) : std::vector<Eigen::Vector3d>{};
 
   const auto cloud = readScan(args, path);
   if (cloud->empty()) throwInput(path, "the cloud has no finite points");

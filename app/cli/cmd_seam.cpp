@@ -1,6 +1,5 @@
 // weldbench-cli seam: the seam from one frame (image + organised cloud +
 // intrinsics; DESIGN §4.1, seed 001 §4.1-4.2).
-#include <iomanip>
 #include <sstream>
 
 #include "algorithms/core/atomic_file.h"
@@ -8,6 +7,7 @@
 #include "algorithms/vision/frame_io.h"
 #include "algorithms/vision/seam_lift.h"
 #include "app/cli/commands.h"
+#include "calibration/pose/pose_csv.h"
 
 namespace wb::cli {
 namespace {
@@ -29,13 +29,6 @@ cv::Rect parseRoi(const std::string& text, const cv::Size& image) {
     throwInput("--roi", text + " is not inside the " + std::to_string(image.width) + " x " +
                             std::to_string(image.height) + " image");
   return roi;
-}
-
-std::string seamCsv(const std::vector<Eigen::Vector3d>& points) {
-  std::ostringstream o;
-  o << "x,y,z\n" << std::setprecision(6) << std::fixed;
-  for (const auto& p : points) o << p.x() << "," << p.y() << "," << p.z() << "\n";
-  return o.str();
 }
 
 nlohmann::json point(const Eigen::Vector3d& p) { return vec3(p.x(), p.y(), p.z()); }
@@ -79,7 +72,7 @@ int runSeam(const Args& args) {
   if (args.has("roi")) options.chains.roi = parseRoi(args.get("roi"), frame.image.size());
   const vision::MonoSeam seam = vision::findMonoSeam(frame, options, args.get("image"));
   AtomicFileSet files;  // the seam and the JSON, or neither
-  files.add(out, seamCsv(seam.points));
+  files.add(out, calib::formatPointsCsv(seam.points));
 
   nlohmann::json j;
   j["output"] = out;

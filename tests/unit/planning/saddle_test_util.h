@@ -102,8 +102,9 @@ inline SaddleErrors saddleErrors(const wb::SaddleResult& r, const nlohmann::json
       return Vector3d((w - w.dot(a) * a).normalized());
     };
     wb::SeamCorner c;
-    if (!wb::seamCorner(t, normal(tm), normal(tb), c)) continue;
-    const Vector3d truth_axis = wb::torchAxis(c, t, work == 0 ? 0.5 * c.opening_rad : work, travel);
+    double w = 0;
+    if (!wb::seamCorner(t, normal(tm), normal(tb), c) || !wb::workAngle(c, work, w)) continue;
+    const Vector3d truth_axis = wb::torchAxis(c, t, w, travel);
     const double ang = std::atan2(truth_axis.cross(sp.axis).norm(), truth_axis.dot(sp.axis));
     asq += ang * ang;
     e.attitude_max_rad = std::max(e.attitude_max_rad, ang);

@@ -1098,10 +1098,9 @@ void PlanningPage::fillSaddle() {
     tilt.emplace_back(a, std::atan2(n.cross(p.axis).norm(), n.dot(p.axis)) * kRadToDeg);
   }
   std::sort(tilt.begin(), tilt.end(), [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
-  const std::vector<double> phis = r.curve.equalArcLengthAngles(int(r.model_samples.size()));
   for (std::size_t i = 0; i < r.model_samples.size(); ++i) {
     if (!r.seen[i]) continue;
-    double a = (phis[i] - phi0) * kRadToDeg;
+    double a = (r.sample_angles[i] - phi0) * kRadToDeg;
     if (a < 0) a += 360;
     seam.emplace_back(a, (r.observed[i] - r.model_samples[i]).norm());
   }
