@@ -91,7 +91,7 @@ class Reader {
 
   PlanPose pose(const json& v, const std::string& path) const {
     if (!v.is_object()) fail(path, "expected an object {\"p\": [x,y,z], \"q\": [w,x,y,z]}");
-    onlyKeys(v, path, {"p", "q"});
+    onlyKeys(v, path, {"p", "q", "v"});
     PlanPose out;
     const auto p = numbers(member(v, path, "p", "position [x,y,z] in mm"), path + ".p", 3);
     for (std::size_t i = 0; i < 3; ++i)
@@ -105,6 +105,11 @@ class Reader {
     if (std::abs(norm - 1.0) > 1e-3)
       fail(path + ".q", "quaternion is not unit length (norm " + formatNumber(norm) + "; expected 1 ± 0.001)");
     out.q = quat.normalized();
+    if (v.contains("v")) {
+      out.v = number(v["v"], path + ".v");
+      if (out.v <= 0)
+        fail(path + ".v", formatNumber(out.v) + " must be > 0 (mm/s; leave \"v\" out for the weld's speed)");
+    }
     return out;
   }
 
@@ -246,8 +251,11 @@ json planToJson(const Plan& plan) {
   json welds = json::array();
   for (const auto& w : plan.welds) {
     json poses = json::array();
-    for (const auto& p : w.poses)
-      poses.push_back({{"p", {p.p.x(), p.p.y(), p.p.z()}}, {"q", {p.q.w(), p.q.x(), p.q.y(), p.q.z()}}});
+    for (const auto& p : w.poses) {
+      json pose = {{"p", {p.p.x(), p.p.y(), p.p.z()}}, {"q", {p.q.w(), p.q.x(), p.q.y(), p.q.z()}}};
+      if (p.v > 0) pose["v"] = p.v;
+      poses.push_back(pose);
+    }
     json o = {{"id", w.id}, {"process", weldProcessName(w.process)}, {"poses", poses}};
     if (w.speed_mm_s > 0) o["speed_mm_s"] = w.speed_mm_s;
     o["layer"] = w.layer;

@@ -5,8 +5,14 @@
 // {"units": "mm",
 //  "frame": {"name": ..., "base_T_frame": 4x4},
 //  "tool":  {"name": ..., "flange_T_tcp": 4x4},
-//  "welds": [{"id": ..., "process": "spot"|"arc", "poses": [{"p": [x,y,z], "q": [w,x,y,z]}],
+//  "welds": [{"id": ..., "process": "spot"|"arc", "poses": [{"p": [x,y,z], "q": [w,x,y,z], "v": mm/s}],
 //             "speed_mm_s": ..., "layer": ..., "bead": ...}]}
+//
+// A pose's optional "v" is the travel speed of the welding move that arrives
+// at it, overriding the weld's speed_mm_s there (speed compensation, DESIGN
+// §4.1, seed 003). No welding move arrives at the first pose of an arc weld
+// (it is reached at the travel speed before the arc is struck) nor at a spot,
+// so their "v" is read and kept but not used (the exporters warn).
 //
 // Poses are frame_T_tcp: where the tool centre point (the wire tip, tool Z
 // along the torch towards the work) must be, in the plan's frame, in mm.
@@ -25,6 +31,7 @@ const char* weldProcessName(WeldProcess p);  // "spot", "arc"
 struct PlanPose {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();            // mm, in the plan frame
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  // unit (normalised on reading), [w,x,y,z] in JSON
+  double v = 0;  // mm/s, the welding move arriving here; 0 = not given (the weld's speed_mm_s applies)
   Eigen::Isometry3d frame_T_tcp() const;
 };
 
@@ -80,8 +87,8 @@ Plan placePlan(const Plan& plan, const PlanFrame& frame);
 // Refused: not JSON, units other than mm, a missing frame or tool, a transform
 // that is not rigid, no welds, an unknown process, an arc weld with fewer than
 // two poses, a spot weld with other than one pose, an arc weld without a
-// positive speed, NaN/Inf, a zero or non-unit quaternion, duplicate weld ids,
-// unknown keys.
+// positive speed, a pose "v" that is not a number > 0, NaN/Inf, a zero or
+// non-unit quaternion, duplicate weld ids, unknown keys.
 Plan parsePlan(const std::string& text, const std::string& source);
 Plan loadPlan(const std::string& path);
 nlohmann::json planToJson(const Plan& plan);
