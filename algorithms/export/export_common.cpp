@@ -136,6 +136,43 @@ Date exportDate(const ExportOptions& options) {
 
 double weldSpeed(const WeldPath& path) { return path.weld->speed_mm_s; }
 
+double weldMoveSpeed(const WeldPath& path, std::size_t k) {
+  if (path.weld->process != WeldProcess::Arc || k == 0 || k >= path.weld->poses.size())
+    throw std::logic_error("export: weldMoveSpeed of a move that is not a welding move of an arc weld");
+  const double v = path.weld->poses[k].v;
+  return v > 0 ? v : path.weld->speed_mm_s;
+}
+
+std::string weldMoveSpeedName(const WeldPath& path, std::size_t k) {
+  return path.weld->poses.at(k).v > 0 ? "poses[" + std::to_string(k) + "].v" : "welding speed";
+}
+
+void checkWeldMoveSpeeds(const Plan& plan, const WeldPath& path, double lo, double hi, const std::string& rule) {
+  if (path.weld->process != WeldProcess::Arc) return;
+  for (std::size_t k = 1; k < path.weld->poses.size(); ++k)
+    checkSpeed(plan, &path, weldMoveSpeedName(path, k), weldMoveSpeed(path, k), lo, hi, rule);
+}
+
+bool hasPoseSpeeds(const Plan& plan) {
+  for (const auto& w : plan.welds)
+    for (const auto& p : w.poses)
+      if (p.v > 0) return true;
+  return false;
+}
+
+std::vector<std::string> unusedPoseSpeedWarnings(const Plan& plan) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < plan.welds.size(); ++i) {
+    const PlanWeld& w = plan.welds[i];
+    if (w.poses.empty() || !(w.poses[0].v > 0)) continue;
+    out.push_back("weld " + w.id + ": poses[0].v " + formatNumber(w.poses[0].v) + " mm/s is not used (" +
+                  (w.process == WeldProcess::Arc
+                       ? "the first pose of an arc weld is reached at the travel speed before the arc is struck)"
+                       : "a spot weld does not travel)"));
+  }
+  return out;
+}
+
 std::string planSummary(const Plan& plan) {
   std::size_t arc = 0, spot = 0, poses = 0;
   for (const auto& w : plan.welds) {

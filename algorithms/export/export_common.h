@@ -59,8 +59,25 @@ struct Date {
 // options.date parsed ("YYYY-MM-DD HH:MM"), or the local time now when empty.
 Date exportDate(const ExportOptions& options);
 
-// The plan's speed for the welding moves of an arc weld.
+// The weld's own speed_mm_s (the welding moves of an arc weld whose poses
+// carry no "v").
 double weldSpeed(const WeldPath& path);
+
+// The speed of the welding move of an arc weld that arrives at poses[k]
+// (1 <= k < poses.size()): the pose's "v" when given (> 0), else the weld's
+// speed_mm_s. The one rule every exporter writes its welding moves with.
+double weldMoveSpeed(const WeldPath& path, std::size_t k);
+// What messages call that speed: "welding speed" when it is the weld's
+// speed_mm_s, "poses[k].v" when it is the pose's own.
+std::string weldMoveSpeedName(const WeldPath& path, std::size_t k);
+// checkSpeed of every welding move of an arc weld (weldMoveSpeed, named by
+// weldMoveSpeedName); nothing for a spot weld.
+void checkWeldMoveSpeeds(const Plan& plan, const WeldPath& path, double lo, double hi, const std::string& rule);
+// True when any pose of the plan carries its own "v".
+bool hasPoseSpeeds(const Plan& plan);
+// Warnings for the "v" no welding move uses: the first pose of an arc weld (reached at the travel speed before
+// the arc is struck) and a spot's pose. Exporter::write adds them to every export's warnings.
+std::vector<std::string> unusedPoseSpeedWarnings(const Plan& plan);
 
 // One line "<what>: <n> welds (<a> arc, <s> spot), <p> poses" for headers.
 std::string planSummary(const Plan& plan);

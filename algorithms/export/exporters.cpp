@@ -165,6 +165,7 @@ ExportedProgram Exporter::write(const Plan& plan, const ExportOptions& options) 
   if (isCameraFrame(plan)) notes.push_back(cameraFrameWarning());
   ExportedProgram p = writeProgram(plan, options, notes);
   p.warnings.insert(p.warnings.begin(), notes.begin(), notes.end());
+  for (auto& w : exporting::unusedPoseSpeedWarnings(plan)) p.warnings.push_back(std::move(w));
   return p;
 }
 
