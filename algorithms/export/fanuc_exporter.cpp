@@ -4,7 +4,8 @@
 //   LINE_COUNT = the number of /MN lines, /MN, /POS, /END;
 // - /MN lines "n:J P[i] pct% FINE ;", "n:L P[i] v mm/sec FINE|CNT100 ;" with
 //   whole numbers (mm/sec 1..2000, or cm/min when the speed is not a whole
-//   mm/sec), "Arc Start[n]" / "Arc End[n]", "WAIT t(sec)", remarks "! text" of
+//   mm/sec; a welding move at its pose's "v" or the weld's speed_mm_s),
+//   "Arc Start[n]" / "Arc End[n]", "WAIT t(sec)", remarks "! text" of
 //   at most 32 characters;
 // - /POS P[i]{ GP1: UF, UT, CONFIG, X, Y, Z in mm, W, P, R in degrees } with
 //   R = Rz(R)·Ry(P)·Rx(W) (about the fixed X, Y, Z); every P[i] used in /MN
@@ -15,6 +16,7 @@
 // Printed precision: 0.001 mm and 0.001°; speeds 1 mm/sec or 1 cm/min.
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "algorithms/core/error.h"
@@ -59,8 +61,9 @@ class FanucExporter : public Exporter {
     if (std::abs(mm_s - std::round(mm_s)) < 1e-9) return std::to_string(long(std::lround(mm_s))) + "mm/sec";
     const long cm_min = std::lround(mm_s * 6.0);
     if (std::abs(cm_min / 6.0 - mm_s) > 1e-9)
-      warnings.push_back(what + " " + formatNumber(mm_s) + " mm/s written as " + std::to_string(cm_min) +
-                         "cm/min = " + formatNumber(cm_min / 6.0) + " mm/s (Fanuc speeds are whole numbers)");
+      warnings.push_back((w ? "weld " + w->weld->id + ": " : std::string()) + what + " " + formatNumber(mm_s) +
+                         " mm/s written as " + std::to_string(cm_min) + "cm/min = " + formatNumber(cm_min / 6.0) +
+                         " mm/s (Fanuc speeds are whole numbers)");
     return std::to_string(cm_min) + "cm/min";
   }
 
@@ -107,9 +110,14 @@ class FanucExporter : public Exporter {
       mn.push_back("L " + p(w.poses[0]) + " " + travel + " FINE ;");
       mn.push_back("  Arc Start" + sched + " ;");
       if (w.weld->process == WeldProcess::Arc) {
-        const std::string v = speed(plan, &w, "welding speed", weldSpeed(w), out.warnings);
-        for (std::size_t k = 1; k < w.poses.size(); ++k)
-          mn.push_back("L " + p(w.poses[k]) + " " + v + " " + (k + 1 < w.poses.size() ? term : "FINE") + " ;");
+        std::map<double, std::string> written;  // each speed converted (and its rounding warned) once a weld
+        for (std::size_t k = 1; k < w.poses.size(); ++k) {
+          const double mm_s = weldMoveSpeed(w, k);
+          auto it = written.find(mm_s);
+          if (it == written.end())
+            it = written.emplace(mm_s, speed(plan, &w, weldMoveSpeedName(w, k), mm_s, out.warnings)).first;
+          mn.push_back("L " + p(w.poses[k]) + " " + it->second + " " + (k + 1 < w.poses.size() ? term : "FINE") + " ;");
+        }
       } else {
         mn.push_back("  WAIT " + fixed(o.spot_time_s, 2) + "(sec) ;");
       }

@@ -8,12 +8,14 @@
 // - //INST, ///DATE YYYY/MM/DD HH:MM, ///COMM (at most 32 characters),
 //   ///ATTR SC,RW, ///GROUP1 RB1, NOP ... END;
 // - MOVJ C... VJ=percent (0.01 resolution), MOVL C... V=mm/s (0.1
-//   resolution), PL=1 blends, ARCON ASF#(n) / ARCOF AEF#(n), TIMER T=s;
+//   resolution; each welding move at its own speed: a pose's "v" or the
+//   weld's speed_mm_s), PL=1 blends, ARCON ASF#(n) / ARCOF AEF#(n), TIMER T=s;
 //   every C position is used by exactly one move; comments ' at most 32 characters.
 // The controller's own tool and user frame files hold the tool and the frame:
 // ///TOOL tool_number must be the plan's tool; with user_frame 0 the poses
 // are written in the robot base frame (base_T_frame · frame_T_tcp).
 // Printed precision: 0.001 mm and 0.0001°.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -78,12 +80,16 @@ class JbiExporter : public Exporter {
     std::size_t total = 0;
     for (const auto& w : paths) {
       total += w.poses.size() + 2;
-      if (w.weld->process == WeldProcess::Arc) {
-        checkSpeed(plan, &w, "welding speed", weldSpeed(w), 0.1, 1500, rule);
-        const double rounded = std::round(weldSpeed(w) * 10) / 10;
-        if (std::abs(rounded - weldSpeed(w)) > 1e-9)
-          out.warnings.push_back("weld " + w.weld->id + ": speed " + formatNumber(weldSpeed(w)) +
-                                 " mm/s written as V=" + fixed(rounded, 1) + " (resolution 0.1 mm/s)");
+      checkWeldMoveSpeeds(plan, w, 0.1, 1500, rule);
+      // One warning for each speed rounded, the weld's own or a pose's (at its first pose).
+      std::vector<double> warned;
+      for (std::size_t k = 1; w.weld->process == WeldProcess::Arc && k < w.poses.size(); ++k) {
+        const double v = weldMoveSpeed(w, k), rounded = std::round(v * 10) / 10;
+        if (std::abs(rounded - v) <= 1e-9 || std::find(warned.begin(), warned.end(), v) != warned.end()) continue;
+        warned.push_back(v);
+        const std::string which = v == weldSpeed(w) ? "speed" : "poses[" + std::to_string(k) + "].v";
+        out.warnings.push_back("weld " + w.weld->id + ": " + which + " " + formatNumber(v) +
+                               " mm/s written as V=" + fixed(rounded, 1) + " (resolution 0.1 mm/s)");
       }
     }
     if (total > kMaxPositions)
@@ -118,9 +124,9 @@ class JbiExporter : public Exporter {
       inst.push_back("MOVL " + put(w.poses[0]) + vTravel);
       if (arc) {
         inst.push_back("ARCON ASF" + sched);
-        const std::string v = " V=" + fixed(weldSpeed(w), 1);
         for (std::size_t k = 1; k < w.poses.size(); ++k)
-          inst.push_back("MOVL " + put(w.poses[k]) + v + (k + 1 < w.poses.size() ? pl : ""));
+          inst.push_back("MOVL " + put(w.poses[k]) + " V=" + fixed(weldMoveSpeed(w, k), 1) +
+                         (k + 1 < w.poses.size() ? pl : ""));
         inst.push_back("ARCOF AEF" + sched);
       } else {
         inst.push_back("ARCON ASF" + sched);

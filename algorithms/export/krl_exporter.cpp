@@ -6,6 +6,8 @@
 //   S (Status) and T (Turn) are used by PTP motions only, LIN ignores them;
 // - $BASE and $TOOL hold the work frame and the TCP, $IPO_MODE = #BASE for a
 //   robot-guided tool; $VEL.CP is in m/s (at most 2 m/s here), $VEL_AXIS[i] in percent;
+//   a welding LIN runs at its pose's "v" or the weld's speed_mm_s, $VEL.CP
+//   written before the first and wherever the speed changes;
 // - the advance run executes outputs early, so the arc switches behind
 //   WAIT SEC 0 (an advance-run stop) to happen where the robot is.
 // Arc on/off are clearly marked user calls (WB_ARC_ON, WB_ARC_OFF, WB_SPOT)
@@ -54,8 +56,7 @@ class KrlExporter : public Exporter {
     checkSpeed(plan, nullptr, "travel_speed_mm_s", o.travel_speed_mm_s, 0.001, 2000, rule);
     if (o.arc_output < 1) refuse(plan, "arc_output 0: KUKA outputs are $OUT[1] and up");
     const auto paths = weldPaths(plan, o.approach_mm);
-    for (const auto& w : paths)
-      if (w.weld->process == WeldProcess::Arc) checkSpeed(plan, &w, "welding speed", weldSpeed(w), 0.001, 2000, rule);
+    for (const auto& w : paths) checkWeldMoveSpeeds(plan, w, 0.001, 2000, rule);
 
     const std::string st = ",S " + std::to_string(o.kuka_status) + ",T " + std::to_string(o.kuka_turn) +
                            ",E1 0.0,E2 0.0,E3 0.0,E4 0.0,E5 0.0,E6 0.0}";
@@ -112,10 +113,14 @@ class KrlExporter : public Exporter {
       src.push_back("LIN " + x + "P1");
       if (arc) {
         src.push_back("WB_ARC_ON()");
-        src.push_back("$VEL.CP=" + mps(weldSpeed(w)));
         const std::size_t n = w.poses.size();
-        for (std::size_t k = 1; k < n; ++k)
+        std::string vel;  // $VEL.CP as last written: set before the first welding LIN, then where it changes
+        for (std::size_t k = 1; k < n; ++k) {
+          const std::string v = mps(weldMoveSpeed(w, k));
+          if (v != vel) src.push_back("$VEL.CP=" + v);
+          vel = v;
           src.push_back("LIN " + x + "P" + std::to_string(k + 1) + (blend && k + 1 < n ? " C_DIS" : ""));
+        }
         src.push_back("WB_ARC_OFF()");
         src.push_back("$VEL.CP=" + mps(o.travel_speed_mm_s));
         out.moves += n - 1;

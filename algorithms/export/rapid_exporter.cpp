@@ -7,9 +7,11 @@
 // - speeddata [v_tcp mm/s, v_ori deg/s, v_leax mm/s, v_reax deg/s], v_tcp <= 7000;
 // - ArcLStart moves to the seam start and strikes the arc there, ArcL welds,
 //   ArcLEnd welds to the end and ends the process; welddata's weld_speed is the
-//   welding speed.
+//   welding speed. A move to a pose with its own "v" gets a speeddata and a
+//   welddata of that speed (one pair for each distinct speed of a weld).
 // Printed precision: 0.001 mm, quaternion components 6 decimals (RAPID num is
 // single precision; the rotation error is below 0.0002°).
+#include <algorithm>
 #include <sstream>
 
 #include "algorithms/core/pose_convention.h"
@@ -37,7 +39,9 @@ std::string robtarget(const Eigen::Isometry3d& t) {
   return "[" + pos(t.translation()) + "," + orient(t.linear()) + ",[0,0,0,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]]";
 }
 
-std::string speeddata(double mm_s) { return "[" + trimmed(mm_s, 3) + ",500,5000,1000]"; }
+// v_tcp as printed (trimmed to 0.001 mm/s).
+std::string speeddata(const std::string& v_tcp) { return "[" + v_tcp + ",500,5000,1000]"; }
+std::string speeddata(double mm_s) { return speeddata(trimmed(mm_s, 3)); }
 
 // arcdata [sched, mode, voltage, wirefeed, control, current, voltage2, wirefeed2, control2].
 std::string arcdata(int sched) { return "[" + std::to_string(sched) + ",0,0,0,0,0,0,0,0]"; }
@@ -60,9 +64,28 @@ class RapidExporter : public Exporter {
       out.warnings.push_back("module name '" + o.name + "' written as '" + out.name + "' (RAPID identifier rules)");
     checkSpeed(plan, nullptr, "travel_speed_mm_s", o.travel_speed_mm_s, 0.001, 7000, "speeddata v_tcp <= 7000");
     const auto paths = weldPaths(plan, o.approach_mm);
-    for (const auto& w : paths)
-      if (w.weld->process == WeldProcess::Arc)
-        checkSpeed(plan, &w, "welding speed", weldSpeed(w), 0.001, 7000, "speeddata v_tcp <= 7000");
+    for (const auto& w : paths) checkWeldMoveSpeeds(plan, w, 0.001, 7000, "speeddata v_tcp <= 7000");
+
+    // The welding speeds of each arc weld as written (trimmed to 0.001 mm/s), the weld's speed_mm_s first (its
+    // speeddata vWb<id> and welddata wdWb<id>), then each other speed of a pose's "v" in the order they come.
+    std::vector<std::vector<std::string>> speeds(paths.size());
+    std::vector<std::vector<std::size_t>> moveSpeed(paths.size());  // per pose k >= 1: index into speeds
+    for (const auto& w : paths) {
+      auto& list = speeds[w.index];
+      list.push_back(trimmed(weldSpeed(w), 3));
+      if (w.weld->process != WeldProcess::Arc) continue;
+      moveSpeed[w.index].push_back(0);  // pose 0: no welding move arrives there
+      for (std::size_t k = 1; k < w.poses.size(); ++k) {
+        const std::string v = trimmed(weldMoveSpeed(w, k), 3);
+        const auto at = std::find(list.begin(), list.end(), v);
+        moveSpeed[w.index].push_back(std::size_t(at - list.begin()));
+        if (at == list.end()) list.push_back(v);
+      }
+    }
+    auto suffix = [&](const WeldPath& w, std::size_t k) {
+      const std::size_t j = moveSpeed[w.index][k];
+      return std::to_string(w.index + 1) + (j == 0 ? "" : "_v" + std::to_string(j));
+    };
 
     std::vector<std::string> l;
     const std::string wobj = "wbTool\\WObj:=wbWobj";
@@ -104,6 +127,13 @@ class RapidExporter : public Exporter {
       // ArcLEnd gets the travel speed rather than a speed of 0.
       l.push_back("  PERS welddata wdWb" + id + ":=[" + trimmed(arc ? weldSpeed(w) : o.travel_speed_mm_s, 3) + ",0," +
                   arcdata(o.weld_schedule) + "," + kNoArc + "];");
+      // Poses with their own "v": a speeddata and a welddata for each other speed, vWb<id>_v<j>/wdWb<id>_v<j>.
+      for (std::size_t j = 1; j < speeds[w.index].size(); ++j) {
+        const std::string& v = speeds[w.index][j];
+        const std::string n = id + "_v" + std::to_string(j);
+        l.push_back("  CONST speeddata vWb" + n + ":=" + speeddata(v) + ";");
+        l.push_back("  PERS welddata wdWb" + n + ":=[" + v + ",0," + arcdata(o.weld_schedule) + "," + kNoArc + "];");
+      }
       l.push_back("  CONST robtarget pWb" + id + "A:=" + robtarget(w.approach) + ";");
       for (std::size_t k = 0; k < w.poses.size(); ++k)
         l.push_back("  CONST robtarget pWb" + id + "_" + std::to_string(k + 1) + ":=" + robtarget(w.poses[k]) + ";");
@@ -123,9 +153,10 @@ class RapidExporter : public Exporter {
         const std::size_t n = w.poses.size();
         l.push_back("    ArcLStart " + p + "_1,vWbTravel" + seam + "fine," + wobj + ";");
         for (std::size_t k = 1; k + 1 < n; ++k)
-          l.push_back("    ArcL " + p + "_" + std::to_string(k + 1) + ",vWb" + id + seam +
-                      (blend ? "zWbWeld," : "fine,") + wobj + ";");
-        l.push_back("    ArcLEnd " + p + "_" + std::to_string(n) + ",vWb" + id + seam + "fine," + wobj + ";");
+          l.push_back("    ArcL " + p + "_" + std::to_string(k + 1) + ",vWb" + suffix(w, k) + ",smWb,wdWb" +
+                      suffix(w, k) + "," + (blend ? "zWbWeld," : "fine,") + wobj + ";");
+        l.push_back("    ArcLEnd " + p + "_" + std::to_string(n) + ",vWb" + suffix(w, n - 1) + ",smWb,wdWb" +
+                    suffix(w, n - 1) + ",fine," + wobj + ";");
         out.moves += n;
       } else {
         // Arc spot: strike at the pose, hold, end the process at the same pose.

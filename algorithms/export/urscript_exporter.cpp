@@ -5,7 +5,8 @@
 // - set_tcp(pose) sets the TCP from the flange; poses are given in the plan
 //   frame and mapped to the base with pose_trans(frame, pose);
 // - movej(pose, a rad/s², v rad/s), movel(pose, a m/s², v m/s),
-//   movep(pose, a, v, r) for process moves at constant speed with blend radius r (m);
+//   movep(pose, a, v, r) for process moves at constant speed with blend radius r (m),
+//   each at its pose's "v" or the weld's speed_mm_s;
 // - set_standard_digital_out(n, b), n in 0..7, sleep(s).
 // The file is one def, as the controller runs it when sent to its script port;
 // a PolyScope Script node that includes it calls name() after it.
@@ -52,8 +53,7 @@ class UrScriptExporter : public Exporter {
     if (o.arc_output > 7)
       throwInput("export", "--arc-output " + std::to_string(o.arc_output) + ": UR standard digital outputs are 0..7");
     const auto paths = weldPaths(plan, o.approach_mm);
-    for (const auto& w : paths)
-      if (w.weld->process == WeldProcess::Arc) checkSpeed(plan, &w, "welding speed", weldSpeed(w), 0.001, 1000, rule);
+    for (const auto& w : paths) checkWeldMoveSpeeds(plan, w, 0.001, 1000, rule);
 
     // Joint speed: percent of 180°/s, the slowest joint's nominal maximum on UR3..UR10.
     const std::string vj = trimmed(o.joint_speed_percent / 100.0 * kPi, 4);
@@ -86,9 +86,9 @@ class UrScriptExporter : public Exporter {
       l.push_back("  movel(" + at(w.poses[0]) + ", " + travel + ")");
       l.push_back("  wb_arc_on()");
       if (w.weld->process == WeldProcess::Arc) {
-        const std::string v = "a=1.2, v=" + trimmed(weldSpeed(w) / 1000.0, 6);
         for (std::size_t k = 1; k < w.poses.size(); ++k)
-          l.push_back("  movep(" + at(w.poses[k]) + ", " + v + ", r=" + (k + 1 < w.poses.size() ? blend : "0") + ")");
+          l.push_back("  movep(" + at(w.poses[k]) + ", a=1.2, v=" + trimmed(weldMoveSpeed(w, k) / 1000.0, 6) +
+                      ", r=" + (k + 1 < w.poses.size() ? blend : "0") + ")");
         out.moves += w.poses.size() - 1;
       } else {
         l.push_back("  sleep(" + trimmed(o.spot_time_s, 3) + ")");
