@@ -1,7 +1,13 @@
 // CSV and JSON tables for anything else: one row per plan pose with every
 // convention's angles (DESIGN §3), positions in the plan frame.
 // CSV columns: weld,process,layer,bead,index,speed_mm_s,x,y,z,qw,qx,qy,qz,
-// kuka_a,kuka_b,kuka_c,w,p,r,ur_rx,ur_ry,ur_rz (mm, degrees, UR radians).
+// kuka_a,kuka_b,kuka_c,w,p,r,ur_rx,ur_ry,ur_rz (mm, degrees, UR radians),
+// and, when any pose of the plan carries its own "v", a last column v_mm_s
+// (JSON: "v_mm_s" in every row): the speed of the move that arrives at the
+// pose, as the programs run it: the welding move's (the pose's "v", else the
+// weld's speed_mm_s) from the second pose of an arc weld on, the travel speed
+// (travel_speed_mm_s) at the first pose of an arc weld and at a spot. A plan
+// without "v" keeps the table it always had (users' scripts read it).
 // Printed precision: 0.000001 mm and degrees, 9 decimals for quaternions and
 // radians. Approach and retreat points are the program's business, not the table's.
 #include <sstream>
@@ -18,15 +24,19 @@ struct Row {
   const PlanWeld* weld;
   std::size_t index;
   std::vector<double> quat, kuka, rpy, ur;
+  double v_mm_s;  // the speed of the move arriving at the pose
 };
 
-std::vector<Row> rows(const Plan& plan) {
+std::vector<Row> rows(const Plan& plan, const ExportOptions& o) {
   std::vector<Row> out;
   for (const auto& w : weldPaths(plan, 0)) {
-    for (std::size_t k = 0; k < w.poses.size(); ++k)
+    for (std::size_t k = 0; k < w.poses.size(); ++k) {
+      const bool welding = w.weld->process == WeldProcess::Arc && k > 0;
       out.push_back({w.weld, k, poseToValues(w.poses[k], PoseConvention::Quaternion),
                      poseToValues(w.poses[k], PoseConvention::Kuka), poseToValues(w.poses[k], PoseConvention::Rpy),
-                     poseToValues(w.poses[k], PoseConvention::UR)});
+                     poseToValues(w.poses[k], PoseConvention::UR),
+                     welding ? weldMoveSpeed(w, k) : o.travel_speed_mm_s});
+    }
   }
   return out;
 }
@@ -52,8 +62,10 @@ class CsvExporter : public Exporter {
     std::ostringstream s;
     // A comment line before the header row: pandas (comment='#'), numpy and gnuplot skip it.
     for (const auto& n : headerNotes(notes, 0)) s << "# " << n << "\n";
-    s << "weld,process,layer,bead,index,speed_mm_s,x,y,z,qw,qx,qy,qz,kuka_a,kuka_b,kuka_c,w,p,r,ur_rx,ur_ry,ur_rz\n";
-    for (const auto& r : rows(plan)) {
+    const bool v = hasPoseSpeeds(plan);
+    s << "weld,process,layer,bead,index,speed_mm_s,x,y,z,qw,qx,qy,qz,kuka_a,kuka_b,kuka_c,w,p,r,ur_rx,ur_ry,ur_rz"
+      << (v ? ",v_mm_s" : "") << "\n";
+    for (const auto& r : rows(plan, o)) {
       s << csvField(r.weld->id) << "," << weldProcessName(r.weld->process) << "," << r.weld->layer << ","
         << r.weld->bead << "," << r.index << "," << trimmed(r.weld->speed_mm_s, 6);
       for (int i = 0; i < 3; ++i) s << "," << fixed(r.quat[std::size_t(i)], 6);
@@ -61,6 +73,7 @@ class CsvExporter : public Exporter {
       for (int i = 3; i < 6; ++i) s << "," << fixed(r.kuka[std::size_t(i)], 6);
       for (int i = 3; i < 6; ++i) s << "," << fixed(r.rpy[std::size_t(i)], 6);
       for (int i = 3; i < 6; ++i) s << "," << fixed(r.ur[std::size_t(i)], 9);
+      if (v) s << "," << trimmed(r.v_mm_s, 6);
       s << "\n";
       ++out.moves;
     }
@@ -79,19 +92,22 @@ class JsonExporter : public Exporter {
                                const std::vector<std::string>& notes) const override {
     ExportedProgram out;
     out.name = o.name;
+    const bool v = hasPoseSpeeds(plan);
     nlohmann::json poses = nlohmann::json::array();
-    for (const auto& r : rows(plan)) {
-      poses.push_back({{"weld", r.weld->id},
-                       {"process", weldProcessName(r.weld->process)},
-                       {"layer", r.weld->layer},
-                       {"bead", r.weld->bead},
-                       {"index", r.index},
-                       {"speed_mm_s", r.weld->speed_mm_s},
-                       {"p", {r.quat[0], r.quat[1], r.quat[2]}},
-                       {"q", {r.quat[3], r.quat[4], r.quat[5], r.quat[6]}},
-                       {"kuka_abc_deg", {r.kuka[3], r.kuka[4], r.kuka[5]}},
-                       {"rpy_wpr_deg", {r.rpy[3], r.rpy[4], r.rpy[5]}},
-                       {"ur_rotvec_rad", {r.ur[3], r.ur[4], r.ur[5]}}});
+    for (const auto& r : rows(plan, o)) {
+      nlohmann::json row = {{"weld", r.weld->id},
+                            {"process", weldProcessName(r.weld->process)},
+                            {"layer", r.weld->layer},
+                            {"bead", r.weld->bead},
+                            {"index", r.index},
+                            {"speed_mm_s", r.weld->speed_mm_s},
+                            {"p", {r.quat[0], r.quat[1], r.quat[2]}},
+                            {"q", {r.quat[3], r.quat[4], r.quat[5], r.quat[6]}},
+                            {"kuka_abc_deg", {r.kuka[3], r.kuka[4], r.kuka[5]}},
+                            {"rpy_wpr_deg", {r.rpy[3], r.rpy[4], r.rpy[5]}},
+                            {"ur_rotvec_rad", {r.ur[3], r.ur[4], r.ur[5]}}};
+      if (v) row["v_mm_s"] = r.v_mm_s;
+      poses.push_back(row);
       ++out.moves;
     }
     nlohmann::json j = planToJson(plan);
