@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -165,6 +166,69 @@ TEST(Plan, RefusesBadPlansWithTheFileAndTheJsonPath) {
   } catch (const wb::InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("broken.json: not valid JSON", 0), 0u);
   }
+}
+
+// A pose's own speed "v" (DESIGN §4.1): read when given, 0 when not; refused
+// unless a finite number > 0, with the pose's JSON path.
+TEST(Plan, PoseSpeedIsReadAndCheckedWithItsPath) {
+  json plan = goodPlan();
+  plan["welds"][0]["poses"][1]["v"] = 6.0;
+  const wb::Plan p = wb::parsePlan(plan.dump(), "plan.json");
+  EXPECT_EQ(p.welds[0].poses[0].v, 0);  // not given: the weld's speed_mm_s applies
+  EXPECT_EQ(p.welds[0].poses[1].v, 6.0);
+  EXPECT_EQ(p.welds[0].speed_mm_s, 8.5);  // the weld's own speed is kept
+  EXPECT_EQ(p.welds[1].poses[0].v, 0);
+  EXPECT_EQ(wb::parsePlan(goodPlan().dump(), "plan.json").welds[0].poses[1].v, 0);
+
+  const std::string at = "plan.json: welds[0].poses[1].v: ";
+  const std::string hint = " must be > 0 (mm/s; leave \"v\" out for the weld's speed)";
+  plan["welds"][0]["poses"][1]["v"] = 0;
+  EXPECT_EQ(error(plan), at + "0" + hint);
+  plan["welds"][0]["poses"][1]["v"] = -5.2;
+  EXPECT_EQ(error(plan), at + "-5.2" + hint);
+  plan["welds"][0]["poses"][1]["v"] = "6";
+  EXPECT_EQ(error(plan), at + "expected a number, got \"6\"");
+  plan["welds"][0]["poses"][1]["v"] = true;
+  EXPECT_EQ(error(plan), at + "expected a number, got true");
+  // JSON has no NaN: nlohmann writes a NaN as null, and a literal NaN is not JSON.
+  plan["welds"][0]["poses"][1]["v"] = std::nan("");
+  EXPECT_EQ(error(plan), at + "expected a number, got null");
+  plan["welds"][0]["poses"][1]["v"] = 7.25;
+  std::string text = plan.dump();
+  const std::string nanText = std::string(text).replace(text.find("7.25"), 4, "NaN");
+  try {
+    wb::parsePlan(nanText, "plan.json");
+    ADD_FAILURE() << "no error";
+  } catch (const wb::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("plan.json: not valid JSON", 0), 0u) << e.what();
+  }
+  // Nor is an infinity: an overflowing literal is refused by the JSON reader.
+  text.replace(text.find("7.25"), 4, "1e999");
+  try {
+    wb::parsePlan(text, "plan.json");
+    ADD_FAILURE() << "no error";
+  } catch (const wb::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("plan.json: not valid JSON", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1e999"), std::string::npos) << e.what();
+  }
+  // Other keys of a pose are still refused.
+  plan = goodPlan();
+  plan["welds"][0]["poses"][1]["speed"] = 6.0;
+  EXPECT_EQ(error(plan), "plan.json: welds[0].poses[1].speed: unknown key (expected one of p, q, v)");
+}
+
+TEST(Plan, PoseSpeedIsWrittenOnlyWhenGiven) {
+  json in = goodPlan();
+  in["welds"][0]["poses"][1]["v"] = 5.2;
+  const json out = wb::planToJson(wb::parsePlan(in.dump(), "plan.json"));
+  EXPECT_FALSE(out["welds"][0]["poses"][0].contains("v"));
+  EXPECT_EQ(out["welds"][0]["poses"][1]["v"], 5.2);
+  EXPECT_FALSE(out["welds"][1]["poses"][0].contains("v"));
+  const wb::Plan back = wb::parsePlan(out.dump(), "again.json");
+  EXPECT_EQ(back.welds[0].poses[0].v, 0);
+  EXPECT_EQ(back.welds[0].poses[1].v, 5.2);
+  // A plan without "v" writes no "v" anywhere.
+  EXPECT_EQ(wb::planToJson(wb::parsePlan(goodPlan().dump(), "plan.json")).dump().find("\"v\""), std::string::npos);
 }
 
 TEST(Plan, WriterRoundTripsAndLeavesNoTemporaryFile) {
