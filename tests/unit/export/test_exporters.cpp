@@ -135,10 +135,15 @@ void expectPose(const Eigen::Isometry3d& got, const Eigen::Isometry3d& want, con
 // The steps a controller must run for the plan: per weld a joint move to the
 // approach point, a linear move to the first pose, arc on, linear moves at the
 // welding speed, arc off, a linear retreat; a spot dwells instead of moving.
-// `to` maps plan-frame poses to the file's frame.
+// `to` maps plan-frame poses to the file's frame. `weldingSpeeds`, when not
+// empty, are the speeds of the welding moves in program order (each weld's
+// speed_mm_s otherwise), compared within `speedTol` when that is >= 0.
 void expectSteps(const ParsedProgram& prog, const wb::Plan& plan, const wb::ExportOptions& o, const std::string& format,
-                 const Eigen::Isometry3d& to, double jointValue) {
-  const Precision tol = precision(format);
+                 const Eigen::Isometry3d& to, double jointValue, const std::vector<double>& weldingSpeeds = {},
+                 double speedTol = -1) {
+  Precision tol = precision(format);
+  if (speedTol >= 0) tol.speed_mm_s = speedTol;
+  std::size_t welding = 0;
   std::vector<Step> want;
   const Eigen::Translation3d back(0, 0, -o.approach_mm);
   for (const auto& w : plan.welds) {
@@ -148,13 +153,15 @@ void expectSteps(const ParsedProgram& prog, const wb::Plan& plan, const wb::Expo
     want.push_back({Step::ArcOn, {}, 0, ""});
     if (w.process == wb::WeldProcess::Arc) {
       for (std::size_t k = 1; k < w.poses.size(); ++k)
-        want.push_back({Step::Linear, to * w.poses[k].frame_T_tcp(), w.speed_mm_s, ""});
+        want.push_back({Step::Linear, to * w.poses[k].frame_T_tcp(),
+                        weldingSpeeds.empty() ? w.speed_mm_s : weldingSpeeds.at(welding++), ""});
     } else {
       want.push_back({Step::Dwell, {}, o.spot_time_s, ""});
     }
     want.push_back({Step::ArcOff, {}, 0, ""});
     want.push_back({Step::Linear, to * last * back, o.travel_speed_mm_s, ""});
   }
+  ASSERT_EQ(welding, weldingSpeeds.size()) << format << ": the test's speeds do not fit the plan";
   ASSERT_EQ(prog.steps.size(), want.size()) << format;
   for (std::size_t i = 0; i < want.size(); ++i) {
     const std::string what = format + " step " + std::to_string(i) + " (" + prog.steps[i].target + ")";
@@ -422,6 +429,185 @@ TEST(Speeds, WrittenInEachVendorsUnits) {
   const std::string ur = text(wb::findExporter("urscript", "t").write(awkwardPlan(), o), ".script");
   EXPECT_NE(ur.find("a=1.2, v=0.0085, r=0.001)"), std::string::npos);  // m/s and a 1 mm blend in metres
   EXPECT_NE(ur.find("a=1.2, v=0.0085, r=0)"), std::string::npos);      // the last pose of a weld: no blend
+}
+
+// Per-pose speeds (DESIGN §4.1, "v"): the awkward plan with its own speeds at
+// some poses. Values chosen to be exact in every format (Fanuc: whole mm/sec
+// or cm/min, 1/6 mm/s; Yaskawa 0.1 mm/s). Welding moves in program order:
+// seam-1 (speed 8.5): -> pose 1 v 6.0, -> pose 2 v 5.5, -> pose 3 v 7.5;
+// seam 2 (speed 12): -> pose 1 no v: 12, -> pose 2 v 5.5.
+wb::Plan speedPlan() {
+  wb::Plan plan = awkwardPlan();
+  plan.source = "speeds.json";
+  plan.welds[0].poses[1].v = 6.0;
+  plan.welds[0].poses[2].v = 5.5;
+  plan.welds[0].poses[3].v = 7.5;
+  plan.welds[1].poses[2].v = 5.5;
+  return plan;
+}
+const std::vector<double> kSpeedPlanMoves = {6.0, 5.5, 7.5, 12, 5.5};
+
+class PoseSpeeds : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PoseSpeeds, EveryWeldingMoveComesBackAtItsPosesSpeed) {
+  const std::string format = GetParam();
+  const wb::Plan plan = speedPlan();
+  const wb::ExportOptions o = defaults();
+  const wb::ExportedProgram p = wb::findExporter(format, "t").write(plan, o);
+  const bool baseFrame = format == "jbi" || format == "fanuc";
+  // Exactly those speeds (1e-9: the readers' unit conversions), every pose in its place.
+  expectSteps(readBack(format, p), plan, o, format, baseFrame ? plan.base_T_frame : Eigen::Isometry3d::Identity(),
+              jointValue(format, o), kSpeedPlanMoves, 1e-9);
+  // Nothing was rounded.
+  for (const auto& w : p.warnings) EXPECT_EQ(w.find("mm/s written as"), std::string::npos) << format << ": " << w;
+}
+
+TEST_P(PoseSpeeds, AVOfThePlansOwnSpeedChangesNothing) {
+  const std::string format = GetParam();
+  wb::Plan same = awkwardPlan();
+  for (auto& w : same.welds)
+    for (auto& pose : w.poses) pose.v = w.speed_mm_s > 0 ? w.speed_mm_s : 0;
+  same.welds[0].poses[0].v = 0;  // (a first pose's v is warned about as unused)
+  same.welds[1].poses[0].v = 0;
+  const auto a = wb::findExporter(format, "t").write(awkwardPlan(), defaults());
+  const auto b = wb::findExporter(format, "t").write(same, defaults());
+  ASSERT_EQ(a.files.size(), b.files.size());
+  for (std::size_t i = 0; i < a.files.size(); ++i) EXPECT_EQ(a.files[i].text, b.files[i].text) << format;
+  EXPECT_EQ(a.warnings, b.warnings) << format;
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, PoseSpeeds, ::testing::Values("rapid", "krl", "jbi", "fanuc", "urscript"));
+
+TEST(PoseSpeedsIn, EachVendorsOwnForm) {
+  const wb::Plan plan = speedPlan();
+  const wb::ExportOptions o = defaults();
+  // JBI: V= on each MOVL (C00000 approach, C00001 the first pose, C00002.. the welding moves).
+  const std::string jbi = text(wb::findExporter("jbi", "t").write(plan, o), ".jbi");
+  EXPECT_NE(jbi.find("\r\nMOVL C00002 V=6.0 PL=1\r\nMOVL C00003 V=5.5 PL=1\r\nMOVL C00004 V=7.5\r\nARCOF"),
+            std::string::npos)
+      << jbi;
+  // KRL: $VEL.CP before a LIN only where the speed changes.
+  wb::Plan krlPlan = speedPlan();
+  krlPlan.welds[0].poses[2].v = 6.0;  // the same as the move before: no new $VEL.CP
+  const std::string krl = text(wb::findExporter("krl", "t").write(krlPlan, o), ".src");
+  EXPECT_NE(krl.find("WB_ARC_ON()\r\n$VEL.CP=0.006\r\nLIN XW1P2 C_DIS\r\nLIN XW1P3 C_DIS\r\n$VEL.CP=0.0075\r\n"
+                     "LIN XW1P4\r\nWB_ARC_OFF()\r\n$VEL.CP=0.1\r\n"),
+            std::string::npos)
+      << krl;
+  EXPECT_NE(krl.find("WB_ARC_ON()\r\n$VEL.CP=0.012\r\nLIN XW2P2 C_DIS\r\n$VEL.CP=0.0055\r\nLIN XW2P3\r\nWB_ARC_OFF()"),
+            std::string::npos)
+      << krl;
+  // RAPID: the weld's speeddata/welddata pair and one more pair for each other speed of the weld.
+  const std::string mod = text(wb::findExporter("rapid", "t").write(plan, o), ".mod");
+  for (const char* line :
+       {"  CONST speeddata vWb1:=[8.5,500,5000,1000];", "  CONST speeddata vWb1_v1:=[6,500,5000,1000];",
+        "  PERS welddata wdWb1_v1:=[6,0,[1,0,0,0,0,0,0,0,0],[0,0,0,0,0,0,0,0,0]];",
+        "  CONST speeddata vWb1_v2:=[5.5,500,5000,1000];", "  CONST speeddata vWb1_v3:=[7.5,500,5000,1000];",
+        "  CONST speeddata vWb2:=[12,500,5000,1000];", "  CONST speeddata vWb2_v1:=[5.5,500,5000,1000];",
+        "    ArcL pWb1_3,vWb1_v2,smWb,wdWb1_v2,zWbWeld,wbTool\\WObj:=wbWobj;",
+        "    ArcLEnd pWb1_4,vWb1_v3,smWb,wdWb1_v3,fine,wbTool\\WObj:=wbWobj;",
+        "    ArcL pWb2_2,vWb2,smWb,wdWb2,zWbWeld,wbTool\\WObj:=wbWobj;",
+        "    ArcLEnd pWb2_3,vWb2_v1,smWb,wdWb2_v1,fine,wbTool\\WObj:=wbWobj;"})
+    EXPECT_NE(mod.find(std::string(line) + "\r\n"), std::string::npos) << line << "\n" << mod;
+  std::size_t speeddata = 0;
+  for (std::size_t at = 0; (at = mod.find("CONST speeddata ", at)) != std::string::npos; ++at) ++speeddata;
+  EXPECT_EQ(speeddata, 1u + 4 + 2);  // travel; seam-1: 8.5, 6, 5.5, 7.5; seam 2: 12, 5.5
+  // Fanuc: each line its own speed.
+  const std::string ls = text(wb::findExporter("fanuc", "t").write(plan, o), ".ls");
+  EXPECT_NE(ls.find(":L P[3] 6mm/sec CNT100 ;\r\n"), std::string::npos) << ls;
+  EXPECT_NE(ls.find(":L P[4] 33cm/min CNT100 ;\r\n"), std::string::npos) << ls;  // 5.5 mm/s
+  EXPECT_NE(ls.find(":L P[5] 45cm/min FINE ;\r\n"), std::string::npos) << ls;    // 7.5 mm/s
+  // URScript: v in m/s on each movep.
+  const std::string ur = text(wb::findExporter("urscript", "t").write(plan, o), ".script");
+  for (const char* v : {"a=1.2, v=0.006, r=0.001)", "a=1.2, v=0.0055, r=0.001)", "a=1.2, v=0.0075, r=0)",
+                        "a=1.2, v=0.012, r=0.001)", "a=1.2, v=0.0055, r=0)"})
+    EXPECT_NE(ur.find(v), std::string::npos) << v;
+}
+
+TEST(PoseSpeedsIn, OutOfRangeRefusedNamingTheWeldAndPose) {
+  const wb::ExportOptions o = defaults();
+  wb::Plan plan = speedPlan();
+  plan.welds[0].poses[2].v = 2500;
+  EXPECT_EQ(refusal("krl", plan, o),
+            "speeds.json: welds[0] (id seam-1): poses[2].v 2500 mm/s is out of the controller's range [0.001, 2000] "
+            "mm/s ($VEL.CP <= 2 m/s, resolution 0.000001 m/s)");
+  EXPECT_NE(refusal("jbi", plan, o).find("welds[0] (id seam-1): poses[2].v 2500 mm/s is out of"), std::string::npos);
+  EXPECT_NE(refusal("fanuc", plan, o).find("welds[0] (id seam-1): poses[2].v 2500 mm/s is out of"), std::string::npos);
+  EXPECT_NE(refusal("urscript", plan, o).find("welds[0] (id seam-1): poses[2].v 2500 mm/s is out of"),
+            std::string::npos);
+  EXPECT_EQ(refusal("rapid", plan, o), "no error");  // v_tcp up to 7000
+  plan.welds[1].poses[1].v = 7500;
+  EXPECT_NE(refusal("rapid", plan, o).find("welds[1] (id seam 2): poses[1].v 7500 mm/s is out of"), std::string::npos);
+  plan = speedPlan();
+  plan.welds[1].poses[2].v = 0.05;
+  EXPECT_NE(refusal("jbi", plan, o)
+                .find("welds[1] (id seam 2): poses[2].v 0.05 mm/s is out of the controller's "
+                      "range [0.1, 1500]"),
+            std::string::npos);
+  EXPECT_NE(refusal("fanuc", plan, o).find("welds[1] (id seam 2): poses[2].v 0.05 mm/s"), std::string::npos);
+}
+
+bool warned(const wb::ExportedProgram& p, const std::string& text) {
+  return std::count_if(p.warnings.begin(), p.warnings.end(),
+                       [&](const std::string& w) { return w.find(text) != std::string::npos; }) == 1;
+}
+
+TEST(PoseSpeedsIn, RoundingIsWarnedOncePerSpeedAndUnusedSpeedsAreWarned) {
+  const wb::ExportOptions o = defaults();
+  wb::Plan plan = speedPlan();
+  plan.welds[0].poses[2].v = 5.23;  // Yaskawa: 0.1 mm/s; Fanuc: 31.38 cm/min
+  plan.welds[0].poses[3].v = 5.23;  // the same speed again: one warning
+  const auto jbi = wb::findExporter("jbi", "t").write(plan, o);
+  EXPECT_TRUE(warned(jbi, "weld seam-1: poses[2].v 5.23 mm/s written as V=5.2 (resolution 0.1 mm/s)"));
+  EXPECT_NE(text(jbi, ".jbi").find("MOVL C00003 V=5.2 PL=1\r\nMOVL C00004 V=5.2\r\n"), std::string::npos);
+  const auto fanuc = wb::findExporter("fanuc", "t").write(plan, o);
+  EXPECT_TRUE(warned(fanuc, "weld seam-1: poses[2].v 5.23 mm/s written as 31cm/min"));
+  EXPECT_NE(text(fanuc, ".ls").find(":L P[4] 31cm/min CNT100 ;"), std::string::npos);
+  EXPECT_NE(text(fanuc, ".ls").find(":L P[5] 31cm/min FINE ;"), std::string::npos);
+  // A v at the first pose of an arc weld or at a spot: no welding move arrives there.
+  plan = speedPlan();
+  plan.welds[0].poses[0].v = 3;
+  plan.welds[2].poses[0].v = 4;
+  for (const wb::Exporter* e : wb::exporters()) {
+    const auto p = e->write(plan, o);
+    EXPECT_TRUE(warned(p,
+                       "weld seam-1: poses[0].v 3 mm/s is not used (the first pose of an arc weld is reached at "
+                       "the travel speed before the arc is struck)"))
+        << e->format();
+    EXPECT_TRUE(warned(p, "weld tack#3: poses[0].v 4 mm/s is not used (a spot weld does not travel)")) << e->format();
+  }
+  for (const wb::Exporter* e : wb::exporters()) {
+    for (const auto& w : e->write(speedPlan(), o).warnings)
+      EXPECT_EQ(w.find("is not used"), std::string::npos) << e->format() << ": " << w;
+  }
+}
+
+// The tables: every existing column exactly as before, then v_mm_s, the speed
+// of the move that arrives at the pose (travel 100 mm/s at a first pose and a spot).
+TEST(PoseSpeedsIn, TablesAppendTheSpeedOfEachPosesMove) {
+  const wb::ExportOptions o = defaults();
+  const auto before = wbtest::lines(text(wb::findExporter("csv", "t").write(awkwardPlan(), o), ".csv"));
+  const auto after = wbtest::lines(text(wb::findExporter("csv", "t").write(speedPlan(), o), ".csv"));
+  const std::vector<std::string> v = {"100", "6", "5.5", "7.5", "100", "12", "5.5", "100", "100"};
+  ASSERT_EQ(before.size(), 1 + v.size());
+  ASSERT_EQ(after.size(), before.size());
+  EXPECT_EQ(after[0],
+            "weld,process,layer,bead,index,speed_mm_s,x,y,z,qw,qx,qy,qz,kuka_a,kuka_b,kuka_c,w,p,r,ur_rx,ur_ry,ur_rz,"
+            "v_mm_s");
+  for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(after[i + 1], before[i + 1] + "," + v[i]) << i;
+  EXPECT_EQ(after[2].rfind("seam-1,arc,1,1,1,8.5,140.000000,", 0), 0u);  // speed_mm_s stays the weld's
+
+  const auto jb = nlohmann::json::parse(text(wb::findExporter("json", "t").write(awkwardPlan(), o), ".json"));
+  const auto ja = nlohmann::json::parse(text(wb::findExporter("json", "t").write(speedPlan(), o), ".json"));
+  const std::vector<double> vj = {100, 6, 5.5, 7.5, 100, 12, 5.5, 100, 100};
+  ASSERT_EQ(ja["poses"].size(), vj.size());
+  for (std::size_t i = 0; i < vj.size(); ++i) {
+    EXPECT_EQ(ja["poses"][i]["v_mm_s"], vj[i]) << i;
+    nlohmann::json row = ja["poses"][i];
+    row.erase("v_mm_s");
+    EXPECT_EQ(row, jb["poses"][i]) << i;
+    EXPECT_FALSE(jb["poses"][i].contains("v_mm_s"));
+  }
 }
 
 TEST(Table, CsvHasOneRowPerPoseWithEveryConvention) {
