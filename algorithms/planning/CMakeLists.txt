@@ -10,6 +10,8 @@ add_library(weldbench_planning STATIC
   torch_frame.cpp
   pipe_intersection.cpp
   saddle_planner.cpp
+  bead_layout.cpp
+  vgroove_planner.cpp
   trajectory/bspline.cpp
   trajectory/squad.cpp
   trajectory/saddle_curve.cpp

@@ -118,13 +118,16 @@
 //
 // curved-vgroove (seed 003 §3.2; part frame as vgroove's, the groove's centre
 // line x = curve_amplitude_mm sin(2 pi y / weld_length_mm), the root gap
-// linear from root_gap_mm at y = -L/2 to root_gap_end_mm at y = +L/2, so the
-// width and area vary): `curve` (the root line's centre at z = -depth, every
-// 0.05 mm of y), `sections` (every 2 mm of y: `y_mm`, `centre` (on the top
-// surface), `root_gap_mm`, `top_width_mm`, `area_mm2`, in the plane y =
-// const), `opening_angle_deg`, `depth_mm`, `root_face_mm`, `root_gap_mm`,
-// `root_gap_end_mm`, `curve_amplitude_mm`, `plate_thickness_mm`,
-// `weld_length_mm`, `top_plane`.
+// linear from root_gap_mm at y = -L/2 to root_gap_end_mm at y = +L/2, and
+// the depth from depth_mm to depth_end_mm, so the width, depth and area
+// vary): `curve` (the root line's centre at z = -depth, every 0.05 mm of y),
+// `edges` (`Pt1`..`Pt4`: the feature points' curves, every 0.05 mm of y: left
+// top edge, left bevel / root face corner, right corner, right top edge),
+// `sections` (every 2 mm of y: `y_mm`, `centre` (on the top surface),
+// `root_gap_mm`, `depth_mm`, `top_width_mm`, `area_mm2`, `Pt1`..`Pt4`, in the
+// plane y = const), `opening_angle_deg`, `depth_mm`, `depth_end_mm`,
+// `root_face_mm`, `root_gap_mm`, `root_gap_end_mm`, `curve_amplitude_mm`,
+// `plate_thickness_mm`, `weld_length_mm`, `top_plane`.
 //
 // Frames and stereo pairs of every shape: frame_simulator.h.
 #include <memory>

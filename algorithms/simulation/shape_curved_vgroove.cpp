@@ -1,11 +1,15 @@
 // A curved V-groove whose width and area vary along it (seed 003 §3.2: curved
 // welds, multi-layer multi-bead filling). Part frame: plates' top z = 0, the
 // groove along y from -L/2 to L/2, its centre line x = c(y) = A sin(2 pi y / L);
-// at y the root gap is g(y), linear from root_gap_mm to root_gap_end_mm; the
-// bevels rise from the root faces' top (z = -depth) at half the opening angle
+// at y the root gap is g(y), linear from root_gap_mm to root_gap_end_mm, and
+// the bevel depth d(y) linear from depth_mm to depth_end_mm (0: constant); the
+// bevels rise from the root faces' top (z = -d(y)) at half the opening angle
 // from the vertical, so the section in the plane y = const has top width
-// g + 2 d tan(a/2) and area d (g + d tan(a/2)) + f g (d depth, f root face),
-// as the straight vgroove's. Plate A is the left one (x < c(y)).
+// g + 2 d tan(a/2) and area d (g + d tan(a/2)) + f g (f the root face at the
+// deepest end; the plates are max d + f thick), as the straight vgroove's.
+// Plate A is the left one (x < c(y)). The feature points Pt1 (left top edge),
+// Pt2 (left bevel / root face), Pt3, Pt4 (right) run along the groove as
+// curves; a cutting plane across the groove meets each curve once.
 #include <cmath>
 
 #include "algorithms/core/error.h"
@@ -24,6 +28,15 @@ std::vector<ParamDecl> curvedVGrooveParams() {
                   .help(QT_TRANSLATE_NOOP("wb::Params",
                                           "Root gap at the groove's far end; it changes linearly from root_gap_mm, so "
                                           "the width and area vary along the groove.")));
+  p.push_back(Param::real("depth_end_mm")
+                  .label(QT_TRANSLATE_NOOP("wb::Params", "Groove depth at the end"))
+                  .unit("mm")
+                  .range(0, 200)
+                  .step(0.5)
+                  .byDefault(0)
+                  .help(QT_TRANSLATE_NOOP("wb::Params",
+                                          "Bevel depth at the groove's far end; it changes linearly from depth_mm (0: "
+                                          "the same depth all along).")));
   p.push_back(Param::real("curve_amplitude_mm")
                   .label(QT_TRANSLATE_NOOP("wb::Params", "Curve amplitude"))
                   .unit("mm")
@@ -43,7 +56,9 @@ ShapeBuild buildCurvedVGroove(const nlohmann::json& p, std::mt19937_64& /*rng*/,
   const double g0 = p["root_gap_mm"].get<double>(), g1 = p["root_gap_end_mm"].get<double>();
   const double wp = p["plate_width_mm"].get<double>(), L = p["weld_length_mm"].get<double>();
   const double A = p["curve_amplitude_mm"].get<double>(), table_gap = p["table_gap_mm"].get<double>();
-  const double th = d + f, bevel_w = d * tan_half, g_max = std::max(g0, g1);
+  const double d1 = p["depth_end_mm"].get<double>() > 0 ? p["depth_end_mm"].get<double>() : d;
+  const double d_max = std::max(d, d1);
+  const double th = d_max + f, bevel_w = d_max * tan_half, g_max = std::max(g0, g1);
   if (wp < bevel_w + 0.5 * g_max + 5)
     badCombination(source, "plate_width_mm = " + formatNumber(wp) + " must exceed the bevel's width " +
                                formatNumber(bevel_w) + " mm and half the root gap by 5 mm");
@@ -62,6 +77,7 @@ ShapeBuild buildCurvedVGroove(const nlohmann::json& p, std::mt19937_64& /*rng*/,
   shape.outer = A + 0.5 * g_max + wp;
   shape.thickness = th;
   shape.bevel_depth = d;
+  shape.bevel_depth_end = d1;
   shape.bevel_tan = tan_half;
   for (int side : {-1, 1}) {
     shape.side = side;
@@ -71,9 +87,23 @@ ShapeBuild buildCurvedVGroove(const nlohmann::json& p, std::mt19937_64& /*rng*/,
   // gap is labelled weld too (the groove's faces are, through in_weld).
   SeamCurve root_seam{"root", {}, 0, {}};
   const int n = static_cast<int>(std::ceil(L / 0.05));
+  // Pt1..Pt4 at y, part frame.
+  auto feature = [shape, tan_half](int k, double y) {
+    const double c = shape.c(y), g = shape.gap(y), dy = shape.depth(y), w = dy * tan_half;
+    switch (k) {
+      case 1:
+        return Vector3d(c - 0.5 * g - w, y, 0);
+      case 2:
+        return Vector3d(c - 0.5 * g, y, -dy);
+      case 3:
+        return Vector3d(c + 0.5 * g, y, -dy);
+      default:
+        return Vector3d(c + 0.5 * g + w, y, 0);
+    }
+  };
   for (int k = 0; k <= n; ++k) {
     const double y = -0.5 * L + L * k / n;
-    root_seam.points.emplace_back(shape.c(y), y, -d);
+    root_seam.points.emplace_back(shape.c(y), y, -shape.depth(y));
     root_seam.widths.push_back(shape.gap(y));
   }
   const std::vector<Vector3d> root = root_seam.points;
@@ -89,18 +119,29 @@ ShapeBuild buildCurvedVGroove(const nlohmann::json& p, std::mt19937_64& /*rng*/,
     nlohmann::json jr = nlohmann::json::array();
     for (const auto& q : root) jr.push_back(fr.jpoint(q));
     t["curve"] = std::move(jr);
+    nlohmann::json edges = nlohmann::json::object();
+    for (int k = 1; k <= 4; ++k) {
+      nlohmann::json e = nlohmann::json::array();
+      for (int i = 0; i <= n; ++i) e.push_back(fr.jpoint(feature(k, -0.5 * L + L * i / n)));
+      edges["Pt" + std::to_string(k)] = std::move(e);
+    }
+    t["edges"] = std::move(edges);
     nlohmann::json sections = nlohmann::json::array();
     for (double y = -0.5 * L; y <= 0.5 * L + 1e-9; y += 2) {
-      const double g = shape.gap(y);
-      sections.push_back({{"y_mm", y},
-                          {"centre", fr.jpoint(Vector3d(shape.c(y), y, 0))},
-                          {"root_gap_mm", g},
-                          {"top_width_mm", g + 2 * bevel_w},
-                          {"area_mm2", d * (g + bevel_w) + f * g}});
+      const double g = shape.gap(y), dy = shape.depth(y), w = dy * tan_half;
+      nlohmann::json sec = {{"y_mm", y},
+                            {"centre", fr.jpoint(Vector3d(shape.c(y), y, 0))},
+                            {"root_gap_mm", g},
+                            {"depth_mm", dy},
+                            {"top_width_mm", g + 2 * w},
+                            {"area_mm2", dy * (g + w) + (th - dy) * g}};
+      for (int k = 1; k <= 4; ++k) sec["Pt" + std::to_string(k)] = fr.jpoint(feature(k, y));
+      sections.push_back(std::move(sec));
     }
     t["sections"] = std::move(sections);
     t["opening_angle_deg"] = opening_deg;
     t["depth_mm"] = d;
+    t["depth_end_mm"] = d1;
     t["root_face_mm"] = f;
     t["root_gap_mm"] = g0;
     t["root_gap_end_mm"] = g1;

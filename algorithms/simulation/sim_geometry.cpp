@@ -352,7 +352,10 @@ SeamPlate::SeamPlate(int label, const SeamPlateShape& shape)
       s_(shape),
       box_(label),
       slope_y_(std::abs(shape.amplitude) * 2 * M_PI / shape.wavelength +
-               std::abs(shape.gap1 - shape.gap0) / (4 * shape.half_length)) {
+               std::abs(shape.gap1 - shape.gap0) / (4 * shape.half_length) +
+               (shape.bevel_depth_end < 0 ? 0.0
+                                          : std::abs(shape.bevel_depth_end - shape.bevel_depth) * shape.bevel_tan /
+                                                (2 * shape.half_length))) {
   box_.addHalfSpace(Vector3d::UnitZ(), Vector3d::Zero());
   box_.addHalfSpace(-Vector3d::UnitZ(), Vector3d(0, 0, -shape.thickness));
   box_.addHalfSpace(Vector3d::UnitY(), Vector3d(0, shape.half_length, 0));
@@ -392,8 +395,12 @@ bool SeamPlate::intersect(const Ray& ray, double tmin, double tmax, Hit& hit) co
   const Vector3d p = ray.o + t * ray.d;
   hit.t = t;
   const double dgap = (s_.gap1 - s_.gap0) / (2 * s_.half_length);
-  const double dz = p.z() > -s_.bevel_depth ? s_.bevel_tan : 0.0;
-  hit.n = Vector3d(-s_.side, 0.5 * dgap + s_.side * s_.dc(p.y()), dz).normalized();
+  const bool on_bevel = p.z() > -s_.depth(p.y());
+  const double dz = on_bevel ? s_.bevel_tan : 0.0;
+  const double ddepth = on_bevel && s_.bevel_depth_end >= 0
+                            ? (s_.bevel_depth_end - s_.bevel_depth) / (2 * s_.half_length) * s_.bevel_tan
+                            : 0.0;
+  hit.n = Vector3d(-s_.side, 0.5 * dgap + ddepth + s_.side * s_.dc(p.y()), dz).normalized();
   return true;
 }
 

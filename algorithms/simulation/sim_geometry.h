@@ -126,8 +126,9 @@ class FilletBead : public Primitive {
 // A plate z in [-thickness, 0], |y| <= half_length, bounded on one side by a
 // seam or groove wall and on the other by a plane. The seam's centre line is
 // x = c(y) = amplitude * sin(2 pi y / wavelength) (amplitude 0: straight); at
-// height z its half-opening is H(y, z) = g(y) / 2 + max(0, z + bevel_depth) *
+// height z its half-opening is H(y, z) = g(y) / 2 + max(0, z + d(y)) *
 // bevel_tan, g(y) going linearly from gap0 at y = -L/2 to gap1 at y = +L/2
+// and the bevel depth d(y) from bevel_depth to bevel_depth_end (< 0: constant)
 // (bevel_depth 0: a butt seam's plain gap; else a V-groove's bevel above a
 // root face). side = -1 is the plate x <= c(y) - H, x >= -outer; side = +1
 // the plate x >= c(y) + H, x <= outer. The wall is found by sphere tracing a
@@ -135,11 +136,15 @@ class FilletBead : public Primitive {
 struct SeamPlateShape {
   int side = -1;
   double gap0 = 0, gap1 = 0, amplitude = 0, wavelength = 1, half_length = 0, outer = 0, thickness = 0;
-  double bevel_depth = 0, bevel_tan = 0;
+  double bevel_depth = 0, bevel_tan = 0, bevel_depth_end = -1;
   double c(double y) const;
   double dc(double y) const;  // c'(y)
   double gap(double y) const { return gap0 + (gap1 - gap0) * (y + half_length) / (2 * half_length); }
-  double halfOpening(double y, double z) const { return 0.5 * gap(y) + std::max(0.0, z + bevel_depth) * bevel_tan; }
+  double depth(double y) const {
+    return bevel_depth_end < 0 ? bevel_depth
+                               : bevel_depth + (bevel_depth_end - bevel_depth) * (y + half_length) / (2 * half_length);
+  }
+  double halfOpening(double y, double z) const { return 0.5 * gap(y) + std::max(0.0, z + depth(y)) * bevel_tan; }
 };
 
 class SeamPlate : public Primitive {

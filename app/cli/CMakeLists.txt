@@ -13,6 +13,7 @@ add_executable(weldbench-cli
   cmd_ucs.cpp
   cmd_seam.cpp
   cmd_saddle.cpp
+  cmd_vgroove.cpp
   plan_frame_options.cpp
 )
 target_link_libraries(weldbench-cli PRIVATE weldbench_algorithms weldbench_warnings)

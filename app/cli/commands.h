@@ -38,6 +38,8 @@ int runSeam(const Args&);
 std::string helpSeam();
 int runSaddle(const Args&);
 std::string helpSaddle();
+int runVGroove(const Args&);
+std::string helpVGroove();
 
 // Options shared by every command that reads a cloud.
 std::string readOptionsHelp();

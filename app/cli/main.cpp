@@ -31,6 +31,8 @@ const std::vector<wb::cli::Command>& commands() {
       {"seam", "seam from one frame (image + organised cloud): edges, chains, 3-D points, B-spline", runSeam, helpSeam},
       {"saddle", "pipe intersection: both pipes, the kind, the intersection curve, torch path, plan", runSaddle,
        helpSaddle},
+      {"vgroove", "V-groove multi-layer, multi-bead plan: sections, Pt1-Pt4, equal-area beads, speeds", runVGroove,
+       helpVGroove},
       {"ucs", "cone-block user frame: cone apexes, camera_T_ucs, with taught points base_T_camera", runUcs, helpUcs},
   };
   return table;

@@ -1,0 +1,1329 @@
+#include "algorithms/planning/vgroove_planner.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "algorithms/core/error.h"
+#include "algorithms/core/number_text.h"
+#include "algorithms/geometry/line_model.h"
+#include "algorithms/geometry/ransac.h"
+#include "algorithms/geometry/ransac_rng.h"
+#include "algorithms/planning/fillet_seam_planner.h"
+#include "algorithms/planning/torch_frame.h"
+#include "algorithms/planning/trajectory/bspline.h"
+#include "algorithms/segmentation/ransac_plane_stage.h"
+
+namespace wb {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+using nlohmann::json;
+
+namespace {
+
+const StageDecl& planeDecl() {
+  static const RansacPlaneStage stage;
+  return stage.decl();
+}
+
+}  // namespace
+
+const StageDecl& vgroovePlannerDecl() {
+  static const StageDecl d = [] {
+    StageDecl s{"vgroove",
+                QT_TRANSLATE_NOOP("wb::Params", "Groove planning"),
+                QT_TRANSLATE_NOOP("wb::Params",
+                                  "The groove's sections, its feature points Pt1-Pt4 and a multi-layer, multi-bead "
+                                  "torch path with the travel speed following the groove's area."),
+                {}};
+    s.params.push_back(
+        Param::choice("method", {"default", "paper003"})
+            .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
+            .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default (joint line fit, ray-projected ends)"),
+                           QT_TRANSLATE_NOOP("wb::Params", "Seed 003 (improved RANSAC, polynomials; for comparison)")})
+            .byDefault("default")
+            .help(QT_TRANSLATE_NOOP("wb::Params",
+                                    "default: B-spline centreline re-centred on the sections, a joint robust fit of "
+                                    "the four lines, the bevels' ends on the points moved along their rays, "
+                                    "cross-validated smoothing, the layout per section; paper003: seed 003's cubic "
+                                    "centreline, improved RANSAC, 7th-order polynomials and the affine-mapped "
+                                    "planar model.")));
+    s.params.push_back(
+        Param::from(planeDecl().at("distance_mm"))
+            .byDefault(0.3)
+            .help(QT_TRANSLATE_NOOP("wb::Params", "Points this close to the plates' top plane are its inliers.")));
+    for (const char* k : {"max_iterations", "seed"}) s.params.push_back(planeDecl().at(k));
+    s.params.push_back(
+        Param::real("section_spacing_mm")
+            .label(QT_TRANSLATE_NOOP("wb::Params", "Section spacing"))
+            .unit("mm")
+            .range(0.2, 100)
+            .step(0.5)
+            .byDefault(2)
+            .help(QT_TRANSLATE_NOOP("wb::Params", "Arc length between neighbouring cutting planes (seed 003: 2).")));
+    s.params.push_back(Param::real("slab_mm")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Section slab"))
+                           .unit("mm")
+                           .range(0.05, 20)
+                           .step(0.1)
+                           .byDefault(1)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "Thickness of the slab of points around each cutting plane that "
+                                                   "makes its profile.")));
+    s.params.push_back(Param::real("min_opening_deg")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Opening at least"))
+                           .unit("deg")
+                           .range(0, 180)
+                           .step(1)
+                           .byDefault(40)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "A section whose bevels open less than this is rejected (seed "
+                                                   "003: 45 - 5).")));
+    s.params.push_back(Param::real("max_opening_deg")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Opening at most"))
+                           .unit("deg")
+                           .range(0, 180)
+                           .step(1)
+                           .byDefault(70)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "A section whose bevels open more than this is rejected (seed "
+                                                   "003: 45 + 5).")));
+    s.params.push_back(Param::real("min_depth_mm")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Depth at least"))
+                           .unit("mm")
+                           .range(0, 500)
+                           .step(0.5)
+                           .byDefault(3)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "A shallower section is rejected (seed 003: 8); points deeper "
+                                                   "than the largest depth are not the groove's.")));
+    s.params.push_back(Param::real("max_depth_mm")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Depth at most"))
+                           .unit("mm")
+                           .range(0.1, 500)
+                           .step(0.5)
+                           .byDefault(30)
+                           .help(QT_TRANSLATE_NOOP("wb::Params", "A deeper section is rejected (seed 003: 12).")));
+    s.params.push_back(
+        Param::real("max_width_mm")
+            .label(QT_TRANSLATE_NOOP("wb::Params", "Width at most"))
+            .unit("mm")
+            .range(0.5, 1000)
+            .step(1)
+            .byDefault(60)
+            .help(QT_TRANSLATE_NOOP("wb::Params", "A section wider than this at the top (Pt1 to Pt4) is rejected.")));
+    s.params.push_back(Param::integer("smoothing_window")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Smoothing window"))
+                           .range(0, 200)
+                           .byDefault(0)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "Sections each side in the local regression that smooths the "
+                                                   "feature points along the seam; 0 = chosen by cross-validation "
+                                                   "(default method only).")));
+    s.params.push_back(Param::real("bead_area_mm2")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Standard bead area"))
+                           .unit("mm2")
+                           .range(0, 10000, Bound::Exclusive)
+                           .step(0.5)
+                           .byDefault(13)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "Cross-section of one bead at the standard speed (seed 003: 13.0 "
+                                                   "mm2 at 200 A, 22 V, 6.0 mm/s); sets the number of beads.")));
+    s.params.push_back(Param::integer("layers")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Layers"))
+                           .range(0, 50)
+                           .byDefault(0)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "Layers of beads; 0 = from the groove's area (layer k holding about "
+                                                   "k beads).")));
+    s.params.push_back(Param::text("beads_per_layer")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Beads per layer"))
+                           .byDefault(std::string())
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "The layout, root first, e.g. 1,2,3 (seed 003: 3 layers, 6 passes); "
+                                                   "empty = from the area and the layers.")));
+    s.params.push_back(Param::real("torch_angle_deg")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Torch angle"))
+                           .unit("deg")
+                           .range(-60, 60)
+                           .step(1)
+                           .byDefault(10)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "Rotation of the torch about the seam from each bead's axis (seed "
+                                                   "003: alpha = 10).")));
+    s.params.push_back(filletSeamDecl().at("travel_angle_deg"));
+    s.params.push_back(
+        Param::from(filletSeamDecl().at("speed_mm_s"))
+            .byDefault(6)
+            .help(QT_TRANSLATE_NOOP("wb::Params", "Travel speed of a standard bead (seed 003: 6.0 mm/s).")));
+    s.params.push_back(Param::real("speed_threshold")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Compensate beyond"))
+                           .range(0, 1)
+                           .step(0.01)
+                           .byDefault(0.05)
+                           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                                   "The speed changes where a bead's area departs from the standard "
+                                                   "one by more than this fraction.")));
+    s.params.push_back(Param::real("min_speed_mm_s")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Slowest"))
+                           .unit("mm/s")
+                           .range(0.1, 1000)
+                           .step(0.5)
+                           .byDefault(2)
+                           .help(QT_TRANSLATE_NOOP("wb::Params", "The process' slowest travel speed.")));
+    s.params.push_back(Param::real("max_speed_mm_s")
+                           .label(QT_TRANSLATE_NOOP("wb::Params", "Fastest"))
+                           .unit("mm/s")
+                           .range(0.1, 1000)
+                           .step(0.5)
+                           .byDefault(15)
+                           .help(QT_TRANSLATE_NOOP("wb::Params", "The process' fastest travel speed.")));
+    s.constraints = {
+        {"min_opening_deg", "max_opening_deg"}, {"min_depth_mm", "max_depth_mm"}, {"min_speed_mm_s", "max_speed_mm_s"}};
+    return s;
+  }();
+  return d;
+}
+
+json vgroovePaperPreset() {
+  return {{"method", "paper003"},       {"bead_area_mm2", 13.0},   {"speed_mm_s", 6.0},
+          {"beads_per_layer", "1,2,3"}, {"torch_angle_deg", 10.0}, {"section_spacing_mm", 2.0},
+          {"min_opening_deg", 40.0},    {"max_opening_deg", 50.0}, {"min_depth_mm", 8.0},
+          {"max_depth_mm", 12.0}};
+}
+
+// ---- smoothing along the seam -------------------------------------------------------------------------------------
+
+namespace {
+
+// The local quadratic at s[i] from the samples within h each side (tricube
+// weights), leaving out `skip` (or none: -1). False when too few.
+bool localQuadratic(const std::vector<double>& s, const std::vector<double>& y, const std::vector<bool>& mask,
+                    std::size_t i, int h, long skip, double& out) {
+  const std::size_t n = s.size();
+  const std::size_t lo = i >= std::size_t(h) ? i - std::size_t(h) : 0, hi = std::min(n - 1, i + std::size_t(h));
+  // The window's half-width in arc length, one step beyond the farthest.
+  const double step = n > 1 ? (s.back() - s.front()) / double(n - 1) : 1.0;
+  const double bw = (h + 1) * step;
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (std::size_t j = lo; j <= hi; ++j) {
+    if (!mask[j] || long(j) == skip) continue;
+    const double x = (s[j] - s[i]) / bw;
+    const double a = 1 - std::pow(std::abs(x), 3);
+    const double w = a * a * a;
+    if (w <= 0) continue;
+    const Eigen::Vector3d f(1, x, x * x);
+    M += w * f * f.transpose();
+    b += w * y[j] * f;
+    ++count;
+  }
+  if (count < 3) {
+    if (count == 0) return false;
+    out = b(0) / M(0, 0);  // too few for a quadratic: their weighted mean
+    return true;
+  }
+  Eigen::LDLT<Eigen::Matrix3d> ldlt(M);
+  if (ldlt.info() != Eigen::Success || std::abs(M.determinant()) < 1e-12) {
+    out = b(0) / M(0, 0);
+    return true;
+  }
+  out = ldlt.solve(b)(0);
+  return true;
+}
+
+}  // namespace
+
+int crossValidatedWindow(const std::vector<double>& s, const std::array<std::vector<double>, 2>& values,
+                         const std::vector<bool>& mask) {
+  const std::size_t n = s.size();
+  double best = std::numeric_limits<double>::infinity();
+  int h = 2;
+  for (int cand : {2, 3, 4, 6, 8, 12, 16, 24, 32}) {
+    if (std::size_t(2 * cand + 1) > n + 4) break;
+    double err = 0;
+    int used = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!mask[i]) continue;
+      for (const auto& v : values) {
+        double f = 0;
+        if (!localQuadratic(s, v, mask, i, cand, long(i), f)) continue;
+        err += (f - v[i]) * (f - v[i]);
+        ++used;
+      }
+    }
+    if (used > 0 && err / used < best) {
+      best = err / used;
+      h = cand;
+    }
+  }
+  return h;
+}
+
+std::vector<double> smoothLocalQuadratic(const std::vector<double>& s, const std::vector<double>& values,
+                                         const std::vector<bool>& mask, int half_window, int* chosen) {
+  const std::size_t n = s.size();
+  const int h = half_window > 0 ? half_window : crossValidatedWindow(s, {values, values}, mask);
+  if (chosen) *chosen = h;
+  std::vector<double> out(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    double f = values[i];
+    if (!localQuadratic(s, values, mask, i, h, -1, f) && !mask[i]) f = 0;
+    out[i] = f;
+  }
+  return out;
+}
+
+std::vector<double> smoothPolynomial(const std::vector<double>& s, const std::vector<double>& values,
+                                     const std::vector<bool>& mask, int degree) {
+  const std::size_t n = s.size();
+  std::vector<std::size_t> use;
+  for (std::size_t i = 0; i < n; ++i)
+    if (mask[i]) use.push_back(i);
+  if (use.empty()) return values;
+  const int deg = std::min<int>(degree, int(use.size()) - 1);
+  const double a = s.front(), b = s.back(), mid = 0.5 * (a + b), half = std::max(1e-9, 0.5 * (b - a));
+  auto row = [&](double x) {
+    Eigen::RowVectorXd r(deg + 1);
+    const double t = (x - mid) / half;
+    double p = 1;
+    for (int k = 0; k <= deg; ++k, p *= t) r(k) = p;
+    return r;
+  };
+  Eigen::MatrixXd V(Eigen::Index(use.size()), deg + 1);
+  Eigen::VectorXd y(Eigen::Index(use.size()));
+  for (std::size_t q = 0; q < use.size(); ++q) {
+    V.row(Eigen::Index(q)) = row(s[use[q]]);
+    y(Eigen::Index(q)) = values[use[q]];
+  }
+  const Eigen::VectorXd c = V.colPivHouseholderQr().solve(y);
+  std::vector<double> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = row(s[i]).dot(c);
+  return out;
+}
+
+// ---- the planner ----------------------------------------------------------------------------------------------------
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+double cross2(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+double percentile(std::vector<double> v, double f) {
+  if (v.empty()) return 0;
+  auto it = v.begin() + std::ptrdiff_t(std::clamp(f, 0.0, 1.0) * double(v.size() - 1));
+  std::nth_element(v.begin(), it, v.end());
+  return *it;
+}
+
+struct ProfilePoint {
+  Vector2d p;  // x across (left negative), z up from the top surface
+  Vector2d r;  // the viewing ray's direction in the section (unit-ish)
+};
+
+struct Line2 {
+  Vector2d point = Vector2d::Zero(), dir = Vector2d::UnitX();
+  double distance(const Vector2d& q) const { return std::abs(cross2(q - point, dir)); }
+};
+
+// The total-least-squares line of the points (false when fewer than two).
+bool fitLine2(const std::vector<Vector2d>& pts, Line2& out) {
+  if (pts.size() < 2) return false;
+  Vector2d m = Vector2d::Zero();
+  for (const auto& q : pts) m += q;
+  m /= double(pts.size());
+  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+  for (const auto& q : pts) C += (q - m) * (q - m).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
+  Vector2d d = es.eigenvectors().col(1);
+  if (d.dot(out.dir) < 0) d = -d;
+  out.point = m;
+  out.dir = d.normalized();
+  return true;
+}
+
+// A robust fit: TLS, then the points beyond 3 robust sigmas (at least
+// `floor`) left out, three rounds.
+bool robustLine2(const std::vector<Vector2d>& pts, double floor, Line2& out, std::vector<Vector2d>* inliers = nullptr) {
+  if (!fitLine2(pts, out)) return false;
+  std::vector<Vector2d> keep = pts;
+  for (int round = 0; round < 3; ++round) {
+    std::vector<double> res(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) res[i] = out.distance(pts[i]);
+    const double mad = 1.4826 * percentile(res, 0.5);
+    const double tol = std::max(3 * mad, floor);
+    keep.clear();
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (res[i] <= tol) keep.push_back(pts[i]);
+    if (keep.size() < 2 || !fitLine2(keep, out)) return false;
+  }
+  if (inliers) *inliers = std::move(keep);
+  return true;
+}
+
+bool intersect(const Line2& a, const Line2& b, Vector2d& x) {
+  const double den = cross2(a.dir, b.dir);
+  if (std::abs(den) < 1e-9) return false;
+  const double t = cross2(b.point - a.point, b.dir) / den;
+  x = a.point + t * a.dir;
+  return true;
+}
+
+struct SectionFit {
+  bool ok = false;
+  std::string reason;
+  std::array<Line2, 4> lines;  // left top, left bevel, right bevel, right top
+  std::array<Vector2d, 4> pt;
+};
+
+struct Rules {
+  double min_open = 40, max_open = 70, min_depth = 3, max_depth = 30, max_width = 60;
+};
+
+// The bevel's lower end: along `bevel` (its direction pointing down), the
+// k-th lowest of the points' positions, each moved along its viewing ray
+// onto the line when `along_ray` (else projected square onto it), plus the
+// expected gap below the k-th of points that dense.
+Vector2d bevelEnd(const Line2& bevel, const std::vector<ProfilePoint>& pts, double tol, bool along_ray) {
+  if (!along_ray) tol = std::max(tol, 0.0);
+  Vector2d down = bevel.dir;
+  if (down.y() > 0) down = -down;
+  // The band: three robust sigmas of the residuals of the points near the
+  // line (a root face below the end leaves the line at a slant and soon
+  // falls outside it).
+  {
+    std::vector<double> res;
+    for (const auto& q : pts)
+      if (bevel.distance(q.p) <= tol) res.push_back(bevel.distance(q.p));
+    if (res.size() >= 10) tol = std::min(tol, std::max(0.03, 3 * 1.4826 * percentile(res, 0.5)));
+  }
+  std::vector<double> mu;
+  for (const auto& q : pts) {
+    if (bevel.distance(q.p) > tol) continue;
+    double m = (q.p - bevel.point).dot(down);
+    if (along_ray) {
+      // q.p + l r = point + m down  =>  solve for m.
+      const double den = cross2(q.r, down);
+      if (std::abs(den) > 0.2 * q.r.norm()) m = cross2(q.r, q.p - bevel.point) / den;
+    }
+    mu.push_back(m);
+  }
+  if (mu.empty()) return bevel.point;
+  std::sort(mu.begin(), mu.end());
+  if (!along_ray) return bevel.point + mu.back() * down;  // the extreme inlier
+  // The bevel's own points run on from its middle (mu = 0) without a long
+  // break; points beyond one (a table seen through the gap, a root face) are
+  // not its.
+  {
+    std::vector<double> gaps;
+    for (std::size_t i = 1; i < mu.size(); ++i) gaps.push_back(mu[i] - mu[i - 1]);
+    const double max_gap = std::max(2.5, 10 * percentile(gaps, 0.5));
+    auto it = std::lower_bound(mu.begin(), mu.end(), 0.0);
+    while (it != mu.end() && std::next(it) != mu.end() && *std::next(it) - *it <= max_gap) ++it;
+    if (it != mu.end()) mu.erase(std::next(it), mu.end());
+  }
+  // The last point on the bevel, and the expected gap beyond it: points at a
+  // density rho (per mm) along the bevel leave 1 / (2 rho) before the end when
+  // they sit on a regular grid and 1 / rho when they are scattered; a scan's
+  // pixels thinned by its dropout lie between, 0.75 / rho.
+  const double window = 2.0;
+  std::size_t in_window = 0;
+  for (double m : mu)
+    if (m >= mu.back() - window) ++in_window;
+  const double half_step = in_window > 1 ? 0.75 * window / double(in_window - 1) : 0.0;
+  return bevel.point + (mu.back() + half_step) * down;
+}
+
+void finishFeatures(SectionFit& f, const std::vector<ProfilePoint>& pts, double tol, bool along_ray,
+                    const Rules& rules) {
+  Vector2d p1, p4, x;
+  if (!intersect(f.lines[0], f.lines[1], p1) || !intersect(f.lines[3], f.lines[2], p4)) {
+    f.reason = "the top lines are parallel to the bevels";
+    return;
+  }
+  // The ends from each bevel's points on its own side.
+  std::vector<ProfilePoint> left, right;
+  const double mid = 0.5 * (p1.x() + p4.x());
+  for (const auto& q : pts) (q.p.x() < mid ? left : right).push_back(q);
+  Vector2d p2 = bevelEnd(f.lines[1], left, tol, along_ray), p3 = bevelEnd(f.lines[2], right, tol, along_ray);
+  // Bevels that meet before their ends (no root gap): their meeting point.
+  if (intersect(f.lines[1], f.lines[2], x) && (p3.x() - p2.x() < 0.25 || x.y() > std::min(p2.y(), p3.y()))) {
+    p2 = x;
+    p3 = x;
+  }
+  f.pt = {p1, p2, p3, p4};
+  if (!(p1.x() < p2.x() && p2.x() <= p3.x() + 1e-9 && p3.x() < p4.x())) {
+    f.reason = "the feature points are out of order (no V-groove here)";
+    return;
+  }
+  Vector2d up_l = f.lines[1].dir, up_r = f.lines[2].dir;
+  if (up_l.y() < 0) up_l = -up_l;
+  if (up_r.y() < 0) up_r = -up_r;
+  const double open = std::acos(std::clamp(up_l.dot(up_r), -1.0, 1.0)) * 180 / M_PI;
+  const Vector2d top_dir = (p4 - p1).normalized();
+  const double depth = std::abs(cross2(0.5 * (p2 + p3) - p1, top_dir));
+  const double width = (p4 - p1).norm();
+  std::ostringstream why;
+  if (open < rules.min_open || open > rules.max_open)
+    why << "opening angle " << formatNumber(std::round(open * 10) / 10) << " deg outside "
+        << formatNumber(rules.min_open) << "-" << formatNumber(rules.max_open) << " deg";
+  else if (depth < rules.min_depth || depth > rules.max_depth)
+    why << "depth " << formatNumber(std::round(depth * 100) / 100) << " mm outside " << formatNumber(rules.min_depth)
+        << "-" << formatNumber(rules.max_depth) << " mm";
+  else if (width > rules.max_width)
+    why << "top width " << formatNumber(std::round(width * 100) / 100) << " mm above " << formatNumber(rules.max_width)
+        << " mm";
+  f.reason = why.str();
+  f.ok = f.reason.empty();
+}
+
+// Ours: the points split by the groove's extent, robust fits, then every
+// point to its nearer line on its side and refits.
+SectionFit fitSectionDefault(const std::vector<ProfilePoint>& pts, double sigma, const Rules& rules) {
+  SectionFit f;
+  const double zt = std::max(0.3, 4 * sigma), floor = std::max(0.05, 2.5 * sigma);
+  std::vector<double> gx;
+  for (const auto& q : pts)
+    if (q.p.y() < -zt) gx.push_back(q.p.x());
+  if (gx.size() < 20) {
+    f.reason = "too few points below the top surface (" + std::to_string(gx.size()) + ")";
+    return f;
+  }
+  // The groove's extent: the outermost of neighbouring 0.25 mm bins of its
+  // points that hold a tenth of the fullest bin's count (a stray return below
+  // the surface sits alone).
+  double xl = 0, xr = 0;
+  {
+    const double lo = *std::min_element(gx.begin(), gx.end()), bw = 0.25;
+    const std::size_t nb = std::size_t((*std::max_element(gx.begin(), gx.end()) - lo) / bw) + 1;
+    std::vector<int> hist(nb, 0);
+    for (double x : gx) ++hist[std::min(nb - 1, std::size_t((x - lo) / bw))];
+    const int need = std::max(3, *std::max_element(hist.begin(), hist.end()) / 10);
+    std::size_t a = nb, b = 0;
+    for (std::size_t k = 0; k + 1 < nb; ++k)
+      if (hist[k] >= need && hist[k + 1] >= need) {
+        a = std::min(a, k);
+        b = std::max(b, k + 1);
+      }
+    if (a >= nb) {
+      f.reason = "no groove in the section's profile";
+      return f;
+    }
+    xl = lo + double(a) * bw;
+    xr = lo + double(b + 1) * bw;
+  }
+  const double mid = 0.5 * (xl + xr);
+  std::vector<Vector2d> c[4];
+  for (const auto& q : pts) {
+    const double x = q.p.x(), z = q.p.y();
+    if (z >= -zt && z <= zt) {
+      if (x < xl - 0.3 && x > xl - 8) c[0].push_back(q.p);
+      if (x > xr + 0.3 && x < xr + 8) c[3].push_back(q.p);
+    } else if (z < -zt - 0.3 && x >= xl && x <= xr) {
+      c[x < mid ? 1 : 2].push_back(q.p);
+    }
+  }
+  for (int k = 0; k < 4; ++k) {
+    if (c[k].size() < 5) {
+      static const char* names[] = {"left plate's top", "left bevel", "right bevel", "right plate's top"};
+      f.reason = std::string("too few points on the ") + names[k] + " (" + std::to_string(c[k].size()) + ")";
+      return f;
+    }
+  }
+  f.lines[0].dir = f.lines[3].dir = Vector2d::UnitX();
+  f.lines[1].dir = Vector2d(1, -1).normalized();  // left bevel falls to the right
+  f.lines[2].dir = Vector2d(1, 1).normalized();
+  for (int k = 0; k < 4; ++k)
+    if (!robustLine2(c[k], floor, f.lines[k])) {
+      f.reason = "a line could not be fitted";
+      return f;
+    }
+  // Joint rounds: each point to the nearer of its side's two lines, away
+  // from their corner; refit.
+  for (int round = 0; round < 3; ++round) {
+    Vector2d p1, p4;
+    if (!intersect(f.lines[0], f.lines[1], p1) || !intersect(f.lines[3], f.lines[2], p4)) break;
+    const double m = 0.5 * (p1.x() + p4.x());
+    for (auto& v : c) v.clear();
+    for (const auto& q : pts) {
+      const bool left = q.p.x() < m;
+      const Vector2d corner = left ? p1 : p4;
+      if ((q.p - corner).norm() < 3 * floor) continue;
+      const int top = left ? 0 : 3, bevel = left ? 1 : 2;
+      const double dt = f.lines[top].distance(q.p), db = f.lines[bevel].distance(q.p);
+      const bool outside = left ? q.p.x() < corner.x() : q.p.x() > corner.x();
+      if (outside && dt < 4 * floor && std::abs(q.p.x() - corner.x()) < 8)
+        c[top].push_back(q.p);
+      else if (!outside && db < 4 * floor)
+        c[bevel].push_back(q.p);
+    }
+    bool all = true;
+    if (std::getenv("WB_VG_DEBUG2"))
+      std::fprintf(stderr, "round %d sizes %zu %zu %zu %zu p1 %g %g p4 %g %g\n", round, c[0].size(), c[1].size(),
+                   c[2].size(), c[3].size(), p1.x(), p1.y(), p4.x(), p4.y());
+    for (int k = 0; k < 4; ++k) all = all && c[k].size() >= 5 && robustLine2(c[k], floor, f.lines[k]);
+    if (!all) {
+      f.reason = "the lines lost their points while refitting";
+      return f;
+    }
+  }
+  finishFeatures(f, pts, 4 * floor, true, rules);
+  return f;
+}
+
+// Seed 003 §2.2.2: four lines by the improved RANSAC in a row.
+SectionFit fitSectionPaper(const std::vector<ProfilePoint>& pts, double sigma, const Rules& rules, std::uint64_t seed) {
+  SectionFit f;
+  std::vector<Vector2d> rest;
+  for (const auto& q : pts) rest.push_back(q.p);
+  std::sort(rest.begin(), rest.end(), [](const Vector2d& a, const Vector2d& b) { return a.x() < b.x(); });
+  geometry::RansacRng rng(seed);
+  const double t0 = std::max(0.1, 2 * sigma);
+  struct Found {
+    Line2 line;
+    std::vector<Vector2d> inliers;
+  };
+  std::vector<Found> found;
+  for (int q = 0; q < 4; ++q) {
+    if (rest.size() < 10) break;
+    // Centroid clusters: the points in 8 runs along x; both samples of a
+    // hypothesis from one run (a line's points are neighbours).
+    const std::size_t K = 8, n = rest.size();
+    geometry::RansacOptions o;
+    o.sampleSize = 2;
+    o.maxIterations = int(std::clamp<std::size_t>(n / 5, 100, 1000));  // scaled to the points
+    o.confidence = 0.999;
+    geometry::Ransac<Line2> engine(o);
+    auto search = engine.search(
+        rng, n,
+        [&](geometry::RansacRng& g, auto&& emit) {
+          const std::size_t c = geometry::drawIndex(g, K);
+          const std::size_t lo = c * n / K, hi = std::max(lo + 2, (c + 1) * n / K);
+          const std::size_t a = lo + geometry::drawIndex(g, hi - lo), b = lo + geometry::drawIndex(g, hi - lo);
+          if (a == b || a >= n || b >= n) return;
+          Line2 l;
+          l.point = rest[a];
+          const Vector2d d = rest[b] - rest[a];
+          if (d.norm() < 1e-6) return;
+          l.dir = d.normalized();
+          emit(l);
+        },
+        [&](const Line2& l, double) {
+          geometry::RansacScore s;
+          for (const auto& p : rest)
+            if (l.distance(p) < t0) ++s.inliers;
+          s.value = double(s.inliers);
+          return s;
+        });
+    if (search.empty()) break;
+    Line2 best = search.best.front().model;
+    // The dynamic threshold: 3 robust sigmas of the inliers' residuals.
+    std::vector<double> res;
+    for (const auto& p : rest)
+      if (best.distance(p) < 3 * t0) res.push_back(best.distance(p));
+    const double t = std::clamp(3 * 1.4826 * percentile(res, 0.5), 0.5 * t0, 2 * t0);
+    Found fd;
+    std::vector<Vector2d> left;
+    for (const auto& p : rest) (best.distance(p) < t ? fd.inliers : left).push_back(p);
+    if (fd.inliers.size() < 5) break;
+    fitLine2(fd.inliers, best);
+    fd.line = best;
+    found.push_back(fd);
+    rest = std::move(left);
+  }
+  if (found.size() < 4) {
+    f.reason = "fewer than four lines in the section";
+    return f;
+  }
+  // Roles: the two flattest are the plates' tops, the others the bevels;
+  // left and right by their inliers' mean x.
+  std::sort(found.begin(), found.end(),
+            [](const Found& a, const Found& b) { return std::abs(a.line.dir.y()) < std::abs(b.line.dir.y()); });
+  auto meanX = [](const Found& fd) {
+    double s = 0;
+    for (const auto& p : fd.inliers) s += p.x();
+    return s / double(fd.inliers.size());
+  };
+  const bool tops_lr = meanX(found[0]) < meanX(found[1]), bev_lr = meanX(found[2]) < meanX(found[3]);
+  f.lines[0] = found[tops_lr ? 0 : 1].line;
+  f.lines[3] = found[tops_lr ? 1 : 0].line;
+  f.lines[1] = found[bev_lr ? 2 : 3].line;
+  f.lines[2] = found[bev_lr ? 3 : 2].line;
+  std::vector<ProfilePoint> bevel_pts;
+  for (int k : {1, 2})
+    for (const auto& p : found[k == 1 ? (bev_lr ? 2 : 3) : (bev_lr ? 3 : 2)].inliers) bevel_pts.push_back({p, p});
+  finishFeatures(f, bevel_pts, 1e9, false, rules);
+  return f;
+}
+
+// The centreline: 2-D points (u along, v across) on the top surface.
+struct Centreline {
+  std::vector<Vector2d> dense;  // every ~0.1 mm
+  std::vector<double> s;        // arc length at each
+  double length() const { return s.empty() ? 0 : s.back(); }
+  // The point and unit tangent at arc length t.
+  void at(double t, Vector2d& p, Vector2d& tan) const {
+    const std::size_t n = dense.size();
+    auto it = std::lower_bound(s.begin(), s.end(), t);
+    std::size_t j = std::size_t(std::clamp<std::ptrdiff_t>(it - s.begin(), 1, std::ptrdiff_t(n - 1)));
+    const double f = std::clamp((t - s[j - 1]) / std::max(1e-12, s[j] - s[j - 1]), 0.0, 1.0);
+    p = dense[j - 1] + f * (dense[j] - dense[j - 1]);
+    const std::size_t a = j >= 6 ? j - 6 : 0, b = std::min(n - 1, j + 5);
+    tan = (dense[b] - dense[a]).normalized();
+  }
+};
+
+Centreline centrelineFrom(const std::vector<Vector2d>& pts, bool paper, const std::string& source) {
+  // Chord-length parameters on [0, 1].
+  std::vector<double> u(pts.size(), 0.0);
+  for (std::size_t i = 1; i < pts.size(); ++i) u[i] = u[i - 1] + (pts[i] - pts[i - 1]).norm();
+  const double total = std::max(1e-9, u.back());
+  for (auto& x : u) x /= total;
+  std::function<Vector2d(double)> curve;
+  if (paper) {
+    // Seed 003 §2.2.1: min sum |P(u_i) - X_i|^2 + lambda int_0^1 |P''(u)|^2 du,
+    // P a cubic, lambda = 0.1.
+    Eigen::MatrixXd V(Eigen::Index(pts.size()), 4);
+    Eigen::MatrixXd X(Eigen::Index(pts.size()), 2);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      V.row(Eigen::Index(i)) << 1, u[i], u[i] * u[i], u[i] * u[i] * u[i];
+      X.row(Eigen::Index(i)) = pts[i].transpose();
+    }
+    Eigen::Matrix4d R = Eigen::Matrix4d::Zero();  // int (2 a2 + 6 a3 u)^2 du
+    R(2, 2) = 4;
+    R(2, 3) = R(3, 2) = 6;
+    R(3, 3) = 12;
+    const Eigen::MatrixXd C = (V.transpose() * V + 0.1 * R).ldlt().solve(V.transpose() * X);
+    curve = [C](double t) {
+      const Eigen::RowVector4d r(1, t, t * t, t * t * t);
+      return Vector2d((r * C).transpose());
+    };
+  } else {
+    std::vector<Vector3d> p3;
+    for (const auto& q : pts) p3.emplace_back(q.x(), q.y(), 0);
+    traj::BSplineFitOptions o;
+    o.control_points = std::clamp(int(total / 15), 4, 400);
+    o.control_points = std::min<int>(o.control_points, int(pts.size()) - 1);
+    const traj::BSplineFit fit = traj::fitBSpline(p3, o, source);
+    const traj::BSpline sp = fit.curve;
+    curve = [sp](double t) {
+      const Vector3d q = sp.eval(t);
+      return Vector2d(q.x(), q.y());
+    };
+  }
+  Centreline c;
+  const int m = std::max(100, int(total / 0.1));
+  for (int k = 0; k <= m; ++k) {
+    c.dense.push_back(curve(double(k) / m));
+    c.s.push_back(k == 0 ? 0.0 : c.s.back() + (c.dense.back() - c.dense[c.dense.size() - 2]).norm());
+  }
+  return c;
+}
+
+}  // namespace
+
+namespace {
+
+std::vector<int> parseBeadsPerLayer(const std::string& text) {
+  std::vector<int> out;
+  if (text.empty()) return out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    double v = 0;
+    const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+    const std::string t = b == std::string::npos ? std::string() : item.substr(b, e - b + 1);
+    if (!parseNumberText(t, v) || v < 1 || v > 100 || v != std::floor(v))
+      throwInput("vgroove", "beads_per_layer \"" + text + "\": \"" + t +
+                                "\" is not a whole number of beads from 1 to 100 (give e.g. 1,2,3, root first)");
+    out.push_back(int(v));
+  }
+  return out;
+}
+
+struct Frame2 {
+  Vector3d o, e1, across0, n;
+  double d0 = 0;
+  Vector3d at(const Vector2d& uv) const { return o + uv.x() * e1 + uv.y() * across0; }
+  Vector3d dir(const Vector2d& t) const { return t.x() * e1 + t.y() * across0; }
+};
+
+struct Cut {
+  double s = 0;
+  Vector2d c, t;  // centre and unit tangent, (u, v)
+};
+
+}  // namespace
+
+VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::string& source, Progress& progress,
+                          bool keep_profiles) {
+  const auto t_all = Clock::now();
+  const json p = validateParams(vgroovePlannerDecl(), params.is_null() ? json::object() : params, "vgroove");
+  VGrooveResult r;
+  r.method = p["method"].get<std::string>();
+  const bool paper = r.method == "paper003";
+  const Rules rules{p["min_opening_deg"].get<double>(), p["max_opening_deg"].get<double>(),
+                    p["min_depth_mm"].get<double>(), p["max_depth_mm"].get<double>(), p["max_width_mm"].get<double>()};
+  const std::vector<int> given_layout = parseBeadsPerLayer(p["beads_per_layer"].get<std::string>());
+  const int layers = p["layers"].get<int>();
+  if (!given_layout.empty() && layers > 0 && std::size_t(layers) != given_layout.size())
+    throwInput("vgroove", "beads_per_layer \"" + p["beads_per_layer"].get<std::string>() + "\" has " +
+                              std::to_string(given_layout.size()) + " layers but layers is " + std::to_string(layers));
+  const double spacing = p["section_spacing_mm"].get<double>(), slab = p["slab_mm"].get<double>();
+  if (cloud.size() < 100) throwInput(source, "too few points for a groove (" + std::to_string(cloud.size()) + ")");
+  const auto& pts = cloud.points->points;
+
+  // 1. The plates' top surface.
+  auto t0 = Clock::now();
+  progress.setStep("top surface");
+  PlaneFitOptions po;
+  po.distance_mm = p["distance_mm"].get<double>();
+  po.max_iterations = p["max_iterations"].get<int>();
+  po.seed = p["seed"].get<std::uint64_t>();
+  SubProgress plane_progress(progress, 0.0, 0.15);
+  const PlaneFit plane = fitPlaneFast(InputPoints(cloud), po, plane_progress);
+  if (plane.inliers < std::max<std::size_t>(100, cloud.size() / 20))
+    throwInput(source, "no plates' top surface: the largest plane holds " + std::to_string(plane.inliers) + " of " +
+                           std::to_string(cloud.size()) + " points");
+  r.top_plane = plane.plane;
+  Frame2 F;
+  F.n = plane.plane.head<3>().normalized();
+  F.d0 = plane.plane(3);
+  const double sigma = std::max(0.005, plane.rms_mm);
+  const double zt = std::max(0.3, 4 * sigma), deepest = rules.max_depth + 1;
+  {
+    Vector3d m = Vector3d::Zero();
+    for (const auto& q : pts) m += q.getVector3fMap().cast<double>();
+    m /= double(pts.size());
+    F.o = m - (F.n.dot(m) + F.d0) * F.n;
+  }
+  // A table (or fixture) parallel to the plates and below them, seen beside
+  // them or through the root gap, is not the groove: its plane is left out.
+  Eigen::Vector4d table = Eigen::Vector4d::Zero();
+  double table_tol = 0;
+  {
+    Indices below;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const double h = F.n.dot(pts[i].getVector3fMap().cast<double>()) + F.d0;
+      if (h < -zt && h > -deepest) below.push_back(int(i));
+    }
+    if (below.size() > 1000) {
+      SubProgress table_progress(progress, 0.15, 0.2);
+      const PlaneFit tp = fitPlaneFast(InputPoints(cloud, &below), po, table_progress);
+      const bool parallel = std::abs(tp.plane.head<3>().normalized().dot(F.n)) > std::cos(5.0 * M_PI / 180);
+      if (std::getenv("WB_VG_DEBUG"))
+        fprintf(stderr, "top %g %g %g %g rms %g; table %g %g %g %g inl %zu of %zu\n", plane.plane(0), plane.plane(1),
+                plane.plane(2), plane.plane(3), plane.rms_mm, tp.plane(0), tp.plane(1), tp.plane(2), tp.plane(3),
+                tp.inliers, below.size());
+      if (parallel && tp.inliers > std::max<std::size_t>(1000, below.size() / 10)) {
+        table = tp.plane;
+        table_tol = std::max(3 * tp.rms_mm, po.distance_mm);
+      }
+    }
+  }
+  // Nothing of the groove lies on or below the table.
+  double floor_h = -deepest;
+  if (table_tol > 0) {
+    const Vector3d tn = table.head<3>().normalized();
+    const Vector3d on_table = -table(3) / table.head<3>().norm() * tn;
+    floor_h = std::max(floor_h, F.n.dot(on_table) + F.d0 + table_tol + 3 * sigma);
+  }
+  auto onTable = [&](const Vector3d& x) {
+    return table_tol > 0 && std::abs(table.head<3>().dot(x) + table(3)) <= table_tol;
+  };
+  r.timing_ms["plane"] = msSince(t0);
+
+  // 2. The groove's points and its principal direction.
+  t0 = Clock::now();
+  progress.setStep("centreline");
+  const Vector3d b1 = F.n.unitOrthogonal(), b2 = F.n.cross(b1);
+  std::vector<Vector2d> gp;
+  for (const auto& q : pts) {
+    const Vector3d x = q.getVector3fMap().cast<double>();
+    const double h = F.n.dot(x) + F.d0;
+    if (h < -zt && h > -deepest && !onTable(x)) gp.emplace_back((x - F.o).dot(b1), (x - F.o).dot(b2));
+  }
+  r.groove_points = gp.size();
+  if (gp.size() < 200)
+    throwInput(source, "no groove below the top surface: " + std::to_string(gp.size()) + " points lie " +
+                           formatNumber(std::round(zt * 100) / 100) + " to " + formatNumber(deepest) + " mm below it");
+  // Per 2 mm along the groove's principal direction, the median across of
+  // its points; twice: the second time only with the points near the first
+  // centreline (stray returns below the surface, far from the groove, tilt
+  // the principal direction).
+  std::vector<Vector2d> centre_pts;
+  std::vector<double> top_u_all;
+  std::vector<Vector3d> top_sample;
+  for (std::size_t i = 0; i < pts.size(); i += 7) {
+    const Vector3d x = pts[i].getVector3fMap().cast<double>();
+    if (std::abs(F.n.dot(x) + F.d0) <= po.distance_mm) top_sample.push_back(x);
+  }
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) {
+      // Keep the points within half the largest width of the first pass' centre.
+      std::vector<Vector2d> near;
+      for (const auto& q : gp) {
+        const Vector3d x = F.o + q.x() * b1 + q.y() * b2;
+        const double u = (x - F.o).dot(F.e1), v = (x - F.o).dot(F.across0);
+        auto it = std::lower_bound(centre_pts.begin(), centre_pts.end(), u,
+                                   [](const Vector2d& c, double uu) { return c.x() < uu; });
+        if (it == centre_pts.end() || (it == centre_pts.begin() && u < it->x() - 2)) continue;
+        if (std::abs(v - it->y()) <= 0.5 * rules.max_width) near.push_back(q);
+      }
+      if (near.size() >= 200) gp = std::move(near);
+    }
+    Vector2d m = Vector2d::Zero();
+    for (const auto& q : gp) m += q;
+    m /= double(gp.size());
+    Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+    for (const auto& q : gp) C += (q - m) * (q - m).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
+    const Vector2d e = es.eigenvectors().col(1);
+    F.e1 = (e.x() * b1 + e.y() * b2).normalized();
+    Eigen::Index big = 0;
+    F.e1.cwiseAbs().maxCoeff(&big);
+    if (F.e1(big) < 0) F.e1 = -F.e1;  // the weld runs the way its largest component is positive
+    F.across0 = F.e1.cross(F.n);
+
+    std::vector<Vector2d> uv(gp.size());
+    std::vector<double> us(gp.size());
+    for (std::size_t i = 0; i < gp.size(); ++i) {
+      const Vector3d x = F.o + gp[i].x() * b1 + gp[i].y() * b2;
+      uv[i] = Vector2d((x - F.o).dot(F.e1), (x - F.o).dot(F.across0));
+      us[i] = uv[i].x();
+    }
+    // The groove ends where the plates do: the top surface's extent along it.
+    std::vector<double> top_u;
+    for (const auto& x : top_sample) top_u.push_back((x - F.o).dot(F.e1));
+    const double ulo = std::max(percentile(us, 0.002), percentile(top_u, 0.001)),
+                 uhi = std::min(percentile(us, 0.998), percentile(top_u, 0.999));
+    const double bin = 2.0;
+    const std::size_t nb = std::size_t(std::max(1.0, std::ceil((uhi - ulo) / bin)));
+    std::vector<std::vector<double>> vs(nb);
+    std::vector<double> usum(nb, 0.0);
+    for (const auto& q : uv) {
+      if (q.x() < ulo || q.x() > uhi) continue;
+      const std::size_t k = std::min(nb - 1, std::size_t((q.x() - ulo) / bin));
+      vs[k].push_back(q.y());
+      usum[k] += q.x();
+    }
+    // Bins with a quarter of the usual count or fewer are the groove's
+    // broken ends (or strays); a bin's centre far from its neighbours' median
+    // is a stray cluster.
+    std::vector<double> counts;
+    for (const auto& v : vs) counts.push_back(double(v.size()));
+    const double usual = percentile(counts, 0.5);
+    std::vector<Vector2d> cand;
+    for (std::size_t k = 0; k < nb; ++k)
+      if (vs[k].size() >= 10 && double(vs[k].size()) > 0.25 * usual)
+        cand.emplace_back(usum[k] / double(vs[k].size()), percentile(vs[k], 0.5));
+    centre_pts.clear();
+    for (std::size_t k = 0; k < cand.size(); ++k) {
+      std::vector<double> nv;
+      for (std::size_t j = k >= 3 ? k - 3 : 0; j < std::min(cand.size(), k + 4); ++j) nv.push_back(cand[j].y());
+      if (std::abs(cand[k].y() - percentile(nv, 0.5)) <= 2.0) centre_pts.push_back(cand[k]);
+    }
+    if (centre_pts.size() < 5) break;
+  }
+  if (centre_pts.size() < 5)
+    throwInput(source, "the groove is too short: its points span " + std::to_string(centre_pts.size() * 2) + " mm");
+  r.timing_ms["centreline"] = msSince(t0);
+
+  const int rounds = paper ? 1 : 2;
+  std::vector<Cut> cuts;
+  std::vector<std::vector<ProfilePoint>> profiles;
+  std::vector<SectionFit> fits;
+  double t_sections = 0, t_features = 0, t_smooth = 0;
+  std::vector<std::array<Vector2d, 4>> smoothed;
+  std::vector<bool> measured;
+  for (int round = 0; round < rounds; ++round) {
+    progress.checkCancelled();
+    const Centreline cl = centrelineFrom(centre_pts, paper, source);
+    if (std::getenv("WB_VG_DEBUG")) {
+      for (const auto& q : centre_pts) fprintf(stderr, "c %g %g\n", q.x(), q.y());
+      for (std::size_t j = 0; j < cl.dense.size(); j += 50)
+        fprintf(stderr, "d %g %g\n", cl.dense[j].x(), cl.dense[j].y());
+    }
+    for (std::size_t j = 1; j < cl.dense.size(); ++j)
+      if (cl.dense[j].x() <= cl.dense[j - 1].x())
+        throwInput(source, "the groove turns back on itself (more than 90 deg from its principal direction)");
+    // 3. Sections at equal arc length, centred on the centreline's length.
+    t0 = Clock::now();
+    progress.setStep("sections");
+    const double L = cl.length();
+    const std::size_t K = std::size_t(std::floor(L / spacing)) + 1;
+    const double s_first = 0.5 * (L - double(K - 1) * spacing);
+    cuts.assign(K, Cut{});
+    for (std::size_t k = 0; k < K; ++k) {
+      cuts[k].s = s_first + double(k) * spacing;
+      cl.at(cuts[k].s, cuts[k].c, cuts[k].t);
+    }
+    // u -> arc length, centre and tangent, every 0.1 mm of u (the centreline
+    // is a graph over u).
+    const double u0 = cl.dense.front().x(), u1 = cl.dense.back().x(), du = 0.1;
+    const std::size_t nu = std::size_t((u1 - u0) / du) + 2;
+    std::vector<double> s_of_u(nu);
+    std::vector<Vector2d> c_of_u(nu), t_of_u(nu);
+    for (std::size_t i = 0, j = 1; i < nu; ++i) {
+      const double u = u0 + double(i) * du;
+      while (j + 1 < cl.dense.size() && cl.dense[j].x() < u) ++j;
+      const double f = std::clamp((u - cl.dense[j - 1].x()) / (cl.dense[j].x() - cl.dense[j - 1].x()), 0.0, 1.0);
+      s_of_u[i] = cl.s[j - 1] + f * (cl.s[j] - cl.s[j - 1]);
+      cl.at(s_of_u[i], c_of_u[i], t_of_u[i]);
+    }
+    // The arc length of a point's foot on the centreline: from its u, two
+    // corrections along the local tangent (a point beside a curved groove
+    // lies across from a centre point at another u).
+    auto footArc = [&](const Vector2d& uv, double& s_out) {
+      double u = uv.x();
+      for (int it = 0; it < 3; ++it) {
+        const double fi = (u - u0) / du;
+        if (fi < 0 || fi > double(nu - 1)) return false;
+        const std::size_t i = std::size_t(fi + 0.5);
+        const double along = (uv - c_of_u[i]).dot(t_of_u[i]);
+        s_out = s_of_u[i] + along;
+        if (std::abs(along) < 0.05) return true;
+        u += along * t_of_u[i].x();
+      }
+      return true;
+    };
+    // A camera-frame scan has its viewpoint at the origin; else the rays are
+    // taken along the top surface's normal (a camera above the groove).
+    const bool camera_frame = F.d0 > 20;
+    profiles.assign(K, {});
+    for (const auto& q : pts) {
+      const Vector3d x = q.getVector3fMap().cast<double>();
+      const double h = F.n.dot(x) + F.d0;
+      if (h > 2 * zt || h < floor_h || (h < -zt && onTable(x))) continue;
+      const Vector3d w = x - F.o;
+      const Vector2d uv(w.dot(F.e1), w.dot(F.across0));
+      double s_est = 0;
+      if (!footArc(uv, s_est)) continue;
+      const long k0 = std::lround((s_est - s_first) / spacing);
+      for (long k = k0 - 1; k <= k0 + 1; ++k) {
+        if (k < 0 || k >= long(K)) continue;
+        const Cut& c = cuts[std::size_t(k)];
+        const Vector2d rel = uv - c.c;
+        if (std::abs(rel.dot(c.t)) > 0.5 * slab) continue;
+        const double xa = rel.dot(Vector2d(-c.t.y(), c.t.x()));
+        if (std::abs(xa) > 0.5 * rules.max_width + 8) continue;
+        Vector2d ray(0, 1);
+        if (camera_frame) {
+          const Vector3d rd = -x.normalized();  // from the point towards the camera
+          const Vector3d across = F.dir(c.t).cross(F.n);
+          ray = Vector2d(rd.dot(across), rd.dot(F.n));
+        }
+        profiles[std::size_t(k)].push_back({Vector2d(xa, h), ray});
+        break;
+      }
+    }
+    t_sections += msSince(t0);
+
+    if (const char* dump = std::getenv("WB_VG_DUMP")) {
+      const std::size_t k = std::size_t(std::atoi(dump));
+      if (k < K) {
+        FILE* fp = std::fopen("/tmp/vg/prof.txt", "w");
+        for (const auto& q : profiles[k]) std::fprintf(fp, "%g %g\n", q.p.x(), q.p.y());
+        std::fclose(fp);
+      }
+    }
+    // 4. Features per section.
+    t0 = Clock::now();
+    progress.setStep("groove features");
+    fits.assign(K, SectionFit{});
+    for (std::size_t k = 0; k < K; ++k) {
+      if ((k & 15) == 0) {
+        progress.checkCancelled();
+        progress.setProgress(0.15 + 0.6 * (double(round) + double(k) / double(K)) / rounds);
+      }
+      fits[k] = paper ? fitSectionPaper(profiles[k], sigma, rules, p["seed"].get<std::uint64_t>() + k)
+                      : fitSectionDefault(profiles[k], sigma, rules);
+    }
+    t_features += msSince(t0);
+    if (std::getenv("WB_VG_DEBUG"))
+      for (std::size_t k = 0; k < K; ++k)
+        std::fprintf(stderr, "sec %zu n %zu ok %d %s\n", k, profiles[k].size(), int(fits[k].ok),
+                     fits[k].reason.c_str());
+
+    // Rejected sections at the ends are dropped; inside, filled.
+    std::size_t first = 0, last = K;
+    while (first < K && !fits[first].ok) ++first;
+    while (last > first && !fits[last - 1].ok) --last;
+    std::size_t ok = 0;
+    for (std::size_t k = first; k < last; ++k) ok += fits[k].ok;
+    if (ok < 3 || ok * 2 < K) {
+      std::string why;
+      for (const auto& f : fits)
+        if (!f.ok) {
+          why = f.reason;
+          break;
+        }
+      throwInput(source, "no groove within the rules: " + std::to_string(K - ok) + " of " + std::to_string(K) +
+                             " sections rejected, the first because " + why);
+    }
+    cuts = std::vector<Cut>(cuts.begin() + std::ptrdiff_t(first), cuts.begin() + std::ptrdiff_t(last));
+    profiles = std::vector<std::vector<ProfilePoint>>(profiles.begin() + std::ptrdiff_t(first),
+                                                      profiles.begin() + std::ptrdiff_t(last));
+    fits = std::vector<SectionFit>(fits.begin() + std::ptrdiff_t(first), fits.begin() + std::ptrdiff_t(last));
+
+    // 5. Smoothing along the seam.
+    t0 = Clock::now();
+    const std::size_t n = cuts.size();
+    std::vector<double> s(n);
+    measured.assign(n, false);
+    for (std::size_t k = 0; k < n; ++k) {
+      s[k] = cuts[k].s;
+      measured[k] = fits[k].ok;
+    }
+    smoothed.assign(n, {});
+    // Each feature point's window chosen by cross-validation on its own
+    // (the top edges are sharp, the bevels' ends scatter more), one for its
+    // two coordinates: the one whose leave-one-out error summed over both is
+    // least.
+    const int given_window = p["smoothing_window"].get<int>();
+    std::array<int, 4> windows{given_window, given_window, given_window, given_window};
+    for (int f = 0; f < 4; ++f) {
+      std::array<std::vector<double>, 2> v;
+      for (int c = 0; c < 2; ++c) {
+        v[std::size_t(c)].resize(n);
+        for (std::size_t k = 0; k < n; ++k) v[std::size_t(c)][k] = fits[k].pt[std::size_t(f)](c);
+      }
+      if (!paper && given_window == 0) windows[std::size_t(f)] = crossValidatedWindow(s, v, measured);
+      for (int c = 0; c < 2; ++c) {
+        const std::vector<double> out =
+            paper ? smoothPolynomial(s, v[std::size_t(c)], measured, 7)
+                  : smoothLocalQuadratic(s, v[std::size_t(c)], measured, windows[std::size_t(f)]);
+        for (std::size_t k = 0; k < n; ++k) smoothed[k][std::size_t(f)](c) = out[k];
+      }
+    }
+    r.smoothing_window = paper ? 0 : *std::max_element(windows.begin(), windows.end());
+    t_smooth += msSince(t0);
+
+    // The default re-centres the centreline on the sections' top edges.
+    if (round + 1 < rounds) {
+      centre_pts.clear();
+      for (std::size_t k = 0; k < n; ++k) {
+        const double xm = 0.5 * (smoothed[k][0].x() + smoothed[k][3].x());
+        centre_pts.push_back(cuts[k].c + xm * Vector2d(-cuts[k].t.y(), cuts[k].t.x()));
+      }
+    }
+  }
+  r.timing_ms["sections"] = t_sections;
+  r.timing_ms["features"] = t_features;
+  r.timing_ms["smoothing"] = t_smooth;
+
+  // The sections' results.
+  t0 = Clock::now();
+  const std::size_t n = cuts.size();
+  r.length_mm = n > 1 ? cuts.back().s - cuts.front().s : 0;
+  r.sections.resize(n);
+  std::vector<double> areas;
+  for (std::size_t k = 0; k < n; ++k) {
+    GrooveSection& g = r.sections[k];
+    const Cut& c = cuts[k];
+    g.s_mm = c.s - cuts.front().s;
+    g.centre = F.at(c.c);
+    g.tangent = F.dir(c.t).normalized();
+    g.across = g.tangent.cross(F.n).normalized();
+    g.up = F.n;
+    g.status = measured[k] ? SectionStatus::Measured : SectionStatus::Filled;
+    g.reason = fits[k].reason;
+    g.points = profiles[k].size();
+    for (int f = 0; f < 4; ++f) {
+      g.profile_pt[std::size_t(f)] = smoothed[k][std::size_t(f)];
+      g.raw_pt[std::size_t(f)] = fits[k].pt[std::size_t(f)];
+      const Vector2d& q = smoothed[k][std::size_t(f)];
+      g.pt[std::size_t(f)] = g.centre + q.x() * g.across + q.y() * g.up;
+      g.line_point[std::size_t(f)] = fits[k].lines[std::size_t(f)].point;
+      g.line_direction[std::size_t(f)] = fits[k].lines[std::size_t(f)].dir;
+    }
+    const GrooveQuad& qd = g.profile_pt;
+    g.area_mm2 = polygonArea({qd[0], qd[1], qd[2], qd[3]});
+    Vector2d ul = qd[0] - qd[1], ur = qd[3] - qd[2];
+    g.groove_angle_deg = std::acos(std::clamp(ul.normalized().dot(ur.normalized()), -1.0, 1.0)) * 180 / M_PI;
+    const Vector2d top = (qd[3] - qd[0]).normalized();
+    g.depth_mm = std::abs(cross2(0.5 * (qd[1] + qd[2]) - qd[0], top));
+    g.top_width_mm = (qd[3] - qd[0]).norm();
+    g.root_gap_mm = (qd[2] - qd[1]).norm();
+    if (keep_profiles)
+      for (const auto& q : profiles[k]) g.profile.push_back(q.p);
+    r.rejected += !measured[k];
+    r.centreline.push_back(g.centre);
+    areas.push_back(g.area_mm2);
+  }
+  if (r.rejected > 0)
+    r.warnings.push_back(std::to_string(r.rejected) + " of " + std::to_string(n) +
+                         " sections outside the rules, their features filled from their neighbours");
+
+  // 6. Beads.
+  progress.setStep("beads");
+  const double a0 = p["bead_area_mm2"].get<double>();
+  const double median_area = percentile(areas, 0.5);
+  r.beads_per_layer = given_layout.empty() ? beadsPerLayer(median_area, a0, layers) : given_layout;
+  int nbeads = 0;
+  for (int c : r.beads_per_layer) nbeads += c;
+  std::size_t median_k = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (std::abs(areas[k] - median_area) < std::abs(areas[median_k] - median_area)) median_k = k;
+  auto layoutOf = [&](std::size_t k) {
+    try {
+      return layoutBeads(r.sections[k].profile_pt, r.beads_per_layer);
+    } catch (const std::invalid_argument& e) {
+      throwInput(source, "section at s = " + formatNumber(std::round(r.sections[k].s_mm * 10) / 10) +
+                             " mm: no bead layout: " + e.what());
+    }
+  };
+  r.model = layoutOf(median_k);
+  const double v0 = p["speed_mm_s"].get<double>(), thr = p["speed_threshold"].get<double>();
+  const double vmin = p["min_speed_mm_s"].get<double>(), vmax = p["max_speed_mm_s"].get<double>();
+  const double alpha = p["torch_angle_deg"].get<double>() * M_PI / 180;
+  const double tau = p["travel_angle_deg"].get<double>() * M_PI / 180;
+  for (const Bead& b : r.model.beads) {
+    GrooveBead gb;
+    gb.layer = b.layer;
+    gb.bead = b.bead;
+    gb.speed_min_mm_s = std::numeric_limits<double>::infinity();
+    gb.speed_max_mm_s = 0;
+    r.beads.push_back(gb);
+  }
+  std::size_t clamped_sections = 0;
+  std::vector<Vector2d> model_pts(r.model.beads.empty() ? 0 : 4);
+  for (int f = 0; f < 4; ++f) model_pts[std::size_t(f)] = r.sections[median_k].profile_pt[std::size_t(f)];
+  for (std::size_t k = 0; k < n; ++k) {
+    GrooveSection& g = r.sections[k];
+    AffineMap2To3 map;
+    BeadLayout own;
+    const BeadLayout* lay = &r.model;
+    if (paper) {
+      std::vector<Vector3d> to(g.pt.begin(), g.pt.end());
+      if (!fitAffineMap(model_pts, to, map))
+        throwInput(source, "section at s = " + formatNumber(g.s_mm) + " mm: the planar model does not map onto it");
+    } else {
+      own = layoutOf(k);
+      lay = &own;
+      map.A.col(0) = g.across;
+      map.A.col(1) = g.up;
+      map.b = g.centre;
+    }
+    g.bead_area_mm2 = g.area_mm2 / nbeads;
+    bool clamped = false;
+    g.speed_mm_s = compensatedSpeed(v0, a0, g.bead_area_mm2, thr, vmin, vmax, &clamped);
+    clamped_sections += clamped;
+    for (std::size_t i = 0; i < lay->beads.size(); ++i) {
+      const Bead& b = lay->beads[i];
+      GroovePose gp2;
+      gp2.section = k;
+      const Vector3d t = g.tangent;
+      Vector3d a = map.direction(b.axis);
+      a = (a - a.dot(t) * t).normalized();
+      a = Eigen::AngleAxisd(alpha, t) * a;
+      a = (std::cos(tau) * a - std::sin(tau) * t).normalized();
+      gp2.axis = a;
+      gp2.pose.p = map.point(b.centre);
+      gp2.pose.q = toolOrientation(a, t);
+      gp2.speed_mm_s = g.speed_mm_s;
+      GrooveBead& gb = r.beads[i];
+      gb.poses.push_back(gp2);
+      gb.speed_min_mm_s = std::min(gb.speed_min_mm_s, g.speed_mm_s);
+      gb.speed_max_mm_s = std::max(gb.speed_max_mm_s, g.speed_mm_s);
+    }
+  }
+  if (clamped_sections > 0)
+    r.warnings.push_back(std::to_string(clamped_sections) + " sections need a speed outside " + formatNumber(vmin) +
+                         "-" + formatNumber(vmax) + " mm/s (clamped): their beads will be over- or under-filled");
+  const double layout_bead = median_area / nbeads;
+  if (std::abs(layout_bead - a0) > 0.25 * a0)
+    r.warnings.push_back("the layout's beads (" + formatNumber(std::round(layout_bead * 10) / 10) +
+                         " mm2 at the median section) depart from the standard " + formatNumber(a0) +
+                         " mm2 by more than 25 %: the speed compensation does most of the work");
+  r.timing_ms["beads"] = msSince(t0);
+  r.timing_ms["total"] = msSince(t_all);
+  progress.setProgress(1.0);
+  return r;
+}
+
+namespace {
+json jv(const Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+}  // namespace
+
+json vgrooveResultToJson(const VGrooveResult& r) {
+  json j;
+  j["method"] = r.method;
+  json secs = json::array();
+  for (const auto& g : r.sections) {
+    json s = {{"s_mm", g.s_mm},
+              {"centre", jv(g.centre)},
+              {"direction", jv(g.tangent)},
+              {"area_mm2", g.area_mm2},
+              {"groove_angle_deg", g.groove_angle_deg},
+              {"depth_mm", g.depth_mm},
+              {"top_width_mm", g.top_width_mm},
+              {"root_gap_mm", g.root_gap_mm},
+              {"bead_area_mm2", g.bead_area_mm2},
+              {"speed_mm_s", g.speed_mm_s},
+              {"points", g.points},
+              {"status", g.status == SectionStatus::Measured ? "measured" : "filled"}};
+    for (int f = 0; f < 4; ++f) s["Pt" + std::to_string(f + 1)] = jv(g.pt[std::size_t(f)]);
+    if (!g.reason.empty()) s["reason"] = g.reason;
+    secs.push_back(std::move(s));
+  }
+  j["sections"] = std::move(secs);
+  json layers = json::array();
+  std::size_t poses = 0;
+  for (std::size_t l = 0; l < r.beads_per_layer.size(); ++l) {
+    json beads = json::array();
+    for (const auto& b : r.beads) {
+      if (b.layer != int(l) + 1) continue;
+      beads.push_back({{"bead", b.bead},
+                       {"poses", b.poses.size()},
+                       {"speed_mm_s", {{"min", b.speed_min_mm_s}, {"max", b.speed_max_mm_s}}}});
+      poses += b.poses.size();
+    }
+    layers.push_back({{"layer", l + 1}, {"beads", std::move(beads)}});
+  }
+  j["layers"] = std::move(layers);
+  j["beads"] = r.beads.size();
+  j["beads_per_layer"] = r.beads_per_layer;
+  j["poses"] = poses;
+  j["rejected_sections"] = r.rejected;
+  j["length_mm"] = r.length_mm;
+  j["groove_points"] = r.groove_points;
+  j["smoothing_window"] = r.smoothing_window;
+  j["top_plane"] = json::array({r.top_plane(0), r.top_plane(1), r.top_plane(2), r.top_plane(3)});
+  j["warnings"] = r.warnings;
+  j["timing_ms"] = r.timing_ms;
+  return j;
+}
+
+Plan vgroovePlan(const VGrooveResult& r, const json& params, const PlanFrame& frame) {
+  const json p = validateParams(vgroovePlannerDecl(), params.is_null() ? json::object() : params, "vgroove");
+  Plan plan;
+  plan.frame_name = kCameraFrameName;
+  plan.tool_name = "torch";
+  const double v0 = p["speed_mm_s"].get<double>();
+  for (const auto& b : r.beads) {
+    PlanWeld w;
+    w.id = "L" + std::to_string(b.layer) + "B" + std::to_string(b.bead);
+    w.process = WeldProcess::Arc;
+    w.speed_mm_s = v0;
+    w.layer = b.layer;
+    w.bead = b.bead;
+    for (const auto& gp : b.poses) {
+      PlanPose q = gp.pose;
+      if (std::abs(gp.speed_mm_s - v0) > 1e-9) q.v = gp.speed_mm_s;
+      w.poses.push_back(q);
+    }
+    plan.welds.push_back(std::move(w));
+  }
+  return placePlan(plan, frame);
+}
+
+}  // namespace wb
