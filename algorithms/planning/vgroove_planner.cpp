@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <unordered_map>
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/number_text.h"
@@ -71,10 +72,11 @@ const StageDecl& vgroovePlannerDecl() {
                            .unit("mm")
                            .range(0.05, 20)
                            .step(0.1)
-                           .byDefault(1)
+                           .byDefault(2)
                            .help(QT_TRANSLATE_NOOP("wb::Params",
                                                    "Thickness of the slab of points around each cutting plane that "
-                                                   "makes its profile.")));
+                                                   "makes its profile (at most the section spacing uses each point "
+                                                   "once).")));
     s.params.push_back(Param::real("min_opening_deg")
                            .label(QT_TRANSLATE_NOOP("wb::Params", "Opening at least"))
                            .unit("deg")
@@ -455,7 +457,7 @@ void finishFeatures(SectionFit& f, const std::vector<ProfilePoint>& pts, double 
   for (const auto& q : pts) (q.p.x() < mid ? left : right).push_back(q);
   Vector2d p2 = bevelEnd(f.lines[1], left, tol, along_ray), p3 = bevelEnd(f.lines[2], right, tol, along_ray);
   // Bevels that meet before their ends (no root gap): their meeting point.
-  if (intersect(f.lines[1], f.lines[2], x) && (p3.x() - p2.x() < 0.25 || x.y() > std::min(p2.y(), p3.y()))) {
+  if (intersect(f.lines[1], f.lines[2], x) && (p3.x() - p2.x() < 0.25 || x.y() > std::max(p2.y(), p3.y()))) {
     p2 = x;
     p3 = x;
   }
@@ -566,9 +568,6 @@ SectionFit fitSectionDefault(const std::vector<ProfilePoint>& pts, double sigma,
         c[bevel].push_back(q.p);
     }
     bool all = true;
-    if (std::getenv("WB_VG_DEBUG2"))
-      std::fprintf(stderr, "round %d sizes %zu %zu %zu %zu p1 %g %g p4 %g %g\n", round, c[0].size(), c[1].size(),
-                   c[2].size(), c[3].size(), p1.x(), p1.y(), p4.x(), p4.y());
     for (int k = 0; k < 4; ++k) all = all && c[k].size() >= 5 && robustLine2(c[k], floor, f.lines[k]);
     if (!all) {
       f.reason = "the lines lost their points while refitting";
@@ -579,7 +578,8 @@ SectionFit fitSectionDefault(const std::vector<ProfilePoint>& pts, double sigma,
   return f;
 }
 
-// Seed 003 §2.2.2: four lines by the improved RANSAC in a row.
+// Seed 003 §2.2.2: the parent material's line and the two bevels by the
+// improved RANSAC, in a row.
 SectionFit fitSectionPaper(const std::vector<ProfilePoint>& pts, double sigma, const Rules& rules, std::uint64_t seed) {
   SectionFit f;
   std::vector<Vector2d> rest;
@@ -592,7 +592,7 @@ SectionFit fitSectionPaper(const std::vector<ProfilePoint>& pts, double sigma, c
     std::vector<Vector2d> inliers;
   };
   std::vector<Found> found;
-  for (int q = 0; q < 4; ++q) {
+  for (int q = 0; q < 3; ++q) {
     if (rest.size() < 10) break;
     // Centroid clusters: the points in 8 runs along x; both samples of a
     // hypothesis from one run (a line's points are neighbours).
@@ -639,27 +639,27 @@ SectionFit fitSectionPaper(const std::vector<ProfilePoint>& pts, double sigma, c
     found.push_back(fd);
     rest = std::move(left);
   }
-  if (found.size() < 4) {
-    f.reason = "fewer than four lines in the section";
+  if (found.size() < 3) {
+    f.reason = "fewer than three lines in the section";
     return f;
   }
-  // Roles: the two flattest are the plates' tops, the others the bevels;
-  // left and right by their inliers' mean x.
-  std::sort(found.begin(), found.end(),
+  // Roles: the flattest is the parent material's surface (both plates' tops,
+  // one line), the next two the bevels, left and right by their inliers'
+  // mean x.
+  std::sort(found.begin(), found.begin() + 3,
             [](const Found& a, const Found& b) { return std::abs(a.line.dir.y()) < std::abs(b.line.dir.y()); });
   auto meanX = [](const Found& fd) {
     double s = 0;
     for (const auto& p : fd.inliers) s += p.x();
     return s / double(fd.inliers.size());
   };
-  const bool tops_lr = meanX(found[0]) < meanX(found[1]), bev_lr = meanX(found[2]) < meanX(found[3]);
-  f.lines[0] = found[tops_lr ? 0 : 1].line;
-  f.lines[3] = found[tops_lr ? 1 : 0].line;
-  f.lines[1] = found[bev_lr ? 2 : 3].line;
-  f.lines[2] = found[bev_lr ? 3 : 2].line;
+  const bool bev_lr = meanX(found[1]) < meanX(found[2]);
+  f.lines[0] = f.lines[3] = found[0].line;
+  f.lines[1] = found[bev_lr ? 1 : 2].line;
+  f.lines[2] = found[bev_lr ? 2 : 1].line;
   std::vector<ProfilePoint> bevel_pts;
   for (int k : {1, 2})
-    for (const auto& p : found[k == 1 ? (bev_lr ? 2 : 3) : (bev_lr ? 3 : 2)].inliers) bevel_pts.push_back({p, p});
+    for (const auto& p : found[std::size_t(k)].inliers) bevel_pts.push_back({p, p});
   finishFeatures(f, bevel_pts, 1e9, false, rules);
   return f;
 }
@@ -819,10 +819,6 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
       SubProgress table_progress(progress, 0.15, 0.2);
       const PlaneFit tp = fitPlaneFast(InputPoints(cloud, &below), po, table_progress);
       const bool parallel = std::abs(tp.plane.head<3>().normalized().dot(F.n)) > std::cos(5.0 * M_PI / 180);
-      if (std::getenv("WB_VG_DEBUG"))
-        fprintf(stderr, "top %g %g %g %g rms %g; table %g %g %g %g inl %zu of %zu\n", plane.plane(0), plane.plane(1),
-                plane.plane(2), plane.plane(3), plane.rms_mm, tp.plane(0), tp.plane(1), tp.plane(2), tp.plane(3),
-                tp.inliers, below.size());
       if (parallel && tp.inliers > std::max<std::size_t>(1000, below.size() / 10)) {
         table = tp.plane;
         table_tol = std::max(3 * tp.rms_mm, po.distance_mm);
@@ -850,6 +846,27 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
     const Vector3d x = q.getVector3fMap().cast<double>();
     const double h = F.n.dot(x) + F.d0;
     if (h < -zt && h > -deepest && !onTable(x)) gp.emplace_back((x - F.o).dot(b1), (x - F.o).dot(b2));
+  }
+  // Stray returns below the surface (outliers over the plates, beyond their
+  // ends) sit alone; the groove's points are dense: kept are those whose
+  // 1 mm cell and its eight neighbours hold at least ten.
+  {
+    std::unordered_map<std::int64_t, int> cells;
+    auto key = [](double a, double b) {
+      return (std::int64_t(std::floor(a)) << 32) ^ (std::int64_t(std::floor(b)) & 0xffffffff);
+    };
+    for (const auto& q : gp) ++cells[key(q.x(), q.y())];
+    std::vector<Vector2d> dense;
+    for (const auto& q : gp) {
+      int count = 0;
+      for (int da = -1; da <= 1; ++da)
+        for (int db = -1; db <= 1; ++db) {
+          auto it = cells.find(key(q.x() + da, q.y() + db));
+          if (it != cells.end()) count += it->second;
+        }
+      if (count >= 10) dense.push_back(q);
+    }
+    gp = std::move(dense);
   }
   r.groove_points = gp.size();
   if (gp.size() < 200)
@@ -947,11 +964,6 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
   for (int round = 0; round < rounds; ++round) {
     progress.checkCancelled();
     const Centreline cl = centrelineFrom(centre_pts, paper, source);
-    if (std::getenv("WB_VG_DEBUG")) {
-      for (const auto& q : centre_pts) fprintf(stderr, "c %g %g\n", q.x(), q.y());
-      for (std::size_t j = 0; j < cl.dense.size(); j += 50)
-        fprintf(stderr, "d %g %g\n", cl.dense[j].x(), cl.dense[j].y());
-    }
     for (std::size_t j = 1; j < cl.dense.size(); ++j)
       if (cl.dense[j].x() <= cl.dense[j - 1].x())
         throwInput(source, "the groove turns back on itself (more than 90 deg from its principal direction)");
@@ -1027,14 +1039,6 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
     }
     t_sections += msSince(t0);
 
-    if (const char* dump = std::getenv("WB_VG_DUMP")) {
-      const std::size_t k = std::size_t(std::atoi(dump));
-      if (k < K) {
-        FILE* fp = std::fopen("/tmp/vg/prof.txt", "w");
-        for (const auto& q : profiles[k]) std::fprintf(fp, "%g %g\n", q.p.x(), q.p.y());
-        std::fclose(fp);
-      }
-    }
     // 4. Features per section.
     t0 = Clock::now();
     progress.setStep("groove features");
@@ -1048,10 +1052,6 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
                       : fitSectionDefault(profiles[k], sigma, rules);
     }
     t_features += msSince(t0);
-    if (std::getenv("WB_VG_DEBUG"))
-      for (std::size_t k = 0; k < K; ++k)
-        std::fprintf(stderr, "sec %zu n %zu ok %d %s\n", k, profiles[k].size(), int(fits[k].ok),
-                     fits[k].reason.c_str());
 
     // Rejected sections at the ends are dropped; inside, filled.
     std::size_t first = 0, last = K;
@@ -1096,12 +1096,31 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
         v[std::size_t(c)].resize(n);
         for (std::size_t k = 0; k < n; ++k) v[std::size_t(c)][k] = fits[k].pt[std::size_t(f)](c);
       }
-      if (!paper && given_window == 0) windows[std::size_t(f)] = crossValidatedWindow(s, v, measured);
-      for (int c = 0; c < 2; ++c) {
-        const std::vector<double> out =
-            paper ? smoothPolynomial(s, v[std::size_t(c)], measured, 7)
-                  : smoothLocalQuadratic(s, v[std::size_t(c)], measured, windows[std::size_t(f)]);
-        for (std::size_t k = 0; k < n; ++k) smoothed[k][std::size_t(f)](c) = out[k];
+      if (paper) {
+        for (int c = 0; c < 2; ++c) {
+          const std::vector<double> out = smoothPolynomial(s, v[std::size_t(c)], measured, 7);
+          for (std::size_t k = 0; k < n; ++k) smoothed[k][std::size_t(f)](c) = out[k];
+        }
+        continue;
+      }
+      // Robust: a section whose point lies far from its neighbours' curve (a
+      // bevel end lost in a stray cluster) is left out of this feature's fit
+      // and smoothed again (Cleveland's robustness step, as a hard cut).
+      std::vector<bool> use = measured;
+      for (int pass = 0; pass < 2; ++pass) {
+        if (given_window == 0) windows[std::size_t(f)] = crossValidatedWindow(s, v, use);
+        std::array<std::vector<double>, 2> out;
+        for (int c = 0; c < 2; ++c)
+          out[std::size_t(c)] = smoothLocalQuadratic(s, v[std::size_t(c)], use, windows[std::size_t(f)]);
+        for (std::size_t k = 0; k < n; ++k)
+          for (int c = 0; c < 2; ++c) smoothed[k][std::size_t(f)](c) = out[std::size_t(c)][k];
+        if (pass == 1) break;
+        std::vector<double> res;
+        for (std::size_t k = 0; k < n; ++k)
+          if (use[k]) res.push_back((fits[k].pt[std::size_t(f)] - smoothed[k][std::size_t(f)]).norm());
+        const double cut = std::max(0.15, 4 * 1.4826 * percentile(res, 0.5));
+        for (std::size_t k = 0; k < n; ++k)
+          if (use[k] && (fits[k].pt[std::size_t(f)] - smoothed[k][std::size_t(f)]).norm() > cut) use[k] = false;
       }
     }
     r.smoothing_window = paper ? 0 : *std::max_element(windows.begin(), windows.end());
@@ -1137,6 +1156,10 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
     g.status = measured[k] ? SectionStatus::Measured : SectionStatus::Filled;
     g.reason = fits[k].reason;
     g.points = profiles[k].size();
+    // Without a root gap the two smoothed bottom points may cross by a hair:
+    // they are one point then.
+    if (smoothed[k][2].x() < smoothed[k][1].x() + 1e-6)
+      smoothed[k][1] = smoothed[k][2] = 0.5 * (smoothed[k][1] + smoothed[k][2]);
     for (int f = 0; f < 4; ++f) {
       g.profile_pt[std::size_t(f)] = smoothed[k][std::size_t(f)];
       g.raw_pt[std::size_t(f)] = fits[k].pt[std::size_t(f)];
