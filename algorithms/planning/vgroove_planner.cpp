@@ -499,28 +499,31 @@ SectionFit fitSectionDefault(const std::vector<ProfilePoint>& pts, double sigma,
     f.reason = "too few points below the top surface (" + std::to_string(gx.size()) + ")";
     return f;
   }
-  // The groove's extent: the outermost of neighbouring 0.25 mm bins of its
-  // points that hold a tenth of the fullest bin's count (a stray return below
-  // the surface sits alone).
+  // The groove's opening: the widest break in the top surface's points that
+  // holds the centreline (x = 0) or lies nearest to it; stray returns below
+  // the surface do not move it.
   double xl = 0, xr = 0;
   {
-    const double lo = *std::min_element(gx.begin(), gx.end()), bw = 0.25;
-    const std::size_t nb = std::size_t((*std::max_element(gx.begin(), gx.end()) - lo) / bw) + 1;
-    std::vector<int> hist(nb, 0);
-    for (double x : gx) ++hist[std::min(nb - 1, std::size_t((x - lo) / bw))];
-    const int need = std::max(3, *std::max_element(hist.begin(), hist.end()) / 10);
-    std::size_t a = nb, b = 0;
-    for (std::size_t k = 0; k + 1 < nb; ++k)
-      if (hist[k] >= need && hist[k + 1] >= need) {
-        a = std::min(a, k);
-        b = std::max(b, k + 1);
+    std::vector<double> tx;
+    for (const auto& q : pts)
+      if (std::abs(q.p.y()) <= zt) tx.push_back(q.p.x());
+    std::sort(tx.begin(), tx.end());
+    double best = -1;
+    for (std::size_t i = 1; i < tx.size(); ++i) {
+      const double a = tx[i - 1], b = tx[i], w = b - a;
+      if (w < 0.5) continue;
+      const double off = a > 0 ? a : (b < 0 ? -b : 0.0);  // distance of the break from x = 0
+      const double score = w - off;
+      if (score > best) {
+        best = score;
+        xl = a;
+        xr = b;
       }
-    if (a >= nb) {
-      f.reason = "no groove in the section's profile";
+    }
+    if (best < 0) {
+      f.reason = "no opening in the top surface";
       return f;
     }
-    xl = lo + double(a) * bw;
-    xr = lo + double(b + 1) * bw;
   }
   const double mid = 0.5 * (xl + xr);
   std::vector<Vector2d> c[4];

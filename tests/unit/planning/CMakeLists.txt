@@ -1,7 +1,7 @@
 # Path planning (issue 7): steel-mesh crossings against the simulator's truth,
 # the paper's chain beside ours, fillet seam paths, B-splines, Squad.
 wb_unit_test(test_planning
-  SOURCES test_mesh_planner.cpp test_mesh_scenes.cpp test_trajectory.cpp test_fillet_seam.cpp test_saddle.cpp
+  SOURCES test_mesh_planner.cpp test_mesh_scenes.cpp test_trajectory.cpp test_fillet_seam.cpp test_saddle.cpp test_vgroove.cpp
   LIBS weldbench_planning weldbench_simulation weldbench_export)
 
 # The pipe-saddle planner against the simulator's truth, every kind, three
@@ -13,6 +13,14 @@ target_link_libraries(test_saddle_accuracy PRIVATE weldbench_planning weldbench_
 target_include_directories(test_saddle_accuracy PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME saddle_accuracy COMMAND test_saddle_accuracy)
 set_tests_properties(saddle_accuracy PROPERTIES LABELS accuracy)
+
+# The V-groove planner against the simulator's truth (label "accuracy").
+add_executable(test_vgroove_accuracy test_vgroove_accuracy.cpp)
+target_link_libraries(test_vgroove_accuracy PRIVATE weldbench_planning weldbench_simulation GTest::gtest
+                      GTest::gtest_main weldbench_warnings)
+target_include_directories(test_vgroove_accuracy PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME vgroove_accuracy COMMAND test_vgroove_accuracy)
+set_tests_properties(vgroove_accuracy PROPERTIES LABELS accuracy)
 
 # weldbench-cli mesh end to end (label "cli"): runs the real binary.
 if(TARGET weldbench-cli)
