@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
@@ -1063,14 +1064,19 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
     std::size_t ok = 0;
     for (std::size_t k = first; k < last; ++k) ok += fits[k].ok;
     if (ok < 3 || ok * 2 < K) {
-      std::string why;
-      for (const auto& f : fits)
-        if (!f.ok) {
-          why = f.reason;
-          break;
-        }
+      // The commonest reason (told by its words before the first number),
+      // with its first section's numbers.
+      std::map<std::string, std::pair<int, std::string>> kinds;
+      for (const auto& f : fits) {
+        if (f.ok) continue;
+        auto& e = kinds[f.reason.substr(0, f.reason.find_first_of("0123456789("))];
+        if (e.first++ == 0) e.second = f.reason;
+      }
+      const auto most = std::max_element(kinds.begin(), kinds.end(),
+                                         [](const auto& a, const auto& b) { return a.second.first < b.second.first; });
       throwInput(source, "no groove within the rules: " + std::to_string(K - ok) + " of " + std::to_string(K) +
-                             " sections rejected, the first because " + why);
+                             " sections rejected, " + std::to_string(most->second.first) + " because " +
+                             most->second.second);
     }
     cuts = std::vector<Cut>(cuts.begin() + std::ptrdiff_t(first), cuts.begin() + std::ptrdiff_t(last));
     profiles = std::vector<std::vector<ProfilePoint>>(profiles.begin() + std::ptrdiff_t(first),

@@ -41,4 +41,13 @@ if(TARGET weldbench-cli)
   add_dependencies(test_cli_saddle weldbench-cli)
   add_test(NAME cli_saddle COMMAND test_cli_saddle)
   set_tests_properties(cli_saddle PROPERTIES LABELS cli)
+
+  add_executable(test_cli_vgroove test_cli_vgroove.cpp)
+  target_link_libraries(test_cli_vgroove PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+                        weldbench_warnings)
+  target_include_directories(test_cli_vgroove PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(test_cli_vgroove PRIVATE WB_CLI="$<TARGET_FILE:weldbench-cli>")
+  add_dependencies(test_cli_vgroove weldbench-cli)
+  add_test(NAME cli_vgroove COMMAND test_cli_vgroove)
+  set_tests_properties(cli_vgroove PROPERTIES LABELS cli)
 endif()
