@@ -8,7 +8,6 @@
 #include <map>
 #include <numeric>
 #include <sstream>
-#include <unordered_map>
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/number_text.h"
@@ -248,7 +247,7 @@ int crossValidatedWindow(const std::vector<double>& s, const std::array<std::vec
   const std::size_t n = s.size();
   double best = std::numeric_limits<double>::infinity();
   int h = 2;
-  for (int cand : {2, 3, 4, 6, 8, 12, 16, 24, 32}) {
+  for (int cand : {2, 3, 4, 6, 8, 12, 16, 24}) {
     if (std::size_t(2 * cand + 1) > n + 4) break;
     double err = 0;
     int used = 0;
@@ -813,8 +812,8 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
   // them or through the root gap, is not the groove: its plane is left out.
   Eigen::Vector4d table = Eigen::Vector4d::Zero();
   double table_tol = 0;
+  Indices below;  // the points below the top surface, within the deepest groove
   {
-    Indices below;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const double h = F.n.dot(pts[i].getVector3fMap().cast<double>()) + F.d0;
       if (h < -zt && h > -deepest) below.push_back(int(i));
@@ -846,29 +845,38 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
   progress.setStep("centreline");
   const Vector3d b1 = F.n.unitOrthogonal(), b2 = F.n.cross(b1);
   std::vector<Vector2d> gp;
-  for (const auto& q : pts) {
-    const Vector3d x = q.getVector3fMap().cast<double>();
-    const double h = F.n.dot(x) + F.d0;
-    if (h < -zt && h > -deepest && !onTable(x)) gp.emplace_back((x - F.o).dot(b1), (x - F.o).dot(b2));
+  for (const int i : below) {
+    const Vector3d x = pts[std::size_t(i)].getVector3fMap().cast<double>();
+    if (!onTable(x)) gp.emplace_back((x - F.o).dot(b1), (x - F.o).dot(b2));
   }
   // Stray returns below the surface (outliers over the plates, beyond their
   // ends) sit alone; the groove's points are dense: kept are those whose
   // 1 mm cell and its eight neighbours hold at least ten.
-  {
-    std::unordered_map<std::int64_t, int> cells;
-    auto key = [](double a, double b) {
-      return (std::int64_t(std::floor(a)) << 32) ^ (std::int64_t(std::floor(b)) & 0xffffffff);
-    };
-    for (const auto& q : gp) ++cells[key(q.x(), q.y())];
-    std::vector<Vector2d> dense;
+  if (!gp.empty()) {
+    double a0 = gp[0].x(), a1 = a0, c0 = gp[0].y(), c1 = c0;
     for (const auto& q : gp) {
-      int count = 0;
-      for (int da = -1; da <= 1; ++da)
-        for (int db = -1; db <= 1; ++db) {
-          auto it = cells.find(key(q.x() + da, q.y() + db));
-          if (it != cells.end()) count += it->second;
-        }
-      if (count >= 10) dense.push_back(q);
+      a0 = std::min(a0, q.x());
+      a1 = std::max(a1, q.x());
+      c0 = std::min(c0, q.y());
+      c1 = std::max(c1, q.y());
+    }
+    const std::size_t na = std::size_t(a1 - a0) + 3, nc = std::size_t(c1 - c0) + 3;
+    std::vector<Vector2d> dense;
+    if (na * nc <= (std::size_t(1) << 26)) {  // a dense grid of 1 mm cells (at most 256 MB of counts)
+      std::vector<std::uint16_t> cells(na * nc, 0);
+      auto cell = [&](const Vector2d& q) { return (std::size_t(q.x() - a0) + 1) * nc + std::size_t(q.y() - c0) + 1; };
+      for (const auto& q : gp) {
+        auto& c = cells[cell(q)];
+        if (c < 65535) ++c;
+      }
+      for (const auto& q : gp) {
+        const std::size_t k = cell(q);
+        int count = 0;
+        for (const std::size_t row : {k - nc, k, k + nc}) count += cells[row - 1] + cells[row] + cells[row + 1];
+        if (count >= 10) dense.push_back(q);
+      }
+    } else {
+      dense = gp;  // strays spread over metres: too sparse to matter
     }
     gp = std::move(dense);
   }
@@ -958,6 +966,61 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
     throwInput(source, "the groove is too short: its points span " + std::to_string(centre_pts.size() * 2) + " mm");
   r.timing_ms["centreline"] = msSince(t0);
 
+  // The points a profile may take, gathered once: not the table, not far
+  // above or below the top surface, and within a margin of the groove's
+  // observed width of the first centreline (most of a scan is the plates'
+  // top far from the groove).
+  struct Candidate {
+    float u, v, h;
+    std::uint32_t index;  // into the cloud (the viewing ray)
+  };
+  std::vector<Candidate> cand;
+  double lateral = 0.5 * rules.max_width + 8;
+  t0 = Clock::now();
+  {
+    // The first centreline every 0.5 mm of u, for a lookup per point.
+    const double cu0 = centre_pts.front().x(), cdu = 0.5;
+    std::vector<double> cv;
+    for (double u = cu0; u <= centre_pts.back().x() + cdu; u += cdu) {
+      auto it = std::lower_bound(centre_pts.begin(), centre_pts.end(), u,
+                                 [](const Vector2d& c, double uu) { return c.x() < uu; });
+      if (it == centre_pts.begin()) {
+        cv.push_back(it->y());
+      } else if (it == centre_pts.end()) {
+        cv.push_back(centre_pts.back().y());
+      } else {
+        const Vector2d& a = *std::prev(it);
+        const Vector2d& b = *it;
+        cv.push_back(a.y() + (u - a.x()) / std::max(1e-9, b.x() - a.x()) * (b.y() - a.y()));
+      }
+    }
+    auto centreAt = [&](double u) {
+      const double f = std::clamp((u - cu0) / cdu, 0.0, double(cv.size() - 1));
+      return cv[std::size_t(f + 0.5)];
+    };
+    std::vector<double> off;
+    for (const auto& q : gp) {
+      const Vector3d x = F.o + q.x() * b1 + q.y() * b2;
+      const double u = (x - F.o).dot(F.e1), v = (x - F.o).dot(F.across0);
+      off.push_back(std::abs(v - centreAt(u)));
+    }
+    // The top lines need 8 mm of plate beside the edges; 5 mm more for the
+    // second centreline's move and a slanted cut.
+    lateral = std::min(lateral, percentile(off, 0.99) + 8 + 2);
+    const double keep = lateral + 2;
+    cand.reserve(pts.size() / 8);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Vector3d x = pts[i].getVector3fMap().cast<double>();
+      const double h = F.n.dot(x) + F.d0;
+      if (h > 2 * zt || h < floor_h || (h < -zt && onTable(x))) continue;
+      const Vector3d w = x - F.o;
+      const double u = w.dot(F.e1), v = w.dot(F.across0);
+      if (std::abs(v - centreAt(u)) > keep) continue;
+      cand.push_back({float(u), float(v), float(h), std::uint32_t(i)});
+    }
+  }
+  r.timing_ms["candidates"] = msSince(t0);
+
   const int rounds = paper ? 1 : 2;
   std::vector<Cut> cuts;
   std::vector<std::vector<ProfilePoint>> profiles;
@@ -1015,12 +1078,9 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
     // taken along the top surface's normal (a camera above the groove).
     const bool camera_frame = F.d0 > 20;
     profiles.assign(K, {});
-    for (const auto& q : pts) {
-      const Vector3d x = q.getVector3fMap().cast<double>();
-      const double h = F.n.dot(x) + F.d0;
-      if (h > 2 * zt || h < floor_h || (h < -zt && onTable(x))) continue;
-      const Vector3d w = x - F.o;
-      const Vector2d uv(w.dot(F.e1), w.dot(F.across0));
+    for (const Candidate& cp : cand) {
+      const Vector2d uv(cp.u, cp.v);
+      const double h = cp.h;
       double s_est = 0;
       if (!footArc(uv, s_est)) continue;
       const long k0 = std::lround((s_est - s_first) / spacing);
@@ -1030,10 +1090,10 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
         const Vector2d rel = uv - c.c;
         if (std::abs(rel.dot(c.t)) > 0.5 * slab) continue;
         const double xa = rel.dot(Vector2d(-c.t.y(), c.t.x()));
-        if (std::abs(xa) > 0.5 * rules.max_width + 8) continue;
+        if (std::abs(xa) > lateral) continue;
         Vector2d ray(0, 1);
         if (camera_frame) {
-          const Vector3d rd = -x.normalized();  // from the point towards the camera
+          const Vector3d rd = -pts[cp.index].getVector3fMap().cast<double>().normalized();  // towards the camera
           const Vector3d across = F.dir(c.t).cross(F.n);
           ray = Vector2d(rd.dot(across), rd.dot(F.n));
         }

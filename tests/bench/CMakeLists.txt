@@ -55,6 +55,12 @@ target_link_libraries(bench_saddle PRIVATE weldbench_algorithms benchmark::bench
 add_test(NAME bench_saddle COMMAND bench_saddle)
 set_tests_properties(bench_saddle PROPERTIES LABELS bench)
 
+add_executable(bench_vgroove bench_vgroove.cpp)
+target_link_libraries(bench_vgroove PRIVATE weldbench_algorithms benchmark::benchmark weldbench_warnings)
+target_include_directories(bench_vgroove PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME bench_vgroove COMMAND bench_vgroove)
+set_tests_properties(bench_vgroove PROPERTIES LABELS bench)
+
 add_executable(bench_ransac_shapes bench_ransac_shapes.cpp)
 target_link_libraries(bench_ransac_shapes PRIVATE weldbench_algorithms benchmark::benchmark weldbench_warnings)
 add_test(NAME bench_ransac_shapes COMMAND bench_ransac_shapes)

@@ -20,22 +20,24 @@ namespace wbtest {
 struct GrooveCase {
   double opening_deg = 45, noise_mm = 0.03, gap0_mm = 1, gap1_mm = 3, depth0_mm = 10, depth1_mm = 8;
   double length_mm = 150, amplitude_mm = 10, spacing_mm = 0.15;
+  double distance_mm = 0;  // working distance; 0 = the simulator's
   int seed = 7;
   bool camera_frame = true;  // the scan in the (randomly rolled) camera's frame, else in the part's
 };
 
 inline wb::SimulatedScan simulateGroove(const GrooveCase& c) {
-  const nlohmann::json p = {{"opening_angle_deg", c.opening_deg},
-                            {"noise_mm", c.noise_mm},
-                            {"root_gap_mm", c.gap0_mm},
-                            {"root_gap_end_mm", c.gap1_mm},
-                            {"depth_mm", c.depth0_mm},
-                            {"depth_end_mm", c.depth1_mm},
-                            {"weld_length_mm", c.length_mm},
-                            {"curve_amplitude_mm", c.amplitude_mm},
-                            {"spacing_mm", c.spacing_mm},
-                            {"seed", c.seed},
-                            {"random_pose", c.camera_frame}};
+  nlohmann::json p = {{"opening_angle_deg", c.opening_deg},
+                      {"noise_mm", c.noise_mm},
+                      {"root_gap_mm", c.gap0_mm},
+                      {"root_gap_end_mm", c.gap1_mm},
+                      {"depth_mm", c.depth0_mm},
+                      {"depth_end_mm", c.depth1_mm},
+                      {"weld_length_mm", c.length_mm},
+                      {"curve_amplitude_mm", c.amplitude_mm},
+                      {"spacing_mm", c.spacing_mm},
+                      {"seed", c.seed},
+                      {"random_pose", c.camera_frame}};
+  if (c.distance_mm > 0) p["distance_mm"] = c.distance_mm;
   return wb::simulate("curved-vgroove", p);
 }
 
