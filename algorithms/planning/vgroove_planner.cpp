@@ -327,8 +327,9 @@ double percentile(std::vector<double> v, double f) {
 }
 
 struct ProfilePoint {
-  Vector2d p;  // x across (left negative), z up from the top surface
-  Vector2d r;  // the viewing ray's direction in the section (unit-ish)
+  Vector2d p;        // x across (left negative), z up from the top surface
+  Vector2d r;        // the viewing ray's direction in the section (unit-ish)
+  double along = 0;  // distance from the cutting plane, along the travel
 };
 
 struct Line2 {
@@ -379,6 +380,55 @@ bool intersect(const Line2& a, const Line2& b, Vector2d& x) {
   return true;
 }
 
+// A line through most of the points within `band`, by the one RANSAC
+// engine: both samples of a hypothesis from one of `clusters` runs of the
+// points sorted by x (1: anywhere), iterations scaled to the points. The
+// model is the best hypothesis that `accept` takes; `inliers` its points
+// within band.
+template <typename Accept>
+bool ransacLine2(const std::vector<Vector2d>& sorted_by_x, double band, std::uint64_t seed, std::size_t clusters,
+                 Line2& out, std::vector<Vector2d>* inliers, Accept&& accept) {
+  const std::size_t n = sorted_by_x.size(), K = std::max<std::size_t>(1, clusters);
+  if (n < 2) return false;
+  geometry::RansacRng rng(seed);
+  geometry::RansacOptions o;
+  o.sampleSize = 2;
+  o.maxIterations = int(std::clamp<std::size_t>(n / 5, 100, 1000));
+  o.confidence = 0.999;
+  geometry::Ransac<Line2> engine(o);
+  auto search = engine.search(
+      rng, n,
+      [&](geometry::RansacRng& g, auto&& emit) {
+        const std::size_t c = geometry::drawIndex(g, K);
+        const std::size_t lo = c * n / K, hi = std::max(lo + 2, (c + 1) * n / K);
+        const std::size_t a = lo + geometry::drawIndex(g, hi - lo), b = lo + geometry::drawIndex(g, hi - lo);
+        if (a == b || a >= n || b >= n) return;
+        const Vector2d d = sorted_by_x[b] - sorted_by_x[a];
+        if (d.norm() < 1e-6) return;
+        Line2 l;
+        l.point = sorted_by_x[a];
+        l.dir = d.normalized();
+        if (accept(l)) emit(l);
+      },
+      [&](const Line2& l, double) {
+        geometry::RansacScore sc;
+        for (const auto& q : sorted_by_x)
+          if (l.distance(q) < band) ++sc.inliers;
+        sc.value = double(sc.inliers);
+        return sc;
+      });
+  if (search.empty()) return false;
+  const Vector2d keep_dir = out.dir;
+  out = search.best.front().model;
+  if (out.dir.dot(keep_dir) < 0) out.dir = -out.dir;
+  if (inliers) {
+    inliers->clear();
+    for (const auto& q : sorted_by_x)
+      if (out.distance(q) < band) inliers->push_back(q);
+  }
+  return !inliers || inliers->size() >= 2;
+}
+
 struct SectionFit {
   bool ok = false;
   std::string reason;
@@ -388,6 +438,7 @@ struct SectionFit {
 
 struct Rules {
   double min_open = 40, max_open = 70, min_depth = 3, max_depth = 30, max_width = 60;
+  double slab = 2;  // the profiles' slab (mm), for the coverage check
 };
 
 // The bevel's lower end: along `bevel` (its direction pointing down), the
@@ -401,15 +452,26 @@ Vector2d bevelEnd(const Line2& bevel, const std::vector<ProfilePoint>& pts, doub
   // The band: three robust sigmas of the residuals of the points near the
   // line (a root face below the end leaves the line at a slant and soon
   // falls outside it).
+  double sigma = 0.01;
   {
     std::vector<double> res;
     for (const auto& q : pts)
       if (bevel.distance(q.p) <= tol) res.push_back(bevel.distance(q.p));
-    if (res.size() >= 10) tol = std::min(tol, std::max(0.03, 3 * 1.4826 * percentile(res, 0.5)));
+    if (res.size() >= 10) {
+      sigma = std::max(0.01, 1.4826 * percentile(res, 0.5));
+      tol = std::min(tol, std::max(0.03, 3 * sigma));
+    }
   }
+  // A root face seen below the end runs straight down from it: its points
+  // lie on the gap's far side of the bevel's extension (for the left bevel,
+  // falling to the right, on its left), their residual growing with the
+  // depth. A point beyond 1.5 sigma on that side is not the bevel's; cast
+  // along its ray it would land far down the extension.
+  const double face_side = down.x() > 0 ? -1.0 : 1.0;  // sign of cross2(down, p - point) on the root face
   std::vector<double> mu;
   for (const auto& q : pts) {
     if (bevel.distance(q.p) > tol) continue;
+    if (along_ray && face_side * cross2(down, q.p - bevel.point) > 1.5 * sigma) continue;
     double m = (q.p - bevel.point).dot(down);
     if (along_ray) {
       // q.p + l r = point + m down  =>  solve for m.
@@ -489,7 +551,8 @@ void finishFeatures(SectionFit& f, const std::vector<ProfilePoint>& pts, double 
 
 // Ours: the points split by the groove's extent, robust fits, then every
 // point to its nearer line on its side and refits.
-SectionFit fitSectionDefault(const std::vector<ProfilePoint>& pts, double sigma, const Rules& rules) {
+SectionFit fitSectionDefault(const std::vector<ProfilePoint>& pts, double sigma, const Rules& rules,
+                             std::uint64_t seed) {
   SectionFit f;
   const double zt = std::max(0.3, 4 * sigma), floor = std::max(0.05, 2.5 * sigma);
   std::vector<double> gx;
@@ -543,37 +606,57 @@ SectionFit fitSectionDefault(const std::vector<ProfilePoint>& pts, double sigma,
       return f;
     }
   }
+  // The plates' tops: robust least squares on their own points. The bevels:
+  // a RANSAC start (a stray cluster inside the opening must not pull the
+  // line), then robust least squares on the start's band.
   f.lines[0].dir = f.lines[3].dir = Vector2d::UnitX();
-  f.lines[1].dir = Vector2d(1, -1).normalized();  // left bevel falls to the right
-  f.lines[2].dir = Vector2d(1, 1).normalized();
-  for (int k = 0; k < 4; ++k)
+  for (int k : {0, 3})
     if (!robustLine2(c[k], floor, f.lines[k])) {
-      f.reason = "a line could not be fitted";
+      f.reason = "a plate's top could not be fitted";
       return f;
     }
-  // Joint rounds: each point to the nearer of its side's two lines, away
-  // from their corner; refit.
-  for (int round = 0; round < 3; ++round) {
-    Vector2d p1, p4;
-    if (!intersect(f.lines[0], f.lines[1], p1) || !intersect(f.lines[3], f.lines[2], p4)) break;
-    const double m = 0.5 * (p1.x() + p4.x());
-    for (auto& v : c) v.clear();
-    for (const auto& q : pts) {
-      const bool left = q.p.x() < m;
-      const Vector2d corner = left ? p1 : p4;
-      if ((q.p - corner).norm() < 3 * floor) continue;
-      const int top = left ? 0 : 3, bevel = left ? 1 : 2;
-      const double dt = f.lines[top].distance(q.p), db = f.lines[bevel].distance(q.p);
-      const bool outside = left ? q.p.x() < corner.x() : q.p.x() > corner.x();
-      if (outside && dt < 4 * floor && std::abs(q.p.x() - corner.x()) < 8)
-        c[top].push_back(q.p);
-      else if (!outside && db < 4 * floor)
-        c[bevel].push_back(q.p);
+  for (int k : {1, 2}) {
+    std::sort(c[k].begin(), c[k].end(), [](const Vector2d& a, const Vector2d& b) { return a.x() < b.x(); });
+    std::vector<Vector2d> band;
+    // Only a line that falls the way this bevel does (the other bevel's
+    // points, denser when the camera sees it better, must not win).
+    auto falls = [k](const Line2& l) {
+      const Vector2d down = l.dir.y() < 0 ? l.dir : Vector2d(-l.dir);
+      return (k == 1) == (down.x() > 0) && std::abs(down.y()) >= 0.2;
+    };
+    if (!ransacLine2(c[k], 2 * floor, seed + std::uint64_t(k), 1, f.lines[k], &band, falls) ||
+        !robustLine2(band, floor, f.lines[k])) {
+      f.reason = std::string("the ") + (k == 1 ? "left" : "right") + " bevel could not be fitted";
+      return f;
     }
-    bool all = true;
-    for (int k = 0; k < 4; ++k) all = all && c[k].size() >= 5 && robustLine2(c[k], floor, f.lines[k]);
-    if (!all) {
-      f.reason = "the lines lost their points while refitting";
+    // The left bevel falls to the right, the right one to the left.
+    Vector2d down = f.lines[k].dir.y() < 0 ? f.lines[k].dir : Vector2d(-f.lines[k].dir);
+    if ((k == 1) != (down.x() > 0) || std::abs(down.y()) < 0.2) {
+      f.reason = std::string("the ") + (k == 1 ? "left" : "right") + " bevel slopes the wrong way";
+      return f;
+    }
+  }
+  // Where the scan ends (the image's border crosses the groove) a slab holds
+  // only part of a bevel: the lowest quarter of each bevel's points must
+  // span half the slab along the travel, else its end would be short.
+  for (int k : {1, 2}) {
+    const Line2& l = f.lines[std::size_t(k)];
+    const Vector2d down = l.dir.y() < 0 ? l.dir : Vector2d(-l.dir);
+    std::vector<std::pair<double, double>> m;  // position down the bevel, along the travel
+    for (const auto& q : pts)
+      if (l.distance(q.p) < 2 * floor && q.p.y() < -zt && q.p.x() >= xl && q.p.x() <= xr && (k == 1) == (q.p.x() < mid))
+        m.emplace_back((q.p - l.point).dot(down), q.along);
+    if (m.size() < 8) continue;
+    std::sort(m.begin(), m.end());
+    double lo = 1e9, hi = -1e9;
+    for (std::size_t i = m.size() * 3 / 4; i < m.size(); ++i) {
+      lo = std::min(lo, m[i].second);
+      hi = std::max(hi, m[i].second);
+    }
+    if (hi - lo < 0.5 * rules.slab) {
+      f.reason = "the section runs out of the scan (its " + std::string(k == 1 ? "left" : "right") +
+                 " bevel's lower end is seen over " + formatNumber(std::round((hi - lo) * 100) / 100) + " of " +
+                 formatNumber(rules.slab) + " mm)";
       return f;
     }
   }
@@ -588,7 +671,6 @@ SectionFit fitSectionPaper(const std::vector<ProfilePoint>& pts, double sigma, c
   std::vector<Vector2d> rest;
   for (const auto& q : pts) rest.push_back(q.p);
   std::sort(rest.begin(), rest.end(), [](const Vector2d& a, const Vector2d& b) { return a.x() < b.x(); });
-  geometry::RansacRng rng(seed);
   const double t0 = std::max(0.1, 2 * sigma);
   struct Found {
     Line2 line;
@@ -599,35 +681,8 @@ SectionFit fitSectionPaper(const std::vector<ProfilePoint>& pts, double sigma, c
     if (rest.size() < 10) break;
     // Centroid clusters: the points in 8 runs along x; both samples of a
     // hypothesis from one run (a line's points are neighbours).
-    const std::size_t K = 8, n = rest.size();
-    geometry::RansacOptions o;
-    o.sampleSize = 2;
-    o.maxIterations = int(std::clamp<std::size_t>(n / 5, 100, 1000));  // scaled to the points
-    o.confidence = 0.999;
-    geometry::Ransac<Line2> engine(o);
-    auto search = engine.search(
-        rng, n,
-        [&](geometry::RansacRng& g, auto&& emit) {
-          const std::size_t c = geometry::drawIndex(g, K);
-          const std::size_t lo = c * n / K, hi = std::max(lo + 2, (c + 1) * n / K);
-          const std::size_t a = lo + geometry::drawIndex(g, hi - lo), b = lo + geometry::drawIndex(g, hi - lo);
-          if (a == b || a >= n || b >= n) return;
-          Line2 l;
-          l.point = rest[a];
-          const Vector2d d = rest[b] - rest[a];
-          if (d.norm() < 1e-6) return;
-          l.dir = d.normalized();
-          emit(l);
-        },
-        [&](const Line2& l, double) {
-          geometry::RansacScore s;
-          for (const auto& p : rest)
-            if (l.distance(p) < t0) ++s.inliers;
-          s.value = double(s.inliers);
-          return s;
-        });
-    if (search.empty()) break;
-    Line2 best = search.best.front().model;
+    Line2 best;
+    if (!ransacLine2(rest, t0, seed * 4 + std::uint64_t(q), 8, best, nullptr, [](const Line2&) { return true; })) break;
     // The dynamic threshold: 3 robust sigmas of the inliers' residuals.
     std::vector<double> res;
     for (const auto& p : rest)
@@ -774,7 +829,8 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
   r.method = p["method"].get<std::string>();
   const bool paper = r.method == "paper003";
   const Rules rules{p["min_opening_deg"].get<double>(), p["max_opening_deg"].get<double>(),
-                    p["min_depth_mm"].get<double>(), p["max_depth_mm"].get<double>(), p["max_width_mm"].get<double>()};
+                    p["min_depth_mm"].get<double>(),    p["max_depth_mm"].get<double>(),
+                    p["max_width_mm"].get<double>(),    p["slab_mm"].get<double>()};
   const std::vector<int> given_layout = parseBeadsPerLayer(p["beads_per_layer"].get<std::string>());
   const int layers = p["layers"].get<int>();
   if (!given_layout.empty() && layers > 0 && std::size_t(layers) != given_layout.size())
@@ -1038,7 +1094,11 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
     t0 = Clock::now();
     progress.setStep("sections");
     const double L = cl.length();
-    const std::size_t K = std::size_t(std::floor(L / spacing)) + 1;
+    // No cut within half a slab (and 0.5 mm) of the groove's ends: its slab
+    // would hang over the plates' end.
+    const double margin = 0.5 * slab + 0.5;
+    if (L <= 2 * margin) throwInput(source, "the groove is too short: " + formatNumber(L) + " mm");
+    const std::size_t K = std::size_t(std::floor((L - 2 * margin) / spacing)) + 1;
     const double s_first = 0.5 * (L - double(K - 1) * spacing);
     cuts.assign(K, Cut{});
     for (std::size_t k = 0; k < K; ++k) {
@@ -1097,7 +1157,7 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
           const Vector3d across = F.dir(c.t).cross(F.n);
           ray = Vector2d(rd.dot(across), rd.dot(F.n));
         }
-        profiles[std::size_t(k)].push_back({Vector2d(xa, h), ray});
+        profiles[std::size_t(k)].push_back({Vector2d(xa, h), ray, rel.dot(c.t)});
         break;
       }
     }
@@ -1113,14 +1173,20 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
         progress.setProgress(0.15 + 0.6 * (double(round) + double(k) / double(K)) / rounds);
       }
       fits[k] = paper ? fitSectionPaper(profiles[k], sigma, rules, p["seed"].get<std::uint64_t>() + k)
-                      : fitSectionDefault(profiles[k], sigma, rules);
+                      : fitSectionDefault(profiles[k], sigma, rules, p["seed"].get<std::uint64_t>() + k);
     }
     t_features += msSince(t0);
 
     // Rejected sections at the ends are dropped; inside, filled.
+    // So are sections at the ends with fewer points than most: the scan's
+    // edge crosses their slab (a bevel's lower end there would be short).
+    std::vector<double> counts;
+    for (const auto& pr : profiles) counts.push_back(double(pr.size()));
+    const double usual = percentile(counts, 0.5);
+    auto partial = [&](std::size_t k) { return double(profiles[k].size()) < 0.8 * usual; };
     std::size_t first = 0, last = K;
-    while (first < K && !fits[first].ok) ++first;
-    while (last > first && !fits[last - 1].ok) --last;
+    while (first < K && (!fits[first].ok || partial(first))) ++first;
+    while (last > first && (!fits[last - 1].ok || partial(last - 1))) --last;
     std::size_t ok = 0;
     for (std::size_t k = first; k < last; ++k) ok += fits[k].ok;
     if (ok < 3 || ok * 2 < K) {
@@ -1196,12 +1262,21 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
     t_smooth += msSince(t0);
 
     // The default re-centres the centreline on the sections' top edges.
+    // Beyond the sections kept (the ends dropped as rejected) the first
+    // centreline's points stay, so that the groove keeps its length.
     if (round + 1 < rounds) {
-      centre_pts.clear();
+      std::vector<Vector2d> moved;
       for (std::size_t k = 0; k < n; ++k) {
         const double xm = 0.5 * (smoothed[k][0].x() + smoothed[k][3].x());
-        centre_pts.push_back(cuts[k].c + xm * Vector2d(-cuts[k].t.y(), cuts[k].t.x()));
+        moved.push_back(cuts[k].c + xm * Vector2d(-cuts[k].t.y(), cuts[k].t.x()));
       }
+      std::vector<Vector2d> next;
+      for (const auto& c : centre_pts)
+        if (c.x() < moved.front().x() - 1) next.push_back(c);
+      next.insert(next.end(), moved.begin(), moved.end());
+      for (const auto& c : centre_pts)
+        if (c.x() > moved.back().x() + 1) next.push_back(c);
+      centre_pts = std::move(next);
     }
   }
   r.timing_ms["sections"] = t_sections;
@@ -1225,9 +1300,9 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
     g.status = measured[k] ? SectionStatus::Measured : SectionStatus::Filled;
     g.reason = fits[k].reason;
     g.points = profiles[k].size();
-    // Without a root gap the two smoothed bottom points may cross by a hair:
-    // they are one point then.
-    if (smoothed[k][2].x() < smoothed[k][1].x() + 1e-6)
+    // Without a root gap the two smoothed bottom points may cross by a hair
+    // (or stay a hair apart): closer than 0.1 mm they are one point.
+    if (smoothed[k][2].x() < smoothed[k][1].x() + 0.1)
       smoothed[k][1] = smoothed[k][2] = 0.5 * (smoothed[k][1] + smoothed[k][2]);
     for (int f = 0; f < 4; ++f) {
       g.profile_pt[std::size_t(f)] = smoothed[k][std::size_t(f)];
@@ -1265,13 +1340,29 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
   std::size_t median_k = 0;
   for (std::size_t k = 0; k < n; ++k)
     if (std::abs(areas[k] - median_area) < std::abs(areas[median_k] - median_area)) median_k = k;
+  // A section whose smoothed points make no layout (not convex: a bad
+  // fill) takes its nearest neighbour's section and is marked filled.
   auto layoutOf = [&](std::size_t k) {
-    try {
-      return layoutBeads(r.sections[k].profile_pt, r.beads_per_layer);
-    } catch (const std::invalid_argument& e) {
-      throwInput(source, "section at s = " + formatNumber(std::round(r.sections[k].s_mm * 10) / 10) +
-                             " mm: no bead layout: " + e.what());
-    }
+    for (std::size_t d = 0; d < n; ++d)
+      for (const std::size_t j : {k - d, k + d}) {
+        if (j >= n) continue;
+        try {
+          BeadLayout l = layoutBeads(r.sections[j].profile_pt, r.beads_per_layer);
+          if (j != k) {
+            GrooveSection& g = r.sections[k];
+            g.profile_pt = r.sections[j].profile_pt;
+            for (int f = 0; f < 4; ++f)
+              g.pt[std::size_t(f)] =
+                  g.centre + g.profile_pt[std::size_t(f)].x() * g.across + g.profile_pt[std::size_t(f)].y() * g.up;
+            if (g.status == SectionStatus::Measured) ++r.rejected;
+            g.status = SectionStatus::Filled;
+            g.reason = "no bead layout (its points are not convex): the neighbouring section's taken";
+          }
+          return l;
+        } catch (const std::invalid_argument&) {
+        }
+      }
+    throwInput(source, "no section of the groove makes a bead layout (Pt1..Pt4 never convex)");
   };
   r.model = layoutOf(median_k);
   const double v0 = p["speed_mm_s"].get<double>(), thr = p["speed_threshold"].get<double>();

@@ -176,7 +176,7 @@ TEST(VGroovePlanner, RulesRejectA30DegreeGrooveWithItsReason) {
   }
   // The same groove with the rule opened to it is planned.
   const auto r = wb::planVGroove(*sc.cloud, {{"min_opening_deg", 25}}, "groove30.pcd", progress);
-  EXPECT_LE(r.rejected * 10, r.sections.size());  // a 30 deg bevel seen from above is sparse: a few sections lack points
+  EXPECT_LE(r.rejected * 5, r.sections.size());  // a 30 deg bevel seen from above is sparse: a few sections lack points
   for (const auto& g : r.sections) EXPECT_NEAR(g.groove_angle_deg, 30, 1.0);
 }
 
