@@ -41,6 +41,8 @@ add_library(weldbench_widgets STATIC
   charts/colour_bar.h
   charts/cluster_table.cpp
   charts/cluster_table.h
+  charts/groove_section_view.cpp
+  charts/groove_section_view.h
   charts/series_chart.cpp
   charts/series_chart.h
   message_label.cpp

@@ -207,6 +207,9 @@ void MainWindow::createActions() {
   saddleAction_ = new QAction(this);
   saddleAction_->setObjectName(QStringLiteral("saddleAction"));
   connect(saddleAction_, &QAction::triggered, this, &MainWindow::showSaddlePage);
+  vgrooveAction_ = new QAction(this);
+  vgrooveAction_->setObjectName(QStringLiteral("vgrooveAction"));
+  connect(vgrooveAction_, &QAction::triggered, this, &MainWindow::showVGroovePage);
   ucsAction_ = new QAction(this);
   ucsAction_->setObjectName(QStringLiteral("ucsAction"));
   connect(ucsAction_, &QAction::triggered, this, &MainWindow::showUcsPage);
@@ -266,6 +269,7 @@ void MainWindow::createMenus() {
   toolsMenu_->addAction(handEyeAction_);
   toolsMenu_->addAction(planningAction_);
   toolsMenu_->addAction(saddleAction_);
+  toolsMenu_->addAction(vgrooveAction_);
   toolsMenu_->addAction(ucsAction_);
   toolsMenu_->addAction(inspectionAction_);
 
@@ -396,6 +400,7 @@ void MainWindow::retranslateUi() {
   handEyeAction_->setText(tr("&Hand-eye calibration…"));
   planningAction_->setText(tr("&Plan weld paths…"));
   saddleAction_->setText(tr("Pipe &intersection…"));
+  vgrooveAction_->setText(tr("&Groove planning…"));
   ucsAction_->setText(tr("&User frame from cone blocks…"));
   inspectionAction_->setText(tr("&T-joint inspection…"));
   toolsMenu_->setTitle(tr("&Tools"));
@@ -713,6 +718,12 @@ QWidget* MainWindow::showHandEyePage() {
 PlanningPage* MainWindow::showSaddlePage() {
   PlanningPage* page = showPlanningPage();
   page->setPlanner(PlanningPage::Planner::Saddle);
+  return page;
+}
+
+PlanningPage* MainWindow::showVGroovePage() {
+  PlanningPage* page = showPlanningPage();
+  page->setPlanner(PlanningPage::Planner::VGroove);
   return page;
 }
 

@@ -45,6 +45,8 @@ class MainWindow : public QMainWindow {
   PlanningPage* showPlanningPage();
   // The planning page with the pipe-intersection planner chosen (Tools > Pipe intersection).
   PlanningPage* showSaddlePage();
+  // The planning page with the V-groove multi-layer planner chosen (Tools > Groove planning).
+  PlanningPage* showVGroovePage();
   // Tools > User frame from cone blocks…: the UCS page in its own window, offered the loaded scan.
   QWidget* showUcsPage();
   // Tools > T-joint inspection…: the inspection page on the shown scan, in its own window.
@@ -141,6 +143,7 @@ class MainWindow : public QMainWindow {
   QAction* handEyeAction_ = nullptr;
   QAction* planningAction_ = nullptr;
   QAction* saddleAction_ = nullptr;
+  QAction* vgrooveAction_ = nullptr;
   QMenu* toolsMenu_ = nullptr;
   ExportDialog* exportDialog_ = nullptr;
   QWidget* handEyeWindow_ = nullptr;

@@ -75,6 +75,12 @@ target_compile_definitions(test_gui_saddle_page PRIVATE WB_CLI_PATH="$<TARGET_FI
   WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_gui_saddle_page weldbench-cli)
 wb_add_gui_test(gui_saddle_page $<TARGET_FILE:test_gui_saddle_page>)
+# The V-groove planner on the planning page: the bundled groove scan, beads, sections and the plan against the CLI's.
+wb_gui_test_executable(test_gui_vgroove_page test_vgroove_page.cpp gui_test_support.cpp gui_test_support.h)
+target_compile_definitions(test_gui_vgroove_page PRIVATE WB_CLI_PATH="$<TARGET_FILE:weldbench-cli>"
+  WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_gui_vgroove_page weldbench-cli)
+wb_add_gui_test(gui_vgroove_page $<TARGET_FILE:test_gui_vgroove_page>)
 # The cone-block UCS page: a simulated scene calibrated through the controls, the tables, the drawing, saving, refusals.
 wb_gui_test_executable(test_gui_ucs_page test_ucs_page.cpp gui_test_support.cpp gui_test_support.h)
 target_link_libraries(test_gui_ucs_page PRIVATE weldbench_simulation)

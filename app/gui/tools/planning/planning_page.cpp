@@ -4,6 +4,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -13,6 +14,8 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSlider>
+#include <QSpinBox>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QTabWidget>
@@ -27,6 +30,7 @@
 #include "algorithms/io/cloud_io.h"
 #include "app/gui/tools/export/export_dialog.h"
 #include "calibration/plan_frame.h"
+#include "widgets/charts/groove_section_view.h"
 #include "widgets/charts/series_chart.h"
 #include "widgets/message_label.h"
 #include "widgets/number_text.h"
@@ -42,10 +46,14 @@ const QString kBarsOverlay = QStringLiteral("planning_bars");
 const QString kPathOverlay = QStringLiteral("planning_path");
 const QString kHighlightOverlay = QStringLiteral("planning_highlight");
 const QString kSaddleOverlay = QStringLiteral("planning_saddle");
+const QString kVGrooveOverlay = QStringLiteral("planning_vgroove");
+const QString kGrooveSectionOverlay = QStringLiteral("planning_vgroove_section");
 
 // The saddle's colours: the fitted pipes, the model curve, the observed seam.
 const QColor kMainPipeColour(110, 160, 235), kBranchPipeColour(120, 205, 140);
 const QColor kModelCurveColour(90, 220, 255), kObservedSeamColour(255, 235, 80);
+// The groove's centreline and its top edges (Pt1, Pt4) in the view.
+const QColor kCentrelineColour(90, 220, 255), kGrooveEdgeColour(200, 200, 215);
 
 // The scan in grey by height: the shape stays readable and the path's
 // colours are the only colours in the view.
@@ -109,7 +117,7 @@ PlanningPage::PlanningPage(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("planningPage"));
   buildUi();
   updateButtons();
-  setStatus(tr("Plan a steel mesh or a pipe intersection from the scan, or open a plan file."), false);
+  setStatus(tr("Plan a steel mesh, a pipe intersection or a V-groove from the scan, or open a plan file."), false);
 }
 
 PlanningPage::~PlanningPage() {
@@ -126,6 +134,7 @@ void PlanningPage::buildUi() {
   plannerCombo_->setObjectName(QStringLiteral("plannerCombo"));
   plannerCombo_->addItem(tr("Steel mesh (crossings, spot and arc welds)"));
   plannerCombo_->addItem(tr("Pipe intersection (saddle seam round the branch)"));
+  plannerCombo_->addItem(tr("Groove (V-groove multi-layer)"));
   meshLayout->addWidget(plannerCombo_);
   auto* scanRow = new QHBoxLayout;
   scanLabel_ = new QLabel(meshGroup);
@@ -139,9 +148,11 @@ void PlanningPage::buildUi() {
   params_ = new StagePanel(meshPlannerDecl(), meshGroup, /*persist=*/true);
   saddleParams_ = new StagePanel(saddlePlannerDecl(), meshGroup, /*persist=*/true);
   saddleParams_->setObjectName(QStringLiteral("saddleParams"));
+  vgrooveParams_ = new StagePanel(vgroovePlannerDecl(), meshGroup, /*persist=*/true);
+  vgrooveParams_->setObjectName(QStringLiteral("vgrooveParams"));
   // One scroll area per planner: a stack inside one area would be as wide as the widest panel.
   paramStack_ = new QStackedWidget(meshGroup);
-  for (StagePanel* panel : {params_, saddleParams_}) {
+  for (StagePanel* panel : {params_, saddleParams_, vgrooveParams_}) {
     auto* paramsScroll = new QScrollArea(paramStack_);
     paramsScroll->setWidget(panel);
     paramsScroll->setWidgetResizable(true);
@@ -149,6 +160,12 @@ void PlanningPage::buildUi() {
     paramStack_->addWidget(paramsScroll);
   }
   meshLayout->addWidget(paramStack_, 1);
+  seedPresetButton_ = new QPushButton(tr("Seed 003 values"), meshGroup);
+  seedPresetButton_->setObjectName(QStringLiteral("seedPresetButton"));
+  seedPresetButton_->setToolTip(
+      tr("Seed 003's values: its method, 13.0 mm² beads at 6.0 mm/s, 3 layers of 1, 2 and 3 beads, torch angle 10°, "
+         "sections every 2 mm, openings 40-50° and depths 8-12 mm."));
+  meshLayout->addWidget(seedPresetButton_, 0, Qt::AlignLeft);
   auto* runRow = new QHBoxLayout;
   runButton_ = new QPushButton(tr("Plan"), meshGroup);
   runButton_->setObjectName(QStringLiteral("planButton"));
@@ -309,6 +326,63 @@ void PlanningPage::buildUi() {
   saddleLayout->addLayout(charts, 1);
   tables_->addTab(saddleTab_, tr("Pipe intersection"));
 
+  // The groove: the section at the slider, its numbers, the charts along the seam.
+  grooveTab_ = new QWidget(this);
+  grooveTab_->setObjectName(QStringLiteral("grooveTab"));
+  auto* grooveLayout = new QHBoxLayout(grooveTab_);
+  auto* sectionBox = new QVBoxLayout;
+  sectionView_ = new GrooveSectionView(grooveTab_);
+  sectionView_->setObjectName(QStringLiteral("grooveSectionView"));
+  sectionView_->setEmptyText(
+      tr("Plan a V-groove to see its sections: the profile, the fitted lines, Pt1-Pt4 and "
+         "the beads."));
+  auto* sliderRow = new QHBoxLayout;
+  sectionSlider_ = new QSlider(Qt::Horizontal, grooveTab_);
+  sectionSlider_->setObjectName(QStringLiteral("sectionSlider"));
+  sectionSlider_->setRange(1, 1);
+  sectionSlider_->setToolTip(tr("The section shown, along the seam"));
+  sectionSpin_ = new QSpinBox(grooveTab_);
+  sectionSpin_->setObjectName(QStringLiteral("sectionSpin"));
+  sectionSpin_->setRange(1, 1);
+  sectionSpin_->setAccelerated(true);
+  sliderRow->addWidget(new QLabel(tr("Section:"), grooveTab_));
+  sliderRow->addWidget(sectionSlider_, 1);
+  sliderRow->addWidget(sectionSpin_);
+  sectionLabel_ = new QLabel(grooveTab_);
+  sectionLabel_->setObjectName(QStringLiteral("sectionLabel"));
+  sectionLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  sectionBox->addWidget(sectionView_, 1);
+  sectionBox->addLayout(sliderRow);
+  sectionBox->addWidget(sectionLabel_);
+  auto* grooveRight = new QVBoxLayout;
+  grooveSummary_ = new QLabel(grooveTab_);
+  grooveSummary_->setObjectName(QStringLiteral("grooveSummaryLabel"));
+  grooveSummary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  grooveSummary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  grooveSummary_->setWordWrap(true);
+  auto* grooveCharts = new QGridLayout;
+  const auto makeChart = [this](const char* name, const QString& title, const QString& y) {
+    auto* chart = new SeriesChart(grooveTab_);
+    chart->setObjectName(QString::fromLatin1(name));
+    chart->setLabels(title, tr("s along the seam (mm)"), y);
+    chart->setEmptyText(tr("Plan a V-groove to see it along the seam."));
+    chart->setMinimumSize(200, 110);
+    return chart;
+  };
+  widthChart_ = makeChart("grooveWidthChart", tr("Top width (Pt1 to Pt4)"), tr("width (mm)"));
+  depthChart_ = makeChart("grooveDepthChart", tr("Depth"), tr("depth (mm)"));
+  areaChart_ = makeChart("grooveAreaChart", tr("Section area"), tr("area (mm²)"));
+  speedChart_ = makeChart("grooveSpeedChart", tr("Planned travel speed"), tr("speed (mm/s)"));
+  grooveCharts->addWidget(widthChart_, 0, 0);
+  grooveCharts->addWidget(depthChart_, 0, 1);
+  grooveCharts->addWidget(areaChart_, 1, 0);
+  grooveCharts->addWidget(speedChart_, 1, 1);
+  grooveRight->addWidget(grooveSummary_);
+  grooveRight->addLayout(grooveCharts, 1);
+  grooveLayout->addLayout(sectionBox, 1);
+  grooveLayout->addLayout(grooveRight, 1);
+  tables_->addTab(grooveTab_, tr("Groove"));
+
   auto* right = new QSplitter(Qt::Vertical, this);
   right->addWidget(viewBox);
   right->addWidget(tables_);
@@ -330,15 +404,14 @@ void PlanningPage::buildUi() {
   connect(&jobs_, &JobRunner::stepChanged, this,
           [this](const QString& step) { status_->setText(tr("Planning… %1").arg(step)); });
   connect(&jobs_, &JobRunner::failed, this, [this](const QString& message) {
-    onPlanned(nullptr, nullptr, nullptr,
-              planGeneration_ != scanGeneration_ ? tr("The scan changed while planning: plan it again.") : message,
+    onPlanned({}, planGeneration_ != scanGeneration_ ? tr("The scan changed while planning: plan it again.") : message,
               false);
   });
   connect(&jobs_, &JobRunner::cancelled, this, [this] {
     if (planGeneration_ != scanGeneration_)
-      onPlanned(nullptr, nullptr, nullptr, tr("The scan changed while planning: plan it again."), false);
+      onPlanned({}, tr("The scan changed while planning: plan it again."), false);
     else
-      onPlanned(nullptr, nullptr, nullptr, QString(), true);
+      onPlanned({}, QString(), true);
   });
   connect(openPlanButton_, &QPushButton::clicked, this, &PlanningPage::browsePlan);
   connect(savePlanButton_, &QPushButton::clicked, this, &PlanningPage::browseSave);
@@ -361,6 +434,18 @@ void PlanningPage::buildUi() {
     updateButtons();
   });
   connect(saddleParams_, &StagePanel::paramsChanged, this, [this] { updateButtons(); });
+  connect(vgrooveParams_, &StagePanel::paramsInvalid, this, [this](const QString& why) {
+    setStatus(why, true);
+    updateButtons();
+  });
+  connect(vgrooveParams_, &StagePanel::paramsChanged, this, [this] { updateButtons(); });
+  connect(seedPresetButton_, &QPushButton::clicked, this, &PlanningPage::applyVGroovePaperPreset);
+  // The slider and the spin box move together; either shows its section.
+  connect(sectionSlider_, &QSlider::valueChanged, this, [this](int k) {
+    sectionSpin_->setValue(k);
+    showGrooveSection();
+  });
+  connect(sectionSpin_, QOverload<int>::of(&QSpinBox::valueChanged), sectionSlider_, &QSlider::setValue);
   connect(plannerCombo_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this](int index) {
     paramStack_->setCurrentIndex(index);
     showLegend();
@@ -381,19 +466,51 @@ void PlanningPage::buildUi() {
   updateFrame();
 }
 
-void PlanningPage::setPlanner(Planner planner) { plannerCombo_->setCurrentIndex(planner == Planner::Saddle ? 1 : 0); }
-
-PlanningPage::Planner PlanningPage::planner() const {
-  return plannerCombo_->currentIndex() == 1 ? Planner::Saddle : Planner::Mesh;
+void PlanningPage::setPlanner(Planner planner) {
+  plannerCombo_->setCurrentIndex(planner == Planner::VGroove ? 2 : planner == Planner::Saddle ? 1 : 0);
 }
 
-StagePanel* PlanningPage::activeParams() const { return planner() == Planner::Saddle ? saddleParams_ : params_; }
+PlanningPage::Planner PlanningPage::planner() const {
+  switch (plannerCombo_->currentIndex()) {
+    case 1:
+      return Planner::Saddle;
+    case 2:
+      return Planner::VGroove;
+    default:
+      return Planner::Mesh;
+  }
+}
+
+StagePanel* PlanningPage::activeParams() const {
+  switch (planner()) {
+    case Planner::Saddle:
+      return saddleParams_;
+    case Planner::VGroove:
+      return vgrooveParams_;
+    case Planner::Mesh:
+      break;
+  }
+  return params_;
+}
+
+void PlanningPage::applyVGroovePaperPreset() {
+  vgrooveParams_->setParams(vgroovePaperPreset());
+  setStatus(tr("Seed 003's values in the groove planner's parameters: plan to use them."), false);
+}
 
 void PlanningPage::showLegend() {
   const auto swatch = [](const QColor& c) {
     return QStringLiteral("<span style=\"color:%1; font-size:large\">&#9632;</span>").arg(c.name());
   };
-  if (planner() == Planner::Saddle)
+  QStringList layers;
+  for (int l = 1; l <= 4; ++l) layers << swatch(GrooveSectionView::layerColour(l)) + QString::number(l);
+  if (planner() == Planner::VGroove)
+    legend_->setText(
+        tr("beads' torch paths by layer: %1 … &nbsp; %2 centreline &nbsp; %3 top edges (Pt1, Pt4) "
+           "&nbsp; torch frames: x red, y green, z blue (towards the work); cone: the torch at each "
+           "bead's start")
+            .arg(layers.join(QStringLiteral(" &nbsp; ")), swatch(kCentrelineColour), swatch(kGrooveEdgeColour)));
+  else if (planner() == Planner::Saddle)
     legend_->setText(tr("%1 arc weld (path) &nbsp; %2 main pipe &nbsp; %3 branch pipe &nbsp; %4 model curve &nbsp; "
                         "%5 observed seam &nbsp; torch frames: x red, y green, z blue (towards the work); cone: the "
                         "torch at the start")
@@ -420,6 +537,8 @@ void PlanningPage::updateButtons() {
   const bool busy = jobs_.isBusy();
   runButton_->setEnabled(!busy && scan_ != nullptr && activeParams()->isValid());
   plannerCombo_->setEnabled(!busy);
+  seedPresetButton_->setVisible(planner() == Planner::VGroove);
+  seedPresetButton_->setEnabled(!busy);
   cancelButton_->setEnabled(busy);
   openScanButton_->setEnabled(!busy);
   openPlanButton_->setEnabled(!busy);
@@ -441,7 +560,7 @@ void PlanningPage::startScanJob(const QString& path, CloudPtr cloud) {
     scan_.reset();
     view_->setCloud(nullptr);
     scanLabel_->setText(tr("No scan: open one, or load one in the main window."));
-    if (source_ == Source::Mesh || source_ == Source::Saddle) clearPlan();
+    if (source_ == Source::Mesh || source_ == Source::Saddle || source_ == Source::VGroove) clearPlan();
     updateButtons();
     return;
   }
@@ -477,7 +596,7 @@ void PlanningPage::startScanJob(const QString& path, CloudPtr cloud) {
       view_->setGeometry(geometry);
       view_->setPointColours(greys);
       // A plan of the mesh belongs to the scan it was planned on; a plan file stays.
-      if (source_ == Source::Mesh || source_ == Source::Saddle) {
+      if (source_ == Source::Mesh || source_ == Source::Saddle || source_ == Source::VGroove) {
         clearPlan();
         setStatus(tr("New scan: plan it again."), false);
       } else {
@@ -506,6 +625,24 @@ void PlanningPage::run() {
   progress_->setValue(0);
   setStatus(tr("Planning…"), false);
   warnings_->clear();
+  if (planner() == Planner::VGroove) {
+    jobs_.start(tr("Planning…"), [this, params, cloud, generation](Progress& progress) -> JobRunner::Finish {
+      progress.checkCancelled();
+      const std::string source = cloud->source.empty() ? "scan" : cloud->source;
+      // The profiles kept: the groove tab draws each section's points.
+      auto vgroove = std::make_shared<VGrooveResult>(planVGroove(*cloud, params, source, progress, true));
+      // The plan in the scan's (camera) frame; placeShownPlan() puts it into the chosen frame.
+      auto plan = std::make_shared<Plan>(vgroovePlan(*vgroove, params, PlanFrame()));
+      return [this, vgroove, plan, generation] {
+        if (generation != scanGeneration_)
+          onPlanned({}, tr("The scan changed while planning: plan it again."), false);
+        else
+          onPlanned({nullptr, nullptr, vgroove, plan}, QString(), false);
+      };
+    });
+    updateButtons();
+    return;
+  }
   if (planner() == Planner::Saddle) {
     jobs_.start(tr("Planning…"), [this, params, cloud, generation](Progress& progress) -> JobRunner::Finish {
       progress.checkCancelled();
@@ -515,9 +652,9 @@ void PlanningPage::run() {
       auto plan = std::make_shared<Plan>(saddlePlan(*saddle, params, PlanFrame()));
       return [this, saddle, plan, generation] {
         if (generation != scanGeneration_)
-          onPlanned(nullptr, nullptr, nullptr, tr("The scan changed while planning: plan it again."), false);
+          onPlanned({}, tr("The scan changed while planning: plan it again."), false);
         else
-          onPlanned(nullptr, saddle, plan, QString(), false);
+          onPlanned({nullptr, saddle, nullptr, plan}, QString(), false);
       };
     });
     updateButtons();
@@ -530,9 +667,9 @@ void PlanningPage::run() {
     auto plan = std::make_shared<Plan>(meshPlan(*mesh, params));
     return [this, mesh, plan, generation] {
       if (generation != scanGeneration_)
-        onPlanned(nullptr, nullptr, nullptr, tr("The scan changed while planning: plan it again."), false);
+        onPlanned({}, tr("The scan changed while planning: plan it again."), false);
       else
-        onPlanned(mesh, nullptr, plan, QString(), false);
+        onPlanned({mesh, nullptr, nullptr, plan}, QString(), false);
     };
   });
   updateButtons();
@@ -540,9 +677,9 @@ void PlanningPage::run() {
 
 void PlanningPage::cancel() { jobs_.cancel(); }
 
-void PlanningPage::onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<SaddleResult> saddle,
-                             std::shared_ptr<Plan> plan, QString error, bool cancelled) {
-  progress_->setValue(mesh || saddle ? 1000 : 0);
+void PlanningPage::onPlanned(Planned planned, QString error, bool cancelled) {
+  const bool made = planned.mesh || planned.saddle || planned.vgroove;
+  progress_->setValue(made ? 1000 : 0);
   if (cancelled) {
     // Nothing changes: the shown plan (if any) is still the one of this scan.
     setStatus(plan_ ? tr("Cancelled: the plan shown is the previous one.") : tr("Cancelled."), false);
@@ -550,7 +687,17 @@ void PlanningPage::onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<S
     emit finished(false);
     return;
   }
-  if ((!mesh && !saddle) || !plan) {
+  if (!made || !planned.plan) {
+    if (planner() == Planner::VGroove && planGeneration_ == scanGeneration_) {
+      // The groove planner's refusal (not a groove, no section within the
+      // rules) changes nothing: the message, and the shown plan stays.
+      setStatus(plan_ ? tr("No groove plan: %1 (the plan shown is the previous one)").arg(error)
+                      : tr("No groove plan: %1").arg(error),
+                true);
+      updateButtons();
+      emit finished(false);
+      return;
+    }
     // No numbers beside the message: what the tables showed belongs to another run.
     clearPlan();
     setStatus(tr("No plan: %1").arg(error), true);
@@ -558,49 +705,52 @@ void PlanningPage::onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<S
     emit finished(false);
     return;
   }
-  if (saddle) {
-    mesh_.reset();
-    saddle_ = std::move(saddle);
-    scanPlan_ = std::move(plan);
-    source_ = Source::Saddle;
-    planFile_.clear();
-    planFileLabel_->setText(tr("(none)"));
-    placeShownPlan();
-    showPlan();
+  mesh_ = std::move(planned.mesh);
+  saddle_ = std::move(planned.saddle);
+  vgroove_ = std::move(planned.vgroove);
+  scanPlan_ = std::move(planned.plan);
+  source_ = saddle_ ? Source::Saddle : vgroove_ ? Source::VGroove : Source::Mesh;
+  planFile_.clear();
+  planFileLabel_->setText(tr("(none)"));
+  placeShownPlan();
+  showPlan();
+  std::vector<std::string> libraryWarnings;
+  if (saddle_) {
     setStatus(tr("Pipe intersection: %1, %2 poses round the saddle, the torch turning by at most %3° between "
                  "neighbours.")
                   .arg(saddleKindText())
                   .arg(saddle_->poses.size())
                   .arg(fixedText(saddle_->max_step_deg, 3)),
               false);
-    QStringList warnings;
-    for (const auto& w : saddle_->warnings) warnings << QString::fromStdString(w);
-    warnings_->setText(warnings.join(QLatin1Char('\n')));
-    updateButtons();
-    emit finished(true);
-    return;
+    libraryWarnings = saddle_->warnings;
+  } else if (vgroove_) {
+    std::size_t poses = 0;
+    for (const auto& b : vgroove_->beads) poses += b.poses.size();
+    setStatus(tr("V-groove: %1 mm along the seam, %2 sections (%3 rejected), %4 beads in %5 layers, %6 poses.")
+                  .arg(fixedText(vgroove_->length_mm, 1))
+                  .arg(vgroove_->sections.size())
+                  .arg(vgroove_->rejected)
+                  .arg(vgroove_->beads.size())
+                  .arg(vgroove_->beads_per_layer.size())
+                  .arg(poses),
+              false);
+    libraryWarnings = vgroove_->warnings;
+  } else {
+    int spot = 0;
+    for (const auto& c : mesh_->crossings) spot += c.process == WeldProcess::Spot;
+    setStatus(tr("%1 bars (%2 upper), %3 crossings: %4 spot, %5 arc welds (gap limit %6 mm).")
+                  .arg(mesh_->bars.size())
+                  .arg(std::count_if(mesh_->bars.begin(), mesh_->bars.end(),
+                                     [](const MeshBar& b) { return b.layer == "upper"; }))
+                  .arg(mesh_->crossings.size())
+                  .arg(spot)
+                  .arg(int(mesh_->crossings.size()) - spot)
+                  .arg(fixedText(meshWeldOptions(params_->params()).spot_max_gap_mm, 1)),
+              false);
+    libraryWarnings = mesh_->warnings;
   }
-  saddle_.reset();
-  mesh_ = std::move(mesh);
-  scanPlan_ = std::move(plan);
-  source_ = Source::Mesh;
-  planFile_.clear();
-  planFileLabel_->setText(tr("(none)"));
-  placeShownPlan();
-  showPlan();
-  int spot = 0;
-  for (const auto& c : mesh_->crossings) spot += c.process == WeldProcess::Spot;
-  setStatus(tr("%1 bars (%2 upper), %3 crossings: %4 spot, %5 arc welds (gap limit %6 mm).")
-                .arg(mesh_->bars.size())
-                .arg(std::count_if(mesh_->bars.begin(), mesh_->bars.end(),
-                                   [](const MeshBar& b) { return b.layer == "upper"; }))
-                .arg(mesh_->crossings.size())
-                .arg(spot)
-                .arg(int(mesh_->crossings.size()) - spot)
-                .arg(fixedText(meshWeldOptions(params_->params()).spot_max_gap_mm, 1)),
-            false);
   QStringList warnings;
-  for (const auto& w : mesh_->warnings) warnings << QString::fromStdString(w);
+  for (const auto& w : libraryWarnings) warnings << QString::fromStdString(w);
   warnings_->setText(warnings.join(QLatin1Char('\n')));
   updateButtons();
   emit finished(true);
@@ -625,6 +775,7 @@ bool PlanningPage::openPlanFile(const QString& path) {
   }
   mesh_.reset();
   saddle_.reset();
+  vgroove_.reset();
   source_ = Source::PlanFile;
   planFile_ = path;
   planFileLabel_->setText(QFileInfo(path).fileName());
@@ -669,12 +820,18 @@ void PlanningPage::browseSave() {
   if (!path.isEmpty()) savePlanTo(path);
 }
 
+// The name the export dialog shows for the plan: its file, or what was planned.
+QString PlanningPage::plannedName() const {
+  if (!planFile_.isEmpty()) return planFile_;
+  if (saddle_) return tr("(the planned pipe intersection)");
+  if (vgroove_) return tr("(the planned V-groove)");
+  return tr("(the planned mesh)");
+}
+
 ExportDialog* PlanningPage::showExportDialog() {
   if (!plan_) return nullptr;
   if (!exportDialog_) exportDialog_ = new ExportDialog(this);
-  const QString name =
-      planFile_.isEmpty() ? (saddle_ ? tr("(the planned pipe intersection)") : tr("(the planned mesh)")) : planFile_;
-  exportDialog_->setPlan(*plan_, name);
+  exportDialog_->setPlan(*plan_, plannedName());
   exportDialog_->show();
   exportDialog_->raise();
   return exportDialog_;
@@ -743,10 +900,7 @@ void PlanningPage::updateFrame() {
 void PlanningPage::placeShownPlan() {
   if (scanPlan_) {
     plan_ = std::make_shared<Plan>(wb::placePlan(*scanPlan_, frame_));
-    if (exportDialog_ && exportDialog_->isVisible())
-      exportDialog_->setPlan(*plan_, planFile_.isEmpty()
-                                         ? (saddle_ ? tr("(the planned pipe intersection)") : tr("(the planned mesh)"))
-                                         : planFile_);
+    if (exportDialog_ && exportDialog_->isVisible()) exportDialog_->setPlan(*plan_, plannedName());
   }
   showFrameText();
 }
@@ -782,6 +936,7 @@ void PlanningPage::clearPlan() {
   scanPlan_.reset();
   mesh_.reset();
   saddle_.reset();
+  vgroove_.reset();
   source_ = Source::None;
   planFile_.clear();
   planFileLabel_->setText(tr("(none)"));
@@ -795,7 +950,10 @@ void PlanningPage::clearPlan() {
   view_->removeOverlay(kPathOverlay);
   view_->removeOverlay(kHighlightOverlay);
   view_->removeOverlay(kSaddleOverlay);
+  view_->removeOverlay(kVGrooveOverlay);
+  view_->removeOverlay(kGrooveSectionOverlay);
   fillSaddle();
+  fillVGroove();
 }
 
 void PlanningPage::showPlan() {
@@ -803,11 +961,13 @@ void PlanningPage::showPlan() {
   view_->removeOverlay(kHighlightOverlay);
   fillTables();
   fillSaddle();
+  fillVGroove();
   drawPlan();
   frameView();
   tables_->setTabEnabled(0, mesh_ != nullptr);
   tables_->setTabEnabled(2, saddle_ != nullptr);
-  tables_->setCurrentIndex(mesh_ ? 0 : saddle_ ? 2 : 1);
+  tables_->setTabEnabled(3, vgroove_ != nullptr);
+  tables_->setCurrentIndex(mesh_ ? 0 : saddle_ ? 2 : vgroove_ ? 3 : 1);
 }
 
 void PlanningPage::fillTables() {
@@ -863,6 +1023,9 @@ double PlanningPage::glyphSizeMm() const {
     for (const auto& w : drawnPlan()->welds)
       for (const auto& p : w.poses) box.extend(p.p);
   if (saddle_) return std::clamp(saddle_->branch.pipe.radius_mm / 5, 3.0, 40.0);
+  // A groove's beads lie a few mm apart: glyphs about a section's top width.
+  if (vgroove_ && !vgroove_->sections.empty())
+    return std::clamp(0.2 * vgroove_->sections[vgroove_->sections.size() / 2].top_width_mm, 1.5, 20.0);
   if (box.isEmpty() || box.diagonal().norm() <= 0) return 10.0;
   return std::clamp(box.diagonal().norm() / 20.0, 3.0, 40.0);
 }
@@ -871,6 +1034,7 @@ void PlanningPage::drawPlan() {
   view_->removeOverlay(kBarsOverlay);
   view_->removeOverlay(kPathOverlay);
   view_->removeOverlay(kSaddleOverlay);
+  view_->removeOverlay(kVGrooveOverlay);
   if (!plan_) return;
   const double s = glyphSizeMm();
   if (mesh_) {
@@ -893,17 +1057,18 @@ void PlanningPage::drawPlan() {
     view_->setOverlay(kBarsOverlay, bars);
   }
   drawSaddle();
+  drawVGroove();
   Overlay path;
   const Plan& drawn = *drawnPlan();
   for (std::size_t k = 0; k < drawn.welds.size(); ++k) {
     const PlanWeld& w = drawn.welds[k];
-    const QColor colour = w.process == WeldProcess::Spot ? spotColour() : arcColour();
+    const QColor colour = weldColour(w);
     const Eigen::Vector3d toolZ = w.poses.front().q * Eigen::Vector3d::UnitZ();
     if (w.poses.size() >= 2) {
       Overlay::Polyline line;
       for (const auto& p : w.poses) line.points.push_back(p.p);
       line.colour = colour;
-      line.width_px = 4;
+      line.width_px = vgroove_ ? 3 : 4;
       line.on_top = true;  // the path runs in the gap, under the upper bar's edge
       path.polylines.push_back(line);
     } else {
@@ -921,8 +1086,9 @@ void PlanningPage::drawPlan() {
     start.radius_mm = 0.08 * s;
     start.colour = colour;
     path.markers.push_back(start);
-    // A frame at every pose, or at 72 of them round a long path (a saddle has thousands).
-    const std::size_t frame_step = std::max<std::size_t>(1, w.poses.size() / 72);
+    // A frame at every pose, or at 72 of them round a long path (a saddle
+    // has thousands); a groove's beads lie side by side: 12 frames a bead.
+    const std::size_t frame_step = std::max<std::size_t>(1, w.poses.size() / (vgroove_ ? 12 : 72));
     for (std::size_t i = 0; i < w.poses.size(); i += frame_step) {
       const PlanPose& p = w.poses[i];
       Overlay::Frame f;
@@ -940,6 +1106,7 @@ void PlanningPage::drawPlan() {
     torch.colour = QColor(215, 215, 225);
     torch.opacity = 0.3;
     path.cones.push_back(torch);
+    if (vgroove_) continue;  // the beads' numbers are in the section view: here they would overlap
     Overlay::Label number;
     number.position = w.poses.front().p - 2.2 * s * toolZ;  // above the torch cone
     number.text = QString::number(k + 1);
@@ -948,6 +1115,12 @@ void PlanningPage::drawPlan() {
     path.labels.push_back(number);
   }
   view_->setOverlay(kPathOverlay, path);
+}
+
+// A weld's colour: its process, or its layer for a groove's beads.
+QColor PlanningPage::weldColour(const PlanWeld& w) const {
+  if (vgroove_) return GrooveSectionView::layerColour(w.layer);
+  return w.process == WeldProcess::Spot ? spotColour() : arcColour();
 }
 
 // Frames the bars and the path, not the whole scan with its table: the
@@ -1001,7 +1174,7 @@ void PlanningPage::highlightWeld(int index) {
   Overlay::Polyline line = halo;
   halo.colour = QColor(255, 255, 190);
   halo.width_px = 11;
-  line.colour = w.process == WeldProcess::Spot ? spotColour() : arcColour();
+  line.colour = weldColour(w);
   line.width_px = 4;
   // A white circle around the whole weld, which a few pixels of line alone do not make obvious.
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -1155,6 +1328,140 @@ void PlanningPage::drawSaddle() {
   kind.font_px = 15;
   o.labels.push_back(kind);
   view_->setOverlay(kSaddleOverlay, o);
+}
+
+// ---- The V-groove ---------------------------------------------------------------
+
+int PlanningPage::grooveSection() const { return vgroove_ ? sectionSlider_->value() - 1 : -1; }
+
+void PlanningPage::setGrooveSection(int index) { sectionSlider_->setValue(index + 1); }
+
+QString PlanningPage::grooveSectionText() const { return sectionLabel_->text(); }
+
+QString PlanningPage::grooveSummaryText() const { return grooveSummary_->text(); }
+
+void PlanningPage::fillVGroove() {
+  const bool has = vgroove_ && !vgroove_->sections.empty();
+  sectionSlider_->setEnabled(has);
+  sectionSpin_->setEnabled(has);
+  if (!has) {
+    {
+      const QSignalBlocker blockSlider(sectionSlider_), blockSpin(sectionSpin_);
+      sectionSlider_->setRange(1, 1);
+      sectionSpin_->setRange(1, 1);
+    }
+    sectionView_->clear();
+    sectionLabel_->clear();
+    grooveSummary_->clear();
+    for (SeriesChart* c : {widthChart_, depthChart_, areaChart_, speedChart_}) c->clear();
+    view_->removeOverlay(kGrooveSectionOverlay);
+    return;
+  }
+  const VGrooveResult& r = *vgroove_;
+  const int n = int(r.sections.size());
+  {
+    // The middle section first: the one the layout is most like.
+    const QSignalBlocker blockSlider(sectionSlider_), blockSpin(sectionSpin_);
+    sectionSlider_->setRange(1, n);
+    sectionSlider_->setPageStep(std::max(1, n / 10));
+    sectionSpin_->setRange(1, n);
+    sectionSlider_->setValue(n / 2 + 1);
+    sectionSpin_->setValue(n / 2 + 1);
+  }
+  showGrooveSection();
+
+  std::vector<QPointF> width, depth, area, speed;
+  double areaLo = r.sections.front().area_mm2, areaHi = areaLo;
+  double speedLo = r.sections.front().speed_mm_s, speedHi = speedLo;
+  for (const GrooveSection& g : r.sections) {
+    width.emplace_back(g.s_mm, g.top_width_mm);
+    depth.emplace_back(g.s_mm, g.depth_mm);
+    area.emplace_back(g.s_mm, g.area_mm2);
+    speed.emplace_back(g.s_mm, g.speed_mm_s);
+    areaLo = std::min(areaLo, g.area_mm2), areaHi = std::max(areaHi, g.area_mm2);
+    speedLo = std::min(speedLo, g.speed_mm_s), speedHi = std::max(speedHi, g.speed_mm_s);
+  }
+  widthChart_->setSeries(std::move(width), QColor(60, 120, 200));
+  depthChart_->setSeries(std::move(depth), QColor(200, 80, 50));
+  areaChart_->setSeries(std::move(area), QColor(95, 160, 90));
+  speedChart_->setSeries(std::move(speed), arcColour());
+
+  QStringList counts;
+  for (int c : r.beads_per_layer) counts << QString::number(c);
+  std::size_t poses = 0;
+  for (const auto& b : r.beads) poses += b.poses.size();
+  QStringList lines;
+  lines << tr("Beads per layer (root first): %1, %2 beads in %3 layers")
+               .arg(counts.join(QStringLiteral(", ")))
+               .arg(r.beads.size())
+               .arg(r.beads_per_layer.size())
+        << tr("Poses: %1 (%2 a bead, one a section)").arg(poses).arg(r.beads.empty() ? 0 : r.beads.front().poses.size())
+        << tr("Sections: %1 over %2 mm, %3 rejected (filled from their neighbours)")
+               .arg(n)
+               .arg(fixedText(r.length_mm, 1))
+               .arg(r.rejected)
+        << tr("Section area: %1-%2 mm²; travel speed %3-%4 mm/s")
+               .arg(fixedText(areaLo, 1), fixedText(areaHi, 1), fixedText(speedLo, 2), fixedText(speedHi, 2))
+        << tr("Method: %1 (%2 groove points)").arg(QString::fromStdString(r.method)).arg(r.groove_points);
+  if (r.warnings.empty()) {
+    lines << tr("Warnings: none");
+  } else {
+    lines << tr("Warnings: %1").arg(r.warnings.size());
+    for (const auto& w : r.warnings) lines << QStringLiteral("  • ") + QString::fromStdString(w);
+  }
+  grooveSummary_->setText(lines.join(QLatin1Char('\n')));
+}
+
+void PlanningPage::showGrooveSection() {
+  if (!vgroove_ || vgroove_->sections.empty()) return;
+  const VGrooveResult& r = *vgroove_;
+  const int n = int(r.sections.size());
+  const int k = std::clamp(sectionSlider_->value() - 1, 0, n - 1);
+  const GrooveSection& g = r.sections[std::size_t(k)];
+  // Its own layout (layoutBeads on its Pt1..Pt4), as the default method plans every section.
+  sectionView_->setSection(g, r.beads_per_layer);
+  QString text = tr("section %1 of %2, s = %3 mm, area %4 mm², %5 beads")
+                     .arg(k + 1)
+                     .arg(n)
+                     .arg(fixedText(g.s_mm, 1))
+                     .arg(fixedText(g.area_mm2, 2))
+                     .arg(sectionView_->layout().beads.size());
+  if (g.status == SectionStatus::Filled) text += tr(" (rejected: %1)").arg(QString::fromStdString(g.reason));
+  sectionLabel_->setText(text);
+  // The section in the 3-D view: its Pt1..Pt4 outline, over everything.
+  Overlay o;
+  Overlay::Polyline outline;
+  outline.points.assign(g.pt.begin(), g.pt.end());
+  outline.closed = true;
+  outline.colour = QColor(255, 255, 255);
+  outline.width_px = 3;
+  outline.on_top = true;
+  o.polylines.push_back(outline);
+  view_->setOverlay(kGrooveSectionOverlay, o);
+}
+
+// The centreline and the top edges (Pt1, Pt4) along the seam; the beads'
+// paths are the plan's welds (drawPlan), coloured by layer.
+void PlanningPage::drawVGroove() {
+  view_->removeOverlay(kVGrooveOverlay);
+  if (!vgroove_) return;
+  const VGrooveResult& r = *vgroove_;
+  Overlay o;
+  Overlay::Polyline centre;
+  centre.points = r.centreline;
+  centre.colour = kCentrelineColour;
+  centre.width_px = 2;
+  centre.on_top = true;
+  o.polylines.push_back(centre);
+  for (int f : {0, 3}) {
+    Overlay::Polyline edge;
+    for (const GrooveSection& g : r.sections) edge.points.push_back(g.pt[std::size_t(f)]);
+    edge.colour = kGrooveEdgeColour;
+    edge.width_px = 1.5f;
+    edge.on_top = true;
+    o.polylines.push_back(edge);
+  }
+  view_->setOverlay(kVGrooveOverlay, o);
 }
 
 QImage PlanningPage::renderToImage() {

@@ -4,7 +4,11 @@
 // both pipes drawn, the model curve and the observed seam, the kind and the
 // numbers, charts of the torch and the seam along the saddle), on a worker
 // thread with progress and cancel, the parameters from each planner's
-// declaration — or a plan file, drawn over the scan in a
+// declaration; or the V-groove multi-layer planner (issue 17 item 9: the
+// section at a slider's position with its profile, fitted lines, Pt1..Pt4
+// and bead layout, charts of width, depth, area and speed along the seam,
+// the centreline and the beads' torch paths coloured by layer in the view)
+// — or a plan file, drawn over the scan in a
 // CloudView (the path of every weld in its process colour, a torch frame at
 // each pose and a torch cone at each weld's start, the weld numbers, the bars
 // as cylinders), a table of the welds and, for the mesh, of the crossings;
@@ -27,6 +31,7 @@
 #include "algorithms/planning/mesh_planner.h"
 #include "algorithms/planning/plan.h"
 #include "algorithms/planning/saddle_planner.h"
+#include "algorithms/planning/vgroove_planner.h"
 #include "widgets/job_runner.h"
 
 class QComboBox;
@@ -36,6 +41,8 @@ class QLineEdit;
 class QProgressBar;
 class QStackedWidget;
 class QPushButton;
+class QSlider;
+class QSpinBox;
 class QTabWidget;
 class QTableWidget;
 
@@ -43,6 +50,7 @@ namespace wb {
 
 class CloudView;
 class SeriesChart;
+class GrooveSectionView;
 class ExportDialog;
 class StagePanel;
 struct CloudGeometry;
@@ -52,9 +60,9 @@ class PlanningPage : public QWidget {
 
  public:
   // Where the shown plan came from.
-  enum class Source { None, Mesh, Saddle, PlanFile };
+  enum class Source { None, Mesh, Saddle, VGroove, PlanFile };
   // The planner run on the scan.
-  enum class Planner { Mesh, Saddle };
+  enum class Planner { Mesh, Saddle, VGroove };
 
   explicit PlanningPage(QWidget* parent = nullptr);
   ~PlanningPage() override;
@@ -84,9 +92,16 @@ class PlanningPage : public QWidget {
   const Plan* plan() const { return plan_.get(); }
   const MeshResult* meshResult() const { return mesh_.get(); }
   const SaddleResult* saddleResult() const { return saddle_.get(); }
+  const VGrooveResult* vgrooveResult() const { return vgroove_.get(); }
   // The saddle's kind and numbers as the page shows them.
   QString saddleKindText() const;
   QString saddleSummaryText() const;
+  // The groove tab: the section shown (from 0; -1 without a groove plan),
+  // its line ("section k of n, s = … mm, area … mm², … beads") and the summary.
+  int grooveSection() const;
+  void setGrooveSection(int index);
+  QString grooveSectionText() const;
+  QString grooveSummaryText() const;
   // The status line: what is shown, or the last error.
   QString statusText() const;
   // The frame a plan from the scan is placed in (the camera when the chosen
@@ -104,6 +119,14 @@ class PlanningPage : public QWidget {
 
   StagePanel* parameters() const { return params_; }  // the mesh planner's
   StagePanel* saddleParameters() const { return saddleParams_; }
+  StagePanel* vgrooveParameters() const { return vgrooveParams_; }
+  // Seed 003's values (vgroovePaperPreset) into the groove planner's panel.
+  void applyVGroovePaperPreset();
+  GrooveSectionView* sectionView() const { return sectionView_; }
+  SeriesChart* widthChart() const { return widthChart_; }
+  SeriesChart* depthChart() const { return depthChart_; }
+  SeriesChart* areaChart() const { return areaChart_; }
+  SeriesChart* speedChart() const { return speedChart_; }
   SeriesChart* torchChart() const { return torchChart_; }
   SeriesChart* seamChart() const { return seamChart_; }
   CloudView* view() const { return view_; }
@@ -115,7 +138,7 @@ class PlanningPage : public QWidget {
   static QColor arcColour() { return QColor(255, 150, 20); }
 
  signals:
-  // A mesh planning run ended (ok: a plan is shown).
+  // A planning run ended (ok: its plan is shown).
   void finished(bool ok);
   // A scan from openScanFile is shown (ok) or was refused (its message in the status line).
   void scanLoaded(bool ok);
@@ -124,10 +147,20 @@ class PlanningPage : public QWidget {
   void buildUi();
   void showScanGeometry(std::shared_ptr<CloudGeometry> geometry, std::vector<std::uint8_t> greys);
   void startScanJob(const QString& path, CloudPtr cloud);
-  void onPlanned(std::shared_ptr<MeshResult> mesh, std::shared_ptr<SaddleResult> saddle, std::shared_ptr<Plan> plan,
-                 QString error, bool cancelled);
+  // What a planning run made: one of the results and its plan (all null on failure).
+  struct Planned {
+    std::shared_ptr<MeshResult> mesh;
+    std::shared_ptr<SaddleResult> saddle;
+    std::shared_ptr<VGrooveResult> vgroove;
+    std::shared_ptr<Plan> plan;
+  };
+  void onPlanned(Planned planned, QString error, bool cancelled);
   void fillSaddle();
   void drawSaddle();
+  void fillVGroove();
+  void showGrooveSection();
+  void drawVGroove();
+  QString plannedName() const;
   void showLegend();
   StagePanel* activeParams() const;
   void showPlan();
@@ -149,6 +182,7 @@ class PlanningPage : public QWidget {
   // The plan drawn over the scan: in the scan's coordinates when there is one.
   const Plan* drawnPlan() const { return scanPlan_ ? scanPlan_.get() : plan_.get(); }
   double glyphSizeMm() const;
+  QColor weldColour(const PlanWeld& w) const;
 
   // Widgets.
   QLabel* scanLabel_ = nullptr;
@@ -157,6 +191,8 @@ class PlanningPage : public QWidget {
   QStackedWidget* paramStack_ = nullptr;
   StagePanel* params_ = nullptr;
   StagePanel* saddleParams_ = nullptr;
+  StagePanel* vgrooveParams_ = nullptr;
+  QPushButton* seedPresetButton_ = nullptr;
   QPushButton* runButton_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
   QProgressBar* progress_ = nullptr;
@@ -187,6 +223,16 @@ class PlanningPage : public QWidget {
   QLabel* saddleSummary_ = nullptr;
   SeriesChart* torchChart_ = nullptr;
   SeriesChart* seamChart_ = nullptr;
+  QWidget* grooveTab_ = nullptr;
+  GrooveSectionView* sectionView_ = nullptr;
+  QSlider* sectionSlider_ = nullptr;
+  QSpinBox* sectionSpin_ = nullptr;
+  QLabel* sectionLabel_ = nullptr;
+  QLabel* grooveSummary_ = nullptr;
+  SeriesChart* widthChart_ = nullptr;
+  SeriesChart* depthChart_ = nullptr;
+  SeriesChart* areaChart_ = nullptr;
+  SeriesChart* speedChart_ = nullptr;
   QPointer<ExportDialog> exportDialog_;
 
   // State.
@@ -194,6 +240,7 @@ class PlanningPage : public QWidget {
   Source source_ = Source::None;
   std::shared_ptr<const MeshResult> mesh_;
   std::shared_ptr<const SaddleResult> saddle_;
+  std::shared_ptr<const VGrooveResult> vgroove_;
   std::shared_ptr<const Plan> plan_;      // as saved and exported: in the plan's frame
   std::shared_ptr<const Plan> scanPlan_;  // the same in the camera frame of the scan (null: a plan file in its own)
   PlanFrame frame_;
