@@ -132,11 +132,17 @@ void GrooveSectionView::paintEvent(QPaintEvent*) {
     p.drawText(QRectF(0, pz - h / 2.0, left - 4, h), Qt::AlignRight | Qt::AlignVCenter, fixedText(z, step < 1 ? 1 : 0));
   }
   p.drawText(QRectF(area.left(), area.bottom() + 2 + h, area.width(), h), Qt::AlignCenter,
-             tr("across the groove x (mm)   ·   up from the top surface z (mm)   ·   equal scale"));
+             tr("x across (mm)   ·   z up from the top surface (mm)   ·   equal scale"));
   p.save();
   p.setClipRect(area);
 
-  // The bead layout under everything else.
+  // The bead layout under everything else; its numbers over everything.
+  struct BeadText {
+    QPointF centre;
+    double px;
+    QStringList lines;  // the number (bold), then the area
+  };
+  std::vector<BeadText> texts;
   QFont beadFont = font();
   for (std::size_t i = 0; i < layout_.beads.size(); ++i) {
     const Bead& b = layout_.beads[i];
@@ -147,31 +153,40 @@ void GrooveSectionView::paintEvent(QPaintEvent*) {
     p.setPen(QPen(layerColour(b.layer).darker(170), 1.5));
     p.setBrush(fill);
     p.drawPolygon(poly);
-    // The number and the area, as large as the bead allows.
-    const QRectF box = poly.boundingRect();
-    const double px = std::clamp(std::min(box.height() / 3.2, box.width() / 5.0), 7.0, 15.0);
-    beadFont.setPixelSize(int(std::lround(px)));
-    beadFont.setBold(true);
-    p.setFont(beadFont);
+    // The number and the area, as large as the bead allows: the area's
+    // text fits the bead's width at its centre (without the unit when even
+    // the smallest font does not).
     const QPointF c = map(b.centre);
-    const QRectF numberBox(c.x() - 60, c.y() - 1.15 * px, 120, 1.2 * px);
-    const QRectF areaBox(c.x() - 60, c.y(), 120, 1.2 * px);
-    drawHaloText(p, numberBox, Qt::AlignCenter, QString::number(i + 1), Qt::black, QColor(255, 255, 255, 200));
-    beadFont.setBold(false);
-    p.setFont(beadFont);
-    drawHaloText(p, areaBox, Qt::AlignCenter, tr("%1 mm²").arg(fixedText(b.area_mm2, 1)), Qt::black,
-                 QColor(255, 255, 255, 200));
+    double across = 0;  // the bead's width through its centre, px
+    {
+      double lo = 1e30, hi = -1e30;
+      for (int e = 0; e < 4; ++e) {
+        const QPointF a = poly[e], d = poly[(e + 1) % 4];
+        if ((a.y() - c.y()) * (d.y() - c.y()) > 0 || a.y() == d.y()) continue;
+        const double x = a.x() + (c.y() - a.y()) / (d.y() - a.y()) * (d.x() - a.x());
+        lo = std::min(lo, x), hi = std::max(hi, x);
+      }
+      across = hi > lo ? hi - lo : poly.boundingRect().width();
+    }
+    // On one line ("12.1 mm²") when it fits at a readable size, else the
+    // unit on a line of its own.
+    const QRectF box = poly.boundingRect();
+    const QString value = fixedText(b.area_mm2, 1), unit = tr("mm²");
+    const auto fits = [&](const QString& line, double size) {
+      beadFont.setPixelSize(int(std::lround(size)));
+      return QFontMetricsF(beadFont).horizontalAdvance(line) <= 0.9 * across;
+    };
+    QStringList lines = {QString::number(i + 1), tr("%1 mm²").arg(value)};
+    double px = std::clamp(box.height() / 3.0, 7.0, 16.0);
+    while (px > 10.0 && !fits(lines[1], px)) px -= 0.5;
+    if (!fits(lines[1], px)) {
+      lines = QStringList{QString::number(i + 1), value, unit};
+      px = std::clamp(box.height() / 4.0, 7.0, 16.0);
+      while (px > 7.0 && !fits(value, px)) px -= 0.5;
+    }
+    texts.push_back({c, px, lines});
   }
   p.setFont(font());
-  p.setBrush(Qt::NoBrush);
-
-  // The profile's points.
-  p.setPen(Qt::NoPen);
-  p.setBrush(kProfileColour);
-  for (const auto& v : section_.profile) {
-    if (v.x() < x0 || v.x() > x1 || v.y() < z0 || v.y() > z1) continue;
-    p.drawEllipse(map(v), 1.6, 1.6);
-  }
   p.setBrush(Qt::NoBrush);
 
   // The four fitted lines: each plate top from the drawing's edge to its
@@ -185,7 +200,7 @@ void GrooveSectionView::paintEvent(QPaintEvent*) {
   };
   const auto segment = [&](int i, const Eigen::Vector2d& a, const Eigen::Vector2d& b, const QColor& colour) {
     if (ld[std::size_t(i)].squaredNorm() < 0.5) return;  // no line fitted
-    p.setPen(QPen(colour, 2));
+    p.setPen(QPen(colour, 1.5));
     p.drawLine(map(a), map(b));
   };
   segment(0, atX(0, x0), onLine(lp[0], ld[0], q[0]), kTopLineColour);
@@ -195,6 +210,15 @@ void GrooveSectionView::paintEvent(QPaintEvent*) {
     const Eigen::Vector2d b = onLine(lp[std::size_t(i)], ld[std::size_t(i)], q[i == 1 ? 1 : 2]);
     segment(i, a - 0.1 * (b - a), b + 0.15 * (b - a), kBevelColour);
   }
+
+  // The profile's points.
+  p.setPen(Qt::NoPen);
+  p.setBrush(kProfileColour);
+  for (const auto& v : section_.profile) {
+    if (v.x() < x0 || v.x() > x1 || v.y() < z0 || v.y() > z1) continue;
+    p.drawEllipse(map(v), 1.6, 1.6);
+  }
+  p.setBrush(Qt::NoBrush);
 
   // Pt1..Pt4, labelled away from the groove.
   const QPointF offsets[4] = {QPointF(-1, -1), QPointF(-1, 1), QPointF(1, 1), QPointF(1, -1)};
@@ -213,6 +237,17 @@ void GrooveSectionView::paintEvent(QPaintEvent*) {
     const QRectF box(c.x() + (o.x() < 0 ? -tw - 4 : 4), c.y() + (o.y() < 0 ? -h - 2 : 2), tw, h);
     drawHaloText(p, box, Qt::AlignCenter, name, text, base);
   }
+  for (const BeadText& t : texts) {
+    const double line = 1.2 * t.px;
+    double y = t.centre.y() - 0.5 * line * t.lines.size();
+    for (int l = 0; l < t.lines.size(); ++l, y += line) {
+      beadFont.setPixelSize(int(std::lround(l == 0 ? 1.15 * t.px : t.px)));
+      beadFont.setBold(l == 0);
+      p.setFont(beadFont);
+      drawHaloText(p, QRectF(t.centre.x() - 60, y, 120, line), Qt::AlignCenter, t.lines[l], Qt::black,
+                   QColor(255, 255, 255, 160));
+    }
+  }
   p.setFont(font());
   p.restore();
 
@@ -228,17 +263,17 @@ void GrooveSectionView::paintEvent(QPaintEvent*) {
     p.drawText(area.adjusted(8, 8, -8, -8), Qt::AlignTop | Qt::AlignLeft | Qt::TextWordWrap,
                tr("No bead layout: %1").arg(layoutError_));
   }
-  // The layers' colours, at the right of the heading.
-  int x = int(area.right());
+  // The layers' colours, in the plot's top right corner (above the plates).
+  double lx = area.right() - 6;
+  const double ly = area.top() + 4;
   for (int layer = int(layout_.beads_per_layer.size()); layer >= 1; --layer) {
     const QString name = tr("layer %1").arg(layer);
     const int w = fm.horizontalAdvance(name);
-    x -= w + 4;
-    p.setPen(text);
-    p.drawText(QRectF(x, 2, w + 4, h + 4), Qt::AlignLeft | Qt::AlignVCenter, name);
-    x -= 14;
-    p.fillRect(QRectF(x, 2 + (h + 4) / 2.0 - 5, 10, 10), layerColour(layer));
-    x -= 8;
+    lx -= w;
+    drawHaloText(p, QRectF(lx, ly, w + 2, h), Qt::AlignLeft | Qt::AlignVCenter, name, text, base);
+    lx -= 14;
+    p.fillRect(QRectF(lx, ly + h / 2.0 - 5, 10, 10), layerColour(layer));
+    lx -= 10;
   }
 }
 

@@ -364,7 +364,7 @@ void PlanningPage::buildUi() {
   const auto makeChart = [this](const char* name, const QString& title, const QString& y) {
     auto* chart = new SeriesChart(grooveTab_);
     chart->setObjectName(QString::fromLatin1(name));
-    chart->setLabels(title, tr("s along the seam (mm)"), y);
+    chart->setLabels(title, tr("s (mm)"), y);
     chart->setEmptyText(tr("Plan a V-groove to see it along the seam."));
     chart->setMinimumSize(200, 110);
     return chart;
@@ -384,6 +384,7 @@ void PlanningPage::buildUi() {
   tables_->addTab(grooveTab_, tr("Groove"));
 
   auto* right = new QSplitter(Qt::Vertical, this);
+  rightSplit_ = right;
   right->addWidget(viewBox);
   right->addWidget(tables_);
   right->setStretchFactor(0, 3);
@@ -968,6 +969,17 @@ void PlanningPage::showPlan() {
   tables_->setTabEnabled(2, saddle_ != nullptr);
   tables_->setTabEnabled(3, vgroove_ != nullptr);
   tables_->setCurrentIndex(mesh_ ? 0 : saddle_ ? 2 : vgroove_ ? 3 : 1);
+  // The section view needs height: the groove tab gets up to half of it the first time.
+  if (vgroove_ && !grooveSized_) {
+    grooveSized_ = true;
+    const QList<int> sizes = rightSplit_->sizes();
+    const int total = sizes.value(0) + sizes.value(1);
+    // As much as the view above leaves (its legend and status lines included).
+    const int viewNeed = view_->minimumHeight() + legend_->heightForWidth(std::max(legend_->width(), 400)) +
+                         status_->minimumHeight() + warnings_->sizeHint().height() + 30;
+    const int tablesHeight = std::min(total / 2, total - viewNeed);
+    if (total > 0 && sizes.value(1) < tablesHeight) rightSplit_->setSizes({total - tablesHeight, tablesHeight});
+  }
 }
 
 void PlanningPage::fillTables() {

@@ -43,6 +43,7 @@ class QStackedWidget;
 class QPushButton;
 class QSlider;
 class QSpinBox;
+class QSplitter;
 class QTabWidget;
 class QTableWidget;
 
@@ -216,6 +217,8 @@ class PlanningPage : public QWidget {
   CloudView* view_ = nullptr;
   QLabel* legend_ = nullptr;
   QTabWidget* tables_ = nullptr;
+  QSplitter* rightSplit_ = nullptr;  // the view above the tables
+  bool grooveSized_ = false;         // the splitter was opened for the groove tab once
   QTableWidget* weldTable_ = nullptr;
   QTableWidget* crossingTable_ = nullptr;
   QWidget* saddleTab_ = nullptr;
