@@ -193,6 +193,37 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
 </context>
 <context>
+    <name>wb::GrooveSectionView</name>
+    <message>
+        <source>x across (mm)   ·   z up from the top surface (mm)   ·   equal scale</source>
+        <translation>x quer (mm)   ·   z über der Oberfläche (mm)   ·   gleicher Maßstab</translation>
+    </message>
+    <message>
+        <source>mm²</source>
+        <translation>mm²</translation>
+    </message>
+    <message>
+        <source>%1 mm²</source>
+        <translation>%1 mm²</translation>
+    </message>
+    <message>
+        <source>● profile points   — plate tops   — bevels   ○ Pt1-Pt4</source>
+        <translation>● Profilpunkte   — Blechoberseiten   — Fugenflanken   ○ Pt1-Pt4</translation>
+    </message>
+    <message>
+        <source>Rejected (%1): the feature points are filled from its neighbours</source>
+        <translation>Verworfen (%1): die Merkmalspunkte stammen von den Nachbarschnitten</translation>
+    </message>
+    <message>
+        <source>No bead layout: %1</source>
+        <translation>Keine Raupenaufteilung: %1</translation>
+    </message>
+    <message>
+        <source>layer %1</source>
+        <translation>Lage %1</translation>
+    </message>
+</context>
+<context>
     <name>wb::HandEyePage</name>
     <message>
         <source>Inputs</source>
@@ -960,6 +991,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Pipe &amp;intersection…</source>
         <translation>Rohr&amp;verschneidung…</translation>
+    </message>
+    <message>
+        <source>&amp;Groove planning…</source>
+        <translation>&amp;Fugenplanung…</translation>
     </message>
 </context>
 <context>
@@ -3196,6 +3231,162 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Angle of the torch from the main pipe towards the branch; 0 = on the bisector of the two surfaces.</source>
         <translation>Winkel des Brenners vom Hauptrohr zum Abzweigrohr; 0 = auf der Winkelhalbierenden der beiden Flächen.</translation>
     </message>
+    <message>
+        <source>Groove planning</source>
+        <translation>Fugenplanung</translation>
+    </message>
+    <message>
+        <source>The groove&apos;s sections, its feature points Pt1-Pt4 and a multi-layer, multi-bead torch path with the travel speed following the groove&apos;s area.</source>
+        <translation>Die Schnitte der Fuge, ihre Merkmalspunkte Pt1-Pt4 und eine mehrlagige Brennerbahn mit mehreren Raupen, deren Vorschub der Fugenfläche folgt.</translation>
+    </message>
+    <message>
+        <source>Default (joint line fit, ray-projected ends)</source>
+        <translation>Standard (gemeinsame Geradenanpassung, entlang der Sehstrahlen projizierte Enden)</translation>
+    </message>
+    <message>
+        <source>Seed 003 (improved RANSAC, polynomials; for comparison)</source>
+        <translation>Seed 003 (verbessertes RANSAC, Polynome; zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>default: B-spline centreline re-centred on the sections, a joint robust fit of the four lines, the bevels&apos; ends on the points moved along their rays, cross-validated smoothing, the layout per section; paper003: seed 003&apos;s cubic centreline, improved RANSAC, 7th-order polynomials and the affine-mapped planar model.</source>
+        <translation>default: B-Spline-Mittellinie, auf die Schnitte neu zentriert, gemeinsame robuste Anpassung der vier Geraden, die Flankenenden auf den entlang ihrer Sehstrahlen verschobenen Punkten, kreuzvalidierte Glättung, Aufteilung je Schnitt; paper003: die kubische Mittellinie von Seed 003, verbessertes RANSAC, Polynome 7. Grades und das affin abgebildete ebene Modell.</translation>
+    </message>
+    <message>
+        <source>Points this close to the plates&apos; top plane are its inliers.</source>
+        <translation>Punkte, die so nah an der Oberseitenebene der Bleche liegen, sind ihre Inlier.</translation>
+    </message>
+    <message>
+        <source>Section spacing</source>
+        <translation>Schnittabstand</translation>
+    </message>
+    <message>
+        <source>Arc length between neighbouring cutting planes (seed 003: 2).</source>
+        <translation>Bogenlänge zwischen benachbarten Schnittebenen (Seed 003: 2).</translation>
+    </message>
+    <message>
+        <source>Section slab</source>
+        <translation>Schnittdicke</translation>
+    </message>
+    <message>
+        <source>Thickness of the slab of points around each cutting plane that makes its profile (at most the section spacing uses each point once).</source>
+        <translation>Dicke der Punktschicht um jede Schnittebene, die ihr Profil bildet (höchstens der Schnittabstand verwendet jeden Punkt einmal).</translation>
+    </message>
+    <message>
+        <source>Opening at least</source>
+        <translation>Öffnung mindestens</translation>
+    </message>
+    <message>
+        <source>A section whose bevels open less than this is rejected (seed 003: 45 - 5).</source>
+        <translation>Ein Schnitt, dessen Flanken sich weniger öffnen, wird verworfen (Seed 003: 45 - 5).</translation>
+    </message>
+    <message>
+        <source>Opening at most</source>
+        <translation>Öffnung höchstens</translation>
+    </message>
+    <message>
+        <source>A section whose bevels open more than this is rejected (seed 003: 45 + 5).</source>
+        <translation>Ein Schnitt, dessen Flanken sich weiter öffnen, wird verworfen (Seed 003: 45 + 5).</translation>
+    </message>
+    <message>
+        <source>Depth at least</source>
+        <translation>Tiefe mindestens</translation>
+    </message>
+    <message>
+        <source>A shallower section is rejected (seed 003: 8); points deeper than the largest depth are not the groove&apos;s.</source>
+        <translation>Ein flacherer Schnitt wird verworfen (Seed 003: 8); Punkte tiefer als die größte Tiefe gehören nicht zur Fuge.</translation>
+    </message>
+    <message>
+        <source>Depth at most</source>
+        <translation>Tiefe höchstens</translation>
+    </message>
+    <message>
+        <source>A deeper section is rejected (seed 003: 12).</source>
+        <translation>Ein tieferer Schnitt wird verworfen (Seed 003: 12).</translation>
+    </message>
+    <message>
+        <source>Width at most</source>
+        <translation>Breite höchstens</translation>
+    </message>
+    <message>
+        <source>A section wider than this at the top (Pt1 to Pt4) is rejected.</source>
+        <translation>Ein Schnitt, der oben (Pt1 bis Pt4) breiter ist, wird verworfen.</translation>
+    </message>
+    <message>
+        <source>Smoothing window</source>
+        <translation>Glättungsfenster</translation>
+    </message>
+    <message>
+        <source>Sections each side in the local regression that smooths the feature points along the seam; 0 = chosen by cross-validation (default method only).</source>
+        <translation>Schnitte je Seite in der lokalen Regression, die die Merkmalspunkte entlang der Naht glättet; 0 = durch Kreuzvalidierung gewählt (nur Standardverfahren).</translation>
+    </message>
+    <message>
+        <source>Standard bead area</source>
+        <translation>Standard-Raupenquerschnitt</translation>
+    </message>
+    <message>
+        <source>Cross-section of one bead at the standard speed (seed 003: 13.0 mm2 at 200 A, 22 V, 6.0 mm/s); sets the number of beads.</source>
+        <translation>Querschnitt einer Raupe bei Standardvorschub (Seed 003: 13,0 mm2 bei 200 A, 22 V, 6,0 mm/s); bestimmt die Anzahl der Raupen.</translation>
+    </message>
+    <message>
+        <source>Layers</source>
+        <translation>Lagen</translation>
+    </message>
+    <message>
+        <source>Layers of beads; 0 = from the groove&apos;s area (layer k holding about k beads).</source>
+        <translation>Lagen der Raupen; 0 = aus der Fugenfläche (Lage k mit etwa k Raupen).</translation>
+    </message>
+    <message>
+        <source>Beads per layer</source>
+        <translation>Raupen je Lage</translation>
+    </message>
+    <message>
+        <source>The layout, root first, e.g. 1,2,3 (seed 003: 3 layers, 6 passes); empty = from the area and the layers.</source>
+        <translation>Die Aufteilung, Wurzel zuerst, z. B. 1,2,3 (Seed 003: 3 Lagen, 6 Raupen); leer = aus Fläche und Lagen.</translation>
+    </message>
+    <message>
+        <source>Torch angle</source>
+        <translation>Brennerwinkel</translation>
+    </message>
+    <message>
+        <source>Rotation of the torch about the seam from each bead&apos;s axis (seed 003: alpha = 10).</source>
+        <translation>Drehung des Brenners um die Naht gegenüber der Achse jeder Raupe (Seed 003: alpha = 10).</translation>
+    </message>
+    <message>
+        <source>Travel speed of a standard bead (seed 003: 6.0 mm/s).</source>
+        <translation>Vorschub einer Standardraupe (Seed 003: 6,0 mm/s).</translation>
+    </message>
+    <message>
+        <source>Compensate beyond</source>
+        <translation>Ausgleichen ab</translation>
+    </message>
+    <message>
+        <source>The speed changes where a bead&apos;s area departs from the standard one by more than this fraction.</source>
+        <translation>Der Vorschub ändert sich, wo der Querschnitt einer Raupe um mehr als diesen Anteil vom Standard abweicht.</translation>
+    </message>
+    <message>
+        <source>Slowest</source>
+        <translation>Langsamster</translation>
+    </message>
+    <message>
+        <source>The process&apos; slowest travel speed.</source>
+        <translation>Der langsamste Vorschub des Prozesses.</translation>
+    </message>
+    <message>
+        <source>Fastest</source>
+        <translation>Schnellster</translation>
+    </message>
+    <message>
+        <source>The process&apos; fastest travel speed.</source>
+        <translation>Der schnellste Vorschub des Prozesses.</translation>
+    </message>
+    <message>
+        <source>Groove depth at the end</source>
+        <translation>Fugentiefe am Ende</translation>
+    </message>
+    <message>
+        <source>Bevel depth at the groove&apos;s far end; it changes linearly from depth_mm (0: the same depth all along).</source>
+        <translation>Flankentiefe am fernen Ende der Fuge; sie ändert sich linear ab depth_mm (0: überall dieselbe Tiefe).</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -3521,7 +3712,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Plan a steel mesh or a pipe intersection from the scan, or open a plan file.</source>
-        <translation>Planen Sie eine Stahlmatte oder eine Rohrverschneidung aus dem Scan oder öffnen Sie eine Plandatei.</translation>
+        <translation type="vanished">Planen Sie eine Stahlmatte oder eine Rohrverschneidung aus dem Scan oder öffnen Sie eine Plandatei.</translation>
     </message>
     <message>
         <source>Plan from the scan</source>
@@ -3630,6 +3821,138 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Method: %1</source>
         <translation>Methode: %1</translation>
+    </message>
+    <message>
+        <source>Plan a steel mesh, a pipe intersection or a V-groove from the scan, or open a plan file.</source>
+        <translation>Planen Sie eine Stahlmatte, eine Rohrverschneidung oder eine V-Fuge aus dem Scan oder öffnen Sie eine Plandatei.</translation>
+    </message>
+    <message>
+        <source>Groove (V-groove multi-layer)</source>
+        <translation>Fuge (V-Fuge, mehrlagig)</translation>
+    </message>
+    <message>
+        <source>Seed 003 values</source>
+        <translation>Werte aus Seed 003</translation>
+    </message>
+    <message>
+        <source>Seed 003&apos;s values: its method, 13.0 mm² beads at 6.0 mm/s, 3 layers of 1, 2 and 3 beads, torch angle 10°, sections every 2 mm, openings 40-50° and depths 8-12 mm.</source>
+        <translation>Die Werte aus Seed 003: sein Verfahren, Raupen von 13,0 mm² bei 6,0 mm/s, 3 Lagen mit 1, 2 und 3 Raupen, Brennerwinkel 10°, Schnitte alle 2 mm, Öffnungen 40-50° und Tiefen 8-12 mm.</translation>
+    </message>
+    <message>
+        <source>Plan a V-groove to see its sections: the profile, the fitted lines, Pt1-Pt4 and the beads.</source>
+        <translation>Planen Sie eine V-Fuge, um ihre Schnitte zu sehen: das Profil, die angepassten Geraden, Pt1-Pt4 und die Raupen.</translation>
+    </message>
+    <message>
+        <source>The section shown, along the seam</source>
+        <translation>Der angezeigte Schnitt, entlang der Naht</translation>
+    </message>
+    <message>
+        <source>Section:</source>
+        <translation>Schnitt:</translation>
+    </message>
+    <message>
+        <source>s (mm)</source>
+        <translation>s (mm)</translation>
+    </message>
+    <message>
+        <source>Plan a V-groove to see it along the seam.</source>
+        <translation>Planen Sie eine V-Fuge, um den Verlauf entlang der Naht zu sehen.</translation>
+    </message>
+    <message>
+        <source>Top width (Pt1 to Pt4)</source>
+        <translation>Breite oben (Pt1 bis Pt4)</translation>
+    </message>
+    <message>
+        <source>width (mm)</source>
+        <translation>Breite (mm)</translation>
+    </message>
+    <message>
+        <source>Depth</source>
+        <translation>Tiefe</translation>
+    </message>
+    <message>
+        <source>depth (mm)</source>
+        <translation>Tiefe (mm)</translation>
+    </message>
+    <message>
+        <source>Section area</source>
+        <translation>Schnittfläche</translation>
+    </message>
+    <message>
+        <source>area (mm²)</source>
+        <translation>Fläche (mm²)</translation>
+    </message>
+    <message>
+        <source>Planned travel speed</source>
+        <translation>Geplanter Vorschub</translation>
+    </message>
+    <message>
+        <source>speed (mm/s)</source>
+        <translation>Vorschub (mm/s)</translation>
+    </message>
+    <message>
+        <source>Groove</source>
+        <translation>Fuge</translation>
+    </message>
+    <message>
+        <source>Seed 003&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
+        <translation>Die Werte aus Seed 003 stehen in den Parametern der Fugenplanung: planen Sie, um sie zu verwenden.</translation>
+    </message>
+    <message>
+        <source>beads&apos; torch paths by layer: %1 … &amp;nbsp; %2 centreline &amp;nbsp; %3 top edges (Pt1, Pt4) &amp;nbsp; torch frames: x red, y green, z blue (towards the work); cone: the torch at each bead&apos;s start</source>
+        <translation>Brennerbahnen der Raupen nach Lage: %1 … &amp;nbsp; %2 Mittellinie &amp;nbsp; %3 obere Kanten (Pt1, Pt4) &amp;nbsp; Brennerkoordinatensysteme: x rot, y grün, z blau (zum Werkstück); Kegel: der Brenner am Anfang jeder Raupe</translation>
+    </message>
+    <message>
+        <source>No groove plan: %1 (the plan shown is the previous one)</source>
+        <translation>Kein Fugenplan: %1 (der angezeigte Plan ist der vorige)</translation>
+    </message>
+    <message>
+        <source>No groove plan: %1</source>
+        <translation>Kein Fugenplan: %1</translation>
+    </message>
+    <message>
+        <source>V-groove: %1 mm along the seam, %2 sections (%3 rejected), %4 beads in %5 layers, %6 poses.</source>
+        <translation>V-Fuge: %1 mm entlang der Naht, %2 Schnitte (%3 verworfen), %4 Raupen in %5 Lagen, %6 Posen.</translation>
+    </message>
+    <message>
+        <source>(the planned V-groove)</source>
+        <translation>(die geplante V-Fuge)</translation>
+    </message>
+    <message>
+        <source>Beads per layer (root first): %1, %2 beads in %3 layers</source>
+        <translation>Raupen je Lage (Wurzel zuerst): %1, %2 Raupen in %3 Lagen</translation>
+    </message>
+    <message>
+        <source>Poses: %1 (%2 a bead, one a section)</source>
+        <translation>Posen: %1 (%2 je Raupe, eine je Schnitt)</translation>
+    </message>
+    <message>
+        <source>Sections: %1 over %2 mm, %3 rejected (filled from their neighbours)</source>
+        <translation>Schnitte: %1 über %2 mm, %3 verworfen (aus den Nachbarn ergänzt)</translation>
+    </message>
+    <message>
+        <source>Section area: %1-%2 mm²; travel speed %3-%4 mm/s</source>
+        <translation>Schnittfläche: %1-%2 mm²; Vorschub %3-%4 mm/s</translation>
+    </message>
+    <message>
+        <source>Method: %1 (%2 groove points)</source>
+        <translation>Verfahren: %1 (%2 Fugenpunkte)</translation>
+    </message>
+    <message>
+        <source>Warnings: none</source>
+        <translation>Warnungen: keine</translation>
+    </message>
+    <message>
+        <source>Warnings: %1</source>
+        <translation>Warnungen: %1</translation>
+    </message>
+    <message>
+        <source>section %1 of %2, s = %3 mm, area %4 mm², %5 beads</source>
+        <translation>Schnitt %1 von %2, s = %3 mm, Fläche %4 mm², %5 Raupen</translation>
+    </message>
+    <message>
+        <source> (rejected: %1)</source>
+        <translation> (verworfen: %1)</translation>
     </message>
 </context>
 <context>

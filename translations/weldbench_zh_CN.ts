@@ -193,6 +193,37 @@ Save it anyway, with the warning in its header?</source>
     </message>
 </context>
 <context>
+    <name>wb::GrooveSectionView</name>
+    <message>
+        <source>x across (mm)   ·   z up from the top surface (mm)   ·   equal scale</source>
+        <translation>x 横向 (mm)   ·   z 距上表面高度 (mm)   ·   等比例</translation>
+    </message>
+    <message>
+        <source>mm²</source>
+        <translation>mm²</translation>
+    </message>
+    <message>
+        <source>%1 mm²</source>
+        <translation>%1 mm²</translation>
+    </message>
+    <message>
+        <source>● profile points   — plate tops   — bevels   ○ Pt1-Pt4</source>
+        <translation>● 截面点   — 板材上表面   — 坡口面   ○ Pt1-Pt4</translation>
+    </message>
+    <message>
+        <source>Rejected (%1): the feature points are filled from its neighbours</source>
+        <translation>已剔除（%1）：特征点由相邻截面补全</translation>
+    </message>
+    <message>
+        <source>No bead layout: %1</source>
+        <translation>无焊道布置：%1</translation>
+    </message>
+    <message>
+        <source>layer %1</source>
+        <translation>第 %1 层</translation>
+    </message>
+</context>
+<context>
     <name>wb::HandEyePage</name>
     <message>
         <source>Inputs</source>
@@ -959,6 +990,10 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Pipe &amp;intersection…</source>
         <translation>管道相贯线(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>&amp;Groove planning…</source>
+        <translation>坡口规划(&amp;G)…</translation>
     </message>
 </context>
 <context>
@@ -3195,6 +3230,162 @@ Save it anyway, with the warning in its header?</source>
         <source>Angle of the torch from the main pipe towards the branch; 0 = on the bisector of the two surfaces.</source>
         <translation>焊枪从主管向支管的角度；0 = 两表面的角平分线上。</translation>
     </message>
+    <message>
+        <source>Groove planning</source>
+        <translation>坡口规划</translation>
+    </message>
+    <message>
+        <source>The groove&apos;s sections, its feature points Pt1-Pt4 and a multi-layer, multi-bead torch path with the travel speed following the groove&apos;s area.</source>
+        <translation>坡口的截面、特征点 Pt1-Pt4，以及多层多道焊枪路径，焊接速度随坡口面积变化。</translation>
+    </message>
+    <message>
+        <source>Default (joint line fit, ray-projected ends)</source>
+        <translation>默认（联合直线拟合，沿视线投影的端点）</translation>
+    </message>
+    <message>
+        <source>Seed 003 (improved RANSAC, polynomials; for comparison)</source>
+        <translation>Seed 003（改进 RANSAC、多项式；用于对比）</translation>
+    </message>
+    <message>
+        <source>default: B-spline centreline re-centred on the sections, a joint robust fit of the four lines, the bevels&apos; ends on the points moved along their rays, cross-validated smoothing, the layout per section; paper003: seed 003&apos;s cubic centreline, improved RANSAC, 7th-order polynomials and the affine-mapped planar model.</source>
+        <translation>default：B 样条中心线并按截面重新居中，四条直线联合稳健拟合，坡口端点取沿视线移动后的点，交叉验证平滑，逐截面布置；paper003：Seed 003 的三次中心线、改进 RANSAC、7 阶多项式及仿射映射的平面模型。</translation>
+    </message>
+    <message>
+        <source>Points this close to the plates&apos; top plane are its inliers.</source>
+        <translation>距板材上表面平面不超过此距离的点为其内点。</translation>
+    </message>
+    <message>
+        <source>Section spacing</source>
+        <translation>截面间距</translation>
+    </message>
+    <message>
+        <source>Arc length between neighbouring cutting planes (seed 003: 2).</source>
+        <translation>相邻截平面之间的弧长（Seed 003：2）。</translation>
+    </message>
+    <message>
+        <source>Section slab</source>
+        <translation>截面厚度</translation>
+    </message>
+    <message>
+        <source>Thickness of the slab of points around each cutting plane that makes its profile (at most the section spacing uses each point once).</source>
+        <translation>每个截平面周围构成其截面轮廓的点层厚度（不超过截面间距时每个点只用一次）。</translation>
+    </message>
+    <message>
+        <source>Opening at least</source>
+        <translation>最小开口角</translation>
+    </message>
+    <message>
+        <source>A section whose bevels open less than this is rejected (seed 003: 45 - 5).</source>
+        <translation>坡口开口角小于此值的截面被剔除（Seed 003：45 - 5）。</translation>
+    </message>
+    <message>
+        <source>Opening at most</source>
+        <translation>最大开口角</translation>
+    </message>
+    <message>
+        <source>A section whose bevels open more than this is rejected (seed 003: 45 + 5).</source>
+        <translation>坡口开口角大于此值的截面被剔除（Seed 003：45 + 5）。</translation>
+    </message>
+    <message>
+        <source>Depth at least</source>
+        <translation>最小深度</translation>
+    </message>
+    <message>
+        <source>A shallower section is rejected (seed 003: 8); points deeper than the largest depth are not the groove&apos;s.</source>
+        <translation>更浅的截面被剔除（Seed 003：8）；深于最大深度的点不属于坡口。</translation>
+    </message>
+    <message>
+        <source>Depth at most</source>
+        <translation>最大深度</translation>
+    </message>
+    <message>
+        <source>A deeper section is rejected (seed 003: 12).</source>
+        <translation>更深的截面被剔除（Seed 003：12）。</translation>
+    </message>
+    <message>
+        <source>Width at most</source>
+        <translation>最大宽度</translation>
+    </message>
+    <message>
+        <source>A section wider than this at the top (Pt1 to Pt4) is rejected.</source>
+        <translation>顶部（Pt1 到 Pt4）宽于此值的截面被剔除。</translation>
+    </message>
+    <message>
+        <source>Smoothing window</source>
+        <translation>平滑窗口</translation>
+    </message>
+    <message>
+        <source>Sections each side in the local regression that smooths the feature points along the seam; 0 = chosen by cross-validation (default method only).</source>
+        <translation>沿焊缝平滑特征点的局部回归中每侧的截面数；0 = 由交叉验证选取（仅默认方法）。</translation>
+    </message>
+    <message>
+        <source>Standard bead area</source>
+        <translation>标准焊道面积</translation>
+    </message>
+    <message>
+        <source>Cross-section of one bead at the standard speed (seed 003: 13.0 mm2 at 200 A, 22 V, 6.0 mm/s); sets the number of beads.</source>
+        <translation>标准速度下单道焊道的截面积（Seed 003：200 A、22 V、6.0 mm/s 时 13.0 mm2）；决定焊道数。</translation>
+    </message>
+    <message>
+        <source>Layers</source>
+        <translation>层数</translation>
+    </message>
+    <message>
+        <source>Layers of beads; 0 = from the groove&apos;s area (layer k holding about k beads).</source>
+        <translation>焊道层数；0 = 由坡口面积确定（第 k 层约 k 道）。</translation>
+    </message>
+    <message>
+        <source>Beads per layer</source>
+        <translation>每层焊道数</translation>
+    </message>
+    <message>
+        <source>The layout, root first, e.g. 1,2,3 (seed 003: 3 layers, 6 passes); empty = from the area and the layers.</source>
+        <translation>焊道布置，从根部开始，例如 1,2,3（Seed 003：3 层 6 道）；留空 = 由面积和层数确定。</translation>
+    </message>
+    <message>
+        <source>Torch angle</source>
+        <translation>焊枪角度</translation>
+    </message>
+    <message>
+        <source>Rotation of the torch about the seam from each bead&apos;s axis (seed 003: alpha = 10).</source>
+        <translation>焊枪绕焊缝相对于各焊道轴线的转角（Seed 003：alpha = 10）。</translation>
+    </message>
+    <message>
+        <source>Travel speed of a standard bead (seed 003: 6.0 mm/s).</source>
+        <translation>标准焊道的焊接速度（Seed 003：6.0 mm/s）。</translation>
+    </message>
+    <message>
+        <source>Compensate beyond</source>
+        <translation>补偿阈值</translation>
+    </message>
+    <message>
+        <source>The speed changes where a bead&apos;s area departs from the standard one by more than this fraction.</source>
+        <translation>焊道面积偏离标准值超过此比例时调整速度。</translation>
+    </message>
+    <message>
+        <source>Slowest</source>
+        <translation>最慢</translation>
+    </message>
+    <message>
+        <source>The process&apos; slowest travel speed.</source>
+        <translation>工艺允许的最慢焊接速度。</translation>
+    </message>
+    <message>
+        <source>Fastest</source>
+        <translation>最快</translation>
+    </message>
+    <message>
+        <source>The process&apos; fastest travel speed.</source>
+        <translation>工艺允许的最快焊接速度。</translation>
+    </message>
+    <message>
+        <source>Groove depth at the end</source>
+        <translation>末端坡口深度</translation>
+    </message>
+    <message>
+        <source>Bevel depth at the groove&apos;s far end; it changes linearly from depth_mm (0: the same depth all along).</source>
+        <translation>坡口远端的坡口深度；从 depth_mm 线性变化（0：全程深度相同）。</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -3520,7 +3711,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Plan a steel mesh or a pipe intersection from the scan, or open a plan file.</source>
-        <translation>根据扫描规划钢筋网或管道相贯焊缝，或打开计划文件。</translation>
+        <translation type="vanished">根据扫描规划钢筋网或管道相贯焊缝，或打开计划文件。</translation>
     </message>
     <message>
         <source>Plan from the scan</source>
@@ -3629,6 +3820,138 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Method: %1</source>
         <translation>方法：%1</translation>
+    </message>
+    <message>
+        <source>Plan a steel mesh, a pipe intersection or a V-groove from the scan, or open a plan file.</source>
+        <translation>根据扫描规划钢筋网、管道相贯线或 V 形坡口，或打开规划文件。</translation>
+    </message>
+    <message>
+        <source>Groove (V-groove multi-layer)</source>
+        <translation>坡口（V 形坡口多层焊）</translation>
+    </message>
+    <message>
+        <source>Seed 003 values</source>
+        <translation>Seed 003 参数</translation>
+    </message>
+    <message>
+        <source>Seed 003&apos;s values: its method, 13.0 mm² beads at 6.0 mm/s, 3 layers of 1, 2 and 3 beads, torch angle 10°, sections every 2 mm, openings 40-50° and depths 8-12 mm.</source>
+        <translation>Seed 003 的参数：其方法，焊道 13.0 mm²、速度 6.0 mm/s，3 层分别 1、2、3 道，焊枪角 10°，每 2 mm 一个截面，开口角 40-50°，深度 8-12 mm。</translation>
+    </message>
+    <message>
+        <source>Plan a V-groove to see its sections: the profile, the fitted lines, Pt1-Pt4 and the beads.</source>
+        <translation>规划 V 形坡口后可查看其截面：轮廓、拟合直线、Pt1-Pt4 和焊道。</translation>
+    </message>
+    <message>
+        <source>The section shown, along the seam</source>
+        <translation>沿焊缝显示的截面</translation>
+    </message>
+    <message>
+        <source>Section:</source>
+        <translation>截面：</translation>
+    </message>
+    <message>
+        <source>s (mm)</source>
+        <translation>s (mm)</translation>
+    </message>
+    <message>
+        <source>Plan a V-groove to see it along the seam.</source>
+        <translation>规划 V 形坡口后可查看其沿焊缝的变化。</translation>
+    </message>
+    <message>
+        <source>Top width (Pt1 to Pt4)</source>
+        <translation>顶部宽度（Pt1 到 Pt4）</translation>
+    </message>
+    <message>
+        <source>width (mm)</source>
+        <translation>宽度 (mm)</translation>
+    </message>
+    <message>
+        <source>Depth</source>
+        <translation>深度</translation>
+    </message>
+    <message>
+        <source>depth (mm)</source>
+        <translation>深度 (mm)</translation>
+    </message>
+    <message>
+        <source>Section area</source>
+        <translation>截面面积</translation>
+    </message>
+    <message>
+        <source>area (mm²)</source>
+        <translation>面积 (mm²)</translation>
+    </message>
+    <message>
+        <source>Planned travel speed</source>
+        <translation>规划焊接速度</translation>
+    </message>
+    <message>
+        <source>speed (mm/s)</source>
+        <translation>速度 (mm/s)</translation>
+    </message>
+    <message>
+        <source>Groove</source>
+        <translation>坡口</translation>
+    </message>
+    <message>
+        <source>Seed 003&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
+        <translation>Seed 003 的参数已填入坡口规划参数：点击规划以使用。</translation>
+    </message>
+    <message>
+        <source>beads&apos; torch paths by layer: %1 … &amp;nbsp; %2 centreline &amp;nbsp; %3 top edges (Pt1, Pt4) &amp;nbsp; torch frames: x red, y green, z blue (towards the work); cone: the torch at each bead&apos;s start</source>
+        <translation>各层焊道的焊枪路径：%1 … &amp;nbsp; %2 中心线 &amp;nbsp; %3 上边缘（Pt1、Pt4） &amp;nbsp; 焊枪坐标系：x 红、y 绿、z 蓝（指向工件）；圆锥：每道焊道起点处的焊枪</translation>
+    </message>
+    <message>
+        <source>No groove plan: %1 (the plan shown is the previous one)</source>
+        <translation>无坡口规划：%1（显示的是之前的规划）</translation>
+    </message>
+    <message>
+        <source>No groove plan: %1</source>
+        <translation>无坡口规划：%1</translation>
+    </message>
+    <message>
+        <source>V-groove: %1 mm along the seam, %2 sections (%3 rejected), %4 beads in %5 layers, %6 poses.</source>
+        <translation>V 形坡口：沿焊缝 %1 mm，%2 个截面（剔除 %3 个），%5 层共 %4 道焊道，%6 个位姿。</translation>
+    </message>
+    <message>
+        <source>(the planned V-groove)</source>
+        <translation>（规划的 V 形坡口）</translation>
+    </message>
+    <message>
+        <source>Beads per layer (root first): %1, %2 beads in %3 layers</source>
+        <translation>每层焊道数（从根部起）：%1，%3 层共 %2 道</translation>
+    </message>
+    <message>
+        <source>Poses: %1 (%2 a bead, one a section)</source>
+        <translation>位姿：%1（每道 %2 个，每个截面一个）</translation>
+    </message>
+    <message>
+        <source>Sections: %1 over %2 mm, %3 rejected (filled from their neighbours)</source>
+        <translation>截面：%2 mm 内共 %1 个，剔除 %3 个（由相邻截面补全）</translation>
+    </message>
+    <message>
+        <source>Section area: %1-%2 mm²; travel speed %3-%4 mm/s</source>
+        <translation>截面面积：%1-%2 mm²；焊接速度 %3-%4 mm/s</translation>
+    </message>
+    <message>
+        <source>Method: %1 (%2 groove points)</source>
+        <translation>方法：%1（%2 个坡口点）</translation>
+    </message>
+    <message>
+        <source>Warnings: none</source>
+        <translation>警告：无</translation>
+    </message>
+    <message>
+        <source>Warnings: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+    <message>
+        <source>section %1 of %2, s = %3 mm, area %4 mm², %5 beads</source>
+        <translation>截面 %1 / %2，s = %3 mm，面积 %4 mm²，%5 道焊道</translation>
+    </message>
+    <message>
+        <source> (rejected: %1)</source>
+        <translation>（已剔除：%1）</translation>
     </message>
 </context>
 <context>
