@@ -5,7 +5,8 @@
 // thread; the bead count, the poses, the rejected sections and the shown
 // section's area are weldbench-cli vgroove's on the same file, the section's
 // layout splits that area into equal beads, the slider moved with the keyboard
-// shows the CLI's next sections, the saved plan is the CLI's --plan, "Seed 003
+// shows the CLI's next sections, the saved plan is the CLI's --plan (in the
+// camera frame and placed by a hand-eye result and shooting pose), "Seed 003
 // values" plans as --preset paper003 does, and a refusal (rules no section
 // meets, a scan with no groove) shows the CLI's one-line message and changes
 // nothing.
@@ -13,6 +14,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QProcess>
@@ -24,6 +26,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "algorithms/planning/plan.h"
@@ -214,20 +217,44 @@ class VGroovePageTest : public QObject {
     const CliRun run = runCli({QStringLiteral("vgroove"), kScan, QStringLiteral("--plan"), byCli,
                                QStringLiteral("--json"), QStringLiteral("-")});
     QVERIFY2(run.exitCode == 0, qPrintable(run.error));
-    const wb::Plan a = wb::loadPlan(saved.toStdString()), b = wb::loadPlan(byCli.toStdString());
-    QCOMPARE(a.frame_name, b.frame_name);
-    QCOMPARE(a.welds.size(), b.welds.size());
-    for (std::size_t w = 0; w < a.welds.size(); ++w) {
-      QCOMPARE(a.welds[w].id, b.welds[w].id);
-      QCOMPARE(a.welds[w].layer, b.welds[w].layer);
-      QCOMPARE(a.welds[w].poses.size(), b.welds[w].poses.size());
-      for (std::size_t i = 0; i < a.welds[w].poses.size(); ++i) {
-        QVERIFY((a.welds[w].poses[i].p - b.welds[w].poses[i].p).norm() < 1e-6);
-        QVERIFY(std::abs(a.welds[w].poses[i].v - b.welds[w].poses[i].v) < 1e-6);
-      }
-    }
+    comparePlans(wb::loadPlan(saved.toStdString()), wb::loadPlan(byCli.toStdString()));
     QVERIFY(page_->showExportDialog() != nullptr);
     page_->showExportDialog()->close();
+  }
+
+  void aHandEyeFramePlacesTheGrooveAsTheCliDoes() {
+    // Eye-in-hand: a gripper_T_camera made here, and a shooting pose in rpy.
+    Eigen::Isometry3d gripper_T_camera = Eigen::Isometry3d::Identity();
+    gripper_T_camera.linear() =
+        Eigen::AngleAxisd(2.1 * M_PI / 180, Eigen::Vector3d(0.2, 0.5, -0.8).normalized()).toRotationMatrix();
+    gripper_T_camera.translation() = Eigen::Vector3d(31.5, -87.25, 140.125);
+    nlohmann::json m = nlohmann::json::array();
+    for (int r = 0; r < 4; ++r) {
+      nlohmann::json row = nlohmann::json::array();
+      for (int c = 0; c < 4; ++c) row.push_back(gripper_T_camera.matrix()(r, c));
+      m.push_back(row);
+    }
+    const QString handEye = dir_.filePath(QStringLiteral("handeye.json"));
+    std::ofstream(handEye.toStdString()) << nlohmann::json{{"gripper_T_camera", m}, {"method", "test"}}.dump();
+    const QString pose = QStringLiteral("412.5,-120.25,655.0,179.5,-2.25,35.75");
+    auto* combo = page_->findChild<QComboBox*>(QStringLiteral("frameCombo"));
+    combo->setCurrentIndex(combo->findData(QStringLiteral("handeye")));
+    page_->findChild<QLineEdit*>(QStringLiteral("handEyeEdit"))->setText(handEye);
+    page_->findChild<QLineEdit*>(QStringLiteral("poseEdit"))->setText(pose);
+    auto* convention = page_->findChild<QComboBox*>(QStringLiteral("conventionCombo"));
+    convention->setCurrentIndex(convention->findText(QStringLiteral("rpy")));
+    // The shown groove plan is placed at once.
+    QCOMPARE(QString::fromStdString(page_->plan()->frame_name), QStringLiteral("base"));
+    const QString saved = dir_.filePath(QStringLiteral("page_base_plan.json"));
+    const QString byCli = dir_.filePath(QStringLiteral("cli_base_plan.json"));
+    QVERIFY(page_->savePlanTo(saved));
+    const CliRun run = runCli({QStringLiteral("vgroove"), kScan, QStringLiteral("--hand-eye"), handEye,
+                               QStringLiteral("--pose"), pose, QStringLiteral("--convention"), QStringLiteral("rpy"),
+                               QStringLiteral("--plan"), byCli, QStringLiteral("--json"), QStringLiteral("-")});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.error));
+    comparePlans(wb::loadPlan(saved.toStdString()), wb::loadPlan(byCli.toStdString()));
+    combo->setCurrentIndex(combo->findData(QStringLiteral("camera")));
+    QCOMPARE(QString::fromStdString(page_->plan()->frame_name), QStringLiteral("camera"));
   }
 
   void aRefusalChangesNothing() {
@@ -290,6 +317,22 @@ class VGroovePageTest : public QObject {
   }
 
  private:
+  // Welds, ids, layers, every pose's position, orientation and speed.
+  static void comparePlans(const wb::Plan& a, const wb::Plan& b) {
+    QCOMPARE(a.frame_name, b.frame_name);
+    QCOMPARE(a.welds.size(), b.welds.size());
+    for (std::size_t w = 0; w < a.welds.size(); ++w) {
+      QCOMPARE(a.welds[w].id, b.welds[w].id);
+      QCOMPARE(a.welds[w].layer, b.welds[w].layer);
+      QCOMPARE(a.welds[w].poses.size(), b.welds[w].poses.size());
+      for (std::size_t i = 0; i < a.welds[w].poses.size(); ++i) {
+        QVERIFY((a.welds[w].poses[i].p - b.welds[w].poses[i].p).norm() < 1e-6);
+        QVERIFY(a.welds[w].poses[i].q.angularDistance(b.welds[w].poses[i].q) < 1e-6);
+        QVERIFY(std::abs(a.welds[w].poses[i].v - b.welds[w].poses[i].v) < 1e-6);
+      }
+    }
+  }
+
   void planAndWait(bool expectOk) {
     auto* planButton = page_->findChild<QPushButton*>(QStringLiteral("planButton"));
     QTRY_VERIFY_WITH_TIMEOUT(planButton->isEnabled(), 30000);
