@@ -358,6 +358,8 @@ class VGroovePageTest : public QObject {
     QVERIFY(std::abs(page_->sectionView()->section().area_mm2 - s["area_mm2"].get<double>()) < 1e-6);
     QVERIFY(std::abs(page_->sectionView()->layout().area_mm2 - s["area_mm2"].get<double>()) < 1e-6);
     QVERIFY(!page_->sectionView()->section().profile.empty());
+    // The charts mark where the section lies along the seam.
+    QVERIFY(std::abs(page_->areaChart()->marker() - s["s_mm"].get<double>()) < 1e-9);
   }
 
   QTemporaryDir dir_;

@@ -44,8 +44,14 @@ void SeriesChart::setEmptyText(const QString& text) {
   update();
 }
 
+void SeriesChart::setMarker(double x) {
+  marker_ = x;
+  update();
+}
+
 void SeriesChart::clear() {
   points_.clear();
+  marker_ = std::numeric_limits<double>::quiet_NaN();
   update();
 }
 
@@ -90,6 +96,11 @@ void SeriesChart::paintEvent(QPaintEvent*) {
   }
   p.setPen(QPen(colour_, 2));
   p.drawPath(path);
+  if (std::isfinite(marker_) && marker_ >= x0_ && marker_ <= x1_) {
+    const double x = map(QPointF(marker_, y0_)).x();
+    p.setPen(QPen(palette().text().color(), 1, Qt::DashLine));
+    p.drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
+  }
 }
 
 }  // namespace wb

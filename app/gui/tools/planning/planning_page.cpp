@@ -1440,6 +1440,7 @@ void PlanningPage::showGrooveSection() {
                      .arg(sectionView_->layout().beads.size());
   if (g.status == SectionStatus::Filled) text += tr(" (rejected: %1)").arg(QString::fromStdString(g.reason));
   sectionLabel_->setText(text);
+  for (SeriesChart* c : {widthChart_, depthChart_, areaChart_, speedChart_}) c->setMarker(g.s_mm);
   // The section in the 3-D view: its Pt1..Pt4 outline, over everything.
   Overlay o;
   Overlay::Polyline outline;
