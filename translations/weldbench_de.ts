@@ -3944,7 +3944,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Warnings: %1</source>
-        <translation>Warnungen: %1</translation>
+        <translation type="vanished">Warnungen: %1</translation>
     </message>
     <message>
         <source>section %1 of %2, s = %3 mm, area %4 mm², %5 beads</source>
@@ -3953,6 +3953,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source> (rejected: %1)</source>
         <translation> (verworfen: %1)</translation>
+    </message>
+    <message>
+        <source>Warnings: %1 (listed under the view)</source>
+        <translation>Warnungen: %1 (unter der Ansicht aufgeführt)</translation>
     </message>
 </context>
 <context>

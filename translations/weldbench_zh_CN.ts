@@ -3943,7 +3943,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Warnings: %1</source>
-        <translation>警告：%1</translation>
+        <translation type="vanished">警告：%1</translation>
     </message>
     <message>
         <source>section %1 of %2, s = %3 mm, area %4 mm², %5 beads</source>
@@ -3952,6 +3952,10 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source> (rejected: %1)</source>
         <translation>（已剔除：%1）</translation>
+    </message>
+    <message>
+        <source>Warnings: %1 (listed under the view)</source>
+        <translation>警告：%1（列于视图下方）</translation>
     </message>
 </context>
 <context>

@@ -139,9 +139,9 @@ class VGroovePageTest : public QObject {
     QVERIFY2(summary.contains(QStringLiteral("Poses: %1 ").arg(cli["poses"].get<int>())), qPrintable(summary));
     QVERIFY2(summary.contains(QStringLiteral("%1 rejected").arg(cli["rejected_sections"].get<int>())),
              qPrintable(summary));
-    QVERIFY2(summary.contains(
-                 QStringLiteral("Warnings: %1")
-                     .arg(cli["warnings"].empty() ? QStringLiteral("none") : QString::number(cli["warnings"].size()))),
+    QVERIFY2(summary.contains(cli["warnings"].empty()
+                                  ? QStringLiteral("Warnings: none")
+                                  : QStringLiteral("Warnings: %1 (listed under the view)").arg(cli["warnings"].size())),
              qPrintable(summary));
     QCOMPARE(int(page_->plan()->welds.size()), beads);
 
@@ -310,10 +310,25 @@ class VGroovePageTest : public QObject {
     QCOMPARE(int(page_->vgrooveResult()->beads.size()), run.json["beads"].get<int>());
     QCOMPARE(int(page_->vgrooveResult()->rejected), run.json["rejected_sections"].get<int>());
     QCOMPARE(page_->vgrooveResult()->method, std::string("paper003"));
+    QVERIFY2(page_->grooveSummaryText().contains(
+                 QStringLiteral("Warnings: %1 (listed under the view)").arg(run.json["warnings"].size())),
+             qPrintable(page_->grooveSummaryText()));
     const int k = page_->grooveSection();
     QVERIFY2(page_->grooveSectionText().contains(
                  QStringLiteral("area %1 mm²").arg(areaText(run.json["sections"][std::size_t(k)]))),
              qPrintable(page_->grooveSectionText()));
+    // A section outside seed 003's rules says so: its label gives the CLI's reason.
+    const nlohmann::json& sections = run.json["sections"];
+    for (std::size_t i = 0; i < sections.size(); ++i) {
+      if (sections[i]["status"] != "filled") continue;
+      page_->setGrooveSection(int(i));
+      const QString reason = QString::fromStdString(sections[i]["reason"].get<std::string>());
+      QVERIFY2(page_->grooveSectionText().endsWith(QStringLiteral(" (rejected: %1)").arg(reason)),
+               qPrintable(page_->grooveSectionText() + " / " + reason));
+      QTest::qWait(200);
+      wb::test::saveScreenshot(page_->renderToImage(), "vgroove_page_seed003_rejected.png");
+      break;
+    }
   }
 
  private:

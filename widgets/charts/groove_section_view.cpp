@@ -256,6 +256,7 @@ void GrooveSectionView::paintEvent(QPaintEvent*) {
   if (section_.status == SectionStatus::Filled)
     head = tr("Rejected (%1): the feature points are filled from its neighbours")
                .arg(QString::fromStdString(section_.reason));
+  head = fm.elidedText(head, Qt::ElideRight, int(area.width()));
   p.setPen(section_.status == SectionStatus::Filled ? QColor(200, 120, 0) : text);
   p.drawText(QRectF(area.left(), 2, area.width(), h + 4), Qt::AlignLeft | Qt::AlignVCenter, head);
   if (!layoutError_.isEmpty()) {

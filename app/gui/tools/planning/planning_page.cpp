@@ -351,6 +351,7 @@ void PlanningPage::buildUi() {
   sectionLabel_ = new QLabel(grooveTab_);
   sectionLabel_->setObjectName(QStringLiteral("sectionLabel"));
   sectionLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  sectionLabel_->setWordWrap(true);  // a rejected section's reason can be long
   sectionBox->addWidget(sectionView_, 1);
   sectionBox->addLayout(sliderRow);
   sectionBox->addWidget(sectionLabel_);
@@ -753,8 +754,28 @@ void PlanningPage::onPlanned(Planned planned, QString error, bool cancelled) {
   QStringList warnings;
   for (const auto& w : libraryWarnings) warnings << QString::fromStdString(w);
   warnings_->setText(warnings.join(QLatin1Char('\n')));
+  fitViewAndTables();
   updateButtons();
   emit finished(true);
+}
+
+// The view keeps the height its legend and messages need (the splitter does
+// not pass the wrapped labels' height-for-width on); the groove tab's
+// section view needs height too: it gets up to half the first time.
+void PlanningPage::fitViewAndTables() {
+  const QList<int> sizes = rightSplit_->sizes();
+  const int total = sizes.value(0) + sizes.value(1);
+  if (total <= 0) return;
+  const int w = std::max(view_->width(), 400);
+  const int viewNeed = view_->minimumHeight() + legend_->heightForWidth(w) + status_->heightForWidth(w) +
+                       (warnings_->text().isEmpty() ? 0 : warnings_->heightForWidth(w)) + 30;
+  int tables = sizes.value(1);
+  if (vgroove_ && !grooveSized_) {
+    grooveSized_ = true;
+    tables = std::max(tables, total / 2);
+  }
+  tables = std::max(0, std::min(tables, total - viewNeed));
+  if (tables != sizes.value(1)) rightSplit_->setSizes({total - tables, tables});
 }
 
 // ---- A plan file ----------------------------------------------------------------
@@ -969,17 +990,6 @@ void PlanningPage::showPlan() {
   tables_->setTabEnabled(2, saddle_ != nullptr);
   tables_->setTabEnabled(3, vgroove_ != nullptr);
   tables_->setCurrentIndex(mesh_ ? 0 : saddle_ ? 2 : vgroove_ ? 3 : 1);
-  // The section view needs height: the groove tab gets up to half of it the first time.
-  if (vgroove_ && !grooveSized_) {
-    grooveSized_ = true;
-    const QList<int> sizes = rightSplit_->sizes();
-    const int total = sizes.value(0) + sizes.value(1);
-    // As much as the view above leaves (its legend and status lines included).
-    const int viewNeed = view_->minimumHeight() + legend_->heightForWidth(std::max(legend_->width(), 400)) +
-                         status_->minimumHeight() + warnings_->sizeHint().height() + 30;
-    const int tablesHeight = std::min(total / 2, total - viewNeed);
-    if (total > 0 && sizes.value(1) < tablesHeight) rightSplit_->setSizes({total - tablesHeight, tablesHeight});
-  }
 }
 
 void PlanningPage::fillTables() {
@@ -1415,13 +1425,13 @@ void PlanningPage::fillVGroove() {
         << tr("Section area: %1-%2 mm²; travel speed %3-%4 mm/s")
                .arg(fixedText(areaLo, 1), fixedText(areaHi, 1), fixedText(speedLo, 2), fixedText(speedHi, 2))
         << tr("Method: %1 (%2 groove points)").arg(QString::fromStdString(r.method)).arg(r.groove_points);
-  if (r.warnings.empty()) {
-    lines << tr("Warnings: none");
-  } else {
-    lines << tr("Warnings: %1").arg(r.warnings.size());
-    for (const auto& w : r.warnings) lines << QStringLiteral("  • ") + QString::fromStdString(w);
-  }
+  // The warnings themselves are listed under the view (and in the tooltip): the charts need the room.
+  QStringList warnings;
+  for (const auto& w : r.warnings) warnings << QStringLiteral("• ") + QString::fromStdString(w);
+  lines << (r.warnings.empty() ? tr("Warnings: none")
+                               : tr("Warnings: %1 (listed under the view)").arg(r.warnings.size()));
   grooveSummary_->setText(lines.join(QLatin1Char('\n')));
+  grooveSummary_->setToolTip(warnings.join(QLatin1Char('\n')));
 }
 
 void PlanningPage::showGrooveSection() {

@@ -159,6 +159,7 @@ class PlanningPage : public QWidget {
   void fillSaddle();
   void drawSaddle();
   void fillVGroove();
+  void fitViewAndTables();
   void showGrooveSection();
   void drawVGroove();
   QString plannedName() const;
