@@ -47,8 +47,7 @@ int runVGroove(const Args& args) {
   if (args.has("preset")) {
     if (args.get("preset") != "paper003")
       throwInput("vgroove", "--preset " + args.get("preset") + ": unknown preset (paper003)");
-    // A named copy: items() of the temporary would outlive it (the loop crashed).
-    const nlohmann::json preset = vgroovePaperPreset();
+    const nlohmann::json preset = vgroovePaperPreset();  // items() must not outlive it
     for (const auto& [k, v] : preset.items())
       if (!args.has(k)) params[k] = v;
     params = validateParams(decl, params, "vgroove");
