@@ -84,6 +84,9 @@ class PlanningPage : public QWidget {
   Planner planner() const;
 
   // Runs the chosen planner on the scan, on a worker thread; finished() follows.
+  // A refusal clears the shown plan, except the groove planner's (a scan that
+  // is not a groove, rules no section meets): its one-line message is shown
+  // and the shown plan stays.
   void run();
   void cancel();
   bool isRunning() const { return jobs_.isBusy(); }
