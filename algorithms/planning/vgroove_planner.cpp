@@ -275,8 +275,12 @@ std::vector<double> smoothLocalQuadratic(const std::vector<double>& s, const std
   if (chosen) *chosen = h;
   std::vector<double> out(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
+    // Near the ends the window shrinks to stay centred (a one-sided
+    // quadratic over a wide window bends away from a curved seam), down to
+    // three samples each side.
+    const int hi = h;
     double f = values[i];
-    if (!localQuadratic(s, values, mask, i, h, -1, f) && !mask[i]) f = 0;
+    if (!localQuadratic(s, values, mask, i, hi, -1, f) && !mask[i]) f = 0;
     out[i] = f;
   }
   return out;
@@ -1270,13 +1274,24 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
         const double xm = 0.5 * (smoothed[k][0].x() + smoothed[k][3].x());
         moved.push_back(cuts[k].c + xm * Vector2d(-cuts[k].t.y(), cuts[k].t.x()));
       }
-      std::vector<Vector2d> next;
-      for (const auto& c : centre_pts)
-        if (c.x() < moved.front().x() - 1) next.push_back(c);
-      next.insert(next.end(), moved.begin(), moved.end());
-      for (const auto& c : centre_pts)
-        if (c.x() > moved.back().x() + 1) next.push_back(c);
-      centre_pts = std::move(next);
+      // Beyond the sections kept (the ends dropped as rejected or partial)
+      // the moved centreline runs on straight along its end tangent to the
+      // first one's extent, so that the groove keeps its length (the first
+      // centreline's own points there would kink it).
+      if (moved.size() >= 2) {
+        const double u_lo = centre_pts.front().x(), u_hi = centre_pts.back().x();
+        std::vector<Vector2d> head;
+        const Vector2d d0 = (moved[0] - moved[1]).normalized();
+        for (Vector2d q = moved[0] + 2 * d0; d0.x() < 0 && q.x() > u_lo; q += 2 * d0) head.push_back(q);
+        std::reverse(head.begin(), head.end());
+        const Vector2d d1 = (moved[moved.size() - 1] - moved[moved.size() - 2]).normalized();
+        std::vector<Vector2d> tail;
+        for (Vector2d q = moved.back() + 2 * d1; d1.x() > 0 && q.x() < u_hi; q += 2 * d1) tail.push_back(q);
+        head.insert(head.end(), moved.begin(), moved.end());
+        head.insert(head.end(), tail.begin(), tail.end());
+        moved = std::move(head);
+      }
+      centre_pts = std::move(moved);
     }
   }
   r.timing_ms["sections"] = t_sections;
