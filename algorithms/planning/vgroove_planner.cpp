@@ -330,10 +330,12 @@ double percentile(std::vector<double> v, double f) {
   return *it;
 }
 
+// 32 bytes: a metre of groove holds a million of them, and fresh memory
+// costs here (CONTRIBUTING: page faults).
 struct ProfilePoint {
-  Vector2d p;        // x across (left negative), z up from the top surface
-  Vector2d r;        // the viewing ray's direction in the section (unit-ish)
-  double along = 0;  // distance from the cutting plane, along the travel
+  Vector2d p;         // x across (left negative), z up from the top surface
+  Eigen::Vector2f r;  // the viewing ray's direction in the section (unit-ish)
+  float along = 0;    // distance from the cutting plane, along the travel
 };
 
 struct Line2 {
@@ -479,8 +481,9 @@ Vector2d bevelEnd(const Line2& bevel, const std::vector<ProfilePoint>& pts, doub
     double m = (q.p - bevel.point).dot(down);
     if (along_ray) {
       // q.p + l r = point + m down  =>  solve for m.
-      const double den = cross2(q.r, down);
-      if (std::abs(den) > 0.2 * q.r.norm()) m = cross2(q.r, q.p - bevel.point) / den;
+      const Vector2d r = q.r.cast<double>();
+      const double den = cross2(r, down);
+      if (std::abs(den) > 0.2 * r.norm()) m = cross2(r, q.p - bevel.point) / den;
     }
     mu.push_back(m);
   }
@@ -721,7 +724,7 @@ SectionFit fitSectionPaper(const std::vector<ProfilePoint>& pts, double sigma, c
   f.lines[2] = found[bev_lr ? 2 : 1].line;
   std::vector<ProfilePoint> bevel_pts;
   for (int k : {1, 2})
-    for (const auto& p : found[std::size_t(k)].inliers) bevel_pts.push_back({p, p});
+    for (const auto& p : found[std::size_t(k)].inliers) bevel_pts.push_back({p, Eigen::Vector2f(0, 1), 0.0f});
   finishFeatures(f, bevel_pts, 1e9, false, rules);
   return f;
 }
@@ -1084,6 +1087,7 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
   const int rounds = paper ? 1 : 2;
   std::vector<Cut> cuts;
   std::vector<std::vector<ProfilePoint>> profiles;
+  std::vector<std::int32_t> sec_of;  // each candidate's section, -1 for none
   std::vector<SectionFit> fits;
   double t_sections = 0, t_features = 0, t_smooth = 0;
   std::vector<std::array<Vector2d, 4>> smoothed;
@@ -1141,10 +1145,13 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
     // A camera-frame scan has its viewpoint at the origin; else the rays are
     // taken along the top surface's normal (a camera above the groove).
     const bool camera_frame = F.d0 > 20;
-    profiles.assign(K, {});
-    for (const Candidate& cp : cand) {
+    // Two passes: each candidate's section first (counted, so that every
+    // profile is allocated once), then the profiles.
+    std::vector<std::size_t> count(K, 0);
+    sec_of.assign(cand.size(), -1);
+    for (std::size_t i = 0; i < cand.size(); ++i) {
+      const Candidate& cp = cand[i];
       const Vector2d uv(cp.u, cp.v);
-      const double h = cp.h;
       double s_est = 0;
       if (!footArc(uv, s_est)) continue;
       const long k0 = std::lround((s_est - s_first) / spacing);
@@ -1153,17 +1160,30 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
         const Cut& c = cuts[std::size_t(k)];
         const Vector2d rel = uv - c.c;
         if (std::abs(rel.dot(c.t)) > 0.5 * slab) continue;
-        const double xa = rel.dot(Vector2d(-c.t.y(), c.t.x()));
-        if (std::abs(xa) > lateral) continue;
-        Vector2d ray(0, 1);
-        if (camera_frame) {
-          const Vector3d rd = -pts[cp.index].getVector3fMap().cast<double>().normalized();  // towards the camera
-          const Vector3d across = F.dir(c.t).cross(F.n);
-          ray = Vector2d(rd.dot(across), rd.dot(F.n));
-        }
-        profiles[std::size_t(k)].push_back({Vector2d(xa, h), ray, rel.dot(c.t)});
+        if (std::abs(rel.dot(Vector2d(-c.t.y(), c.t.x()))) > lateral) continue;
+        sec_of[i] = std::int32_t(k);
+        ++count[std::size_t(k)];
         break;
       }
+    }
+    profiles.resize(K);
+    for (std::size_t k = 0; k < K; ++k) {
+      profiles[k].clear();
+      profiles[k].reserve(count[k]);
+    }
+    for (std::size_t i = 0; i < cand.size(); ++i) {
+      if (sec_of[i] < 0) continue;
+      const Candidate& cp = cand[i];
+      const Cut& c = cuts[std::size_t(sec_of[i])];
+      const Vector2d rel = Vector2d(cp.u, cp.v) - c.c;
+      const double xa = rel.dot(Vector2d(-c.t.y(), c.t.x()));
+      Eigen::Vector2f ray(0, 1);
+      if (camera_frame) {
+        const Vector3d rd = -pts[cp.index].getVector3fMap().cast<double>().normalized();  // towards the camera
+        const Vector3d across = F.dir(c.t).cross(F.n);
+        ray = Eigen::Vector2f(float(rd.dot(across)), float(rd.dot(F.n)));
+      }
+      profiles[std::size_t(sec_of[i])].push_back({Vector2d(xa, cp.h), ray, float(rel.dot(c.t))});
     }
     t_sections += msSince(t0);
 
@@ -1208,10 +1228,14 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
                              " sections rejected, " + std::to_string(most->second.first) + " because " +
                              most->second.second);
     }
-    cuts = std::vector<Cut>(cuts.begin() + std::ptrdiff_t(first), cuts.begin() + std::ptrdiff_t(last));
-    profiles = std::vector<std::vector<ProfilePoint>>(profiles.begin() + std::ptrdiff_t(first),
-                                                      profiles.begin() + std::ptrdiff_t(last));
-    fits = std::vector<SectionFit>(fits.begin() + std::ptrdiff_t(first), fits.begin() + std::ptrdiff_t(last));
+    // In place (the profiles move, not copy: they are most of the memory).
+    auto keepRange = [first, last](auto& v) {
+      v.erase(v.begin() + std::ptrdiff_t(last), v.end());
+      v.erase(v.begin(), v.begin() + std::ptrdiff_t(first));
+    };
+    keepRange(cuts);
+    keepRange(profiles);
+    keepRange(fits);
 
     // 5. Smoothing along the seam.
     t0 = Clock::now();
