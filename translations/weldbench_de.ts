@@ -3240,16 +3240,16 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <translation>Die Schnitte der Fuge, ihre Merkmalspunkte Pt1-Pt4 und eine mehrlagige Brennerbahn mit mehreren Raupen, deren Vorschub der Fugenfläche folgt.</translation>
     </message>
     <message>
-        <source>Default (joint line fit, ray-projected ends)</source>
-        <translation>Standard (gemeinsame Geradenanpassung, entlang der Sehstrahlen projizierte Enden)</translation>
+        <source>Default (robust line fits, ray-projected ends)</source>
+        <translation>Standard (robuste Geradenanpassungen, entlang der Sehstrahlen projizierte Enden)</translation>
     </message>
     <message>
         <source>Seed 003 (improved RANSAC, polynomials; for comparison)</source>
         <translation>Seed 003 (verbessertes RANSAC, Polynome; zum Vergleich)</translation>
     </message>
     <message>
-        <source>default: B-spline centreline re-centred on the sections, a joint robust fit of the four lines, the bevels&apos; ends on the points moved along their rays, cross-validated smoothing, the layout per section; paper003: seed 003&apos;s cubic centreline, improved RANSAC, 7th-order polynomials and the affine-mapped planar model.</source>
-        <translation>default: B-Spline-Mittellinie, auf die Schnitte neu zentriert, gemeinsame robuste Anpassung der vier Geraden, die Flankenenden auf den entlang ihrer Sehstrahlen verschobenen Punkten, kreuzvalidierte Glättung, Aufteilung je Schnitt; paper003: die kubische Mittellinie von Seed 003, verbessertes RANSAC, Polynome 7. Grades und das affin abgebildete ebene Modell.</translation>
+        <source>default: B-spline centreline re-centred on the sections, robust fits of the four lines (the bevels from a RANSAC start), the bevels&apos; ends on the points moved along their rays, cross-validated smoothing, the layout per section; paper003: seed 003&apos;s cubic centreline, improved RANSAC, 7th-order polynomials and the affine-mapped planar model.</source>
+        <translation>default: B-Spline-Mittellinie, auf die Schnitte neu zentriert, robuste Anpassung der vier Geraden (die Flanken von einem RANSAC-Start aus), die Flankenenden auf den entlang ihrer Sehstrahlen verschobenen Punkten, kreuzvalidierte Glättung, Aufteilung je Schnitt; paper003: die kubische Mittellinie von Seed 003, verbessertes RANSAC, Polynome 7. Grades und das affin abgebildete ebene Modell.</translation>
     </message>
     <message>
         <source>Points this close to the plates&apos; top plane are its inliers.</source>

@@ -3239,16 +3239,16 @@ Save it anyway, with the warning in its header?</source>
         <translation>坡口的截面、特征点 Pt1-Pt4，以及多层多道焊枪路径，焊接速度随坡口面积变化。</translation>
     </message>
     <message>
-        <source>Default (joint line fit, ray-projected ends)</source>
-        <translation>默认（联合直线拟合，沿视线投影的端点）</translation>
+        <source>Default (robust line fits, ray-projected ends)</source>
+        <translation>默认（稳健直线拟合，沿视线投影的端点）</translation>
     </message>
     <message>
         <source>Seed 003 (improved RANSAC, polynomials; for comparison)</source>
         <translation>Seed 003（改进 RANSAC、多项式；用于对比）</translation>
     </message>
     <message>
-        <source>default: B-spline centreline re-centred on the sections, a joint robust fit of the four lines, the bevels&apos; ends on the points moved along their rays, cross-validated smoothing, the layout per section; paper003: seed 003&apos;s cubic centreline, improved RANSAC, 7th-order polynomials and the affine-mapped planar model.</source>
-        <translation>default：B 样条中心线并按截面重新居中，四条直线联合稳健拟合，坡口端点取沿视线移动后的点，交叉验证平滑，逐截面布置；paper003：Seed 003 的三次中心线、改进 RANSAC、7 阶多项式及仿射映射的平面模型。</translation>
+        <source>default: B-spline centreline re-centred on the sections, robust fits of the four lines (the bevels from a RANSAC start), the bevels&apos; ends on the points moved along their rays, cross-validated smoothing, the layout per section; paper003: seed 003&apos;s cubic centreline, improved RANSAC, 7th-order polynomials and the affine-mapped planar model.</source>
+        <translation>default：B 样条中心线并按截面重新居中，四条直线稳健拟合（坡口面以 RANSAC 为起点），坡口端点取沿视线移动后的点，交叉验证平滑，逐截面布置；paper003：Seed 003 的三次中心线、改进 RANSAC、7 阶多项式及仿射映射的平面模型。</translation>
     </message>
     <message>
         <source>Points this close to the plates&apos; top plane are its inliers.</source>

@@ -45,15 +45,16 @@ const StageDecl& vgroovePlannerDecl() {
     s.params.push_back(
         Param::choice("method", {"default", "paper003"})
             .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
-            .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default (joint line fit, ray-projected ends)"),
+            .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default (robust line fits, ray-projected ends)"),
                            QT_TRANSLATE_NOOP("wb::Params", "Seed 003 (improved RANSAC, polynomials; for comparison)")})
             .byDefault("default")
-            .help(QT_TRANSLATE_NOOP("wb::Params",
-                                    "default: B-spline centreline re-centred on the sections, a joint robust fit of "
-                                    "the four lines, the bevels' ends on the points moved along their rays, "
-                                    "cross-validated smoothing, the layout per section; paper003: seed 003's cubic "
-                                    "centreline, improved RANSAC, 7th-order polynomials and the affine-mapped "
-                                    "planar model.")));
+            .help(QT_TRANSLATE_NOOP(
+                "wb::Params",
+                "default: B-spline centreline re-centred on the sections, robust fits of the "
+                "four lines (the bevels from a RANSAC start), the bevels' ends on the points moved along their rays, "
+                "cross-validated smoothing, the layout per section; paper003: seed 003's cubic "
+                "centreline, improved RANSAC, 7th-order polynomials and the affine-mapped "
+                "planar model.")));
     s.params.push_back(
         Param::from(planeDecl().at("distance_mm"))
             .byDefault(0.3)

@@ -173,6 +173,8 @@ class VGroovePageTest : public QObject {
     // The centreline and the beads' paths in the 3-D view.
     QVERIFY(page_->view()->overlayNames().contains("planning_vgroove"));
     QVERIFY(page_->view()->overlayNames().contains("planning_path"));
+    // The README's picture (resources/screenshots/vgroove_page.png is a copy of it).
+    QVERIFY(!wb::test::saveScreenshot(page_->renderToImage(), "vgroove_page.png").isEmpty());
   }
 
   void theSliderFollowsTheKeyboard() {
