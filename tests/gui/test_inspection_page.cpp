@@ -155,9 +155,18 @@ class InspectionPageTest : public QObject {
     auto* bLabel = page->findChild<QLabel*>("value_b");
     QVERIFY(slider && spin && hLabel && bLabel);
     const Truth truth(varying_.truth);
+    // The spin box and the label count slices from 1 and say the same number.
+    QCOMPARE(spin->minimum(), 1);
+    QCOMPARE(spin->maximum(), n);
+    const QRegularExpression sliceOf(QStringLiteral("slice (\\d+) of (\\d+)"));
     auto checkShown = [&](const char* what) {
       const int i = slider->value();
-      QCOMPARE(spin->value(), i);
+      QCOMPARE(spin->value(), i + 1);
+      const QString labelText = page->findChild<QLabel*>("sliceLabel")->text();
+      const QRegularExpressionMatch m = sliceOf.match(labelText);
+      QVERIFY2(m.hasMatch(), qPrintable(labelText));
+      QCOMPARE(m.captured(1).toInt(), spin->value());
+      QCOMPARE(m.captured(2).toInt(), n);
       const wb::TJointSlice& s = r->slices[std::size_t(i)];
       QVERIFY2(s.valid, qPrintable(QString("%1: slice %2 not measured: %3").arg(what).arg(i).arg(s.problem.c_str())));
       const double h = shownMm(hLabel), b = shownMm(bLabel);
@@ -189,8 +198,12 @@ class InspectionPageTest : public QObject {
     spin->selectAll();
     QTest::keyClicks(spin, QString::number(n * 2 / 3));
     QTest::keyClick(spin, Qt::Key_Enter);
-    QCOMPARE(slider->value(), n * 2 / 3);
+    QCOMPARE(slider->value(), n * 2 / 3 - 1);  // the label's "slice n * 2 / 3 of n"
     checkShown("typed into the spin box");
+    if (QTest::currentTestFailed()) return;  // a QVERIFY in the lambda left only the lambda
+    QTest::keyClick(spin, Qt::Key_Up);
+    QCOMPARE(slider->value(), n * 2 / 3);
+    checkShown("one up in the spin box");
     if (QTest::currentTestFailed()) return;  // a QVERIFY in the lambda left only the lambda
     slider->setFocus();
     QTest::keyClick(slider, Qt::Key_End);

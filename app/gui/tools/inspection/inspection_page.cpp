@@ -356,7 +356,9 @@ void InspectionPage::buildUi() {
   connect(&jobs_, &JobRunner::failed, this, [this](const QString& message) { onFinished(nullptr, message); });
   connect(&jobs_, &JobRunner::cancelled, this, [this] { onFinished(nullptr, tr("Cancelled."), true); });
   connect(sliceSlider_, &QSlider::valueChanged, this, &InspectionPage::showSlice);
-  connect(sliceSpin_, qOverload<int>(&QSpinBox::valueChanged), sliceSlider_, &QSlider::setValue);
+  // The spin box counts slices from 1, as the label beside it does; the slider from 0.
+  connect(sliceSpin_, qOverload<int>(&QSpinBox::valueChanged), sliceSlider_,
+          [this](int number) { sliceSlider_->setValue(number - 1); });
   // Grading options regrade the last result; they need no new run.
   connect(levelBox_, &QComboBox::currentTextChanged, this, &InspectionPage::regrade);
   connect(standardBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
@@ -559,7 +561,9 @@ void InspectionPage::clearResult() {
   sliceSlider_->setRange(0, 0);
   sliceSlider_->blockSignals(false);
   sliceSlider_->setEnabled(false);
+  sliceSpin_->blockSignals(true);
   sliceSpin_->setRange(0, 0);
+  sliceSpin_->blockSignals(false);
   sliceSpin_->setEnabled(false);
   sliceLabel_->clear();
   for (auto& [key, label] : values_) label->setText(QStringLiteral("–"));
@@ -611,7 +615,9 @@ void InspectionPage::showResult() {
   sliceSlider_->setValue(start);
   sliceSlider_->blockSignals(false);
   sliceSlider_->setEnabled(n > 0);
-  sliceSpin_->setRange(0, std::max(0, n - 1));
+  sliceSpin_->blockSignals(true);
+  sliceSpin_->setRange(1, std::max(1, n));
+  sliceSpin_->blockSignals(false);
   sliceSpin_->setEnabled(n > 0);
   // The seed 002 pipeline states no uncertainty of its angle.
   const QString angle = std::isfinite(r.angle_uncertainty_deg) && r.angle_uncertainty_deg > 0
@@ -708,9 +714,9 @@ void InspectionPage::showSlice(int index) {
   if (!result_ || index < 0 || index >= int(result_->slices.size())) return;
   const TJointResult& r = *result_;
   const TJointSlice& s = r.slices[std::size_t(index)];
-  if (sliceSpin_->value() != index) {
+  if (sliceSpin_->value() != index + 1) {
     sliceSpin_->blockSignals(true);
-    sliceSpin_->setValue(index);
+    sliceSpin_->setValue(index + 1);
     sliceSpin_->blockSignals(false);
   }
   sliceLabel_->setText(tr("s = %1 of %2 mm (slice %3 of %4)")
