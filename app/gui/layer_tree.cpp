@@ -126,7 +126,9 @@ void LayerTree::refresh(const std::vector<Layer>& layers, int current) {
     item->setCheckState(0, layer.visible ? Qt::Checked : Qt::Unchecked);
     QStringList steps;
     for (const RecipeStep& step : layer.recipe) steps << QString::fromStdString(step.type);
-    item->setToolTip(0, steps.isEmpty() ? tr("The scan as loaded") : tr("Recipe: %1").arg(steps.join(" → ")));
+    // The full name first: a deep layer's name is cut off by its indentation.
+    item->setToolTip(0, layer.name + QLatin1Char('\n') +
+                            (steps.isEmpty() ? tr("The scan as loaded") : tr("Recipe: %1").arg(steps.join(" → "))));
     items_[std::size_t(k)] = item;
   }
   tree_->expandAll();

@@ -10,6 +10,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
+#include <QHelpEvent>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -27,6 +28,7 @@
 #include <QTemporaryDir>
 #include <QToolBar>
 #include <QToolButton>
+#include <QToolTip>
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QtTest>
@@ -178,6 +180,25 @@ class SessionTest : public QObject {
     QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
     QVERIFY(summary(bench) == before);
     QCOMPARE(window_->view()->pointCount(), bench->layers().back().cloud->size());
+  }
+
+  void deepLayerShowsItsFullNameInItsTooltip() {
+    wb::Workbench* bench = window_->workbench();
+    QCOMPARE(int(bench->layers().size()), 6);
+    QTreeWidget* tree = bench->layerTree()->tree();
+    QTreeWidgetItem* deepest = bench->layerTree()->itemOf(5);
+    const QString name = bench->layers()[5].name;
+    // The mouse rests on the deepest layer's name: the tooltip shows it whole.
+    tree->scrollToItem(deepest);
+    const QRect rect = tree->visualItemRect(deepest);
+    const QPoint at = rect.center() + QPoint(20, 0);
+    QTest::mouseMove(tree->viewport(), at);
+    QHelpEvent hover(QEvent::ToolTip, at, tree->viewport()->mapToGlobal(at));
+    QApplication::sendEvent(tree->viewport(), &hover);
+    QTRY_VERIFY(QToolTip::isVisible());
+    QVERIFY2(QToolTip::text().startsWith(name + QLatin1Char('\n')), qPrintable(QToolTip::text()));
+    QVERIFY2(QToolTip::text().contains(QStringLiteral("Recipe: ")), qPrintable(QToolTip::text()));
+    QToolTip::hideText();
   }
 
   void renameAndDeleteInTheTreeWithUndo() {
