@@ -16,13 +16,17 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QProcess>
+#include <QProxyStyle>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QStyleOptionMenuItem>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 
 #include "algorithms/io/cloud_io.h"
@@ -68,6 +72,23 @@ void drag(QWidget* w, int fromX, int toX) {
   }
   QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, QPoint(toX, y));
 }
+
+// Records how each menu item is drawn: a check box (NonExclusive) or a radio button (Exclusive).
+class MenuItemRecorder : public QProxyStyle {
+ public:
+  QList<QStyleOptionMenuItem::CheckType> checkTypes;
+  QStringList texts;
+  void drawControl(ControlElement element, const QStyleOption* option, QPainter* painter,
+                   const QWidget* widget) const override {
+    if (element == CE_MenuItem)
+      if (const auto* item = qstyleoption_cast<const QStyleOptionMenuItem*>(option)) {
+        auto* self = const_cast<MenuItemRecorder*>(this);
+        self->checkTypes << item->checkType;
+        self->texts << item->text;
+      }
+    QProxyStyle::drawControl(element, option, painter, widget);
+  }
+};
 
 }  // namespace
 
@@ -208,6 +229,18 @@ class WorkbenchTest : public QObject {
     QTRY_VERIFY((menu = edit->findChild<QMenu*>(QStringLiteral("suggestionsMenu"))) && menu->isVisible());
     QCOMPARE(menu->actions().size(), 3);
     QVERIFY(menu->actions().at(2)->isChecked());  // the current field, z
+    // One field of the list: drawn as radio buttons (an exclusive choice), not as check boxes.
+    {
+      MenuItemRecorder recorder;
+      menu->setStyle(&recorder);
+      const auto restore = qScopeGuard([menu] { menu->setStyle(nullptr); });
+      menu->repaint();
+      const QStringList fields{QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")};
+      QTRY_VERIFY(
+          std::all_of(fields.begin(), fields.end(), [&](const QString& f) { return recorder.texts.contains(f); }));
+      QVERIFY(!recorder.checkTypes.isEmpty());
+      for (const auto type : recorder.checkTypes) QCOMPARE(type, QStyleOptionMenuItem::Exclusive);
+    }
     QTest::keyClick(menu, Qt::Key_Down);
     QTest::keyClick(menu, Qt::Key_Down);
     QTest::keyClick(menu, Qt::Key_Return);

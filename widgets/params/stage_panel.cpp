@@ -1,6 +1,7 @@
 #include "widgets/params/stage_panel.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCompleter>
@@ -409,9 +410,13 @@ void StagePanel::setSuggestions(const std::string& key, const QStringList& value
         auto* menu = new QMenu(edit);
         menu->setObjectName(QStringLiteral("suggestionsMenu"));
         menu->setAttribute(Qt::WA_DeleteOnClose);
+        // One value of the list: an exclusive group, drawn as radio buttons, not check boxes.
+        auto* group = new QActionGroup(menu);
+        group->setExclusive(true);
         for (const QString& v : static_cast<QStringListModel*>(completer->model())->stringList()) {
           QAction* pick = menu->addAction(v);
           pick->setCheckable(true);
+          pick->setActionGroup(group);
           pick->setChecked(v == edit->text());
           connect(pick, &QAction::triggered, this, [this, edit, v] {
             edit->setText(v);
