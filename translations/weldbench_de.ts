@@ -996,6 +996,92 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>&amp;Groove planning…</source>
         <translation>&amp;Fugenplanung…</translation>
     </message>
+    <message>
+        <source>&amp;Mouse and keys…</source>
+        <translation>&amp;Maus und Tasten…</translation>
+    </message>
+    <message>
+        <source>&amp;Quick start</source>
+        <translation>&amp;Schnellstart</translation>
+    </message>
+    <message>
+        <source>Opens the README: %1</source>
+        <translation>Öffnet die README: %1</translation>
+    </message>
+    <message>
+        <source>The README is not installed. Looked in:
+%1</source>
+        <translation>Die README ist nicht installiert. Gesucht in:
+%1</translation>
+    </message>
+    <message>
+        <source>Left drag</source>
+        <translation>Ziehen mit links</translation>
+    </message>
+    <message>
+        <source>Rotate</source>
+        <translation>Drehen</translation>
+    </message>
+    <message>
+        <source>Shift + left drag, or middle drag</source>
+        <translation>Umschalt + Ziehen mit links oder Ziehen mit der mittleren Taste</translation>
+    </message>
+    <message>
+        <source>Pan</source>
+        <translation>Verschieben</translation>
+    </message>
+    <message>
+        <source>Right drag, or the wheel</source>
+        <translation>Ziehen mit rechts oder das Mausrad</translation>
+    </message>
+    <message>
+        <source>Zoom</source>
+        <translation>Zoomen</translation>
+    </message>
+    <message>
+        <source>Ctrl + left drag</source>
+        <translation>Strg + Ziehen mit links</translation>
+    </message>
+    <message>
+        <source>Roll about the viewing direction</source>
+        <translation>Um die Blickrichtung rollen</translation>
+    </message>
+    <message>
+        <source>Ctrl + Shift + left drag</source>
+        <translation>Strg + Umschalt + Ziehen mit links</translation>
+    </message>
+    <message>
+        <source>Click a point</source>
+        <translation>Klick auf einen Punkt</translation>
+    </message>
+    <message>
+        <source>Its coordinates; a second click adds the distance</source>
+        <translation>Seine Koordinaten; ein zweiter Klick fügt den Abstand hinzu</translation>
+    </message>
+    <message>
+        <source>Esc</source>
+        <translation>Esc</translation>
+    </message>
+    <message>
+        <source>Clears the picked points</source>
+        <translation>Löscht die gewählten Punkte</translation>
+    </message>
+    <message>
+        <source>In the 3-D view</source>
+        <translation>In der 3D-Ansicht</translation>
+    </message>
+    <message>
+        <source>Shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <source> or </source>
+        <translation> oder </translation>
+    </message>
+    <message>
+        <source>Mouse and keys</source>
+        <translation>Maus und Tasten</translation>
+    </message>
 </context>
 <context>
     <name>wb::Params</name>

@@ -995,6 +995,92 @@ Save it anyway, with the warning in its header?</source>
         <source>&amp;Groove planning…</source>
         <translation>坡口规划(&amp;G)…</translation>
     </message>
+    <message>
+        <source>&amp;Mouse and keys…</source>
+        <translation>鼠标和按键(&amp;M)…</translation>
+    </message>
+    <message>
+        <source>&amp;Quick start</source>
+        <translation>快速入门(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>Opens the README: %1</source>
+        <translation>打开 README：%1</translation>
+    </message>
+    <message>
+        <source>The README is not installed. Looked in:
+%1</source>
+        <translation>README 未安装。已查找：
+%1</translation>
+    </message>
+    <message>
+        <source>Left drag</source>
+        <translation>左键拖动</translation>
+    </message>
+    <message>
+        <source>Rotate</source>
+        <translation>旋转</translation>
+    </message>
+    <message>
+        <source>Shift + left drag, or middle drag</source>
+        <translation>Shift + 左键拖动，或中键拖动</translation>
+    </message>
+    <message>
+        <source>Pan</source>
+        <translation>平移</translation>
+    </message>
+    <message>
+        <source>Right drag, or the wheel</source>
+        <translation>右键拖动，或滚轮</translation>
+    </message>
+    <message>
+        <source>Zoom</source>
+        <translation>缩放</translation>
+    </message>
+    <message>
+        <source>Ctrl + left drag</source>
+        <translation>Ctrl + 左键拖动</translation>
+    </message>
+    <message>
+        <source>Roll about the viewing direction</source>
+        <translation>绕视线方向滚转</translation>
+    </message>
+    <message>
+        <source>Ctrl + Shift + left drag</source>
+        <translation>Ctrl + Shift + 左键拖动</translation>
+    </message>
+    <message>
+        <source>Click a point</source>
+        <translation>单击一个点</translation>
+    </message>
+    <message>
+        <source>Its coordinates; a second click adds the distance</source>
+        <translation>显示其坐标；再单击一个点显示距离</translation>
+    </message>
+    <message>
+        <source>Esc</source>
+        <translation>Esc</translation>
+    </message>
+    <message>
+        <source>Clears the picked points</source>
+        <translation>清除已选的点</translation>
+    </message>
+    <message>
+        <source>In the 3-D view</source>
+        <translation>在三维视图中</translation>
+    </message>
+    <message>
+        <source>Shortcuts</source>
+        <translation>快捷键</translation>
+    </message>
+    <message>
+        <source> or </source>
+        <translation> 或 </translation>
+    </message>
+    <message>
+        <source>Mouse and keys</source>
+        <translation>鼠标和按键</translation>
+    </message>
 </context>
 <context>
     <name>wb::Params</name>

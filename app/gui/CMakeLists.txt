@@ -50,6 +50,8 @@ add_executable(weldbench main.cpp)
 target_link_libraries(weldbench PRIVATE weldbench_gui weldbench_warnings)
 
 install(TARGETS weldbench RUNTIME DESTINATION bin)
+# Help > Quick start opens the README from share/doc/weldbench (findReadme).
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION share/doc/weldbench)
 # The sample scans go to share/weldbench/samples, where findSampleScan looks.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/samples/ DESTINATION share/weldbench/samples
   FILES_MATCHING PATTERN "*.pcd" PATTERN "*.ply")

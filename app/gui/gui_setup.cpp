@@ -32,4 +32,18 @@ QString findSampleScan() {
   return QString();
 }
 
+QStringList readmeCandidates() {
+  const QString exeDir = QCoreApplication::applicationDirPath();
+  return {
+      QDir::cleanPath(exeDir + QStringLiteral("/../share/doc/weldbench/README.md")),
+      QDir::cleanPath(QStringLiteral(WB_SOURCE_DIR "/README.md")),
+  };
+}
+
+QString findReadme() {
+  for (const QString& path : readmeCandidates())
+    if (QFileInfo(path).isFile()) return path;
+  return QString();
+}
+
 }  // namespace wb

@@ -17,4 +17,10 @@ QStringList sampleScanCandidates();
 // The first candidate that exists; empty when none does.
 QString findSampleScan();
 
+// Where the README (its quick start) may be: an installed layout
+// (../share/doc/weldbench/), then the source tree this was built from.
+QStringList readmeCandidates();
+// The first candidate that exists; empty when none does.
+QString findReadme();
+
 }  // namespace wb

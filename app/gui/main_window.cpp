@@ -12,6 +12,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDesktopServices>
 #include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -30,6 +31,7 @@
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSettings>
@@ -39,6 +41,7 @@
 #include <QUrl>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <functional>
 
 #include "algorithms/io/cloud_io.h"
 #include "app/gui/cloud_loader.h"
@@ -217,6 +220,14 @@ void MainWindow::createActions() {
   inspectionAction_->setObjectName(QStringLiteral("inspectionAction"));
   connect(inspectionAction_, &QAction::triggered, this, &MainWindow::showInspectionPage);
 
+  mouseKeysAction_ = new QAction(this);
+  mouseKeysAction_->setObjectName(QStringLiteral("mouseKeysAction"));
+  connect(mouseKeysAction_, &QAction::triggered, this, &MainWindow::showMouseAndKeys);
+  quickStartAction_ = new QAction(this);
+  quickStartAction_->setObjectName(QStringLiteral("quickStartAction"));
+  quickStartAction_->setEnabled(!quickStartUrl().isEmpty());
+  connect(quickStartAction_, &QAction::triggered, this, [this] { QDesktopServices::openUrl(quickStartUrl()); });
+
   aboutAction_ = new QAction(this);
   aboutAction_->setObjectName(QStringLiteral("aboutAction"));
   aboutAction_->setMenuRole(QAction::AboutRole);
@@ -281,6 +292,9 @@ void MainWindow::createMenus() {
 
   helpMenu_ = menuBar()->addMenu(QString());
   helpMenu_->setObjectName(QStringLiteral("helpMenu"));
+  helpMenu_->addAction(mouseKeysAction_);
+  helpMenu_->addAction(quickStartAction_);
+  helpMenu_->addSeparator();
   helpMenu_->addAction(aboutAction_);
 }
 
@@ -416,6 +430,12 @@ void MainWindow::retranslateUi() {
   languageMenu_->setTitle(tr("&Language"));
   helpMenu_->setTitle(tr("&Help"));
   aboutAction_->setText(tr("&About WeldBench"));
+  mouseKeysAction_->setText(tr("&Mouse and keys…"));
+  quickStartAction_->setText(tr("&Quick start"));
+  quickStartAction_->setToolTip(
+      quickStartAction_->isEnabled()
+          ? tr("Opens the README: %1").arg(quickStartUrl().toLocalFile())
+          : tr("The README is not installed. Looked in:\n%1").arg(readmeCandidates().join('\n')));
   if (session_) session_->retranslate();
 
   infoDock_->setWindowTitle(tr("Scan"));
@@ -578,6 +598,61 @@ void MainWindow::showAbout() {
                         "cells.</p><p>Lengths in millimetres, angles in degrees.</p><p>Qt %2, VTK %3</p>")
                          .arg(QCoreApplication::applicationVersion(), QString::fromLatin1(qVersion()),
                               QString::fromLatin1(vtkVersion::GetVTKVersion())));
+}
+
+QUrl MainWindow::quickStartUrl() const {
+  const QString readme = findReadme();
+  return readme.isEmpty() ? QUrl() : QUrl::fromLocalFile(readme);
+}
+
+QMessageBox* MainWindow::showMouseAndKeys() {
+  if (!mouseKeysBox_) {
+    mouseKeysBox_ = new QMessageBox(this);
+    mouseKeysBox_->setObjectName(QStringLiteral("mouseKeysBox"));
+    mouseKeysBox_->setIcon(QMessageBox::NoIcon);
+    mouseKeysBox_->setStandardButtons(QMessageBox::Close);
+    mouseKeysBox_->setTextFormat(Qt::RichText);
+    mouseKeysBox_->setAttribute(Qt::WA_DeleteOnClose);
+  }
+  // The view's trackball camera (vtkInteractorStyleTrackballCamera) and its point picking (CloudView).
+  const std::pair<QString, QString> mouse[] = {
+      {tr("Left drag"), tr("Rotate")},
+      {tr("Shift + left drag, or middle drag"), tr("Pan")},
+      {tr("Right drag, or the wheel"), tr("Zoom")},
+      {tr("Ctrl + left drag"), tr("Roll about the viewing direction")},
+      {tr("Ctrl + Shift + left drag"), tr("Zoom")},
+      {tr("Click a point"), tr("Its coordinates; a second click adds the distance")},
+      {tr("Esc"), tr("Clears the picked points")},
+  };
+  auto row = [](const QString& what, const QString& does) {
+    return QStringLiteral("<tr><td style=\"padding-right:16px\"><b>%1</b></td><td>%2</td></tr>")
+        .arg(what.toHtmlEscaped(), does.toHtmlEscaped());
+  };
+  QString html = QStringLiteral("<h3>%1</h3><table>").arg(tr("In the 3-D view").toHtmlEscaped());
+  for (const auto& [what, does] : mouse) html += row(what, does);
+  html += QStringLiteral("</table><h3>%1</h3><table>").arg(tr("Shortcuts").toHtmlEscaped());
+  // The shortcuts as the menus have them now, so the list cannot drift from them.
+  std::function<void(const QList<QAction*>&)> addShortcuts = [&](const QList<QAction*>& actions) {
+    for (QAction* action : actions) {
+      if (action->menu()) {
+        addShortcuts(action->menu()->actions());
+        continue;
+      }
+      QStringList keys;
+      for (const QKeySequence& key : action->shortcuts()) keys << key.toString(QKeySequence::NativeText);
+      if (keys.isEmpty()) continue;
+      QString text = action->text();
+      text.remove(QRegularExpression(QStringLiteral("\\(&.\\)"))).remove(QLatin1Char('&'));  // also a trailing "(&F)"
+      html += row(keys.join(tr(" or ")), text);
+    }
+  };
+  addShortcuts(menuBar()->actions());
+  html += QStringLiteral("</table>");
+  mouseKeysBox_->setWindowTitle(tr("Mouse and keys"));
+  mouseKeysBox_->setText(html);
+  mouseKeysBox_->show();
+  mouseKeysBox_->raise();
+  return mouseKeysBox_;
 }
 
 void MainWindow::scaleToMillimetres() {

@@ -21,6 +21,7 @@ class QProgressBar;
 class QPushButton;
 class QToolButton;
 class QUndoStack;
+class QUrl;
 
 namespace wb {
 
@@ -86,6 +87,11 @@ class MainWindow : public QMainWindow {
 
   // Off for --screenshot runs: no recent-file or language settings are written.
   void setPersistSettings(bool persist) { persistSettings_ = persist; }
+  // Help > Quick start opens this (the README, found by findReadme); empty when there is none.
+  QUrl quickStartUrl() const;
+  // Help > Mouse and keys…: the 3-D view's mouse controls and the window's shortcuts (non-modal).
+  QMessageBox* showMouseAndKeys();
+
   // Off for --screenshot runs: a failed load is only reported by loadFailed.
   void setShowErrorDialogs(bool show) { showErrorDialogs_ = show; }
 
@@ -168,6 +174,9 @@ class MainWindow : public QMainWindow {
   QAction* sideAction_ = nullptr;
   QAction* isometricAction_ = nullptr;
   QAction* aboutAction_ = nullptr;
+  QAction* mouseKeysAction_ = nullptr;
+  QAction* quickStartAction_ = nullptr;
+  QPointer<QMessageBox> mouseKeysBox_;
   QActionGroup* languageGroup_ = nullptr;
 
   QDockWidget* infoDock_ = nullptr;

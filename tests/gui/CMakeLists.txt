@@ -36,6 +36,8 @@ wb_add_gui_test(gui_job_runner $<TARGET_FILE:test_gui_job_runner>)
 wb_gui_test_executable(test_gui_cloud_view test_cloud_view.cpp gui_test_support.cpp gui_test_support.h)
 wb_add_gui_test(gui_cloud_view $<TARGET_FILE:test_gui_cloud_view>)
 wb_gui_test_executable(test_gui_mainwindow test_main_window.cpp gui_test_support.cpp gui_test_support.h)
+# Help > Quick start opens the source tree's README.
+target_compile_definitions(test_gui_mainwindow PRIVATE WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 wb_add_gui_test(gui_mainwindow $<TARGET_FILE:test_gui_mainwindow>)
 wb_gui_test_executable(test_gui_workbench test_workbench.cpp gui_test_support.cpp gui_test_support.h)
 # The recipe round trip runs the real command-line tool.

@@ -3,10 +3,12 @@
 // warning and its scaling, cancelling, the language switch, and a
 // screenshot of the whole window.
 #include <QApplication>
+#include <QDesktopServices>
 #include <QDir>
 #include <QFile>
 #include <QLabel>
 #include <QMenu>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
@@ -40,6 +42,27 @@ qulonglong pointCountProperty(MainWindow& w) {
 }
 
 QMessageBox* errorBox(MainWindow& w) { return w.findChild<QMessageBox*>(QStringLiteral("loadErrorBox")); }
+
+// Takes the URLs QDesktopServices::openUrl would hand to the desktop (no browser starts).
+class UrlCatcher : public QObject {
+  Q_OBJECT
+
+ public:
+  QList<QUrl> urls;
+
+ public slots:
+  void open(const QUrl& url) { urls << url; }
+};
+
+// Opens the Help menu from the menu bar and clicks `action` in it, with the mouse.
+void clickInHelpMenu(MainWindow& w, QAction* action) {
+  auto* help = w.findChild<QMenu*>(QStringLiteral("helpMenu"));
+  QMenuBar* bar = w.menuBar();
+  QTest::mouseClick(bar, Qt::LeftButton, Qt::NoModifier, bar->actionGeometry(help->menuAction()).center());
+  QTRY_VERIFY(help->isVisible());
+  QTest::mouseClick(help, Qt::LeftButton, Qt::NoModifier, help->actionGeometry(action).center());
+  QTRY_VERIFY(!help->isVisible());
+}
 
 }  // namespace
 
@@ -234,6 +257,45 @@ class MainWindowTest : public QObject {
     QVERIFY(!cancel->isVisible());
   }
 
+  void helpListsMouseAndKeysAndOpensTheQuickStart() {
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    auto* help = window_->findChild<QMenu*>(QStringLiteral("helpMenu"));
+    auto* mouseKeys = window_->findChild<QAction*>(QStringLiteral("mouseKeysAction"));
+    auto* quickStart = window_->findChild<QAction*>(QStringLiteral("quickStartAction"));
+    QVERIFY(help && mouseKeys && quickStart);
+    QVERIFY(help->actions().contains(mouseKeys) && help->actions().contains(quickStart));
+    QCOMPARE(mouseKeys->text(), QStringLiteral("&Mouse and keys…"));
+    QCOMPARE(quickStart->text(), QStringLiteral("&Quick start"));
+
+    // Help > Mouse and keys…: the trackball's drags, picking, and the menus' shortcuts.
+    clickInHelpMenu(*window_, mouseKeys);
+    if (QTest::currentTestFailed()) return;
+    QMessageBox* box = nullptr;
+    QTRY_VERIFY((box = window_->findChild<QMessageBox*>(QStringLiteral("mouseKeysBox"))) && box->isVisible());
+    const QString text = box->text();
+    for (const char* expected :
+         {"<b>Left drag</b></td><td>Rotate", "<b>Shift + left drag, or middle drag</b></td><td>Pan",
+          "<b>Right drag, or the wheel</b></td><td>Zoom", "<b>Ctrl + left drag</b></td><td>Roll",
+          "<b>Esc</b></td><td>Clears the picked points", "<b>F</b></td><td>Fit", "<b>Ctrl+1</b></td><td>Top",
+          "<b>Ctrl+4</b></td><td>Isometric", "<b>Ctrl+5</b></td><td>Look along", "<b>Ctrl+Z</b></td><td>Undo",
+          "<b>Ctrl+Shift+Z or Ctrl+Y</b></td><td>Redo", "<b>Ctrl+O</b></td><td>Open"})
+      QVERIFY2(text.contains(QLatin1String(expected)), qPrintable(QStringLiteral("%1 not in\n%2").arg(expected, text)));
+    wb::test::saveScreenshot(box->grab().toImage(), QStringLiteral("help_mouse_and_keys.png"));
+    QTest::mouseClick(box->button(QMessageBox::Close), Qt::LeftButton);
+    QTRY_VERIFY(!window_->findChild<QMessageBox*>(QStringLiteral("mouseKeysBox")));
+
+    // Help > Quick start: the README of the source tree (no installed copy beside the test).
+    UrlCatcher catcher;
+    QDesktopServices::setUrlHandler(QStringLiteral("file"), &catcher, "open");
+    const QString readme = QDir::cleanPath(QStringLiteral(WB_SOURCE_DIR "/README.md"));
+    QVERIFY(quickStart->isEnabled());
+    QCOMPARE(window_->quickStartUrl(), QUrl::fromLocalFile(readme));
+    clickInHelpMenu(*window_, quickStart);
+    QDesktopServices::unsetUrlHandler(QStringLiteral("file"));
+    QCOMPARE(catcher.urls, QList<QUrl>({QUrl::fromLocalFile(readme)}));
+  }
+
   void switchesLanguage() {
     auto* fileMenu = window_->findChild<QMenu*>(QStringLiteral("fileMenu"));
     auto* settingsMenu = window_->findChild<QMenu*>(QStringLiteral("settingsMenu"));
@@ -250,6 +312,11 @@ class MainWindowTest : public QObject {
     QTRY_COMPARE(fileMenu->title(), QStringLiteral("文件(&F)"));
     QCOMPARE(pointCountText(*window_), QStringLiteral("218,601 个点"));
     wb::test::saveScreenshot(window_->grabWindowImage(), QStringLiteral("main_window_zh_CN.png"));
+    // The shortcut list names the actions without their mnemonics, "(&F)" included.
+    QMessageBox* keys = window_->showMouseAndKeys();
+    QVERIFY2(keys->text().contains(QStringLiteral("<b>F</b></td><td>适应窗口</td>")), qPrintable(keys->text()));
+    QVERIFY2(keys->text().contains(QStringLiteral("<b>Left drag</b>")) == false, qPrintable(keys->text()));
+    keys->close();
 
     window_->findChild<QAction*>(QStringLiteral("languageAction_en"))->trigger();
     QTRY_COMPARE(fileMenu->title(), QStringLiteral("&File"));
