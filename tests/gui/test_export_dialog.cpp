@@ -61,6 +61,9 @@ class ExportDialogTest : public QObject {
     QVERIFY(d.saveTo(dir.filePath("WELDBENCH.src")));
     QCOMPARE(readAll(dir.filePath("WELDBENCH.src")), d.programText(0));
     QCOMPARE(readAll(dir.filePath("WELDBENCH.dat")), d.programText(1));
+    // The status names both files the controller needs.
+    QVERIFY2(d.statusText().contains(dir.filePath("WELDBENCH.src")), qPrintable(d.statusText()));
+    QVERIFY2(d.statusText().contains(dir.filePath("WELDBENCH.dat")), qPrintable(d.statusText()));
     d.grab().save(QStringLiteral(WB_GUI_SCREENSHOT_DIR "/export_dialog_krl.png"));
   }
 

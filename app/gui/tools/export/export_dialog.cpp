@@ -213,8 +213,10 @@ bool ExportDialog::saveTo(const QString& mainFile) {
     setMessage(status_, QString::fromUtf8(e.what()), MessageTone::Error);
     return false;
   }
-  setMessage(status_, tr("Saved %1.").arg(base + QString::fromStdString(program_.files.front().extension)),
-             MessageTone::Plain);
+  // Every file written (KRL's .src and its .dat).
+  QStringList written;
+  for (const auto& f : program_.files) written << base + QString::fromStdString(f.extension);
+  setMessage(status_, tr("Saved %1.").arg(written.join(QStringLiteral(", "))), MessageTone::Plain);
   return true;
 }
 
