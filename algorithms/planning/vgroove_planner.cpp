@@ -276,12 +276,8 @@ std::vector<double> smoothLocalQuadratic(const std::vector<double>& s, const std
   if (chosen) *chosen = h;
   std::vector<double> out(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    // Near the ends the window shrinks to stay centred (a one-sided
-    // quadratic over a wide window bends away from a curved seam), down to
-    // three samples each side.
-    const int hi = h;
     double f = values[i];
-    if (!localQuadratic(s, values, mask, i, hi, -1, f) && !mask[i]) f = 0;
+    if (!localQuadratic(s, values, mask, i, h, -1, f) && !mask[i]) f = 0;
     out[i] = f;
   }
   return out;
@@ -449,11 +445,10 @@ struct Rules {
 };
 
 // The bevel's lower end: along `bevel` (its direction pointing down), the
-// k-th lowest of the points' positions, each moved along its viewing ray
-// onto the line when `along_ray` (else projected square onto it), plus the
-// expected gap below the k-th of points that dense.
+// last of the points' positions before a long break, each moved along its
+// viewing ray onto the line, plus the expected gap beyond the last pixel
+// (`along_ray`); else the extreme inlier projected square onto the line.
 Vector2d bevelEnd(const Line2& bevel, const std::vector<ProfilePoint>& pts, double tol, bool along_ray) {
-  if (!along_ray) tol = std::max(tol, 0.0);
   Vector2d down = bevel.dir;
   if (down.y() > 0) down = -down;
   // The band: three robust sigmas of the residuals of the points near the
@@ -557,8 +552,8 @@ void finishFeatures(SectionFit& f, const std::vector<ProfilePoint>& pts, double 
   f.ok = f.reason.empty();
 }
 
-// Ours: the points split by the groove's extent, robust fits, then every
-// point to its nearer line on its side and refits.
+// Ours: the points split by the opening in the top surface, a robust fit
+// of each plate's top and of each bevel from a RANSAC start.
 SectionFit fitSectionDefault(const std::vector<ProfilePoint>& pts, double sigma, const Rules& rules,
                              std::uint64_t seed) {
   SectionFit f;
@@ -953,7 +948,6 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
   // centreline (stray returns below the surface, far from the groove, tilt
   // the principal direction).
   std::vector<Vector2d> centre_pts;
-  std::vector<double> top_u_all;
   std::vector<Vector3d> top_sample;
   for (std::size_t i = 0; i < pts.size(); i += 7) {
     const Vector3d x = pts[i].getVector3fMap().cast<double>();
@@ -1068,8 +1062,8 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
       const double u = (x - F.o).dot(F.e1), v = (x - F.o).dot(F.across0);
       off.push_back(std::abs(v - centreAt(u)));
     }
-    // The top lines need 8 mm of plate beside the edges; 5 mm more for the
-    // second centreline's move and a slanted cut.
+    // The top lines need 8 mm of plate beside the edges and 2 mm more for a
+    // slanted cut; the candidates 2 mm more for the second centreline's move.
     lateral = std::min(lateral, percentile(off, 0.99) + 8 + 2);
     const double keep = lateral + 2;
     cand.reserve(pts.size() / 8);
@@ -1291,8 +1285,6 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
     t_smooth += msSince(t0);
 
     // The default re-centres the centreline on the sections' top edges.
-    // Beyond the sections kept (the ends dropped as rejected) the first
-    // centreline's points stay, so that the groove keeps its length.
     if (round + 1 < rounds) {
       std::vector<Vector2d> moved;
       for (std::size_t k = 0; k < n; ++k) {
@@ -1346,7 +1338,6 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
       smoothed[k][1] = smoothed[k][2] = 0.5 * (smoothed[k][1] + smoothed[k][2]);
     for (int f = 0; f < 4; ++f) {
       g.profile_pt[std::size_t(f)] = smoothed[k][std::size_t(f)];
-      g.raw_pt[std::size_t(f)] = fits[k].pt[std::size_t(f)];
       const Vector2d& q = smoothed[k][std::size_t(f)];
       g.pt[std::size_t(f)] = g.centre + q.x() * g.across + q.y() * g.up;
       g.line_point[std::size_t(f)] = fits[k].lines[std::size_t(f)].point;

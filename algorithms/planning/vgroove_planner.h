@@ -72,7 +72,6 @@ struct GrooveSection {
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();       // its z axis (the top surface's normal)
   std::array<Eigen::Vector3d, 4> pt;                   // Pt1..Pt4 (smoothed), scan frame
   GrooveQuad profile_pt;                               // the same in the section's 2-D frame
-  std::array<Eigen::Vector2d, 4> raw_pt;               // as measured, before smoothing (2-D)
   SectionStatus status = SectionStatus::Measured;
   std::string reason;  // why it was rejected
   double area_mm2 = 0, groove_angle_deg = 0, depth_mm = 0, top_width_mm = 0, root_gap_mm = 0;
