@@ -632,9 +632,8 @@ SectionFit fitSectionDefault(const std::vector<ProfilePoint>& pts, double sigma,
       f.reason = std::string("the ") + (k == 1 ? "left" : "right") + " bevel could not be fitted";
       return f;
     }
-    // The left bevel falls to the right, the right one to the left.
-    Vector2d down = f.lines[k].dir.y() < 0 ? f.lines[k].dir : Vector2d(-f.lines[k].dir);
-    if ((k == 1) != (down.x() > 0) || std::abs(down.y()) < 0.2) {
+    // The refit too: the left bevel falls to the right, the right one to the left.
+    if (!falls(f.lines[k])) {
       f.reason = std::string("the ") + (k == 1 ? "left" : "right") + " bevel slopes the wrong way";
       return f;
     }
@@ -822,6 +821,20 @@ struct Cut {
   Vector2d c, t;  // centre and unit tangent, (u, v)
 };
 
+// A section's Pt1..Pt4 (2-D, its frame set) and what follows from them:
+// the 3-D points, area, opening angle, depth, top width, root gap.
+void setSectionPoints(GrooveSection& g, const GrooveQuad& qd) {
+  g.profile_pt = qd;
+  for (std::size_t f = 0; f < 4; ++f) g.pt[f] = g.centre + qd[f].x() * g.across + qd[f].y() * g.up;
+  g.area_mm2 = polygonArea({qd[0], qd[1], qd[2], qd[3]});
+  const Vector2d ul = qd[0] - qd[1], ur = qd[3] - qd[2];
+  g.groove_angle_deg = std::acos(std::clamp(ul.normalized().dot(ur.normalized()), -1.0, 1.0)) * 180 / M_PI;
+  const Vector2d top = (qd[3] - qd[0]).normalized();
+  g.depth_mm = std::abs(cross2(0.5 * (qd[1] + qd[2]) - qd[0], top));
+  g.top_width_mm = (qd[3] - qd[0]).norm();
+  g.root_gap_mm = (qd[2] - qd[1]).norm();
+}
+
 }  // namespace
 
 VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::string& source, Progress& progress,
@@ -967,13 +980,9 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
       }
       if (near.size() >= 200) gp = std::move(near);
     }
-    Vector2d m = Vector2d::Zero();
-    for (const auto& q : gp) m += q;
-    m /= double(gp.size());
-    Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
-    for (const auto& q : gp) C += (q - m) * (q - m).transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(C);
-    const Vector2d e = es.eigenvectors().col(1);
+    Line2 principal;  // the points' principal direction: their total-least-squares line
+    fitLine2(gp, principal);
+    const Vector2d e = principal.dir;
     F.e1 = (e.x() * b1 + e.y() * b2).normalized();
     Eigen::Index big = 0;
     F.e1.cwiseAbs().maxCoeff(&big);
@@ -1336,21 +1345,11 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
     // (or stay a hair apart): closer than 0.1 mm they are one point.
     if (smoothed[k][2].x() < smoothed[k][1].x() + 0.1)
       smoothed[k][1] = smoothed[k][2] = 0.5 * (smoothed[k][1] + smoothed[k][2]);
-    for (int f = 0; f < 4; ++f) {
-      g.profile_pt[std::size_t(f)] = smoothed[k][std::size_t(f)];
-      const Vector2d& q = smoothed[k][std::size_t(f)];
-      g.pt[std::size_t(f)] = g.centre + q.x() * g.across + q.y() * g.up;
-      g.line_point[std::size_t(f)] = fits[k].lines[std::size_t(f)].point;
-      g.line_direction[std::size_t(f)] = fits[k].lines[std::size_t(f)].dir;
+    for (std::size_t f = 0; f < 4; ++f) {
+      g.line_point[f] = fits[k].lines[f].point;
+      g.line_direction[f] = fits[k].lines[f].dir;
     }
-    const GrooveQuad& qd = g.profile_pt;
-    g.area_mm2 = polygonArea({qd[0], qd[1], qd[2], qd[3]});
-    Vector2d ul = qd[0] - qd[1], ur = qd[3] - qd[2];
-    g.groove_angle_deg = std::acos(std::clamp(ul.normalized().dot(ur.normalized()), -1.0, 1.0)) * 180 / M_PI;
-    const Vector2d top = (qd[3] - qd[0]).normalized();
-    g.depth_mm = std::abs(cross2(0.5 * (qd[1] + qd[2]) - qd[0], top));
-    g.top_width_mm = (qd[3] - qd[0]).norm();
-    g.root_gap_mm = (qd[2] - qd[1]).norm();
+    setSectionPoints(g, smoothed[k]);
     if (keep_profiles)
       for (const auto& q : profiles[k]) g.profile.push_back(q.p);
     r.rejected += !measured[k];
@@ -1381,10 +1380,7 @@ VGrooveResult planVGroove(const Cloud& cloud, const json& params, const std::str
           BeadLayout l = layoutBeads(r.sections[j].profile_pt, r.beads_per_layer);
           if (j != k) {
             GrooveSection& g = r.sections[k];
-            g.profile_pt = r.sections[j].profile_pt;
-            for (int f = 0; f < 4; ++f)
-              g.pt[std::size_t(f)] =
-                  g.centre + g.profile_pt[std::size_t(f)].x() * g.across + g.profile_pt[std::size_t(f)].y() * g.up;
+            setSectionPoints(g, r.sections[j].profile_pt);  // its area, angle and depth follow the points taken
             if (g.status == SectionStatus::Measured) ++r.rejected;
             g.status = SectionStatus::Filled;
             g.reason = "no bead layout (its points are not convex): the neighbouring section's taken";
