@@ -12,6 +12,8 @@ add_library(weldbench_planning STATIC
   saddle_planner.cpp
   bead_layout.cpp
   vgroove_planner.cpp
+  seam_model_library.cpp
+  seam_matcher.cpp
   trajectory/bspline.cpp
   trajectory/squad.cpp
   trajectory/saddle_curve.cpp

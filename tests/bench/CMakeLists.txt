@@ -100,3 +100,18 @@ add_executable(bench_edges bench_edges.cpp)
 target_link_libraries(bench_edges PRIVATE weldbench_vision weldbench_simulation benchmark::benchmark weldbench_warnings)
 add_test(NAME bench_edges COMMAND bench_edges)
 set_tests_properties(bench_edges PROPERTIES LABELS bench)
+
+# Matching a 2,000-point seam against 10 models (issue 18): ours (default,
+# paper004) against PCL's IterativeClosestPoint on the same data.
+find_package(PCL 1.13 QUIET COMPONENTS registration)
+if(PCL_REGISTRATION_FOUND)
+  add_executable(bench_match bench_match.cpp)
+  target_include_directories(bench_match PRIVATE ${PROJECT_SOURCE_DIR})
+  target_include_directories(bench_match SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(bench_match PRIVATE weldbench_planning ${PCL_REGISTRATION_LIBRARIES} benchmark::benchmark
+                        weldbench_warnings)
+  # PCL's ICP templates trip gcc 12's -Warray-bounds inside Eigen.
+  target_compile_options(bench_match PRIVATE -Wno-array-bounds)
+  add_test(NAME bench_match COMMAND bench_match)
+  set_tests_properties(bench_match PROPERTIES LABELS bench)
+endif()

@@ -22,6 +22,13 @@ target_include_directories(test_vgroove_accuracy PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME vgroove_accuracy COMMAND test_vgroove_accuracy)
 set_tests_properties(vgroove_accuracy PROPERTIES LABELS accuracy)
 
+# Seam matching against the truth of the motion (label "accuracy").
+add_executable(test_match_accuracy test_match_accuracy.cpp)
+target_link_libraries(test_match_accuracy PRIVATE weldbench_planning GTest::gtest GTest::gtest_main weldbench_warnings)
+target_include_directories(test_match_accuracy PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME match_accuracy COMMAND test_match_accuracy)
+set_tests_properties(match_accuracy PROPERTIES LABELS accuracy)
+
 # weldbench-cli mesh end to end (label "cli"): runs the real binary.
 if(TARGET weldbench-cli)
   add_executable(test_cli_mesh test_cli_mesh.cpp)
