@@ -14,6 +14,7 @@ add_executable(weldbench-cli
   cmd_seam.cpp
   cmd_saddle.cpp
   cmd_vgroove.cpp
+  cmd_match.cpp
   plan_frame_options.cpp
 )
 target_link_libraries(weldbench-cli PRIVATE weldbench_algorithms weldbench_warnings)

@@ -40,6 +40,8 @@ int runSaddle(const Args&);
 std::string helpSaddle();
 int runVGroove(const Args&);
 std::string helpVGroove();
+int runMatch(const Args&);
+std::string helpMatch();
 
 // Options shared by every command that reads a cloud.
 std::string readOptionsHelp();

@@ -33,6 +33,8 @@ const std::vector<wb::cli::Command>& commands() {
        helpSaddle},
       {"vgroove", "V-groove multi-layer, multi-bead plan: sections, Pt1-Pt4, equal-area beads, speeds", runVGroove,
        helpVGroove},
+      {"match", "observed seam matched to the CAD seams: model, model_T_observed, the model's path as a plan", runMatch,
+       helpMatch},
       {"ucs", "cone-block user frame: cone apexes, camera_T_ucs, with taught points base_T_camera", runUcs, helpUcs},
   };
   return table;
