@@ -375,9 +375,10 @@ std::vector<std::string> checkPoseSet(const HandEyeData& data) {
                        " deg; expect a poor estimate (10-30 deg recommended)");
   const double med = median(mismatch);
   if (med > 2.0)
-    warnings.push_back("robot and camera rotations between poses differ by a median of " + fmt(med, 1) +
-                       " deg (they are equal for a rigid set-up): check --convention, the angle units and that the "
-                       "robot poses are base_T_gripper");
+    warnings.push_back(
+        "robot and camera rotations between poses differ by a median of " + fmt(med, 1) +
+        " deg (they are equal for a rigid set-up): check the robot pose convention, the angle units and that the "
+        "robot poses are base_T_gripper");
   return warnings;
 }
 
@@ -543,9 +544,10 @@ HandEyeResult solveHandEye(const HandEyeData& data, const HandEyeOptions& option
       n_out += out[i];
     }
     if (n - n_out < std::max<std::size_t>(3, (n + 1) / 2)) {
-      res.warnings.push_back(std::to_string(n_out) + " of " + std::to_string(n) +
-                             " poses disagree with the rest; none were removed. Check --setup, --convention and the "
-                             "pose directions (robot base_T_gripper, target camera_T_target)");
+      res.warnings.push_back(
+          std::to_string(n_out) + " of " + std::to_string(n) +
+          " poses disagree with the rest; none were removed. Check the setup (eye-in-hand or eye-to-hand), the "
+          "robot pose convention and the pose directions (robot base_T_gripper, target camera_T_target)");
       std::fill(out.begin(), out.end(), false);
     }
     return out;
@@ -652,7 +654,7 @@ HandEyeResult solveHandEye(const HandEyeData& data, const HandEyeOptions& option
       const char* what;
       bool other_setup, invert_target;
     };
-    const Alt alts[] = {{"--setup set to the other setup (or robot poses inverted)", true, false},
+    const Alt alts[] = {{"the other setup (or the robot poses inverted)", true, false},
                         {"target poses inverted (target_T_camera instead of camera_T_target)", false, true},
                         {"both the setup and the target direction changed", true, true}};
     double best_ratio = 1;
@@ -674,13 +676,14 @@ HandEyeResult solveHandEye(const HandEyeData& data, const HandEyeOptions& option
       }
     }
     if (best_ratio < 0.2)
-      res.warnings.push_back("the residuals are " + fmt(res.noise_scale, 0) + " times the given noise; with " +
+      res.warnings.push_back("the residuals are " + fmt(res.noise_scale, 0) + " times the assumed pose noise; with " +
                              best_what + " they would be " + fmt(1 / best_ratio, 0) +
-                             " times smaller: check the pose directions and --setup");
+                             " times smaller: check the pose directions and the setup (eye-in-hand or eye-to-hand)");
     else
-      res.warnings.push_back("the residuals are " + fmt(res.noise_scale, 0) +
-                             " times the given noise (--robot-noise/--target-noise): check the noise levels, "
-                             "--convention and the units");
+      res.warnings.push_back(
+          "the residuals are " + fmt(res.noise_scale, 0) +
+          " times the assumed pose noise: check the robot pose convention, the units and the assumed noise "
+          "levels");
   }
   // The residual test may have repeated a warning across rounds.
   std::vector<std::string> unique;

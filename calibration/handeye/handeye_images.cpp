@@ -298,8 +298,9 @@ ImageHandEyeResult solveHandEyeFromDetections(HandEyeSetup setup, const PoseList
     r.warnings.push_back("the covariance could not be computed (the problem is nearly singular)");
   }
   if (r.reprojection_rms_px > 3.0)
-    r.warnings.push_back("the reprojection RMS is " + std::to_string(r.reprojection_rms_px).substr(0, 5) +
-                         " px: check the intrinsics, the grid size and pitch, and --setup");
+    r.warnings.push_back(
+        "the reprojection RMS is " + std::to_string(r.reprojection_rms_px).substr(0, 5) +
+        " px: check the intrinsics, the grid size and pitch, and the setup (eye-in-hand or eye-to-hand)");
   progress.setProgress(1.0);
   return out;
 }
@@ -334,7 +335,8 @@ ImageHandEyeResult solveHandEyeFromImages(const ImageHandEyeData& data, const Ha
     if (!d) {
       const std::string problem = "no " + gridKindName(data.grid.kind) + " " + std::to_string(data.grid.rows) + "x" +
                                   std::to_string(data.grid.cols) + " target found" + where;
-      if (!data.skip_undetected) throwInput(path, problem + " (use --skip-undetected to drop such images)");
+      if (!data.skip_undetected)
+        throwInput(path, problem + " (remove the image from the list, or skip images without the target)");
       skipped.push_back(path + ": " + problem);
       continue;
     }

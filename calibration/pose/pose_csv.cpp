@@ -123,11 +123,11 @@ PoseCsv parsePoseCsv(const std::string& text, const std::string& source, std::op
     conv = PoseConvention::UR;
   } else if (hasAll(header, poseValueNames(PoseConvention::Kuka))) {
     throwInput(source,
-               "columns x,y,z,a,b,c need a rotation convention: give --convention (kuka, fanuc/yaskawa/rpy "
-               "or ur)");
+               "columns x,y,z,a,b,c need a rotation convention: choose the robot pose convention (kuka, "
+               "fanuc/yaskawa/rpy or ur)");
   } else {
     throwInput(source, "the header '" + joined(header) +
-                           "' names no pose columns (expected x,y,z,qw,qx,qy,qz; x,y,z,a,b,c with --convention; "
+                           "' names no pose columns (expected x,y,z,qw,qx,qy,qz; x,y,z,a,b,c with a chosen convention; "
                            "or m00..m33)");
   }
 
