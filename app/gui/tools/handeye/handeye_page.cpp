@@ -11,13 +11,17 @@
 #include <vtkTextProperty.h>
 #include <vtkTransform.h>
 
+#include <QCheckBox>
+#include <QClipboard>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPainter>
@@ -26,6 +30,7 @@
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "algorithms/core/atomic_file.h"
@@ -51,10 +56,6 @@ class FramesView : public QVTKOpenGLNativeWidget {
     renderer_->GradientBackgroundOn();
     renderer_->SetBackground(0.09, 0.10, 0.12);
     renderer_->SetBackground2(0.27, 0.29, 0.33);
-    legend_->GetTextProperty()->SetFontSize(14);
-    legend_->GetTextProperty()->SetColor(0.9, 0.9, 0.9);
-    legend_->SetDisplayPosition(8, 8);
-    renderer_->AddActor2D(legend_);
     setMinimumSize(320, 240);
   }
 
@@ -64,7 +65,9 @@ class FramesView : public QVTKOpenGLNativeWidget {
     bool labels;
   };
 
-  void setFrames(const std::vector<Frame>& frames, const QString& legend) {
+  // The caption is a label under the view (the page's framesCaption): a
+  // text actor in the view was cut off at its right edge in a narrow window.
+  void setFrames(const std::vector<Frame>& frames) {
     for (auto& a : axes_) renderer_->RemoveActor(a);
     axes_.clear();
     for (const auto& f : frames) {
@@ -94,7 +97,6 @@ class FramesView : public QVTKOpenGLNativeWidget {
       renderer_->AddActor(a);
       axes_.emplace_back(a);
     }
-    legend_->SetInput(legend.toUtf8().constData());
     // Fit to the frames themselves: vtkAxesActor's own bounds include its
     // label actors and come out far too large.
     double b[6] = {1e30, -1e30, 1e30, -1e30, 1e30, -1e30};
@@ -120,7 +122,6 @@ class FramesView : public QVTKOpenGLNativeWidget {
  private:
   vtkNew<vtkGenericOpenGLRenderWindow> window_;
   vtkNew<vtkRenderer> renderer_;
-  vtkNew<vtkTextActor> legend_;
   std::vector<vtkSmartPointer<vtkAxesActor>> axes_;
 };
 
@@ -167,7 +168,80 @@ class ResidualChart : public QWidget {
   std::vector<calib::PoseResidual> residuals_;
 };
 
+// ---- The pendant values ------------------------------------------------------
+
+// A table whose Ctrl+C copies the selected cells (tab between columns, a new
+// line between rows), so that a number or a whole frame goes into a pendant
+// or a program as shown.
+class CopyTable : public QTableWidget {
+ public:
+  using QTableWidget::QTableWidget;
+
+ protected:
+  void keyPressEvent(QKeyEvent* event) override {
+    if (!event->matches(QKeySequence::Copy)) {
+      QTableWidget::keyPressEvent(event);
+      return;
+    }
+    QModelIndexList cells = selectedIndexes();
+    if (cells.isEmpty()) return;
+    std::sort(cells.begin(), cells.end());  // row by row, then by column
+    QString text;
+    int row = cells.front().row();
+    bool first = true;
+    for (const QModelIndex& c : cells) {
+      if (isColumnHidden(c.column())) continue;
+      if (c.row() != row) {
+        text += QLatin1Char('\n');
+        row = c.row();
+        first = true;
+      }
+      if (!first) text += QLatin1Char('\t');
+      text += c.data().toString();
+      first = false;
+    }
+    QGuiApplication::clipboard()->setText(text);
+    event->accept();
+  }
+};
+
 namespace {
+
+// One row of the pendant box: a vendor's convention, the column heads and the
+// decimals of its position and its rotation values.
+struct PendantConvention {
+  PoseConvention convention;
+  const char* label;
+  std::vector<const char*> names;
+  bool metres;           // UR: metres and radians
+  int rotationDecimals;  // 4 for degrees, 6 for quaternions and radians
+};
+
+const std::vector<PendantConvention>& pendantConventions() {
+  static const std::vector<PendantConvention> all = {
+      {PoseConvention::Kuka,
+       QT_TRANSLATE_NOOP("wb::HandEyePage", "KUKA (X, Y, Z, A, B, C)"),
+       {"X", "Y", "Z", "A", "B", "C"},
+       false,
+       4},
+      {PoseConvention::Rpy,
+       QT_TRANSLATE_NOOP("wb::HandEyePage", "Fanuc, Yaskawa (X, Y, Z, W, P, R)"),
+       {"X", "Y", "Z", "W", "P", "R"},
+       false,
+       4},
+      {PoseConvention::Quaternion,
+       QT_TRANSLATE_NOOP("wb::HandEyePage", "ABB (X, Y, Z, q1, q2, q3, q4)"),
+       {"X", "Y", "Z", "q1", "q2", "q3", "q4"},
+       false,
+       6},
+      {PoseConvention::UR,
+       QT_TRANSLATE_NOOP("wb::HandEyePage", "UR (X, Y, Z, RX, RY, RZ as in p[…])"),
+       {"X", "Y", "Z", "RX", "RY", "RZ"},
+       true,
+       6},
+  };
+  return all;
+}
 
 std::optional<PoseConvention> conventionOf(const QString& name) {
   if (name == QLatin1String("auto")) return std::nullopt;
@@ -183,7 +257,8 @@ HandEyePage::HandEyePage(QWidget* parent) : QWidget(parent) { buildUi(); }
 HandEyePage::~HandEyePage() { jobs_.cancelAndWait(); }
 
 void HandEyePage::buildUi() {
-  auto* inputs = new QGroupBox(tr("Inputs"), this);
+  inputs_ = new QGroupBox(tr("Inputs"), this);
+  auto* inputs = inputs_;
   auto* form = new QFormLayout(inputs);
   setupBox_ = new QComboBox(inputs);
   setupBox_->setObjectName(QStringLiteral("setupBox"));
@@ -217,6 +292,10 @@ void HandEyePage::buildUi() {
   intrinsicsEdit_->setObjectName(QStringLiteral("intrinsicsEdit"));
   intrinsicsEdit_->setPlaceholderText(tr("fx,fy,cx,cy[,k1,k2,p1,p2,k3] or a YAML file; empty: calibrate"));
   form->addRow(tr("Intrinsics (images)"), intrinsicsEdit_);
+  skipBox_ = new QCheckBox(tr("Skip images without the target"), inputs);
+  skipBox_->setObjectName(QStringLiteral("skipUndetectedBox"));
+  skipBox_->setToolTip(tr("Leave out the images in which the target is not found instead of stopping"));
+  form->addRow(QString(), skipBox_);
   conventionBox_ = new QComboBox(inputs);
   conventionBox_->setObjectName(QStringLiteral("conventionBox"));
   for (const char* c : {"auto", "quat", "kuka", "rpy", "ur", "matrix"}) conventionBox_->addItem(QString::fromLatin1(c));
@@ -236,8 +315,10 @@ void HandEyePage::buildUi() {
   cancelButton_ = new QPushButton(tr("Cancel"), this);
   cancelButton_->setEnabled(false);
   saveButton_ = new QPushButton(tr("Save JSON…"), this);
+  saveButton_->setObjectName(QStringLiteral("saveButton"));
   saveButton_->setEnabled(false);
   exportButton_ = new QPushButton(tr("Export frames…"), this);
+  exportButton_->setObjectName(QStringLiteral("exportButton"));
   exportButton_->setEnabled(false);
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 1000);
@@ -257,10 +338,41 @@ void HandEyePage::buildUi() {
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->verticalHeader()->setVisible(false);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  // Takes the height left over; its own wish (a dozen rows) squeezed the inputs in a short window.
+  table_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Ignored);
+  table_->setMinimumHeight(100);
+  // The tool and the frame as a pendant takes them, in the chosen vendor's convention.
+  auto* pendant = new QGroupBox(tr("For the robot"), this);
+  auto* pendantLayout = new QVBoxLayout(pendant);
+  pendantBox_ = new QComboBox(pendant);
+  pendantBox_->setObjectName(QStringLiteral("pendantBox"));
+  for (const auto& p : pendantConventions()) pendantBox_->addItem(tr(p.label));
+  pendantBox_->setToolTip(
+      tr("KUKA: R = Rz(A) Ry(B) Rx(C); Fanuc, Yaskawa: R = Rz(R) Ry(P) Rx(W); ABB: quaternion, q1 the scalar part; "
+         "UR: metres and rotation vector in radians. Select cells and press Ctrl+C to copy them."));
+  pendantTable_ = new CopyTable(0, 8, pendant);
+  pendantTable_->setObjectName(QStringLiteral("pendantTable"));
+  pendantTable_->verticalHeader()->setVisible(false);
+  pendantTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  pendantTable_->horizontalHeader()->setStretchLastSection(true);
+  // Every number in full, never behind a scroll bar: the table is as wide as
+  // its columns and as high as its two rows.
+  pendantTable_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  pendantTable_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  pendantTable_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+  pendantTable_->setSizePolicy(QSizePolicy::Minimum, QSizePolicy::Fixed);
+  pendantTable_->setFixedHeight(pendantTable_->horizontalHeader()->sizeHint().height() +
+                                2 * pendantTable_->verticalHeader()->defaultSectionSize() +
+                                2 * pendantTable_->frameWidth());
+  pendantLayout->addWidget(pendantBox_);
+  pendantLayout->addWidget(pendantTable_);
   chart_ = new ResidualChart(this);
   chart_->setObjectName(QStringLiteral("residualChart"));
   frames_ = new FramesView(this);
   frames_->setObjectName(QStringLiteral("framesView"));
+  framesCaption_ = new QLabel(this);
+  framesCaption_->setObjectName(QStringLiteral("framesCaption"));
+  framesCaption_->setWordWrap(true);
 
   auto* left = new QWidget(this);
   auto* leftLayout = new QVBoxLayout(left);
@@ -269,13 +381,20 @@ void HandEyePage::buildUi() {
   leftLayout->addLayout(buttons);
   leftLayout->addWidget(summaryLabel_);
   leftLayout->addWidget(warningsLabel_);
+  leftLayout->addWidget(pendant);
   leftLayout->addWidget(table_, 1);
-  leftLayout->addWidget(chart_);
   auto* splitter = new QSplitter(Qt::Horizontal, this);
+  auto* right = new QWidget(this);
+  auto* rightLayout = new QVBoxLayout(right);
+  rightLayout->setContentsMargins(0, 0, 0, 0);
+  rightLayout->addWidget(frames_, 1);
+  rightLayout->addWidget(framesCaption_);
+  rightLayout->addWidget(chart_);  // here rather than on the left, which a short window squeezed
   splitter->addWidget(left);
-  splitter->addWidget(frames_);
+  splitter->addWidget(right);
   splitter->setStretchFactor(0, 1);
   splitter->setStretchFactor(1, 1);
+  splitter->setSizes({550, 450});  // room for the chart's title and the view; more space is shared out evenly
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(splitter);
 
@@ -286,6 +405,14 @@ void HandEyePage::buildUi() {
   connect(&jobs_, &JobRunner::cancelled, this, [this] { onFinished(nullptr, tr("Cancelled.")); });
   connect(robotEdit_, &QLineEdit::editingFinished, this, &HandEyePage::updatePreview);
   connect(conventionBox_, &QComboBox::currentTextChanged, this, &HandEyePage::updatePreview);
+  // Any change of an input makes the shown result someone else's.
+  for (QComboBox* box : {setupBox_, targetKindBox_, conventionBox_})
+    connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this, &HandEyePage::clearResult);
+  for (QLineEdit* edit : {robotEdit_, targetEdit_, gridEdit_, intrinsicsEdit_})
+    connect(edit, &QLineEdit::textChanged, this, &HandEyePage::clearResult);
+  connect(skipBox_, &QCheckBox::toggled, this, &HandEyePage::clearResult);
+  connect(targetKindBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, &HandEyePage::updateImageInputs);
+  connect(pendantBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, &HandEyePage::showPendantValues);
   connect(saveButton_, &QPushButton::clicked, this, [this] {
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Save the hand-eye result"), QString(), tr("JSON (*.json)"));
@@ -306,6 +433,7 @@ void HandEyePage::buildUi() {
     }
   });
   updatePreview();
+  updateImageInputs();
 }
 
 void HandEyePage::setSetup(calib::HandEyeSetup setup) {
@@ -326,8 +454,38 @@ void HandEyePage::setConvention(const QString& name) {
 }
 void HandEyePage::setGrid(const QString& grid) { gridEdit_->setText(grid); }
 void HandEyePage::setIntrinsics(const QString& intrinsics) { intrinsicsEdit_->setText(intrinsics); }
+void HandEyePage::setSkipUndetected(bool skip) { skipBox_->setChecked(skip); }
 QString HandEyePage::posePreview() const { return previewLabel_->text(); }
 bool HandEyePage::isRunning() const { return jobs_.isBusy(); }
+
+void HandEyePage::updateImageInputs() {
+  const bool images = static_cast<TargetKind>(targetKindBox_->currentIndex()) == TargetKind::Images;
+  auto* form = static_cast<QFormLayout*>(inputs_->layout());
+  for (QWidget* w :
+       {static_cast<QWidget*>(gridEdit_), static_cast<QWidget*>(intrinsicsEdit_), static_cast<QWidget*>(skipBox_)}) {
+    w->setEnabled(images);
+    if (QWidget* label = form->labelForField(w)) label->setEnabled(images);
+  }
+}
+
+void HandEyePage::clearResult() {
+  ++inputsVersion_;  // a run under way drops its result when it arrives
+  const bool had = result_ != nullptr;
+  result_.reset();
+  robotPoses_.clear();
+  saveButton_->setEnabled(false);
+  exportButton_->setEnabled(false);
+  if (!jobs_.isBusy()) {  // else the run's "Calibrating…" and its bar stay
+    progress_->setValue(0);
+    summaryLabel_->setText(had ? tr("The inputs changed: press Calibrate for a new result.") : QString());
+  }
+  warningsLabel_->clear();
+  table_->setRowCount(0);
+  pendantTable_->setRowCount(0);
+  chart_->setResiduals({});
+  frames_->setFrames({});
+  framesCaption_->clear();
+}
 
 void HandEyePage::browseRobot() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Robot poses"), QString(), tr("CSV (*.csv *.txt)"));
@@ -376,55 +534,65 @@ void HandEyePage::run() {
   const std::string convention = conventionBox_->currentText().toStdString();
   const std::string grid = gridEdit_->text().toStdString(), intrinsics = intrinsicsEdit_->text().toStdString();
   const auto kind = static_cast<TargetKind>(targetKindBox_->currentIndex());
+  const bool skipUndetected = skipBox_->isChecked();
+  const int version = inputsVersion_;
+  inputs_->setEnabled(false);  // the result belongs to these inputs
   runButton_->setEnabled(false);
   cancelButton_->setEnabled(true);
   progress_->setValue(0);
   summaryLabel_->setText(tr("Calibrating…"));
   warningsLabel_->clear();
 
-  jobs_.start(
-      tr("Calibrating…"),
-      [this, robot, target, setupText, convention, grid, intrinsics, kind](Progress& progress) -> JobRunner::Finish {
-        std::shared_ptr<calib::HandEyeResult> result;
-        calib::PoseList poses;
-        const calib::HandEyeSetup setup = calib::parseSetup(setupText, "setup");
-        std::optional<PoseConvention> conv;
-        if (convention != "auto") conv = parsePoseConvention(convention, "convention");
-        if (robot.empty()) throwInput("", "choose the robot pose file");
-        if (target.empty()) throwInput("", "choose the observation file");
-        const calib::PoseCsv robotCsv = calib::readPoseCsv(robot, conv);
-        poses = robotCsv.poses;
-        if (kind == TargetKind::PoseCsv) {
-          calib::HandEyeData data;
-          data.setup = setup;
-          data.base_T_gripper = robotCsv.poses;
-          data.camera_T_target = calib::readPoseCsv(target).poses;
-          data.source = robot;
-          result = std::make_shared<calib::HandEyeResult>(calib::solveHandEye(data, {}, progress));
-        } else if (kind == TargetKind::Images) {
-          calib::ImageHandEyeData data;
-          data.setup = setup;
-          data.base_T_gripper = robotCsv.poses;
-          data.image_paths = calib::readImageList(target, &data.list_lines);
-          data.grid = calib::parseGridSpec(grid, "grid");
-          if (!intrinsics.empty()) data.intrinsics = calib::parseIntrinsics(intrinsics, "intrinsics");
-          data.source = target;
-          result = std::make_shared<calib::HandEyeResult>(calib::solveHandEyeFromImages(data, {}, progress).result);
-        } else {
-          const auto obs = calib::readPointObservationsCsv(target, robotCsv.poses.size());
-          result = std::make_shared<calib::HandEyeResult>(
-              calib::solveHandEyeFromPoints(setup, robotCsv.poses, obs, {}, target, progress).result);
-        }
-        return [this, result, poses] {
-          robotPoses_ = poses;
-          onFinished(result, QString());
-        };
-      });
+  jobs_.start(tr("Calibrating…"),
+              [this, robot, target, setupText, convention, grid, intrinsics, kind, skipUndetected,
+               version](Progress& progress) -> JobRunner::Finish {
+                std::shared_ptr<calib::HandEyeResult> result;
+                calib::PoseList poses;
+                const calib::HandEyeSetup setup = calib::parseSetup(setupText, "setup");
+                std::optional<PoseConvention> conv;
+                if (convention != "auto") conv = parsePoseConvention(convention, "convention");
+                if (robot.empty()) throwInput("", "choose the robot pose file");
+                if (target.empty()) throwInput("", "choose the observation file");
+                const calib::PoseCsv robotCsv = calib::readPoseCsv(robot, conv);
+                poses = robotCsv.poses;
+                if (kind == TargetKind::PoseCsv) {
+                  calib::HandEyeData data;
+                  data.setup = setup;
+                  data.base_T_gripper = robotCsv.poses;
+                  data.camera_T_target = calib::readPoseCsv(target).poses;
+                  data.source = robot;
+                  result = std::make_shared<calib::HandEyeResult>(calib::solveHandEye(data, {}, progress));
+                } else if (kind == TargetKind::Images) {
+                  calib::ImageHandEyeData data;
+                  data.setup = setup;
+                  data.base_T_gripper = robotCsv.poses;
+                  data.image_paths = calib::readImageList(target, &data.list_lines);
+                  data.grid = calib::parseGridSpec(grid, "grid");
+                  if (!intrinsics.empty()) data.intrinsics = calib::parseIntrinsics(intrinsics, "intrinsics");
+                  data.skip_undetected = skipUndetected;
+                  data.source = target;
+                  result =
+                      std::make_shared<calib::HandEyeResult>(calib::solveHandEyeFromImages(data, {}, progress).result);
+                } else {
+                  const auto obs = calib::readPointObservationsCsv(target, robotCsv.poses.size());
+                  result = std::make_shared<calib::HandEyeResult>(
+                      calib::solveHandEyeFromPoints(setup, robotCsv.poses, obs, {}, target, progress).result);
+                }
+                return [this, result, poses, version] {
+                  if (version != inputsVersion_) {
+                    onFinished(nullptr, tr("the inputs changed during the run; press Calibrate again."));
+                    return;
+                  }
+                  robotPoses_ = poses;
+                  onFinished(result, QString());
+                };
+              });
 }
 
 void HandEyePage::cancel() { jobs_.cancel(); }
 
 void HandEyePage::onFinished(std::shared_ptr<calib::HandEyeResult> result, QString error) {
+  inputs_->setEnabled(true);
   runButton_->setEnabled(true);
   cancelButton_->setEnabled(false);
   progress_->setValue(result ? 1000 : 0);
@@ -494,10 +662,61 @@ void HandEyePage::showResult() {
       frames.push_back({A * r.world, small * 0.8, false});  // the target rides on the flange
   }
   frames.push_back({eih ? r.world : r.hand_eye, big * 0.7, true});  // the fixed target or camera
-  frames_->setFrames(frames, eih ? tr("base (large), flange poses and camera at each pose (small), target")
-                                 : tr("base (large), flange poses and target at each pose (small), camera"));
+  frames_->setFrames(frames);
+  framesCaption_->setText(eih ? tr("base (large), flange poses and camera at each pose (small), target")
+                              : tr("base (large), flange poses and target at each pose (small), camera"));
+  showPendantValues();
   saveButton_->setEnabled(true);
   exportButton_->setEnabled(true);
+}
+
+// The tool (on the flange) and the frame (in the base) in the chosen vendor's
+// convention, from poseToValues: the same numbers as the exported files.
+void HandEyePage::showPendantValues() {
+  pendantTable_->clearContents();
+  const PendantConvention& pc = pendantConventions()[std::max(pendantBox_->currentIndex(), 0)];
+  const QString length = pc.metres ? tr("m") : tr("mm");
+  const QString angle = pc.convention == PoseConvention::Quaternion ? QString() : pc.metres ? tr("rad") : tr("deg");
+  QStringList heads = {tr("Transform")};
+  for (std::size_t k = 0; k < pc.names.size(); ++k) {
+    const QString unit = k < 3 ? length : angle;
+    heads << (unit.isEmpty() ? QString::fromLatin1(pc.names[k])
+                             : QStringLiteral("%1 (%2)").arg(QString::fromLatin1(pc.names[k]), unit));
+  }
+  while (heads.size() < pendantTable_->columnCount()) heads << QString();
+  pendantTable_->setHorizontalHeaderLabels(heads);
+  for (int c = 1; c < pendantTable_->columnCount(); ++c)
+    pendantTable_->setColumnHidden(c, c > static_cast<int>(pc.names.size()));
+  if (!result_) {
+    pendantTable_->setRowCount(0);
+    pendantTable_->resizeColumnsToContents();
+    pendantTable_->updateGeometry();
+    return;
+  }
+  const calib::HandEyeResult& r = *result_;
+  const bool eih = r.setup == calib::HandEyeSetup::kEyeInHand;
+  struct Row {
+    QString name;
+    const calib::Pose& pose;
+  };
+  const Row rows[] = {
+      {tr("Tool %1").arg(QString::fromLatin1(eih ? calib::handEyeKey(r.setup) : calib::worldKey(r.setup))),
+       eih ? r.hand_eye : r.world},
+      {tr("Frame %1").arg(QString::fromLatin1(eih ? calib::worldKey(r.setup) : calib::handEyeKey(r.setup))),
+       eih ? r.world : r.hand_eye}};
+  pendantTable_->setRowCount(2);
+  for (int i = 0; i < 2; ++i) {
+    pendantTable_->setItem(i, 0, new QTableWidgetItem(rows[i].name));
+    const std::vector<double> v = poseToValues(rows[i].pose, pc.convention);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      const int decimals = k < 3 ? (pc.metres ? 6 : 3) : pc.rotationDecimals;
+      auto* item = new QTableWidgetItem(fixedText(v[k], decimals));
+      item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      pendantTable_->setItem(i, static_cast<int>(k) + 1, item);
+    }
+  }
+  pendantTable_->resizeColumnsToContents();
+  pendantTable_->updateGeometry();
 }
 
 QImage HandEyePage::renderToImage() {

@@ -4,7 +4,9 @@
 // convention (the first pose is decoded at once, so a wrong convention shows),
 // run on a worker thread with progress, see base, flange poses, camera and
 // target in 3D, the residual table with outliers highlighted and a bar chart,
-// the uncertainty and the warnings, save the JSON and export the vendor frames.
+// the uncertainty and the warnings, the tool and frame as each robot vendor's
+// pendant takes them, save the JSON and export the vendor frames. A changed
+// input clears the result (Save and Export wait for the next run).
 // Self-contained: the main window only has to add it as a page.
 #include <QImage>
 #include <QWidget>
@@ -13,7 +15,9 @@
 #include "calibration/handeye/handeye.h"
 #include "widgets/job_runner.h"
 
+class QCheckBox;
 class QComboBox;
+class QGroupBox;
 class QLabel;
 class QLineEdit;
 class QProgressBar;
@@ -41,6 +45,7 @@ class HandEyePage : public QWidget {
   void setConvention(const QString& name);  // "auto" or a convention name
   void setGrid(const QString& grid);
   void setIntrinsics(const QString& intrinsics);  // empty: calibrate from the images
+  void setSkipUndetected(bool skip);              // images: drop those without the target
 
   // Starts the calibration on a worker thread; finished() follows.
   void run();
@@ -68,6 +73,11 @@ class HandEyePage : public QWidget {
   void updatePreview();
   void onFinished(std::shared_ptr<calib::HandEyeResult> result, QString error);
   void showResult();
+  void showPendantValues();
+  // Any input changed: the shown result no longer belongs to the inputs.
+  void clearResult();
+  // Grid, intrinsics and skipping apply to images only.
+  void updateImageInputs();
   void browseRobot();
   void browseTarget();
 
@@ -78,6 +88,8 @@ class HandEyePage : public QWidget {
   QComboBox* conventionBox_ = nullptr;
   QLineEdit* gridEdit_ = nullptr;
   QLineEdit* intrinsicsEdit_ = nullptr;
+  QCheckBox* skipBox_ = nullptr;
+  QGroupBox* inputs_ = nullptr;
   QLabel* previewLabel_ = nullptr;
   QPushButton* runButton_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
@@ -87,13 +99,17 @@ class HandEyePage : public QWidget {
   QLabel* summaryLabel_ = nullptr;
   QLabel* warningsLabel_ = nullptr;
   QTableWidget* table_ = nullptr;
+  QComboBox* pendantBox_ = nullptr;
+  QTableWidget* pendantTable_ = nullptr;
   ResidualChart* chart_ = nullptr;
   FramesView* frames_ = nullptr;
+  QLabel* framesCaption_ = nullptr;
 
   JobRunner jobs_;
   std::shared_ptr<calib::HandEyeResult> result_;
   calib::PoseList robotPoses_;  // of the last run, for the 3D view
   QString lastError_;
+  int inputsVersion_ = 0;  // counts input changes; a run's result of older inputs is dropped
 };
 
 }  // namespace wb
