@@ -401,6 +401,74 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>base (large), flange poses and target at each pose (small), camera</source>
         <translation>Basis (groß), Flanschposen und Target in jeder Pose (klein), Kamera</translation>
     </message>
+    <message>
+        <source>KUKA (X, Y, Z, A, B, C)</source>
+        <translation>KUKA (X, Y, Z, A, B, C)</translation>
+    </message>
+    <message>
+        <source>Fanuc, Yaskawa (X, Y, Z, W, P, R)</source>
+        <translation>Fanuc, Yaskawa (X, Y, Z, W, P, R)</translation>
+    </message>
+    <message>
+        <source>ABB (X, Y, Z, q1, q2, q3, q4)</source>
+        <translation>ABB (X, Y, Z, q1, q2, q3, q4)</translation>
+    </message>
+    <message>
+        <source>UR (X, Y, Z, RX, RY, RZ as in p[…])</source>
+        <translation>UR (X, Y, Z, RX, RY, RZ wie in p[…])</translation>
+    </message>
+    <message>
+        <source>Skip images without the target</source>
+        <translation>Bilder ohne Target überspringen</translation>
+    </message>
+    <message>
+        <source>Leave out the images in which the target is not found instead of stopping</source>
+        <translation>Bilder, in denen das Target nicht gefunden wird, auslassen statt abzubrechen</translation>
+    </message>
+    <message>
+        <source>For the robot</source>
+        <translation>Für den Roboter</translation>
+    </message>
+    <message>
+        <source>KUKA: R = Rz(A) Ry(B) Rx(C); Fanuc, Yaskawa: R = Rz(R) Ry(P) Rx(W); ABB: quaternion, q1 the scalar part; UR: metres and rotation vector in radians. Select cells and press Ctrl+C to copy them.</source>
+        <translation>KUKA: R = Rz(A) Ry(B) Rx(C); Fanuc, Yaskawa: R = Rz(R) Ry(P) Rx(W); ABB: Quaternion, q1 der Skalarteil; UR: Meter und Rotationsvektor in Radiant. Zellen auswählen und Strg+C drücken, um sie zu kopieren.</translation>
+    </message>
+    <message>
+        <source>The inputs changed: press Calibrate for a new result.</source>
+        <translation>Die Eingaben haben sich geändert: für ein neues Ergebnis auf Kalibrieren drücken.</translation>
+    </message>
+    <message>
+        <source>the inputs changed during the run; press Calibrate again.</source>
+        <translation>die Eingaben haben sich während des Laufs geändert; erneut auf Kalibrieren drücken.</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <source>rad</source>
+        <translation>rad</translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation>deg</translation>
+    </message>
+    <message>
+        <source>Transform</source>
+        <translation>Transformation</translation>
+    </message>
+    <message>
+        <source>Tool %1</source>
+        <translation>Werkzeug %1</translation>
+    </message>
+    <message>
+        <source>Frame %1</source>
+        <translation>Koordinatensystem %1</translation>
+    </message>
 </context>
 <context>
     <name>wb::HistogramWidget</name>

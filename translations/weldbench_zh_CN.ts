@@ -401,6 +401,74 @@ Save it anyway, with the warning in its header?</source>
         <source>base (large), flange poses and target at each pose (small), camera</source>
         <translation>基坐标系（大）、各位姿下的法兰和标定板（小）、相机</translation>
     </message>
+    <message>
+        <source>KUKA (X, Y, Z, A, B, C)</source>
+        <translation>KUKA（X, Y, Z, A, B, C）</translation>
+    </message>
+    <message>
+        <source>Fanuc, Yaskawa (X, Y, Z, W, P, R)</source>
+        <translation>发那科、安川（X, Y, Z, W, P, R）</translation>
+    </message>
+    <message>
+        <source>ABB (X, Y, Z, q1, q2, q3, q4)</source>
+        <translation>ABB（X, Y, Z, q1, q2, q3, q4）</translation>
+    </message>
+    <message>
+        <source>UR (X, Y, Z, RX, RY, RZ as in p[…])</source>
+        <translation>UR（X, Y, Z, RX, RY, RZ，同 p[…]）</translation>
+    </message>
+    <message>
+        <source>Skip images without the target</source>
+        <translation>跳过未检测到标定板的图像</translation>
+    </message>
+    <message>
+        <source>Leave out the images in which the target is not found instead of stopping</source>
+        <translation>略过找不到标定板的图像，而不是停止</translation>
+    </message>
+    <message>
+        <source>For the robot</source>
+        <translation>用于机器人</translation>
+    </message>
+    <message>
+        <source>KUKA: R = Rz(A) Ry(B) Rx(C); Fanuc, Yaskawa: R = Rz(R) Ry(P) Rx(W); ABB: quaternion, q1 the scalar part; UR: metres and rotation vector in radians. Select cells and press Ctrl+C to copy them.</source>
+        <translation>KUKA：R = Rz(A) Ry(B) Rx(C)；发那科、安川：R = Rz(R) Ry(P) Rx(W)；ABB：四元数，q1 为标量部分；UR：米和旋转向量（弧度）。选中单元格并按 Ctrl+C 复制。</translation>
+    </message>
+    <message>
+        <source>The inputs changed: press Calibrate for a new result.</source>
+        <translation>输入已更改：请点击“标定”以获得新结果。</translation>
+    </message>
+    <message>
+        <source>the inputs changed during the run; press Calibrate again.</source>
+        <translation>运行期间输入已更改；请再次点击“标定”。</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <source>rad</source>
+        <translation>rad</translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation>deg</translation>
+    </message>
+    <message>
+        <source>Transform</source>
+        <translation>变换</translation>
+    </message>
+    <message>
+        <source>Tool %1</source>
+        <translation>工具 %1</translation>
+    </message>
+    <message>
+        <source>Frame %1</source>
+        <translation>坐标系 %1</translation>
+    </message>
 </context>
 <context>
     <name>wb::HistogramWidget</name>
