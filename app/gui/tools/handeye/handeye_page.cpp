@@ -434,6 +434,7 @@ void HandEyePage::buildUi() {
   });
   updatePreview();
   updateImageInputs();
+  showPendantValues();  // the column heads of the first convention
 }
 
 void HandEyePage::setSetup(calib::HandEyeSetup setup) {
