@@ -724,8 +724,7 @@ SeamMatchResult matchSeam(const std::vector<Vector3d>& observed_in, const SeamMo
     IcpOutcome sub;  // the best start's ICP on the subsample
     Start start;
     double sub_score = std::numeric_limits<double>::infinity();
-    Isometry3d second_T = Isometry3d::Identity();  // the next-best start's placement
-    double second_score = std::numeric_limits<double>::infinity();
+    std::vector<std::pair<Isometry3d, double>> tried;  // every start's placement and score
     int spent = 0;
   };
   std::vector<Candidate> cands(library.models.size());
@@ -758,15 +757,11 @@ SeamMatchResult matchSeam(const std::vector<Vector3d>& observed_in, const SeamMo
       double sc = 0;
       for (const Foot& f : icp.feet) sc += std::min(f.d2, tau2);
       sc /= double(sub.size());
+      c.tried.emplace_back(icp.T, sc);
       if (sc < c.sub_score) {
-        c.second_T = c.sub.T;
-        c.second_score = c.sub_score;
         c.sub_score = sc;
         c.sub = std::move(icp);
         c.start = st;
-      } else if (sc < c.second_score) {
-        c.second_T = icp.T;
-        c.second_score = sc;
       }
     }
     r.scores.push_back(s);
@@ -840,13 +835,15 @@ SeamMatchResult matchSeam(const std::vector<Vector3d>& observed_in, const SeamMo
     // Another placement of the same model that fits as well but puts the
     // path elsewhere: a symmetric stretch (a lobe of an S) says too little.
     const Candidate& c = cands[std::size_t(r.chosen)];
-    if (c.second_score <= c.sub_score * (1 + margin) + 1e-12) {
-      const double gap = placementGap(model, r.model_T_observed, c.second_T);
-      if (gap > inlier_mm)
-        r.warnings.push_back("ambiguous placement of " + r.model + ": another placement fits as well (score " +
-                             formatNumber(c.second_score) + " against " + formatNumber(c.sub_score) +
-                             " mm2 on the subsample) but moves the path by up to " + formatNumber(gap) +
-                             " mm; observe more of the seam");
+    for (const auto& [T, score] : c.tried) {
+      if (score > c.sub_score * (1 + margin) + 1e-12) continue;
+      const double gap = placementGap(model, r.model_T_observed, T);
+      if (gap <= inlier_mm) continue;  // the same placement, or a symmetric one with the same path
+      r.warnings.push_back("ambiguous placement of " + r.model + ": another placement fits as well (score " +
+                           formatNumber(score) + " against " + formatNumber(c.sub_score) +
+                           " mm2 on the subsample) but moves the path by up to " + formatNumber(gap) +
+                           " mm; observe more of the seam");
+      break;
     }
   }
   SeamModelScore again;

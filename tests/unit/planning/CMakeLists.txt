@@ -2,6 +2,7 @@
 # the paper's chain beside ours, fillet seam paths, B-splines, Squad.
 wb_unit_test(test_planning
   SOURCES test_mesh_planner.cpp test_mesh_scenes.cpp test_trajectory.cpp test_fillet_seam.cpp test_saddle.cpp test_vgroove.cpp
+    test_seam_match.cpp
   LIBS weldbench_planning weldbench_simulation weldbench_export)
 
 # The pipe-saddle planner against the simulator's truth, every kind, three
@@ -57,4 +58,13 @@ if(TARGET weldbench-cli)
   add_dependencies(test_cli_vgroove weldbench-cli)
   add_test(NAME cli_vgroove COMMAND test_cli_vgroove)
   set_tests_properties(cli_vgroove PROPERTIES LABELS cli)
+
+  add_executable(test_cli_match test_cli_match.cpp)
+  target_link_libraries(test_cli_match PRIVATE weldbench_planning GTest::gtest GTest::gtest_main
+                        nlohmann_json::nlohmann_json weldbench_warnings)
+  target_include_directories(test_cli_match PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(test_cli_match PRIVATE WB_CLI="$<TARGET_FILE:weldbench-cli>")
+  add_dependencies(test_cli_match weldbench-cli)
+  add_test(NAME cli_match COMMAND test_cli_match)
+  set_tests_properties(cli_match PROPERTIES LABELS cli)
 endif()
