@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -143,6 +144,50 @@ TEST_F(MatchCli, AddModelFromPointsAndFromAPlanThenMatch) {
   r = cli("match " + p("observed.csv") + " --models " + p("grown.json") + " --json -");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(json::parse(r.out)["model"], "");
+}
+
+// From images to the robot path: a pipe frame rendered by the simulator, the
+// seam found in it (`seam`), matched to a library of the simulator's own
+// saddles (branch radius 25, 30 and 35 mm) in their part frames. The truth is
+// the frame's camera_T_part.
+TEST_F(MatchCli, SeamFromAPipeFrameMatchedEndToEnd) {
+  json lib = {{"models", json::array()}};
+  for (int r : {25, 30, 35}) {
+    const std::string prefix = p("m" + std::to_string(r));
+    ASSERT_EQ(cli("simulate pipe --branch-radius-mm " + std::to_string(r) + " --frame " + prefix + " --json " + prefix +
+                  "_sim.json")
+                  .code,
+              0);
+    const json t = json::parse(slurp(prefix + "_truth.json"));
+    const Eigen::Isometry3d part_T_camera = matrix(t["camera_T_part"]).inverse();
+    std::vector<Eigen::Vector3d> curve;
+    for (const auto& s : t["seams"])
+      if (s["name"] == "intersection")
+        for (const auto& q : s["points"]) curve.push_back(part_T_camera * Eigen::Vector3d(q[0], q[1], q[2]));
+    ASSERT_GT(curve.size(), 100u);
+    lib["models"].push_back({{"name", "saddle-r" + std::to_string(r)}, {"closed", true}, {"points", points(curve)}});
+  }
+  std::ofstream(p("pipes.json")) << lib.dump();
+  // The observed part: the 30 mm branch seen with another seed's noise.
+  ASSERT_EQ(cli("simulate pipe --seed 5 --frame " + p("obs") + " --json " + p("obs_sim.json")).code, 0);
+  const CliRun s = cli("seam --image " + p("obs.png") + " --cloud " + p("obs.pcd") + " --intrinsics " + p("obs.yaml") +
+                       " -o " + p("obs_seam.csv") + " --json " + p("obs_seam.json"));
+  ASSERT_EQ(s.code, 0) << s.err;
+  const CliRun r = cli("match " + p("obs_seam.csv") + " --models " + p("pipes.json") + " --json " + p("e2e.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(slurp(p("e2e.json")));
+  EXPECT_EQ(j["model"], "saddle-r30");
+  const json t = json::parse(slurp(p("obs_truth.json")));
+  const Eigen::Isometry3d camera_T_part = matrix(t["camera_T_part"]);
+  const Eigen::Isometry3d estimate = matrix(j["model_T_observed"]).inverse();
+  // Against the true curve: the orthogonal saddle's symmetric placement is the same path.
+  wb::SeamModel m30;
+  m30.closed = true;
+  for (const auto& q : lib["models"][1]["points"]) m30.points.emplace_back(q[0], q[1], q[2]);
+  const wb::test::PathError e = wb::test::pathError(m30, estimate, camera_T_part);
+  std::printf("end to end: %zu seam points, path RMS %.3f mm, max %.3f mm\n", j["observed_points"].get<std::size_t>(),
+              e.rms, e.max);
+  EXPECT_LT(e.rms, 0.1);  // the whole loop, from the stretch the camera saw
 }
 
 TEST_F(MatchCli, BadInputsExitTwoWithOneLine) {
