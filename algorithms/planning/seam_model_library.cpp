@@ -8,6 +8,7 @@
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/json_input.h"
+#include "algorithms/planning/fillet_seam_planner.h"
 #include "algorithms/planning/plan_reader.h"
 #include "algorithms/planning/torch_frame.h"
 #include "algorithms/planning/trajectory/bspline.h"
@@ -204,6 +205,19 @@ json seamModelLibraryToJson(const SeamModelLibrary& library) {
   json models = json::array();
   for (const auto& m : library.models) models.push_back(seamModelToJson(m));
   return {{"version", 1}, {"units", "mm"}, {"models", models}};
+}
+
+const StageDecl& seamModelFromPlanDecl() {
+  static const StageDecl d{
+      "seam_model_from_plan",
+      QT_TRANSLATE_NOOP("wb::Params", "Model seam from a plan"),
+      QT_TRANSLATE_NOOP("wb::Params", "A library model made from an earlier plan's first arc weld."),
+      {Param::from(filletSeamDecl().at("standoff_mm"))
+           .byDefault(0.0)
+           .help(QT_TRANSLATE_NOOP("wb::Params",
+                                   "How far the plan's tool centre point is from the seam, up the torch axis: the "
+                                   "model's seam is that far along the tool's Z from each pose."))}};
+  return d;
 }
 
 SeamModel seamModelFromPlan(const Plan& plan, const std::string& name, double standoff_mm) {

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/core/params.h"
 #include "algorithms/planning/plan.h"
 
 namespace wb {
@@ -57,6 +58,9 @@ nlohmann::json seamModelLibraryToJson(const SeamModelLibrary& library);
 // is standoff_mm above the seam), its process and speeds. InputError naming
 // the plan's source when it has no arc weld.
 SeamModel seamModelFromPlan(const Plan& plan, const std::string& name, double standoff_mm);
+// The options of making a model from a plan (standoff_mm, as the fillet
+// planner declares it, default 0).
+const StageDecl& seamModelFromPlanDecl();
 // A model from seam points (a CAD tool's CSV, a seam found earlier); the
 // seam is closed when its ends lie within 1.5 of its mean spacing.
 SeamModel seamModelFromPoints(const std::vector<Eigen::Vector3d>& points, const std::string& name,

@@ -18,21 +18,18 @@ bool endsWith(const std::string& s, const std::string& tail) {
 // match --add-model NAME FILE --models MODELS.json: FILE is a plan (.json)
 // or seam points (CSV x,y,z); the library is created when it does not exist.
 int addModel(const Args& args) {
-  args.checkKnownOptions({"add_model", "models", "standoff_mm"});
+  const StageDecl& decl = seamModelFromPlanDecl();
+  std::vector<std::string> allowed = {"add_model", "models"};
+  for (const auto& p : decl.params) allowed.push_back(p.key);
+  args.checkKnownOptions(allowed);
   const std::string name = args.get("add_model");
   const std::string from = args.requirePositional(0, "PLAN.json or SEAM.csv (the model's seam)");
   args.checkPositionalCount(1);
   if (!args.has("models")) throwInput("match", "missing --models MODELS.json (the library to add the model to)");
   const std::string lib_path = args.get("models");
   if (name.empty()) throwInput("--add-model", "the model needs a name");
-  double standoff = 0;
-  if (args.has("standoff_mm")) {
-    const std::string t = args.get("standoff_mm");
-    char* end = nullptr;
-    standoff = std::strtod(t.c_str(), &end);
-    if (t.empty() || *end != '\0' || !std::isfinite(standoff) || standoff < 0 || standoff > 1000)
-      throwInput("--standoff-mm", "'" + t + "' is not a distance in [0, 1000] mm");
-  }
+  const nlohmann::json options = args.validatedValues(decl, "match --add-model");
+  const double standoff = options[decl.params[0].key].get<double>();
   std::error_code ec;
   if (std::filesystem::is_directory(lib_path, ec))
     throwInput(lib_path, "--add-model writes one library file, not a folder");
@@ -46,8 +43,11 @@ int addModel(const Args& args) {
   AtomicFileSet files;
   checkOutputs(args, {{lib_path, "--models"}});
   files.add(lib_path, seamModelLibraryToJson(lib).dump(2) + "\n");
-  nlohmann::json j = {{"models", lib_path}, {"added", name},           {"points", m.points.size()},
-                      {"closed", m.closed}, {"poses", m.poses.size()}, {"count", lib.models.size()}};
+  nlohmann::json j = {{"models", lib_path},
+                      {"added", name},
+                      {"points", m.points.size()},
+                      {"poses", m.poses.size()},
+                      {"library_models", lib.models.size()}};
   emitJson(args, j, files);
   return kExitOk;
 }
@@ -75,8 +75,9 @@ std::string helpMatch() {
          "warnings, timing_ms, method, and with --plan: plan, plan_frame.\n\noptions:\n"
          "  --models <file|folder>         the model library\n"
          "  --preset <name>                paper004: seed 004's method\n"
-         "  --add-model <name>             add the positional PLAN.json or SEAM.csv to --models as this model\n"
-         "  --standoff-mm <mm>             with --add-model from a plan: the wire tip's height above the seam (0)\n" +
+         "  --add-model <name>             add the positional PLAN.json or SEAM.csv to --models as this "
+         "model\n" +
+         describeOptions(seamModelFromPlanDecl()) +
          planFrameHelp("the chosen model's path moved onto the part, as a plan (DESIGN §4)") +
          describeOptions(seamMatcherDecl());
 }

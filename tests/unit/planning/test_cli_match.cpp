@@ -129,13 +129,13 @@ TEST_F(MatchCli, AddModelFromPointsAndFromAPlanThenMatch) {
   writeCsv(p("s12.csv"), wb::test::sSeam(12, 150));
   CliRun r = cli("match --add-model S12 " + p("s12.csv") + " --models " + p("grown.json") + " --json -");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(json::parse(r.out)["count"], 1);
+  EXPECT_EQ(json::parse(r.out)["library_models"], 1);
   // The plan written by the first test: its poses are on the observed seam (standoff 0).
   ASSERT_EQ(cli("match " + p("observed.csv") + " --models " + p("models.json") + " --plan " + p("plan2.json")).code, 0);
   r = cli("match --add-model from-plan " + p("plan2.json") + " --models " + p("grown.json") + " --json -");
   ASSERT_EQ(r.code, 0) << r.err;
   const json added = json::parse(r.out);
-  EXPECT_EQ(added["count"], 2);
+  EXPECT_EQ(added["library_models"], 2);
   EXPECT_EQ(added["poses"], wb::test::sSeam(12, 150).size());
   // A name already there is refused and the library is unchanged.
   const std::string before = slurp(p("grown.json"));
