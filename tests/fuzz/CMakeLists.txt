@@ -13,6 +13,7 @@ wb_fuzz_target(fuzz_recipe_parser weldbench_recipe)
 wb_fuzz_target(fuzz_text_cloud_reader weldbench_io)
 wb_fuzz_target(fuzz_pcd_ply_reader weldbench_io)
 wb_fuzz_target(fuzz_plan_parser weldbench_planning)
+wb_fuzz_target(fuzz_seam_model_library weldbench_planning)
 # The pose CSV reader alone, without the rest of the calibration library
 # (OpenCV, Ceres), to keep the fuzz build small.
 wb_fuzz_target(fuzz_pose_csv weldbench_core)
