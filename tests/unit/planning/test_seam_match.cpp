@@ -3,7 +3,11 @@
 // reading and refusals, and the matcher's choices on small cases.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "algorithms/core/error.h"
 #include "algorithms/planning/seam_matcher.h"
@@ -115,6 +119,26 @@ TEST(SeamModelLibrary, RefusalsNameTheModelAndTheProblem) {
                 .find("needs at least 4"),
             std::string::npos);
   EXPECT_NE(bad("[1, 2").find("lib.json: not valid JSON"), std::string::npos);
+}
+
+TEST(SeamModelLibrary, AFolderOfFilesNamesUniqueAcrossThem) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("wb_models_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "a.json") << R"({"models": [{"name": "A", "points": [[0,0,0],[1,0,0]]}]})";
+  std::ofstream(dir / "b.json") << R"({"name": "B", "points": [[0,0,0],[0,1,0]]})";  // a file holding one model
+  std::ofstream(dir / "notes.txt") << "not a model";
+  const SeamModelLibrary lib = loadSeamModelLibrary(dir.string());
+  ASSERT_EQ(lib.models.size(), 2u);
+  EXPECT_EQ(lib.models[0].name, "A");
+  EXPECT_EQ(lib.models[1].name, "B");
+  std::ofstream(dir / "c.json") << R"({"models": [{"name": "A", "points": [[0,0,0],[2,0,0]]}]})";
+  const std::string e = errorOf([&] { loadSeamModelLibrary(dir.string()); });
+  EXPECT_NE(e.find("c.json: models[0] \"A\": the name is used twice"), std::string::npos) << e;
+  EXPECT_NE(e.find("a.json"), std::string::npos) << e;
+  fs::remove_all(dir);
+  EXPECT_NE(errorOf([&] { loadSeamModelLibrary(dir.string()); }).find("cannot open"), std::string::npos);
 }
 
 TEST(SeamModelLibrary, FromAPlanTheSeamBelowTheWireTip) {
