@@ -11,6 +11,8 @@ std::vector<std::string> Cloud::fieldNames() const {
   if (hasIntensity()) f.push_back("intensity");
   if (hasRgb()) f.insert(f.end(), {"r", "g", "b"});
   if (hasNormals()) f.insert(f.end(), {"normal_x", "normal_y", "normal_z"});
+  if (hasLabel()) f.push_back("label");
+  if (hasDistance()) f.push_back("distance");
   return f;
 }
 
@@ -32,6 +34,8 @@ float Cloud::field(const std::string& name, std::size_t i) const {
   if (name == "normal_x") return normals.at(i).x();
   if (name == "normal_y") return normals.at(i).y();
   if (name == "normal_z") return normals.at(i).z();
+  if (name == "label") return float(label.at(i));
+  if (name == "distance") return distance.at(i);
   throw std::logic_error("Cloud::field: unknown field " + name);
 }
 
@@ -51,6 +55,8 @@ std::shared_ptr<Cloud> Cloud::subset(const Indices& idx) const {
   pick(intensity, out->intensity);
   pick(rgb, out->rgb);
   pick(normals, out->normals);
+  pick(label, out->label);
+  pick(distance, out->distance);
   out->width = width;
   out->height = height;
   pick(pixel, out->pixel);
@@ -60,7 +66,8 @@ std::shared_ptr<Cloud> Cloud::subset(const Indices& idx) const {
 void Cloud::checkConsistent() const {
   const auto n = size();
   if ((!intensity.empty() && intensity.size() != n) || (!rgb.empty() && rgb.size() != n) ||
-      (!normals.empty() && normals.size() != n))
+      (!normals.empty() && normals.size() != n) || (!label.empty() && label.size() != n) ||
+      (!distance.empty() && distance.size() != n))
     throw std::logic_error("Cloud attribute length does not match the point count");
   if (!isOrganised()) {
     if (height != 0 || !pixel.empty()) throw std::logic_error("Cloud: pixels or a height without a width");

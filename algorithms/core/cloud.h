@@ -25,10 +25,16 @@ struct Cloud {
   std::vector<float> intensity;                // empty or one per point
   std::vector<std::uint32_t> rgb;              // 0x00RRGGBB; empty or one per point
   std::vector<Eigen::Vector3f> normals;        // empty or one per point
-  std::string source;                          // file name or description, for messages
-  std::size_t dropped = 0;                     // points dropped while reading: non-finite, far and zero ones
-  std::size_t dropped_far = 0;                 // of those, beyond CloudReadOptions::max_coordinate
-  std::size_t dropped_zero = 0;                // of those, at (0, 0, 0) with CloudReadOptions::drop_zeros
+  // What a recipe found (DESIGN §3, PCL's `label` field and a `distance`
+  // scalar field): the point's model or cluster, 1 + its position in the
+  // stage's JSON list, 0 = none; its signed distance to that model in mm.
+  // Read from a file's fields of those names too, and carried through.
+  std::vector<std::uint32_t> label;  // empty or one per point
+  std::vector<float> distance;       // empty or one per point
+  std::string source;                // file name or description, for messages
+  std::size_t dropped = 0;           // points dropped while reading: non-finite, far and zero ones
+  std::size_t dropped_far = 0;       // of those, beyond CloudReadOptions::max_coordinate
+  std::size_t dropped_zero = 0;      // of those, at (0, 0, 0) with CloudReadOptions::drop_zeros
   // Organisation: the grid the points came from (0 x 0 = unorganised) and,
   // when organised, one pixel per point (row * width + column), distinct.
   std::uint32_t width = 0, height = 0;
@@ -39,10 +45,12 @@ struct Cloud {
   bool hasIntensity() const { return !intensity.empty(); }
   bool hasRgb() const { return !rgb.empty(); }
   bool hasNormals() const { return !normals.empty(); }
+  bool hasLabel() const { return !label.empty(); }
+  bool hasDistance() const { return !distance.empty(); }
   bool isOrganised() const { return width != 0; }
 
   // Field names for messages and pass-through: x y z [intensity] [r g b]
-  // [normal_x normal_y normal_z].
+  // [normal_x normal_y normal_z] [label] [distance].
   std::vector<std::string> fieldNames() const;
   bool hasField(const std::string& name) const;
   // Value of a named field at point i (field must exist: see hasField).

@@ -53,7 +53,9 @@ std::string ParamDecl::describeRange() const {
   return s;
 }
 
-std::string fieldUnit(const std::string& field) { return field == "x" || field == "y" || field == "z" ? "mm" : ""; }
+std::string fieldUnit(const std::string& field) {
+  return field == "x" || field == "y" || field == "z" || field == "distance" ? "mm" : "";
+}
 
 std::string ParamDecl::unitIn(const nlohmann::json& params) const {
   if (unit_from.empty()) return unit;

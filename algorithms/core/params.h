@@ -74,7 +74,7 @@ struct ParamDecl {
   std::string unitIn(const nlohmann::json& params) const;
 };
 
-// The unit of a point field: "mm" for x, y and z, "" for the others
+// The unit of a point field: "mm" for x, y, z and distance, "" for the others
 // (intensity, colours, normals, curvature are unitless).
 std::string fieldUnit(const std::string& field);
 

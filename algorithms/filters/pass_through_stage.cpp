@@ -14,7 +14,8 @@ const StageDecl& PassThroughStage::decl() const {
               .role(ParamRole::RangeField)
               .label(QT_TRANSLATE_NOOP("wb::Params", "Field"))
               .byDefault("z")
-              .help(QT_TRANSLATE_NOOP("wb::Params", "The field to cut: x, y, z, intensity, r, g, b or normal_x/y/z.")),
+              .help(QT_TRANSLATE_NOOP(
+                  "wb::Params", "The field to cut: x, y, z, intensity, r, g, b, normal_x/y/z, label or distance.")),
           Param::real("min")
               .role(ParamRole::RangeMin)
               .unitFrom("field")

@@ -162,6 +162,15 @@ inline unsigned colourChannel(double v, bool isFloat) {
   return unsigned(std::lround(v));
 }
 
+// A label field's value as the cloud keeps it: a whole number in
+// [0, 2^32 - 1]; negative, NaN or fractional values of a float-typed field
+// are taken as 0 (no label) or rounded.
+inline std::uint32_t labelValue(double v) {
+  if (!(v > 0)) return 0;
+  if (v >= 4294967295.0) return 0xffffffffu;
+  return std::uint32_t(std::llround(v));
+}
+
 // Buffered binary/text output to a stream in large chunks (the writers'
 // per-point appends stay in memory; the stream sees ~1 MB writes).
 class ChunkWriter {

@@ -109,6 +109,7 @@ struct PcdHeader {
 // Where each attribute comes from: index into fields, or -1.
 struct PcdRoles {
   int x = -1, y = -1, z = -1, intensity = -1, rgb = -1, r = -1, g = -1, b = -1, nx = -1, ny = -1, nz = -1;
+  int label = -1, distance = -1;
   bool hasNormals() const { return nx >= 0 && ny >= 0 && nz >= 0; }
   bool hasChannels() const { return r >= 0 && g >= 0 && b >= 0; }
 };
@@ -296,7 +297,11 @@ PcdRoles findRoles(const PcdHeader& h, const std::string& source) {
       take(r.ny);
     else if (name == "normal_z" || name == "nz")
       take(r.nz);
-    // Anything else (curvature, label, padding "_", ...) is skipped.
+    else if (name == "label")
+      take(r.label);
+    else if (name == "distance")
+      take(r.distance);
+    // Anything else (curvature, padding "_", ...) is skipped.
   }
   if (r.x < 0 || r.y < 0 || r.z < 0) {
     std::string list;
@@ -316,7 +321,7 @@ struct Column {
 };
 
 struct Columns {
-  Column x, y, z, intensity, rgb, r, g, b, nx, ny, nz;
+  Column x, y, z, intensity, rgb, r, g, b, nx, ny, nz, label, distance;
 };
 
 // Finite test on the exponent bits, combined without branches.
@@ -492,6 +497,20 @@ void convertBinary(const Columns& c, const PcdRoles& roles, std::size_t n, bool 
       });
     }
   }
+  if (roles.label >= 0) {
+    reserveLarge(cloud.label, kept);
+    cloud.label.resize(kept);
+    std::uint32_t* out = cloud.label.data();
+    forKept(c, n, anyDropped,
+            [&](std::size_t i, std::size_t k) { out[k] = labelValue(loadNumber(c.label.at(i), c.label.kind)); });
+  }
+  if (roles.distance >= 0) {
+    reserveLarge(cloud.distance, kept);
+    cloud.distance.resize(kept);
+    float* out = cloud.distance.data();
+    forKept(c, n, anyDropped,
+            [&](std::size_t i, std::size_t k) { out[k] = loadFloat(c.distance.at(i), c.distance.kind); });
+  }
   if (roles.hasNormals()) {
     reserveLarge(cloud.normals, kept);
     cloud.normals.resize(kept);
@@ -520,6 +539,8 @@ Columns columnsFor(const PcdHeader& h, const PcdRoles& roles, const PlaceField& 
   set(c.nx, roles.nx);
   set(c.ny, roles.ny);
   set(c.nz, roles.nz);
+  set(c.label, roles.label);
+  set(c.distance, roles.distance);
   return c;
 }
 
@@ -605,6 +626,7 @@ void readAscii(std::string_view bytes, const PcdHeader& h, const PcdRoles& roles
   LineReader lines(body, h.lastHeaderLine + 1);
   const bool wantI = roles.intensity >= 0, wantPacked = roles.rgb >= 0;
   const bool wantChannels = !wantPacked && roles.hasChannels(), wantN = roles.hasNormals();
+  const bool wantL = roles.label >= 0, wantD = roles.distance >= 0;
   // Each value takes at least two bytes ("0 "): never reserve more than the file can hold.
   const std::size_t n = std::size_t(std::min<std::uint64_t>(h.points, body.size() / (2 * h.valuesPerPoint) + 1));
   auto& pts = cloud.points->points;
@@ -612,6 +634,8 @@ void readAscii(std::string_view bytes, const PcdHeader& h, const PcdRoles& roles
   if (wantI) cloud.intensity.reserve(n);
   if (wantPacked || wantChannels) cloud.rgb.reserve(n);
   if (wantN) cloud.normals.reserve(n);
+  if (wantL) cloud.label.reserve(n);
+  if (wantD) cloud.distance.reserve(n);
   const bool organised = cloud.isOrganised();
   if (organised) cloud.pixel.reserve(n);
 
@@ -666,12 +690,16 @@ void readAscii(std::string_view bytes, const PcdHeader& h, const PcdRoles& roles
                     colourChannel(number(roles.b), isFloat));
     }
     if (wantN) normal = Eigen::Vector3f(float(number(roles.nx)), float(number(roles.ny)), float(number(roles.nz)));
+    const std::uint32_t label = wantL ? labelValue(number(roles.label)) : 0;
+    const float distance = wantD ? float(number(roles.distance)) : 0.0f;
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) continue;
     if (organised) cloud.pixel.push_back(std::uint32_t(read - 1));
     pts.emplace_back(x, y, z);
     if (wantI) cloud.intensity.push_back(intensity);
     if (wantPacked || wantChannels) cloud.rgb.push_back(rgb);
     if (wantN) cloud.normals.push_back(normal);
+    if (wantL) cloud.label.push_back(label);
+    if (wantD) cloud.distance.push_back(distance);
   }
   if (read < h.points)
     throwInput(source, "truncated: header says " + std::to_string(h.points) + " points but only " +

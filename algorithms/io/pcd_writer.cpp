@@ -31,6 +31,8 @@ std::string pcdHeader(const Cloud& c, const char* data, std::uint64_t width, std
     add("normal_y", 'F');
     add("normal_z", 'F');
   }
+  if (c.hasLabel()) add("label", 'U');  // PCL's pcl::Label / PointXYZL field
+  if (c.hasDistance()) add("distance", 'F');
   return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " + size + "\nTYPE " +
          type + "\nCOUNT " + count + "\nWIDTH " + std::to_string(width) + "\nHEIGHT " + std::to_string(height) +
          "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(width * height) + "\nDATA " + data + "\n";
@@ -73,6 +75,7 @@ void writeRecords(const Cloud& c, const Records& rec, std::ostream& out, PcdEnco
   const auto& pts = c.points->points;
   const std::size_t n = rec.size();
   const bool hasI = c.hasIntensity(), hasRgb = c.hasRgb(), hasN = c.hasNormals();
+  const bool hasL = c.hasLabel(), hasD = c.hasDistance();
   constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
   const pcl::PointXYZ nanPoint(kNan, kNan, kNan);
   const Eigen::Vector3f nanNormal(kNan, kNan, kNan);
@@ -84,6 +87,8 @@ void writeRecords(const Cloud& c, const Records& rec, std::ostream& out, PcdEnco
   auto normal = [&](std::int64_t k) -> const Eigen::Vector3f& {
     return hole(k) ? nanNormal : c.normals[std::size_t(k)];
   };
+  auto label = [&](std::int64_t k) { return hole(k) ? 0u : c.label[std::size_t(k)]; };
+  auto distance = [&](std::int64_t k) { return hole(k) ? kNan : c.distance[std::size_t(k)]; };
   ChunkWriter w(out);
 
   if (encoding == PcdEncoding::Ascii) {
@@ -95,6 +100,8 @@ void writeRecords(const Cloud& c, const Records& rec, std::ostream& out, PcdEnco
       if (hasRgb) w.put(' '), w.number(std::uint64_t(rgb(k)));
       if (hasN)
         for (int d = 0; d < 3; ++d) w.put(' '), w.number(normal(k)[d]);
+      if (hasL) w.put(' '), w.number(std::uint64_t(label(k)));
+      if (hasD) w.put(' '), w.number(distance(k));
       w.put('\n');
     }
     return;
@@ -109,13 +116,15 @@ void writeRecords(const Cloud& c, const Records& rec, std::ostream& out, PcdEnco
       if (hasI) w.pod(intensity(k));
       if (hasRgb) w.pod(rgb(k));
       if (hasN) w.append(normal(k).data(), 3 * sizeof(float));
+      if (hasL) w.pod(label(k));
+      if (hasD) w.pod(distance(k));
     }
     return;
   }
 
   // binary_compressed: each field as one column (all x, then all y, ...), LZF compressed.
   std::vector<float> columns;
-  const std::size_t nFields = 3 + (hasI ? 1 : 0) + (hasRgb ? 1 : 0) + (hasN ? 3 : 0);
+  const std::size_t nFields = 3 + (hasI ? 1 : 0) + (hasRgb ? 1 : 0) + (hasN ? 3 : 0) + (hasL ? 1 : 0) + (hasD ? 1 : 0);
   if (n > std::numeric_limits<std::uint32_t>::max() / (4 * nFields))
     throwInput("", "binary_compressed PCD holds at most 4 GB of point data; " + std::to_string(n) +
                        " points are too many (use binary)");
@@ -137,6 +146,17 @@ void writeRecords(const Cloud& c, const Records& rec, std::ostream& out, PcdEnco
   if (hasN)
     for (int d = 0; d < 3; ++d, col += n)
       for (std::size_t r = 0; r < n; ++r) col[r] = normal(rec[r])[d];
+  if (hasL) {
+    for (std::size_t r = 0; r < n; ++r) {
+      const std::uint32_t v = label(rec[r]);
+      std::memcpy(col + r, &v, 4);
+    }
+    col += n;
+  }
+  if (hasD) {
+    for (std::size_t r = 0; r < n; ++r) col[r] = distance(rec[r]);
+    col += n;
+  }
   const std::size_t rawSize = columns.size() * sizeof(float);
   const std::string packed = lzf::compress(reinterpret_cast<const std::uint8_t*>(columns.data()), rawSize);
   if (packed.size() > std::numeric_limits<std::uint32_t>::max())

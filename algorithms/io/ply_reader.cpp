@@ -213,6 +213,7 @@ std::string itemsOf(const PlyElement& e) {
 
 struct VertexRoles {
   int x = -1, y = -1, z = -1, intensity = -1, r = -1, g = -1, b = -1, nx = -1, ny = -1, nz = -1;
+  int label = -1, distance = -1;
   bool hasColour() const { return r >= 0 && g >= 0 && b >= 0; }
   bool hasNormals() const { return nx >= 0 && ny >= 0 && nz >= 0; }
 };
@@ -246,6 +247,10 @@ VertexRoles findRoles(const PlyElement& v, const std::string& source) {
       take(r.ny);
     else if (n == "nz" || n == "normal_z")
       take(r.nz);
+    else if (n == "label" || n == "scalar_label")
+      take(r.label);
+    else if (n == "distance" || n == "scalar_distance")
+      take(r.distance);
   }
   if (r.x < 0 || r.y < 0 || r.z < 0)
     throwInput(source, "PLY header: element vertex (line " + std::to_string(v.line) + ") has no x, y and z properties");
@@ -256,18 +261,22 @@ VertexRoles findRoles(const PlyElement& v, const std::string& source) {
 struct VertexSink {
   Cloud& cloud;
   const VertexRoles& roles;
-  bool wantI, wantRgb, wantN, rgbFloat;
+  bool wantI, wantRgb, wantN, wantL, wantD, rgbFloat;
   VertexSink(Cloud& c, const VertexRoles& r, const PlyElement& v, std::size_t reserve)
       : cloud(c),
         roles(r),
         wantI(r.intensity >= 0),
         wantRgb(r.hasColour()),
         wantN(r.hasNormals()),
+        wantL(r.label >= 0),
+        wantD(r.distance >= 0),
         rgbFloat(r.hasColour() && isFloatType(v.props[std::size_t(r.r)].type)) {
     reserveLarge(cloud.points->points, reserve);
     if (wantI) reserveLarge(cloud.intensity, reserve);
     if (wantRgb) reserveLarge(cloud.rgb, reserve);
     if (wantN) reserveLarge(cloud.normals, reserve);
+    if (wantL) reserveLarge(cloud.label, reserve);
+    if (wantD) reserveLarge(cloud.distance, reserve);
   }
   // value(prop index) -> double
   template <class Value>
@@ -283,6 +292,8 @@ struct VertexSink {
       cloud.rgb.push_back(packRgb(colourChannel(value(roles.r), rgbFloat), colourChannel(value(roles.g), rgbFloat),
                                   colourChannel(value(roles.b), rgbFloat)));
     if (wantN) cloud.normals.emplace_back(float(value(roles.nx)), float(value(roles.ny)), float(value(roles.nz)));
+    if (wantL) cloud.label.push_back(labelValue(value(roles.label)));
+    if (wantD) cloud.distance.push_back(float(value(roles.distance)));
   }
 };
 

@@ -15,12 +15,15 @@ void writePly(const Cloud& c, std::ostream& out, bool binary) {
   const auto& pts = c.points->points;
   const std::size_t n = pts.size();
   const bool hasI = c.hasIntensity(), hasRgb = c.hasRgb(), hasN = c.hasNormals();
+  const bool hasL = c.hasLabel(), hasD = c.hasDistance();
   std::string header = std::string("ply\nformat ") + (binary ? "binary_little_endian" : "ascii") +
                        " 1.0\ncomment WeldBench\nelement vertex " + std::to_string(n) +
                        "\nproperty float x\nproperty float y\nproperty float z\n";
   if (hasI) header += "property float intensity\n";
   if (hasRgb) header += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   if (hasN) header += "property float nx\nproperty float ny\nproperty float nz\n";
+  if (hasL) header += "property uint label\n";
+  if (hasD) header += "property float distance\n";
   header += "end_header\n";
   out.write(header.data(), std::streamsize(header.size()));
 
@@ -35,6 +38,8 @@ void writePly(const Cloud& c, std::ostream& out, bool binary) {
       if (hasI) w.pod(c.intensity[k]);
       if (hasRgb) w.pod(channels);
       if (hasN) w.append(c.normals[k].data(), 3 * sizeof(float));
+      if (hasL) w.pod(c.label[k]);
+      if (hasD) w.pod(c.distance[k]);
       continue;
     }
     w.number(pts[k].x), w.put(' '), w.number(pts[k].y), w.put(' '), w.number(pts[k].z);
@@ -43,6 +48,8 @@ void writePly(const Cloud& c, std::ostream& out, bool binary) {
       for (const unsigned char ch : channels) w.put(' '), w.number(std::uint64_t(ch));
     if (hasN)
       for (int d = 0; d < 3; ++d) w.put(' '), w.number(c.normals[k][d]);
+    if (hasL) w.put(' '), w.number(std::uint64_t(c.label[k]));
+    if (hasD) w.put(' '), w.number(c.distance[k]);
     w.put('\n');
   }
 }

@@ -1,6 +1,7 @@
 #include "algorithms/recipe/recipe.h"
 
 #include <chrono>
+#include <limits>
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
@@ -62,6 +63,10 @@ RecipeRun runRecipe(const Recipe& recipe, CloudPtr input, const StageRegistry& r
   CloudPtr current = std::move(input);
   Indices active;
   bool narrowed = false;  // false: every point of `current` is active
+  // What the stages found, per point of `current` (empty: nothing yet): the
+  // label and distance fields of the result (Cloud::label, Cloud::distance).
+  std::vector<std::uint32_t> label;
+  std::vector<float> distance;
   const std::size_t n = recipe.stages.size();
   for (std::size_t i = 0; i < n; ++i) {
     const auto& step = recipe.stages[i];
@@ -84,16 +89,42 @@ RecipeRun runRecipe(const Recipe& recipe, CloudPtr input, const StageRegistry& r
     // Mask stages keep the grid (subset keeps the pixels); a stage that makes points keeps it only if they have pixels.
     rec.grid_kept = res.produced ? res.produced->isOrganised() : current->isOrganised();
     run.stages.push_back(std::move(rec));
+    if (!res.produced) {
+      if (!res.labels.empty()) {  // a later stage's labels replace an earlier one's (or the file's)
+        label.assign(current->size(), 0);
+        for (std::size_t k = 0; k < in.size() && k < res.labels.size(); ++k)
+          label[std::size_t(in[k])] = res.labels[k] >= 0 ? std::uint32_t(res.labels[k]) + 1 : 0;
+      }
+      if (!res.scalar.empty() && res.scalar_name == "distance_mm") {
+        distance.assign(current->size(), std::numeric_limits<float>::quiet_NaN());
+        for (std::size_t k = 0; k < in.size() && k < res.scalar.size(); ++k)
+          distance[std::size_t(in[k])] = res.scalar[k];
+      }
+    }
     if (res.produced) {
       current = std::move(res.produced);
       active.clear();
       narrowed = false;
+      label.clear();  // new points: what the earlier stages found was about the old ones
+      distance.clear();
     } else {
       active = std::move(res.kept);
       narrowed = true;
     }
   }
-  run.cloud = narrowed ? CloudPtr(current->subset(active)) : current;
+  if (label.empty() && distance.empty()) {
+    run.cloud = narrowed ? CloudPtr(current->subset(active)) : current;
+  } else {
+    std::shared_ptr<Cloud> out = narrowed ? current->subset(active) : std::make_shared<Cloud>(*current);
+    auto pick = [&](const auto& src, auto& dst) {
+      if (src.empty()) return;
+      dst.resize(out->size());
+      for (std::size_t k = 0; k < out->size(); ++k) dst[k] = src[narrowed ? std::size_t(active[k]) : k];
+    };
+    pick(label, out->label);
+    pick(distance, out->distance);
+    run.cloud = out;
+  }
   progress.setProgress(1.0);
   return run;
 }

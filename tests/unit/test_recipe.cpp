@@ -60,6 +60,50 @@ TEST(Recipe, RunNarrowsByMasks) {
   }
 }
 
+// What the stages found goes into the result (issue 20 §7): clusters as
+// labels 1..n in the order of the stage's JSON list, a plane's signed
+// distance; a label field of the input survives mask stages.
+TEST(Recipe, ResultCarriesLabelsAndDistances) {
+  // Two blobs of 50 points 100 mm apart (x = 0..4.9 and 100..104.9), on z = 0.01 * i.
+  auto c = std::make_shared<wb::Cloud>();
+  for (int i = 0; i < 100; ++i)
+    c->points->push_back(pcl::PointXYZ(float((i < 50 ? 0 : 100) + 0.1 * (i % 50)), 0, float(0.001 * (i % 7))));
+  c->label.assign(100, 9u);
+  auto clusters = wb::parseRecipe(R"({"version":1,"stages":[
+      {"type":"euclidean_clusters","tolerance_mm":1,"min_size":10,"max_size":1000}]})",
+                                  "r.json", wb::builtinStages());
+  auto run = wb::runRecipe(clusters, c, wb::builtinStages());
+  ASSERT_EQ(run.cloud->size(), 100u);
+  ASSERT_EQ(run.cloud->label.size(), 100u);
+  const auto& list = run.stages[0].model["clusters"];
+  ASSERT_EQ(list.size(), 2u);
+  for (std::size_t i = 0; i < 100; ++i) {
+    const std::uint32_t l = run.cloud->label[i];
+    ASSERT_TRUE(l == 1u || l == 2u) << l;
+    // The cluster it names holds it: its centroid is on the point's side.
+    const double cx = list[l - 1]["centroid"][0].get<double>();
+    EXPECT_EQ((*run.cloud->points)[i].x > 50, cx > 50) << i;
+  }
+  // A mask stage alone keeps the input's labels.
+  auto mask = wb::parseRecipe(R"({"version":1,"stages":[{"type":"pass_through","field":"x","min":50,"max":200}]})",
+                              "r.json", wb::builtinStages());
+  run = wb::runRecipe(mask, c, wb::builtinStages());
+  ASSERT_EQ(run.cloud->size(), 50u);
+  EXPECT_EQ(run.cloud->label, std::vector<std::uint32_t>(50, 9u));
+  // A plane z = 0 of 100 points and 5 points 0.004 mm above it, kept as the outliers of a 0.002 mm band:
+  // each one's distance to the plane is 0.004 mm.
+  auto flat = std::make_shared<wb::Cloud>();
+  for (int i = 0; i < 100; ++i) flat->points->push_back(pcl::PointXYZ(float(i % 10), float(i / 10), 0));
+  for (int i = 0; i < 5; ++i) flat->points->push_back(pcl::PointXYZ(float(2 * i) + 0.5f, 4.5f, 0.004f));
+  auto plane =
+      wb::parseRecipe(R"({"version":1,"stages":[{"type":"ransac_plane","distance_mm":0.002,"keep":"outliers"}]})",
+                      "r.json", wb::builtinStages());
+  run = wb::runRecipe(plane, flat, wb::builtinStages());
+  ASSERT_EQ(run.cloud->size(), 5u);
+  ASSERT_EQ(run.cloud->distance.size(), 5u);
+  for (float d : run.cloud->distance) EXPECT_NEAR(std::abs(d), 0.004, 1e-5);
+}
+
 TEST(Recipe, MissingFieldIsInputError) {
   auto r = wb::parseRecipe(R"({"version":1,"stages":[{"type":"pass_through","field":"intensity"}]})", "r.json",
                            wb::builtinStages());

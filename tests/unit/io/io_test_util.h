@@ -110,6 +110,8 @@ inline void expectSameCloud(const Cloud& expected, const Cloud& got, const std::
   }
   EXPECT_EQ(expected.intensity, got.intensity) << what;
   EXPECT_EQ(expected.rgb, got.rgb) << what;
+  EXPECT_EQ(expected.label, got.label) << what;
+  EXPECT_EQ(expected.distance, got.distance) << what;
   ASSERT_EQ(expected.normals.size(), got.normals.size()) << what;
   for (std::size_t i = 0; i < expected.normals.size(); ++i)
     EXPECT_EQ(expected.normals[i], got.normals[i]) << what << " normal " << i;

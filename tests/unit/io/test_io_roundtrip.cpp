@@ -45,6 +45,33 @@ TEST(CloudIoRoundTrip, PlyBinaryAndAsciiThroughFiles) {
   }
 }
 
+// What a recipe found (issue 20 §7): PCL's label field and a distance field,
+// in every encoding, beside the other fields; a PCL-style label field of
+// another type (float) is read as whole numbers.
+TEST(CloudIoRoundTrip, LabelAndDistanceFields) {
+  ScratchDir dir;
+  Cloud c = makeCloud(true, true, false);
+  c.label = {0u, 1u, 2u, 7u, 4294967295u, 3u};
+  c.distance = {0.0f, -0.125f, 0.0625f, 12.5f, -3e-4f, 1e-6f};
+  for (const auto enc : {PcdEncoding::Ascii, PcdEncoding::Binary, PcdEncoding::BinaryCompressed}) {
+    const std::string path = dir.file("l.pcd");
+    writePcd(c, path, enc);
+    const auto back = readCloud(path, exactReadOptions());
+    expectSameCloud(c, *back, "pcd encoding " + std::to_string(int(enc)));
+    EXPECT_EQ(back->fieldNames(),
+              (std::vector<std::string>{"x", "y", "z", "intensity", "r", "g", "b", "label", "distance"}));
+  }
+  for (const bool binary : {true, false}) {
+    const std::string path = dir.file("l.ply");
+    writePly(c, path, binary);
+    expectSameCloud(c, *readCloud(path, exactReadOptions()), binary ? "ply binary" : "ply ascii");
+  }
+  writeBytes(dir.file("f.pcd"),
+             "VERSION 0.7\nFIELDS x y z label\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 3\nHEIGHT 1\n"
+             "POINTS 3\nDATA ascii\n0 0 0 2\n1 0 0 -1\n2 0 0 3.6\n");
+  EXPECT_EQ(readCloud(dir.file("f.pcd"))->label, (std::vector<std::uint32_t>{2u, 0u, 4u}));
+}
+
 TEST(CloudIoRoundTrip, WriteCloudPicksTheFormatByExtension) {
   ScratchDir dir;
   const Cloud c = makeCloud(true, true, true);
