@@ -118,6 +118,12 @@ Param& Param::step(double step) {
   d_.step = step;
   return *this;
 }
+Param& Param::logScale(double lo, double hi) {
+  if (!(lo > 0 && hi > lo)) throw std::logic_error("logScale of " + d_.key + " needs 0 < lo < hi");
+  d_.log_lo = lo;
+  d_.log_hi = hi;
+  return *this;
+}
 Param& Param::byDefault(nlohmann::json value) {
   d_.default_value = std::move(value);
   return *this;

@@ -57,11 +57,14 @@ struct ParamDecl {
   double max = std::numeric_limits<double>::infinity();   // inclusive
   bool min_exclusive = false;                             // e.g. a leaf size must be > 0
   double step = 0;                                        // GUI step; 0 = let the GUI choose
-  nlohmann::json default_value;                           // always valid against this declaration
-  const char* help = "";                                  // one sentence, QT_TRANSLATE_NOOP(WB_PARAM_SCOPE, ...)
-  std::vector<std::string> choices;                       // for Choice
-  std::vector<const char*> choice_labels;                 // per choice, for the GUI (QT_TRANSLATE_NOOP); may be empty
-  std::vector<const char*> choice_help;                   // per choice, one sentence; may be empty
+  // When log_hi > log_lo > 0 (logScale): the GUI's slider spans [log_lo, log_hi]
+  // in equal ratios and its spin box steps relative to the value; `step` is unused.
+  double log_lo = 0, log_hi = 0;
+  nlohmann::json default_value;            // always valid against this declaration
+  const char* help = "";                   // one sentence, QT_TRANSLATE_NOOP(WB_PARAM_SCOPE, ...)
+  std::vector<std::string> choices;        // for Choice
+  std::vector<const char*> choice_labels;  // per choice, for the GUI (QT_TRANSLATE_NOOP); may be empty
+  std::vector<const char*> choice_help;    // per choice, one sentence; may be empty
   ParamRole role = ParamRole::None;
   // When set, the unit is that of the point field named by this other
   // parameter's value (pass-through on intensity is not in mm): see unitIn().
@@ -69,6 +72,7 @@ struct ParamDecl {
 
   // "(0, 100] mm", "one of inliers, outliers", ... for messages and --help.
   std::string describeRange() const;
+  bool isLogScale() const { return log_lo > 0 && log_hi > log_lo; }
   // The unit given the stage's other values: `unit`, or the unit of the
   // field that `unit_from` names ("mm" for x, y, z; "" for intensity, ...).
   std::string unitIn(const nlohmann::json& params) const;
@@ -100,6 +104,12 @@ class Param {
   // [lo, hi], or (lo, hi] with Bound::Exclusive.
   Param& range(double lo, double hi, Bound lower = Bound::Inclusive);
   Param& step(double step);
+  // For a positive value whose useful settings span decades (an inlier
+  // threshold from 0.01 to 100 mm): the GUI's slider runs over [lo, hi] on a
+  // logarithmic scale and its spin box steps by a 1-2-5 step of about a tenth
+  // of the value, with decimals for lo. The declared range still bounds the
+  // value. Throws std::logic_error unless 0 < lo < hi.
+  Param& logScale(double lo, double hi);
   Param& byDefault(nlohmann::json value);
   Param& role(ParamRole role);
   Param& unitFrom(std::string fieldKey);

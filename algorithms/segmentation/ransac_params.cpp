@@ -11,7 +11,7 @@ OptionsDecl<RansacParams> ransacOptions(double distanceDefaultMm) {
              .label(QT_TRANSLATE_NOOP("wb::Params", "Distance threshold"))
              .unit("mm")
              .range(0, 1000, Bound::Exclusive)
-             .step(0.1)
+             .logScale(0.01, 100)  // scanner noise of hundredths of a millimetre up to a bar's width
              .byDefault(distanceDefaultMm)
              .help(QT_TRANSLATE_NOOP("wb::Params", "Points this close to the model are its inliers.")))
       .bind(&RansacParams::max_iterations,

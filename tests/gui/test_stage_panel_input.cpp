@@ -3,16 +3,25 @@
 // focus scrolls the panel's scroll area and changes no value (scrolling the
 // RANSAC panel had turned a seed from 1 to 28 and re-run the preview); once
 // the editor is clicked (focused) the wheel changes it.
+// Issue 21 item 8, the RANSAC threshold at sub-millimetre values: the spin box
+// takes 0.035 mm typed (in English and in German), its arrow keys step by about
+// a tenth of the value (0.06 -> 0.065, not 0.16), and the slider is logarithmic
+// over 0.01 .. 100 mm, following the typed value without changing it.
 #include <QtTest/qtestspontaneevent.h>
 #include <QApplication>
 #include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStyle>
+#include <QStyleOptionSlider>
 #include <QWheelEvent>
 #include <QtTest>
+#include <cmath>
 
 #include "algorithms/segmentation/ransac_shape_stage.h"
 #include "app/gui/gui_setup.h"
@@ -31,6 +40,16 @@ void wheelDown(QWidget* w) {
   QSpontaneKeyEvent::setSpontaneous(&wheel);
   qApp->notify(target, &wheel);  // as QTest sends keys: sendEvent would clear the spontaneous mark
 }
+
+// Types `text` into the spin box as a hand does: click, select all, the keys, Return.
+void typeInto(QDoubleSpinBox* spin, const QString& text) {
+  QTest::mouseClick(spin->childAt(spin->rect().center()) ? spin->childAt(spin->rect().center()) : spin, Qt::LeftButton);
+  QTest::keyClick(spin, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(spin, text);
+  QTest::keyClick(spin, Qt::Key_Return);
+}
+
+double threshold(const wb::StagePanel& panel) { return panel.params()["distance_mm"].get<double>(); }
 
 }  // namespace
 
@@ -83,7 +102,142 @@ class StagePanelInputTest : public QObject {
     QCOMPARE(seed->value(), value + 4);
   }
 
+  void aSubMillimetreThresholdIsTyped() {
+    auto* spin = panel_->findChild<QDoubleSpinBox*>(QStringLiteral("param_distance_mm"));
+    QVERIFY(spin);
+    area_.ensureWidgetVisible(spin);
+    typeInto(spin, QStringLiteral("0.035"));
+    QCOMPARE(threshold(*panel_), 0.035);  // two decimals made it 0.04
+    QCOMPARE(spin->text(), QStringLiteral("0.035 mm"));
+    typeInto(spin, QStringLiteral("0.0035"));
+    QCOMPARE(threshold(*panel_), 0.0035);
+  }
+
+  void theArrowKeysStepByATenthOfTheValue() {
+    auto* spin = panel_->findChild<QDoubleSpinBox*>(QStringLiteral("param_distance_mm"));
+    area_.ensureWidgetVisible(spin);
+    typeInto(spin, QStringLiteral("0.06"));
+    QCOMPARE(threshold(*panel_), 0.06);
+    // A tenth of 0.06 is 0.006; the 1-2-5 step below it is 0.005.
+    QTest::keyClick(spin, Qt::Key_Up);
+    QCOMPARE(threshold(*panel_), 0.065);
+    QTest::keyClick(spin, Qt::Key_Up);
+    QCOMPARE(threshold(*panel_), 0.07);
+    QTest::keyClick(spin, Qt::Key_Down);
+    QTest::keyClick(spin, Qt::Key_Down);
+    QTest::keyClick(spin, Qt::Key_Down);
+    QCOMPARE(threshold(*panel_), 0.055);
+    QCOMPARE(spin->text(), QStringLiteral("0.055 mm"));
+    // Across a decade: 1 mm down takes the step below it (0.05), up takes 0.1.
+    typeInto(spin, QStringLiteral("1"));
+    QCOMPARE(spin->text(), QStringLiteral("1 mm"));
+    QTest::keyClick(spin, Qt::Key_Down);
+    QCOMPARE(threshold(*panel_), 0.95);
+    QTest::keyClick(spin, Qt::Key_Up);
+    QCOMPARE(threshold(*panel_), 1.0);
+    QTest::keyClick(spin, Qt::Key_Up);
+    QCOMPARE(threshold(*panel_), 1.1);
+    // A typed value off the steps goes to the next multiple of the step: 0.063 -> 0.065.
+    typeInto(spin, QStringLiteral("0.063"));
+    QTest::keyClick(spin, Qt::Key_Up);
+    QCOMPARE(threshold(*panel_), 0.065);
+  }
+
+  void theSliderIsLogarithmic() {
+    auto* spin = panel_->findChild<QDoubleSpinBox*>(QStringLiteral("param_distance_mm"));
+    auto* slider = panel_->findChild<QSlider*>(QStringLiteral("slider_distance_mm"));
+    QVERIFY(spin && slider);
+    QCOMPARE(slider->maximum(), 1000);
+    area_.ensureWidgetVisible(spin);
+    // 0.01 .. 100 mm is four decades over 1000 positions: 0.06 sits at 250 log10(6) = 194.5 -> 195,
+    // 0.035 at 250 log10(3.5) = 136.0; the typed value stays as typed.
+    typeInto(spin, QStringLiteral("0.06"));
+    QCOMPARE(slider->value(), 195);
+    QCOMPARE(threshold(*panel_), 0.06);
+    typeInto(spin, QStringLiteral("0.035"));
+    QCOMPARE(slider->value(), 136);
+    QCOMPARE(threshold(*panel_), 0.035);
+    QCOMPARE(spin->text(), QStringLiteral("0.035 mm"));
+    // Keys on the slider: one press is 250 log10(1.1) = 10.3 -> 10 positions. From 195 (0.06):
+    // 205 is 0.01 * 10^0.82 = 0.0661 -> 0.066 (two digits), back at 195 0.01 * 10^0.78 = 0.0603 -> 0.06.
+    typeInto(spin, QStringLiteral("0.06"));
+    area_.ensureWidgetVisible(slider);
+    QTest::mouseClick(slider, Qt::LeftButton, Qt::NoModifier, handleCentre(slider));  // focus, without moving it
+    QTRY_VERIFY(slider->hasFocus());
+    QCOMPARE(slider->value(), 195);
+    QTest::keyClick(slider, Qt::Key_Right);
+    QCOMPARE(slider->value(), 205);
+    QCOMPARE(threshold(*panel_), 0.066);
+    QCOMPARE(spin->text(), QStringLiteral("0.066 mm"));
+    QTest::keyClick(slider, Qt::Key_Left);
+    QCOMPARE(slider->value(), 195);
+    QCOMPARE(threshold(*panel_), 0.06);
+    // Home is the low end, 0.01 mm; End the high end, 100 mm.
+    QTest::keyClick(slider, Qt::Key_Home);
+    QCOMPARE(threshold(*panel_), 0.01);
+    QTest::keyClick(slider, Qt::Key_End);
+    QCOMPARE(threshold(*panel_), 100.0);
+    // The handle dragged with the mouse to the middle of the groove: 0.01 * 10^2 = 1 mm, within a few
+    // positions (a factor of 10^(4/1000) each); the handle stays where it was let go.
+    const QPoint from = handleCentre(slider);
+    const QRect groove = grooveRect(slider);
+    const QPoint to(groove.left() + groove.width() / 2, from.y());
+    QTest::mousePress(slider, Qt::LeftButton, Qt::NoModifier, from);
+    for (int k = 1; k <= 8; ++k) {
+      QMouseEvent move(QEvent::MouseMove, QPointF(from.x() + (to.x() - from.x()) * k / 8, from.y()), Qt::LeftButton,
+                       Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(slider, &move);
+    }
+    QTest::mouseRelease(slider, Qt::LeftButton, Qt::NoModifier, to);
+    const int position = slider->value();
+    QVERIFY2(std::abs(position - 500) <= 15, qPrintable(QString::number(position)));
+    const double t = threshold(*panel_);
+    QVERIFY2(t > 0.85 && t < 1.16, qPrintable(QString::number(t)));
+    // Two digits of the position's value: hundredths below 1 mm, tenths from 1 mm.
+    const double v = 0.01 * std::pow(10.0, position / 250.0);
+    QCOMPARE(t, v < 1 ? std::round(100 * v) / 100 : std::round(10 * v) / 10);
+    QCOMPARE(spin->value(), t);
+  }
+
+  void germanNumbersInAndOut() {
+    static const wb::RansacShapeStage stage(wb::ShapeKind::Cylinder);
+    wb::StagePanel panel(stage.decl(), nullptr, /*persist=*/false);
+    panel.setLocale(QLocale(QLocale::German, QLocale::Germany));
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    auto* spin = panel.findChild<QDoubleSpinBox*>(QStringLiteral("param_distance_mm"));
+    typeInto(spin, QStringLiteral("0,035"));
+    QCOMPARE(threshold(panel), 0.035);
+    QCOMPARE(spin->text(), QStringLiteral("0,035 mm"));
+    QTest::keyClick(spin, Qt::Key_Up);  // a tenth of 0.035 is 0.0035: step 0.002, next multiple 0.036
+    QCOMPARE(threshold(panel), 0.036);
+    QCOMPARE(spin->text(), QStringLiteral("0,036 mm"));
+  }
+
  private:
+  static QStyleOptionSlider sliderOption(QSlider* slider) {
+    QStyleOptionSlider option;
+    option.initFrom(slider);
+    option.orientation = slider->orientation();
+    option.minimum = slider->minimum();
+    option.maximum = slider->maximum();
+    option.sliderPosition = slider->sliderPosition();
+    option.sliderValue = slider->value();
+    option.singleStep = slider->singleStep();
+    option.pageStep = slider->pageStep();
+    option.upsideDown = slider->invertedAppearance();
+    option.subControls = QStyle::SC_All;
+    return option;
+  }
+  static QPoint handleCentre(QSlider* slider) {
+    const QStyleOptionSlider option = sliderOption(slider);
+    return slider->style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, slider).center();
+  }
+  static QRect grooveRect(QSlider* slider) {
+    const QStyleOptionSlider option = sliderOption(slider);
+    return slider->style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderGroove, slider);
+  }
+
   QScrollArea area_;
   wb::StagePanel* panel_ = nullptr;
 };

@@ -161,6 +161,19 @@ TEST(ParamBuilder, SetsEveryFieldItNames) {
   EXPECT_EQ(wb::ParamDecl(wb::Param::integer("k")).step, 1);
 }
 
+TEST(ParamBuilder, LogScaleNeedsAPositiveSpan) {
+  const ParamDecl d = wb::Param::real("distance_mm").range(0, 1000, wb::Bound::Exclusive).logScale(0.01, 100);
+  EXPECT_TRUE(d.isLogScale());
+  EXPECT_EQ(d.log_lo, 0.01);
+  EXPECT_EQ(d.log_hi, 100);
+  EXPECT_FALSE(wb::ParamDecl(wb::Param::real("x")).isLogScale());
+  // A log scale cannot start at zero (the pass-through's limits are linear) or run backwards.
+  EXPECT_THROW(wb::Param::real("x").logScale(0, 100), std::logic_error);
+  EXPECT_THROW(wb::Param::real("x").logScale(10, 1), std::logic_error);
+  // A copy into a group keeps it.
+  EXPECT_TRUE(wb::ParamDecl(wb::Param::from(d).key("paper_distance_mm")).isLogScale());
+}
+
 namespace {
 wb::StageDecl rangeDecl() {
   return {

@@ -44,9 +44,63 @@ constexpr double kSpinLimit = 1e9;
 QString paramText(const char* text) { return QCoreApplication::translate(WB_PARAM_SCOPE, text); }
 
 int decimalsFor(const ParamDecl& p) {
+  // A log-scale value: two digits below the slider's low end's first one (0.01 mm: 0.0035 settable).
+  if (p.isLogScale()) return std::clamp(int(std::ceil(-std::log10(p.log_lo))) + 2, 0, 6);
   if (p.step <= 0) return 3;
   return std::clamp(int(std::ceil(-std::log10(p.step))) + 1, 0, 6);
 }
+
+// The largest of 1, 2 and 5 times a power of ten that is at most x (x > 0).
+double oneTwoFiveBelow(double x) {
+  const double e = std::floor(std::log10(x) + 1e-9);
+  const double unit = std::pow(10.0, e), m = x / unit;
+  return (m >= 5 - 1e-9 ? 5 : m >= 2 - 1e-9 ? 2 : 1) * unit;
+}
+
+// `v` rounded to two significant digits (a log slider's position as a value one would type).
+double twoDigits(double v) {
+  if (!(v > 0)) return v;
+  const double unit = std::pow(10.0, std::floor(std::log10(v) + 1e-9) - 1);
+  return std::round(v / unit) * unit;
+}
+
+// The spin box of a log-scale parameter: each step is a 1-2-5 step of about a
+// tenth of the value (0.06 -> 0.065, 1 -> 1.1, 20 -> 22), landing on a multiple
+// of that step; a step towards zero takes the step of the value just below,
+// so that 0.1 goes down to 0.095 and back up to 0.1. Never finer than the last
+// decimal. The text drops trailing zeros ("0.06 mm", "1 mm") and, like the
+// base class, is written and read in the widget's locale ("0,035 mm" in German).
+class ScaleSpinBox : public QDoubleSpinBox {
+ public:
+  using QDoubleSpinBox::QDoubleSpinBox;
+
+  static double stepFrom(double v, int direction, int decimals) {
+    const double finest = std::pow(10.0, -decimals);
+    const double a = std::fabs(v) / (direction * v < 0 ? 1.01 : 1.0);  // towards zero: the step below
+    const double s = a > 0 ? std::max(finest, oneTwoFiveBelow(a / 10)) : finest;
+    const double k = v / s;
+    const double n = direction > 0 ? std::floor(k + 1e-6) + 1 : std::ceil(k - 1e-6) - 1;
+    return n * s;
+  }
+
+  void stepBy(int steps) override {
+    interpretText();  // a typed value not yet taken (keyboard tracking is off) is where the step starts
+    double v = value();
+    for (int k = 0; k < std::abs(steps); ++k) v = stepFrom(v, steps > 0 ? 1 : -1, decimals());
+    setValue(std::clamp(v, minimum(), maximum()));
+    selectAll();
+  }
+
+  QString textFromValue(double value) const override {
+    QString text = QDoubleSpinBox::textFromValue(value);
+    const QString point = locale().decimalPoint();
+    if (decimals() > 0 && text.contains(point)) {
+      while (text.endsWith(locale().zeroDigit())) text.chop(1);
+      if (text.endsWith(point)) text.chop(point.size());
+    }
+    return text;
+  }
+};
 
 // The wheel over an editor that does not have the focus scrolls the panel
 // (its scroll area) instead of changing the value (issue 21 item 4: scrolling
@@ -152,7 +206,7 @@ void StagePanel::buildRow(const ParamDecl& p, int index) {
   const double lo = std::max(p.min, -kSpinLimit), hi = std::min(p.max, kSpinLimit);
   switch (p.type) {
     case ParamType::Real: {
-      auto* spin = new QDoubleSpinBox(this);
+      auto* spin = p.isLogScale() ? new ScaleSpinBox(this) : new QDoubleSpinBox(this);
       spin->setDecimals(decimalsFor(p));
       spin->setRange(lo, hi);
       spin->setSingleStep(p.step > 0 ? p.step : 0.1);
@@ -209,15 +263,30 @@ void StagePanel::buildRow(const ParamDecl& p, int index) {
     row.slider->setObjectName(QStringLiteral("slider_") + name);
     row.slider->setRange(0, kSliderSteps);
     guardWheel(row.slider, wheelGuard_);
-    // Unbounded ranges get a slider over a modest span until setSliderRange narrows it.
-    row.sliderLo = std::isfinite(p.min) && p.min > -1e5 ? p.min : -1000;
-    row.sliderHi = std::isfinite(p.max) && p.max < 1e5 ? p.max : std::max(row.sliderLo + 1, 1000.0);
+    if (p.isLogScale()) {
+      // Equal ratios along the slider: a key is about x1.1, a page about x2.
+      row.logSlider = true;
+      row.sliderLo = p.log_lo;
+      row.sliderHi = p.log_hi;
+      const double decades = std::log10(p.log_hi / p.log_lo);
+      row.slider->setSingleStep(std::max(1, int(std::lround(kSliderSteps * std::log10(1.1) / decades))));
+      row.slider->setPageStep(std::max(1, int(std::lround(kSliderSteps * std::log10(2.0) / decades))));
+    } else {
+      // Unbounded ranges get a slider over a modest span until setSliderRange narrows it.
+      row.sliderLo = std::isfinite(p.min) && p.min > -1e5 ? p.min : -1000;
+      row.sliderHi = std::isfinite(p.max) && p.max < 1e5 ? p.max : std::max(row.sliderLo + 1, 1000.0);
+    }
     connect(row.slider, &QSlider::valueChanged, this, [this, index](int position) {
       if (updating_) return;
       Row& r = rows_[std::size_t(index)];
-      const double v = r.sliderLo + (r.sliderHi - r.sliderLo) * position / kSliderSteps;
+      const double v = sliderValue(r, position);
+      // The value follows the slider, not the slider the value: rounding the value
+      // (two digits, a whole number) must not pull the handle back under the mouse
+      // or undo a key press.
+      sliderSource_ = index;
       if (auto* d = qobject_cast<QDoubleSpinBox*>(r.editor)) d->setValue(v);
       if (auto* s = qobject_cast<QSpinBox*>(r.editor)) s->setValue(int(std::lround(v)));
+      sliderSource_ = -1;
     });
     grid->addWidget(row.label, 2 * index, 0);
     grid->addWidget(editor, 2 * index, 1);
@@ -287,12 +356,19 @@ void StagePanel::showValue(Row& row, const nlohmann::json& value) {
   syncSlider(row);
 }
 
+double StagePanel::sliderValue(const Row& row, int position) {
+  const double t = double(position) / kSliderSteps;
+  if (row.logSlider) return twoDigits(row.sliderLo * std::pow(row.sliderHi / row.sliderLo, t));
+  return row.sliderLo + (row.sliderHi - row.sliderLo) * t;
+}
+
 void StagePanel::syncSlider(Row& row) {
   if (!row.slider) return;
   double v = 0;
   if (auto* d = qobject_cast<QDoubleSpinBox*>(row.editor)) v = d->value();
   if (auto* s = qobject_cast<QSpinBox*>(row.editor)) v = s->value();
-  const double t = (v - row.sliderLo) / std::max(1e-12, row.sliderHi - row.sliderLo);
+  const double t = row.logSlider ? (v > 0 ? std::log(v / row.sliderLo) / std::log(row.sliderHi / row.sliderLo) : 0.0)
+                                 : (v - row.sliderLo) / std::max(1e-12, row.sliderHi - row.sliderLo);
   const bool was = updating_;
   updating_ = true;
   row.slider->setValue(int(std::lround(std::clamp(t, 0.0, 1.0) * kSliderSteps)));
@@ -301,7 +377,8 @@ void StagePanel::syncSlider(Row& row) {
 
 void StagePanel::onEdited() {
   if (updating_) return;
-  for (Row& row : rows_) syncSlider(row);
+  for (std::size_t i = 0; i < rows_.size(); ++i)
+    if (int(i) != sliderSource_) syncSlider(rows_[i]);
   nlohmann::json given = nlohmann::json::object();
   try {
     for (const Row& row : rows_) given[row.decl->key] = editorValue(row);
@@ -375,7 +452,7 @@ void StagePanel::reportRefused(const QStringList& refused) {
 
 void StagePanel::setSliderRange(const std::string& key, double lo, double hi) {
   for (Row& row : rows_) {
-    if (row.decl->key != key || !row.slider || !(hi > lo)) continue;
+    if (row.decl->key != key || !row.slider || !(hi > lo) || (row.logSlider && !(lo > 0))) continue;
     row.sliderLo = lo;
     row.sliderHi = hi;
     syncSlider(row);

@@ -1,7 +1,8 @@
 #pragma once
 // A stage's parameter panel, generated from its wb::StageDecl (DESIGN §2: one
 // declaration per parameter): a slider and spin box with unit and range for
-// Real/Integer, a check box for Boolean, a combo box for Choice, line edits
+// Real/Integer (for a logScale() parameter a logarithmic slider and a spin box
+// that steps relative to the value, issue 21 item 8), a check box for Boolean, a combo box for Choice, line edits
 // for Text/Vector3/Matrix4. Every change is validated through
 // wb::validateParams; a valid set is emitted and remembered in QSettings, an
 // invalid one shows its message in the panel's status line (never a dialog).
@@ -41,7 +42,8 @@ class StagePanel : public QWidget {
   // emitted once; keys it lacks keep their current values.
   void setParams(const nlohmann::json& params);
   // The slider of a Real/Integer parameter spans [lo, hi] (e.g. the cloud's
-  // extent for pass-through limits, whose declared range is ±1e6 mm).
+  // extent for pass-through limits, whose declared range is ±1e6 mm); a
+  // logarithmic slider needs lo > 0.
   void setSliderRange(const std::string& key, double lo, double hi);
   // A Text parameter's editor offers these values in a drop-down (the arrow
   // at its end, or typing), e.g. the cloud's fields for pass-through; any
@@ -72,6 +74,7 @@ class StagePanel : public QWidget {
     QWidget* editor = nullptr;
     QSlider* slider = nullptr;
     double sliderLo = 0, sliderHi = 1;
+    bool logSlider = false;  // a log-scale parameter: equal ratios along the slider
     QCompleter* completer = nullptr;
   };
   void buildRow(const ParamDecl& p, int row);
@@ -79,6 +82,7 @@ class StagePanel : public QWidget {
   void showValue(Row& row, const nlohmann::json& value);
   bool showIfValid(Row& row, const nlohmann::json& value, QStringList& refused);
   void reportRefused(const QStringList& refused);
+  static double sliderValue(const Row& row, int position);
   void syncSlider(Row& row);
   void onEdited();
   void retranslate();
@@ -87,6 +91,7 @@ class StagePanel : public QWidget {
   const StageDecl& decl_;
   bool persist_;
   bool updating_ = false;
+  int sliderSource_ = -1;  // the row whose slider is setting its editor, which it then does not follow
   bool valid_ = true;
   nlohmann::json params_;
   std::vector<Row> rows_;
