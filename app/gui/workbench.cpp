@@ -1,5 +1,6 @@
 #include "app/gui/workbench.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -186,6 +187,11 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
 
   histogram_ = new HistogramWidget(this);
   outer->addWidget(histogram_);
+  // The distance histogram shows the band (±HistogramWidget::kZoom × the threshold) unless this is checked.
+  showAllDistances_ = new QCheckBox(this);
+  showAllDistances_->setObjectName(QStringLiteral("showAllDistances"));
+  outer->addWidget(showAllDistances_);
+  connect(showAllDistances_, &QCheckBox::toggled, histogram_, &HistogramWidget::setShowAll);
   suggestButton_ = new QPushButton(this);
   suggestButton_->setObjectName(QStringLiteral("suggestButton"));
   outer->addWidget(suggestButton_);
@@ -280,6 +286,11 @@ void Workbench::retranslate() {
   const auto stages = builtinStages().all();
   for (int i = 0; i < stageCombo_->count() && i < int(stages.size()); ++i)
     stageCombo_->setItemText(i, paramTr(stages[std::size_t(i)]->decl().label));
+  showAllDistances_->setText(tr("Show all distances"));
+  showAllDistances_->setToolTip(
+      tr("Off: the histogram spans %1 times the threshold on each side of the model, the band itself; the points "
+         "beyond are counted above it. On: the histogram spans every distance.")
+          .arg(HistogramWidget::kZoom));
   suggestButton_->setText(tr("Suggest threshold"));
   suggestButton_->setToolTip(
       tr("3 × the robust sigma (1.4826 · MAD) of the distances near the plane, or the valley of the histogram "
@@ -509,6 +520,7 @@ void Workbench::updateHistogramValues() {
   const bool pass = panel && isRangeStage(panel->decl()), ransac = isModelStage(type);
   histogram_->setVisible(pass || ransac);
   suggestButton_->setVisible(ransac);
+  showAllDistances_->setVisible(ransac);
   histogramField_.clear();
   if (!cloud || !(pass || ransac)) return;
   if (pass) {

@@ -18,6 +18,7 @@
 #include "app/gui/document.h"
 #include "widgets/job_runner.h"
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QPushButton;
@@ -128,6 +129,7 @@ class Workbench : public QWidget {
   QStackedLayout* panels_ = nullptr;  // the stage panels, one shown
   std::vector<StagePanel*> panelList_;
   HistogramWidget* histogram_ = nullptr;
+  QCheckBox* showAllDistances_ = nullptr;  // the distance histogram's whole range instead of its band
   QPushButton* suggestButton_ = nullptr;
   QLabel* countsLabel_ = nullptr;
   ColourBar* colourBar_ = nullptr;

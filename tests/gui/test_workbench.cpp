@@ -1,10 +1,13 @@
 // The operator workbench in the real MainWindow under Xvfb: a pass-through
 // handle dragged on the histogram (counts against a hand count of a grid,
 // grey pixels where points are removed), a RANSAC threshold dragged and
-// suggested (plate over a table 2 mm below), bad values in the status line,
-// apply + undo/redo, and the recipe round trip GUI -> file -> weldbench-cli.
+// suggested (plate over a table 2 mm below), the distance histogram zoomed to
+// a 0.06 mm band with points 5-75 mm off counted beyond it and "Show all
+// distances" (issue 21 item 8), bad values in the status line, apply +
+// undo/redo, and the recipe round trip GUI -> file -> weldbench-cli.
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QCompleter>
 #include <QDoubleSpinBox>
@@ -47,6 +50,8 @@ namespace {
 constexpr int kTimeoutMs = 60000;
 // The grid: x = i (0..100), y = j (0..50), z = 0.2 x, 1 mm spacing.
 constexpr int kNx = 101, kNy = 51;
+// The points of the post above the fine plate.
+constexpr int kPost = 150;
 
 QLabel* counts(MainWindow& w) { return w.findChild<QLabel*>(QStringLiteral("previewCounts")); }
 
@@ -115,6 +120,18 @@ class WorkbenchTest : public QObject {
     cloud->points->height = 1;
     plate_ = dir_.filePath(QStringLiteral("plate.pcd"));
     wb::writePcd(*cloud, plate_.toStdString());
+
+    // A fine plate, 80 x 60 points with a noise of |z| <= 0.03 mm (0.003 times the sum of two
+    // patterns of 0 .. 10, less 10: a triangle as noise looks), and a post of 150 points 5 .. 75 mm above it.
+    auto fine = std::make_shared<wb::Cloud>();
+    for (int i = 0; i < 80; ++i)
+      for (int j = 0; j < 60; ++j)
+        fine->points->push_back(pcl::PointXYZ(i, j, 0.003f * float((i * 7 + j * 3) % 11 + (i * 3 + j * 5) % 11 - 10)));
+    for (int k = 0; k < kPost; ++k) fine->points->push_back(pcl::PointXYZ(40, 70, 5.0f + 70.0f * k / (kPost - 1)));
+    fine->points->width = std::uint32_t(fine->points->size());
+    fine->points->height = 1;
+    finePlate_ = dir_.filePath(QStringLiteral("fine_plate.pcd"));
+    wb::writePcd(*fine, finePlate_.toStdString());
 
     auto two = std::make_shared<wb::Cloud>();
     two->points->push_back(pcl::PointXYZ(0, 0, 0));
@@ -317,10 +334,17 @@ class WorkbenchTest : public QObject {
     panel->setValue("distance_mm", 0.5);
     QTRY_COMPARE_WITH_TIMEOUT(counts(*window_)->property("inliers").toULongLong(), plate, kTimeoutMs);
 
-    // Drag the +threshold line out to about 3 mm: the table is within it.
+    // Drag the +threshold line out to about 3 mm: the table is within it. The axis spans
+    // ±4 x 0.5 = ±2 mm, so the first drag ends at its edge; on release the axis zooms out
+    // to ±4 t and the second drag reaches 3 mm.
     wb::HistogramWidget* histogram = bench->histogram();
-    QTRY_VERIFY_WITH_TIMEOUT(!histogram->bins().empty() && histogram->axisMax() > 2.1, kTimeoutMs);
-    drag(histogram, histogram->xOf(0.5), histogram->xOf(std::min(3.0, histogram->axisMax())));
+    QTRY_VERIFY_WITH_TIMEOUT(!histogram->bins().empty(), kTimeoutMs);
+    QCOMPARE(histogram->axisMax(), 2.0);
+    drag(histogram, histogram->xOf(0.5), histogram->xOf(2.0));
+    const double edge = panel->params()["distance_mm"].get<double>();
+    QVERIFY2(std::fabs(edge - 2.0) < 0.05, qPrintable(QString::number(edge)));
+    QCOMPARE(histogram->axisMax(), 4 * edge);
+    drag(histogram, histogram->xOf(edge), histogram->xOf(3.0));
     const double t = panel->params()["distance_mm"].get<double>();
     QVERIFY2(t > 2.05, qPrintable(QString::number(t)));
     QTRY_COMPARE_WITH_TIMEOUT(counts(*window_)->property("inliers").toULongLong(), plate + table, kTimeoutMs);
@@ -348,6 +372,66 @@ class WorkbenchTest : public QObject {
     QVERIFY(window_->findChildren<QMessageBox*>().isEmpty() || !window_->findChild<QMessageBox*>()->isVisible());
     panel->setValue("distance_mm", 0.5);
     QVERIFY(panel->isValid());
+  }
+
+  void ransacHistogramZoomsToTheBand() {
+    open(finePlate_);
+    const qulonglong plate = 80 * 60;
+    wb::Workbench* bench = window_->workbench();
+    QVERIFY(bench->selectStage("ransac_plane"));
+    wb::StagePanel* panel = bench->currentPanel();
+    auto* spin = qobject_cast<QDoubleSpinBox*>(panel->editor("distance_mm"));
+    QVERIFY(spin);
+    // The threshold typed as a hand does: click, select all, 0.06, Return.
+    QTest::mouseClick(spin->childAt(spin->rect().center()), Qt::LeftButton);
+    QTest::keyClick(spin, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(spin, QStringLiteral("0.06"));
+    QTest::keyClick(spin, Qt::Key_Return);
+    QCOMPARE(panel->params()["distance_mm"].get<double>(), 0.06);
+    QTRY_COMPARE_WITH_TIMEOUT(counts(*window_)->property("inliers").toULongLong(), plate, kTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kTimeoutMs);
+
+    // The axis spans the band: ±4 x 0.06 = ±0.24 mm, not the post's 75 mm. The plate's
+    // points (|z| <= 0.03) are on it, the post's 150 (5 mm and more off) counted beyond.
+    wb::HistogramWidget* histogram = bench->histogram();
+    QTRY_VERIFY_WITH_TIMEOUT(!histogram->bins().empty(), kTimeoutMs);
+    QCOMPARE(histogram->axisMin(), -0.24);
+    QCOMPARE(histogram->axisMax(), 0.24);
+    QCOMPARE(histogram->outsideCount(), std::size_t(kPost));
+    int onAxis = 0;
+    for (int b : histogram->bins()) onAxis += b;
+    QCOMPARE(onAxis, int(plate));
+    QVERIFY2(histogram->outsideText().startsWith(QStringLiteral("150 point")) &&
+                 histogram->outsideText().contains(QStringLiteral("±0.24 mm")),
+             qPrintable(histogram->outsideText()));
+    wb::test::saveScreenshot(window_->grabWindowImage(), QStringLiteral("workbench_ransac_band.png"));
+
+    // "Show all distances", clicked: the axis spans the post (75 mm and 5 % more), nothing is beyond it.
+    auto* showAll = window_->findChild<QCheckBox*>(QStringLiteral("showAllDistances"));
+    QVERIFY(showAll && showAll->isVisible() && !showAll->isChecked());
+    QTest::mouseClick(showAll, Qt::LeftButton, Qt::NoModifier, QPoint(8, showAll->height() / 2));
+    QVERIFY(showAll->isChecked());
+    QVERIFY2(histogram->axisMax() >= 75.0 && histogram->axisMax() <= 1.06 * 75.0,
+             qPrintable(QString::number(histogram->axisMax())));
+    QCOMPARE(histogram->outsideCount(), std::size_t(0));
+    QVERIFY(histogram->outsideText().isEmpty());
+    QTest::mouseClick(showAll, Qt::LeftButton, Qt::NoModifier, QPoint(8, showAll->height() / 2));
+    QVERIFY(!showAll->isChecked());
+    QCOMPARE(histogram->axisMax(), 0.24);
+
+    // The arrow key on the threshold: 0.06 -> 0.065 (a 1-2-5 step of a tenth of it), the band follows.
+    QTest::keyClick(spin, Qt::Key_Up);
+    QCOMPARE(panel->params()["distance_mm"].get<double>(), 0.065);
+    QCOMPARE(histogram->axisMax(), 4 * 0.065);
+
+    // The +threshold line dragged to 0.2 mm: the axis stays while dragging, then spans ±4 t.
+    drag(histogram, histogram->xOf(0.065), histogram->xOf(0.2));
+    const double t = panel->params()["distance_mm"].get<double>();
+    QVERIFY2(std::fabs(t - 0.2) < 0.01, qPrintable(QString::number(t)));
+    QCOMPARE(histogram->axisMax(), 4 * t);
+    QCOMPARE(histogram->outsideCount(), std::size_t(kPost));
+    QTRY_COMPARE_WITH_TIMEOUT(counts(*window_)->property("inliers").toULongLong(), plate, kTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kTimeoutMs);
   }
 
   void badInputShowsInTheStatusLine() {
@@ -408,7 +492,7 @@ class WorkbenchTest : public QObject {
   }
 
   QTemporaryDir dir_;
-  QString grid_, plate_, two_;
+  QString grid_, plate_, finePlate_, two_;
   std::unique_ptr<MainWindow> window_;
 };
 

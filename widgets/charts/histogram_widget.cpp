@@ -1,5 +1,6 @@
 #include "widgets/charts/histogram_widget.h"
 
+#include <QLocale>
 #include <QMouseEvent>
 #include <QPainter>
 #include <algorithm>
@@ -77,10 +78,10 @@ void HistogramWidget::setValues(std::vector<float> values, Mode mode) {
     dataLo_ = 0;
     dataHi_ = 1;
   } else if (mode_ == Mode::Threshold) {
-    std::vector<float> absd(values_.size());
-    for (std::size_t i = 0; i < values_.size(); ++i) absd[i] = std::fabs(values_[i]);
-    // 10 % beyond the farthest points drawn, so the lines can be dragged past them.
-    const double a = std::max(1.1 * quantile(absd, 0.995), 1e-3);
+    // Shown all: 5 % beyond the farthest point, so the lines can be dragged past it.
+    double far = 0;
+    for (float v : values_) far = std::max(far, double(std::fabs(v)));
+    const double a = std::max(1.05 * far, 1e-3);
     dataLo_ = -a;
     dataHi_ = a;
   } else {
@@ -96,8 +97,9 @@ void HistogramWidget::setValues(std::vector<float> values, Mode mode) {
 
 void HistogramWidget::rebin() {
   if (mode_ == Mode::Threshold) {
-    // Symmetric around zero, wide enough to show the threshold lines.
-    const double a = std::max(dataHi_, 1.25 * threshold_);
+    // Symmetric around zero: the band and a few times its width, or
+    // everything, wide enough to show the threshold lines.
+    const double a = showAll_ || !(threshold_ > 0) ? std::max(dataHi_, 1.25 * threshold_) : kZoom * threshold_;
     axisLo_ = -a;
     axisHi_ = a;
   } else {
@@ -106,10 +108,14 @@ void HistogramWidget::rebin() {
     axisHi_ = dataHi_ + pad;
   }
   bins_.assign(kBins, 0);
+  outside_ = 0;
   const double scale = kBins / (axisHi_ - axisLo_);
   for (float v : values_) {
-    const int b = int(std::floor((v - axisLo_) * scale));
-    if (b >= 0 && b < kBins) ++bins_[std::size_t(b)];
+    if (v < axisLo_ || v > axisHi_) {
+      ++outside_;
+      continue;
+    }
+    ++bins_[std::size_t(std::clamp(int(std::floor((v - axisLo_) * scale)), 0, kBins - 1))];
   }
   update();
 }
@@ -121,15 +127,30 @@ void HistogramWidget::setRange(double lo, double hi) {
 }
 
 void HistogramWidget::setThreshold(double t) {
-  const bool widen = mode_ == Mode::Threshold && 1.25 * t > axisHi_;
+  const bool changed = t != threshold_;
   threshold_ = t;
-  if (widen)
+  if (mode_ != Mode::Threshold || drag_ != Drag::None)
+    update();
+  else if (showAll_ ? 1.25 * t > axisHi_ : changed)
     rebin();
   else
     update();
 }
 
-QRect HistogramWidget::plotRect() const { return rect().adjusted(8, 6, -8, -20); }
+void HistogramWidget::setShowAll(bool all) {
+  if (all == showAll_) return;
+  showAll_ = all;
+  rebin();
+}
+
+QString HistogramWidget::outsideText() const {
+  if (outside_ == 0 || mode_ != Mode::Threshold) return QString();
+  return tr("%1 point(s) beyond ±%2 mm", "", int(std::min<std::size_t>(outside_, 2147483647)))
+      .arg(locale().toString(qulonglong(outside_)), locale().toString(axisHi_, 'g', 3));
+}
+
+// Threshold mode keeps a line above the plot for the note of the points beyond the axis.
+QRect HistogramWidget::plotRect() const { return rect().adjusted(8, mode_ == Mode::Threshold ? 22 : 6, -8, -20); }
 
 int HistogramWidget::xOf(double value) const {
   const QRect r = plotRect();
@@ -185,11 +206,15 @@ void HistogramWidget::paintEvent(QPaintEvent*) {
   }
   p.setPen(palette().text().color());
   const QRect labels(r.left(), r.bottom() + 2, r.width(), 16);
-  p.drawText(labels, Qt::AlignLeft | Qt::AlignVCenter, QString::number(axisLo_, 'g', 4));
-  p.drawText(labels, Qt::AlignRight | Qt::AlignVCenter, QString::number(axisHi_, 'g', 4));
-  const QString current = mode_ == Mode::Range ? QStringLiteral("%1 … %2").arg(lo_, 0, 'g', 5).arg(hi_, 0, 'g', 5)
-                                               : QStringLiteral("±%1").arg(threshold_, 0, 'g', 4);
+  const QLocale l = locale();
+  p.drawText(labels, Qt::AlignLeft | Qt::AlignVCenter, l.toString(axisLo_, 'g', 4));
+  p.drawText(labels, Qt::AlignRight | Qt::AlignVCenter, l.toString(axisHi_, 'g', 4));
+  const QString current = mode_ == Mode::Range
+                              ? QStringLiteral("%1 … %2").arg(l.toString(lo_, 'g', 5), l.toString(hi_, 'g', 5))
+                              : QStringLiteral("±%1").arg(l.toString(threshold_, 'g', 4));
   p.drawText(labels, Qt::AlignHCenter | Qt::AlignVCenter, current);
+  const QString note = outsideText();
+  if (!note.isEmpty()) p.drawText(QRect(r.left(), 2, r.width(), r.top() - 4), Qt::AlignRight | Qt::AlignVCenter, note);
 }
 
 void HistogramWidget::mousePressEvent(QMouseEvent* event) {
@@ -239,7 +264,9 @@ void HistogramWidget::mouseMoveEvent(QMouseEvent* event) {
 
 void HistogramWidget::mouseReleaseEvent(QMouseEvent* event) {
   if (drag_ != Drag::None) mouseMoveEvent(event);
+  const bool rezoom = drag_ == Drag::Threshold && !showAll_;
   drag_ = Drag::None;
+  if (rezoom) rebin();  // the band's new width
 }
 
 }  // namespace wb

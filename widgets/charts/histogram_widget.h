@@ -3,8 +3,13 @@
 // (a pass-through field, the distances to a RANSAC plane) with the stage's
 // limits drawn on it as handles the operator drags. In Range mode two handles
 // are a [min, max] pair; in Threshold mode one handle is a distance
-// threshold t, drawn at -t and +t (the distances are signed).
+// threshold t, drawn at -t and +t (the distances are signed). In Threshold
+// mode the axis is zoomed to the band, ±kZoom t (issue 21 item 8: a 0.06 mm
+// band was a sliver of a ±75 mm axis), unless showAll; the points beyond the
+// axis are counted and named above the plot ("N points beyond ±x mm").
+#include <QString>
 #include <QWidget>
+#include <cstddef>
 #include <vector>
 
 namespace wb {
@@ -28,16 +33,28 @@ class HistogramWidget : public QWidget {
  public:
   enum class Mode { Range, Threshold };
   static constexpr int kBins = 120;
+  // Threshold mode, zoomed: the axis spans ±kZoom × the threshold.
+  static constexpr double kZoom = 4;
 
   explicit HistogramWidget(QWidget* parent = nullptr);
 
-  // The values to count; the axis spans their 0.5 and 99.5 percentiles
-  // widened to include the handles. An empty list shows "no data".
+  // The values to count. Range mode: the axis spans their 0.5 and 99.5
+  // percentiles. Threshold mode: ±kZoom × the threshold, or with showAll the
+  // farthest |value| and the threshold lines. An empty list shows "no data".
   void setValues(std::vector<float> values, Mode mode);
   Mode mode() const { return mode_; }
   // Sets the handles without emitting (the panel is the source of truth).
+  // A new threshold re-zooms the axis to it, except while a line is dragged
+  // (the axis stays under the mouse; it follows on release).
   void setRange(double lo, double hi);
   void setThreshold(double t);
+  // Threshold mode: the whole range of the values instead of the band.
+  void setShowAll(bool all);
+  bool showAll() const { return showAll_; }
+  // How many values lie beyond the axis (not drawn, named above the plot).
+  std::size_t outsideCount() const { return outside_; }
+  // The note above the plot ("" when every value is on the axis).
+  QString outsideText() const;
   double rangeLo() const { return lo_; }
   double rangeHi() const { return hi_; }
   double threshold() const { return threshold_; }
@@ -49,7 +66,7 @@ class HistogramWidget : public QWidget {
   int xOf(double value) const;
   double valueAt(int x) const;
 
-  QSize sizeHint() const override { return {320, 140}; }
+  QSize sizeHint() const override { return {320, 156}; }
   QSize minimumSizeHint() const override { return {160, 90}; }
 
  signals:
@@ -69,6 +86,8 @@ class HistogramWidget : public QWidget {
 
   std::vector<float> values_;
   std::vector<int> bins_;
+  std::size_t outside_ = 0;
+  bool showAll_ = false;
   Mode mode_ = Mode::Range;
   double dataLo_ = 0, dataHi_ = 1;
   double axisLo_ = 0, axisHi_ = 1;
