@@ -73,7 +73,9 @@ HistogramWidget::HistogramWidget(QWidget* parent) : QWidget(parent) {
 
 void HistogramWidget::setValues(std::vector<float> values, Mode mode) {
   values_ = std::move(values);
+  const bool modeChanged = mode != mode_;
   mode_ = mode;
+  if (modeChanged) updateGeometry();  // Threshold mode is taller by the note's line
   if (values_.empty()) {
     dataLo_ = 0;
     dataHi_ = 1;

@@ -66,7 +66,7 @@ class HistogramWidget : public QWidget {
   int xOf(double value) const;
   double valueAt(int x) const;
 
-  QSize sizeHint() const override { return {320, 156}; }
+  QSize sizeHint() const override { return {320, mode_ == Mode::Threshold ? 156 : 140}; }  // + the note's line
   QSize minimumSizeHint() const override { return {160, 90}; }
 
  signals:
