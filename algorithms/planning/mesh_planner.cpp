@@ -182,8 +182,7 @@ const StageDecl& meshPlannerDecl() {
               .help(QT_TRANSLATE_NOOP("wb::Params", "paper method: pass-through upper limit (seed 000: 140).")),
           plane.take("distance_mm", "paper_plane_distance_mm")
               .role(ParamRole::None)
-              .label(QT_TRANSLATE_NOOP("wb::Params", "Paper: plane threshold"))
-              .step(0.5)
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Paper: plane threshold"))  // ransacParams' log scale
               .byDefault(6)
               .help(QT_TRANSLATE_NOOP("wb::Params",
                                       "paper method: RANSAC plane threshold, the outliers are kept (seed 000: 6).")),
