@@ -408,6 +408,13 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>no data</source>
         <translation>keine Daten</translation>
     </message>
+    <message numerus="yes">
+        <source>%1 point(s) beyond ±%2 mm</source>
+        <translation>
+            <numerusform>%1 Punkt jenseits von ±%2 mm</numerusform>
+            <numerusform>%1 Punkte jenseits von ±%2 mm</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>wb::InspectionPage</name>
@@ -4963,6 +4970,14 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>mm</source>
         <translation>mm</translation>
+    </message>
+    <message>
+        <source>Show all distances</source>
+        <translation>Alle Abstände zeigen</translation>
+    </message>
+    <message>
+        <source>Off: the histogram spans %1 times the threshold on each side of the model, the band itself; the points beyond are counted above it. On: the histogram spans every distance.</source>
+        <translation>Aus: Das Histogramm zeigt auf jeder Seite des Modells das %1-Fache der Schwelle, also das Band selbst; die Punkte außerhalb werden darüber gezählt. Ein: Das Histogramm zeigt alle Abstände.</translation>
     </message>
 </context>
 </TS>

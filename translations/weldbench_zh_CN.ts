@@ -408,6 +408,12 @@ Save it anyway, with the warning in its header?</source>
         <source>no data</source>
         <translation>无数据</translation>
     </message>
+    <message numerus="yes">
+        <source>%1 point(s) beyond ±%2 mm</source>
+        <translation>
+            <numerusform>超出 ±%2 mm 的点：%1 个</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>wb::InspectionPage</name>
@@ -4958,6 +4964,14 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>mm</source>
         <translation>mm</translation>
+    </message>
+    <message>
+        <source>Show all distances</source>
+        <translation>显示全部距离</translation>
+    </message>
+    <message>
+        <source>Off: the histogram spans %1 times the threshold on each side of the model, the band itself; the points beyond are counted above it. On: the histogram spans every distance.</source>
+        <translation>关闭：直方图在模型两侧各覆盖阈值的 %1 倍，即内点带本身；超出范围的点数显示在其上方。开启：直方图覆盖全部距离。</translation>
     </message>
 </context>
 </TS>
