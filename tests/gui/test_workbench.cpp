@@ -432,6 +432,23 @@ class WorkbenchTest : public QObject {
     QCOMPARE(histogram->outsideCount(), std::size_t(kPost));
     QTRY_COMPARE_WITH_TIMEOUT(counts(*window_)->property("inliers").toULongLong(), plate, kTimeoutMs);
     QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kTimeoutMs);
+
+    // A slow drag: the preview of the new threshold finishes while the button is still down;
+    // the axis stays under the mouse (±0.8 mm) until the release, then spans ±4 x 0.1.
+    const double axis = histogram->axisMax();
+    const int y = histogram->height() / 2;
+    QTest::mousePress(histogram, Qt::LeftButton, Qt::NoModifier, QPoint(histogram->xOf(t), y));
+    QMouseEvent move(QEvent::MouseMove, QPointF(histogram->xOf(0.1), y), Qt::LeftButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(histogram, &move);
+    const double held = panel->params()["distance_mm"].get<double>();
+    QVERIFY2(std::fabs(held - 0.1) < 0.01, qPrintable(QString::number(held)));
+    QSignalSpy previewed(bench, &wb::Workbench::previewFinished);
+    QTRY_VERIFY_WITH_TIMEOUT(previewed.count() > 0 && !bench->previewBusy(), kTimeoutMs);
+    QCOMPARE(histogram->axisMax(), axis);
+    QTest::mouseRelease(histogram, Qt::LeftButton, Qt::NoModifier, QPoint(histogram->xOf(0.1), y));
+    QCOMPARE(histogram->axisMax(), 4 * panel->params()["distance_mm"].get<double>());
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kTimeoutMs);
   }
 
   void badInputShowsInTheStatusLine() {

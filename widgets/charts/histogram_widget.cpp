@@ -101,7 +101,10 @@ void HistogramWidget::rebin() {
   if (mode_ == Mode::Threshold) {
     // Symmetric around zero: the band and a few times its width, or
     // everything, wide enough to show the threshold lines.
-    const double a = showAll_ || !(threshold_ > 0) ? std::max(dataHi_, 1.25 * threshold_) : kZoom * threshold_;
+    // While a line is dragged the band keeps the width it had when the drag began (a preview
+    // finishing under the mouse brings new values, not a new axis).
+    if (drag_ == Drag::None || !(zoomedFor_ > 0)) zoomedFor_ = threshold_;
+    const double a = showAll_ || !(zoomedFor_ > 0) ? std::max(dataHi_, 1.25 * threshold_) : kZoom * zoomedFor_;
     axisLo_ = -a;
     axisHi_ = a;
   } else {

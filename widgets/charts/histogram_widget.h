@@ -92,6 +92,7 @@ class HistogramWidget : public QWidget {
   double dataLo_ = 0, dataHi_ = 1;
   double axisLo_ = 0, axisHi_ = 1;
   double lo_ = 0, hi_ = 1, threshold_ = 1;
+  double zoomedFor_ = 0;  // the threshold the zoomed axis spans kZoom times
   Drag drag_ = Drag::None;
 };
 
