@@ -213,6 +213,9 @@ void MainWindow::createActions() {
   vgrooveAction_ = new QAction(this);
   vgrooveAction_->setObjectName(QStringLiteral("vgrooveAction"));
   connect(vgrooveAction_, &QAction::triggered, this, &MainWindow::showVGroovePage);
+  matchAction_ = new QAction(this);
+  matchAction_->setObjectName(QStringLiteral("matchAction"));
+  connect(matchAction_, &QAction::triggered, this, &MainWindow::showMatchPage);
   ucsAction_ = new QAction(this);
   ucsAction_->setObjectName(QStringLiteral("ucsAction"));
   connect(ucsAction_, &QAction::triggered, this, &MainWindow::showUcsPage);
@@ -281,6 +284,7 @@ void MainWindow::createMenus() {
   toolsMenu_->addAction(planningAction_);
   toolsMenu_->addAction(saddleAction_);
   toolsMenu_->addAction(vgrooveAction_);
+  toolsMenu_->addAction(matchAction_);
   toolsMenu_->addAction(ucsAction_);
   toolsMenu_->addAction(inspectionAction_);
 
@@ -415,6 +419,7 @@ void MainWindow::retranslateUi() {
   planningAction_->setText(tr("&Plan weld paths…"));
   saddleAction_->setText(tr("Pipe &intersection…"));
   vgrooveAction_->setText(tr("&Groove planning…"));
+  matchAction_->setText(tr("&Match to CAD…"));
   ucsAction_->setText(tr("&User frame from cone blocks…"));
   inspectionAction_->setText(tr("&T-joint inspection…"));
   toolsMenu_->setTitle(tr("&Tools"));
@@ -799,6 +804,12 @@ PlanningPage* MainWindow::showSaddlePage() {
 PlanningPage* MainWindow::showVGroovePage() {
   PlanningPage* page = showPlanningPage();
   page->setPlanner(PlanningPage::Planner::VGroove);
+  return page;
+}
+
+PlanningPage* MainWindow::showMatchPage() {
+  PlanningPage* page = showPlanningPage();
+  page->setPlanner(PlanningPage::Planner::Match);
   return page;
 }
 

@@ -48,6 +48,9 @@ class MainWindow : public QMainWindow {
   PlanningPage* showSaddlePage();
   // The planning page with the V-groove multi-layer planner chosen (Tools > Groove planning).
   PlanningPage* showVGroovePage();
+  // The planning page with the seam matcher chosen (Tools > Match to CAD): an
+  // observed seam against a library of CAD model seams.
+  PlanningPage* showMatchPage();
   // Tools > User frame from cone blocks…: the UCS page in its own window, offered the loaded scan.
   QWidget* showUcsPage();
   // Tools > T-joint inspection…: the inspection page on the shown scan, in its own window.
@@ -150,6 +153,7 @@ class MainWindow : public QMainWindow {
   QAction* planningAction_ = nullptr;
   QAction* saddleAction_ = nullptr;
   QAction* vgrooveAction_ = nullptr;
+  QAction* matchAction_ = nullptr;
   QMenu* toolsMenu_ = nullptr;
   ExportDialog* exportDialog_ = nullptr;
   QWidget* handEyeWindow_ = nullptr;

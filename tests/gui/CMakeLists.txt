@@ -83,6 +83,9 @@ target_compile_definitions(test_gui_vgroove_page PRIVATE WB_CLI_PATH="$<TARGET_F
   WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_gui_vgroove_page weldbench-cli)
 wb_add_gui_test(gui_vgroove_page $<TARGET_FILE:test_gui_vgroove_page>)
+# Match to CAD on the planning page: an observed seam made by hand against a two-model library, the placement against the known motion.
+wb_gui_test_executable(test_gui_match_page test_match_page.cpp gui_test_support.cpp gui_test_support.h)
+wb_add_gui_test(gui_match_page $<TARGET_FILE:test_gui_match_page>)
 # The cone-block UCS page: a simulated scene calibrated through the controls, the tables, the drawing, saving, refusals.
 wb_gui_test_executable(test_gui_ucs_page test_ucs_page.cpp gui_test_support.cpp gui_test_support.h)
 target_link_libraries(test_gui_ucs_page PRIVATE weldbench_simulation)

@@ -6,6 +6,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCoordinate.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -174,6 +175,30 @@ std::vector<vtkSmartPointer<vtkProp>> makeOverlayProps(const Overlay& o) {
   for (const auto& c : o.cylinders) {
     if ((c.p1 - c.p0).norm() <= 0) continue;
     props.push_back(actorFor(sideSurface(c.p0, c.radius_mm, c.p1, c.radius_mm), c.colour, c.opacity, true));
+  }
+  for (const auto& set : o.points) {
+    if (set.points.empty()) continue;
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> verts;
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetNumberOfComponents(3);
+    const bool each = set.colours.size() == set.points.size();
+    for (std::size_t i = 0; i < set.points.size(); ++i) {
+      verts->InsertNextCell(1);
+      verts->InsertCellPoint(points->InsertNextPoint(set.points[i].data()));
+      const QColor& c = each ? set.colours[i] : set.colour;
+      const unsigned char rgb[3] = {static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()),
+                                    static_cast<unsigned char>(c.blue())};
+      colours->InsertNextTypedTuple(rgb);
+    }
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(points);
+    poly->SetVerts(verts);
+    poly->GetPointData()->SetScalars(colours);
+    auto actor = actorFor(poly, Qt::white, 1.0, false);
+    actor->GetProperty()->SetPointSize(set.size_px);
+    actor->GetProperty()->RenderPointsAsSpheresOn();
+    props.push_back(actor);
   }
   for (const auto& l : o.labels) props.push_back(textActor(l.position, l.text, l.colour, l.font_px));
   return props;

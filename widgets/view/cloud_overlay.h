@@ -52,6 +52,12 @@ struct Overlay {
     QColor colour{120, 220, 120};
     double opacity = 0.35;
   };
+  struct Points {  // dots of a fixed size on screen, each its own colour (a value per point as colour)
+    std::vector<Eigen::Vector3d> points;
+    std::vector<QColor> colours;  // one per point; empty: all in `colour`
+    QColor colour{255, 255, 255};
+    float size_px = 6.0f;
+  };
   struct Label {  // text that always faces the camera
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     QString text;
@@ -66,6 +72,7 @@ struct Overlay {
   std::vector<Cone> cones;
   std::vector<Cylinder> cylinders;
   std::vector<Label> labels;
+  std::vector<Points> points;
   // Drawn over the points (in a layer of its own, still depth-sorted within
   // itself): for markers and frames that lie inside a scanned surface, such
   // as a cone's apex under its wall.
@@ -73,7 +80,7 @@ struct Overlay {
 
   bool empty() const {
     return polylines.empty() && markers.empty() && frames.empty() && patches.empty() && cones.empty() &&
-           cylinders.empty() && labels.empty();
+           cylinders.empty() && labels.empty() && points.empty();
   }
 };
 

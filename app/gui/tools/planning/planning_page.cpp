@@ -30,6 +30,8 @@
 #include "algorithms/io/cloud_io.h"
 #include "app/gui/tools/export/export_dialog.h"
 #include "calibration/plan_frame.h"
+#include "calibration/pose/pose_csv.h"
+#include "widgets/charts/colour_bar.h"
 #include "widgets/charts/groove_section_view.h"
 #include "widgets/charts/series_chart.h"
 #include "widgets/message_label.h"
@@ -48,12 +50,19 @@ const QString kHighlightOverlay = QStringLiteral("planning_highlight");
 const QString kSaddleOverlay = QStringLiteral("planning_saddle");
 const QString kVGrooveOverlay = QStringLiteral("planning_vgroove");
 const QString kGrooveSectionOverlay = QStringLiteral("planning_vgroove_section");
+const QString kMatchOverlay = QStringLiteral("planning_match");
+const QString kMatchPointsOverlay = QStringLiteral("planning_match_points");
 
 // The saddle's colours: the fitted pipes, the model curve, the observed seam.
 const QColor kMainPipeColour(110, 160, 235), kBranchPipeColour(120, 205, 140);
 const QColor kModelCurveColour(90, 220, 255), kObservedSeamColour(255, 235, 80);
 // The groove's centreline and its top edges (Pt1, Pt4) in the view.
 const QColor kCentrelineColour(90, 220, 255), kGrooveEdgeColour(200, 200, 215);
+// The match: the other candidates faint, the chosen model's curve bold; its
+// row in the score table tinted.
+const QColor kCandidateColour(150, 155, 175), kChosenCurveColour(90, 220, 255), kChosenRowColour(190, 240, 255);
+// The match's tab in the tables.
+constexpr int kMatchTab = 4;
 
 // The scan in grey by height: the shape stays readable and the path's
 // colours are the only colours in the view.
@@ -135,6 +144,7 @@ void PlanningPage::buildUi() {
   plannerCombo_->addItem(tr("Steel mesh (crossings, spot and arc welds)"));
   plannerCombo_->addItem(tr("Pipe intersection (saddle seam round the branch)"));
   plannerCombo_->addItem(tr("Groove (V-groove multi-layer)"));
+  plannerCombo_->addItem(tr("Match to CAD (an observed seam against model seams)"));
   meshLayout->addWidget(plannerCombo_);
   auto* scanRow = new QHBoxLayout;
   scanLabel_ = new QLabel(meshGroup);
@@ -150,9 +160,43 @@ void PlanningPage::buildUi() {
   saddleParams_->setObjectName(QStringLiteral("saddleParams"));
   vgrooveParams_ = new StagePanel(vgroovePlannerDecl(), meshGroup, /*persist=*/true);
   vgrooveParams_->setObjectName(QStringLiteral("vgrooveParams"));
+  // The matcher's two files, above its parameters and outside their scroll
+  // area (which is narrower than a parameter panel): shown for the matcher.
+  matchFilesBox_ = new QWidget(meshGroup);
+  matchFilesBox_->setObjectName(QStringLiteral("matchFilesBox"));
+  auto* matchFiles = new QFormLayout(matchFilesBox_);
+  matchFiles->setContentsMargins(0, 0, 0, 0);
+  const auto matchFileRow = [this](QLineEdit*& edit, const char* name, const QString& placeholder) {
+    edit = new QLineEdit(matchFilesBox_);
+    edit->setObjectName(QString::fromLatin1(name));
+    edit->setPlaceholderText(placeholder);
+    edit->setMinimumWidth(80);
+    auto* row = new QHBoxLayout;
+    row->addWidget(edit, 1);
+    return row;
+  };
+  auto* observedRow = matchFileRow(matchObservedEdit_, "matchObservedEdit", tr("x,y,z points along the seam (CSV)"));
+  auto* observedBrowse = new QPushButton(tr("Browse…"), matchFilesBox_);
+  observedBrowse->setObjectName(QStringLiteral("matchObservedBrowseButton"));
+  observedRow->addWidget(observedBrowse);
+  matchObservedEdit_->setToolTip(
+      tr("The observed seam: its points in order along it, in mm in the camera frame of the scan."));
+  auto* libraryRow = matchFileRow(matchLibraryEdit_, "matchLibraryEdit", tr("a JSON library or a folder of them"));
+  auto* libraryFile = new QPushButton(tr("File…"), matchFilesBox_);
+  libraryFile->setObjectName(QStringLiteral("matchLibraryFileButton"));
+  auto* libraryFolder = new QPushButton(tr("Folder…"), matchFilesBox_);
+  libraryFolder->setObjectName(QStringLiteral("matchLibraryFolderButton"));
+  libraryRow->addWidget(libraryFile);
+  libraryRow->addWidget(libraryFolder);
+  matchLibraryEdit_->setToolTip(tr("The CAD model seams: a JSON library file, or a folder whose JSON files are read."));
+  matchFiles->addRow(tr("Observed seam:"), observedRow);
+  matchFiles->addRow(tr("Model library:"), libraryRow);
+  meshLayout->addWidget(matchFilesBox_);
+  matchParams_ = new StagePanel(seamMatcherDecl(), meshGroup, /*persist=*/true);
+  matchParams_->setObjectName(QStringLiteral("matchParams"));
   // One scroll area per planner: a stack inside one area would be as wide as the widest panel.
   paramStack_ = new QStackedWidget(meshGroup);
-  for (StagePanel* panel : {params_, saddleParams_, vgrooveParams_}) {
+  for (StagePanel* panel : {params_, saddleParams_, vgrooveParams_, matchParams_}) {
     auto* paramsScroll = new QScrollArea(paramStack_);
     paramsScroll->setWidget(panel);
     paramsScroll->setWidgetResizable(true);
@@ -278,6 +322,11 @@ void PlanningPage::buildUi() {
   auto* viewLayout = new QVBoxLayout(viewBox);
   viewLayout->setContentsMargins(0, 0, 0, 0);
   viewLayout->addWidget(view_, 1);
+  residualBar_ = new ColourBar(viewBox);
+  residualBar_->setObjectName(QStringLiteral("matchResidualBar"));
+  residualBar_->setTitle(tr("Observed point's distance to the chosen model"));
+  residualBar_->hide();  // while a match is shown
+  viewLayout->addWidget(residualBar_);
   viewLayout->addWidget(legend_);
   // The status under the view, full width: a library message can be long.
   viewLayout->addWidget(status_);
@@ -384,6 +433,33 @@ void PlanningPage::buildUi() {
   grooveLayout->addLayout(grooveRight, 1);
   tables_->addTab(grooveTab_, tr("Groove"));
 
+  // The match: the chosen model, its numbers, the score of every model.
+  matchTab_ = new QWidget(this);
+  matchTab_->setObjectName(QStringLiteral("matchTab"));
+  auto* matchTabLayout = new QHBoxLayout(matchTab_);
+  auto* matchText = new QVBoxLayout;
+  matchModel_ = new QLabel(matchTab_);
+  matchModel_->setObjectName(QStringLiteral("matchModelLabel"));
+  matchModel_->setFont(kindFont);
+  matchModel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  matchSummary_ = new QLabel(matchTab_);
+  matchSummary_->setObjectName(QStringLiteral("matchSummaryLabel"));
+  matchSummary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  matchSummary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  matchSummary_->setWordWrap(true);
+  matchText->addWidget(matchModel_);
+  matchText->addWidget(matchSummary_, 1);
+  scoreTable_ =
+      makeTable({tr("Model"), tr("Score (mm²)"), tr("RMS (mm)"), tr("Inliers (%)"), tr("Coverage (%)"), tr("Refined")},
+                "matchScoreTable", matchTab_);
+  scoreTable_->setToolTip(
+      tr("Every model of the library where it fits best: the lowest score (the mean squared distance, misses "
+         "counted at the inlier distance) is chosen. Refined: placed on every observed point; no: far from the "
+         "best, placed on a subsample only."));
+  matchTabLayout->addLayout(matchText, 2);
+  matchTabLayout->addWidget(scoreTable_, 3);
+  tables_->addTab(matchTab_, tr("Match to CAD"));
+
   auto* right = new QSplitter(Qt::Vertical, this);
   rightSplit_ = right;
   right->addWidget(viewBox);
@@ -405,12 +481,13 @@ void PlanningPage::buildUi() {
   connect(&jobs_, &JobRunner::progressChanged, progress_, &QProgressBar::setValue);
   connect(&jobs_, &JobRunner::stepChanged, this,
           [this](const QString& step) { status_->setText(tr("Planning… %1").arg(step)); });
-  connect(&jobs_, &JobRunner::failed, this, [this](const QString& message) {
-    onPlanned({}, planGeneration_ != scanGeneration_ ? tr("The scan changed while planning: plan it again.") : message,
-              false);
+  // The matcher reads its own files: a new scan does not make its result stale.
+  const auto scanChanged = [this] { return running_ != Planner::Match && planGeneration_ != scanGeneration_; };
+  connect(&jobs_, &JobRunner::failed, this, [this, scanChanged](const QString& message) {
+    onPlanned({}, scanChanged() ? tr("The scan changed while planning: plan it again.") : message, false);
   });
-  connect(&jobs_, &JobRunner::cancelled, this, [this] {
-    if (planGeneration_ != scanGeneration_)
+  connect(&jobs_, &JobRunner::cancelled, this, [this, scanChanged] {
+    if (scanChanged())
       onPlanned({}, tr("The scan changed while planning: plan it again."), false);
     else
       onPlanned({}, QString(), true);
@@ -441,6 +518,16 @@ void PlanningPage::buildUi() {
     updateButtons();
   });
   connect(vgrooveParams_, &StagePanel::paramsChanged, this, [this] { updateButtons(); });
+  connect(matchParams_, &StagePanel::paramsInvalid, this, [this](const QString& why) {
+    setStatus(why, true);
+    updateButtons();
+  });
+  connect(matchParams_, &StagePanel::paramsChanged, this, [this] { updateButtons(); });
+  for (QLineEdit* e : {matchObservedEdit_, matchLibraryEdit_})
+    connect(e, &QLineEdit::textChanged, this, [this] { updateButtons(); });
+  connect(observedBrowse, &QPushButton::clicked, this, &PlanningPage::browseMatchObserved);
+  connect(libraryFile, &QPushButton::clicked, this, [this] { browseMatchLibrary(false); });
+  connect(libraryFolder, &QPushButton::clicked, this, [this] { browseMatchLibrary(true); });
   connect(seedPresetButton_, &QPushButton::clicked, this, &PlanningPage::applyVGroovePaperPreset);
   // The slider and the spin box move together; either shows its section.
   connect(sectionSlider_, &QSlider::valueChanged, this, [this](int k) {
@@ -469,7 +556,10 @@ void PlanningPage::buildUi() {
 }
 
 void PlanningPage::setPlanner(Planner planner) {
-  plannerCombo_->setCurrentIndex(planner == Planner::VGroove ? 2 : planner == Planner::Saddle ? 1 : 0);
+  plannerCombo_->setCurrentIndex(planner == Planner::Match     ? 3
+                                 : planner == Planner::VGroove ? 2
+                                 : planner == Planner::Saddle  ? 1
+                                                               : 0);
 }
 
 PlanningPage::Planner PlanningPage::planner() const {
@@ -478,6 +568,8 @@ PlanningPage::Planner PlanningPage::planner() const {
       return Planner::Saddle;
     case 2:
       return Planner::VGroove;
+    case 3:
+      return Planner::Match;
     default:
       return Planner::Mesh;
   }
@@ -489,6 +581,8 @@ StagePanel* PlanningPage::activeParams() const {
       return saddleParams_;
     case Planner::VGroove:
       return vgrooveParams_;
+    case Planner::Match:
+      return matchParams_;
     case Planner::Mesh:
       break;
   }
@@ -506,7 +600,13 @@ void PlanningPage::showLegend() {
   };
   QStringList layers;
   for (int l = 1; l <= 4; ++l) layers << swatch(GrooveSectionView::layerColour(l)) + QString::number(l);
-  if (planner() == Planner::VGroove)
+  if (planner() == Planner::Match)
+    legend_->setText(tr("observed points coloured by their distance to the chosen model (bar above) &nbsp; %1 the "
+                        "chosen model moved onto them &nbsp; %2 path &nbsp; %3 the other models, each where it fits "
+                        "best &nbsp; torch frames: x red, y green, z blue (towards the work); cone: the torch at the "
+                        "start")
+                         .arg(swatch(kChosenCurveColour), swatch(arcColour()), swatch(kCandidateColour)));
+  else if (planner() == Planner::VGroove)
     legend_->setText(
         tr("beads' torch paths by layer: %1 … &nbsp; %2 centreline &nbsp; %3 top edges (Pt1, Pt4) "
            "&nbsp; torch frames: x red, y green, z blue (towards the work); cone: the torch at each "
@@ -537,9 +637,15 @@ void PlanningPage::setStatus(const QString& text, bool error) {
 
 void PlanningPage::updateButtons() {
   const bool busy = jobs_.isBusy();
-  runButton_->setEnabled(!busy && scan_ != nullptr && activeParams()->isValid());
+  const bool match = planner() == Planner::Match;
+  const bool input =
+      match ? !matchObservedEdit_->text().trimmed().isEmpty() && !matchLibraryEdit_->text().trimmed().isEmpty()
+            : scan_ != nullptr;
+  runButton_->setEnabled(!busy && input && activeParams()->isValid());
+  runButton_->setText(match ? tr("Match") : tr("Plan"));
   plannerCombo_->setEnabled(!busy);
   seedPresetButton_->setVisible(planner() == Planner::VGroove);
+  matchFilesBox_->setVisible(match);
   seedPresetButton_->setEnabled(!busy);
   cancelButton_->setEnabled(busy);
   openScanButton_->setEnabled(!busy);
@@ -619,7 +725,13 @@ void PlanningPage::browseScan() {
 // ---- The mesh planner ---------------------------------------------------------
 
 void PlanningPage::run() {
-  if (jobs_.isBusy() || !scan_ || !activeParams()->isValid()) return;
+  if (jobs_.isBusy() || !activeParams()->isValid()) return;
+  if (planner() == Planner::Match) {
+    runMatch();
+    return;
+  }
+  if (!scan_) return;
+  running_ = planner();
   const nlohmann::json params = activeParams()->params();
   const CloudPtr cloud = scan_;
   const int generation = scanGeneration_;
@@ -680,7 +792,7 @@ void PlanningPage::run() {
 void PlanningPage::cancel() { jobs_.cancel(); }
 
 void PlanningPage::onPlanned(Planned planned, QString error, bool cancelled) {
-  const bool made = planned.mesh || planned.saddle || planned.vgroove;
+  const bool made = planned.mesh || planned.saddle || planned.vgroove || planned.match;
   progress_->setValue(made ? 1000 : 0);
   if (cancelled) {
     // Nothing changes: the shown plan (if any) is still the one of this scan.
@@ -690,7 +802,17 @@ void PlanningPage::onPlanned(Planned planned, QString error, bool cancelled) {
     return;
   }
   if (!made || !planned.plan) {
-    if (planner() == Planner::VGroove && planGeneration_ == scanGeneration_) {
+    if (running_ == Planner::Match) {
+      // A file that cannot be read, a library with an error, an observation
+      // the matcher refuses: the message, and what was shown stays.
+      setStatus(
+          plan_ ? tr("No match: %1 (the result shown is the previous one)").arg(error) : tr("No match: %1").arg(error),
+          true);
+      updateButtons();
+      emit finished(false);
+      return;
+    }
+    if (running_ == Planner::VGroove && planGeneration_ == scanGeneration_) {
       // The groove planner's refusal (not a groove, no section within the
       // rules) changes nothing: the message, and the shown plan stays.
       setStatus(plan_ ? tr("No groove plan: %1 (the plan shown is the previous one)").arg(error)
@@ -710,8 +832,11 @@ void PlanningPage::onPlanned(Planned planned, QString error, bool cancelled) {
   mesh_ = std::move(planned.mesh);
   saddle_ = std::move(planned.saddle);
   vgroove_ = std::move(planned.vgroove);
+  match_ = std::move(planned.match);
+  matchLibrary_ = std::move(planned.library);
+  matchObserved_ = std::move(planned.observed);
   scanPlan_ = std::move(planned.plan);
-  source_ = saddle_ ? Source::Saddle : vgroove_ ? Source::VGroove : Source::Mesh;
+  source_ = saddle_ ? Source::Saddle : vgroove_ ? Source::VGroove : match_ ? Source::Match : Source::Mesh;
   planFile_.clear();
   planFileLabel_->setText(tr("(none)"));
   placeShownPlan();
@@ -737,6 +862,16 @@ void PlanningPage::onPlanned(Planned planned, QString error, bool cancelled) {
                   .arg(poses),
               false);
     libraryWarnings = vgroove_->warnings;
+  } else if (match_) {
+    const SeamModelScore& best = match_->scores[std::size_t(match_->chosen)];
+    setStatus(tr("Matched to %1: score %2 mm², %3 mm RMS, %4 of %5 observed points within the inlier distance; the "
+                 "model's path of %6 poses moved onto the part.")
+                  .arg(QString::fromStdString(match_->model), fixedText(best.score, 4), fixedText(match_->rms_mm, 3))
+                  .arg(match_->inliers)
+                  .arg(match_->observed_points)
+                  .arg(match_->path.size()),
+              false);
+    libraryWarnings = match_->warnings;
   } else {
     int spot = 0;
     for (const auto& c : mesh_->crossings) spot += c.process == WeldProcess::Spot;
@@ -798,6 +933,9 @@ bool PlanningPage::openPlanFile(const QString& path) {
   mesh_.reset();
   saddle_.reset();
   vgroove_.reset();
+  match_.reset();
+  matchLibrary_.reset();
+  matchObserved_.clear();
   source_ = Source::PlanFile;
   planFile_ = path;
   planFileLabel_->setText(QFileInfo(path).fileName());
@@ -847,6 +985,7 @@ QString PlanningPage::plannedName() const {
   if (!planFile_.isEmpty()) return planFile_;
   if (saddle_) return tr("(the planned pipe intersection)");
   if (vgroove_) return tr("(the planned V-groove)");
+  if (match_) return tr("(the path of %1 matched to the observed seam)").arg(QString::fromStdString(match_->model));
   return tr("(the planned mesh)");
 }
 
@@ -959,6 +1098,9 @@ void PlanningPage::clearPlan() {
   mesh_.reset();
   saddle_.reset();
   vgroove_.reset();
+  match_.reset();
+  matchLibrary_.reset();
+  matchObserved_.clear();
   source_ = Source::None;
   planFile_.clear();
   planFileLabel_->setText(tr("(none)"));
@@ -974,8 +1116,11 @@ void PlanningPage::clearPlan() {
   view_->removeOverlay(kSaddleOverlay);
   view_->removeOverlay(kVGrooveOverlay);
   view_->removeOverlay(kGrooveSectionOverlay);
+  view_->removeOverlay(kMatchOverlay);
+  view_->removeOverlay(kMatchPointsOverlay);
   fillSaddle();
   fillVGroove();
+  fillMatch();
 }
 
 void PlanningPage::showPlan() {
@@ -984,12 +1129,14 @@ void PlanningPage::showPlan() {
   fillTables();
   fillSaddle();
   fillVGroove();
+  fillMatch();
   drawPlan();
   frameView();
   tables_->setTabEnabled(0, mesh_ != nullptr);
   tables_->setTabEnabled(2, saddle_ != nullptr);
   tables_->setTabEnabled(3, vgroove_ != nullptr);
-  tables_->setCurrentIndex(mesh_ ? 0 : saddle_ ? 2 : vgroove_ ? 3 : 1);
+  tables_->setTabEnabled(kMatchTab, match_ != nullptr);
+  tables_->setCurrentIndex(mesh_ ? 0 : saddle_ ? 2 : vgroove_ ? 3 : match_ ? kMatchTab : 1);
 }
 
 void PlanningPage::fillTables() {
@@ -1057,6 +1204,8 @@ void PlanningPage::drawPlan() {
   view_->removeOverlay(kPathOverlay);
   view_->removeOverlay(kSaddleOverlay);
   view_->removeOverlay(kVGrooveOverlay);
+  view_->removeOverlay(kMatchOverlay);
+  view_->removeOverlay(kMatchPointsOverlay);
   if (!plan_) return;
   const double s = glyphSizeMm();
   if (mesh_) {
@@ -1080,6 +1229,7 @@ void PlanningPage::drawPlan() {
   }
   drawSaddle();
   drawVGroove();
+  drawMatch();
   Overlay path;
   const Plan& drawn = *drawnPlan();
   for (std::size_t k = 0; k < drawn.welds.size(); ++k) {
@@ -1109,8 +1259,9 @@ void PlanningPage::drawPlan() {
     start.colour = colour;
     path.markers.push_back(start);
     // A frame at every pose, or at 72 of them round a long path (a saddle
-    // has thousands); a groove's beads lie side by side: 12 frames a bead.
-    const std::size_t frame_step = std::max<std::size_t>(1, w.poses.size() / (vgroove_ ? 12 : 72));
+    // has thousands); a groove's beads lie side by side: 12 frames a bead;
+    // a matched path runs over its observed points: 36, which leave them readable.
+    const std::size_t frame_step = std::max<std::size_t>(1, w.poses.size() / (vgroove_ ? 12 : match_ ? 36 : 72));
     for (std::size_t i = 0; i < w.poses.size(); i += frame_step) {
       const PlanPose& p = w.poses[i];
       Overlay::Frame f;
@@ -1160,7 +1311,22 @@ void PlanningPage::frameView() {
   if (drawnPlan())
     for (const auto& w : drawnPlan()->welds)
       for (const auto& p : w.poses) box.extend(p.p);
+  if (match_)
+    for (const auto& p : matchObserved_)
+      if (p.allFinite()) box.extend(p);
   if (box.isEmpty()) return;
+  if (match_ && match_->path.size() >= 2) {
+    // From the torch's side, the seam across the view: the S (or whatever
+    // the model is) as the CAD drawing shows it, the residual colours on top.
+    Eigen::Vector3d toolZ = Eigen::Vector3d::Zero();
+    for (const PlanPose& q : match_->path) toolZ += q.q * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d chord = match_->path.back().p - match_->path.front().p;
+    const Eigen::Vector3d up = chord.cross(-toolZ);
+    if (toolZ.norm() > 0 && up.norm() > 1e-9 * chord.norm() * toolZ.norm()) {
+      view_->lookAt(box.center(), -toolZ, up.normalized(), 0.22 * box.diagonal().norm());
+      return;
+    }
+  }
   const Eigen::Vector3d margin = Eigen::Vector3d::Constant(glyphSizeMm());
   Bounds b;
   b.min = (box.min() - margin).cast<float>();
@@ -1485,6 +1651,194 @@ void PlanningPage::drawVGroove() {
     o.polylines.push_back(edge);
   }
   view_->setOverlay(kVGrooveOverlay, o);
+}
+
+// ---- Match to CAD ----------------------------------------------------------------
+
+void PlanningPage::setMatchFiles(const QString& observedCsv, const QString& library) {
+  matchObservedEdit_->setText(observedCsv);
+  matchLibraryEdit_->setText(library);
+}
+
+QString PlanningPage::matchObservedFile() const { return matchObservedEdit_->text().trimmed(); }
+
+QString PlanningPage::matchLibraryFile() const { return matchLibraryEdit_->text().trimmed(); }
+
+QString PlanningPage::matchModelText() const { return matchModel_->text(); }
+
+QString PlanningPage::matchSummaryText() const { return matchSummary_->text(); }
+
+void PlanningPage::browseMatchObserved() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open an observed seam"), matchObservedFile(),
+                                                    tr("Points (*.csv *.txt);;All files (*)"));
+  if (!path.isEmpty()) matchObservedEdit_->setText(path);
+}
+
+void PlanningPage::browseMatchLibrary(bool folder) {
+  const QString path =
+      folder ? QFileDialog::getExistingDirectory(this, tr("Choose a folder of model seams"), matchLibraryFile())
+             : QFileDialog::getOpenFileName(this, tr("Open a model library"), matchLibraryFile(),
+                                            tr("Libraries (*.json);;All files (*)"));
+  if (!path.isEmpty()) matchLibraryEdit_->setText(path);
+}
+
+// Reads both files and matches on the worker thread: a file that cannot be
+// read fails the job with the library's message, which names the file.
+void PlanningPage::runMatch() {
+  const QString observedPath = matchObservedFile(), libraryPath = matchLibraryFile();
+  if (observedPath.isEmpty() || libraryPath.isEmpty()) {
+    setStatus(tr("Choose the observed seam (CSV) and the model library (a JSON file or a folder)."), true);
+    return;
+  }
+  running_ = Planner::Match;
+  const nlohmann::json params = matchParams_->params();
+  progress_->setValue(0);
+  setStatus(tr("Matching…"), false);
+  jobs_.start(tr("Matching…"), [this, params, observedPath, libraryPath](Progress& progress) -> JobRunner::Finish {
+    progress.checkCancelled();
+    const std::string source = observedPath.toStdString();
+    std::vector<Eigen::Vector3d> observed = calib::readPointsCsv(source);
+    auto library = std::make_shared<SeamModelLibrary>(loadSeamModelLibrary(libraryPath.toStdString()));
+    progress.checkCancelled();
+    auto match = std::make_shared<SeamMatchResult>(matchSeam(observed, *library, params, source, progress));
+    // The path in the observed (camera) frame; placeShownPlan() puts it into the chosen frame.
+    auto plan = std::make_shared<Plan>(seamMatchPlan(*match, *library, PlanFrame()));
+    return [this, match, library, plan, observed = std::move(observed)]() mutable {
+      Planned planned;
+      planned.match = match;
+      planned.library = library;
+      planned.plan = plan;
+      planned.observed = std::move(observed);
+      onPlanned(std::move(planned), QString(), false);
+    };
+  });
+  updateButtons();
+}
+
+void PlanningPage::fillMatch() {
+  scoreTable_->clearContents();
+  scoreTable_->setRowCount(0);
+  residualBar_->setVisible(match_ != nullptr);
+  if (!match_) {
+    matchModel_->clear();
+    matchSummary_->clear();
+    return;
+  }
+  const SeamMatchResult& r = *match_;
+  scoreTable_->setRowCount(int(r.scores.size()));
+  for (int k = 0; k < int(r.scores.size()); ++k) {
+    const SeamModelScore& m = r.scores[std::size_t(k)];
+    const QString cells[] = {QString::fromStdString(m.name), fixedText(m.score, 4),
+                             fixedText(m.rms_mm, 3),         fixedText(100 * m.inlier_fraction, 1),
+                             fixedText(100 * m.coverage, 1), m.refined ? tr("yes") : tr("no (subsample)")};
+    for (int c = 0; c < 6; ++c) {
+      auto* item = cell(cells[c], c == 0 ? Qt::AlignLeft : Qt::AlignCenter);
+      if (k == r.chosen) {
+        QFont bold = item->font();
+        bold.setBold(true);
+        item->setFont(bold);
+        item->setBackground(kChosenRowColour);
+        item->setForeground(Qt::black);
+      }
+      scoreTable_->setItem(k, c, item);
+    }
+  }
+  if (r.chosen >= 0) scoreTable_->scrollToItem(scoreTable_->item(r.chosen, 0));
+
+  const SeamModelScore& best = r.scores[std::size_t(r.chosen)];
+  matchModel_->setText(tr("Model: %1").arg(QString::fromStdString(r.model)));
+  const Eigen::Isometry3d observed_T_model = r.model_T_observed.inverse();
+  const Eigen::AngleAxisd turn(observed_T_model.linear());
+  QStringList lines;
+  lines << tr("Score: %1 mm² (the mean squared distance, misses counted at the inlier distance)")
+               .arg(fixedText(best.score, 4))
+        << tr("Inliers: %1 of %2 observed points (%3 %), %4 mm RMS; %5 outliers removed before matching")
+               .arg(r.inliers)
+               .arg(r.observed_points)
+               .arg(fixedText(100 * best.inlier_fraction, 1), fixedText(r.rms_mm, 3))
+               .arg(r.outliers_removed)
+        << tr("Seen: %1 % of the model's length").arg(fixedText(100 * best.coverage, 1))
+        << tr("The part (observed_T_model): moved by %1 mm, turned %2° about %3")
+               .arg(point(observed_T_model.translation()), fixedText(turn.angle() * kRadToDeg, 3), point(turn.axis()))
+        << tr("Path: %1 poses of the model's, in the observed frame").arg(r.path.size())
+        << tr("Method: %1, %2 iterations, %3 ms")
+               .arg(QString::fromStdString(r.method))
+               .arg(r.iterations)
+               .arg(fixedText(r.timing_ms, 0));
+  lines << (r.warnings.empty() ? tr("Warnings: none")
+                               : tr("Warnings: %1 (listed under the view)").arg(r.warnings.size()));
+  matchSummary_->setText(lines.join(QLatin1Char('\n')));
+
+  // The residual colours from 0 to nearly the largest (a few far points do not squeeze the others).
+  std::vector<double> finite;
+  for (double d : r.residuals_mm)
+    if (std::isfinite(d)) finite.push_back(d);
+  double hi = 0;
+  if (!finite.empty()) {
+    const std::size_t k = std::min(finite.size() - 1, std::size_t(0.98 * double(finite.size())));
+    std::nth_element(finite.begin(), finite.begin() + std::ptrdiff_t(k), finite.end());
+    hi = finite[k];
+  }
+  residualBar_->setRange(0, std::max(hi, 0.01), tr("mm"));
+}
+
+// Every candidate where it fits best (faint), the chosen model's curve
+// (bold; its path is the plan's weld, drawn by drawPlan), the observed points
+// by their residual over everything.
+void PlanningPage::drawMatch() {
+  view_->removeOverlay(kMatchOverlay);
+  view_->removeOverlay(kMatchPointsOverlay);
+  if (!match_ || !matchLibrary_) return;
+  const SeamMatchResult& r = *match_;
+  Overlay o;
+  for (std::size_t k = 0; k < r.scores.size() && k < matchLibrary_->models.size(); ++k) {
+    if (int(k) == r.chosen) continue;
+    const SeamModel& m = matchLibrary_->models[k];
+    const Eigen::Isometry3d observed_T_model = r.scores[k].model_T_observed.inverse();
+    Overlay::Polyline line;
+    for (const auto& p : m.points) line.points.push_back(observed_T_model * p);
+    line.closed = m.closed;
+    line.colour = kCandidateColour;
+    line.width_px = 1.5f;
+    if (line.points.empty()) continue;
+    Overlay::Label name;
+    name.position = line.points[line.points.size() / 4];  // not at the end, where the chosen one's name is
+    name.text = QString::fromStdString(m.name);
+    name.colour = kCandidateColour;
+    name.font_px = 12;
+    o.labels.push_back(name);
+    o.polylines.push_back(std::move(line));
+  }
+  if (!r.model_curve.empty()) {
+    Overlay::Polyline chosen;
+    chosen.points = r.model_curve;
+    chosen.closed = matchLibrary_->models[std::size_t(r.chosen)].closed;
+    chosen.colour = kChosenCurveColour;
+    chosen.width_px = 9;  // under the path's line: a rim on either side of it
+    chosen.on_top = true;
+    o.polylines.push_back(chosen);
+    Overlay::Label name;
+    name.position = r.model_curve.back();
+    name.text = QString::fromStdString(r.model);
+    name.colour = QColor(255, 255, 255);
+    name.font_px = 16;
+    o.labels.push_back(name);
+  }
+  view_->setOverlay(kMatchOverlay, o);
+
+  Overlay dots;
+  dots.on_top = true;  // over the path that runs through them
+  Overlay::Points observed;
+  observed.size_px = 8;
+  const double lo = residualBar_->lo(), span = std::max(residualBar_->hi() - lo, 1e-9);
+  for (std::size_t i = 0; i < matchObserved_.size() && i < r.residuals_mm.size(); ++i) {
+    if (!std::isfinite(r.residuals_mm[i]) || !matchObserved_[i].allFinite()) continue;
+    const Rgb8 c = heightColour(float((r.residuals_mm[i] - lo) / span));
+    observed.points.push_back(matchObserved_[i]);
+    observed.colours.emplace_back(c.r, c.g, c.b);
+  }
+  dots.points.push_back(std::move(observed));
+  view_->setOverlay(kMatchPointsOverlay, dots);
 }
 
 QImage PlanningPage::renderToImage() {

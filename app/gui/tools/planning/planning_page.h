@@ -8,7 +8,11 @@
 // section at a slider's position with its profile, fitted lines, Pt1..Pt4
 // and bead layout, charts of width, depth, area and speed along the seam,
 // the centreline and the beads' torch paths coloured by layer in the view)
-// — or a plan file, drawn over the scan in a
+// — or the seam matcher (issue 18 item 6: an observed seam CSV against a
+// library of CAD model seams; the observed points coloured by their residual
+// with a colour bar, every candidate faintly where it fits best, the chosen
+// model's curve and its path bold over the scan, the score table) — or a
+// plan file, drawn over the scan in a
 // CloudView (the path of every weld in its process colour, a torch frame at
 // each pose and a torch cone at each weld's start, the weld numbers, the bars
 // as cylinders), a table of the welds and, for the mesh, of the crossings;
@@ -31,6 +35,7 @@
 #include "algorithms/planning/mesh_planner.h"
 #include "algorithms/planning/plan.h"
 #include "algorithms/planning/saddle_planner.h"
+#include "algorithms/planning/seam_matcher.h"
 #include "algorithms/planning/vgroove_planner.h"
 #include "widgets/job_runner.h"
 
@@ -50,6 +55,7 @@ class QTableWidget;
 namespace wb {
 
 class CloudView;
+class ColourBar;
 class SeriesChart;
 class GrooveSectionView;
 class ExportDialog;
@@ -61,9 +67,9 @@ class PlanningPage : public QWidget {
 
  public:
   // Where the shown plan came from.
-  enum class Source { None, Mesh, Saddle, VGroove, PlanFile };
-  // The planner run on the scan.
-  enum class Planner { Mesh, Saddle, VGroove };
+  enum class Source { None, Mesh, Saddle, VGroove, Match, PlanFile };
+  // The planner run on the scan (Match: on an observed seam file, no scan needed).
+  enum class Planner { Mesh, Saddle, VGroove, Match };
 
   explicit PlanningPage(QWidget* parent = nullptr);
   ~PlanningPage() override;
@@ -85,7 +91,8 @@ class PlanningPage : public QWidget {
 
   // Runs the chosen planner on the scan, on a worker thread; finished() follows.
   // A refusal clears the shown plan, except the groove planner's (a scan that
-  // is not a groove, rules no section meets): its one-line message is shown
+  // is not a groove, rules no section meets) and the matcher's (a file that
+  // cannot be read, a library with an error): its one-line message is shown
   // and the shown plan stays.
   void run();
   void cancel();
@@ -97,6 +104,21 @@ class PlanningPage : public QWidget {
   const MeshResult* meshResult() const { return mesh_.get(); }
   const SaddleResult* saddleResult() const { return saddle_.get(); }
   const VGrooveResult* vgrooveResult() const { return vgroove_.get(); }
+  // The matcher's files (the observed seam CSV; the library, a JSON file or
+  // a folder of them), as the choosers beside its parameters hold them.
+  void setMatchFiles(const QString& observedCsv, const QString& library);
+  QString matchObservedFile() const;
+  QString matchLibraryFile() const;
+  // The shown match: its result, the library and the observed points it was
+  // made from (null / empty without one).
+  const SeamMatchResult* matchResult() const { return match_.get(); }
+  const SeamModelLibrary* matchLibrary() const { return matchLibrary_.get(); }
+  const std::vector<Eigen::Vector3d>& matchObserved() const { return matchObserved_; }
+  // The chosen model as the match tab names it ("Model: NAME"), and its summary.
+  QString matchModelText() const;
+  QString matchSummaryText() const;
+  QTableWidget* matchScoreTable() const { return scoreTable_; }
+  ColourBar* residualBar() const { return residualBar_; }
   // The saddle's kind and numbers as the page shows them.
   QString saddleKindText() const;
   QString saddleSummaryText() const;
@@ -124,6 +146,7 @@ class PlanningPage : public QWidget {
   StagePanel* parameters() const { return params_; }  // the mesh planner's
   StagePanel* saddleParameters() const { return saddleParams_; }
   StagePanel* vgrooveParameters() const { return vgrooveParams_; }
+  StagePanel* matchParameters() const { return matchParams_; }
   // Seed 003's values (vgroovePaperPreset) into the groove planner's panel.
   void applyVGroovePaperPreset();
   GrooveSectionView* sectionView() const { return sectionView_; }
@@ -157,6 +180,9 @@ class PlanningPage : public QWidget {
     std::shared_ptr<SaddleResult> saddle;
     std::shared_ptr<VGrooveResult> vgroove;
     std::shared_ptr<Plan> plan;
+    std::shared_ptr<SeamMatchResult> match;
+    std::shared_ptr<SeamModelLibrary> library;  // the match's
+    std::vector<Eigen::Vector3d> observed;      // the match's
   };
   void onPlanned(Planned planned, QString error, bool cancelled);
   void fillSaddle();
@@ -165,6 +191,11 @@ class PlanningPage : public QWidget {
   void fitViewAndTables();
   void showGrooveSection();
   void drawVGroove();
+  void runMatch();
+  void fillMatch();
+  void drawMatch();
+  void browseMatchObserved();
+  void browseMatchLibrary(bool folder);
   QString plannedName() const;
   void showLegend();
   StagePanel* activeParams() const;
@@ -197,6 +228,10 @@ class PlanningPage : public QWidget {
   StagePanel* params_ = nullptr;
   StagePanel* saddleParams_ = nullptr;
   StagePanel* vgrooveParams_ = nullptr;
+  StagePanel* matchParams_ = nullptr;
+  QWidget* matchFilesBox_ = nullptr;
+  QLineEdit* matchObservedEdit_ = nullptr;
+  QLineEdit* matchLibraryEdit_ = nullptr;
   QPushButton* seedPresetButton_ = nullptr;
   QPushButton* runButton_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
@@ -240,6 +275,11 @@ class PlanningPage : public QWidget {
   SeriesChart* depthChart_ = nullptr;
   SeriesChart* areaChart_ = nullptr;
   SeriesChart* speedChart_ = nullptr;
+  QWidget* matchTab_ = nullptr;
+  QLabel* matchModel_ = nullptr;
+  QLabel* matchSummary_ = nullptr;
+  QTableWidget* scoreTable_ = nullptr;
+  ColourBar* residualBar_ = nullptr;
   QPointer<ExportDialog> exportDialog_;
 
   // State.
@@ -248,6 +288,9 @@ class PlanningPage : public QWidget {
   std::shared_ptr<const MeshResult> mesh_;
   std::shared_ptr<const SaddleResult> saddle_;
   std::shared_ptr<const VGrooveResult> vgroove_;
+  std::shared_ptr<const SeamMatchResult> match_;
+  std::shared_ptr<const SeamModelLibrary> matchLibrary_;
+  std::vector<Eigen::Vector3d> matchObserved_;
   std::shared_ptr<const Plan> plan_;      // as saved and exported: in the plan's frame
   std::shared_ptr<const Plan> scanPlan_;  // the same in the camera frame of the scan (null: a plan file in its own)
   PlanFrame frame_;
@@ -256,10 +299,11 @@ class PlanningPage : public QWidget {
   QString planFile_;          // the file the shown plan was read from or saved to
   int highlighted_ = -1;
   bool statusIsError_ = false;
-  JobRunner jobs_;          // the mesh planner
-  JobRunner scanJobs_;      // reading and preparing a scan; a newer one supersedes an older one
-  int scanGeneration_ = 0;  // a scan prepared for an older setScan is dropped
-  int planGeneration_ = 0;  // the scan generation the running plan was started on
+  JobRunner jobs_;                   // the mesh planner
+  JobRunner scanJobs_;               // reading and preparing a scan; a newer one supersedes an older one
+  int scanGeneration_ = 0;           // a scan prepared for an older setScan is dropped
+  int planGeneration_ = 0;           // the scan generation the running plan was started on
+  Planner running_ = Planner::Mesh;  // the planner of the running (or last) job
 };
 
 }  // namespace wb
