@@ -1082,6 +1082,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Mouse and keys</source>
         <translation>Maus und Tasten</translation>
     </message>
+    <message>
+        <source>&amp;Match to CAD…</source>
+        <translation>Mit CAD &amp;abgleichen…</translation>
+    </message>
 </context>
 <context>
     <name>wb::Params</name>
@@ -3473,6 +3477,82 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Bevel depth at the groove&apos;s far end; it changes linearly from depth_mm (0: the same depth all along).</source>
         <translation>Flankentiefe am fernen Ende der Fuge; sie ändert sich linear ab depth_mm (0: überall dieselbe Tiefe).</translation>
     </message>
+    <message>
+        <source>Match to CAD</source>
+        <translation>Abgleich mit CAD</translation>
+    </message>
+    <message>
+        <source>Finds which model seam of the library an observed seam is, where the part lies, and moves the model&apos;s complete path onto it.</source>
+        <translation>Findet, welche Modellnaht der Bibliothek eine beobachtete Naht ist und wo das Bauteil liegt, und legt die vollständige Bahn des Modells auf das Bauteil.</translation>
+    </message>
+    <message>
+        <source>Point-to-curve ICP from a global start (robust)</source>
+        <translation>Punkt-zu-Kurve-ICP aus einem globalen Start (robust)</translation>
+    </message>
+    <message>
+        <source>Point-to-point ICP, model to observation (comparison)</source>
+        <translation>Punkt-zu-Punkt-ICP, Modell zur Beobachtung (Vergleich)</translation>
+    </message>
+    <message>
+        <source>default: the observation slid along each model&apos;s arc length for a start, then ICP on the distance to the model curve with robust weights, scored by the truncated distance; paper004: the ICP of Gao et al. (seed 004 §3.5), nearest points from the model to the observation, scored by its Dist (Eq. 26).</source>
+        <translation>default: die Beobachtung für einen Start entlang der Bogenlänge jedes Modells verschoben, dann ICP auf dem Abstand zur Modellkurve mit robusten Gewichten, bewertet mit dem gekappten Abstand; paper004: das ICP von Gao et al. (Seed 004 §3.5), nächste Punkte vom Modell zur Beobachtung, bewertet mit dessen Dist (Gl. 26).</translation>
+    </message>
+    <message>
+        <source>Pair distance</source>
+        <translation>Paarabstand</translation>
+    </message>
+    <message>
+        <source>Pairs of points farther apart than this are left out of an ICP step (seed 004&apos;s threshold on d_i).</source>
+        <translation>Punktpaare, die weiter als dies auseinanderliegen, bleiben bei einem ICP-Schritt außen vor (die Schwelle von Seed 004 für d_i).</translation>
+    </message>
+    <message>
+        <source>Inlier distance</source>
+        <translation>Inlier-Abstand</translation>
+    </message>
+    <message>
+        <source>An observed point this close to the matched model is an inlier; farther ones count as this distance in the score.</source>
+        <translation>Ein beobachteter Punkt, der so nah am zugeordneten Modell liegt, ist ein Inlier; weiter entfernte zählen in der Bewertung mit diesem Abstand.</translation>
+    </message>
+    <message>
+        <source>Iterations</source>
+        <translation>Iterationen</translation>
+    </message>
+    <message>
+        <source>The most ICP iterations per model.</source>
+        <translation>Höchstens so viele ICP-Iterationen je Modell.</translation>
+    </message>
+    <message>
+        <source>Tolerance</source>
+        <translation>Toleranz</translation>
+    </message>
+    <message>
+        <source>ICP stops when a step moves no point farther than this (paper004: when the pairs&apos; RMS error falls below it).</source>
+        <translation>ICP hält an, wenn ein Schritt keinen Punkt weiter als dies verschiebt (paper004: wenn der RMS-Fehler der Paare darunter fällt).</translation>
+    </message>
+    <message>
+        <source>Starts</source>
+        <translation>Starts</translation>
+    </message>
+    <message>
+        <source>The best placements along each model&apos;s length that ICP starts from (default method).</source>
+        <translation>Die besten Lagen entlang der Länge jedes Modells, von denen ICP startet (Methode default).</translation>
+    </message>
+    <message>
+        <source>Seen from the front</source>
+        <translation>Von vorn gesehen</translation>
+    </message>
+    <message>
+        <source>Leave out placements that would have the camera see the seam from behind the part (the model&apos;s torch approach pointing at the camera); turn off when the observed seam is not in a camera frame.</source>
+        <translation>Lagen auslassen, bei denen die Kamera die Naht von hinter dem Bauteil sähe (die Brenneranfahrt des Modells zeigt auf die Kamera); ausschalten, wenn die beobachtete Naht nicht in einem Kamerakoordinatensystem vorliegt.</translation>
+    </message>
+    <message>
+        <source>Ambiguity margin</source>
+        <translation>Mehrdeutigkeitsspanne</translation>
+    </message>
+    <message>
+        <source>A second model whose score is within this fraction of the best one&apos;s is reported as an ambiguous match.</source>
+        <translation>Ein zweites Modell, dessen Bewertung innerhalb dieses Anteils der besten liegt, wird als mehrdeutige Zuordnung gemeldet.</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -4043,6 +4123,170 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Warnings: %1 (listed under the view)</source>
         <translation>Warnungen: %1 (unter der Ansicht aufgeführt)</translation>
+    </message>
+    <message>
+        <source>Match to CAD (an observed seam against model seams)</source>
+        <translation>Abgleich mit CAD (eine beobachtete Naht gegen Modellnähte)</translation>
+    </message>
+    <message>
+        <source>x,y,z points along the seam (CSV)</source>
+        <translation>x,y,z-Punkte entlang der Naht (CSV)</translation>
+    </message>
+    <message>
+        <source>The observed seam: its points in order along it, in mm in the camera frame of the scan.</source>
+        <translation>Die beobachtete Naht: ihre Punkte der Reihe nach entlang der Naht, in mm im Kamerakoordinatensystem des Scans.</translation>
+    </message>
+    <message>
+        <source>a JSON library or a folder of them</source>
+        <translation>eine JSON-Bibliothek oder ein Ordner davon</translation>
+    </message>
+    <message>
+        <source>File…</source>
+        <translation>Datei…</translation>
+    </message>
+    <message>
+        <source>Folder…</source>
+        <translation>Ordner…</translation>
+    </message>
+    <message>
+        <source>The CAD model seams: a JSON library file, or a folder whose JSON files are read.</source>
+        <translation>Die CAD-Modellnähte: eine JSON-Bibliotheksdatei oder ein Ordner, dessen JSON-Dateien gelesen werden.</translation>
+    </message>
+    <message>
+        <source>Observed seam:</source>
+        <translation>Beobachtete Naht:</translation>
+    </message>
+    <message>
+        <source>Model library:</source>
+        <translation>Modellbibliothek:</translation>
+    </message>
+    <message>
+        <source>Observed point&apos;s distance to the chosen model</source>
+        <translation>Abstand des beobachteten Punkts zum gewählten Modell</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>Score (mm²)</source>
+        <translation>Bewertung (mm²)</translation>
+    </message>
+    <message>
+        <source>RMS (mm)</source>
+        <translation>RMS (mm)</translation>
+    </message>
+    <message>
+        <source>Inliers (%)</source>
+        <translation>Inlier (%)</translation>
+    </message>
+    <message>
+        <source>Coverage (%)</source>
+        <translation>Abdeckung (%)</translation>
+    </message>
+    <message>
+        <source>Refined</source>
+        <translation>Verfeinert</translation>
+    </message>
+    <message>
+        <source>Every model of the library where it fits best: the lowest score (the mean squared distance, misses counted at the inlier distance) is chosen. Refined: placed on every observed point; no: far from the best, placed on a subsample only.</source>
+        <translation>Jedes Modell der Bibliothek dort, wo es am besten passt: die niedrigste Bewertung (der mittlere quadratische Abstand, Fehltreffer mit dem Inlier-Abstand gezählt) wird gewählt. Verfeinert: auf allen beobachteten Punkten platziert; nein: weit vom besten entfernt, nur auf einer Stichprobe platziert.</translation>
+    </message>
+    <message>
+        <source>Match to CAD</source>
+        <translation>Abgleich mit CAD</translation>
+    </message>
+    <message>
+        <source>observed points coloured by their distance to the chosen model (bar above) &amp;nbsp; %1 the chosen model moved onto them &amp;nbsp; %2 path &amp;nbsp; %3 the other models, each where it fits best &amp;nbsp; torch frames: x red, y green, z blue (towards the work); cone: the torch at the start</source>
+        <translation>beobachtete Punkte nach ihrem Abstand zum gewählten Modell gefärbt (Balken oben) &amp;nbsp; %1 das gewählte Modell auf sie gelegt &amp;nbsp; %2 Bahn &amp;nbsp; %3 die anderen Modelle, jedes dort, wo es am besten passt &amp;nbsp; Brennerkoordinatensysteme: x rot, y grün, z blau (zum Werkstück); Kegel: der Brenner am Start</translation>
+    </message>
+    <message>
+        <source>Match</source>
+        <translation>Abgleichen</translation>
+    </message>
+    <message>
+        <source>No match: %1 (the result shown is the previous one)</source>
+        <translation>Kein Abgleich: %1 (das gezeigte Ergebnis ist das vorige)</translation>
+    </message>
+    <message>
+        <source>No match: %1</source>
+        <translation>Kein Abgleich: %1</translation>
+    </message>
+    <message>
+        <source>Matched to %1: score %2 mm², %3 mm RMS, %4 of %5 observed points within the inlier distance; the model&apos;s path of %6 poses moved onto the part.</source>
+        <translation>Zugeordnet zu %1: Bewertung %2 mm², %3 mm RMS, %4 von %5 beobachteten Punkten innerhalb des Inlier-Abstands; die Bahn des Modells mit %6 Posen auf das Bauteil gelegt.</translation>
+    </message>
+    <message>
+        <source>(the path of %1 matched to the observed seam)</source>
+        <translation>(die Bahn von %1, der beobachteten Naht zugeordnet)</translation>
+    </message>
+    <message>
+        <source>Open an observed seam</source>
+        <translation>Beobachtete Naht öffnen</translation>
+    </message>
+    <message>
+        <source>Points (*.csv *.txt);;All files (*)</source>
+        <translation>Punkte (*.csv *.txt);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Choose a folder of model seams</source>
+        <translation>Ordner mit Modellnähten wählen</translation>
+    </message>
+    <message>
+        <source>Open a model library</source>
+        <translation>Modellbibliothek öffnen</translation>
+    </message>
+    <message>
+        <source>Libraries (*.json);;All files (*)</source>
+        <translation>Bibliotheken (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Choose the observed seam (CSV) and the model library (a JSON file or a folder).</source>
+        <translation>Wählen Sie die beobachtete Naht (CSV) und die Modellbibliothek (eine JSON-Datei oder einen Ordner).</translation>
+    </message>
+    <message>
+        <source>Matching…</source>
+        <translation>Abgleich läuft…</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>no (subsample)</source>
+        <translation>nein (Stichprobe)</translation>
+    </message>
+    <message>
+        <source>Model: %1</source>
+        <translation>Modell: %1</translation>
+    </message>
+    <message>
+        <source>Score: %1 mm² (the mean squared distance, misses counted at the inlier distance)</source>
+        <translation>Bewertung: %1 mm² (der mittlere quadratische Abstand, Fehltreffer mit dem Inlier-Abstand gezählt)</translation>
+    </message>
+    <message>
+        <source>Inliers: %1 of %2 observed points (%3 %), %4 mm RMS; %5 outliers removed before matching</source>
+        <translation>Inlier: %1 von %2 beobachteten Punkten (%3 %), %4 mm RMS; %5 Ausreißer vor dem Abgleich entfernt</translation>
+    </message>
+    <message>
+        <source>Seen: %1 % of the model&apos;s length</source>
+        <translation>Gesehen: %1 % der Länge des Modells</translation>
+    </message>
+    <message>
+        <source>The part (observed_T_model): moved by %1 mm, turned %2° about %3</source>
+        <translation>Das Bauteil (observed_T_model): um %1 mm verschoben, um %2° um %3 gedreht</translation>
+    </message>
+    <message>
+        <source>Path: %1 poses of the model&apos;s, in the observed frame</source>
+        <translation>Bahn: %1 Posen des Modells, im Koordinatensystem der Beobachtung</translation>
+    </message>
+    <message>
+        <source>Method: %1, %2 iterations, %3 ms</source>
+        <translation>Methode: %1, %2 Iterationen, %3 ms</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
     </message>
 </context>
 <context>

@@ -1081,6 +1081,10 @@ Save it anyway, with the warning in its header?</source>
         <source>Mouse and keys</source>
         <translation>鼠标和按键</translation>
     </message>
+    <message>
+        <source>&amp;Match to CAD…</source>
+        <translation>匹配 CAD(&amp;M)…</translation>
+    </message>
 </context>
 <context>
     <name>wb::Params</name>
@@ -3472,6 +3476,82 @@ Save it anyway, with the warning in its header?</source>
         <source>Bevel depth at the groove&apos;s far end; it changes linearly from depth_mm (0: the same depth all along).</source>
         <translation>坡口远端的坡口深度；从 depth_mm 线性变化（0：全程深度相同）。</translation>
     </message>
+    <message>
+        <source>Match to CAD</source>
+        <translation>匹配 CAD</translation>
+    </message>
+    <message>
+        <source>Finds which model seam of the library an observed seam is, where the part lies, and moves the model&apos;s complete path onto it.</source>
+        <translation>找出观测焊缝对应库中的哪条模型焊缝、工件所在位置，并将该模型的完整路径移到工件上。</translation>
+    </message>
+    <message>
+        <source>Point-to-curve ICP from a global start (robust)</source>
+        <translation>从全局初值出发的点到曲线 ICP（鲁棒）</translation>
+    </message>
+    <message>
+        <source>Point-to-point ICP, model to observation (comparison)</source>
+        <translation>点到点 ICP，模型到观测（对比）</translation>
+    </message>
+    <message>
+        <source>default: the observation slid along each model&apos;s arc length for a start, then ICP on the distance to the model curve with robust weights, scored by the truncated distance; paper004: the ICP of Gao et al. (seed 004 §3.5), nearest points from the model to the observation, scored by its Dist (Eq. 26).</source>
+        <translation>default：将观测沿每个模型的弧长滑动得到初值，再以到模型曲线的距离和鲁棒权重做 ICP，按截断距离评分；paper004：Gao 等人的 ICP（种子 004 §3.5），从模型到观测取最近点，按其 Dist（式 26）评分。</translation>
+    </message>
+    <message>
+        <source>Pair distance</source>
+        <translation>点对距离</translation>
+    </message>
+    <message>
+        <source>Pairs of points farther apart than this are left out of an ICP step (seed 004&apos;s threshold on d_i).</source>
+        <translation>相距超过此值的点对不参与 ICP 的一步（种子 004 对 d_i 的阈值）。</translation>
+    </message>
+    <message>
+        <source>Inlier distance</source>
+        <translation>内点距离</translation>
+    </message>
+    <message>
+        <source>An observed point this close to the matched model is an inlier; farther ones count as this distance in the score.</source>
+        <translation>与匹配模型距离在此范围内的观测点为内点；更远的点在评分中按此距离计。</translation>
+    </message>
+    <message>
+        <source>Iterations</source>
+        <translation>迭代次数</translation>
+    </message>
+    <message>
+        <source>The most ICP iterations per model.</source>
+        <translation>每个模型最多的 ICP 迭代次数。</translation>
+    </message>
+    <message>
+        <source>Tolerance</source>
+        <translation>容差</translation>
+    </message>
+    <message>
+        <source>ICP stops when a step moves no point farther than this (paper004: when the pairs&apos; RMS error falls below it).</source>
+        <translation>当一步中没有点移动超过此值时 ICP 停止（paper004：当点对的均方根误差低于此值时）。</translation>
+    </message>
+    <message>
+        <source>Starts</source>
+        <translation>初值数</translation>
+    </message>
+    <message>
+        <source>The best placements along each model&apos;s length that ICP starts from (default method).</source>
+        <translation>ICP 从每个模型长度方向上最好的若干位置出发（default 方法）。</translation>
+    </message>
+    <message>
+        <source>Seen from the front</source>
+        <translation>从正面观测</translation>
+    </message>
+    <message>
+        <source>Leave out placements that would have the camera see the seam from behind the part (the model&apos;s torch approach pointing at the camera); turn off when the observed seam is not in a camera frame.</source>
+        <translation>舍弃会让相机从工件背面看到焊缝的位置（模型的焊枪接近方向指向相机）；观测焊缝不在相机坐标系中时请关闭。</translation>
+    </message>
+    <message>
+        <source>Ambiguity margin</source>
+        <translation>歧义裕度</translation>
+    </message>
+    <message>
+        <source>A second model whose score is within this fraction of the best one&apos;s is reported as an ambiguous match.</source>
+        <translation>若第二个模型的评分与最佳评分相差在此比例之内，则报告为歧义匹配。</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -4042,6 +4122,170 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Warnings: %1 (listed under the view)</source>
         <translation>警告：%1（列于视图下方）</translation>
+    </message>
+    <message>
+        <source>Match to CAD (an observed seam against model seams)</source>
+        <translation>匹配 CAD（观测焊缝对比模型焊缝）</translation>
+    </message>
+    <message>
+        <source>x,y,z points along the seam (CSV)</source>
+        <translation>沿焊缝的 x,y,z 点（CSV）</translation>
+    </message>
+    <message>
+        <source>The observed seam: its points in order along it, in mm in the camera frame of the scan.</source>
+        <translation>观测焊缝：沿焊缝依次排列的点，单位 mm，位于扫描的相机坐标系中。</translation>
+    </message>
+    <message>
+        <source>a JSON library or a folder of them</source>
+        <translation>一个 JSON 库或包含多个库的文件夹</translation>
+    </message>
+    <message>
+        <source>File…</source>
+        <translation>文件…</translation>
+    </message>
+    <message>
+        <source>Folder…</source>
+        <translation>文件夹…</translation>
+    </message>
+    <message>
+        <source>The CAD model seams: a JSON library file, or a folder whose JSON files are read.</source>
+        <translation>CAD 模型焊缝：一个 JSON 库文件，或读取其中所有 JSON 文件的文件夹。</translation>
+    </message>
+    <message>
+        <source>Observed seam:</source>
+        <translation>观测焊缝：</translation>
+    </message>
+    <message>
+        <source>Model library:</source>
+        <translation>模型库：</translation>
+    </message>
+    <message>
+        <source>Observed point&apos;s distance to the chosen model</source>
+        <translation>观测点到所选模型的距离</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>模型</translation>
+    </message>
+    <message>
+        <source>Score (mm²)</source>
+        <translation>评分（mm²）</translation>
+    </message>
+    <message>
+        <source>RMS (mm)</source>
+        <translation>均方根（mm）</translation>
+    </message>
+    <message>
+        <source>Inliers (%)</source>
+        <translation>内点（%）</translation>
+    </message>
+    <message>
+        <source>Coverage (%)</source>
+        <translation>覆盖率（%）</translation>
+    </message>
+    <message>
+        <source>Refined</source>
+        <translation>已精化</translation>
+    </message>
+    <message>
+        <source>Every model of the library where it fits best: the lowest score (the mean squared distance, misses counted at the inlier distance) is chosen. Refined: placed on every observed point; no: far from the best, placed on a subsample only.</source>
+        <translation>库中每个模型在其最佳拟合位置：选择评分最低者（均方距离，未命中点按内点距离计）。已精化：在所有观测点上定位；否：与最佳相差甚远，仅在子样本上定位。</translation>
+    </message>
+    <message>
+        <source>Match to CAD</source>
+        <translation>匹配 CAD</translation>
+    </message>
+    <message>
+        <source>observed points coloured by their distance to the chosen model (bar above) &amp;nbsp; %1 the chosen model moved onto them &amp;nbsp; %2 path &amp;nbsp; %3 the other models, each where it fits best &amp;nbsp; torch frames: x red, y green, z blue (towards the work); cone: the torch at the start</source>
+        <translation>观测点按其到所选模型的距离着色（见上方色条） &amp;nbsp; %1 移到观测点上的所选模型 &amp;nbsp; %2 路径 &amp;nbsp; %3 其他模型，各在其最佳拟合位置 &amp;nbsp; 焊枪坐标系：x 红、y 绿、z 蓝（指向工件）；锥体：起点处的焊枪</translation>
+    </message>
+    <message>
+        <source>Match</source>
+        <translation>匹配</translation>
+    </message>
+    <message>
+        <source>No match: %1 (the result shown is the previous one)</source>
+        <translation>未匹配：%1（显示的是先前的结果）</translation>
+    </message>
+    <message>
+        <source>No match: %1</source>
+        <translation>未匹配：%1</translation>
+    </message>
+    <message>
+        <source>Matched to %1: score %2 mm², %3 mm RMS, %4 of %5 observed points within the inlier distance; the model&apos;s path of %6 poses moved onto the part.</source>
+        <translation>匹配到 %1：评分 %2 mm²，均方根 %3 mm，%5 个观测点中有 %4 个在内点距离内；模型的 %6 个位姿的路径已移到工件上。</translation>
+    </message>
+    <message>
+        <source>(the path of %1 matched to the observed seam)</source>
+        <translation>（与观测焊缝匹配的 %1 的路径）</translation>
+    </message>
+    <message>
+        <source>Open an observed seam</source>
+        <translation>打开观测焊缝</translation>
+    </message>
+    <message>
+        <source>Points (*.csv *.txt);;All files (*)</source>
+        <translation>点（*.csv *.txt）;;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Choose a folder of model seams</source>
+        <translation>选择模型焊缝文件夹</translation>
+    </message>
+    <message>
+        <source>Open a model library</source>
+        <translation>打开模型库</translation>
+    </message>
+    <message>
+        <source>Libraries (*.json);;All files (*)</source>
+        <translation>库（*.json）;;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Choose the observed seam (CSV) and the model library (a JSON file or a folder).</source>
+        <translation>请选择观测焊缝（CSV）和模型库（JSON 文件或文件夹）。</translation>
+    </message>
+    <message>
+        <source>Matching…</source>
+        <translation>正在匹配…</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source>no (subsample)</source>
+        <translation>否（子样本）</translation>
+    </message>
+    <message>
+        <source>Model: %1</source>
+        <translation>模型：%1</translation>
+    </message>
+    <message>
+        <source>Score: %1 mm² (the mean squared distance, misses counted at the inlier distance)</source>
+        <translation>评分：%1 mm²（均方距离，未命中点按内点距离计）</translation>
+    </message>
+    <message>
+        <source>Inliers: %1 of %2 observed points (%3 %), %4 mm RMS; %5 outliers removed before matching</source>
+        <translation>内点：%2 个观测点中的 %1 个（%3 %），均方根 %4 mm；匹配前去除了 %5 个离群点</translation>
+    </message>
+    <message>
+        <source>Seen: %1 % of the model&apos;s length</source>
+        <translation>已观测：模型长度的 %1 %</translation>
+    </message>
+    <message>
+        <source>The part (observed_T_model): moved by %1 mm, turned %2° about %3</source>
+        <translation>工件（observed_T_model）：平移 %1 mm，绕 %3 旋转 %2°</translation>
+    </message>
+    <message>
+        <source>Path: %1 poses of the model&apos;s, in the observed frame</source>
+        <translation>路径：模型的 %1 个位姿，位于观测坐标系中</translation>
+    </message>
+    <message>
+        <source>Method: %1, %2 iterations, %3 ms</source>
+        <translation>方法：%1，%2 次迭代，%3 ms</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
     </message>
 </context>
 <context>
