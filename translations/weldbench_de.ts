@@ -4125,10 +4125,6 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <translation>Warnungen: %1 (unter der Ansicht aufgeführt)</translation>
     </message>
     <message>
-        <source>Match to CAD (an observed seam against model seams)</source>
-        <translation>Abgleich mit CAD (eine beobachtete Naht gegen Modellnähte)</translation>
-    </message>
-    <message>
         <source>x,y,z points along the seam (CSV)</source>
         <translation>x,y,z-Punkte entlang der Naht (CSV)</translation>
     </message>
@@ -4287,6 +4283,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>mm</source>
         <translation>mm</translation>
+    </message>
+    <message>
+        <source>Match to CAD (observed seam to model seams)</source>
+        <translation>Abgleich mit CAD (beobachtete Naht zu Modellnähten)</translation>
     </message>
 </context>
 <context>

@@ -4124,10 +4124,6 @@ Save it anyway, with the warning in its header?</source>
         <translation>警告：%1（列于视图下方）</translation>
     </message>
     <message>
-        <source>Match to CAD (an observed seam against model seams)</source>
-        <translation>匹配 CAD（观测焊缝对比模型焊缝）</translation>
-    </message>
-    <message>
         <source>x,y,z points along the seam (CSV)</source>
         <translation>沿焊缝的 x,y,z 点（CSV）</translation>
     </message>
@@ -4286,6 +4282,10 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>mm</source>
         <translation>mm</translation>
+    </message>
+    <message>
+        <source>Match to CAD (observed seam to model seams)</source>
+        <translation>匹配 CAD（观测焊缝对模型焊缝）</translation>
     </message>
 </context>
 <context>

@@ -144,7 +144,7 @@ void PlanningPage::buildUi() {
   plannerCombo_->addItem(tr("Steel mesh (crossings, spot and arc welds)"));
   plannerCombo_->addItem(tr("Pipe intersection (saddle seam round the branch)"));
   plannerCombo_->addItem(tr("Groove (V-groove multi-layer)"));
-  plannerCombo_->addItem(tr("Match to CAD (an observed seam against model seams)"));
+  plannerCombo_->addItem(tr("Match to CAD (observed seam to model seams)"));
   meshLayout->addWidget(plannerCombo_);
   auto* scanRow = new QHBoxLayout;
   scanLabel_ = new QLabel(meshGroup);
