@@ -6,8 +6,10 @@
 // choosers; a click on Match runs the matcher on the worker thread. The
 // chosen model is the A = 12 one, the score table has both models, the
 // estimated placement moves the model onto the known truth within 0.1 mm, the
-// saved plan's first pose is the truth-moved model's, and a bad library file
-// shows a message naming it and keeps the previous result.
+// saved plan's first pose is the truth-moved model's, the Robot frame group
+// places it (a hand-eye result and a shooting pose), and a bad library file
+// or an unreadable observed seam shows a message naming it and keeps the
+// previous result.
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -24,6 +26,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "algorithms/core/pose_convention.h"
 #include "algorithms/planning/plan.h"
 #include "algorithms/planning/seam_model_library.h"
 #include "app/gui/gui_setup.h"
@@ -165,10 +168,10 @@ class MatchPageTest : public QObject {
     // The estimate against the truth. The S is point-symmetric, (x, y) ->
     // (-x, -y), and so is any stretch of it against its twin on the other
     // half: the truth turned by 180° about the model's z fits the observation
-    // exactly as well (with this noise the matcher picks the twin, and does
-    // not warn of an ambiguous placement). Either placement puts the model's
-    // points onto the true curve; the plan's first pose is the first model
-    // pose moved by the placement found.
+    // exactly as well (with this noise the matcher picks the twin; it counts
+    // the twin as the same path welded from the other end and does not warn).
+    // Either placement puts the model's points onto the true curve; the
+    // plan's first pose is the first model pose moved by the placement found.
     const Eigen::Isometry3d truth = truthObservedTModel();
     const Eigen::Isometry3d estimate = r->model_T_observed.inverse();
     Eigen::Isometry3d twin = Eigen::Isometry3d::Identity();
@@ -196,10 +199,46 @@ class MatchPageTest : public QObject {
     const Eigen::Vector3d expected = (trueSide ? truth : truth * twin) * model12_.front();
     const double firstGap = (saved.welds[0].poses.front().p - expected).norm();
     QVERIFY2(firstGap < 0.1, qPrintable(QStringLiteral("%1 mm").arg(firstGap)));
+    QCOMPARE(QString::fromStdString(saved.frame_name), QStringLiteral("camera"));
+    cameraFirst_ = saved.welds[0].poses.front().p;
 
     page_->resize(1500, 950);
     QTest::qWait(300);
     wb::test::saveScreenshot(page_->renderToImage(), "match_page.png");
+  }
+
+  void theRobotFrameGroupPlacesTheMatchedPlan() {
+    // Eye-in-hand: a gripper_T_camera made here and a shooting pose in rpy;
+    // the shown plan is placed at once, its first pose at base_T_camera times the camera one.
+    Eigen::Isometry3d gripper_T_camera = Eigen::Isometry3d::Identity();
+    gripper_T_camera.linear() =
+        Eigen::AngleAxisd(3 * kPi / 180, Eigen::Vector3d(0.3, -0.4, 0.9).normalized()).toRotationMatrix();
+    gripper_T_camera.translation() = Eigen::Vector3d(-12.5, 60.25, 150);
+    nlohmann::json m = nlohmann::json::array();
+    for (int r = 0; r < 4; ++r) {
+      nlohmann::json row = nlohmann::json::array();
+      for (int c = 0; c < 4; ++c) row.push_back(gripper_T_camera.matrix()(r, c));
+      m.push_back(row);
+    }
+    const QString handEye = dir_.filePath(QStringLiteral("handeye.json"));
+    std::ofstream(handEye.toStdString()) << nlohmann::json{{"gripper_T_camera", m}, {"method", "test"}}.dump();
+    const std::string pose = "650.0,-80.5,420.25,179.0,1.5,-30.0";
+    auto* combo = page_->findChild<QComboBox*>(QStringLiteral("frameCombo"));
+    combo->setCurrentIndex(combo->findData(QStringLiteral("handeye")));
+    page_->findChild<QLineEdit*>(QStringLiteral("handEyeEdit"))->setText(handEye);
+    page_->findChild<QLineEdit*>(QStringLiteral("poseEdit"))->setText(QString::fromStdString(pose));
+    auto* convention = page_->findChild<QComboBox*>(QStringLiteral("conventionCombo"));
+    convention->setCurrentIndex(convention->findText(QStringLiteral("rpy")));
+    QCOMPARE(QString::fromStdString(page_->plan()->frame_name), QStringLiteral("base"));
+    const QString path = dir_.filePath(QStringLiteral("matched_base_plan.json"));
+    QVERIFY(page_->savePlanTo(path));
+    const wb::Plan saved = wb::loadPlan(path.toStdString());
+    const Eigen::Isometry3d base_T_gripper =
+        wb::poseFromText(pose, wb::parsePoseConvention("rpy", "convention"), "pose");
+    const double gap = (saved.welds[0].poses.front().p - base_T_gripper * gripper_T_camera * cameraFirst_).norm();
+    QVERIFY2(gap < 1e-6, qPrintable(QStringLiteral("%1 mm").arg(gap)));
+    combo->setCurrentIndex(combo->findData(QStringLiteral("camera")));
+    QCOMPARE(QString::fromStdString(page_->plan()->frame_name), QStringLiteral("camera"));
   }
 
   void aBadLibraryShowsItsMessageAndKeepsTheResult() {
@@ -242,6 +281,7 @@ class MatchPageTest : public QObject {
   std::unique_ptr<wb::MainWindow> window_;
   wb::PlanningPage* page_ = nullptr;
   std::vector<Eigen::Vector3d> model12_;
+  Eigen::Vector3d cameraFirst_ = Eigen::Vector3d::Zero();  // the saved plan's first pose in the camera frame
   QString libraryPath_, badLibraryPath_, observedPath_;
 };
 
