@@ -325,7 +325,7 @@ void PlanningPage::buildUi() {
   residualBar_ = new ColourBar(viewBox);
   residualBar_->setObjectName(QStringLiteral("matchResidualBar"));
   residualBar_->setTitle(tr("Observed point's distance to the chosen model"));
-  residualBar_->hide();  // while a match is shown
+  residualBar_->hide();  // shown with a match only
   viewLayout->addWidget(residualBar_);
   viewLayout->addWidget(legend_);
   // The status under the view, full width: a library message can be long.
