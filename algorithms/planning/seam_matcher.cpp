@@ -835,15 +835,31 @@ SeamMatchResult matchSeam(const std::vector<Vector3d>& observed_in, const SeamMo
     // Another placement of the same model that fits as well but puts the
     // path elsewhere: a symmetric stretch (a lobe of an S) says too little.
     const Candidate& c = cands[std::size_t(r.chosen)];
+    bool moved = false, symmetric = false;
     for (const auto& [T, score] : c.tried) {
       if (score > c.sub_score * (1 + margin) + 1e-12) continue;
       const double gap = placementGap(model, r.model_T_observed, T);
-      if (gap <= inlier_mm) continue;  // the same placement, or a symmetric one with the same path
-      r.warnings.push_back("ambiguous placement of " + r.model + ": another placement fits as well (score " +
-                           formatNumber(score) + " against " + formatNumber(c.sub_score) +
-                           " mm2 on the subsample) but moves the path by up to " + formatNumber(gap) +
-                           " mm; observe more of the seam");
-      break;
+      if (gap > inlier_mm && !moved) {
+        moved = true;
+        r.warnings.push_back("ambiguous placement of " + r.model + ": another placement fits as well (score " +
+                             formatNumber(score) + " against " + formatNumber(c.sub_score) +
+                             " mm2 on the subsample) but moves the path by up to " + formatNumber(gap) +
+                             " mm; observe more of the seam");
+      } else if (gap <= inlier_mm && !symmetric) {
+        // The same curve, but each model point elsewhere on it: a symmetric
+        // seam (an S, a saddle), welded from another start or the other way.
+        double shift = 0;
+        const Isometry3d other = T * r.model_T_observed.inverse();
+        for (std::size_t i = 0; i < model.v.size(); i += std::max<std::size_t>(1, model.v.size() / 64))
+          shift = std::max(shift, (other * model.v[i] - model.v[i]).norm());
+        if (shift > inlier_mm) {
+          symmetric = true;
+          r.warnings.push_back("symmetric seam: " + r.model + " fits as well turned onto itself (each point moved " +
+                               "up to " + formatNumber(shift) +
+                               " mm along it), so the path may start at another point or run the other way; the "
+                               "part beyond the seam decides which");
+        }
+      }
     }
   }
   SeamModelScore again;

@@ -238,5 +238,25 @@ TEST(SeamMatcher, ASymmetricStretchIsReportedAmbiguous) {
   EXPECT_TRUE(warned);
 }
 
+TEST(SeamMatcher, ASymmetricSeamSaysThePathMayRunTheOtherWay) {
+  // The whole S is its own image turned by 180 deg about its normal: both
+  // placements put the path on the same curve, from opposite ends.
+  const SeamModelLibrary lib = test::testLibrary();
+  const SeamModel& truth = *lib.find("S150-A12");
+  const test::Observed o = test::observe(truth, 0, 1.0, 800, 10, 20, 0.05, 0, 4);
+  const SeamMatchResult r = matchSeam(o.points, lib, nullptr, "observed", Progress::none());
+  EXPECT_EQ(r.model, "S150-A12");
+  EXPECT_LT(test::pathError(truth, r.model_T_observed.inverse(), o.observed_T_model).rms, 0.05);
+  bool warned = false;
+  for (const auto& w : r.warnings) warned = warned || w.find("symmetric seam") != std::string::npos;
+  EXPECT_TRUE(warned);
+  // The corner is not symmetric: no such warning.
+  const SeamModel& corner = *lib.find("corner-60");
+  const test::Observed oc = test::observe(corner, 0, 1.0, 800, 10, 20, 0.05, 0, 4);
+  const SeamMatchResult rc = matchSeam(oc.points, lib, nullptr, "observed", Progress::none());
+  EXPECT_EQ(rc.model, "corner-60");
+  for (const auto& w : rc.warnings) EXPECT_EQ(w.find("symmetric"), std::string::npos) << w;
+}
+
 }  // namespace
 }  // namespace wb
