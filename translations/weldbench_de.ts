@@ -1258,7 +1258,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>The field to cut: x, y, z, intensity, r, g, b or normal_x/y/z.</source>
-        <translation>Das zu schneidende Feld: x, y, z, intensity, r, g, b oder normal_x/y/z.</translation>
+        <translation type="vanished">Das zu schneidende Feld: x, y, z, intensity, r, g, b oder normal_x/y/z.</translation>
     </message>
     <message>
         <source>Minimum</source>
@@ -3627,6 +3627,22 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>A second model whose score is within this fraction of the best one&apos;s is reported as an ambiguous match.</source>
         <translation>Ein zweites Modell, dessen Bewertung innerhalb dieses Anteils der besten liegt, wird als mehrdeutige Zuordnung gemeldet.</translation>
+    </message>
+    <message>
+        <source>The field to cut: x, y, z, intensity, r, g, b, normal_x/y/z, label or distance.</source>
+        <translation>Das zu schneidende Feld: x, y, z, intensity, r, g, b, normal_x/y/z, label oder distance.</translation>
+    </message>
+    <message>
+        <source>Model seam from a plan</source>
+        <translation>Modellnaht aus einem Plan</translation>
+    </message>
+    <message>
+        <source>A library model made from an earlier plan&apos;s first arc weld.</source>
+        <translation>Ein Bibliotheksmodell aus der ersten Lichtbogennaht eines früheren Plans.</translation>
+    </message>
+    <message>
+        <source>How far the plan&apos;s tool centre point is from the seam, up the torch axis: the model&apos;s seam is that far along the tool&apos;s Z from each pose.</source>
+        <translation>Abstand des Werkzeugmittelpunkts des Plans von der Naht, entlang der Brennerachse nach oben: die Naht des Modells liegt so weit entlang der Z-Achse des Werkzeugs von jeder Pose.</translation>
     </message>
 </context>
 <context>

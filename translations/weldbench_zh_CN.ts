@@ -1256,7 +1256,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>The field to cut: x, y, z, intensity, r, g, b or normal_x/y/z.</source>
-        <translation>要截取的字段：x、y、z、intensity、r、g、b 或 normal_x/y/z。</translation>
+        <translation type="vanished">要截取的字段：x、y、z、intensity、r、g、b 或 normal_x/y/z。</translation>
     </message>
     <message>
         <source>Minimum</source>
@@ -3625,6 +3625,22 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>A second model whose score is within this fraction of the best one&apos;s is reported as an ambiguous match.</source>
         <translation>若第二个模型的评分与最佳评分相差在此比例之内，则报告为歧义匹配。</translation>
+    </message>
+    <message>
+        <source>The field to cut: x, y, z, intensity, r, g, b, normal_x/y/z, label or distance.</source>
+        <translation>要裁剪的字段：x、y、z、intensity、r、g、b、normal_x/y/z、label 或 distance。</translation>
+    </message>
+    <message>
+        <source>Model seam from a plan</source>
+        <translation>由计划生成的模型焊缝</translation>
+    </message>
+    <message>
+        <source>A library model made from an earlier plan&apos;s first arc weld.</source>
+        <translation>由先前计划的第一条电弧焊缝生成的库模型。</translation>
+    </message>
+    <message>
+        <source>How far the plan&apos;s tool centre point is from the seam, up the torch axis: the model&apos;s seam is that far along the tool&apos;s Z from each pose.</source>
+        <translation>计划的工具中心点沿焊枪轴向上离焊缝的距离：模型焊缝位于每个位姿沿工具 Z 轴该距离处。</translation>
     </message>
 </context>
 <context>
