@@ -576,7 +576,7 @@ const StageDecl& seamMatcherDecl() {
                            .label(QT_TRANSLATE_NOOP("wb::Params", "Pair distance"))
                            .unit("mm")
                            .range(0, 1000, Bound::Exclusive)
-                           .step(1)
+                           .logScale(0.1, 1000)
                            .byDefault(10.0)
                            .help(QT_TRANSLATE_NOOP("wb::Params",
                                                    "Pairs of points farther apart than this are left out of an ICP "
@@ -585,7 +585,7 @@ const StageDecl& seamMatcherDecl() {
                            .label(QT_TRANSLATE_NOOP("wb::Params", "Inlier distance"))
                            .unit("mm")
                            .range(0, 100, Bound::Exclusive)
-                           .step(0.1)
+                           .logScale(0.01, 100)
                            .byDefault(1.0)
                            .help(QT_TRANSLATE_NOOP("wb::Params",
                                                    "An observed point this close to the matched model is an inlier; "
@@ -600,7 +600,7 @@ const StageDecl& seamMatcherDecl() {
                            .label(QT_TRANSLATE_NOOP("wb::Params", "Tolerance"))
                            .unit("mm")
                            .range(0, 10, Bound::Exclusive)
-                           .step(0.0001)
+                           .logScale(1e-5, 1)
                            .byDefault(0.0001)
                            .help(QT_TRANSLATE_NOOP("wb::Params",
                                                    "ICP stops when a step moves no point farther than this (paper004: "
