@@ -3644,6 +3644,22 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>How far the plan&apos;s tool centre point is from the seam, up the torch axis: the model&apos;s seam is that far along the tool&apos;s Z from each pose.</source>
         <translation>Abstand des Werkzeugmittelpunkts des Plans von der Naht, entlang der Brennerachse nach oben: die Naht des Modells liegt so weit entlang der Z-Achse des Werkzeugs von jeder Pose.</translation>
     </message>
+    <message>
+        <source>Tack welds</source>
+        <translation>Heftnähte</translation>
+    </message>
+    <message>
+        <source>Tack welds holding the rib on its far side: this many short fillets (10 mm long, 3 mm legs) spread along the joint.</source>
+        <translation>Heftnähte, die die Rippe auf ihrer Rückseite halten: so viele kurze Kehlnähte (10 mm lang, 3 mm Schenkel), verteilt entlang des Stoßes.</translation>
+    </message>
+    <message>
+        <source>Second part</source>
+        <translation>Zweites Teil</translation>
+    </message>
+    <message>
+        <source>Another plate in view, 10 mm beside the base plate&apos;s far edge: as long as the weld, 60 mm wide and 6 mm thicker, on the same table.</source>
+        <translation>Eine weitere Platte im Bild, 10 mm neben der hinteren Kante der Grundplatte: so lang wie die Naht, 60 mm breit und 6 mm dicker, auf demselben Tisch.</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>

@@ -3642,6 +3642,22 @@ Save it anyway, with the warning in its header?</source>
         <source>How far the plan&apos;s tool centre point is from the seam, up the torch axis: the model&apos;s seam is that far along the tool&apos;s Z from each pose.</source>
         <translation>计划的工具中心点沿焊枪轴向上离焊缝的距离：模型焊缝位于每个位姿沿工具 Z 轴该距离处。</translation>
     </message>
+    <message>
+        <source>Tack welds</source>
+        <translation>定位焊</translation>
+    </message>
+    <message>
+        <source>Tack welds holding the rib on its far side: this many short fillets (10 mm long, 3 mm legs) spread along the joint.</source>
+        <translation>在筋板背面固定筋板的定位焊：沿接头均匀分布的这么多段短角焊缝（长 10 mm，焊脚 3 mm）。</translation>
+    </message>
+    <message>
+        <source>Second part</source>
+        <translation>第二个工件</translation>
+    </message>
+    <message>
+        <source>Another plate in view, 10 mm beside the base plate&apos;s far edge: as long as the weld, 60 mm wide and 6 mm thicker, on the same table.</source>
+        <translation>视野中的另一块板，位于底板远侧边缘旁 10 mm：与焊缝等长，宽 60 mm，厚 6 mm 以上，放在同一张工作台上。</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <unordered_set>
 
 #include "algorithms/core/error.h"
 #include "algorithms/geometry/plane_model.h"
@@ -291,6 +292,30 @@ struct Corner {
   std::string intruder;
 };
 
+// Whether a plane's members inside a region (in_region, per sample point) lie
+// within `gap` of its members outside it: one surface reaching into the
+// region, not a separate patch that happens to share the plane.
+bool touchesRest(const std::vector<Eigen::Vector3d>& sp, const std::vector<int>& members,
+                 const std::vector<char>& in_region, double gap) {
+  std::unordered_set<std::int64_t> outside;
+  auto key = [&](const Eigen::Vector3d& q, int dx, int dy, int dz) {
+    const std::int64_t x = std::int64_t(std::floor(q.x() / gap)) + dx, y = std::int64_t(std::floor(q.y() / gap)) + dy,
+                       z = std::int64_t(std::floor(q.z() / gap)) + dz;
+    return (x & 0x1fffff) | ((y & 0x1fffff) << 21) | ((z & 0x1fffff) << 42);
+  };
+  for (int i : members)
+    if (!in_region[std::size_t(i)]) outside.insert(key(sp[std::size_t(i)], 0, 0, 0));
+  if (outside.empty()) return false;
+  for (int i : members) {
+    if (!in_region[std::size_t(i)]) continue;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz)
+          if (outside.count(key(sp[std::size_t(i)], dx, dy, dz))) return true;
+  }
+  return false;
+}
+
 // Typical and largest (90th percentile over 5 mm bins along the line) gap
 // between the line and the plate's points on one side.
 void plateGaps(const std::vector<Eigen::Vector3d>& pts, const Found& f, const Eigen::Vector3d& m,
@@ -517,12 +542,14 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
           G << ra2.x(), rb2.x(), ra2.y(), rb2.y();
           const Eigen::Matrix2d Gi = G.inverse();
           std::vector<int> in_region_per_plane(found.size(), 0);
+          std::vector<char> in_region(m, 0);
           for (std::size_t k = 0; k < m; ++k) {
             const Eigen::Vector3d q = sp[k] - c.m;
             const double da = sa_n * A.n.dot(q), db = sb_n * B.n.dot(q);
             if (da <= t_plane || db <= t_plane) continue;
             const Eigen::Vector2d ab = Gi * Eigen::Vector2d(q.dot(c.ra), q.dot(c.rb));
             if (ab.x() <= 0 || ab.y() <= 0 || ab.x() / ga + ab.y() / gb > 1.6) continue;
+            in_region[k] = 1;
             if (label[k] < 0)
               ++c.bead;
             else
@@ -541,7 +568,14 @@ TJointResult inspectTJoint(const Cloud& cloud, const nlohmann::json& p, Progress
             const double size = double(found[k].members.size()), inside = in_region_per_plane[k];
             const bool parallel = std::abs(found[k].plane.n.dot(A.n)) > cos_inclined ||
                                   std::abs(found[k].plane.n.dot(B.n)) > cos_inclined;
-            const bool surface = parallel ? size >= smaller_plate / 20 : inside < 0.6 * size;
+            // A parallel plane's points in the corner that do not touch the
+            // rest of it (a second part's top whose RANSAC band also cuts
+            // through the bead) are weighed as what they are, a band, when they
+            // are few beside the bead (issue 20 §1).
+            const bool surface =
+                parallel ? size >= smaller_plate / 20 &&
+                               (inside >= 0.25 * c.bead || touchesRest(sp, found[k].members, in_region, 2.5))
+                         : inside < 0.6 * size;
             if (surface) {
               c.intruded = true;
               c.intruder = "plane " + std::to_string(k);

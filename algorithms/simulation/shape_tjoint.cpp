@@ -114,6 +114,19 @@ std::vector<ParamDecl> tjointParams() {
           .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "Weld spatter: this many half-buried balls (0.2-0.8 mm radius) on the base plate "
                                   "and the rib beside the bead, at least 2 mm beyond its toes.")),
+      Param::integer("tacks")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Tack welds"))
+          .range(0, 20)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Tack welds holding the rib on its far side: this many short fillets (10 mm "
+                                  "long, 3 mm legs) spread along the joint.")),
+      Param::boolean("second_part")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Second part"))
+          .byDefault(false)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Another plate in view, 10 mm beside the base plate's far edge: as long as the "
+                                  "weld, 60 mm wide and 6 mm thicker, on the same table.")),
       Param::boolean("both_sides")
           .label(QT_TRANSLATE_NOOP("wb::Params", "Beads on both sides"))
           .byDefault(false)
@@ -138,6 +151,8 @@ ShapeBuild buildTJoint(const nlohmann::json& p, std::mt19937_64& rng, const std:
   const double table_gap = p["table_gap_mm"].get<double>();
   const int clamps = p["clamps"].get<int>();
   const int spatter = p["spatter"].get<int>();
+  const int tacks = p["tacks"].get<int>();
+  const bool second_part = p["second_part"].get<bool>();
 
   const double ca = std::cos(a), sa = std::sin(a);
   const Vector3d u_rib(ca, 0, sa);     // up the rib face from the root line
@@ -165,6 +180,13 @@ ShapeBuild buildTJoint(const nlohmann::json& p, std::mt19937_64& rng, const std:
   if (clamps * clamp_len > L)
     badCombination(source, std::to_string(clamps) + " clamps of " + formatNumber(clamp_len) +
                                " mm do not fit along a weld of " + formatNumber(L) + " mm");
+  if (tacks > 0 && both)
+    badCombination(source, "tack welds sit on the rib's far side, which both_sides welds: choose one");
+  if (tacks * 10.0 > L)
+    badCombination(
+        source, std::to_string(tacks) + " tack welds of 10 mm do not fit along a weld of " + formatNumber(L) + " mm");
+  if (tacks > 0 && 3.5 >= x_far_root - base_lo)
+    badCombination(source, "tack welds need 3.5 mm of base plate beyond the rib's far face");
   if (spatter > 0 && (base_hi - 2 - 0.8 < bmax + std::max(0.0, hmax * ca) + 2 || hr - 2 - 0.8 < hmax + 2))
     badCombination(source, "no room for spatter beyond the toes on the plates");
   for (double s : {0.0, L}) {
@@ -214,6 +236,27 @@ ShapeBuild buildTJoint(const nlohmann::json& p, std::mt19937_64& rng, const std:
     out.scene.primitives.push_back(std::make_unique<FilletBead>(far_bead_label, far));
   }
 
+  // Tack welds: short far-side fillets (the far side's angle is the supplement).
+  const int tack_label = tacks > 0 ? out.addLabel("tack") : -1;
+  for (int k = 0; k < tacks; ++k) {
+    BeadShape tack = near;
+    tack.x_root = x_far_root;
+    tack.side = -1;
+    tack.angle_rad = M_PI - a;
+    tack.y0 = -0.5 * L + L * (k + 0.5) / tacks - 5;
+    tack.length = 10;
+    tack.h0 = tack.h1 = tack.b0 = tack.b1 = 3;
+    tack.convexity = 0.3;
+    out.scene.primitives.push_back(std::make_unique<FilletBead>(tack_label, tack));
+  }
+  // A second part: a thicker plate beside the base plate, on the same table.
+  if (second_part) {
+    const int part_label = out.addLabel("second_part");
+    const double t2 = tb + 6;
+    out.scene.primitives.push_back(makeBox(part_label, Vector3d(base_lo - 10 - 30, 0, -tb - table_gap + 0.5 * t2),
+                                           Eigen::Matrix3d::Identity(), Vector3d(30, 0.5 * L, 0.5 * t2)));
+  }
+
   const int clamp_label = clamps > 0 ? out.addLabel("clamp") : -1;
   for (int k = 0; k < clamps; ++k) {
     const double yc = -0.5 * L + L * (k + 0.5) / clamps;
@@ -241,7 +284,8 @@ ShapeBuild buildTJoint(const nlohmann::json& p, std::mt19937_64& rng, const std:
   out.fov_width = L + 30;
   out.fov_height = std::min(W, 2 * hr) + 40;
   out.table_z = -tb - table_gap;
-  out.radius = std::sqrt(std::pow(std::max(base_hi, -base_lo) + 10, 2) + 0.25 * L * L + std::pow(hr + tb, 2));
+  const double reach = std::max(base_hi, -base_lo + (second_part ? 70 : 0));
+  out.radius = std::sqrt(std::pow(reach + 10, 2) + 0.25 * L * L + std::pow(hr + tb, 2));
 
   out.truth = [=](const ScanFrame& f) {
     nlohmann::json t;
@@ -276,6 +320,8 @@ ShapeBuild buildTJoint(const nlohmann::json& p, std::mt19937_64& rng, const std:
     t["rib_thickness_mm"] = tr;
     t["rib_height_mm"] = hr;
     t["base_width_mm"] = W;
+    t["tacks"] = tacks;
+    t["second_part"] = second_part;
     nlohmann::json slices = nlohmann::json::array();
     const int n = std::max(1, static_cast<int>(std::lround(L)));
     for (int k = 0; k <= n; ++k) {

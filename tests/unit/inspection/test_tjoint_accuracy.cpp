@@ -4,8 +4,8 @@
 // 0.02-0.05 mm, 1 % outliers, with and without a fixture table 2 mm below the
 // base, angles 83-92 deg, unequal and varying legs, and random camera frames;
 // and (issue 20) a narrow base plate lying on a table that holds more points
-// than it, at gaps 0, 2 and 25 mm, with thin and thick plates, clamps and
-// weld spatter.
+// than it, at gaps 0, 2 and 25 mm, with thin and thick plates, clamps,
+// weld spatter, tack welds on the rib's far side and a second part beside.
 // The paper's pipeline runs on the same scans; its error is printed, not
 // bounded (it need not meet ours).
 #include <gtest/gtest.h>
@@ -145,6 +145,24 @@ std::vector<Case> cases() {
     auto o = base(6019);
     o.update({{"spatter", 500}, {"angle_deg", 86.0}, {"table_gap_mm", 2.0}, {"random_pose", true}});
     c.push_back({"500 spatter balls, 86 deg, table 2 mm, random frame", o});
+  }
+  // A second part: a thicker plate beside the base plate, on the same table.
+  {
+    auto o = onTable(6021, 0, 8);
+    o.update({{"second_part", true}, {"tacks", 3}});
+    c.push_back({"a second plate beside (3 tacks on the rib's far side), on a table, gap 0", o, true});
+  }
+  {
+    auto o = base(6022);
+    o.update({{"second_part", true},
+              {"spatter", 200},
+              {"clamps", 2},
+              {"fov_width_mm", 250.0},
+              {"fov_height_mm", 250.0},
+              {"spacing_mm", 0.3},
+              {"table_gap_mm", 2.0},
+              {"random_pose", true}});
+    c.push_back({"a second plate, 2 clamps, 200 spatter, table 2 mm, random frame", o});
   }
   return c;
 }
