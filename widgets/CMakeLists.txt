@@ -50,6 +50,8 @@ add_library(weldbench_widgets STATIC
   job_runner.cpp
   job_runner.h
   number_text.h
+  save_path.cpp
+  save_path.h
 )
 set_target_properties(weldbench_widgets PROPERTIES AUTOMOC ON)
 target_link_libraries(weldbench_widgets

@@ -48,8 +48,10 @@
 #include "app/gui/document.h"
 #include "app/gui/gui_setup.h"
 #include "app/gui/language.h"
+#include "app/gui/layer_tree.h"
 #include "app/gui/session.h"
 #include "app/gui/workbench.h"
+#include "widgets/save_path.h"
 #include "widgets/view/cloud_view.h"
 
 namespace wb {
@@ -379,8 +381,9 @@ void MainWindow::createWorkbench() {
 }
 
 void MainWindow::saveRecipeDialog() {
-  const QString dir = QSettings().value(kLastDirKey).toString();
-  QString path = QFileDialog::getSaveFileName(this, tr("Save recipe"), dir, tr("Recipes (*.json);;All files (*)"));
+  // In the scan's folder, "<scan>_recipe.json" proposed.
+  const QString proposed = proposedSavePath(currentFile(), QStringLiteral("recipe.json"));
+  QString path = QFileDialog::getSaveFileName(this, tr("Save recipe"), proposed, tr("Recipes (*.json);;All files (*)"));
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
   if (workbench_->saveRecipeTo(path))

@@ -27,6 +27,7 @@
 #include "app/gui/cloud_loader.h"
 #include "app/gui/language.h"
 #include "app/gui/layer_commands.h"
+#include "widgets/save_path.h"
 
 #ifdef Q_OS_UNIX
 #include <cerrno>
@@ -307,8 +308,9 @@ bool SessionManager::saveSession(const QString& path) {
 }
 
 void SessionManager::saveSessionDialog() {
-  const QString dir = QSettings().value(kLastSessionDirKey, QFileInfo(document_->scanPath()).absolutePath()).toString();
-  QString path = QFileDialog::getSaveFileName(window_, tr("Save session"), dir,
+  // In the scan's folder, "<scan>_session.wbsession.json" proposed.
+  const QString proposed = proposedSavePath(document_->scanPath(), QStringLiteral("session.wbsession.json"));
+  QString path = QFileDialog::getSaveFileName(window_, tr("Save session"), proposed,
                                               tr("WeldBench sessions (*.wbsession.json *.json);;All files (*)"));
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".wbsession.json");

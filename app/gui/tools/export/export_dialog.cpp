@@ -1,6 +1,7 @@
 #include "app/gui/tools/export/export_dialog.h"
 
 #include <QComboBox>
+#include <QDir>
 #include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -22,6 +23,7 @@
 #include "algorithms/core/error.h"
 #include "widgets/message_label.h"
 #include "widgets/params/stage_panel.h"
+#include "widgets/save_path.h"
 
 namespace wb {
 
@@ -240,7 +242,9 @@ void ExportDialog::save() {
   }
   const QString ext = QString::fromStdString(program_.files.front().extension);
   const QString path = QFileDialog::getSaveFileName(
-      this, tr("Save program"), QString::fromStdString(program_.name) + ext, tr("Program (*%1)").arg(ext));
+      this, tr("Save program"),
+      QDir(proposedSaveFolder(planEdit_->text())).filePath(QString::fromStdString(program_.name) + ext),
+      tr("Program (*%1)").arg(ext));
   if (!path.isEmpty()) saveTo(path);
 }
 

@@ -42,6 +42,7 @@
 #include "calibration/pose/pose_csv.h"
 #include "widgets/message_label.h"
 #include "widgets/number_text.h"
+#include "widgets/save_path.h"
 
 namespace wb {
 
@@ -414,8 +415,9 @@ void HandEyePage::buildUi() {
   connect(targetKindBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, &HandEyePage::updateImageInputs);
   connect(pendantBox_, qOverload<int>(&QComboBox::currentIndexChanged), this, &HandEyePage::showPendantValues);
   connect(saveButton_, &QPushButton::clicked, this, [this] {
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Save the hand-eye result"), QString(), tr("JSON (*.json)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save the hand-eye result"), proposedSavePath(robotEdit_->text(), QStringLiteral("handeye.json")),
+        tr("JSON (*.json)"));
     if (path.isEmpty()) return;
     try {
       saveJson(path);
@@ -424,7 +426,9 @@ void HandEyePage::buildUi() {
     }
   });
   connect(exportButton_, &QPushButton::clicked, this, [this] {
-    const QString prefix = QFileDialog::getSaveFileName(this, tr("Export prefix (writes .yaml and vendor files)"));
+    const QString prefix =
+        QFileDialog::getSaveFileName(this, tr("Export prefix (writes .yaml and vendor files)"),
+                                     proposedSavePath(robotEdit_->text(), QStringLiteral("handeye")));
     if (prefix.isEmpty()) return;
     try {
       exportFrames(prefix);

@@ -31,6 +31,7 @@
 #include "app/gui/tools/inspection/tjoint_pdf.h"
 #include "widgets/message_label.h"
 #include "widgets/number_text.h"
+#include "widgets/save_path.h"
 #include "widgets/view/cloud_view.h"
 
 namespace wb {
@@ -368,8 +369,8 @@ void InspectionPage::buildUi() {
   connect(throatSpin_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &InspectionPage::regrade);
   connect(legSpin_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &InspectionPage::regrade);
   connect(htmlButton_, &QPushButton::clicked, this, [this] {
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export the HTML report"), QString(), tr("HTML report (*.html)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export the HTML report"), proposedReportPath(QStringLiteral("html")), tr("HTML report (*.html)"));
     if (path.isEmpty()) return;
     try {
       exportHtml(path);
@@ -379,8 +380,8 @@ void InspectionPage::buildUi() {
     }
   });
   connect(pdfButton_, &QPushButton::clicked, this, [this] {
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export the PDF report"), QString(), tr("PDF report (*.pdf)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export the PDF report"), proposedReportPath(QStringLiteral("pdf")), tr("PDF report (*.pdf)"));
     if (path.isEmpty()) return;
     try {
       exportPdf(path);
@@ -430,6 +431,11 @@ void InspectionPage::setScan(CloudPtr cloud, const QString& name) {
         true);
   else
     setStatus(tr("Press Run to inspect %1.").arg(name), false);
+}
+
+QString InspectionPage::proposedReportPath(const QString& extension) const {
+  return proposedSavePath(cloud_ ? QString::fromStdString(cloud_->source) : QString(),
+                          QStringLiteral("report.") + extension);
 }
 
 void InspectionPage::browseScan() {

@@ -128,6 +128,8 @@ class InspectionPage : public QWidget {
 
   CloudPtr cloud_;
   QString scanName_;
+  // "<scan folder>/<scan>_report.<extension>", where the export dialogs start.
+  QString proposedReportPath(const QString& extension) const;
   JobRunner jobs_;    // the inspection
   JobRunner loader_;  // reading a scan
   std::shared_ptr<TJointResult> result_;

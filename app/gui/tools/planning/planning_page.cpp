@@ -35,6 +35,7 @@
 #include "widgets/message_label.h"
 #include "widgets/number_text.h"
 #include "widgets/params/stage_panel.h"
+#include "widgets/save_path.h"
 #include "widgets/view/cloud_colours.h"
 #include "widgets/view/cloud_view.h"
 
@@ -837,8 +838,13 @@ bool PlanningPage::savePlanTo(const QString& path) {
 }
 
 void PlanningPage::browseSave() {
-  const QString path =
-      QFileDialog::getSaveFileName(this, tr("Save plan"), planFile_, tr("Plans (*.json);;All files (*)"));
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Save plan"),
+      // The plan's own file, else "<scan>_plan.json" beside the scan.
+      !planFile_.isEmpty()
+          ? planFile_
+          : proposedSavePath(scan_ ? QString::fromStdString(scan_->source) : QString(), QStringLiteral("plan.json")),
+      tr("Plans (*.json);;All files (*)"));
   if (!path.isEmpty()) savePlanTo(path);
 }
 

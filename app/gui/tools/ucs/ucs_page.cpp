@@ -30,6 +30,7 @@
 #include "algorithms/io/cloud_io.h"
 #include "widgets/message_label.h"
 #include "widgets/number_text.h"
+#include "widgets/save_path.h"
 #include "widgets/view/cloud_view.h"
 
 namespace wb {
@@ -725,8 +726,11 @@ void UcsPage::saveResult(const QString& path) const {
 }
 
 void UcsPage::saveDialog() {
-  const QString path =
-      QFileDialog::getSaveFileName(this, tr("Save the user frame calibration"), QString(), tr("JSON (*.json)"));
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Save the user frame calibration"),
+      proposedSavePath(resultScan_ ? QString::fromStdString(resultScan_->source) : QString(),
+                       QStringLiteral("ucs.json")),
+      tr("JSON (*.json)"));
   if (path.isEmpty()) return;
   try {
     saveResult(path);
