@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMenu>
 #include <QPixmap>
 #include <QPushButton>
 #include <QSpinBox>
@@ -96,6 +97,31 @@ LayerTree::LayerTree(const Document* document, QWidget* parent) : QWidget(parent
     dialog->open();
   });
   connect(deleteButton_, &QPushButton::clicked, this, [this] { emit deleteRequested(currentLayer()); });
+
+  // Right-click on a layer: the menu opens on it (it becomes the selected one).
+  contextMenu_ = new QMenu(this);
+  contextMenu_->setObjectName(QStringLiteral("layerContextMenu"));
+  saveAction_ = contextMenu_->addAction(QString());
+  saveAction_->setObjectName(QStringLiteral("saveLayerContextAction"));
+  deleteAction_ = contextMenu_->addAction(QString());
+  deleteAction_->setObjectName(QStringLiteral("deleteLayerContextAction"));
+  connect(saveAction_, &QAction::triggered, this, [this] {
+    if (menuLayer_ >= 0) emit saveRequested(menuLayer_);
+  });
+  connect(deleteAction_, &QAction::triggered, this, [this] {
+    if (menuLayer_ > 0) emit deleteRequested(menuLayer_);
+  });
+  tree_->setContextMenuPolicy(Qt::CustomContextMenu);
+  connect(tree_, &QWidget::customContextMenuRequested, this, [this](const QPoint& pos) {
+    QTreeWidgetItem* item = tree_->itemAt(pos);
+    if (!item) return;
+    menuLayer_ = item->data(0, kLayerRole).toInt();
+    if (menuLayer_ < 0 || menuLayer_ >= int(document_->layers().size())) return;
+    if (tree_->currentItem() != item) tree_->setCurrentItem(item);  // selects and shows it, as a left click does
+    deleteAction_->setEnabled(menuLayer_ > 0);
+    // Not exec(): the event loop (and a test driving the menu) goes on.
+    contextMenu_->popup(tree_->viewport()->mapToGlobal(pos));
+  });
   retranslate();
   updateControls();
 }
@@ -217,6 +243,9 @@ void LayerTree::retranslate() {
   pointSize_->setToolTip(tr("Point size of the selected layer"));
   deleteButton_->setText(tr("Delete"));
   deleteButton_->setToolTip(tr("Deletes the selected layer (Ctrl+Z brings it back); the scan stays."));
+  saveAction_->setText(tr("Save layer as cloud…"));
+  saveAction_->setToolTip(tr("Writes the layer's points with the scan's fields as a PCD or PLY file"));
+  deleteAction_->setText(tr("Delete layer"));
   if (!items_.empty()) refresh(document_->layers(), document_->shownLayer());
 }
 

@@ -12,7 +12,9 @@
 
 #include "algorithms/recipe/session.h"
 
+class QAction;
 class QComboBox;
+class QMenu;
 class QPushButton;
 class QSpinBox;
 class QToolButton;
@@ -37,6 +39,8 @@ class LayerTree : public QWidget {
   int currentLayer() const;
 
   QTreeWidget* tree() const { return tree_; }
+  // The right-click menu on a layer (Save layer as cloud…, Delete).
+  QMenu* contextMenu() const { return contextMenu_; }
   QTreeWidgetItem* itemOf(int layer) const;
   // The index of `layer`'s parent in the tree, -1 at the top.
   static int parentOf(const std::vector<Layer>& layers, int layer);
@@ -48,6 +52,8 @@ class LayerTree : public QWidget {
   void colourChosen(int layer, const QColor& colour);
   void pointSizeChosen(int layer, float pixels);
   void deleteRequested(int layer);
+  // Save layer as cloud… from the context menu.
+  void saveRequested(int layer);
   // An undoable rename from `before` to `name`.
   void renameRequested(int layer, const QString& before, const QString& name);
 
@@ -65,6 +71,10 @@ class LayerTree : public QWidget {
   QToolButton* colourButton_ = nullptr;
   QSpinBox* pointSize_ = nullptr;
   QPushButton* deleteButton_ = nullptr;
+  QMenu* contextMenu_ = nullptr;
+  QAction* saveAction_ = nullptr;
+  QAction* deleteAction_ = nullptr;
+  int menuLayer_ = -1;                   // the layer the context menu was opened on
   std::vector<QTreeWidgetItem*> items_;  // by layer index
   bool updating_ = false;
 };

@@ -200,6 +200,17 @@ void MainWindow::createActions() {
   saveRecipeAction_ = new QAction(this);
   saveRecipeAction_->setObjectName(QStringLiteral("saveRecipeAction"));
   connect(saveRecipeAction_, &QAction::triggered, this, &MainWindow::saveRecipeDialog);
+
+  // File > Save layer as cloud…: the layer selected in the layer tree.
+  saveLayerAction_ = new QAction(this);
+  saveLayerAction_->setObjectName(QStringLiteral("saveLayerAction"));
+  saveLayerAction_->setEnabled(false);
+  connect(saveLayerAction_, &QAction::triggered, this, [this] {
+    const int selected = workbench_->layerTree()->currentLayer();
+    workbench_->saveLayerDialog(selected >= 0 ? selected : document_->shownLayer());
+  });
+  connect(document_, &Document::layersChanged, saveLayerAction_,
+          [this] { saveLayerAction_->setEnabled(!document_->layers().empty()); });
   exportProgramAction_ = new QAction(this);
   exportProgramAction_->setObjectName(QStringLiteral("exportProgramAction"));
   connect(exportProgramAction_, &QAction::triggered, this, &MainWindow::showExportDialog);
@@ -257,6 +268,7 @@ void MainWindow::createMenus() {
   recentMenu_->setObjectName(QStringLiteral("recentMenu"));
   fileMenu_->addSeparator();
   fileMenu_->addAction(saveRecipeAction_);
+  fileMenu_->addAction(saveLayerAction_);
   fileMenu_->addAction(exportProgramAction_);
   fileMenu_->addSeparator();
   fileMenu_->addAction(quitAction_);
@@ -413,6 +425,8 @@ void MainWindow::retranslateUi() {
   recentMenu_->setTitle(tr("&Recent files"));
   quitAction_->setText(tr("&Quit"));
   saveRecipeAction_->setText(tr("Save &recipe…"));
+  saveLayerAction_->setText(tr("Save &layer as cloud…"));
+  saveLayerAction_->setToolTip(tr("Writes the selected layer's points with the scan's fields as a PCD or PLY file"));
   exportProgramAction_->setText(tr("&Export robot program…"));
   handEyeAction_->setText(tr("&Hand-eye calibration…"));
   planningAction_->setText(tr("&Plan weld paths…"));

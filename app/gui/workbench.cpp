@@ -2,11 +2,14 @@
 
 #include <QComboBox>
 #include <QCoreApplication>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QEvent>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QStackedLayout>
 #include <QUndoCommand>
@@ -16,6 +19,7 @@
 #include <cmath>
 
 #include "algorithms/core/error.h"
+#include "algorithms/io/cloud_io.h"
 #include "algorithms/recipe/builtin_stages.h"
 #include "app/gui/language.h"
 #include "app/gui/layer_tree.h"
@@ -23,6 +27,7 @@
 #include "widgets/charts/colour_bar.h"
 #include "widgets/charts/histogram_widget.h"
 #include "widgets/params/stage_panel.h"
+#include "widgets/save_path.h"
 #include "widgets/view/cloud_colours.h"
 #include "widgets/view/cloud_view.h"
 #include "widgets/view/crop_box_widget.h"
@@ -220,6 +225,7 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
   connect(layerTree_, &LayerTree::colourChosen, this, &Workbench::setLayerColour);
   connect(layerTree_, &LayerTree::pointSizeChosen, this, &Workbench::setLayerPointSize);
   connect(layerTree_, &LayerTree::deleteRequested, this, &Workbench::deleteLayer);
+  connect(layerTree_, &LayerTree::saveRequested, this, &Workbench::saveLayerDialog);
   connect(layerTree_, &LayerTree::renameRequested, this, [this](int at, const QString& before, const QString& name) {
     undo_->push(new RenameLayerCommand(this, at, before, name));
   });
@@ -260,6 +266,17 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
   connect(suggestButton_, &QPushButton::clicked, this, &Workbench::suggestThreshold);
   connect(applyButton_, &QPushButton::clicked, this, &Workbench::apply);
   cropBox_ = new CropBoxWidget(view_);
+  connect(&saveJobs_, &JobRunner::failed, this, [this](const QString& message) {
+    // Window-modal, not blocking: the event loop goes on.
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Could not save %1").arg(QFileInfo(savingPath_).fileName()),
+                                tr("Could not save the layer to %1.").arg(QDir::toNativeSeparators(savingPath_)),
+                                QMessageBox::Ok, this);
+    box->setObjectName(QStringLiteral("layerSaveErrorBox"));
+    box->setInformativeText(message);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+    emit layerSaveFailed(savingPath_, message);
+  });
   connect(document_, &Document::scanChanged, this,
           [this] { setScan(document_->scan(), QFileInfo(document_->scanPath()).fileName()); });
   retranslate();
@@ -793,6 +810,45 @@ bool Workbench::saveRecipeTo(const QString& path) {
   if (panel)
     panel->setStatus(
         tr("Saved the recipe (%1 stages) to %2").arg(recipe.stages.size()).arg(QFileInfo(path).fileName()));
+  return true;
+}
+
+void Workbench::saveLayerDialog(int at) {
+  if (at < 0 || at >= int(layers_.size())) return;
+  const QString pcd = tr("PCD, binary (*.pcd)"), ply = tr("PLY, binary (*.ply)");
+  QString filter = pcd;
+  // "<scan>_<layer>.pcd"; the scan itself (its layer is named after its file) "<scan>_scan.pcd".
+  const Layer& layer = layers_[std::size_t(at)];
+  const QString part = layer.recipe.empty() ? QStringLiteral("scan") : fileNamePart(layer.name);
+  const QString proposed = proposedSavePath(document_->scanPath(), part + QStringLiteral(".pcd"));
+  QString path = QFileDialog::getSaveFileName(this, tr("Save layer as cloud"), proposed,
+                                              pcd + QStringLiteral(";;") + ply, &filter);
+  if (path.isEmpty()) return;
+  // The extension typed wins; without one, the chosen filter's.
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  if (suffix != QLatin1String("pcd") && suffix != QLatin1String("ply"))
+    path += filter == ply ? QStringLiteral(".ply") : QStringLiteral(".pcd");
+  saveLayerTo(at, path);
+}
+
+bool Workbench::saveLayerTo(int at, const QString& path) {
+  if (at < 0 || at >= int(layers_.size()) || saveJobs_.isBusy()) return false;
+  const CloudPtr cloud = layers_[std::size_t(at)].cloud;
+  if (!cloud) return false;
+  savingPath_ = path;
+  const QString name = layers_[std::size_t(at)].name;
+  const std::string file = path.toStdString();
+  QPointer<Workbench> guard(this);
+  saveJobs_.start(QFileInfo(path).fileName(), [guard, cloud, file, path, name](Progress&) -> JobRunner::Finish {
+    writeCloud(*cloud, file);  // atomic: a temporary file, then the rename
+    return [guard, path, name, n = cloud->size()] {
+      if (!guard) return;
+      if (StagePanel* panel = guard->currentPanel())
+        panel->setStatus(tr("Saved layer %1 (%2 points) to %3")
+                             .arg(name, Language::locale().toString(qulonglong(n)), QFileInfo(path).fileName()));
+      emit guard->layerSaved(path);
+    };
+  });
   return true;
 }
 

@@ -66,6 +66,17 @@ class Workbench : public QWidget {
   bool apply();
   bool saveRecipeTo(const QString& path);  // the shown layer's recipe
 
+  // Save layer as cloud (issue 21, item 7): layer `at`'s points with every
+  // field the scan has (intensity, colour, normals), by the extension of
+  // `path` (.pcd or .ply, both binary), written atomically through a job
+  // (layerSaved or layerSaveFailed follow; a failure also shows a message
+  // box naming the file). False, with nothing started, for a bad layer or
+  // another save still running.
+  bool saveLayerTo(int at, const QString& path);
+  // The file dialog for it: in the scan's folder, "<scan>_<layer name>.pcd" proposed.
+  void saveLayerDialog(int at);
+  bool saveBusy() const { return saveJobs_.isBusy(); }
+
   const std::vector<Layer>& layers() const { return layers_; }
   int shownLayer() const { return shown_; }
   void addLayer(const Layer& layer, int at);  // used by the undo commands
@@ -95,6 +106,8 @@ class Workbench : public QWidget {
 
  signals:
   void previewFinished();
+  void layerSaved(const QString& path);
+  void layerSaveFailed(const QString& path, const QString& message);
   // The shown layer changed (apply, undo, visibility, delete).
   void layerShown();
 
@@ -145,6 +158,8 @@ class Workbench : public QWidget {
 
   QTimer debounce_;
   JobRunner previewJobs_;  // a newer preview supersedes the running one
+  JobRunner saveJobs_;     // Save layer as cloud
+  QString savingPath_;
   int generation_ = 0;
   bool pending_ = false;
   std::shared_ptr<Outcome> last_;  // the newest finished preview
