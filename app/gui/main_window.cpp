@@ -531,7 +531,7 @@ void MainWindow::updateRecentMenu() {
     QAction* action = recentMenu_->addAction(label);
     action->setToolTip(path);
     action->setStatusTip(path);
-    connect(action, &QAction::triggered, this, [this, path] { openFile(path); });
+    connect(action, &QAction::triggered, this, [this, path] { openFileAsking(path); });
   }
   if (files.isEmpty()) {
     recentMenu_->addAction(tr("(none)"))->setEnabled(false);
@@ -579,6 +579,36 @@ void MainWindow::openFile(const QString& path) {
   loader_->load(path);
 }
 
+bool MainWindow::openFileAsking(const QString& path) {
+  if (!confirmDropLayers(path)) {
+    statusBar()->showMessage(tr("%1 not opened; the layers of %2 stay.")
+                                 .arg(QFileInfo(path).fileName(), QFileInfo(currentFile()).fileName()),
+                             10000);
+    return false;
+  }
+  openFile(path);
+  return true;
+}
+
+bool MainWindow::confirmDropLayers(const QString& path) {
+  // Layer 0 is the scan itself; the others would go with it.
+  const int dropped = int(document_->layers().size()) - 1;
+  if (dropped <= 0) return true;
+  const QString opened = QFileInfo(path).fileName(), current = QFileInfo(currentFile()).fileName();
+  const QString question =
+      dropped == 1
+          ? tr("Open %1 and drop the 1 layer of %2?").arg(opened, current)
+          : tr("Open %1 and drop the %2 layers of %3?").arg(opened, Language::locale().toString(dropped), current);
+  QMessageBox box(QMessageBox::Question, tr("Open another scan"), question, QMessageBox::Yes | QMessageBox::Cancel,
+                  this);
+  box.setObjectName(QStringLiteral("dropLayersBox"));
+  box.setInformativeText(
+      tr("Applied stages and recipe results are not kept with the new scan. Save them first "
+         "(File > Save layer as cloud…, or a session) to keep them."));
+  box.setDefaultButton(QMessageBox::Cancel);
+  return box.exec() == QMessageBox::Yes;
+}
+
 void MainWindow::openSample() {
   const QString sample = findSampleScan();
   if (sample.isEmpty()) {
@@ -587,7 +617,7 @@ void MainWindow::openSample() {
     onLoadFailed(QStringLiteral("tjoint.pcd"), message);
     return;
   }
-  openFile(sample);
+  openFileAsking(sample);
 }
 
 bool MainWindow::openStartupScan(const QString& scanArgument) {
@@ -606,7 +636,7 @@ bool MainWindow::openStartupScan(const QString& scanArgument) {
 void MainWindow::openDialog() {
   const QString dir = QSettings().value(kLastDirKey).toString();
   const QString path = QFileDialog::getOpenFileName(this, tr("Open scan"), dir, fileFilter());
-  if (!path.isEmpty()) openFile(path);
+  if (!path.isEmpty()) openFileAsking(path);
 }
 
 void MainWindow::showAbout() {
@@ -774,7 +804,10 @@ void MainWindow::dropEvent(QDropEvent* event) {
   const QList<QUrl> urls = event->mimeData()->urls();
   if (urls.isEmpty() || !urls.first().isLocalFile()) return;
   event->acceptProposedAction();
-  openFile(urls.first().toLocalFile());
+  // The question (if any) after the drop has ended, not inside it.
+  const QString path = urls.first().toLocalFile();
+  QMetaObject::invokeMethod(
+      this, [this, path] { openFileAsking(path); }, Qt::QueuedConnection);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

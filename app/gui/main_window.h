@@ -60,6 +60,11 @@ class MainWindow : public QMainWindow {
   // Starts loading a scan; the shown cloud stays until the new one is ready,
   // and stays for good if the file is bad.
   void openFile(const QString& path);
+  // What File > Open, Open sample, Recent files and a drop do: when the
+  // current scan has layers beyond the scan itself (applied stages, a
+  // recipe's results), first asks "Open … and drop the N layers of …?"
+  // (Yes/Cancel); Cancel keeps everything. False when the user cancelled.
+  bool openFileAsking(const QString& path);
   // The bundled sample T-joint scan (see findSampleScan).
   void openSample();
   // At start-up: opens `scanArgument` when given; otherwise the sample scan,
@@ -116,6 +121,8 @@ class MainWindow : public QMainWindow {
   void createStatusBar();
   void createWorkbench();
   void saveRecipeDialog();
+  // The question of openFileAsking; true to go on.
+  bool confirmDropLayers(const QString& path);
   void retranslateUi();
   void updateInfo();
   void updateRecentMenu();
