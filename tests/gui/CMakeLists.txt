@@ -98,6 +98,12 @@ wb_add_gui_test(gui_session $<TARGET_FILE:test_gui_session>)
 wb_gui_test_executable(test_gui_inspection_page test_inspection_page.cpp gui_test_support.cpp gui_test_support.h)
 wb_add_gui_test(gui_inspection_page $<TARGET_FILE:test_gui_inspection_page>)
 
+# Issue 21, item 7: save a layer as a cloud, ask before a new scan drops the
+# layers, save dialogs beside the scan with a proposed name.
+wb_gui_test_executable(test_gui_everyday_actions test_everyday_actions.cpp gui_test_support.cpp gui_test_support.h)
+target_link_libraries(test_gui_everyday_actions PRIVATE weldbench_simulation)
+wb_add_gui_test(gui_everyday_actions $<TARGET_FILE:test_gui_everyday_actions>)
+
 # View comfort: point picking and distances, the scale bar (issue 3, item 8).
 # A parameter panel as a hand uses it: the wheel changes an editor only when it has the focus (issue 21 item 4).
 wb_gui_test_executable(test_gui_stage_panel_input test_stage_panel_input.cpp)
