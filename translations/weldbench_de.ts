@@ -787,6 +787,18 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Deletes the selected layer (Ctrl+Z brings it back); the scan stays.</source>
         <translation>Löscht den gewählten Layer (Strg+Z holt ihn zurück); der Scan bleibt.</translation>
     </message>
+    <message>
+        <source>Save layer as cloud…</source>
+        <translation>Layer als Punktwolke speichern…</translation>
+    </message>
+    <message>
+        <source>Writes the layer&apos;s points with the scan&apos;s fields as a PCD or PLY file</source>
+        <translation>Schreibt die Punkte des Layers mit den Feldern des Scans als PCD- oder PLY-Datei</translation>
+    </message>
+    <message>
+        <source>Delete layer</source>
+        <translation>Layer löschen</translation>
+    </message>
 </context>
 <context>
     <name>wb::MainWindow</name>
@@ -1149,6 +1161,34 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Mouse and keys</source>
         <translation>Maus und Tasten</translation>
+    </message>
+    <message>
+        <source>Save &amp;layer as cloud…</source>
+        <translation>&amp;Layer als Punktwolke speichern…</translation>
+    </message>
+    <message>
+        <source>Writes the selected layer&apos;s points with the scan&apos;s fields as a PCD or PLY file</source>
+        <translation>Schreibt die Punkte des gewählten Layers mit den Feldern des Scans als PCD- oder PLY-Datei</translation>
+    </message>
+    <message>
+        <source>%1 not opened; the layers of %2 stay.</source>
+        <translation>%1 nicht geöffnet; die Layer von %2 bleiben.</translation>
+    </message>
+    <message>
+        <source>Open %1 and drop the 1 layer of %2?</source>
+        <translation>%1 öffnen und den 1 Layer von %2 verwerfen?</translation>
+    </message>
+    <message>
+        <source>Open %1 and drop the %2 layers of %3?</source>
+        <translation>%1 öffnen und die %2 Layer von %3 verwerfen?</translation>
+    </message>
+    <message>
+        <source>Open another scan</source>
+        <translation>Anderen Scan öffnen</translation>
+    </message>
+    <message>
+        <source>Applied stages and recipe results are not kept with the new scan. Save them first (File &gt; Save layer as cloud…, or a session) to keep them.</source>
+        <translation>Angewendete Stufen und Rezeptergebnisse werden mit dem neuen Scan nicht behalten. Speichern Sie sie vorher (Datei &gt; Layer als Punktwolke speichern… oder eine Sitzung), um sie zu behalten.</translation>
     </message>
 </context>
 <context>
@@ -5031,6 +5071,30 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>mm</source>
         <translation>mm</translation>
+    </message>
+    <message>
+        <source>Could not save %1</source>
+        <translation>%1 konnte nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>Could not save the layer to %1.</source>
+        <translation>Der Layer konnte nicht nach %1 gespeichert werden.</translation>
+    </message>
+    <message>
+        <source>PCD, binary (*.pcd)</source>
+        <translation>PCD, binär (*.pcd)</translation>
+    </message>
+    <message>
+        <source>PLY, binary (*.ply)</source>
+        <translation>PLY, binär (*.ply)</translation>
+    </message>
+    <message>
+        <source>Save layer as cloud</source>
+        <translation>Layer als Punktwolke speichern</translation>
+    </message>
+    <message>
+        <source>Saved layer %1 (%2 points) to %3</source>
+        <translation>Layer %1 (%2 Punkte) nach %3 gespeichert</translation>
     </message>
 </context>
 </TS>

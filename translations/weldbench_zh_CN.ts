@@ -786,6 +786,18 @@ Save it anyway, with the warning in its header?</source>
         <source>Deletes the selected layer (Ctrl+Z brings it back); the scan stays.</source>
         <translation>删除所选图层（Ctrl+Z 可恢复）；扫描保持不变。</translation>
     </message>
+    <message>
+        <source>Save layer as cloud…</source>
+        <translation>将图层另存为点云…</translation>
+    </message>
+    <message>
+        <source>Writes the layer&apos;s points with the scan&apos;s fields as a PCD or PLY file</source>
+        <translation>将图层的点连同扫描的字段写入 PCD 或 PLY 文件</translation>
+    </message>
+    <message>
+        <source>Delete layer</source>
+        <translation>删除图层</translation>
+    </message>
 </context>
 <context>
     <name>wb::MainWindow</name>
@@ -1148,6 +1160,34 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Mouse and keys</source>
         <translation>鼠标和按键</translation>
+    </message>
+    <message>
+        <source>Save &amp;layer as cloud…</source>
+        <translation>将图层另存为点云(&amp;L)…</translation>
+    </message>
+    <message>
+        <source>Writes the selected layer&apos;s points with the scan&apos;s fields as a PCD or PLY file</source>
+        <translation>将所选图层的点连同扫描的字段写入 PCD 或 PLY 文件</translation>
+    </message>
+    <message>
+        <source>%1 not opened; the layers of %2 stay.</source>
+        <translation>未打开 %1；%2 的图层保持不变。</translation>
+    </message>
+    <message>
+        <source>Open %1 and drop the 1 layer of %2?</source>
+        <translation>打开 %1 并丢弃 %2 的 1 个图层？</translation>
+    </message>
+    <message>
+        <source>Open %1 and drop the %2 layers of %3?</source>
+        <translation>打开 %1 并丢弃 %3 的 %2 个图层？</translation>
+    </message>
+    <message>
+        <source>Open another scan</source>
+        <translation>打开另一个扫描</translation>
+    </message>
+    <message>
+        <source>Applied stages and recipe results are not kept with the new scan. Save them first (File &gt; Save layer as cloud…, or a session) to keep them.</source>
+        <translation>应用的步骤和配方结果不会随新扫描保留。如需保留，请先保存（文件 &gt; 将图层另存为点云…，或保存会话）。</translation>
     </message>
 </context>
 <context>
@@ -5026,6 +5066,30 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>mm</source>
         <translation>mm</translation>
+    </message>
+    <message>
+        <source>Could not save %1</source>
+        <translation>无法保存 %1</translation>
+    </message>
+    <message>
+        <source>Could not save the layer to %1.</source>
+        <translation>无法将图层保存到 %1。</translation>
+    </message>
+    <message>
+        <source>PCD, binary (*.pcd)</source>
+        <translation>PCD，二进制 (*.pcd)</translation>
+    </message>
+    <message>
+        <source>PLY, binary (*.ply)</source>
+        <translation>PLY，二进制 (*.ply)</translation>
+    </message>
+    <message>
+        <source>Save layer as cloud</source>
+        <translation>将图层另存为点云</translation>
+    </message>
+    <message>
+        <source>Saved layer %1 (%2 points) to %3</source>
+        <translation>已将图层 %1（%2 个点）保存到 %3</translation>
     </message>
 </context>
 </TS>
