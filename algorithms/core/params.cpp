@@ -53,7 +53,9 @@ std::string ParamDecl::describeRange() const {
   return s;
 }
 
-std::string fieldUnit(const std::string& field) { return field == "x" || field == "y" || field == "z" ? "mm" : ""; }
+std::string fieldUnit(const std::string& field) {
+  return field == "x" || field == "y" || field == "z" || field == "distance" ? "mm" : "";
+}
 
 std::string ParamDecl::unitIn(const nlohmann::json& params) const {
   if (unit_from.empty()) return unit;
@@ -116,6 +118,12 @@ Param& Param::range(double lo, double hi, Bound lower) {
 }
 Param& Param::step(double step) {
   d_.step = step;
+  return *this;
+}
+Param& Param::logScale(double lo, double hi) {
+  if (!(lo > 0 && hi > lo)) throw std::logic_error("logScale of " + d_.key + " needs 0 < lo < hi");
+  d_.log_lo = lo;
+  d_.log_hi = hi;
   return *this;
 }
 Param& Param::byDefault(nlohmann::json value) {
