@@ -278,12 +278,16 @@ class UcsPageTest : public QObject {
     const QString path = dir_.filePath("ucs.json");
     // The Save button opens a file dialog: fill it in as a user would.
     bool filled = false;
+    QString startFolder, startName;
     QTimer::singleShot(300, [&] {
       auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
       if (!dialog) return;
       // Qt's own dialog under Xvfb: type the name into its file name box and press Enter.
       auto* name = dialog->findChild<QLineEdit*>("fileNameEdit");
       if (!name) return;
+      // Where it started (issue 21, item 7): beside the scan, its name proposed.
+      startFolder = dialog->directory().absolutePath();
+      startName = name->text();
       name->clear();
       QTest::keyClicks(name, path);
       QTest::keyClick(name, Qt::Key_Return);
@@ -291,6 +295,8 @@ class UcsPageTest : public QObject {
     });
     QTest::mouseClick(page_->findChild<QPushButton*>("saveButton"), Qt::LeftButton);
     QTRY_VERIFY(filled);
+    QCOMPARE(startFolder, QDir(dir_.path()).absolutePath());
+    QCOMPARE(startName, QStringLiteral("blocks_ucs.json"));
     QVERIFY(QFile::exists(path));
     std::ifstream in(path.toStdString());
     const nlohmann::json j = nlohmann::json::parse(in);
