@@ -48,8 +48,10 @@
 #include "app/gui/document.h"
 #include "app/gui/gui_setup.h"
 #include "app/gui/language.h"
+#include "app/gui/layer_tree.h"
 #include "app/gui/session.h"
 #include "app/gui/workbench.h"
+#include "widgets/save_path.h"
 #include "widgets/view/cloud_view.h"
 
 namespace wb {
@@ -198,6 +200,17 @@ void MainWindow::createActions() {
   saveRecipeAction_ = new QAction(this);
   saveRecipeAction_->setObjectName(QStringLiteral("saveRecipeAction"));
   connect(saveRecipeAction_, &QAction::triggered, this, &MainWindow::saveRecipeDialog);
+
+  // File > Save layer as cloud…: the layer selected in the layer tree.
+  saveLayerAction_ = new QAction(this);
+  saveLayerAction_->setObjectName(QStringLiteral("saveLayerAction"));
+  saveLayerAction_->setEnabled(false);
+  connect(saveLayerAction_, &QAction::triggered, this, [this] {
+    const int selected = workbench_->layerTree()->currentLayer();
+    workbench_->saveLayerDialog(selected >= 0 ? selected : document_->shownLayer());
+  });
+  connect(document_, &Document::layersChanged, saveLayerAction_,
+          [this] { saveLayerAction_->setEnabled(!document_->layers().empty()); });
   exportProgramAction_ = new QAction(this);
   exportProgramAction_->setObjectName(QStringLiteral("exportProgramAction"));
   connect(exportProgramAction_, &QAction::triggered, this, &MainWindow::showExportDialog);
@@ -258,6 +271,7 @@ void MainWindow::createMenus() {
   recentMenu_->setObjectName(QStringLiteral("recentMenu"));
   fileMenu_->addSeparator();
   fileMenu_->addAction(saveRecipeAction_);
+  fileMenu_->addAction(saveLayerAction_);
   fileMenu_->addAction(exportProgramAction_);
   fileMenu_->addSeparator();
   fileMenu_->addAction(quitAction_);
@@ -383,8 +397,9 @@ void MainWindow::createWorkbench() {
 }
 
 void MainWindow::saveRecipeDialog() {
-  const QString dir = QSettings().value(kLastDirKey).toString();
-  QString path = QFileDialog::getSaveFileName(this, tr("Save recipe"), dir, tr("Recipes (*.json);;All files (*)"));
+  // In the scan's folder, "<scan>_recipe.json" proposed.
+  const QString proposed = proposedSavePath(currentFile(), QStringLiteral("recipe.json"));
+  QString path = QFileDialog::getSaveFileName(this, tr("Save recipe"), proposed, tr("Recipes (*.json);;All files (*)"));
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
   if (workbench_->saveRecipeTo(path))
@@ -414,6 +429,8 @@ void MainWindow::retranslateUi() {
   recentMenu_->setTitle(tr("&Recent files"));
   quitAction_->setText(tr("&Quit"));
   saveRecipeAction_->setText(tr("Save &recipe…"));
+  saveLayerAction_->setText(tr("Save &layer as cloud…"));
+  saveLayerAction_->setToolTip(tr("Writes the selected layer's points with the scan's fields as a PCD or PLY file"));
   exportProgramAction_->setText(tr("&Export robot program…"));
   handEyeAction_->setText(tr("&Hand-eye calibration…"));
   planningAction_->setText(tr("&Plan weld paths…"));
@@ -519,7 +536,7 @@ void MainWindow::updateRecentMenu() {
     QAction* action = recentMenu_->addAction(label);
     action->setToolTip(path);
     action->setStatusTip(path);
-    connect(action, &QAction::triggered, this, [this, path] { openFile(path); });
+    connect(action, &QAction::triggered, this, [this, path] { openFileAsking(path); });
   }
   if (files.isEmpty()) {
     recentMenu_->addAction(tr("(none)"))->setEnabled(false);
@@ -567,6 +584,36 @@ void MainWindow::openFile(const QString& path) {
   loader_->load(path);
 }
 
+bool MainWindow::openFileAsking(const QString& path) {
+  if (!confirmDropLayers(path)) {
+    statusBar()->showMessage(tr("%1 not opened; the layers of %2 stay.")
+                                 .arg(QFileInfo(path).fileName(), QFileInfo(currentFile()).fileName()),
+                             10000);
+    return false;
+  }
+  openFile(path);
+  return true;
+}
+
+bool MainWindow::confirmDropLayers(const QString& path) {
+  // Layer 0 is the scan itself; the others would go with it.
+  const int dropped = int(document_->layers().size()) - 1;
+  if (dropped <= 0) return true;
+  const QString opened = QFileInfo(path).fileName(), current = QFileInfo(currentFile()).fileName();
+  const QString question =
+      dropped == 1
+          ? tr("Open %1 and drop the 1 layer of %2?").arg(opened, current)
+          : tr("Open %1 and drop the %2 layers of %3?").arg(opened, Language::locale().toString(dropped), current);
+  QMessageBox box(QMessageBox::Question, tr("Open another scan"), question, QMessageBox::Yes | QMessageBox::Cancel,
+                  this);
+  box.setObjectName(QStringLiteral("dropLayersBox"));
+  box.setInformativeText(
+      tr("Applied stages and recipe results are not kept with the new scan. Save them first "
+         "(File > Save layer as cloud…, or a session) to keep them."));
+  box.setDefaultButton(QMessageBox::Cancel);
+  return box.exec() == QMessageBox::Yes;
+}
+
 void MainWindow::openSample() {
   const QString sample = findSampleScan();
   if (sample.isEmpty()) {
@@ -575,7 +622,7 @@ void MainWindow::openSample() {
     onLoadFailed(QStringLiteral("tjoint.pcd"), message);
     return;
   }
-  openFile(sample);
+  openFileAsking(sample);
 }
 
 bool MainWindow::openStartupScan(const QString& scanArgument) {
@@ -594,7 +641,7 @@ bool MainWindow::openStartupScan(const QString& scanArgument) {
 void MainWindow::openDialog() {
   const QString dir = QSettings().value(kLastDirKey).toString();
   const QString path = QFileDialog::getOpenFileName(this, tr("Open scan"), dir, fileFilter());
-  if (!path.isEmpty()) openFile(path);
+  if (!path.isEmpty()) openFileAsking(path);
 }
 
 void MainWindow::showAbout() {
@@ -762,7 +809,10 @@ void MainWindow::dropEvent(QDropEvent* event) {
   const QList<QUrl> urls = event->mimeData()->urls();
   if (urls.isEmpty() || !urls.first().isLocalFile()) return;
   event->acceptProposedAction();
-  openFile(urls.first().toLocalFile());
+  // The question (if any) after the drop has ended, not inside it.
+  const QString path = urls.first().toLocalFile();
+  QMetaObject::invokeMethod(
+      this, [this, path] { openFileAsking(path); }, Qt::QueuedConnection);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
