@@ -8,6 +8,7 @@ add_library(weldbench_vision STATIC
   edges.cpp
   edge_chains.cpp
   seam_lift.cpp
+  stereo_seam.cpp
 )
 target_link_libraries(weldbench_vision PUBLIC weldbench_core weldbench_planning ${OpenCV_LIBS} PRIVATE weldbench_io weldbench_warnings)
 target_include_directories(weldbench_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

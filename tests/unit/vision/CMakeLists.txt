@@ -14,4 +14,4 @@ target_include_directories(test_vision PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/
 target_include_directories(test_vision SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 # The mono seam against the simulator's truth (seed 001 Table 4).
-wb_unit_test(test_seam SOURCES test_seam_accuracy.cpp test_bundled_frames.cpp LIBS weldbench_vision weldbench_simulation)
+wb_unit_test(test_seam SOURCES test_seam_accuracy.cpp test_bundled_frames.cpp test_stereo_seam.cpp LIBS weldbench_vision weldbench_simulation)
