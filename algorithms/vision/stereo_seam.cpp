@@ -202,10 +202,10 @@ StereoSeamOptions stereoSeamOptionsFrom(const nlohmann::json& p, const nlohmann:
 Rectification rectifyStereo(const StereoCalibration& c, cv::Size size, const std::string& source) {
   const double b = c.T.norm();
   if (!(b > 1e-6)) throwInput(source, "the baseline |T| is zero: the pair cannot be rectified");
-  if (std::abs(c.T.x()) < std::abs(c.T.y()))
-    throwInput(source, "the baseline is mostly vertical (T = " + std::to_string(c.T.x()) + ", " +
-                           std::to_string(c.T.y()) + ", " + std::to_string(c.T.z()) +
-                           " mm): rows of the rectified pair would not be its epipolar lines");
+  if (std::abs(c.T.x()) < std::max(std::abs(c.T.y()), std::abs(c.T.z())))
+    throwInput(source, "the baseline T = (" + std::to_string(c.T.x()) + ", " + std::to_string(c.T.y()) + ", " +
+                           std::to_string(c.T.z()) +
+                           ") mm is not mostly along x: rows of the rectified pair would not be its epipolar lines");
   if (c.T.x() > 0)
     throwInput(source, "T's x is positive: the right camera is to the left of the left one (swap the images)");
   cv::Mat K1, D1, K2, D2, R, T;
@@ -241,14 +241,16 @@ Vector3d triangulateRectified(const cv::Mat& Q, double u, double v, double d) {
   return X.head<3>() / X(3);
 }
 
-StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& options, const std::string& source) {
+StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& options, const std::string& source,
+                          const std::string& calibrationSource) {
   StereoSeam out;
   auto t = std::chrono::steady_clock::now();
   if (!(options.min_depth_mm < options.max_depth_mm)) throwInput(source, "min_depth_mm must be less than max_depth_mm");
   if (pair.left.size() != pair.right.size())
     throwInput(source, "the left and right images differ in size: the pair cannot be rectified");
   const cv::Size size = pair.left.size();
-  const Rectification rect = rectifyStereo(pair.calibration, size, source);
+  const Rectification rect =
+      rectifyStereo(pair.calibration, size, calibrationSource.empty() ? source : calibrationSource);
   cv::Mat left, right;
   cv::remap(greyFloat(pair.left), left, rect.map1x, rect.map1y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
   cv::remap(greyFloat(pair.right), right, rect.map2x, rect.map2y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);

@@ -107,7 +107,9 @@ struct StereoSeam {
   std::map<std::string, double> timing_ms;
 };
 
-// Throws InputError naming `source` (not rectifiable, no chain or no seam in the ROI, too few matches).
-StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& options, const std::string& source);
+// Throws InputError naming `source` (no chain or no seam in the ROI, too few matches) or
+// `calibrationSource` (not rectifiable; empty = `source`).
+StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& options, const std::string& source,
+                          const std::string& calibrationSource = "");
 
 }  // namespace wb::vision

@@ -1,11 +1,14 @@
 // weldbench-cli seam: the seam from one frame (image + organised cloud +
-// intrinsics; DESIGN §4.1, seed 001 §4.1-4.2).
+// intrinsics; DESIGN §4.1, seed 001 §4.1-4.2) or from a stereo pair (left and
+// right images + stereo.yaml; seed 004 §3), the form chosen by --image or
+// --left/--right.
 #include <sstream>
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
 #include "algorithms/vision/frame_io.h"
 #include "algorithms/vision/seam_lift.h"
+#include "algorithms/vision/stereo_seam.h"
 #include "app/cli/commands.h"
 #include "calibration/pose/pose_csv.h"
 
@@ -33,27 +36,101 @@ cv::Rect parseRoi(const std::string& text, const cv::Size& image) {
 
 nlohmann::json point(const Eigen::Vector3d& p) { return vec3(p.x(), p.y(), p.z()); }
 
+// The keys both forms write: chains, curve, fit and timing.
+void seamKeys(nlohmann::json& j, const std::vector<vision::EdgeChain>& chainList, const traj::BSplineFit& fit,
+              double lengthMm, const std::map<std::string, double>& timing) {
+  nlohmann::json chains = nlohmann::json::array();
+  for (const auto& c : chainList) {
+    nlohmann::json px = nlohmann::json::array();
+    for (const auto& p : c.pixels) px.push_back({p.x, p.y});
+    chains.push_back({{"pixels", std::move(px)}, {"length_px", c.length()}});
+  }
+  j["chains"] = std::move(chains);
+  nlohmann::json control = nlohmann::json::array();
+  for (const auto& q : fit.curve.control()) control.push_back(point(q));
+  j["curve"] = {{"degree", fit.curve.degree()}, {"closed", fit.curve.closed()}, {"control_points", control}};
+  j["fit_rms_mm"] = fit.rms_mm;
+  j["fit_max_mm"] = fit.max_mm;
+  j["length_mm"] = lengthMm;
+  j["timing_ms"] = timing;
+}
+
+int runStereoSeam(const Args& args) {
+  std::vector<std::string> allowed = {"left", "right", "stereo", "roi", "output"};
+  for (const auto* d : {&vision::stereoSeamDecl(), &traj::bsplineFitDecl()})
+    for (const auto& p : d->params) allowed.push_back(p.key);
+  args.checkKnownOptions(allowed);
+  args.checkPositionalCount(0);
+  for (const char* k : {"left", "right", "stereo"})
+    if (!args.has(k))
+      throwInput("seam", std::string("missing --") + k + " (the stereo form needs --left, --right and --stereo)");
+  if (!args.has("output")) throwInput("seam", "missing -o SEAM.csv");
+  const nlohmann::json params = args.validatedValues(vision::stereoSeamDecl(), "seam");
+  const nlohmann::json fitParams = args.validatedValues(traj::bsplineFitDecl(), "seam");
+  const std::string out = args.get("output");
+  checkOutputs(args, {{out, "-o"}});
+
+  const vision::StereoPair pair = vision::readStereoPair(args.get("left"), args.get("right"), args.get("stereo"));
+  vision::StereoSeamOptions options = vision::stereoSeamOptionsFrom(params, fitParams);
+  if (args.has("roi")) options.chains.roi = parseRoi(args.get("roi"), pair.left.size());
+  // Rectification problems are the calibration's; the seam's are the left image's.
+  const vision::StereoSeam seam = vision::findStereoSeam(pair, options, args.get("left"), args.get("stereo"));
+  AtomicFileSet files;
+  files.add(out, calib::formatPointsCsv(seam.points));
+
+  nlohmann::json j;
+  j["output"] = out;
+  j["method"] = params["method"];
+  j["points"] = seam.points.size();
+  j["matches"] = seam.matches;
+  j["match_candidates"] = seam.candidates;
+  j["disparity_range_px"] = {seam.min_disparity_px, seam.max_disparity_px};
+  j["candidate_chains"] = seam.candidate_chains;
+  j["triangulated"] = seam.triangulated.size();
+  j["rejected"] = seam.rejected;
+  seamKeys(j, seam.chains, seam.fit, seam.length_mm, seam.timing_ms);
+  emitJson(args, j, files);
+  return kExitOk;
+}
+
 }  // namespace
 
 std::string helpSeam() {
   return "usage: weldbench-cli seam --image I.png --cloud ORG.pcd --intrinsics CAM.yaml [--method default|paper001]\n"
+         "                          [--roi x,y,w,h] -o SEAM.csv [--json FILE|-]\n"
+         "       weldbench-cli seam --left L.png --right R.png --stereo STEREO.yaml [--method default|paper004]\n"
          "                          [--roi x,y,w,h] -o SEAM.csv [--json FILE|-]\n\n"
          "The seam from one frame (seed 001 §4.1-4.2): edges (two-class non-maximum suppression, hysteresis),\n"
          "edge chains (Eq. 11), each chain pixel lifted to 3-D through the organised cloud where the depth\n"
          "profile across it has its groove, a least-squares B-spline. Writes SEAM.csv (x,y,z in mm, camera frame,\n"
          "in order along the seam). JSON keys: points, chains (each pixels, length_px), curve (degree,\n"
          "control_points), fit_rms_mm, length_mm, interpolated, timing_ms.\n\n"
+         "The seam from a stereo pair (seed 004 §3): rectification (cv::stereoRectify), edge chains beside the\n"
+         "seam's dark line on the rectified left image, sparse NCC matching along the rows (Eq. 7) with a\n"
+         "left-right check and sub-pixel disparity, triangulation (Eqs. 4-6), outliers along the chain dropped,\n"
+         "the B-spline. SEAM.csv is in the LEFT camera's frame (mm). The ROI is in the left image as given.\n"
+         "JSON keys: the ones above (chains in rectified left pixels) and matches, match_candidates,\n"
+         "disparity_range_px.\n\n"
          "options:\n"
          "  --image <file>                 the grey or colour image\n"
          "  --cloud <file>                 its organised point map (.pcd), or a depth image (16-bit PNG, float TIFF)\n"
          "  --intrinsics <file>            the camera's YAML (camera_matrix, distortion_coefficients, size)\n"
+         "  --left <file>, --right <file>  the stereo pair's images\n"
+         "  --stereo <file>                the pair's calibration (K1 D1 K2 D2 R T, as cv::stereoCalibrate)\n"
          "  --roi <x,y,w,h>                the region of interest in pixels (default: the whole image)\n"
          "  --output, -o <file>            the seam points, CSV x,y,z (required)\n"
-         "  --json <file|->                the JSON result (default: stdout)\n\n" +
-         describeOptions(vision::monoSeamDecl()) + describeOptions(traj::bsplineFitDecl());
+         "  --json <file|->                the JSON result (default: stdout)\n\n"
+         "one frame:\n" +
+         describeOptions(vision::monoSeamDecl()) + "\nstereo pair:\n" + describeOptions(vision::stereoSeamDecl()) +
+         "\n" + describeOptions(traj::bsplineFitDecl());
 }
 
 int runSeam(const Args& args) {
+  if (args.has("left") || args.has("right") || args.has("stereo")) {
+    if (args.has("image") || args.has("cloud") || args.has("intrinsics"))
+      throwInput("seam", "give --image (one frame) or --left/--right/--stereo (a stereo pair), not both");
+    return runStereoSeam(args);
+  }
   std::vector<std::string> allowed = {"image", "cloud", "intrinsics", "roi", "output"};
   for (const auto* d : {&vision::monoSeamDecl(), &traj::bsplineFitDecl()})
     for (const auto& p : d->params) allowed.push_back(p.key);
@@ -78,24 +155,11 @@ int runSeam(const Args& args) {
   j["output"] = out;
   j["method"] = params["method"];
   j["points"] = seam.points.size();
-  nlohmann::json chains = nlohmann::json::array();
-  for (const auto& c : seam.chains) {
-    nlohmann::json px = nlohmann::json::array();
-    for (const auto& p : c.pixels) px.push_back({p.x, p.y});
-    chains.push_back({{"pixels", std::move(px)}, {"length_px", c.length()}});
-  }
-  j["chains"] = std::move(chains);
   j["candidate_chains"] = seam.candidate_chains;
   j["lifted"] = seam.lifted.size();
   j["interpolated"] = seam.interpolated;
   j["rejected"] = seam.rejected;
-  nlohmann::json control = nlohmann::json::array();
-  for (const auto& q : seam.fit.curve.control()) control.push_back(point(q));
-  j["curve"] = {{"degree", seam.fit.curve.degree()}, {"closed", seam.fit.curve.closed()}, {"control_points", control}};
-  j["fit_rms_mm"] = seam.fit.rms_mm;
-  j["fit_max_mm"] = seam.fit.max_mm;
-  j["length_mm"] = seam.length_mm;
-  j["timing_ms"] = seam.timing_ms;
+  seamKeys(j, seam.chains, seam.fit, seam.length_mm, seam.timing_ms);
   emitJson(args, j, files);
   return kExitOk;
 }

@@ -1,6 +1,9 @@
 // Frames, stereo pairs and organised clouds through the real weldbench-cli
 // (issue 14 items 1-2). Images are made with OpenCV's cv::imwrite, YAML by hand.
+#include <array>
+#include <cmath>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "tests/cli/cli_fixture.h"
 
@@ -157,6 +160,66 @@ TEST_F(CliTest, FilterKeepOrganizedRefusesWhatHasNoGrid) {
   expectBadInput(
       cli("filter " + p("scan.pcd") + " --recipe " + p("all.json") + " -o " + p("o.pcd") + " --keep-organized"),
       p("scan.pcd") + ": --keep-organized needs an organised cloud", p("o.pcd"));
+}
+
+// The seam from a stereo pair (seed 004 §3, DESIGN §4.1): the simulator's S seam, its points against the true curve
+// in the left camera's frame; the accuracy itself is test_seam's (StereoSeamAccuracy).
+TEST_F(CliTest, SeamFromAStereoPair) {
+  std::filesystem::create_directories(dir_ / "pair");
+  json(cli("simulate narrow-seam --path s_curve --seed 3 --stereo " + p("pair") + "/"));
+  const auto truth = nlohmann::json::parse(slurp(dir_ / "pair" / "truth.json"));
+  const std::string pair =
+      " --left " + p("pair/left.png") + " --right " + p("pair/right.png") + " --stereo " + p("pair/stereo.yaml");
+  for (const char* method : {"default", "paper004"}) {
+    const auto j = json(cli("seam" + pair + " --method " + method + " -o " + p("seam.csv") + " --json -"));
+    for (const char* k : {"points", "chains", "curve", "fit_rms_mm", "length_mm", "timing_ms", "matches"})
+      EXPECT_TRUE(j.contains(k)) << k;
+    EXPECT_EQ(j["method"], method);
+    ASSERT_FALSE(j["chains"].empty());
+    EXPECT_EQ(j["chains"][0]["pixels"].size(), j["chains"][0]["length_px"].get<std::size_t>());
+    EXPECT_EQ(j["curve"]["degree"], 3);
+    EXPECT_GT(j["matches"].get<std::size_t>(), 1000u);  // the seam spans about 1000 rows, two edges each
+    std::istringstream csv(slurp(p("seam.csv")));
+    std::string line;
+    std::getline(csv, line);
+    EXPECT_EQ(line, "x,y,z");
+    std::vector<std::array<double, 3>> pts;
+    while (std::getline(csv, line)) {
+      std::array<double, 3> q{};
+      ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &q[0], &q[1], &q[2]), 3) << line;
+      pts.push_back(q);
+    }
+    EXPECT_EQ(pts.size(), j["points"].get<std::size_t>());
+    EXPECT_GT(pts.size(), 140u);  // 159 mm of seam, 1 mm apart
+    for (const auto& q : pts) {
+      double best = 1e9;
+      for (const auto& c : truth["seams"][0]["points"])  // 0.05 mm apart
+        best =
+            std::min(best, std::hypot(q[0] - c[0].get<double>(), q[1] - c[1].get<double>(), q[2] - c[2].get<double>()));
+      EXPECT_LT(best, 0.3) << method;
+    }
+    // In order along the seam: neighbours 1 mm apart.
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      EXPECT_NEAR(std::hypot(pts[i][0] - pts[i - 1][0], pts[i][1] - pts[i - 1][1], pts[i][2] - pts[i - 1][2]), 1.0,
+                  0.05);
+  }
+
+  // Bad inputs: exit 2, one line naming the file and the problem, no output.
+  expectBadInput(cli("seam" + pair + " --roi 0,0,40,40 -o " + p("a.csv")),
+                 p("pair/left.png") + ": no seam in the region of interest", p("a.csv"));
+  expectBadInput(cli("seam" + pair + " --roi 800,0,100,40 -o " + p("a.csv")), "not inside the 827 x 1133 image",
+                 p("a.csv"));
+  const std::string yaml = slurp(dir_ / "pair" / "stereo.yaml");
+  const auto t = yaml.find("T: !!opencv-matrix");
+  ASSERT_NE(t, std::string::npos);
+  write("zero.yaml", yaml.substr(0, t) + "T: " + matrix(3, 1, "0, 0, 0"));
+  expectBadInput(cli("seam --left " + p("pair/left.png") + " --right " + p("pair/right.png") + " --stereo " +
+                     p("zero.yaml") + " -o " + p("a.csv")),
+                 p("zero.yaml") + ": the baseline |T| is zero", p("a.csv"));
+  expectBadInput(cli("seam" + pair + " --method paper001 -o " + p("a.csv")), "method", p("a.csv"));
+  expectBadInput(cli("seam" + pair + " --image " + p("pair/left.png") + " -o " + p("a.csv")), "not both", p("a.csv"));
+  expectBadInput(cli("seam --left " + p("pair/left.png") + " --stereo " + p("pair/stereo.yaml") + " -o " + p("a.csv")),
+                 "--right", p("a.csv"));
 }
 
 }  // namespace
