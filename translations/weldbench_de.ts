@@ -3644,6 +3644,82 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>How far the plan&apos;s tool centre point is from the seam, up the torch axis: the model&apos;s seam is that far along the tool&apos;s Z from each pose.</source>
         <translation>Abstand des Werkzeugmittelpunkts des Plans von der Naht, entlang der Brennerachse nach oben: die Naht des Modells liegt so weit entlang der Z-Achse des Werkzeugs von jeder Pose.</translation>
     </message>
+    <message>
+        <source>Seam from a stereo pair</source>
+        <translation>Naht aus einem Stereopaar</translation>
+    </message>
+    <message>
+        <source>Rectification, edge chains, sparse NCC matching along the rows, triangulation, point filtering and a B-spline (seed 004 §3).</source>
+        <translation>Rektifizierung, Kantenketten, dünnes NCC-Matching entlang der Zeilen, Triangulation, Punktfilterung und ein B-Spline (Seed 004 §3).</translation>
+    </message>
+    <message>
+        <source>default: matches off the chain&apos;s median disparity dropped, the dark line&apos;s centre triangulated; paper004: seed 004&apos;s rules (lowest cost per row of a chain, each right pixel once).</source>
+        <translation>default: Zuordnungen abseits der medianen Disparität der Kette werden verworfen, die Mitte der dunklen Linie wird trianguliert; paper004: die Regeln von Seed 004 (geringste Kosten je Zeile einer Kette, jedes rechte Pixel nur einmal).</translation>
+    </message>
+    <message>
+        <source>Nearest depth</source>
+        <translation>Kleinste Tiefe</translation>
+    </message>
+    <message>
+        <source>The seam is no nearer to the left camera than this: the largest disparity searched.</source>
+        <translation>Die Naht ist nicht näher an der linken Kamera als dies: die größte gesuchte Disparität.</translation>
+    </message>
+    <message>
+        <source>Farthest depth</source>
+        <translation>Größte Tiefe</translation>
+    </message>
+    <message>
+        <source>The seam is no farther from the left camera than this: the smallest disparity searched.</source>
+        <translation>Die Naht ist nicht weiter von der linken Kamera entfernt als dies: die kleinste gesuchte Disparität.</translation>
+    </message>
+    <message>
+        <source>Matching window</source>
+        <translation>Korrelationsfenster</translation>
+    </message>
+    <message>
+        <source>Side of the square window of the NCC (seed 004 Eq. 7); an even value is taken one larger.</source>
+        <translation>Seitenlänge des quadratischen NCC-Fensters (Seed 004 Gl. 7); ein gerader Wert wird um eins vergrößert.</translation>
+    </message>
+    <message>
+        <source>Smallest correlation</source>
+        <translation>Kleinste Korrelation</translation>
+    </message>
+    <message>
+        <source>A best match with a lower NCC is no match.</source>
+        <translation>Eine beste Zuordnung mit kleinerer NCC gilt nicht als Zuordnung.</translation>
+    </message>
+    <message>
+        <source>Left-right tolerance</source>
+        <translation>Links-rechts-Toleranz</translation>
+    </message>
+    <message>
+        <source>The right pixel&apos;s best match back in the left image lies at most this far from the left pixel.</source>
+        <translation>Die beste Rückzuordnung des rechten Pixels im linken Bild liegt höchstens so weit vom linken Pixel entfernt.</translation>
+    </message>
+    <message>
+        <source>Seam line width</source>
+        <translation>Breite der Nahtlinie</translation>
+    </message>
+    <message>
+        <source>The seam&apos;s dark line is narrower than this along an image row.</source>
+        <translation>Die dunkle Linie der Naht ist entlang einer Bildzeile schmaler als dies.</translation>
+    </message>
+    <message>
+        <source>Seam line contrast</source>
+        <translation>Kontrast der Nahtlinie</translation>
+    </message>
+    <message>
+        <source>The row&apos;s grey value rises by at least this on both sides of the seam&apos;s dark line.</source>
+        <translation>Der Grauwert der Zeile steigt auf beiden Seiten der dunklen Nahtlinie um mindestens so viel an.</translation>
+    </message>
+    <message>
+        <source>Largest disparity deviation</source>
+        <translation>Größte Disparitätsabweichung</translation>
+    </message>
+    <message>
+        <source>default: a match farther than this from the median disparity of its neighbours along the chain is dropped.</source>
+        <translation>default: Eine Zuordnung, die weiter als dies von der medianen Disparität ihrer Nachbarn entlang der Kette abweicht, wird verworfen.</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>

@@ -3642,6 +3642,82 @@ Save it anyway, with the warning in its header?</source>
         <source>How far the plan&apos;s tool centre point is from the seam, up the torch axis: the model&apos;s seam is that far along the tool&apos;s Z from each pose.</source>
         <translation>计划的工具中心点沿焊枪轴向上离焊缝的距离：模型焊缝位于每个位姿沿工具 Z 轴该距离处。</translation>
     </message>
+    <message>
+        <source>Seam from a stereo pair</source>
+        <translation>由立体图像对求焊缝</translation>
+    </message>
+    <message>
+        <source>Rectification, edge chains, sparse NCC matching along the rows, triangulation, point filtering and a B-spline (seed 004 §3).</source>
+        <translation>立体校正、边缘链、沿行的稀疏 NCC 匹配、三角测量、点云滤波和 B 样条拟合（种子论文 004 §3）。</translation>
+    </message>
+    <message>
+        <source>default: matches off the chain&apos;s median disparity dropped, the dark line&apos;s centre triangulated; paper004: seed 004&apos;s rules (lowest cost per row of a chain, each right pixel once).</source>
+        <translation>default：偏离边缘链视差中值的匹配被剔除，对暗线中心进行三角测量；paper004：种子论文 004 的规则（链在每一行只保留代价最低者，每个右图像素只用一次）。</translation>
+    </message>
+    <message>
+        <source>Nearest depth</source>
+        <translation>最近深度</translation>
+    </message>
+    <message>
+        <source>The seam is no nearer to the left camera than this: the largest disparity searched.</source>
+        <translation>焊缝到左相机的距离不小于此值：即搜索的最大视差。</translation>
+    </message>
+    <message>
+        <source>Farthest depth</source>
+        <translation>最远深度</translation>
+    </message>
+    <message>
+        <source>The seam is no farther from the left camera than this: the smallest disparity searched.</source>
+        <translation>焊缝到左相机的距离不大于此值：即搜索的最小视差。</translation>
+    </message>
+    <message>
+        <source>Matching window</source>
+        <translation>匹配窗口</translation>
+    </message>
+    <message>
+        <source>Side of the square window of the NCC (seed 004 Eq. 7); an even value is taken one larger.</source>
+        <translation>NCC 正方形窗口的边长（种子论文 004 式 7）；偶数值会加一。</translation>
+    </message>
+    <message>
+        <source>Smallest correlation</source>
+        <translation>最小相关系数</translation>
+    </message>
+    <message>
+        <source>A best match with a lower NCC is no match.</source>
+        <translation>NCC 低于此值的最佳匹配视为无匹配。</translation>
+    </message>
+    <message>
+        <source>Left-right tolerance</source>
+        <translation>左右一致性容差</translation>
+    </message>
+    <message>
+        <source>The right pixel&apos;s best match back in the left image lies at most this far from the left pixel.</source>
+        <translation>右图像素在左图中的最佳反向匹配与原左图像素的距离不超过此值。</translation>
+    </message>
+    <message>
+        <source>Seam line width</source>
+        <translation>焊缝线宽度</translation>
+    </message>
+    <message>
+        <source>The seam&apos;s dark line is narrower than this along an image row.</source>
+        <translation>焊缝暗线沿图像行的宽度小于此值。</translation>
+    </message>
+    <message>
+        <source>Seam line contrast</source>
+        <translation>焊缝线对比度</translation>
+    </message>
+    <message>
+        <source>The row&apos;s grey value rises by at least this on both sides of the seam&apos;s dark line.</source>
+        <translation>图像行的灰度值在焊缝暗线两侧至少升高此值。</translation>
+    </message>
+    <message>
+        <source>Largest disparity deviation</source>
+        <translation>最大视差偏差</translation>
+    </message>
+    <message>
+        <source>default: a match farther than this from the median disparity of its neighbours along the chain is dropped.</source>
+        <translation>default：与链上相邻像素视差中值之差大于此值的匹配被剔除。</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
