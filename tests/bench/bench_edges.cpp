@@ -1,10 +1,15 @@
 // Edges and edge chains on a 5 MP rendered frame (DESIGN §6: edges and chains <= 60 ms on one core), beside
-// cv::Canny on the same smoothed image and thresholds.
+// cv::Canny on the same smoothed image and thresholds; the stereo seam (seed 004 §3) on the simulator's S seam
+// pair beside cv::StereoSGBM over the same disparity range on the same rectified pair.
 #include <benchmark/benchmark.h>
 
 #include "algorithms/simulation/frame_simulator.h"
 #include "algorithms/vision/edge_chains.h"
 #include "algorithms/vision/edges.h"
+#include "algorithms/vision/stereo_seam.h"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace {
 
@@ -36,8 +41,54 @@ void BM_EdgesAndChains(benchmark::State& state) {
   state.counters["chains"] = static_cast<double>(chains);
 }
 
+// The S seam pair as simulate narrow-seam --path s_curve --stereo renders it (827 x 1133 each).
+const wb::vision::StereoPair& pair() {
+  static const wb::vision::StereoPair p = [] {
+    const wb::SimulatedStereo s = wb::simulateStereo("narrow-seam", {{"path", "s_curve"}, {"seed", 1}});
+    wb::vision::StereoPair out;
+    out.left = s.left.frame.image, out.right = s.right.frame.image;
+    out.calibration.left = s.left.frame.intrinsics, out.calibration.right = s.right.frame.intrinsics;
+    out.calibration.R = s.R, out.calibration.T = s.T;
+    return out;
+  }();
+  return p;
+}
+
+void stereoSeam(benchmark::State& state, const char* method) {
+  const auto o = wb::vision::stereoSeamOptionsFrom(
+      wb::validateParams(wb::vision::stereoSeamDecl(), {{"method", method}}, "bench"),
+      wb::validateParams(wb::traj::bsplineFitDecl(), nlohmann::json::object(), "bench"));
+  std::size_t matches = 0;
+  for (auto _ : state) matches = wb::vision::findStereoSeam(pair(), o, "pair").matches;
+  state.counters["matches"] = static_cast<double>(matches);
+  state.counters["megapixels"] = 2 * pair().left.total() / 1e6;
+}
+void BM_StereoSeamDefault(benchmark::State& state) { stereoSeam(state, "default"); }
+void BM_StereoSeamPaper004(benchmark::State& state) { stereoSeam(state, "paper004"); }
+
+// Dense semi-global matching of the whole rectified pair, the disparity range of the seam's default depth range.
+void BM_StereoSGBM(benchmark::State& state) {
+  const auto& p = pair();
+  const auto r = wb::vision::rectifyStereo(p.calibration, p.left.size(), "pair");
+  cv::Mat l, rr;
+  cv::remap(p.left, l, r.map1x, r.map1y, cv::INTER_LINEAR);
+  cv::remap(p.right, rr, r.map2x, r.map2y, cv::INTER_LINEAR);
+  const wb::vision::StereoSeamOptions o;
+  const double fb = r.focal_px * r.baseline_mm;
+  const int dmin = static_cast<int>(fb / o.max_depth_mm),
+            dmax = std::min(l.cols - 1, static_cast<int>(fb / o.min_depth_mm));
+  const int num = (dmax - dmin + 15) / 16 * 16;
+  auto sgbm = cv::StereoSGBM::create(dmin, num, 5);
+  cv::Mat disparity;
+  for (auto _ : state) sgbm->compute(l, rr, disparity);
+  state.counters["disparities"] = num;
+}
+
 }  // namespace
 
+BENCHMARK(BM_StereoSeamDefault)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_StereoSeamPaper004)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_StereoSGBM)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_EdgesOurs)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EdgesCanny)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EdgesAndChains)->Unit(benchmark::kMillisecond);

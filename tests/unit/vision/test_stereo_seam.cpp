@@ -32,8 +32,11 @@ TEST(StereoSeam, NccOfAShiftedPatchPeaksAtTheShiftWithOne) {
     if (std::isfinite(s[i]) && (best < 0 || s[i] > s[std::size_t(best)])) best = int(i);
   EXPECT_EQ(best + 5, kShift);
   EXPECT_NEAR(s[std::size_t(best)], 1.0, 1e-5);
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (int(i) != best && std::isfinite(s[i])) EXPECT_LT(s[i], 0.6) << i;  // random texture: no second peak
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (int(i) != best && std::isfinite(s[i])) {
+      EXPECT_LT(s[i], 0.6) << i;  // random texture: no second peak
+    }
+  }
 }
 
 TEST(StereoSeam, TriangulationOfADisparityByHandAndByOpenCv) {
