@@ -324,7 +324,6 @@ StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& optio
     perChain.push_back(std::move(cs));
     out.chains.push_back(std::move(chain));
   }
-  out.timing_ms["seam_chains"] = elapsedMs(t);
 
   // Matching.
   const bool paper = options.method == StereoSeamMethod::Paper004;
