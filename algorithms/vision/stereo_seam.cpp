@@ -29,28 +29,59 @@ double median(std::vector<double>& v) {
   return v[v.size() / 2];
 }
 
-// NCC of a's window at p against b's at (p.x - sign d, p.y), d = dmin..dmax.
-std::vector<float> nccRow(const cv::Mat& a, const cv::Mat& b, cv::Point p, int dmin, int dmax, int half, int sign) {
+// An image with the mean and standard deviation of its (2 half + 1)^2 window at every pixel (box filters), so
+// that Eq. 7 is (sum of products - n mean_a mean_b) / (n sd_a sd_b) and only the products are summed per d.
+struct NccImage {
+  cv::Mat image, mean, sd;  // CV_32F
+  int half = 0;
+};
+NccImage nccImage(const cv::Mat& image, int half) {
+  NccImage n;
+  image.convertTo(n.image, CV_32F);
+  n.half = half;
+  const cv::Size k(2 * half + 1, 2 * half + 1);
+  cv::Mat sq;
+  cv::boxFilter(n.image, n.mean, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
+  cv::boxFilter(n.image.mul(n.image), sq, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
+  cv::sqrt(cv::max(sq - n.mean.mul(n.mean), 0), n.sd);
+  return n;
+}
+
+// NCC of a's window at p against b's at (p.x - sign d, p.y), d = dmin..dmax (index d - dmin).
+std::vector<float> nccRow(const NccImage& a, const NccImage& b, cv::Point p, int dmin, int dmax, int sign) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
+  const int half = a.half;
   std::vector<float> out(static_cast<std::size_t>(std::max(0, dmax - dmin + 1)), nan);
-  if (out.empty() || p.x - half < 0 || p.y - half < 0 || p.x + half >= a.cols || p.y + half >= a.rows ||
-      p.y + half >= b.rows)
+  const int cols = a.image.cols, rows = a.image.rows;
+  if (out.empty() || p.x - half < 0 || p.y - half < 0 || p.x + half >= cols || p.y + half >= rows ||
+      p.y + half >= b.image.rows)
     return out;
-  const cv::Mat tmpl = a(cv::Rect(p.x - half, p.y - half, 2 * half + 1, 2 * half + 1));
-  cv::Scalar mean, sd;
-  cv::meanStdDev(tmpl, mean, sd);
-  if (sd[0] < 1e-3) return out;
+  const float meanA = a.mean.at<float>(p), sdA = a.sd.at<float>(p);
+  if (sdA < 1e-2f) return out;
   // Centres in b: x = p.x - sign d over the range, clipped to where the window fits.
   int x0 = sign > 0 ? p.x - dmax : p.x + dmin, x1 = sign > 0 ? p.x - dmin : p.x + dmax;
-  x0 = std::max(x0, half), x1 = std::min(x1, b.cols - 1 - half);
+  x0 = std::max(x0, half), x1 = std::min(x1, b.image.cols - 1 - half);
   if (x0 > x1) return out;
-  const cv::Mat strip = b(cv::Rect(x0 - half, p.y - half, x1 - x0 + 2 * half + 1, 2 * half + 1));
-  cv::Mat res;
-  cv::matchTemplate(strip, tmpl, res, cv::TM_CCOEFF_NORMED);
-  for (int k = 0; k < res.cols; ++k) {
+  const int m = x1 - x0 + 1;
+  std::vector<float> acc(static_cast<std::size_t>(m), 0.0f);
+  for (int r = -half; r <= half; ++r) {
+    const float* ra = a.image.ptr<float>(p.y + r) + p.x;
+    const float* rb = b.image.ptr<float>(p.y + r) + x0;
+    for (int c = -half; c <= half; ++c) {
+      const float va = ra[c];
+      const float* __restrict q = rb + c;
+      float* __restrict out = acc.data();
+      for (int k = 0; k < m; ++k) out[k] += va * q[k];
+    }
+  }
+  const float n = static_cast<float>((2 * half + 1) * (2 * half + 1));
+  const float* mb = b.mean.ptr<float>(p.y) + x0;
+  const float* sb = b.sd.ptr<float>(p.y) + x0;
+  for (int k = 0; k < m; ++k) {
+    if (sb[k] < 1e-2f) continue;
+    const float v = (acc[static_cast<std::size_t>(k)] / n - meanA * mb[k]) / (sdA * sb[k]);
     const int x = x0 + k, d = sign > 0 ? p.x - x : x - p.x;
-    const float s = res.at<float>(0, k);
-    if (std::isfinite(s) && std::abs(s) <= 1.001f) out[static_cast<std::size_t>(d - dmin)] = std::min(s, 1.0f);
+    out[static_cast<std::size_t>(d - dmin)] = std::clamp(v, -1.0f, 1.0f);
   }
   return out;
 }
@@ -230,7 +261,7 @@ Rectification rectifyStereo(const StereoCalibration& c, cv::Size size, const std
 }
 
 std::vector<float> nccAlongRow(const cv::Mat& left, const cv::Mat& right, cv::Point p, int dmin, int dmax, int half) {
-  return nccRow(left, right, p, dmin, dmax, half, +1);
+  return nccRow(nccImage(left, half), nccImage(right, half), p, dmin, dmax, +1);
 }
 
 Vector3d triangulateRectified(const cv::Mat& Q, double u, double v, double d) {
@@ -328,17 +359,18 @@ StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& optio
   // Matching.
   const bool paper = options.method == StereoSeamMethod::Paper004;
   const int half = options.ncc_window_px / 2;
+  const NccImage nccLeft = nccImage(left, half), nccRight = nccImage(right, half);
   const int dmin = out.min_disparity_px, dmax = out.max_disparity_px;
   for (std::size_t c = 0; c < out.chains.size(); ++c)
     for (Candidate& k : perChain[c]) {
       const cv::Point p = out.chains[c].pixels[k.index];
       if (!paper && !std::isfinite(k.centre)) continue;
       ++out.candidates;
-      const std::vector<float> s = nccRow(left, right, p, dmin, dmax, half, +1);
+      const std::vector<float> s = nccRow(nccLeft, nccRight, p, dmin, dmax, +1);
       const Best b = bestOf(s, dmin);
       if (!b.ok || b.score < options.min_ncc) continue;
       const int xr = p.x - b.d;
-      const Best back = bestOf(nccRow(right, left, {xr, p.y}, dmin, dmax, half, -1), dmin);
+      const Best back = bestOf(nccRow(nccRight, nccLeft, {xr, p.y}, dmin, dmax, -1), dmin);
       if (!back.ok || std::abs(back.d - b.d) > options.lr_tolerance_px) continue;
       const std::size_t i = static_cast<std::size_t>(b.d - dmin);
       double sub = 0;

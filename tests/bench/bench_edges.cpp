@@ -54,34 +54,43 @@ const wb::vision::StereoPair& pair() {
   return p;
 }
 
+// Both search the disparities of depths 300-600 mm (the seam is at about 400 mm): d = 355-711 px.
+constexpr double kNearMm = 300, kFarMm = 600;
+
 void stereoSeam(benchmark::State& state, const char* method) {
   const auto o = wb::vision::stereoSeamOptionsFrom(
-      wb::validateParams(wb::vision::stereoSeamDecl(), {{"method", method}}, "bench"),
+      wb::validateParams(wb::vision::stereoSeamDecl(),
+                         {{"method", method}, {"min_depth_mm", kNearMm}, {"max_depth_mm", kFarMm}}, "bench"),
       wb::validateParams(wb::traj::bsplineFitDecl(), nlohmann::json::object(), "bench"));
+  pair();  // rendered once, outside the timing
   std::size_t matches = 0;
-  for (auto _ : state) matches = wb::vision::findStereoSeam(pair(), o, "pair").matches;
+  std::map<std::string, double> timing;  // of the last run, ms (wall clock)
+  for (auto _ : state) {
+    const auto seam = wb::vision::findStereoSeam(pair(), o, "pair");
+    matches = seam.matches, timing = seam.timing_ms;
+  }
   state.counters["matches"] = static_cast<double>(matches);
+  for (const auto& [stage, ms] : timing) state.counters[stage + "_ms"] = ms;
   state.counters["megapixels"] = 2 * pair().left.total() / 1e6;
 }
 void BM_StereoSeamDefault(benchmark::State& state) { stereoSeam(state, "default"); }
 void BM_StereoSeamPaper004(benchmark::State& state) { stereoSeam(state, "paper004"); }
 
-// Dense semi-global matching of the whole rectified pair, the disparity range of the seam's default depth range.
+// Dense semi-global matching of the whole rectified pair over the same disparities (rounded up to 16).
 void BM_StereoSGBM(benchmark::State& state) {
   const auto& p = pair();
   const auto r = wb::vision::rectifyStereo(p.calibration, p.left.size(), "pair");
   cv::Mat l, rr;
   cv::remap(p.left, l, r.map1x, r.map1y, cv::INTER_LINEAR);
   cv::remap(p.right, rr, r.map2x, r.map2y, cv::INTER_LINEAR);
-  const wb::vision::StereoSeamOptions o;
   const double fb = r.focal_px * r.baseline_mm;
-  const int dmin = static_cast<int>(fb / o.max_depth_mm),
-            dmax = std::min(l.cols - 1, static_cast<int>(fb / o.min_depth_mm));
+  const int dmin = static_cast<int>(fb / kFarMm), dmax = static_cast<int>(fb / kNearMm) + 1;
   const int num = (dmax - dmin + 15) / 16 * 16;
   auto sgbm = cv::StereoSGBM::create(dmin, num, 5);
   cv::Mat disparity;
   for (auto _ : state) sgbm->compute(l, rr, disparity);
   state.counters["disparities"] = num;
+  state.counters["valid_pixels_pct"] = 100.0 * cv::countNonZero(disparity >= 16 * dmin) / double(disparity.total());
 }
 
 }  // namespace
