@@ -12,7 +12,7 @@
 // line_width_px; only those edge pixels are chained (a plate's border, dark on
 // one side only, is not, and so cannot join the seam's edges where they meet).
 //
-// Matching (Eq. 7): the zero-mean NCC of the left window (ncc_window_px
+// Matching (Eq. 7, OpenCV's TM_CCOEFF_NORMED): the zero-mean NCC of the left window (ncc_window_px
 // square) centred on the chain pixel against the right window at x - d on
 // the same row, for every d of the disparity range that min_depth_mm and
 // max_depth_mm give (d = f b / Z, rectified f and b); winner takes all, a

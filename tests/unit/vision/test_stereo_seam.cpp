@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "algorithms/core/error.h"
 #include "algorithms/simulation/frame_simulator.h"
@@ -36,6 +37,29 @@ TEST(StereoSeam, NccOfAShiftedPatchPeaksAtTheShiftWithOne) {
     if (int(i) != best && std::isfinite(s[i])) {
       EXPECT_LT(s[i], 0.6) << i;  // random texture: no second peak
     }
+  }
+}
+
+TEST(StereoSeam, NccIsOpenCvsZeroMeanNormalisedCorrelation) {
+  // Eq. 7 is TM_CCOEFF_NORMED: compare every disparity of two unrelated random images.
+  cv::Mat left(31, 90, CV_32F), right(31, 90, CV_32F);
+  cv::RNG rng(11);
+  rng.fill(left, cv::RNG::UNIFORM, 0, 255);
+  rng.fill(right, cv::RNG::UNIFORM, 0, 255);
+  const int half = 4;
+  const cv::Point p(70, 15);
+  const std::vector<float> s = nccAlongRow(left, right, p, 0, 80, half);
+  const cv::Mat tmpl = left(cv::Rect(p.x - half, p.y - half, 2 * half + 1, 2 * half + 1));
+  for (int d = 0; d <= 80; ++d) {
+    const int xr = p.x - d;
+    if (xr - half < 0) {
+      EXPECT_TRUE(std::isnan(s[std::size_t(d)])) << d;  // the right window leaves the image
+      continue;
+    }
+    cv::Mat r;
+    cv::matchTemplate(right(cv::Rect(xr - half, p.y - half, 2 * half + 1, 2 * half + 1)), tmpl, r,
+                      cv::TM_CCOEFF_NORMED);
+    EXPECT_NEAR(s[std::size_t(d)], r.at<float>(0, 0), 1e-4) << d;
   }
 }
 
