@@ -204,6 +204,24 @@ TEST_F(CliTest, SeamFromAStereoPair) {
                   0.05);
   }
 
+  // An ROI (left image pixels) round the middle of the seam: rows 300-800 of its true pixels, 25 px around.
+  {
+    const auto& seam = truth["seams"][0];
+    double x0 = 1e9, x1 = -1, s0 = 1e9, s1 = -1;
+    for (std::size_t i = 0; i < seam["pixels_left"].size(); ++i) {
+      const double x = seam["pixels_left"][i][0].get<double>(), y = seam["pixels_left"][i][1].get<double>();
+      if (y < 300 || y > 800) continue;
+      x0 = std::min(x0, x), x1 = std::max(x1, x);
+      s0 = std::min(s0, seam["points"][i][1].get<double>()), s1 = std::max(s1, seam["points"][i][1].get<double>());
+    }
+    const std::string roi = std::to_string(int(x0) - 25) + ",275," + std::to_string(int(x1 - x0) + 50) + ",550";
+    const auto j = json(cli("seam" + pair + " --roi " + roi + " -o " + p("roi.csv") + " --json -"));
+    // The seam's y (mm, along the plate) spans s1 - s0 between those rows; the found curve is at least that long
+    // and shorter than the whole seam.
+    EXPECT_GE(j["length_mm"].get<double>(), 0.95 * (s1 - s0));
+    EXPECT_LE(j["length_mm"].get<double>(), 0.7 * 159);
+  }
+
   // Bad inputs: exit 2, one line naming the file and the problem, no output.
   expectBadInput(cli("seam" + pair + " --roi 0,0,40,40 -o " + p("a.csv")),
                  p("pair/left.png") + ": no seam in the region of interest", p("a.csv"));
