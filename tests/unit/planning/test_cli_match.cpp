@@ -190,6 +190,42 @@ TEST_F(MatchCli, SeamFromAPipeFrameMatchedEndToEnd) {
   EXPECT_LT(e.rms, 0.1);  // the whole loop, from the stretch the camera saw
 }
 
+// Seed 004's chain end to end (its Tables 1-2 halved): a rendered stereo pair
+// of the S-shaped narrow seam, the seam reconstructed from it (`seam --left
+// --right --stereo`), matched to a library of S seams (amplitudes 10, 12 and
+// 14 mm; a straight one) written from their formula in the part frame. The
+// truth is the pair's camera_T_part (left camera).
+TEST_F(MatchCli, StereoSeamMatchedEndToEndTwiceBetterThanSeed004) {
+  fs::create_directories(dir() / "pair");
+  ASSERT_EQ(
+      cli("simulate narrow-seam --path s_curve --seed 3 --stereo " + p("pair/") + " --json " + p("pair.json")).code, 0);
+  const CliRun s = cli("seam --left " + p("pair/left.png") + " --right " + p("pair/right.png") + " --stereo " +
+                       p("pair/stereo.yaml") + " -o " + p("stereo_seam.csv") + " --json " + p("stereo_seam.json"));
+  ASSERT_EQ(s.code, 0) << s.err;
+  const json lib = {{"models",
+                     {{{"name", "S150-A12"}, {"points", points(wb::test::sSeam(12, 150))}},
+                      {{"name", "S150-A10"}, {"points", points(wb::test::sSeam(10, 150))}},
+                      {{"name", "S150-A14"}, {"points", points(wb::test::sSeam(14, 150))}},
+                      {{"name", "straight-150"}, {"points", points(wb::test::straightSeam(150))}}}}};
+  std::ofstream(p("s_models.json")) << lib.dump();
+  const CliRun r = cli("match " + p("stereo_seam.csv") + " --models " + p("s_models.json") + " --json " + p("st.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(slurp(p("st.json")));
+  EXPECT_EQ(j["model"], "S150-A12");
+  const json t = json::parse(slurp(p("pair/truth.json")));
+  ASSERT_DOUBLE_EQ(t["s_amplitude_mm"].get<double>(), 12);
+  ASSERT_DOUBLE_EQ(t["seam_length_mm"].get<double>(), 150);
+  wb::SeamModel s12;
+  s12.points = wb::test::sSeam(12, 150);
+  const wb::test::PathError e =
+      wb::test::pathError(s12, matrix(j["model_T_observed"]).inverse(), matrix(t["camera_T_part"]));
+  std::printf("stereo end to end: %zu seam points, path RMSE per axis %.3f %.3f %.3f mm, max %.3f mm\n",
+              j["observed_points"].get<std::size_t>(), e.rmse_axis.x(), e.rmse_axis.y(), e.rmse_axis.z(), e.max);
+  EXPECT_LE(e.rmse_axis.x(), 0.21);
+  EXPECT_LE(e.rmse_axis.y(), 0.175);
+  EXPECT_LE(e.rmse_axis.z(), 0.335);
+}
+
 TEST_F(MatchCli, BadInputsExitTwoWithOneLine) {
   std::ofstream(p("empty.json")) << R"({"models": []})";
   expectBadInput(cli("match " + p("observed.csv") + " --models " + p("empty.json") + " --plan " + p("no1.json")),
