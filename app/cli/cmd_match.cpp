@@ -102,8 +102,7 @@ int runMatch(const Args& args) {
     params = validateParams(decl, params, "match");
   }
   const PlanFrame frame = planFrameFrom(args, "match");
-  const std::string plan_path = args.get("plan");
-  checkOutputs(args, plan_path.empty() ? std::vector<NamedOutput>{} : std::vector<NamedOutput>{{plan_path, "--plan"}});
+  planOutputFrom(args);
 
   const SeamModelLibrary lib = loadSeamModelLibrary(args.get("models"));
   const std::vector<Eigen::Vector3d> observed = calib::readPointsCsv(path);
@@ -113,12 +112,7 @@ int runMatch(const Args& args) {
   j["models"] = args.get("models");
   if (args.has("preset")) j["preset"] = args.get("preset");
   AtomicFileSet files;  // no result, no plan
-  if (!plan_path.empty()) {
-    const Plan plan = seamMatchPlan(r, lib, frame);
-    savePlan(plan, plan_path, files);
-    j["plan"] = plan_path;
-    j["plan_frame"] = plan.frame_name;
-  }
+  addPlanOutput(args, j, files, [&] { return seamMatchPlan(r, lib, frame); });
   emitJson(args, j, files);
   return kExitOk;
 }

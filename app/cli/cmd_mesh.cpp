@@ -38,8 +38,7 @@ int runMesh(const Args& args) {
   // Everything the user gave is checked before the scan is read.
   const nlohmann::json params = args.validatedValues(decl, "mesh");
   const PlanFrame frame = planFrameFrom(args, "mesh");
-  const std::string plan_path = args.get("plan");
-  checkOutputs(args, plan_path.empty() ? std::vector<NamedOutput>{} : std::vector<NamedOutput>{{plan_path, "--plan"}});
+  planOutputFrom(args);
 
   const auto t0 = std::chrono::steady_clock::now();
   const auto cloud = readScan(args, path);
@@ -49,13 +48,8 @@ int runMesh(const Args& args) {
   j["file"] = path;
   j.update(unitJson(args));
   AtomicFileSet files;  // no result, no plan: never one output without the other
-  if (!plan_path.empty()) {
-    const Plan plan = meshPlan(r, params, frame);
-    savePlan(plan, plan_path, files);
-    j["plan"] = plan_path;
-    j["plan_frame"] = plan.frame_name;
-    j["welds"] = plan.welds.size();
-  }
+  if (const auto plan = addPlanOutput(args, j, files, [&] { return meshPlan(r, params, frame); }))
+    j["welds"] = plan->welds.size();
   j["total_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   emitJson(args, j, files);
   return kExitOk;

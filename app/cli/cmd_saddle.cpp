@@ -40,9 +40,8 @@ int runSaddle(const Args& args) {
   // Everything the user gave is checked before the scan is read.
   const nlohmann::json params = args.validatedValues(decl, "saddle");
   const PlanFrame frame = planFrameFrom(args, "saddle");
-  const std::string plan_path = args.get("plan");
   if (args.has("seam") && args.get("seam").empty()) throwInput("saddle", "--seam needs a file name");
-  checkOutputs(args, plan_path.empty() ? std::vector<NamedOutput>{} : std::vector<NamedOutput>{{plan_path, "--plan"}});
+  planOutputFrom(args);
   const std::vector<Eigen::Vector3d> seam =
       args.has("seam") ? calib::readPointsCsv(args.get("seam")) : std::vector<Eigen::Vector3d>{};
 
@@ -55,12 +54,7 @@ int runSaddle(const Args& args) {
   j.update(unitJson(args));
   if (!seam.empty()) j["seam"] = args.get("seam");
   AtomicFileSet files;  // no result, no plan
-  if (!plan_path.empty()) {
-    const Plan plan = saddlePlan(r, params, frame);
-    savePlan(plan, plan_path, files);
-    j["plan"] = plan_path;
-    j["plan_frame"] = plan.frame_name;
-  }
+  addPlanOutput(args, j, files, [&] { return saddlePlan(r, params, frame); });
   emitJson(args, j, files);
   return kExitOk;
 }

@@ -53,8 +53,7 @@ int runVGroove(const Args& args) {
     params = validateParams(decl, params, "vgroove");
   }
   const PlanFrame frame = planFrameFrom(args, "vgroove");
-  const std::string plan_path = args.get("plan");
-  checkOutputs(args, plan_path.empty() ? std::vector<NamedOutput>{} : std::vector<NamedOutput>{{plan_path, "--plan"}});
+  planOutputFrom(args);
 
   const auto cloud = readScan(args, path);
   if (cloud->empty()) throwInput(path, "the cloud has no finite points");
@@ -65,12 +64,7 @@ int runVGroove(const Args& args) {
   j.update(unitJson(args));
   if (args.has("preset")) j["preset"] = args.get("preset");
   AtomicFileSet files;  // no result, no plan
-  if (!plan_path.empty()) {
-    const Plan plan = vgroovePlan(r, params, frame);
-    savePlan(plan, plan_path, files);
-    j["plan"] = plan_path;
-    j["plan_frame"] = plan.frame_name;
-  }
+  addPlanOutput(args, j, files, [&] { return vgroovePlan(r, params, frame); });
   emitJson(args, j, files);
   return kExitOk;
 }

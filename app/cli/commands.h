@@ -1,4 +1,6 @@
 #pragma once
+#include <functional>
+#include <optional>
 #include <string>
 
 #include "algorithms/io/cloud_io.h"
@@ -62,5 +64,11 @@ std::string planFrameHelp(const std::string& plan_text);
 // The plan's frame (the camera without a calibration), every combination
 // checked before any file is read. InputError naming `command`.
 PlanFrame planFrameFrom(const Args& args, const std::string& command);
+// --plan's path ("" without it), checked with --json before any work.
+std::string planOutputFrom(const Args& args);
+// With --plan: the plan `make` returns, staged in `files` beside the JSON
+// (written together or not at all), and `plan`, `plan_frame` in j.
+std::optional<Plan> addPlanOutput(const Args& args, nlohmann::json& j, AtomicFileSet& files,
+                                  const std::function<Plan()>& make);
 
 }  // namespace wb::cli

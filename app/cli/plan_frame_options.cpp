@@ -50,4 +50,21 @@ PlanFrame planFrameFrom(const Args& args, const std::string& command) {
   return frame;
 }
 
+std::string planOutputFrom(const Args& args) {
+  const std::string plan_path = args.get("plan");
+  checkOutputs(args, plan_path.empty() ? std::vector<NamedOutput>{} : std::vector<NamedOutput>{{plan_path, "--plan"}});
+  return plan_path;
+}
+
+std::optional<Plan> addPlanOutput(const Args& args, nlohmann::json& j, AtomicFileSet& files,
+                                  const std::function<Plan()>& make) {
+  const std::string plan_path = args.get("plan");
+  if (plan_path.empty()) return std::nullopt;
+  Plan plan = make();
+  savePlan(plan, plan_path, files);
+  j["plan"] = plan_path;
+  j["plan_frame"] = plan.frame_name;
+  return plan;
+}
+
 }  // namespace wb::cli
