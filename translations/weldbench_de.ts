@@ -32,7 +32,7 @@
     </message>
     <message>
         <source>Point (%1, %2, %3) mm</source>
-        <translation>Punkt (%1, %2, %3) mm</translation>
+        <translation>Punkt (%1; %2; %3) mm</translation>
     </message>
     <message>
         <source>Distance %1 mm (dx %2, dy %3, dz %4 mm)</source>
@@ -5328,6 +5328,65 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Saved %1.</source>
         <translation>%1 gespeichert.</translation>
+    </message>
+</context>
+<context>
+    <name>wb::WeldStandards</name>
+    <message>
+        <source>every check within its limits</source>
+        <translation>jede Prüfung innerhalb ihrer Grenzen</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>bestanden</translation>
+    </message>
+    <message>
+        <source>fail</source>
+        <translation>nicht bestanden</translation>
+    </message>
+    <message>
+        <source>not graded</source>
+        <translation>nicht bewertet</translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation>nicht gemessen</translation>
+    </message>
+    <message>
+        <source>not checked</source>
+        <translation>nicht geprüft</translation>
+    </message>
+    <message>
+        <source>unlimited</source>
+        <translation>unbegrenzt</translation>
+    </message>
+    <message>
+        <source>statically loaded</source>
+        <translation>statisch belastet</translation>
+    </message>
+    <message>
+        <source>Excessive convexity</source>
+        <translation>Zu große Nahtüberhöhung</translation>
+    </message>
+    <message>
+        <source>Excessive throat thickness</source>
+        <translation>Zu große Kehlnahtdicke</translation>
+    </message>
+    <message>
+        <source>Throat thickness too small</source>
+        <translation>Zu kleine Kehlnahtdicke</translation>
+    </message>
+    <message>
+        <source>Excessive asymmetry of fillet weld (unequal legs)</source>
+        <translation>Übermäßige Ungleichschenkligkeit der Kehlnaht (ungleiche Schenkel)</translation>
+    </message>
+    <message>
+        <source>Incorrect weld toe</source>
+        <translation>Schroffer Nahtübergang</translation>
+    </message>
+    <message>
+        <source>Undersized fillet weld (smaller leg under the nominal size)</source>
+        <translation>Zu kleine Kehlnaht (kleinerer Schenkel unter dem Nennmaß)</translation>
     </message>
 </context>
 <context>

@@ -5326,6 +5326,65 @@ Save it anyway, with the warning in its header?</source>
     </message>
 </context>
 <context>
+    <name>wb::WeldStandards</name>
+    <message>
+        <source>every check within its limits</source>
+        <translation>所有检查均在限值内</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>fail</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <source>not graded</source>
+        <translation>未评级</translation>
+    </message>
+    <message>
+        <source>not measured</source>
+        <translation>未测量</translation>
+    </message>
+    <message>
+        <source>not checked</source>
+        <translation>未检查</translation>
+    </message>
+    <message>
+        <source>unlimited</source>
+        <translation>不限</translation>
+    </message>
+    <message>
+        <source>statically loaded</source>
+        <translation>静载</translation>
+    </message>
+    <message>
+        <source>Excessive convexity</source>
+        <translation>凸度过大</translation>
+    </message>
+    <message>
+        <source>Excessive throat thickness</source>
+        <translation>焊喉厚度过大</translation>
+    </message>
+    <message>
+        <source>Throat thickness too small</source>
+        <translation>焊喉厚度过小</translation>
+    </message>
+    <message>
+        <source>Excessive asymmetry of fillet weld (unequal legs)</source>
+        <translation>角焊缝不对称过大（焊脚不等）</translation>
+    </message>
+    <message>
+        <source>Incorrect weld toe</source>
+        <translation>焊趾过渡不良</translation>
+    </message>
+    <message>
+        <source>Undersized fillet weld (smaller leg under the nominal size)</source>
+        <translation>角焊缝尺寸不足（较小焊脚小于公称尺寸）</translation>
+    </message>
+</context>
+<context>
     <name>wb::Workbench</name>
     <message>
         <source>Apply %1</source>

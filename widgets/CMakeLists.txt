@@ -48,6 +48,9 @@ add_library(weldbench_widgets STATIC
   message_label.cpp
   message_label.h
   job_runner.cpp
+  retranslate.cpp
+  retranslate.h
+  decimal_spin_box.h
   job_runner.h
   number_text.h
   save_path.cpp

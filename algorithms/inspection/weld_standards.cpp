@@ -7,6 +7,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/json_input.h"
+#include "algorithms/inspection/standard_texts.h"
 
 namespace wb {
 
@@ -406,7 +407,7 @@ Grade gradeWeld(const TJointResult& res, const LimitTable& table, const GradingO
     if (unmeasured)
       L["notes"].push_back(std::to_string(unmeasured) + " of " + std::to_string(ns) +
                            " slices could not be measured and are not graded");
-    if (L["verdict"] == "pass" && L["reasons"].empty()) L["reasons"].push_back("every check within its limits");
+    if (L["verdict"] == "pass" && L["reasons"].empty()) L["reasons"].push_back(kEveryCheckWithinLimits);
   }
   g.summary["levels"] = levels;
   g.summary["checks"] = checks_out;

@@ -5,6 +5,9 @@
 #include <QFont>
 #include <QFontDatabase>
 #include <QTranslator>
+#include <QWidget>
+
+#include "widgets/retranslate.h"
 
 // The .qm files are in a resource of the static library weldbench_translations;
 // a static library's resource must be registered by hand.
@@ -17,11 +20,6 @@ namespace {
 QString& currentCode() {
   static QString code = QStringLiteral("en");
   return code;
-}
-
-QTranslator*& installedTranslator() {
-  static QTranslator* translator = nullptr;
-  return translator;
 }
 
 QLocale localeFor(const QString& code) {
@@ -74,22 +72,23 @@ bool Language::apply(const QString& requested) {
   initTranslationResource();
   QTranslator* next = nullptr;
   if (code != QLatin1String("en")) {
-    next = new QTranslator(qApp);
+    next = new QTranslator;
     if (!next->load(QStringLiteral(":/i18n/weldbench_%1.qm").arg(code))) {
       delete next;
       return false;
     }
     if (code == QLatin1String("zh_CN")) ensureCjkFont();
   }
-  // Install the new translator before removing the old, so that no widget shows English in between.
-  QLocale::setDefault(localeFor(code));
-  if (next) QCoreApplication::installTranslator(next);
-  if (QTranslator* old = installedTranslator()) {
-    QCoreApplication::removeTranslator(old);
-    delete old;
-  }
-  installedTranslator() = next;
+  // The default locale first, then every window's (widgets made before keep the locale they were made with):
+  // spin boxes, tables and labels write and read numbers in the language's locale. Then the translator and one
+  // LanguageChange, which Qt passes on to every widget; changeEvent retranslates.
+  const QLocale locale = localeFor(code);
+  QLocale::setDefault(locale);
+  for (QWidget* w : QApplication::topLevelWidgets()) w->setLocale(locale);
+  setLanguageTranslator(next);
   currentCode() = code;
+  QEvent change(QEvent::LanguageChange);
+  QCoreApplication::sendEvent(qApp, &change);
   return true;
 }
 

@@ -51,6 +51,7 @@
 #include "app/gui/layer_tree.h"
 #include "app/gui/session.h"
 #include "app/gui/workbench.h"
+#include "widgets/retranslate.h"
 #include "widgets/save_path.h"
 #include "widgets/view/cloud_view.h"
 
@@ -475,8 +476,14 @@ void MainWindow::retranslateUi() {
   updateInfo();
   updateRecentMenu();
   updateWindowTitle();
-  if (!loader_->isBusy())
-    statusBar()->showMessage(view_->cloud() ? QString() : tr("Open a scan (File > Open…) or drop a file here."));
+  // The status line follows: a message that came from tr() as it is in the new language, any other (with numbers
+  // or file names in it) cleared rather than left in the language before.
+  if (!loader_->isBusy()) {
+    bool found = false;
+    const QString message = retranslated(statusBar()->currentMessage(), &found);
+    statusBar()->showMessage(!view_->cloud() ? tr("Open a scan (File > Open…) or drop a file here.")
+                                             : (found ? message : QString()));
+  }
 }
 
 void MainWindow::updateInfo() {

@@ -328,6 +328,42 @@ class InspectionPageTest : public QObject {
     QVERIFY(QFile::exists(wb::test::saveScreenshot(page.renderToImage(), "inspection_fail_b.png")));
   }
 
+  // Issue 21 item 2, 4: the verdicts, the passing reason and ISO 5817's imperfection names are shown in the UI
+  // language, also on a page that was open (with its result) when the language changed.
+  void verdictsFollowTheLanguage() {
+    wb::InspectionPage page;
+    page.resize(1500, 950);
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    QSignalSpy loaded(&page, &wb::InspectionPage::scanLoaded);
+    page.openScan(unequalPath_);
+    QVERIFY(loaded.wait(kTimeoutMs));
+    QSignalSpy done(&page, &wb::InspectionPage::finished);
+    QTest::mouseClick(page.findChild<QPushButton*>("runButton"), Qt::LeftButton);
+    QVERIFY(done.wait(kTimeoutMs));
+    auto text = [&](const char* name) { return page.findChild<QLabel*>(name)->text(); };
+    QCOMPARE(text("levelBadge1"), QStringLiteral("C: pass"));
+    QVERIFY2(text("levelReason1").contains("every check within its limits"), qPrintable(text("levelReason1")));
+
+    QVERIFY(wb::Language::apply(QStringLiteral("de")));
+    QTRY_COMPARE(text("levelBadge0"), QStringLiteral("B: nicht bestanden"));
+    QCOMPARE(text("levelBadge1"), QStringLiteral("C: bestanden"));
+    QVERIFY2(text("levelReason0").contains(QStringLiteral("Ungleichschenkligkeit")) &&
+                 text("levelReason0").contains("(512)"),
+             qPrintable(text("levelReason0")));
+    QVERIFY2(text("levelReason1").contains(QStringLiteral("jede Prüfung innerhalb ihrer Grenzen")),
+             qPrintable(text("levelReason1")));
+    QVERIFY2(text("headlineBadge").contains(QStringLiteral("BESTANDEN")), qPrintable(text("headlineBadge")));
+    QVERIFY2(!text("headlineBadge").contains(QStringLiteral("PASS")), qPrintable(text("headlineBadge")));
+
+    QVERIFY(wb::Language::apply(QStringLiteral("zh_CN")));
+    QTRY_COMPARE(text("levelBadge1"), QStringLiteral("C: 合格"));
+    QVERIFY2(text("levelReason1").contains(QStringLiteral("所有检查均在限值内")), qPrintable(text("levelReason1")));
+
+    QVERIFY(wb::Language::apply(QStringLiteral("en")));
+    QTRY_COMPARE(text("levelBadge1"), QStringLiteral("C: pass"));
+  }
+
   void onePlateShowsTheMessageAndNoNumbers() {
     wb::InspectionPage page;
     page.resize(1500, 950);

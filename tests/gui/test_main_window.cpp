@@ -3,8 +3,10 @@
 // warning and its scaling, cancelling, the language switch, and a
 // screenshot of the whole window.
 #include <QApplication>
+#include <QCheckBox>
 #include <QDesktopServices>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
 #include <QMenu>
@@ -13,8 +15,10 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QUrl>
 #include <QtTest>
@@ -25,8 +29,12 @@
 #include "app/gui/gui_setup.h"
 #include "app/gui/language.h"
 #include "app/gui/main_window.h"
+#include "app/gui/workbench.h"
 #include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
+#include "widgets/number_text.h"
+#include "widgets/params/stage_panel.h"
+#include "widgets/view/cloud_overlay.h"
 #include "widgets/view/cloud_view.h"
 
 using wb::MainWindow;
@@ -62,6 +70,42 @@ void clickInHelpMenu(MainWindow& w, QAction* action) {
   QTRY_VERIFY(help->isVisible());
   QTest::mouseClick(help, Qt::LeftButton, Qt::NoModifier, help->actionGeometry(action).center());
   QTRY_VERIFY(!help->isVisible());
+}
+
+// Chooses a language as the user does: Settings > Language > the language, with the mouse.
+void chooseLanguage(MainWindow& w, const QString& code) {
+  auto* settings = w.findChild<QMenu*>(QStringLiteral("settingsMenu"));
+  auto* language = w.findChild<QMenu*>(QStringLiteral("languageMenu"));
+  auto* action = w.findChild<QAction*>(QStringLiteral("languageAction_") + code);
+  QMenuBar* bar = w.menuBar();
+  QTest::mouseClick(bar, Qt::LeftButton, Qt::NoModifier, bar->actionGeometry(settings->menuAction()).center());
+  QTRY_VERIFY(settings->isVisible());
+  QTest::mouseClick(settings, Qt::LeftButton, Qt::NoModifier,
+                    settings->actionGeometry(language->menuAction()).center());
+  QTRY_VERIFY(language->isVisible());
+  QTest::mouseClick(language, Qt::LeftButton, Qt::NoModifier, language->actionGeometry(action).center());
+  QTRY_VERIFY(!settings->isVisible());
+  QTRY_COMPARE(wb::Language::current(), code);
+  QCoreApplication::processEvents();  // the LanguageChange Qt posts to each window
+}
+
+// Replaces a spin box's text as the user does: click, select all, type, Enter.
+void typeInto(QAbstractSpinBox* spin, const QString& text) {
+  QTest::mouseClick(spin, Qt::LeftButton, Qt::NoModifier, QPoint(8, spin->height() / 2));
+  QTest::keyClick(spin, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(spin, text);
+  QTest::keyClick(spin, Qt::Key_Return);
+}
+
+// Magenta pixels (an overlay label's colour here; neither the background nor the height colours have it).
+int magentaPixels(const QImage& image) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      if (c.red() > 180 && c.blue() > 180 && c.green() < 90) ++n;
+    }
+  return n;
 }
 
 }  // namespace
@@ -321,6 +365,167 @@ class MainWindowTest : public QObject {
     window_->findChild<QAction*>(QStringLiteral("languageAction_en"))->trigger();
     QTRY_COMPARE(fileMenu->title(), QStringLiteral("&File"));
     QCOMPARE(pointCountText(*window_), QStringLiteral("218,601 points"));
+  }
+
+  // Issue 21 item 2, 1: "5,5" typed in a German spin box is 5.5 (and "5.5" too), never 55; the spin boxes were made
+  // in English, before the switch, and follow it.
+  void germanSpinBoxReadsTheDecimalComma() {
+    wb::Workbench* bench = window_->workbench();
+    QVERIFY(bench->selectStage("voxel_grid"));
+    auto* leaf = qobject_cast<QDoubleSpinBox*>(bench->currentPanel()->editor("leaf_mm"));
+    QVERIFY(leaf);
+    QWidget* ucs = window_->showUcsPage();
+    QVERIFY(QTest::qWaitForWindowExposed(ucs));
+    auto* angle = ucs->findChild<QDoubleSpinBox*>(QStringLiteral("angleSpin"));
+    auto* fix = ucs->findChild<QCheckBox*>(QStringLiteral("fixAngleCheck"));
+    QTest::mouseClick(fix, Qt::LeftButton, Qt::NoModifier, QPoint(8, fix->height() / 2));
+    QTRY_VERIFY(angle->isEnabled());
+    window_->activateWindow();
+    QTRY_VERIFY(window_->isActiveWindow());
+
+    chooseLanguage(*window_, QStringLiteral("de"));
+    QCOMPARE(leaf->locale().decimalPoint(), QChar(','));
+    QCOMPARE(angle->locale().decimalPoint(), QChar(','));
+    typeInto(leaf, QStringLiteral("5,5"));
+    QCOMPARE(leaf->value(), 5.5);
+    QVERIFY2(leaf->text().startsWith(QStringLiteral("5,5")), qPrintable(leaf->text()));
+    typeInto(leaf, QStringLiteral("0.75"));  // the point is taken as the decimal mark, not a group separator
+    QCOMPARE(leaf->value(), 0.75);
+    QVERIFY2(leaf->text().startsWith(QStringLiteral("0,75")), qPrintable(leaf->text()));
+
+    ucs->activateWindow();
+    QTRY_VERIFY(ucs->isActiveWindow());
+    typeInto(angle, QStringLiteral("30,5"));
+    QCOMPARE(angle->value(), 30.5);
+    QCOMPARE(angle->text(), QStringLiteral("30,50 °"));
+    typeInto(angle, QStringLiteral("31.5"));
+    QCOMPARE(angle->value(), 31.5);
+    window_->activateWindow();
+    QTRY_VERIFY(window_->isActiveWindow());
+    chooseLanguage(*window_, QStringLiteral("en"));
+    QCOMPARE(angle->text(), QStringLiteral("31.50 °"));
+    typeInto(angle, QStringLiteral("32,5"));  // in English the comma is the decimal mark too, never 325
+    QCOMPARE(angle->value(), 32.5);
+    ucs->close();
+  }
+
+  // Issue 21 item 2, 2: one decimal mark in one window. After the switch the workbench's labels, the 3-D view's
+  // texts and a tool page's spin boxes all write commas.
+  void germanNumbersUseTheComma() {
+    wb::Workbench* bench = window_->workbench();
+    QVERIFY(bench->selectStage("voxel_grid"));
+    auto* leaf = qobject_cast<QDoubleSpinBox*>(bench->currentPanel()->editor("leaf_mm"));
+    QWidget* inspection = window_->showInspectionPage();
+    QVERIFY(QTest::qWaitForWindowExposed(inspection));
+    window_->activateWindow();
+    chooseLanguage(*window_, QStringLiteral("de"));
+    typeInto(leaf, QStringLiteral("1,5"));
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kLoadTimeoutMs);
+    // The workbench's counts and timing.
+    auto* countsLabel = bench->findChild<QLabel*>(QStringLiteral("previewCounts"));
+    QTRY_VERIFY2(countsLabel->text().contains(QStringLiteral(" ms")), qPrintable(countsLabel->text()));
+    const QString counts = countsLabel->text();
+    QVERIFY2(QRegularExpression(QStringLiteral("\\d,\\d ms")).match(counts).hasMatch(), qPrintable(counts));
+    // The 3-D view's scale bar and the tool page's spin boxes (made in English).
+    int spins = 0;
+    for (auto* spin : inspection->findChildren<QDoubleSpinBox*>()) {
+      if (spin->decimals() == 0 || spin->text() == spin->specialValueText()) continue;
+      ++spins;
+      QVERIFY2(spin->text().contains(QLatin1Char(',')) && !spin->text().contains(QLatin1Char('.')),
+               qPrintable(spin->objectName() + QStringLiteral(": ") + spin->text()));
+    }
+    QVERIFY(spins > 0);
+    QCOMPARE(wb::fixedText(-0.001, 2), QStringLiteral("0,00"));
+    QCOMPARE(wb::fixedText(3.3249, 2), QStringLiteral("3,32"));
+    QCOMPARE(wb::fixedText(12345.5, 1), QStringLiteral("12345,5"));  // no group separator, as in the spin boxes
+    inspection->close();
+    chooseLanguage(*window_, QStringLiteral("en"));
+    QCOMPARE(wb::fixedText(3.3249, 2), QStringLiteral("3.32"));
+  }
+
+  // Issue 21 item 2, 3: a tool page open while the language changes is re-translated.
+  void openToolPageFollowsTheLanguage() {
+    QWidget* ucs = window_->showUcsPage();
+    QVERIFY(QTest::qWaitForWindowExposed(ucs));
+    auto* run = ucs->findChild<QPushButton*>(QStringLiteral("runButton"));
+    auto* fix = ucs->findChild<QCheckBox*>(QStringLiteral("fixAngleCheck"));
+    QCOMPARE(run->text(), QStringLiteral("Calibrate"));
+    window_->activateWindow();
+    chooseLanguage(*window_, QStringLiteral("de"));
+    QCOMPARE(fix->text(), QStringLiteral("Gefertigten Halbwinkel festhalten bei"));
+    chooseLanguage(*window_, QStringLiteral("zh_CN"));
+    QCOMPARE(run->text(), QStringLiteral("标定"));
+    QCOMPARE(fix->text(), QStringLiteral("将加工半角固定为"));
+    chooseLanguage(*window_, QStringLiteral("en"));
+    QCOMPARE(run->text(), QStringLiteral("Calibrate"));
+    QCOMPARE(fix->text(), QStringLiteral("Fix the machined half-angle at"));
+    ucs->close();
+  }
+
+  // Issue 21 item 2, 5: the status line follows the switch (its message is re-translated or cleared, never left
+  // in the language before).
+  void statusLineFollowsTheLanguage() {
+    // Through the actions, not the menu: hovering a menu's actions shows their (empty) status tips, which clears the
+    // message before the switch.
+    auto choose = [&](const char* code) {
+      window_->findChild<QAction*>(QStringLiteral("languageAction_") + code)->trigger();
+      QTRY_COMPARE(wb::Language::current(), QString::fromLatin1(code));
+      QCoreApplication::processEvents();
+    };
+    window_->statusBar()->showMessage(QCoreApplication::translate("wb::MainWindow", "Keep as is"));
+    choose("de");
+    QCOMPARE(window_->statusBar()->currentMessage(), QStringLiteral("So lassen"));
+    choose("zh_CN");
+    QCOMPARE(window_->statusBar()->currentMessage(), QStringLiteral("保持不变"));
+    window_->statusBar()->showMessage(QStringLiteral("Loaded tjoint.pcd in 0,50 s"));
+    choose("en");
+    QVERIFY2(window_->statusBar()->currentMessage().isEmpty(), qPrintable(window_->statusBar()->currentMessage()));
+  }
+
+  // Issue 21 item 2, 6: Chinese text in the 3-D view's labels is drawn (VTK's own fonts have no CJK glyphs, and
+  // "root line" vanished); back in English the Latin label is drawn as before.
+  void viewLabelsDrawChinese() {
+    wb::CloudView* view = window_->view();
+    auto labelled = [&](const QString& text) {
+      wb::Overlay o;
+      wb::Overlay::Label label;
+      label.position = Eigen::Vector3d(60, 40, 25);
+      label.text = text;
+      label.colour = QColor(255, 0, 255);
+      label.font_px = 28;
+      o.labels.push_back(label);
+      o.on_top = true;
+      view->setOverlay(QStringLiteral("localeTestLabel"), o);
+      return magentaPixels(view->renderToImage());
+    };
+    window_->findChild<QAction*>(QStringLiteral("topViewAction"))->trigger();
+    const int none = labelled(QString());
+    const int latin = labelled(QStringLiteral("root line"));
+    QVERIFY2(latin > none + 50, qPrintable(QStringLiteral("%1 %2").arg(none).arg(latin)));
+    chooseLanguage(*window_, QStringLiteral("zh_CN"));
+    const int chinese = labelled(QStringLiteral("根部线"));
+    QVERIFY2(chinese > none + 50, qPrintable(QStringLiteral("%1 %2").arg(none).arg(chinese)));
+    chooseLanguage(*window_, QStringLiteral("en"));
+    QCOMPARE(labelled(QStringLiteral("root line")), latin);  // the Latin font again, pixel for pixel
+    view->setOverlay(QStringLiteral("localeTestLabel"), wb::Overlay());
+  }
+
+  // The README's screenshots of the workbench in German and Chinese, 1280 x 800: a voxel grid previewed on the scan.
+  void screenshotsInGermanAndChinese() {
+    wb::Workbench* bench = window_->workbench();
+    QVERIFY(bench->selectStage("voxel_grid"));
+    window_->findChild<QAction*>(QStringLiteral("isometricViewAction"))->trigger();
+    for (const QString& code : {QStringLiteral("de"), QStringLiteral("zh_CN")}) {
+      chooseLanguage(*window_, code);
+      typeInto(qobject_cast<QDoubleSpinBox*>(bench->currentPanel()->editor("leaf_mm")),
+               code == QLatin1String("de") ? QStringLiteral("1,2") : QStringLiteral("1.2"));
+      QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kLoadTimeoutMs);
+      QTest::qWait(200);
+      const QImage image = window_->grabWindowImage();
+      QCOMPARE(image.size() / image.devicePixelRatio(), QSize(1280, 800));
+      wb::test::saveScreenshot(image, QStringLiteral("workbench_%1.png").arg(code));
+    }
+    chooseLanguage(*window_, QStringLiteral("en"));
   }
 
   void translatesStageLabels() {

@@ -27,6 +27,7 @@
 #include <cmath>
 
 #include "algorithms/core/error.h"
+#include "widgets/decimal_spin_box.h"
 #include "widgets/message_label.h"
 #include "widgets/params/stage_presets.h"
 
@@ -70,9 +71,9 @@ double twoDigits(double v) {
 // so that 0.1 goes down to 0.095 and back up to 0.1. Never finer than the last
 // decimal. The text drops trailing zeros ("0.06 mm", "1 mm") and, like the
 // base class, is written and read in the widget's locale ("0,035 mm" in German).
-class ScaleSpinBox : public QDoubleSpinBox {
+class ScaleSpinBox : public DecimalSpinBox {
  public:
-  using QDoubleSpinBox::QDoubleSpinBox;
+  using DecimalSpinBox::DecimalSpinBox;
 
   static double stepFrom(double v, int direction, int decimals) {
     const double finest = std::pow(10.0, -decimals);
@@ -206,7 +207,7 @@ void StagePanel::buildRow(const ParamDecl& p, int index) {
   const double lo = std::max(p.min, -kSpinLimit), hi = std::min(p.max, kSpinLimit);
   switch (p.type) {
     case ParamType::Real: {
-      auto* spin = p.isLogScale() ? new ScaleSpinBox(this) : new QDoubleSpinBox(this);
+      auto* spin = p.isLogScale() ? new ScaleSpinBox(this) : new DecimalSpinBox(this);
       spin->setDecimals(decimalsFor(p));
       spin->setRange(lo, hi);
       spin->setSingleStep(p.step > 0 ? p.step : 0.1);

@@ -16,6 +16,7 @@
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
+#include <QFileInfo>
 
 #include <cmath>
 
@@ -79,6 +80,37 @@ vtkSmartPointer<vtkPolyData> polylineData(const std::vector<Eigen::Vector3d>& pt
   return poly;
 }
 
+bool isLatin(const QString& text) {
+  for (const QChar c : text)
+    if (c.unicode() > 0x24f && !(c.unicode() >= 0x2000 && c.unicode() < 0x2400)) return false;  // punctuation, ±, ×
+  return true;
+}
+
+}  // namespace
+
+QString cjkFontFile() {
+  static const QString file = [] {
+    for (const char* path :
+         {"/usr/share/fonts/truetype/wqy/wqy-microhei.ttc", "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc",
+          "/usr/share/fonts/truetype/droid/DroidSansFallbackFull.ttf"})
+      if (QFileInfo::exists(QString::fromLatin1(path))) return QString::fromLatin1(path);
+    return QString();
+  }();
+  return file;
+}
+
+void setTextFont(vtkTextProperty* property, const QString& text) {
+  const QString file = isLatin(text) ? QString() : cjkFontFile();
+  if (file.isEmpty()) {
+    property->SetFontFamilyToArial();
+  } else {
+    property->SetFontFamily(VTK_FONT_FILE);
+    property->SetFontFile(file.toLocal8Bit().constData());
+  }
+}
+
+namespace {
+
 vtkSmartPointer<vtkBillboardTextActor3D> textActor(const Eigen::Vector3d& at, const QString& text, const QColor& colour,
                                                    int font_px) {
   auto actor = vtkSmartPointer<vtkBillboardTextActor3D>::New();
@@ -86,7 +118,7 @@ vtkSmartPointer<vtkBillboardTextActor3D> textActor(const Eigen::Vector3d& at, co
   actor->SetPosition(at.x(), at.y(), at.z());
   actor->GetTextProperty()->SetColor(colour.redF(), colour.greenF(), colour.blueF());
   actor->GetTextProperty()->SetFontSize(font_px);
-  actor->GetTextProperty()->SetFontFamilyToArial();
+  setTextFont(actor->GetTextProperty(), text);
   actor->GetTextProperty()->ShadowOn();
   actor->GetTextProperty()->SetJustificationToLeft();
   actor->SetDisplayOffset(4, 4);  // beside the point it names, not on it

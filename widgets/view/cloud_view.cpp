@@ -44,6 +44,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "widgets/number_text.h"
 #include "widgets/view/cloud_colours.h"
 #include "widgets/view/cloud_overlay_vtk.h"
 
@@ -685,7 +686,7 @@ void CloudView::clearPicks() {
 }
 
 QString CloudView::measurementText() const {
-  auto mm = [](double value) { return QString::number(value, 'f', 2); };
+  auto mm = [](double value) { return fixedText(value, 2); };
   if (picks_.size() == 1) {
     const Eigen::Vector3d& p = picks_[0];
     return tr("Point (%1, %2, %3) mm").arg(mm(p.x()), mm(p.y()), mm(p.z()));
@@ -711,7 +712,7 @@ void CloudView::updatePickOverlay() {
     overlay.polylines.push_back(line);
     Overlay::Label label;
     label.position = 0.5 * (picks_[0] + picks_[1]);
-    label.text = tr("%1 mm").arg(QString::number((picks_[1] - picks_[0]).norm(), 'f', 2));
+    label.text = tr("%1 mm").arg(fixedText((picks_[1] - picks_[0]).norm(), 2));
     overlay.labels.push_back(label);
   }
   setOverlay(QString::fromLatin1(kPickOverlay), overlay);
@@ -826,7 +827,7 @@ bool CloudView::scaleBarVisible() const { return vtk_->scaleBarActor->GetVisibil
 
 QString CloudView::scaleBarText() const {
   if (scaleBarMm_ <= 0) return QString();
-  return tr("%1 mm").arg(QString::number(scaleBarMm_, 'g', 6));
+  return tr("%1 mm").arg(numberText(scaleBarMm_, 6));
 }
 
 void CloudView::updateScaleBar() {
@@ -858,7 +859,9 @@ void CloudView::updateScaleBar() {
   p->SetPoint(5, x1, y + tick, 0);
   p->Modified();
   vtk_->scaleBarLine->Modified();
-  vtk_->scaleBarLabel->SetInput(scaleBarText().toUtf8().constData());
+  const QString scaleText = scaleBarText();
+  vtk_->scaleBarLabel->SetInput(scaleText.toUtf8().constData());
+  setTextFont(vtk_->scaleBarLabel->GetTextProperty(), scaleText);
   vtk_->scaleBarLabel->GetTextProperty()->SetFontSize(int(std::lround(14 * dpr)));
   vtk_->scaleBarLabel->SetDisplayPosition(int(std::lround(0.5 * (x0 + x1))), int(std::lround(y + tick + 2 * dpr)));
 }

@@ -10,6 +10,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTransform.h>
+#include <QEvent>
 
 #include <QCheckBox>
 #include <QClipboard>
@@ -42,6 +43,7 @@
 #include "calibration/pose/pose_csv.h"
 #include "widgets/message_label.h"
 #include "widgets/number_text.h"
+#include "widgets/retranslate.h"
 #include "widgets/save_path.h"
 
 namespace wb {
@@ -750,6 +752,11 @@ QStringList HandEyePage::exportFrames(const QString& prefix) const {
     written << QString::fromStdString(path);
   }
   return written;
+}
+
+void HandEyePage::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslateTexts(this);
+  QWidget::changeEvent(event);
 }
 
 }  // namespace wb

@@ -68,6 +68,10 @@ class HandEyePage : public QWidget {
  signals:
   void finished(bool ok);
 
+ protected:
+  // A language change re-translates the texts set once in the constructor (retranslateTexts).
+  void changeEvent(QEvent* event) override;
+
  private:
   void buildUi();
   void updatePreview();

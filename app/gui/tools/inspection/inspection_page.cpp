@@ -4,6 +4,7 @@
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -25,12 +26,15 @@
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/params.h"
+#include "algorithms/inspection/standard_texts.h"
 #include "algorithms/inspection/weld_standards.h"
 #include "algorithms/io/cloud_io.h"
 #include "app/gui/tools/inspection/tjoint_drawing.h"
 #include "app/gui/tools/inspection/tjoint_pdf.h"
+#include "widgets/decimal_spin_box.h"
 #include "widgets/message_label.h"
 #include "widgets/number_text.h"
+#include "widgets/retranslate.h"
 #include "widgets/save_path.h"
 #include "widgets/view/cloud_view.h"
 
@@ -115,7 +119,7 @@ namespace {
 
 // A spin box set up from a declared parameter (range, step, default, help).
 QDoubleSpinBox* spinFor(const ParamDecl& d, QWidget* parent) {
-  auto* s = new QDoubleSpinBox(parent);
+  auto* s = new DecimalSpinBox(parent);
   s->setRange(d.min_exclusive ? d.min + d.step : d.min, std::min(d.max, 1e6));
   s->setSingleStep(d.step > 0 ? d.step : 0.1);
   s->setDecimals(2);
@@ -123,6 +127,22 @@ QDoubleSpinBox* spinFor(const ParamDecl& d, QWidget* parent) {
   if (!d.unit.empty()) s->setSuffix(QStringLiteral(" ") + QString::fromStdString(d.unit));
   s->setToolTip(QCoreApplication::translate(WB_PARAM_SCOPE, d.help));
   return s;
+}
+
+// A word of the grade (verdict, status, level) in the UI language.
+QString standardWord(const std::string& word) { return QCoreApplication::translate(kStandardScope, word.c_str()); }
+
+// A reason or note of the grade in the UI language: the fixed reason whole,
+// and the imperfection name it starts with ("Excessive convexity (502): ...").
+// The measured rest of a composed reason stays as the library writes it.
+QString standardReason(const std::string& reason) {
+  if (reason == kEveryCheckWithinLimits) return standardWord(reason);
+  for (const char* name : kImperfectionNames) {
+    const std::size_t n = std::char_traits<char>::length(name);
+    if (reason.compare(0, n, name) == 0)
+      return QCoreApplication::translate(kStandardScope, name) + QString::fromStdString(reason.substr(n));
+  }
+  return QString::fromStdString(reason);
 }
 
 QString badgeStyle(const std::string& verdict, bool required) {
@@ -656,12 +676,12 @@ void InspectionPage::updateBadges() {
   if (levels.contains(required)) {
     verdict = levels[required].value("verdict", "not graded");
     QStringList rs;
-    for (const auto& x : levels[required]["reasons"]) rs << QString::fromStdString(x.get<std::string>());
+    for (const auto& x : levels[required]["reasons"]) rs << standardReason(x.get<std::string>());
     reason = rs.join(QStringLiteral("; "));
   }
-  headlineBadge_->setText(aws ? tr("%1: %2").arg(standard, QString::fromStdString(verdict).toUpper())
-                              : tr("Level %1 required: %2")
-                                    .arg(QString::fromStdString(required), QString::fromStdString(verdict).toUpper()));
+  headlineBadge_->setText(
+      aws ? tr("%1: %2").arg(standard, standardWord(verdict).toUpper())
+          : tr("Level %1 required: %2").arg(QString::fromStdString(required), standardWord(verdict).toUpper()));
   headlineBadge_->setStyleSheet(badgeStyle(verdict, false));
   // The reasons stand beside each level's badge below; here the table graded against.
   headlineReason_->setText(
@@ -689,14 +709,14 @@ void InspectionPage::updateBadges() {
     if (i >= levelBadges_.size()) break;
     auto [badge, reasonLabel] = levelBadges_[i++];
     const std::string v = L.value("verdict", "");
-    badge->setText(QStringLiteral("%1: %2").arg(QString::fromStdString(lv), QString::fromStdString(v)));
+    badge->setText(QStringLiteral("%1: %2").arg(standardWord(lv), standardWord(v)));
     badge->setStyleSheet(badgeStyle(v, lv == required));
     QStringList lines;
-    for (const auto& x : L["reasons"]) lines << QString::fromStdString(x.get<std::string>()).toHtmlEscaped();
+    for (const auto& x : L["reasons"]) lines << standardReason(x.get<std::string>()).toHtmlEscaped();
     for (const auto& x : L["notes"])
       if (std::find(shared.begin(), shared.end(), x.get<std::string>()) == shared.end())
         lines << QStringLiteral("<span style=\"color:#777\">%1</span>")
-                     .arg(QString::fromStdString(x.get<std::string>()).toHtmlEscaped());
+                     .arg(standardReason(x.get<std::string>()).toHtmlEscaped());
     reasonLabel->setText(lines.join(QStringLiteral("<br>")));
     badge->show();
     reasonLabel->show();
@@ -762,9 +782,9 @@ void InspectionPage::showSlice(int index) {
       const auto& sj = g.slices[std::size_t(index)][lv];
       const std::string v = sj.value("verdict", "");
       QStringList rs;
-      for (const auto& x : sj["reasons"]) rs << QString::fromStdString(x.get<std::string>());
-      verdict = QStringLiteral("<b style=\"color:%1\">%2</b>")
-                    .arg(verdictColour(v).name(), QString::fromStdString(v).toHtmlEscaped());
+      for (const auto& x : sj["reasons"]) rs << standardReason(x.get<std::string>());
+      verdict =
+          QStringLiteral("<b style=\"color:%1\">%2</b>").arg(verdictColour(v).name(), standardWord(v).toHtmlEscaped());
       if (!rs.isEmpty()) verdict += QStringLiteral(": ") + rs.join(QStringLiteral("; ")).toHtmlEscaped();
     }
   }
@@ -901,6 +921,18 @@ QImage InspectionPage::renderToImage() {
   QPainter painter(&image);
   painter.drawImage(view_->mapTo(this, QPoint(0, 0)), view_->renderToImage());
   return image;
+}
+
+void InspectionPage::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    retranslateTexts(this);
+    // The verdicts, reasons, slice values and the view's labels ("root line") again, in the new language and locale.
+    if (result_) {
+      regrade();
+      updateOverlays();
+    }
+  }
+  QWidget::changeEvent(event);
 }
 
 }  // namespace wb

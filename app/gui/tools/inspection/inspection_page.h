@@ -83,6 +83,10 @@ class InspectionPage : public QWidget {
   void finished(bool ok);
   void scanLoaded(bool ok);
 
+ protected:
+  // A language change re-translates the texts set once in the constructor (retranslateTexts).
+  void changeEvent(QEvent* event) override;
+
  private:
   void buildUi();
   void browseScan();

@@ -9,6 +9,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/inspection/standard_texts.h"
 #include "app/gui/tools/inspection/tjoint_drawing.h"
 #include "widgets/number_text.h"
 
@@ -17,6 +18,8 @@ namespace wb {
 namespace {
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
+// A verdict or level of the grade in the UI language (standard_texts.h).
+QString word(const std::string& s) { return QCoreApplication::translate(kStandardScope, s.c_str()); }
 
 // Logical page: A4 at 800 units across (1 unit = 0.2625 mm).
 constexpr double kPageW = 800, kPageH = 800 * 297.0 / 210.0, kMargin = 42;
@@ -155,7 +158,7 @@ void levelsBlock(PageFlow& f, const nlohmann::json& summary, const QString& titl
     f.need(40);
     f.advance(4);
     f.font(11, true);
-    const double w = badge(p, f.left(), f.y(), qs(lv) + ": " + qs(L.value("verdict", "")), L.value("verdict", ""));
+    const double w = badge(p, f.left(), f.y(), word(lv) + ": " + word(L.value("verdict", "")), L.value("verdict", ""));
     f.font(11);
     const double x = f.left() + std::max(w, 150.0) + 10;
     QStringList lines;
@@ -212,7 +215,7 @@ QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const R
     p.drawText(QPointF(f.left(), f.y() + 18), req);
     const double bx = f.left() + QFontMetricsF(p.font()).horizontalAdvance(req) + 12;
     const std::string verdict = iso.value("verdict", "not graded");
-    badge(p, bx, f.y(), qs(verdict).toUpper(), verdict);
+    badge(p, bx, f.y(), word(verdict).toUpper(), verdict);
     f.advance(32);
     f.font(11);
     f.text(qs(iso.value("reason", "")), QColor(80, 80, 80));
@@ -326,7 +329,7 @@ QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const R
         sl.push_back({fixedText(s.s_mm, 1), fixedText(s.leg_height_mm, 3), fixedText(s.leg_width_mm, 3),
                       fixedText(s.throat_mm, 3), r.measures_face ? fixedText(s.convexity_mm, 3) : QString(),
                       r.measures_face ? fixedText(std::min(s.toe_angle_base_deg, s.toe_angle_rib_deg), 1) : QString(),
-                      qs(v)});
+                      word(v)});
       else
         sl.push_back({fixedText(s.s_mm, 1), "", "", "", "", "", qs(v)});
       colours.push_back(verdictColour(v));

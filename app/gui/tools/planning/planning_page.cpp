@@ -1,6 +1,7 @@
 #include "app/gui/tools/planning/planning_page.h"
 
 #include <QComboBox>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -37,6 +38,7 @@
 #include "widgets/message_label.h"
 #include "widgets/number_text.h"
 #include "widgets/params/stage_panel.h"
+#include "widgets/retranslate.h"
 #include "widgets/save_path.h"
 #include "widgets/view/cloud_colours.h"
 #include "widgets/view/cloud_view.h"
@@ -1852,6 +1854,11 @@ QImage PlanningPage::renderToImage() {
   QPainter painter(&image);
   painter.drawImage(view_->mapTo(this, QPoint(0, 0)), view_->renderToImage());
   return image;
+}
+
+void PlanningPage::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslateTexts(this);
+  QWidget::changeEvent(event);
 }
 
 }  // namespace wb

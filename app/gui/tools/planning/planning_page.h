@@ -170,6 +170,10 @@ class PlanningPage : public QWidget {
   // A scan from openScanFile is shown (ok) or was refused (its message in the status line).
   void scanLoaded(bool ok);
 
+ protected:
+  // A language change re-translates the texts set once in the constructor (retranslateTexts).
+  void changeEvent(QEvent* event) override;
+
  private:
   void buildUi();
   void showScanGeometry(std::shared_ptr<CloudGeometry> geometry, std::vector<std::uint8_t> greys);

@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFontDatabase>
@@ -28,8 +29,10 @@
 #include "algorithms/core/error.h"
 #include "algorithms/core/math_constants.h"
 #include "algorithms/io/cloud_io.h"
+#include "widgets/decimal_spin_box.h"
 #include "widgets/message_label.h"
 #include "widgets/number_text.h"
+#include "widgets/retranslate.h"
 #include "widgets/save_path.h"
 #include "widgets/view/cloud_view.h"
 
@@ -137,7 +140,7 @@ void UcsPage::buildUi() {
   fixAngleCheck_ = new QCheckBox(tr("Fix the machined half-angle at"), inputs);
   fixAngleCheck_->setObjectName(QStringLiteral("fixAngleCheck"));
   fixAngleCheck_->setToolTip(paramText(angle.help));
-  angleSpin_ = new QDoubleSpinBox(inputs);
+  angleSpin_ = new DecimalSpinBox(inputs);
   angleSpin_->setObjectName(QStringLiteral("angleSpin"));
   angleSpin_->setRange(std::max(angle.min, angle.step), angle.max);  // 0 means "fitted": the check box says that
   angleSpin_->setSingleStep(angle.step);
@@ -739,6 +742,11 @@ void UcsPage::saveDialog() {
     errorLabel_->setText(QString::fromStdString(e.what()));
     errorLabel_->show();
   }
+}
+
+void UcsPage::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslateTexts(this);
+  QWidget::changeEvent(event);
 }
 
 }  // namespace wb

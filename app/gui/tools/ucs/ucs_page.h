@@ -81,6 +81,10 @@ class UcsPage : public QWidget {
   void scanLoaded(bool ok);
   void finished(bool ok);
 
+ protected:
+  // A language change re-translates the texts set once in the constructor (retranslateTexts).
+  void changeEvent(QEvent* event) override;
+
  private:
   void buildUi();
   void updateZRuleHelp();
