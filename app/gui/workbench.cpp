@@ -315,6 +315,7 @@ void Workbench::retranslate() {
   applyButton_->setText(tr("Apply (new layer)"));
   applyButton_->setToolTip(tr("Makes a new layer from the kept points; the original layer stays."));
   layersCaption_->setText(tr("Layers"));
+  if (last_) showCounts(*last_);
 }
 
 void Workbench::changeEvent(QEvent* event) {
@@ -661,20 +662,9 @@ void Workbench::onPointsMade(std::shared_ptr<Outcome> outcome, std::shared_ptr<S
   emit previewFinished();
 }
 
-void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome) {
-  if (outcome->cancelled || outcome->generation != generation_) return;
-  StagePanel* panel = currentPanel();
-  if (!panel || outcome->stage != currentStage() || outcome->cloud != workingCloud()) return;
-  if (!outcome->error.isEmpty()) {
-    last_.reset();
-    countsLabel_->clear();
-    panel->setStatus(outcome->error, true);
-    showModelDetails();
-    showBaseColours();
-    emit previewFinished();
-    return;
-  }
-  last_ = outcome;
+// The preview's counts and time, in the UI language and its locale (again after a language change).
+void Workbench::showCounts(const Outcome& o) {
+  const Outcome* outcome = &o;
   const StageResult& r = outcome->result;
   const QLocale locale = Language::locale();
   auto num = [&](std::size_t v) { return locale.toString(qulonglong(v)); };
@@ -707,6 +697,24 @@ void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome) {
     text = tr("Kept %1, removed %2").arg(num(out), num(n - out));
   }
   countsLabel_->setText(text + QStringLiteral(" · ") + time);
+}
+
+void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome) {
+  if (outcome->cancelled || outcome->generation != generation_) return;
+  StagePanel* panel = currentPanel();
+  if (!panel || outcome->stage != currentStage() || outcome->cloud != workingCloud()) return;
+  if (!outcome->error.isEmpty()) {
+    last_.reset();
+    countsLabel_->clear();
+    panel->setStatus(outcome->error, true);
+    showModelDetails();
+    showBaseColours();
+    emit previewFinished();
+    return;
+  }
+  last_ = outcome;
+  showCounts(*outcome);
+  const std::size_t out = outcome->result.pointsOut();
   // Clear only an old error: a note such as the threshold suggestion stays.
   if (out == 0)
     panel->setStatus(tr("The result is empty: no point is kept with these values."), true);
@@ -715,7 +723,7 @@ void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome) {
   const bool previewColours = layers_[std::size_t(shown_)].colouring == LayerColouring::Preview;
   if (previewColours && view_->cloud() == outcome->cloud) showPreviewColours(*outcome);
   showModelDetails();
-  if (isModelStage(type)) updateHistogramValues();
+  if (isModelStage(outcome->stage->decl().type)) updateHistogramValues();
   emit previewFinished();
 }
 

@@ -123,6 +123,7 @@ class Workbench : public QWidget {
   void startPreview();
   // For a preview_only result the job goes on making the points (previewBusy() stays true).
   void onPreviewDone(std::shared_ptr<Outcome> outcome);
+  void showCounts(const Outcome& outcome);
   void onPointsMade(std::shared_ptr<Outcome> outcome, std::shared_ptr<StageResult> made, const QString& error);
   void updateHistogramValues();
   void showCropBox();

@@ -521,6 +521,10 @@ class MainWindowTest : public QObject {
                code == QLatin1String("de") ? QStringLiteral("1,2") : QStringLiteral("1.2"));
       QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kLoadTimeoutMs);
       QTest::qWait(200);
+      // The counts shown before the switch follow it (the value typed was the same: no new preview in Chinese).
+      const QString counts = bench->findChild<QLabel*>(QStringLiteral("previewCounts"))->text();
+      QVERIFY2(counts.contains(code == QLatin1String("de") ? QStringLiteral("Punkte hinein") : QStringLiteral("输入")),
+               qPrintable(counts));
       const QImage image = window_->grabWindowImage();
       QCOMPARE(image.size() / image.devicePixelRatio(), QSize(1280, 800));
       wb::test::saveScreenshot(image, QStringLiteral("workbench_%1.png").arg(code));
