@@ -458,6 +458,22 @@ IcpOutcome icpPaper(const std::vector<Vector3d>& model_pts, const std::vector<Ve
   return out;
 }
 
+// The share of a model's length that feet cover, in 1 mm bins.
+class Coverage {
+ public:
+  explicit Coverage(const ModelCurve& model)
+      : model_(model), hit_(std::max<std::size_t>(1, std::size_t(std::ceil(model.length))), 0) {}
+  void mark(const Foot& f) {
+    const double arc = model_.s[f.seg] + f.u * (model_.s[f.seg + 1] - model_.s[f.seg]);
+    hit_[std::min(hit_.size() - 1, std::size_t(arc / model_.length * double(hit_.size())))] = 1;
+  }
+  double fraction() const { return double(std::count(hit_.begin(), hit_.end(), 1)) / double(hit_.size()); }
+
+ private:
+  const ModelCurve& model_;
+  std::vector<char> hit_;
+};
+
 // The score of a placement against the model, over every observed point.
 // `feet` (optional) are the feet of the observation's kept points under T,
 // from the ICP that found it; the others are searched.
@@ -468,8 +484,7 @@ void scorePlacement(const ModelCurve& model, const std::vector<Vector3d>& observ
   std::vector<float> d2(1);
   double sum = 0, trunc = 0, in_sum = 0;
   std::size_t inliers = 0;
-  const std::size_t bins = std::max<std::size_t>(1, std::size_t(std::ceil(model.length)));
-  std::vector<char> hit(bins, 0);
+  Coverage covered(model);
   if (residuals) residuals->assign(observed.size(), 0.0);
   std::vector<const Foot*> given(observed.size(), nullptr);
   if (o && feet)
@@ -484,8 +499,7 @@ void scorePlacement(const ModelCurve& model, const std::vector<Vector3d>& observ
       const Foot f = given[i] ? *given[i] : nearestFoot(model, T * observed[i]);
       d = std::sqrt(f.d2);
       if (d <= inlier_mm && !f.beyond) {
-        const double arc = model.s[f.seg] + f.u * (model.s[f.seg + 1] - model.s[f.seg]);
-        hit[std::min(bins - 1, std::size_t(arc / model.length * double(bins)))] = 1;
+        covered.mark(f);
       }
     }
     if (residuals) (*residuals)[i] = d;
@@ -502,7 +516,7 @@ void scorePlacement(const ModelCurve& model, const std::vector<Vector3d>& observ
   s.inliers = inliers;
   s.inlier_fraction = double(inliers) / n;
   s.rms_mm = inliers ? std::sqrt(in_sum / double(inliers)) : 0;
-  s.coverage = paper ? 0 : double(std::count(hit.begin(), hit.end(), 1)) / double(bins);
+  s.coverage = paper ? 0 : covered.fraction();
   s.refined = true;
 }
 
@@ -513,8 +527,7 @@ void scoreSubsample(const ModelCurve& model, const std::vector<Foot>& feet, std:
                     double inlier_mm, SeamModelScore& s) {
   double sum = 0, trunc = 0, in_sum = 0;
   std::size_t in = 0;
-  const std::size_t bins = std::max<std::size_t>(1, std::size_t(std::ceil(model.length)));
-  std::vector<char> hit(bins, 0);
+  Coverage covered(model);
   for (const Foot& f : feet) {
     sum += f.d2;
     trunc += std::min(f.d2, inlier_mm * inlier_mm);
@@ -522,8 +535,7 @@ void scoreSubsample(const ModelCurve& model, const std::vector<Foot>& feet, std:
       ++in;
       in_sum += f.d2;
       if (!f.beyond) {
-        const double arc = model.s[f.seg] + f.u * (model.s[f.seg + 1] - model.s[f.seg]);
-        hit[std::min(bins - 1, std::size_t(arc / model.length * double(bins)))] = 1;
+        covered.mark(f);
       }
     }
   }
@@ -534,7 +546,7 @@ void scoreSubsample(const ModelCurve& model, const std::vector<Foot>& feet, std:
   s.inlier_fraction = kept * double(in) / n;
   s.inliers = std::size_t(std::lround(s.inlier_fraction * double(observed)));
   s.rms_mm = in ? std::sqrt(in_sum / double(in)) : 0;
-  s.coverage = double(std::count(hit.begin(), hit.end(), 1)) / double(bins);
+  s.coverage = covered.fraction();
   s.refined = false;
 }
 

@@ -169,16 +169,20 @@ const StageDecl& monoSeamDecl() {
   return d;
 }
 
+void edgeChainOptionsFrom(const nlohmann::json& p, EdgeOptions& edges, ChainOptions& chains) {
+  edges.sigma_px = p["sigma_px"].get<double>();
+  edges.low_gradient = p["low_gradient"].get<double>();
+  edges.high_gradient = p["high_gradient"].get<double>();
+  chains.link_dx_px = p["link_dx_px"].get<int>();
+  chains.link_dy_px = p["link_dy_px"].get<int>();
+  chains.link_angle_deg = p["link_angle_deg"].get<double>();
+  chains.min_length_px = p["min_chain_px"].get<int>();
+}
+
 SeamOptions seamOptionsFrom(const nlohmann::json& p, const nlohmann::json& fitValidated) {
   SeamOptions o;
   o.method = p["method"].get<std::string>() == "paper001" ? SeamMethod::Paper001 : SeamMethod::Default;
-  o.edges.sigma_px = p["sigma_px"].get<double>();
-  o.edges.low_gradient = p["low_gradient"].get<double>();
-  o.edges.high_gradient = p["high_gradient"].get<double>();
-  o.chains.link_dx_px = p["link_dx_px"].get<int>();
-  o.chains.link_dy_px = p["link_dy_px"].get<int>();
-  o.chains.link_angle_deg = p["link_angle_deg"].get<double>();
-  o.chains.min_length_px = p["min_chain_px"].get<int>();
+  edgeChainOptionsFrom(p, o.edges, o.chains);
   o.segment_px = p["segment_px"].get<int>();
   o.max_step_mm = p["max_step_mm"].get<double>();
   o.min_groove_deg = p["min_groove_deg"].get<double>();

@@ -61,6 +61,9 @@ struct SeamOptions {
 
 // The seam's parameters (the ROI excepted: it is per image), declared once; the fit's are bsplineFitDecl().
 const StageDecl& monoSeamDecl();
+// The edge and chain options of validated values of monoSeamDecl(), or of a
+// declaration that takes those keys from it (stereoSeamDecl).
+void edgeChainOptionsFrom(const nlohmann::json& validated, EdgeOptions& edges, ChainOptions& chains);
 SeamOptions seamOptionsFrom(const nlohmann::json& validated, const nlohmann::json& fitValidated);
 
 // The seam point across the edge at pixel p (gradient direction in degrees);

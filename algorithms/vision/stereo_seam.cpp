@@ -208,13 +208,7 @@ const StageDecl& stereoSeamDecl() {
 StereoSeamOptions stereoSeamOptionsFrom(const nlohmann::json& p, const nlohmann::json& fitValidated) {
   StereoSeamOptions o;
   o.method = p["method"].get<std::string>() == "paper004" ? StereoSeamMethod::Paper004 : StereoSeamMethod::Default;
-  o.edges.sigma_px = p["sigma_px"].get<double>();
-  o.edges.low_gradient = p["low_gradient"].get<double>();
-  o.edges.high_gradient = p["high_gradient"].get<double>();
-  o.chains.link_dx_px = p["link_dx_px"].get<int>();
-  o.chains.link_dy_px = p["link_dy_px"].get<int>();
-  o.chains.link_angle_deg = p["link_angle_deg"].get<double>();
-  o.chains.min_length_px = p["min_chain_px"].get<int>();
+  edgeChainOptionsFrom(p, o.edges, o.chains);
   o.min_depth_mm = p["min_depth_mm"].get<double>();
   o.max_depth_mm = p["max_depth_mm"].get<double>();
   o.ncc_window_px = p["ncc_window_px"].get<int>();
