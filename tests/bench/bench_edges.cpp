@@ -1,12 +1,14 @@
 // Edges and edge chains on a 5 MP rendered frame (DESIGN §6: edges and chains <= 60 ms on one core), beside
 // cv::Canny on the same smoothed image and thresholds; the stereo seam (seed 004 §3) on the simulator's S seam
-// pair beside cv::StereoSGBM over the same disparity range on the same rectified pair.
+// pair beside cv::StereoSGBM over the same disparity range on the same rectified pair; the weld skeleton
+// (seed 003 §2.1.3: thinning, main path, smoothing, 3x3 median depth) of a 1920 x 1200 weld mask.
 #include <benchmark/benchmark.h>
 
 #include "algorithms/simulation/frame_simulator.h"
 #include "algorithms/vision/edge_chains.h"
 #include "algorithms/vision/edges.h"
 #include "algorithms/vision/stereo_seam.h"
+#include "algorithms/vision/weld_skeleton.h"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -93,6 +95,55 @@ void BM_StereoSGBM(benchmark::State& state) {
   state.counters["valid_pixels_pct"] = 100.0 * cv::countNonZero(disparity >= 16 * dmin) / double(disparity.total());
 }
 
+// A weld mask as a segmentation network gives it: a curved band 12 px wide across a 1920 x 1200 image,
+// y = 600 + 250 sin(2 pi (x - 300) / 1400) + 0.0002 (x - 960)^2 for x in [300, 1620] (a skeleton of about
+// 1.5 k px), with a frame whose organised cloud is a tilted plane at 400-500 mm.
+struct SkeletonScene {
+  cv::Mat mask;
+  wb::vision::Frame frame;
+};
+const SkeletonScene& skeletonScene() {
+  static const SkeletonScene s = [] {
+    SkeletonScene out;
+    out.mask = cv::Mat::zeros(1200, 1920, CV_8UC1);
+    std::vector<cv::Point> curve;
+    for (int i = 0; i <= 13200; ++i) {
+      const double x = 300 + 0.1 * i;
+      const double y = 600 + 250 * std::sin(2 * M_PI * (x - 300) / 1400) + 0.0002 * (x - 960) * (x - 960);
+      curve.emplace_back(cvRound(16 * x), cvRound(16 * y));
+    }
+    cv::polylines(out.mask, std::vector<std::vector<cv::Point>>{curve}, false, 255, 12, cv::LINE_8, 4);
+    auto& f = out.frame;
+    f.intrinsics.K << 2000, 0, 960, 0, 2000, 600, 0, 0, 1;
+    f.intrinsics.width = 1920, f.intrinsics.height = 1200;
+    f.points = pcl::PointCloud<pcl::PointXYZ>(1920, 1200);
+    for (int v = 0; v < 1200; ++v)
+      for (int u = 0; u < 1920; ++u) {
+        const float z = static_cast<float>(400 + 100.0 * v / 1200);
+        f.points.at(u, v) = pcl::PointXYZ((u - 960) * z / 2000, (v - 600) * z / 2000, z);
+      }
+    return out;
+  }();
+  return s;
+}
+
+void weldSkeleton(benchmark::State& state, wb::vision::SkeletonSmoothing method) {
+  const auto& s = skeletonScene();
+  wb::vision::WeldSkeletonOptions o;
+  o.method = method;
+  std::size_t points = 0, skeleton = 0;
+  std::map<std::string, double> timing;  // of the last run, ms (wall clock)
+  for (auto _ : state) {
+    const auto w = wb::vision::extractWeldSkeleton(s.mask, &s.frame, o);
+    points = w.points.size(), skeleton = w.skeleton_px, timing = w.timing_ms;
+  }
+  state.counters["points"] = static_cast<double>(points);
+  state.counters["skeleton_px"] = static_cast<double>(skeleton);
+  for (const auto& [stage, ms] : timing) state.counters[stage + "_ms"] = ms;
+}
+void BM_WeldSkeleton(benchmark::State& state) { weldSkeleton(state, wb::vision::SkeletonSmoothing::Default); }
+void BM_WeldSkeletonPaper003(benchmark::State& state) { weldSkeleton(state, wb::vision::SkeletonSmoothing::Paper003); }
+
 }  // namespace
 
 BENCHMARK(BM_StereoSeamDefault)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
@@ -101,4 +152,6 @@ BENCHMARK(BM_StereoSGBM)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()
 BENCHMARK(BM_EdgesOurs)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EdgesCanny)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EdgesAndChains)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WeldSkeleton)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_WeldSkeletonPaper003)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK_MAIN();

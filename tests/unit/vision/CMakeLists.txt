@@ -9,6 +9,7 @@ wb_unit_test(test_vision
     test_frame_io.cpp
     test_edges.cpp
     test_edge_chains.cpp
+    test_weld_skeleton.cpp
   LIBS weldbench_vision weldbench_io ${OpenCV_LIBS} ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES})
 target_include_directories(test_vision PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/io)
 target_include_directories(test_vision SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
