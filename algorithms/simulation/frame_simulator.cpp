@@ -120,6 +120,35 @@ std::vector<ParamDecl> renderParams() {
           .step(5)
           .byDefault(0)
           .help(QT_TRANSLATE_NOOP("wb::Params", "Direction of the motion in the image, from +u towards +v.")),
+      Param::integer("clutter_objects")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Clutter objects"))
+          .range(0, 50)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Clamps and fixtures painted into the image (bars with a bolt head, and round "
+                                  "fixtures), each with its cast shadow; about half lie across the seam and hide it "
+                                  "there (labelled background). The organised cloud does not see them.")),
+      Param::integer("clutter_spatter")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Spatter dots"))
+          .range(0, 20000)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Bright and dark spatter dots (1-3 px) painted into the image, most of them near "
+                                  "the seam; the labels under them do not change.")),
+      Param::integer("clutter_glare")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Glare spots"))
+          .range(0, 50)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Elongated bright reflections added to the image (up to saturation); the labels "
+                                  "under them do not change.")),
+      Param::integer("clutter_cables")
+          .label(QT_TRANSLATE_NOOP("wb::Params", "Cables"))
+          .range(0, 20)
+          .byDefault(0)
+          .help(QT_TRANSLATE_NOOP("wb::Params",
+                                  "Dark curved cables or hoses (4-16 px thick) painted across the image, a seam-like "
+                                  "distractor; they hide what lies under them (labelled background).")),
       Param::real("distortion_k1")
           .label(QT_TRANSLATE_NOOP("wb::Params", "Radial distortion k1"))
           .range(-1, 1)
@@ -256,6 +285,7 @@ struct RenderOptions {
   double exposure, light_offset, ambient, specular, shininess, seam_contrast, vignetting, read_noise, shot_noise,
       blur_px, blur_deg;
   bool shadows;
+  int clutter_objects, clutter_spatter, clutter_glare, clutter_cables;
   explicit RenderOptions(const nlohmann::json& r)
       : exposure(r["exposure"].get<double>()),
         light_offset(r["light_offset_mm"].get<double>()),
@@ -268,7 +298,12 @@ struct RenderOptions {
         shot_noise(r["shot_noise"].get<double>()),
         blur_px(r["motion_blur_px"].get<double>()),
         blur_deg(r["motion_blur_deg"].get<double>()),
-        shadows(r["shadows"].get<bool>()) {}
+        shadows(r["shadows"].get<bool>()),
+        clutter_objects(r["clutter_objects"].get<int>()),
+        clutter_spatter(r["clutter_spatter"].get<int>()),
+        clutter_glare(r["clutter_glare"].get<int>()),
+        clutter_cables(r["clutter_cables"].get<int>()) {}
+  bool clutter() const { return clutter_objects + clutter_spatter + clutter_glare + clutter_cables > 0; }
 };
 
 vision::CameraIntrinsics intrinsicsOf(const sim::PreparedScene& s, const nlohmann::json& render) {
@@ -360,6 +395,152 @@ std::vector<std::uint8_t> pixelClasses(const sim::ShapeBuild& b, int table_label
   }
   if (table_label >= 0) out[table_label] = static_cast<std::uint8_t>(PixelClass::Background);
   return out;
+}
+
+// 2-D clutter painted over the rendered radiance, before blur and noise (so
+// it is blurred and noisy as the rest): clamps and fixtures, spatter, glare
+// and cables, so that an image network learns the weld and not the
+// renderer's clean scenes (issue 19). The clutter is in the image only: the
+// organised cloud and the seams' truth are the part's. What hides the part
+// is labelled background; spatter and glare leave the labels as they are.
+// One random stream per frame, from the seed.
+void paintClutter(cv::Mat& radiance, cv::Mat& labels, const RenderOptions& ro, std::uint64_t seed) {
+  const int W = radiance.cols, H = radiance.rows;
+  const double S = std::min(W, H);
+  const double white = ro.exposure * kGain;
+  const auto weld_class = static_cast<std::uint8_t>(PixelClass::Weld);
+  std::vector<cv::Point> weld;
+  for (int v = 0; v < H; v += 2) {
+    const std::uint8_t* lab = labels.ptr<std::uint8_t>(v);
+    for (int u = 0; u < W; u += 2)
+      if (lab[u] == weld_class) weld.emplace_back(u, v);
+  }
+  std::mt19937_64 rng(sim::mixSeed(seed, 0xC1A77E));
+  auto somewhere = [&](double near_weld, double spread) {
+    if (!weld.empty() && sim::uniform01(rng) < near_weld) {
+      const cv::Point& w = weld[rng() % weld.size()];
+      return cv::Point2d(w.x + sim::uniform(rng, -spread, spread) * S, w.y + sim::uniform(rng, -spread, spread) * S);
+    }
+    return cv::Point2d(sim::uniform(rng, 0, W), sim::uniform(rng, 0, H));
+  };
+  // The lamp is at the top left: shadows fall towards the bottom right.
+  const cv::Point2d away(M_SQRT1_2, M_SQRT1_2);
+  // An opaque layer: `mask` (255 inside) hides the part, its copy shifted by
+  // `shadow` darkens what lies beside it; value(u, v) is the layer's radiance.
+  auto opaque = [&](const cv::Mat& mask, cv::Point2d shadow, double shadow_factor, auto value) {
+    const cv::Rect all(0, 0, W, H);
+    cv::Rect box = cv::boundingRect(mask);
+    const cv::Point s(static_cast<int>(std::lround(shadow.x)), static_cast<int>(std::lround(shadow.y)));
+    const cv::Rect shadow_box = (box + s) & all;
+    for (int v = shadow_box.y; v < shadow_box.y + shadow_box.height; ++v) {
+      float* rad = radiance.ptr<float>(v);
+      const int sv = v - s.y;
+      if (sv < 0 || sv >= H) continue;
+      const std::uint8_t* m = mask.ptr<std::uint8_t>(sv);
+      const std::uint8_t* here = mask.ptr<std::uint8_t>(v);
+      for (int u = shadow_box.x; u < shadow_box.x + shadow_box.width; ++u) {
+        const int su = u - s.x;
+        if (su >= 0 && su < W && m[su] && !here[u]) rad[u] *= static_cast<float>(shadow_factor);
+      }
+    }
+    for (int v = box.y; v < box.y + box.height; ++v) {
+      float* rad = radiance.ptr<float>(v);
+      std::uint8_t* lab = labels.ptr<std::uint8_t>(v);
+      const std::uint8_t* m = mask.ptr<std::uint8_t>(v);
+      for (int u = box.x; u < box.x + box.width; ++u)
+        if (m[u]) {
+          rad[u] = static_cast<float>(value(u, v));
+          lab[u] = static_cast<std::uint8_t>(PixelClass::Background);
+        }
+    }
+  };
+  cv::Mat mask(H, W, CV_8U);
+  for (int i = 0; i < ro.clutter_objects; ++i) {
+    mask.setTo(0);
+    const cv::Point2d c = somewhere(0.5, 0.02);
+    const double base = white * sim::uniform(rng, 0.12, 0.9);
+    const double grain = sim::uniform(rng, 0, 0.12);
+    const std::uint64_t tex = rng();
+    double size;
+    if (sim::uniform01(rng) < 0.3) {  // a round fixture or a magnet
+      size = sim::uniform(rng, 0.04, 0.1) * S;
+      cv::circle(mask, c, static_cast<int>(size), 255, cv::FILLED);
+    } else {  // a clamp's bar with a bolt head at one end
+      const double L = sim::uniform(rng, 0.2, 0.6) * S, w = sim::uniform(rng, 0.04, 0.11) * S;
+      const double a = sim::uniform(rng, 0, M_PI);
+      const cv::Point2d d(std::cos(a), std::sin(a)), e(-d.y, d.x);
+      std::vector<cv::Point> corners;
+      for (const auto& k : {cv::Point2d(-1, -1), cv::Point2d(1, -1), cv::Point2d(1, 1), cv::Point2d(-1, 1)}) {
+        const cv::Point2d q = c + 0.5 * L * k.x * d + 0.5 * w * k.y * e;
+        corners.emplace_back(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
+      }
+      cv::fillConvexPoly(mask, corners, 255);
+      cv::circle(mask, c + 0.5 * L * d, static_cast<int>(0.7 * w), 255, cv::FILLED);
+      size = w;
+    }
+    // Lit from the top left, with a grain of its own.
+    opaque(mask, away * sim::uniform(rng, 0.15, 0.5) * size, sim::uniform(rng, 0.25, 0.55), [&](int u, int v) {
+      const double t = ((u - c.x) * away.x + (v - c.y) * away.y) / (size + 1);
+      const double n = unit(hash4(u / 3, v / 3, 0, tex)) - 0.5;
+      return base * std::clamp(1.0 - 0.35 * t + grain * n, 0.2, 1.6);
+    });
+  }
+  for (int i = 0; i < ro.clutter_cables; ++i) {
+    mask.setTo(0);
+    // A cubic Bezier from one border to another.
+    auto border = [&] {
+      const double t = sim::uniform01(rng);
+      switch (rng() % 4) {
+        case 0:
+          return cv::Point2d(t * W, -10);
+        case 1:
+          return cv::Point2d(t * W, H + 10);
+        case 2:
+          return cv::Point2d(-10, t * H);
+        default:
+          return cv::Point2d(W + 10, t * H);
+      }
+    };
+    const cv::Point2d p0 = border(), p3 = border(), p1 = somewhere(0.3, 0.1), p2 = somewhere(0, 0);
+    std::vector<cv::Point> line;
+    for (int k = 0; k <= 64; ++k) {
+      const double t = k / 64.0, r = 1 - t;
+      const cv::Point2d q = r * r * r * p0 + 3 * r * r * t * p1 + 3 * r * t * t * p2 + t * t * t * p3;
+      line.emplace_back(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
+    }
+    const int thick = static_cast<int>(sim::uniform(rng, 4, 16));
+    cv::polylines(mask, line, false, 255, thick);
+    const double base = white * sim::uniform(rng, 0.03, 0.2);
+    cv::Mat highlight = cv::Mat::zeros(H, W, CV_8U);
+    std::vector<cv::Point> shifted = line;
+    for (auto& q : shifted) q -= cv::Point(thick / 4, thick / 4);
+    cv::polylines(highlight, shifted, false, 255, std::max(1, thick / 4));
+    opaque(mask, away * (0.6 * thick), sim::uniform(rng, 0.3, 0.6),
+           [&](int u, int v) { return highlight.at<std::uint8_t>(v, u) ? 3 * base : base; });
+  }
+  for (int i = 0; i < ro.clutter_glare; ++i) {
+    const cv::Point2d c = somewhere(0.4, 0.05);
+    const double a = sim::uniform(rng, 0.02, 0.12) * S, b = a * sim::uniform(rng, 0.08, 0.4);
+    const double th = sim::uniform(rng, 0, M_PI), amp = white * sim::uniform(rng, 0.4, 2.5);
+    const cv::Point2d d(std::cos(th), std::sin(th));
+    const int r = static_cast<int>(std::ceil(2 * a));
+    const cv::Rect box =
+        cv::Rect(static_cast<int>(c.x) - r, static_cast<int>(c.y) - r, 2 * r + 1, 2 * r + 1) & cv::Rect(0, 0, W, H);
+    for (int v = box.y; v < box.y + box.height; ++v) {
+      float* rad = radiance.ptr<float>(v);
+      for (int u = box.x; u < box.x + box.width; ++u) {
+        const double x = (u - c.x) * d.x + (v - c.y) * d.y, y = -(u - c.x) * d.y + (v - c.y) * d.x;
+        rad[u] += static_cast<float>(amp * std::exp(-2 * (x * x / (a * a) + y * y / (b * b))));
+      }
+    }
+  }
+  for (int i = 0; i < ro.clutter_spatter; ++i) {
+    const cv::Point2d c = somewhere(0.75, 0.03);
+    const double radius = sim::uniform(rng, 0.5, 3);
+    const double value =
+        sim::uniform01(rng) < 0.6 ? white * sim::uniform(rng, 0.9, 1.8) : white * sim::uniform(rng, 0.02, 0.15);
+    cv::circle(radiance, c, static_cast<int>(std::lround(radius)), cv::Scalar(value), cv::FILLED);
+  }
 }
 
 struct RenderedView {
@@ -486,6 +667,7 @@ RenderedView renderView(const sim::PreparedScene& s, const View& view, const Ren
     }
   }
   if (cancelled || progress.isCancelled()) throw Cancelled();
+  if (ro.clutter()) paintClutter(radiance, labels, ro, mixSeed(s.seed, view.stream));
 
   if (ro.blur_px >= 1) {
     // The sensor integrates while the part moves: a line kernel in the linear domain.
@@ -650,6 +832,9 @@ SimulatedStereo simulateStereo(const std::string& shape, const nlohmann::json& p
   progress.setStep("building the part");
   Prepared p = prepare(shape, params);
   const RenderOptions ro(p.render);
+  // Clutter is painted per image, not placed in the scene: the two cameras would not agree on it.
+  if (ro.clutter())
+    throwInput("simulate " + shape, "the clutter options apply to a single frame, not to a stereo pair");
   const double baseline = p.render["baseline_mm"].get<double>();
   const double toe_in = p.render["toe_in_deg"].get<double>() * M_PI / 180;
   // The two cameras either side of the scan's camera along its x axis, each

@@ -402,16 +402,6 @@ void checkFrameImageType(const cv::Mat& m, const std::string& source) {
     throwInput(source, "image is " + typeText(m.type()) + "; expected 8- or 16-bit grey or 8-bit colour");
 }
 
-std::string encodeImage(const cv::Mat& m, const std::string& ext, const std::string& path) {
-  std::vector<unsigned char> buf;
-  try {
-    if (!cv::imencode(ext, m, buf)) throwInput(path, "cannot encode the image as " + ext);
-  } catch (const cv::Exception& e) {
-    throwInput(path, "cannot encode the image as " + ext + ": " + oneLine(e.err));
-  }
-  return std::string(buf.begin(), buf.end());
-}
-
 // Writes each (path, bytes) atomically; if one fails, removes those already written.
 void writeAllOrNothing(const std::vector<std::pair<std::string, std::string>>& files) {
   std::size_t written = 0;
@@ -434,6 +424,16 @@ void checkSizeAgainst(int w, int h, const CameraIntrinsics& c, const std::string
 }
 
 }  // namespace
+
+std::string encodeImage(const cv::Mat& m, const std::string& ext, const std::string& path) {
+  std::vector<unsigned char> buf;
+  try {
+    if (!cv::imencode(ext, m, buf)) throwInput(path, "cannot encode the image as " + ext);
+  } catch (const cv::Exception& e) {
+    throwInput(path, "cannot encode the image as " + ext + ": " + oneLine(e.err));
+  }
+  return std::string(buf.begin(), buf.end());
+}
 
 // ---- Intrinsics and stereo -------------------------------------------------
 

@@ -53,6 +53,9 @@ StereoPair readStereoPair(const std::string& leftPath, const std::string& rightP
 void writeStereoPair(const StereoPair& pair, const std::string& leftPath, const std::string& rightPath,
                      const std::string& stereoPath);
 
+// The bytes of `m` encoded as `ext` (".png", ".tiff", ...); InputError naming `path` when OpenCV cannot.
+std::string encodeImage(const cv::Mat& m, const std::string& ext, const std::string& path);
+
 // CV_8UC1, CV_16UC1 or CV_8UC3 (BGR; an alpha channel is dropped).
 cv::Mat readImage(const std::string& path);
 cv::Mat decodeImage(std::string_view bytes, const std::string& source);

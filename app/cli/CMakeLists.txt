@@ -15,6 +15,7 @@ add_executable(weldbench-cli
   cmd_saddle.cpp
   cmd_vgroove.cpp
   cmd_match.cpp
+  cmd_segment.cpp
   plan_frame_options.cpp
 )
 target_link_libraries(weldbench-cli PRIVATE weldbench_algorithms weldbench_warnings)

@@ -21,11 +21,7 @@ std::string outputName(const std::string& prefix, const std::string& part) {
   return prefix + "_" + part;
 }
 
-std::string png(const cv::Mat& image, const std::string& path) {
-  std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", image, bytes)) throwInput(path, "cannot encode the PNG image");
-  return std::string(bytes.begin(), bytes.end());
-}
+std::string png(const cv::Mat& image, const std::string& path) { return vision::encodeImage(image, ".png", path); }
 
 std::string baseName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 

@@ -44,6 +44,8 @@ int runVGroove(const Args&);
 std::string helpVGroove();
 int runMatch(const Args&);
 std::string helpMatch();
+int runSegment(const Args&);
+std::string helpSegment();
 
 // Options shared by every command that reads a cloud.
 std::string readOptionsHelp();

@@ -36,6 +36,8 @@ const std::vector<wb::cli::Command>& commands() {
        helpVGroove},
       {"match", "observed seam matched to the CAD seams: model, model_T_observed, the model's path as a plan", runMatch,
        helpMatch},
+      {"segment", "weld seam pixels found by the segmentation network: mask, ROI, confidence, skeleton, 3-D points",
+       runSegment, helpSegment},
       {"ucs", "cone-block user frame: cone apexes, camera_T_ucs, with taught points base_T_camera", runUcs, helpUcs},
   };
   return table;

@@ -16,3 +16,7 @@ target_include_directories(test_vision SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${Open
 
 # The mono seam against the simulator's truth (seed 001 Table 4).
 wb_unit_test(test_seam SOURCES test_seam_accuracy.cpp test_bundled_frames.cpp test_stereo_seam.cpp LIBS weldbench_vision weldbench_simulation)
+
+# The segmentation network (issue 19): its input, the shipped model against torch,
+# bad model files; and its accuracy on the fixed validation frames.
+wb_unit_test(test_segment SOURCES test_weld_segmenter.cpp test_segment_accuracy.cpp LIBS weldbench_vision weldbench_simulation)
