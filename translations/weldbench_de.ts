@@ -1201,6 +1201,18 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Applied stages and recipe results are not kept with the new scan. Save them first (File &gt; Save layer as cloud…, or a session) to keep them.</source>
         <translation>Angewendete Stufen und Rezeptergebnisse werden mit dem neuen Scan nicht behalten. Speichern Sie sie vorher (Datei &gt; Layer als Punktwolke speichern… oder eine Sitzung), um sie zu behalten.</translation>
     </message>
+    <message>
+        <source>&amp;Find weld seam in image…</source>
+        <translation>Schweißnaht im B&amp;ild finden…</translation>
+    </message>
+    <message>
+        <source>The segmentation network on a camera image: the weld&apos;s mask, its skeleton and, with the frame&apos;s cloud, the seam&apos;s 3-D points</source>
+        <translation>Das Segmentierungsnetz auf einem Kamerabild: die Maske der Naht, ihr Skelett und, mit der Punktwolke des Frames, die 3-D-Punkte der Naht</translation>
+    </message>
+    <message>
+        <source>Find weld seam in image</source>
+        <translation>Schweißnaht im Bild finden</translation>
+    </message>
 </context>
 <context>
     <name>wb::Params</name>
@@ -3776,6 +3788,98 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>default: a match farther than this from the median disparity of its neighbours along the chain is dropped.</source>
         <translation>default: Eine Zuordnung, die weiter als dies von der medianen Disparität ihrer Nachbarn entlang der Kette abweicht, wird verworfen.</translation>
     </message>
+    <message>
+        <source>Clutter objects</source>
+        <translation>Störobjekte</translation>
+    </message>
+    <message>
+        <source>Clamps and fixtures painted into the image (bars with a bolt head, and round fixtures), each with its cast shadow; about half lie across the seam and hide it there (labelled background). The organised cloud does not see them.</source>
+        <translation>Spannzeuge und Vorrichtungen, ins Bild gemalt (Leisten mit Schraubenkopf und runde Vorrichtungen), jede mit ihrem Schlagschatten; etwa die Hälfte liegt quer über der Naht und verdeckt sie dort (als Hintergrund gelabelt). Die organisierte Punktwolke sieht sie nicht.</translation>
+    </message>
+    <message>
+        <source>Spatter dots</source>
+        <translation>Spritzerpunkte</translation>
+    </message>
+    <message>
+        <source>Bright and dark spatter dots (1-3 px) painted into the image, most of them near the seam; the labels under them do not change.</source>
+        <translation>Helle und dunkle Spritzerpunkte (1–3 px), ins Bild gemalt, die meisten nahe der Naht; die Labels darunter ändern sich nicht.</translation>
+    </message>
+    <message>
+        <source>Glare spots</source>
+        <translation>Glanzlichter</translation>
+    </message>
+    <message>
+        <source>Elongated bright reflections added to the image (up to saturation); the labels under them do not change.</source>
+        <translation>Längliche helle Reflexe, dem Bild hinzugefügt (bis zur Sättigung); die Labels darunter ändern sich nicht.</translation>
+    </message>
+    <message>
+        <source>Cables</source>
+        <translation>Kabel</translation>
+    </message>
+    <message>
+        <source>Dark curved cables or hoses (4-16 px thick) painted across the image, a seam-like distractor; they hide what lies under them (labelled background).</source>
+        <translation>Dunkle gebogene Kabel oder Schläuche (4–16 px dick), quer durchs Bild gemalt, ein nahtähnlicher Störer; sie verdecken, was unter ihnen liegt (als Hintergrund gelabelt).</translation>
+    </message>
+    <message>
+        <source>Weld segmentation network</source>
+        <translation>Schweißnaht-Segmentierungsnetz</translation>
+    </message>
+    <message>
+        <source>The weld&apos;s pixels found by a small U-Net trained on rendered frames (seed 003 §2.1), its region of interest and confidence.</source>
+        <translation>Die Pixel der Naht, gefunden von einem kleinen, auf gerenderten Frames trainierten U-Net (Seed 003 §2.1), ihr interessierender Bereich und die Konfidenz.</translation>
+    </message>
+    <message>
+        <source>Mask probability</source>
+        <translation>Masken-Wahrscheinlichkeit</translation>
+    </message>
+    <message>
+        <source>A pixel is weld where the network&apos;s probability is at least this.</source>
+        <translation>Ein Pixel gehört zur Naht, wo die Wahrscheinlichkeit des Netzes mindestens diesen Wert erreicht.</translation>
+    </message>
+    <message>
+        <source>ROI margin</source>
+        <translation>ROI-Rand</translation>
+    </message>
+    <message>
+        <source>The region of interest is the mask&apos;s bounding box enlarged by this share of its size on each side (seed 003: 5 %).</source>
+        <translation>Der interessierende Bereich ist der umschließende Rahmen der Maske, auf jeder Seite um diesen Anteil seiner Größe erweitert (Seed 003: 5 %).</translation>
+    </message>
+    <message>
+        <source>Smallest mask part</source>
+        <translation>Kleinster Maskenteil</translation>
+    </message>
+    <message>
+        <source>Connected parts of the mask holding less than this share of its pixels are dropped (specks of spatter or glare).</source>
+        <translation>Zusammenhängende Teile der Maske mit weniger als diesem Anteil ihrer Pixel werden verworfen (Spritzer- oder Glanzflecken).</translation>
+    </message>
+    <message>
+        <source>Weld skeleton</source>
+        <translation>Nahtskelett</translation>
+    </message>
+    <message>
+        <source>Zhang-Suen thinning of the weld mask, its main path, smoothing, equal arc-length samples and their 3x3 median depth (seed 003 §2.1.3).</source>
+        <translation>Zhang-Suen-Verdünnung der Nahtmaske, ihr Hauptpfad, Glättung, Stützpunkte in gleichem Bogenlängenabstand und ihre 3×3-Mediantiefe (Seed 003 §2.1.3).</translation>
+    </message>
+    <message>
+        <source>default: a least-squares cubic B-spline along the main path; paper003: one cubic polynomial over the normalised arc length (seed 003 §2.2.1).</source>
+        <translation>default: ein kubischer Ausgleichs-B-Spline entlang des Hauptpfads; paper003: ein kubisches Polynom über der normierten Bogenlänge (Seed 003 §2.2.1).</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Stützpunkte</translation>
+    </message>
+    <message>
+        <source>Points at equal arc length along the skeleton (seed 003: 100).</source>
+        <translation>Punkte in gleichem Bogenlängenabstand entlang des Skeletts (Seed 003: 100).</translation>
+    </message>
+    <message>
+        <source>Shortest skeleton</source>
+        <translation>Kürzestes Skelett</translation>
+    </message>
+    <message>
+        <source>A mask whose skeleton&apos;s main path is shorter is refused.</source>
+        <translation>Eine Maske, deren Skelett-Hauptpfad kürzer ist, wird abgelehnt.</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -4517,6 +4621,209 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Translation residual per pose (mm); outliers in red</source>
         <translation>Translationsresiduum pro Pose (mm); Ausreißer in Rot</translation>
+    </message>
+</context>
+<context>
+    <name>wb::SegmentPage</name>
+    <message>
+        <source>Choose an image (with its frame&apos;s cloud and intrinsics for the 3-D seam) and run the network.</source>
+        <translation>Wählen Sie ein Bild (mit Punktwolke und Intrinsik seines Frames für die 3-D-Naht) und starten Sie das Netz.</translation>
+    </message>
+    <message>
+        <source>Image and network</source>
+        <translation>Bild und Netz</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)</source>
+        <translation>Bilder (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Image:</source>
+        <translation>Bild:</translation>
+    </message>
+    <message>
+        <source>grey or colour image, 8- or 16-bit</source>
+        <translation>Grau- oder Farbbild, 8 oder 16 Bit</translation>
+    </message>
+    <message>
+        <source>The camera image the network looks at. PREFIX.pcd and PREFIX.yaml beside PREFIX.png are proposed as its frame.</source>
+        <translation>Das Kamerabild, das das Netz betrachtet. PREFIX.pcd und PREFIX.yaml neben PREFIX.png werden als sein Frame vorgeschlagen.</translation>
+    </message>
+    <message>
+        <source>Open an image</source>
+        <translation>Bild öffnen</translation>
+    </message>
+    <message>
+        <source>Cloud or depth:</source>
+        <translation>Wolke oder Tiefe:</translation>
+    </message>
+    <message>
+        <source>optional: organised cloud (.pcd) or depth image</source>
+        <translation>optional: organisierte Punktwolke (.pcd) oder Tiefenbild</translation>
+    </message>
+    <message>
+        <source>The frame&apos;s organised point map (the image&apos;s size) or its depth image: the seam&apos;s samples take their depth from it.</source>
+        <translation>Die organisierte Punktkarte des Frames (in Bildgröße) oder sein Tiefenbild: die Stützpunkte der Naht nehmen ihre Tiefe daraus.</translation>
+    </message>
+    <message>
+        <source>Open the frame&apos;s cloud or depth image</source>
+        <translation>Punktwolke oder Tiefenbild des Frames öffnen</translation>
+    </message>
+    <message>
+        <source>Organised clouds and depth images (*.pcd *.png *.tif *.tiff);;All files (*)</source>
+        <translation>Organisierte Punktwolken und Tiefenbilder (*.pcd *.png *.tif *.tiff);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Intrinsics:</source>
+        <translation>Intrinsik:</translation>
+    </message>
+    <message>
+        <source>optional: the camera&apos;s YAML</source>
+        <translation>optional: die YAML-Datei der Kamera</translation>
+    </message>
+    <message>
+        <source>The camera matrix that back-projects the samples to the camera frame (mm).</source>
+        <translation>Die Kameramatrix, die die Stützpunkte ins Kamerakoordinatensystem zurückprojiziert (mm).</translation>
+    </message>
+    <message>
+        <source>Open the camera intrinsics</source>
+        <translation>Kamera-Intrinsik öffnen</translation>
+    </message>
+    <message>
+        <source>Intrinsics (*.yaml *.yml *.xml *.json);;All files (*)</source>
+        <translation>Intrinsik (*.yaml *.yml *.xml *.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Network:</source>
+        <translation>Netz:</translation>
+    </message>
+    <message>
+        <source>the shipped network</source>
+        <translation>das mitgelieferte Netz</translation>
+    </message>
+    <message>
+        <source>An ONNX network of the same form as the shipped one; empty: the shipped network.</source>
+        <translation>Ein ONNX-Netz derselben Form wie das mitgelieferte; leer: das mitgelieferte Netz.</translation>
+    </message>
+    <message>
+        <source>Open an ONNX network</source>
+        <translation>ONNX-Netz öffnen</translation>
+    </message>
+    <message>
+        <source>ONNX networks (*.onnx);;All files (*)</source>
+        <translation>ONNX-Netze (*.onnx);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Find the weld</source>
+        <translation>Naht finden</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>No result yet.</source>
+        <translation>Noch kein Ergebnis.</translation>
+    </message>
+    <message>
+        <source>Run the network to see the image with the weld it finds.</source>
+        <translation>Starten Sie das Netz, um das Bild mit der gefundenen Naht zu sehen.</translation>
+    </message>
+    <message>
+        <source>%1 weld mask &amp;nbsp; %2 skeleton samples &amp;nbsp; %3 region of interest (dashed) &amp;nbsp; wheel: zoom, drag: pan, double click: fit</source>
+        <translation>%1 Nahtmaske &amp;nbsp; %2 Skelett-Stützpunkte &amp;nbsp; %3 interessierender Bereich (gestrichelt) &amp;nbsp; Mausrad: Zoom, Ziehen: Verschieben, Doppelklick: Einpassen</translation>
+    </message>
+    <message>
+        <source>the frame&apos;s points: %1 in the mask, %2 in the region of interest; %3 the seam&apos;s 3-D samples (camera frame, mm)</source>
+        <translation>die Punkte des Frames: %1 in der Maske, %2 im interessierenden Bereich; %3 die 3-D-Stützpunkte der Naht (Kamerakoordinatensystem, mm)</translation>
+    </message>
+    <message>
+        <source>Finding the weld… %1</source>
+        <translation>Suche die Naht… %1</translation>
+    </message>
+    <message>
+        <source>The cloud (or depth image) and the intrinsics go together: give both or neither.</source>
+        <translation>Punktwolke (oder Tiefenbild) und Intrinsik gehören zusammen: geben Sie beide an oder keines.</translation>
+    </message>
+    <message>
+        <source>reading the image</source>
+        <translation>Bild lesen</translation>
+    </message>
+    <message>
+        <source>the network</source>
+        <translation>das Netz</translation>
+    </message>
+    <message>
+        <source>the skeleton</source>
+        <translation>das Skelett</translation>
+    </message>
+    <message>
+        <source>the 3-D points</source>
+        <translation>die 3-D-Punkte</translation>
+    </message>
+    <message>
+        <source>%1: the network found no weld (no pixel reaches the mask probability)</source>
+        <translation>%1: Das Netz hat keine Naht gefunden (kein Pixel erreicht die Masken-Wahrscheinlichkeit)</translation>
+    </message>
+    <message>
+        <source>Finding the weld…</source>
+        <translation>Suche die Naht…</translation>
+    </message>
+    <message>
+        <source>Cancelled; the shown result is unchanged.</source>
+        <translation>Abgebrochen; das angezeigte Ergebnis bleibt unverändert.</translation>
+    </message>
+    <message>
+        <source>Confidence: %1 (mean weld probability over the mask)</source>
+        <translation>Konfidenz: %1 (mittlere Naht-Wahrscheinlichkeit über der Maske)</translation>
+    </message>
+    <message>
+        <source>Mask: %1 pixels (%2 % of the image)</source>
+        <translation>Maske: %1 Pixel (%2 % des Bildes)</translation>
+    </message>
+    <message>
+        <source>ROI: x %1, y %2, %3 × %4 px</source>
+        <translation>ROI: x %1, y %2, %3 × %4 px</translation>
+    </message>
+    <message>
+        <source>Network input: %1 × %2 px (image %3 × %4)</source>
+        <translation>Netzeingabe: %1 × %2 px (Bild %3 × %4)</translation>
+    </message>
+    <message>
+        <source>Skeleton: %1 samples along %2 px of path (%3 skeleton pixels)</source>
+        <translation>Skelett: %1 Stützpunkte entlang %2 px Pfad (%3 Skelettpixel)</translation>
+    </message>
+    <message>
+        <source>Skeleton: none</source>
+        <translation>Skelett: keines</translation>
+    </message>
+    <message>
+        <source>3-D seam: %1 points with a depth, %2 samples without; %3 frame points in the ROI</source>
+        <translation>3-D-Naht: %1 Punkte mit Tiefe, %2 Stützpunkte ohne; %3 Punkte des Frames im ROI</translation>
+    </message>
+    <message>
+        <source>Time: %1 ms (%2)</source>
+        <translation>Zeit: %1 ms (%2)</translation>
+    </message>
+    <message>
+        <source>Network: %1</source>
+        <translation>Netz: %1</translation>
+    </message>
+    <message>
+        <source>Found the weld in %1.</source>
+        <translation>Naht in %1 gefunden.</translation>
+    </message>
+    <message>
+        <source>No skeleton: %1</source>
+        <translation>Kein Skelett: %1</translation>
     </message>
 </context>
 <context>

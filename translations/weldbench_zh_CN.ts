@@ -1199,6 +1199,18 @@ Save it anyway, with the warning in its header?</source>
         <source>Applied stages and recipe results are not kept with the new scan. Save them first (File &gt; Save layer as cloud…, or a session) to keep them.</source>
         <translation>应用的步骤和配方结果不会随新扫描保留。如需保留，请先保存（文件 &gt; 将图层另存为点云…，或保存会话）。</translation>
     </message>
+    <message>
+        <source>&amp;Find weld seam in image…</source>
+        <translation>在图像中查找焊缝(&amp;F)…</translation>
+    </message>
+    <message>
+        <source>The segmentation network on a camera image: the weld&apos;s mask, its skeleton and, with the frame&apos;s cloud, the seam&apos;s 3-D points</source>
+        <translation>在相机图像上运行分割网络：焊缝的掩膜、其骨架，以及（有该帧的点云时）焊缝的三维点</translation>
+    </message>
+    <message>
+        <source>Find weld seam in image</source>
+        <translation>在图像中查找焊缝</translation>
+    </message>
 </context>
 <context>
     <name>wb::Params</name>
@@ -3774,6 +3786,98 @@ Save it anyway, with the warning in its header?</source>
         <source>default: a match farther than this from the median disparity of its neighbours along the chain is dropped.</source>
         <translation>default：与链上相邻像素视差中值之差大于此值的匹配被剔除。</translation>
     </message>
+    <message>
+        <source>Clutter objects</source>
+        <translation>杂物</translation>
+    </message>
+    <message>
+        <source>Clamps and fixtures painted into the image (bars with a bolt head, and round fixtures), each with its cast shadow; about half lie across the seam and hide it there (labelled background). The organised cloud does not see them.</source>
+        <translation>绘入图像的夹具和工装（带螺栓头的压条和圆形夹具），各带其投影；约一半横跨焊缝并在该处将其遮挡（标注为背景）。有序点云看不到它们。</translation>
+    </message>
+    <message>
+        <source>Spatter dots</source>
+        <translation>飞溅点</translation>
+    </message>
+    <message>
+        <source>Bright and dark spatter dots (1-3 px) painted into the image, most of them near the seam; the labels under them do not change.</source>
+        <translation>绘入图像的亮、暗飞溅点（1–3 px），大多靠近焊缝；其下的标注不变。</translation>
+    </message>
+    <message>
+        <source>Glare spots</source>
+        <translation>反光斑</translation>
+    </message>
+    <message>
+        <source>Elongated bright reflections added to the image (up to saturation); the labels under them do not change.</source>
+        <translation>添加到图像中的细长亮反光（直至饱和）；其下的标注不变。</translation>
+    </message>
+    <message>
+        <source>Cables</source>
+        <translation>电缆</translation>
+    </message>
+    <message>
+        <source>Dark curved cables or hoses (4-16 px thick) painted across the image, a seam-like distractor; they hide what lies under them (labelled background).</source>
+        <translation>横穿图像绘制的深色弯曲电缆或软管（4–16 px 粗），是类似焊缝的干扰物；它们遮挡其下的内容（标注为背景）。</translation>
+    </message>
+    <message>
+        <source>Weld segmentation network</source>
+        <translation>焊缝分割网络</translation>
+    </message>
+    <message>
+        <source>The weld&apos;s pixels found by a small U-Net trained on rendered frames (seed 003 §2.1), its region of interest and confidence.</source>
+        <translation>由在渲染帧上训练的小型 U-Net 找到的焊缝像素（seed 003 §2.1），及其感兴趣区域和置信度。</translation>
+    </message>
+    <message>
+        <source>Mask probability</source>
+        <translation>掩膜概率</translation>
+    </message>
+    <message>
+        <source>A pixel is weld where the network&apos;s probability is at least this.</source>
+        <translation>网络给出的概率不低于此值的像素即为焊缝。</translation>
+    </message>
+    <message>
+        <source>ROI margin</source>
+        <translation>ROI 边距</translation>
+    </message>
+    <message>
+        <source>The region of interest is the mask&apos;s bounding box enlarged by this share of its size on each side (seed 003: 5 %).</source>
+        <translation>感兴趣区域是掩膜的外接框，每侧按其尺寸的此比例扩大（seed 003：5 %）。</translation>
+    </message>
+    <message>
+        <source>Smallest mask part</source>
+        <translation>最小掩膜部分</translation>
+    </message>
+    <message>
+        <source>Connected parts of the mask holding less than this share of its pixels are dropped (specks of spatter or glare).</source>
+        <translation>像素少于掩膜此比例的连通部分将被丢弃（飞溅或反光的斑点）。</translation>
+    </message>
+    <message>
+        <source>Weld skeleton</source>
+        <translation>焊缝骨架</translation>
+    </message>
+    <message>
+        <source>Zhang-Suen thinning of the weld mask, its main path, smoothing, equal arc-length samples and their 3x3 median depth (seed 003 §2.1.3).</source>
+        <translation>焊缝掩膜的 Zhang-Suen 细化、其主路径、平滑、等弧长采样点及其 3×3 中值深度（seed 003 §2.1.3）。</translation>
+    </message>
+    <message>
+        <source>default: a least-squares cubic B-spline along the main path; paper003: one cubic polynomial over the normalised arc length (seed 003 §2.2.1).</source>
+        <translation>default：沿主路径的最小二乘三次 B 样条；paper003：关于归一化弧长的单个三次多项式（seed 003 §2.2.1）。</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>采样点</translation>
+    </message>
+    <message>
+        <source>Points at equal arc length along the skeleton (seed 003: 100).</source>
+        <translation>沿骨架等弧长分布的点（seed 003：100）。</translation>
+    </message>
+    <message>
+        <source>Shortest skeleton</source>
+        <translation>最短骨架</translation>
+    </message>
+    <message>
+        <source>A mask whose skeleton&apos;s main path is shorter is refused.</source>
+        <translation>骨架主路径比此更短的掩膜将被拒绝。</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -4515,6 +4619,209 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Translation residual per pose (mm); outliers in red</source>
         <translation>各位姿的平移残差 (mm)；离群点为红色</translation>
+    </message>
+</context>
+<context>
+    <name>wb::SegmentPage</name>
+    <message>
+        <source>Choose an image (with its frame&apos;s cloud and intrinsics for the 3-D seam) and run the network.</source>
+        <translation>请选择一幅图像（如需三维焊缝，还需该帧的点云和内参），然后运行网络。</translation>
+    </message>
+    <message>
+        <source>Image and network</source>
+        <translation>图像与网络</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)</source>
+        <translation>图像 (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Image:</source>
+        <translation>图像：</translation>
+    </message>
+    <message>
+        <source>grey or colour image, 8- or 16-bit</source>
+        <translation>灰度或彩色图像，8 位或 16 位</translation>
+    </message>
+    <message>
+        <source>The camera image the network looks at. PREFIX.pcd and PREFIX.yaml beside PREFIX.png are proposed as its frame.</source>
+        <translation>网络所处理的相机图像。PREFIX.png 旁边的 PREFIX.pcd 和 PREFIX.yaml 会被建议作为其帧。</translation>
+    </message>
+    <message>
+        <source>Open an image</source>
+        <translation>打开图像</translation>
+    </message>
+    <message>
+        <source>Cloud or depth:</source>
+        <translation>点云或深度：</translation>
+    </message>
+    <message>
+        <source>optional: organised cloud (.pcd) or depth image</source>
+        <translation>可选：有序点云（.pcd）或深度图像</translation>
+    </message>
+    <message>
+        <source>The frame&apos;s organised point map (the image&apos;s size) or its depth image: the seam&apos;s samples take their depth from it.</source>
+        <translation>该帧的有序点图（与图像同尺寸）或其深度图像：焊缝采样点从中获取深度。</translation>
+    </message>
+    <message>
+        <source>Open the frame&apos;s cloud or depth image</source>
+        <translation>打开该帧的点云或深度图像</translation>
+    </message>
+    <message>
+        <source>Organised clouds and depth images (*.pcd *.png *.tif *.tiff);;All files (*)</source>
+        <translation>有序点云和深度图像 (*.pcd *.png *.tif *.tiff);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Intrinsics:</source>
+        <translation>内参：</translation>
+    </message>
+    <message>
+        <source>optional: the camera&apos;s YAML</source>
+        <translation>可选：相机的 YAML 文件</translation>
+    </message>
+    <message>
+        <source>The camera matrix that back-projects the samples to the camera frame (mm).</source>
+        <translation>将采样点反投影到相机坐标系（mm）的相机矩阵。</translation>
+    </message>
+    <message>
+        <source>Open the camera intrinsics</source>
+        <translation>打开相机内参</translation>
+    </message>
+    <message>
+        <source>Intrinsics (*.yaml *.yml *.xml *.json);;All files (*)</source>
+        <translation>内参 (*.yaml *.yml *.xml *.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Network:</source>
+        <translation>网络：</translation>
+    </message>
+    <message>
+        <source>the shipped network</source>
+        <translation>随附的网络</translation>
+    </message>
+    <message>
+        <source>An ONNX network of the same form as the shipped one; empty: the shipped network.</source>
+        <translation>与随附网络形式相同的 ONNX 网络；留空：使用随附的网络。</translation>
+    </message>
+    <message>
+        <source>Open an ONNX network</source>
+        <translation>打开 ONNX 网络</translation>
+    </message>
+    <message>
+        <source>ONNX networks (*.onnx);;All files (*)</source>
+        <translation>ONNX 网络 (*.onnx);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Find the weld</source>
+        <translation>查找焊缝</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>No result yet.</source>
+        <translation>尚无结果。</translation>
+    </message>
+    <message>
+        <source>Run the network to see the image with the weld it finds.</source>
+        <translation>运行网络以查看图像及其找到的焊缝。</translation>
+    </message>
+    <message>
+        <source>%1 weld mask &amp;nbsp; %2 skeleton samples &amp;nbsp; %3 region of interest (dashed) &amp;nbsp; wheel: zoom, drag: pan, double click: fit</source>
+        <translation>%1 焊缝掩膜 &amp;nbsp; %2 骨架采样点 &amp;nbsp; %3 感兴趣区域（虚线） &amp;nbsp; 滚轮：缩放，拖动：平移，双击：适应窗口</translation>
+    </message>
+    <message>
+        <source>the frame&apos;s points: %1 in the mask, %2 in the region of interest; %3 the seam&apos;s 3-D samples (camera frame, mm)</source>
+        <translation>该帧的点：%1 在掩膜内，%2 在感兴趣区域内；%3 焊缝的三维采样点（相机坐标系，mm）</translation>
+    </message>
+    <message>
+        <source>Finding the weld… %1</source>
+        <translation>正在查找焊缝… %1</translation>
+    </message>
+    <message>
+        <source>The cloud (or depth image) and the intrinsics go together: give both or neither.</source>
+        <translation>点云（或深度图像）和内参须同时给出：要么都给，要么都不给。</translation>
+    </message>
+    <message>
+        <source>reading the image</source>
+        <translation>读取图像</translation>
+    </message>
+    <message>
+        <source>the network</source>
+        <translation>网络</translation>
+    </message>
+    <message>
+        <source>the skeleton</source>
+        <translation>骨架</translation>
+    </message>
+    <message>
+        <source>the 3-D points</source>
+        <translation>三维点</translation>
+    </message>
+    <message>
+        <source>%1: the network found no weld (no pixel reaches the mask probability)</source>
+        <translation>%1：网络未找到焊缝（没有像素达到掩膜概率）</translation>
+    </message>
+    <message>
+        <source>Finding the weld…</source>
+        <translation>正在查找焊缝…</translation>
+    </message>
+    <message>
+        <source>Cancelled; the shown result is unchanged.</source>
+        <translation>已取消；显示的结果保持不变。</translation>
+    </message>
+    <message>
+        <source>Confidence: %1 (mean weld probability over the mask)</source>
+        <translation>置信度：%1（掩膜上的平均焊缝概率）</translation>
+    </message>
+    <message>
+        <source>Mask: %1 pixels (%2 % of the image)</source>
+        <translation>掩膜：%1 像素（占图像的 %2 %）</translation>
+    </message>
+    <message>
+        <source>ROI: x %1, y %2, %3 × %4 px</source>
+        <translation>ROI：x %1，y %2，%3 × %4 px</translation>
+    </message>
+    <message>
+        <source>Network input: %1 × %2 px (image %3 × %4)</source>
+        <translation>网络输入：%1 × %2 px（图像 %3 × %4）</translation>
+    </message>
+    <message>
+        <source>Skeleton: %1 samples along %2 px of path (%3 skeleton pixels)</source>
+        <translation>骨架：沿 %2 px 路径的 %1 个采样点（%3 个骨架像素）</translation>
+    </message>
+    <message>
+        <source>Skeleton: none</source>
+        <translation>骨架：无</translation>
+    </message>
+    <message>
+        <source>3-D seam: %1 points with a depth, %2 samples without; %3 frame points in the ROI</source>
+        <translation>三维焊缝：%1 个点有深度，%2 个采样点无深度；ROI 内有 %3 个帧点</translation>
+    </message>
+    <message>
+        <source>Time: %1 ms (%2)</source>
+        <translation>时间：%1 ms（%2）</translation>
+    </message>
+    <message>
+        <source>Network: %1</source>
+        <translation>网络：%1</translation>
+    </message>
+    <message>
+        <source>Found the weld in %1.</source>
+        <translation>已在 %1 中找到焊缝。</translation>
+    </message>
+    <message>
+        <source>No skeleton: %1</source>
+        <translation>无骨架：%1</translation>
     </message>
 </context>
 <context>

@@ -29,6 +29,8 @@ add_library(weldbench_widgets STATIC
   view/cloud_view.h
   view/crop_box_widget.cpp
   view/crop_box_widget.h
+  view/image_overlay_view.cpp
+  view/image_overlay_view.h
   view/model_overlay.cpp
   view/model_overlay.h
   params/stage_panel.cpp
@@ -46,6 +48,8 @@ add_library(weldbench_widgets STATIC
   charts/series_chart.cpp
   charts/series_chart.h
   message_label.cpp
+  panel_scroll_area.cpp
+  panel_scroll_area.h
   message_label.h
   job_runner.cpp
   retranslate.cpp

@@ -4,6 +4,7 @@
 #include "app/gui/tools/handeye/handeye_page.h"
 #include "app/gui/tools/inspection/inspection_page.h"
 #include "app/gui/tools/planning/planning_page.h"
+#include "app/gui/tools/segment/segment_page.h"
 #include "app/gui/tools/ucs/ucs_page.h"
 
 #include <vtkVersion.h>
@@ -32,8 +33,6 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRegularExpression>
-#include <QScrollArea>
-#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolButton>
@@ -51,6 +50,7 @@
 #include "app/gui/layer_tree.h"
 #include "app/gui/session.h"
 #include "app/gui/workbench.h"
+#include "widgets/panel_scroll_area.h"
 #include "widgets/retranslate.h"
 #include "widgets/save_path.h"
 #include "widgets/view/cloud_view.h"
@@ -74,35 +74,6 @@ QString fileFilter() {
     patterns << QStringLiteral("*") + QString::fromStdString(extension);
   return QCoreApplication::translate("wb::MainWindow", "Point clouds (%1);;All files (*)").arg(patterns.join(' '));
 }
-
-// A vertical-only scroll area at least as wide as its panel plus the scroll bar.
-// QScrollArea's hints leave the bar out, so when the panel was taller than the
-// dock the bar covered its right edge (longer German labels clipped the buttons
-// and spin boxes).
-class PanelScrollArea : public QScrollArea {
- public:
-  using QScrollArea::QScrollArea;
-  QSize minimumSizeHint() const override {
-    QSize size = QScrollArea::minimumSizeHint();
-    if (widget()) size.setWidth(widget()->minimumSizeHint().width() + barWidth());
-    return size;
-  }
-  QSize sizeHint() const override {
-    QSize size = QScrollArea::sizeHint();
-    if (widget()) size.setWidth(std::max(size.width(), widget()->sizeHint().width() + barWidth()));
-    return size;
-  }
-
- protected:
-  bool eventFilter(QObject* watched, QEvent* event) override {
-    // A new stage panel or language changes the panel's width: ask the dock again.
-    if (watched == widget() && event->type() == QEvent::LayoutRequest) updateGeometry();
-    return QScrollArea::eventFilter(watched, event);
-  }
-
- private:
-  int barWidth() const { return verticalScrollBar()->sizeHint().width() + 2 * frameWidth(); }
-};
 
 }  // namespace
 
@@ -230,6 +201,9 @@ void MainWindow::createActions() {
   matchAction_ = new QAction(this);
   matchAction_->setObjectName(QStringLiteral("matchAction"));
   connect(matchAction_, &QAction::triggered, this, &MainWindow::showMatchPage);
+  segmentAction_ = new QAction(this);
+  segmentAction_->setObjectName(QStringLiteral("segmentAction"));
+  connect(segmentAction_, &QAction::triggered, this, &MainWindow::showSegmentPage);
   ucsAction_ = new QAction(this);
   ucsAction_->setObjectName(QStringLiteral("ucsAction"));
   connect(ucsAction_, &QAction::triggered, this, &MainWindow::showUcsPage);
@@ -300,6 +274,7 @@ void MainWindow::createMenus() {
   toolsMenu_->addAction(saddleAction_);
   toolsMenu_->addAction(vgrooveAction_);
   toolsMenu_->addAction(matchAction_);
+  toolsMenu_->addAction(segmentAction_);
   toolsMenu_->addAction(ucsAction_);
   toolsMenu_->addAction(inspectionAction_);
 
@@ -438,6 +413,10 @@ void MainWindow::retranslateUi() {
   saddleAction_->setText(tr("Pipe &intersection…"));
   vgrooveAction_->setText(tr("&Groove planning…"));
   matchAction_->setText(tr("&Match to CAD…"));
+  segmentAction_->setText(tr("&Find weld seam in image…"));
+  segmentAction_->setToolTip(
+      tr("The segmentation network on a camera image: the weld's mask, its skeleton and, "
+         "with the frame's cloud, the seam's 3-D points"));
   ucsAction_->setText(tr("&User frame from cone blocks…"));
   inspectionAction_->setText(tr("&T-joint inspection…"));
   toolsMenu_->setTitle(tr("&Tools"));
@@ -884,6 +863,19 @@ PlanningPage* MainWindow::showPlanningPage() {
   planningWindow_->show();
   planningWindow_->raise();
   return planningWindow_;
+}
+
+QWidget* MainWindow::showSegmentPage() {
+  if (!segmentWindow_) {
+    // Its own window beside the scan, like the hand-eye page; it reads its own files.
+    segmentWindow_ = new SegmentPage(this);
+    segmentWindow_->setWindowFlag(Qt::Window);
+    segmentWindow_->resize(1500, 950);
+  }
+  segmentWindow_->setWindowTitle(tr("Find weld seam in image"));
+  segmentWindow_->show();
+  segmentWindow_->raise();
+  return segmentWindow_;
 }
 
 QWidget* MainWindow::showUcsPage() {

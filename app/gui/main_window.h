@@ -51,6 +51,8 @@ class MainWindow : public QMainWindow {
   // The planning page with the seam matcher chosen (Tools > Match to CAD): an
   // observed seam against a library of CAD model seams.
   PlanningPage* showMatchPage();
+  // Tools > Find weld seam in image…: the segmentation network's page in its own window.
+  QWidget* showSegmentPage();
   // Tools > User frame from cone blocks…: the UCS page in its own window, offered the loaded scan.
   QWidget* showUcsPage();
   // Tools > T-joint inspection…: the inspection page on the shown scan, in its own window.
@@ -162,6 +164,8 @@ class MainWindow : public QMainWindow {
   QAction* saddleAction_ = nullptr;
   QAction* vgrooveAction_ = nullptr;
   QAction* matchAction_ = nullptr;
+  QAction* segmentAction_ = nullptr;
+  QWidget* segmentWindow_ = nullptr;
   QMenu* toolsMenu_ = nullptr;
   ExportDialog* exportDialog_ = nullptr;
   QWidget* handEyeWindow_ = nullptr;

@@ -86,6 +86,13 @@ wb_add_gui_test(gui_vgroove_page $<TARGET_FILE:test_gui_vgroove_page>)
 # Match to CAD on the planning page: an observed seam made by hand against a two-model library, the placement against the known motion.
 wb_gui_test_executable(test_gui_match_page test_match_page.cpp gui_test_support.cpp gui_test_support.h)
 wb_add_gui_test(gui_match_page $<TARGET_FILE:test_gui_match_page>)
+# The weld seam in an image (issue 19 item 6): the bundled pipe frame through the network from the Tools menu,
+# the shown mask against the one weldbench-cli segment writes, a bad model and a missing image refused.
+wb_gui_test_executable(test_gui_segment_page test_segment_page.cpp gui_test_support.cpp gui_test_support.h)
+target_compile_definitions(test_gui_segment_page PRIVATE WB_CLI_PATH="$<TARGET_FILE:weldbench-cli>"
+  WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_gui_segment_page weldbench-cli)
+wb_add_gui_test(gui_segment_page $<TARGET_FILE:test_gui_segment_page>)
 # The cone-block UCS page: a simulated scene calibrated through the controls, the tables, the drawing, saving, refusals.
 wb_gui_test_executable(test_gui_ucs_page test_ucs_page.cpp gui_test_support.cpp gui_test_support.h)
 target_link_libraries(test_gui_ucs_page PRIVATE weldbench_simulation)

@@ -11,6 +11,9 @@ add_library(weldbench_tools STATIC
   # Weld path planning: the mesh planner or a plan file, drawn over the scan (issue 7).
   planning/planning_page.cpp
   planning/planning_page.h
+  # The weld seam in a camera image: the segmentation network, its skeleton, the 3-D seam (issue 19).
+  segment/segment_page.cpp
+  segment/segment_page.h
   # The cone-block user frame (issue 5).
   ucs/ucs_page.cpp
   ucs/ucs_page.h

@@ -1,0 +1,161 @@
+#include "widgets/view/image_overlay_view.h"
+
+#include <QGraphicsPixmapItem>
+#include <QGraphicsScene>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPixmap>
+#include <QResizeEvent>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+
+namespace wb {
+
+namespace {
+
+constexpr double kWheelStep = 1.25;  // zoom per wheel notch
+constexpr double kMinZoom = 0.25, kMaxZoom = 64;
+
+}  // namespace
+
+ImageOverlayView::ImageOverlayView(QWidget* parent) : QGraphicsView(parent) {
+  setScene(new QGraphicsScene(this));
+  setBackgroundBrush(QColor(40, 42, 48));
+  setDragMode(QGraphicsView::ScrollHandDrag);
+  setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
+  setResizeAnchor(QGraphicsView::AnchorViewCenter);
+  setRenderHint(QPainter::Antialiasing, true);
+  setViewportUpdateMode(QGraphicsView::FullViewportUpdate);  // the overlays are drawn in the foreground
+  imageItem_ = scene()->addPixmap(QPixmap());
+  imageItem_->setTransformationMode(Qt::FastTransformation);  // zoomed in, the pixels stay pixels
+  maskItem_ = scene()->addPixmap(QPixmap());
+  maskItem_->setTransformationMode(Qt::FastTransformation);
+  maskItem_->setZValue(1);
+}
+
+void ImageOverlayView::setImage(const QImage& image) {
+  image_ = image;
+  mask_ = QImage();
+  path_.clear();
+  rect_ = QRect();
+  imageItem_->setPixmap(QPixmap::fromImage(image));
+  maskItem_->setPixmap(QPixmap());
+  scene()->setSceneRect(QRectF(QPointF(0, 0), QSizeF(image.size())));
+  fitted_ = true;
+  fitImage();
+  viewport()->update();
+}
+
+QImage ImageOverlayView::maskOverlay() const {
+  if (mask_.isNull()) return QImage();
+  QImage overlay(mask_.size(), QImage::Format_ARGB32);
+  overlay.fill(Qt::transparent);
+  const QRgb set = qRgba(maskColour_.red(), maskColour_.green(), maskColour_.blue(),
+                         std::clamp(int(std::lround(255 * maskOpacity_)), 0, 255));
+  // Premultiplication is left to QPixmap: ARGB32 is straight alpha.
+  for (int y = 0; y < mask_.height(); ++y) {
+    const uchar* in = mask_.constScanLine(y);
+    auto* out = reinterpret_cast<QRgb*>(overlay.scanLine(y));
+    for (int x = 0; x < mask_.width(); ++x)
+      if (in[x]) out[x] = set;
+  }
+  return overlay;
+}
+
+void ImageOverlayView::setMask(const QImage& mask, const QColor& colour, double opacity) {
+  mask_ = mask.isNull() ? QImage() : mask.convertToFormat(QImage::Format_Grayscale8);
+  maskColour_ = colour;
+  maskOpacity_ = opacity;
+  maskItem_->setPixmap(mask_.isNull() ? QPixmap() : QPixmap::fromImage(maskOverlay()));
+  viewport()->update();
+}
+
+void ImageOverlayView::setPath(const QPolygonF& points, const QColor& colour) {
+  path_ = points;
+  pathColour_ = colour;
+  viewport()->update();
+}
+
+void ImageOverlayView::setRectangle(const QRect& rect, const QColor& colour) {
+  rect_ = rect;
+  rectColour_ = colour;
+  viewport()->update();
+}
+
+void ImageOverlayView::clear(const QString& text) {
+  setImage(QImage());
+  if (!text.isNull()) emptyText_ = text;
+}
+
+void ImageOverlayView::setEmptyText(const QString& text) {
+  emptyText_ = text;
+  viewport()->update();
+}
+
+void ImageOverlayView::fitImage() {
+  resetTransform();
+  zoom_ = 1;
+  if (image_.isNull()) return;
+  fitInView(sceneRect(), Qt::KeepAspectRatio);
+}
+
+void ImageOverlayView::wheelEvent(QWheelEvent* event) {
+  if (image_.isNull()) return;
+  const double notches = event->angleDelta().y() / 120.0;
+  if (notches == 0) return;
+  const double factor = std::pow(kWheelStep, notches);
+  const double next = std::clamp(zoom_ * factor, kMinZoom, kMaxZoom);
+  if (next == zoom_) return;
+  scale(next / zoom_, next / zoom_);  // about the cursor (AnchorUnderMouse)
+  zoom_ = next;
+  fitted_ = false;
+  event->accept();
+}
+
+void ImageOverlayView::resizeEvent(QResizeEvent* event) {
+  QGraphicsView::resizeEvent(event);
+  if (fitted_) fitImage();
+}
+
+void ImageOverlayView::mouseDoubleClickEvent(QMouseEvent* event) {
+  fitted_ = true;
+  fitImage();
+  event->accept();
+}
+
+void ImageOverlayView::drawForeground(QPainter* painter, const QRectF& rect) {
+  QGraphicsView::drawForeground(painter, rect);
+  if (image_.isNull()) {
+    if (emptyText_.isEmpty()) return;
+    painter->save();
+    painter->resetTransform();
+    painter->setPen(QColor(200, 200, 210));
+    painter->drawText(viewport()->rect().adjusted(20, 20, -20, -20), Qt::AlignCenter | Qt::TextWordWrap, emptyText_);
+    painter->restore();
+    return;
+  }
+  painter->save();
+  // Scene units are image pixels; OpenCV's pixel (u, v) is the square [u, u + 1) x [v, v + 1).
+  if (!rect_.isEmpty()) {
+    QPen pen(rectColour_, 2, Qt::DashLine);
+    pen.setCosmetic(true);
+    painter->setPen(pen);
+    painter->setBrush(Qt::NoBrush);
+    painter->drawRect(QRectF(rect_));
+  }
+  if (!path_.isEmpty()) {
+    const QPolygonF centres = path_.translated(0.5, 0.5);
+    QPen line(pathColour_, 2);
+    line.setCosmetic(true);
+    painter->setPen(line);
+    painter->drawPolyline(centres);
+    QPen dots(pathColour_.lighter(130), 6, Qt::SolidLine, Qt::RoundCap);
+    dots.setCosmetic(true);
+    painter->setPen(dots);
+    painter->drawPoints(centres);
+  }
+  painter->restore();
+}
+
+}  // namespace wb

@@ -1,0 +1,67 @@
+#pragma once
+// An image with what a page found in it drawn over it (issue 19 item 6): a
+// mask as a semi-transparent colour, a polyline with a dot at each vertex and
+// a rectangle, in image pixels. The wheel zooms about the cursor, a drag pans,
+// a double click fits the image to the view again (as does a resize until the
+// user has zoomed). A QGraphicsView, no OpenCV: the page converts its results.
+#include <QColor>
+#include <QGraphicsView>
+#include <QImage>
+#include <QPolygonF>
+#include <QRect>
+#include <QString>
+
+class QGraphicsPixmapItem;
+
+namespace wb {
+
+class ImageOverlayView : public QGraphicsView {
+  Q_OBJECT
+
+ public:
+  explicit ImageOverlayView(QWidget* parent = nullptr);
+
+  // A new image: the overlays go, the view fits it.
+  void setImage(const QImage& image);
+  // `mask` is Format_Grayscale8 of the image's size, non-zero = set; drawn in `colour` at `opacity`.
+  void setMask(const QImage& mask, const QColor& colour = QColor(255, 40, 200), double opacity = 0.45);
+  // Pixel coordinates as OpenCV gives them (integers at pixel centres).
+  void setPath(const QPolygonF& points, const QColor& colour = QColor(40, 230, 255));
+  // An empty rectangle hides it.
+  void setRectangle(const QRect& rect, const QColor& colour = QColor(255, 210, 0));
+  // The image, the mask and the overlays gone; `text` shown in their place.
+  void clear(const QString& text = QString());
+  void setEmptyText(const QString& text);
+
+  const QImage& image() const { return image_; }
+  // The mask as given to setMask (null when none is shown).
+  const QImage& mask() const { return mask_; }
+  // The mask as drawn: ARGB32, transparent where it is not set.
+  QImage maskOverlay() const;
+  QPolygonF path() const { return path_; }
+  QRect rectangle() const { return rect_; }
+  // Image pixels per screen pixel relative to fitting: 1 when fitted.
+  double zoomFactor() const { return zoom_; }
+  void fitImage();
+
+ protected:
+  void wheelEvent(QWheelEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void drawForeground(QPainter* painter, const QRectF& rect) override;
+
+ private:
+  QImage image_, mask_;
+  QPolygonF path_;
+  QRect rect_;
+  QColor maskColour_;
+  double maskOpacity_ = 0.45;
+  QString emptyText_;
+  QGraphicsPixmapItem* imageItem_ = nullptr;
+  QGraphicsPixmapItem* maskItem_ = nullptr;
+  QColor pathColour_, rectColour_;
+  double zoom_ = 1;
+  bool fitted_ = true;  // follows resizes until the user zooms
+};
+
+}  // namespace wb
