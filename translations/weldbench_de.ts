@@ -4825,6 +4825,14 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>No skeleton: %1</source>
         <translation>Kein Skelett: %1</translation>
     </message>
+    <message>
+        <source>Show in the main window</source>
+        <translation>Im Hauptfenster zeigen</translation>
+    </message>
+    <message>
+        <source>Opens the frame&apos;s cloud in the main window (unless it is shown there) and draws the seam&apos;s 3-D samples over it.</source>
+        <translation>Öffnet die Punktwolke des Frames im Hauptfenster (sofern sie dort nicht schon angezeigt wird) und zeichnet die 3-D-Stützpunkte der Naht darüber.</translation>
+    </message>
 </context>
 <context>
     <name>wb::SessionManager</name>

@@ -4823,6 +4823,14 @@ Save it anyway, with the warning in its header?</source>
         <source>No skeleton: %1</source>
         <translation>无骨架：%1</translation>
     </message>
+    <message>
+        <source>Show in the main window</source>
+        <translation>在主窗口中显示</translation>
+    </message>
+    <message>
+        <source>Opens the frame&apos;s cloud in the main window (unless it is shown there) and draws the seam&apos;s 3-D samples over it.</source>
+        <translation>在主窗口中打开该帧的点云（若尚未显示），并在其上绘制焊缝的三维采样点。</translation>
+    </message>
 </context>
 <context>
     <name>wb::SessionManager</name>

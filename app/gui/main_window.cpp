@@ -41,6 +41,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <functional>
+#include <memory>
 
 #include "algorithms/io/cloud_io.h"
 #include "app/gui/cloud_loader.h"
@@ -868,9 +869,30 @@ PlanningPage* MainWindow::showPlanningPage() {
 QWidget* MainWindow::showSegmentPage() {
   if (!segmentWindow_) {
     // Its own window beside the scan, like the hand-eye page; it reads its own files.
-    segmentWindow_ = new SegmentPage(this);
-    segmentWindow_->setWindowFlag(Qt::Window);
-    segmentWindow_->resize(1500, 950);
+    auto* page = new SegmentPage(this);
+    segmentWindow_ = page;
+    page->setWindowFlag(Qt::Window);
+    page->resize(1500, 950);
+    // A seam drawn here belongs to the cloud it was drawn over.
+    connect(this, &MainWindow::cloudShown, this,
+            [this] { view_->removeOverlay(QLatin1String(SegmentPage::kSeamOverlay)); });
+    // The seam over its frame's cloud here: the cloud opened (as File > Open would) unless it is shown.
+    connect(page, &SegmentPage::mainViewRequested, this, [this, page](const QString& cloudPath) {
+      const Overlay seam = page->seamOverlay();
+      if (QFileInfo(currentFile()) == QFileInfo(cloudPath)) {
+        view_->setOverlay(QLatin1String(SegmentPage::kSeamOverlay), seam);
+      } else {
+        if (!openFileAsking(cloudPath)) return;
+        auto once = std::make_shared<QMetaObject::Connection>();
+        *once = connect(this, &MainWindow::cloudShown, this, [this, once, seam, cloudPath](const QString& shown) {
+          disconnect(*once);
+          if (QFileInfo(shown) == QFileInfo(cloudPath))
+            view_->setOverlay(QLatin1String(SegmentPage::kSeamOverlay), seam);
+        });
+      }
+      raise();
+      activateWindow();
+    });
   }
   segmentWindow_->setWindowTitle(tr("Find weld seam in image"));
   segmentWindow_->show();

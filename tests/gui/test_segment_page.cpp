@@ -5,7 +5,8 @@
 // shows (the image view's mask, and the result's) is pixel for pixel the mask
 // the real `weldbench-cli segment` writes for the same image, frame and
 // parameters, and the ROI, mask size, confidence and skeleton samples are the
-// CLI's. A model file that is not a network, and an image that does not
+// CLI's. Show in the main window opens the frame's cloud there with the seam
+// over it. A model file that is not a network, and an image that does not
 // exist, show a message naming the file and leave the shown result as it was.
 //
 // The comparison runs twice, at two mask probabilities: the default (0.5) when
@@ -18,6 +19,7 @@
 // run find no weld, the CLI must refuse it too, with the same message.
 #include <QAction>
 #include <QApplication>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
@@ -229,6 +231,26 @@ class SegmentPageTest : public QObject {
   }
 
  private slots:
+
+  // Show in the main window: the frame's cloud opened there, the seam's 3-D samples drawn over it.
+  void showsTheSeamInTheMainWindow() {
+    auto* button = page_->findChild<QPushButton*>(QStringLiteral("segmentMainViewButton"));
+    QVERIFY(button != nullptr);
+    const wb::SegmentResult* r = page_->result();
+    QCOMPARE(button->isEnabled(), r->skeleton.points.size() >= 2);
+    if (!button->isEnabled()) QSKIP("this network's mask gives no 3-D seam on the pipe frame");
+    QSignalSpy shown(window_.get(), &wb::MainWindow::cloudShown);
+    QTest::mouseClick(button, Qt::LeftButton);
+    QVERIFY(shown.wait(60000));
+    QCOMPARE(QFileInfo(window_->currentFile()), QFileInfo(kPrefix + QStringLiteral(".pcd")));
+    QTRY_VERIFY(window_->view()->overlayNames().contains(QStringLiteral("segment_seam")));
+    // Asked again with the cloud shown: no second load, the seam stays.
+    QTest::mouseClick(button, Qt::LeftButton);
+    QTest::qWait(200);
+    QCOMPARE(shown.count(), 1);
+    QVERIFY(window_->view()->overlayNames().contains(QStringLiteral("segment_seam")));
+    wb::test::saveScreenshot(window_->grabWindowImage(), "segment_main_window.png");
+  }
 
   void aBadModelShowsItsMessageAndKeepsTheResult() {
     const wb::SegmentResult* before = page_->result();

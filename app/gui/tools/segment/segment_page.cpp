@@ -31,8 +31,6 @@ namespace wb {
 
 namespace {
 
-const QString kSeamOverlay = QStringLiteral("segment_seam");
-
 // The mask in the image and its points in the 3-D view; the skeleton; the ROI.
 const QColor kMaskColour(255, 40, 200), kSkeletonColour(40, 230, 255), kRoiColour(255, 210, 0);
 // The frame's points in 3-D: outside the ROI, inside it.
@@ -82,6 +80,8 @@ QString swatch(const QColor& c) {
 }
 
 }  // namespace
+
+const char* const SegmentPage::kSeamOverlay = "segment_seam";
 
 SegmentPage::SegmentPage(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("segmentPage"));
@@ -176,6 +176,12 @@ void SegmentPage::buildUi() {
   summary_->setWordWrap(true);
   summary_->setText(tr("No result yet."));
   resultLayout->addWidget(summary_);
+  mainViewButton_ = new QPushButton(tr("Show in the main window"), resultGroup);
+  mainViewButton_->setObjectName(QStringLiteral("segmentMainViewButton"));
+  mainViewButton_->setToolTip(
+      tr("Opens the frame's cloud in the main window (unless it is shown there) and draws the seam's 3-D samples "
+         "over it."));
+  resultLayout->addWidget(mainViewButton_, 0, Qt::AlignLeft);
 
   auto* left = new QWidget(this);
   auto* leftLayout = new QVBoxLayout(left);
@@ -238,6 +244,9 @@ void SegmentPage::buildUi() {
 
   connect(runButton_, &QPushButton::clicked, this, &SegmentPage::run);
   connect(cancelButton_, &QPushButton::clicked, this, &SegmentPage::cancel);
+  connect(mainViewButton_, &QPushButton::clicked, this, [this] {
+    if (result_ && !seamOverlay().empty()) emit mainViewRequested(result_->cloudPath);
+  });
   connect(&jobs_, &JobRunner::progressChanged, progress_, &QProgressBar::setValue);
   connect(&jobs_, &JobRunner::stepChanged, this,
           [this](const QString& step) { setStatus(tr("Finding the weld… %1").arg(step), false); });
@@ -306,6 +315,10 @@ void SegmentPage::updateButtons() {
   const bool busy = jobs_.isBusy();
   runButton_->setEnabled(!busy && !imageFile().isEmpty() && segmenterParams_->isValid() && skeletonParams_->isValid());
   cancelButton_->setEnabled(busy);
+  // The main window opens clouds, not depth images.
+  mainViewButton_->setEnabled(!busy && result_ &&
+                              result_->cloudPath.endsWith(QStringLiteral(".pcd"), Qt::CaseInsensitive) &&
+                              !seamOverlay().empty());
   for (QLineEdit* e : {imageEdit_, cloudEdit_, intrinsicsEdit_, modelEdit_}) e->setReadOnly(busy);
 }
 
@@ -344,6 +357,7 @@ void SegmentPage::run() {
   jobs_.start(tr("Finding the weld…"), [=](Progress& progress) -> JobRunner::Finish {
     auto r = std::make_shared<SegmentResult>();
     r->imagePath = imagePath;
+    r->cloudPath = cloudPath;
     r->withFrame = withFrame;
     progress.setStep(reading);
     vision::Frame frame;
@@ -414,6 +428,7 @@ void SegmentPage::onFinished(std::shared_ptr<SegmentResult> result, const QStrin
   result_ = std::move(result);
   progress_->setValue(1000);
   showResult();
+  updateButtons();
   emit finished(true);
 }
 
@@ -436,25 +451,32 @@ void SegmentPage::showResult() {
 
   // The frame in 3-D, looked at as the camera sees it, with the seam's points over it.
   viewBox_->setVisible(r.withFrame);
-  view_->removeOverlay(kSeamOverlay);
-  if (r.withFrame && r.skeleton.points.size() >= 2) {
-    Overlay o;
-    Overlay::Polyline line;
-    line.points = r.skeleton.points;
-    line.colour = kSkeletonColour;
-    line.width_px = 3;
-    line.on_top = true;
-    o.polylines.push_back(line);
-    Overlay::Points dots;
-    dots.points = r.skeleton.points;
-    dots.colour = kSkeletonColour.lighter(130);
-    dots.size_px = 7;
-    o.points.push_back(dots);
-    o.on_top = true;
-    view_->setOverlay(kSeamOverlay, o);
-  }
+  const Overlay seam = seamOverlay();
+  if (seam.empty())
+    view_->removeOverlay(QLatin1String(kSeamOverlay));
+  else
+    view_->setOverlay(QLatin1String(kSeamOverlay), seam);
   if (r.withFrame && r.cloud && !r.cloud->empty())
     view_->setViewFrom(Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0, -1, 0));  // from the camera, image up
+}
+
+Overlay SegmentPage::seamOverlay() const {
+  Overlay o;
+  if (!result_ || !result_->withFrame || result_->skeleton.points.size() < 2) return o;
+  // Over the points: the seam lies on the surface the points show.
+  Overlay::Polyline line;
+  line.points = result_->skeleton.points;
+  line.colour = kSkeletonColour;
+  line.width_px = 3;
+  line.on_top = true;
+  o.polylines.push_back(line);
+  Overlay::Points dots;
+  dots.points = result_->skeleton.points;
+  dots.colour = kSkeletonColour.lighter(130);
+  dots.size_px = 7;
+  o.points.push_back(dots);
+  o.on_top = true;
+  return o;
 }
 
 // The numbers, in the current language (again after a language change).

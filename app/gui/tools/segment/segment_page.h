@@ -8,7 +8,8 @@
 // and weldSkeletonDecl(). The network runs through the JobRunner; the image
 // view shows the mask over the image, the skeleton's samples and the ROI, the
 // text its confidence, size, ROI and timings; with a frame the seam's 3-D
-// points are drawn over the frame's cloud. A failed run (a bad image or model,
+// points are drawn over the frame's cloud in the page's 3-D view, and "Show
+// in the main window" opens that cloud there with the seam over it. A failed run (a bad image or model,
 // no weld) shows its message and keeps the shown result.
 #include <QImage>
 #include <QWidget>
@@ -18,6 +19,7 @@
 #include "algorithms/vision/weld_segmenter.h"
 #include "algorithms/vision/weld_skeleton.h"
 #include "widgets/job_runner.h"
+#include "widgets/view/cloud_overlay.h"
 
 class QLabel;
 class QLineEdit;
@@ -33,8 +35,9 @@ class StagePanel;
 // One run's outcome, as the page shows it.
 struct SegmentResult {
   QString imagePath;
-  QString model;  // the network's source ("the shipped weld network" or the file)
-  cv::Mat image;  // as read (CV_8UC1, CV_16UC1 or CV_8UC3)
+  QString cloudPath;  // the frame's cloud or depth image (empty without a frame)
+  QString model;      // the network's source ("the shipped weld network" or the file)
+  cv::Mat image;      // as read (CV_8UC1, CV_16UC1 or CV_8UC3)
   vision::WeldSegmentation segmentation;
   vision::WeldSkeleton skeleton;
   QString skeletonError;  // why there is no skeleton (empty when there is one)
@@ -77,11 +80,19 @@ class SegmentPage : public QWidget {
   QString statusText() const;
   QString summaryText() const;
 
+  // The overlay name and drawing of the seam's 3-D samples (empty without a frame or with fewer than 2 points),
+  // for this page's view and the main window's.
+  static const char* const kSeamOverlay;
+  Overlay seamOverlay() const;
+
   // The page as shown, with the 3-D view's OpenGL content.
   QImage renderToImage();
 
  signals:
   void finished(bool ok);
+  // "Show in the main window": the main window opens `cloudPath` (the frame's .pcd) unless it shows it already
+  // and draws seamOverlay() over it.
+  void mainViewRequested(const QString& cloudPath);
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -105,6 +116,7 @@ class SegmentPage : public QWidget {
   StagePanel* skeletonParams_ = nullptr;
   QPushButton* runButton_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
+  QPushButton* mainViewButton_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* status_ = nullptr;
   QLabel* warnings_ = nullptr;
