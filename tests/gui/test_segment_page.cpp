@@ -1,5 +1,5 @@
-// Tools > Find weld seam in image under Xvfb (issue 19 item 6): the menu
-// action opens the segmentation page; the bundled pipe frame's image is typed
+// Tools > Find weld seam in image under Xvfb (issue 19 item 6): Alt+T, F
+// opens the segmentation page; the bundled pipe frame's image is typed
 // into the image field (its PREFIX.pcd and PREFIX.yaml are proposed), a click
 // on Find the weld runs the network on the worker thread. The mask the page
 // shows (the image view's mask, and the result's) is pixel for pixel the mask
@@ -101,7 +101,15 @@ class SegmentPageTest : public QObject {
     QCOMPARE(action->text(), QStringLiteral("&Find weld seam in image…"));
     auto* tools = window_->findChild<QMenu*>(QStringLiteral("toolsMenu"));
     QVERIFY(tools->actions().contains(action));
-    action->trigger();
+    // Alt+T opens Tools, F its "Find weld seam in image…".
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    QSignalSpy triggered(action, &QAction::triggered);
+    QTest::keyClick(window_.get(), Qt::Key_T, Qt::AltModifier);
+    QTRY_VERIFY(qobject_cast<QMenu*>(QApplication::activePopupWidget()) != nullptr);
+    QCOMPARE(QApplication::activePopupWidget()->objectName(), QStringLiteral("toolsMenu"));
+    QTest::keyClick(QApplication::activePopupWidget(), Qt::Key_F);
+    QTRY_COMPARE(triggered.count(), 1);
     page_ = window_->findChild<wb::SegmentPage*>();
     QVERIFY(page_ != nullptr);
     QVERIFY(QTest::qWaitForWindowExposed(page_));
