@@ -1,6 +1,7 @@
 // The default T-joint inspection (see tjoint_inspection.h): no hand-set
 // ranges, any camera frame, every slice along the weld.
 #include "algorithms/inspection/tjoint_inspection.h"
+#include "algorithms/core/stopwatch.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -178,8 +179,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kDeg = M_PI / 180.0;
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 using Plane = geometry::PlaneModel;
 using Moments = geometry::PlaneMoments;  // relative to an origin near the data

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/stopwatch.h"
 #include "algorithms/features/cloud_spacing.h"
 #include "algorithms/features/normals_stage.h"
 #include "algorithms/filters/voxel_grid_stage.h"
@@ -156,8 +157,6 @@ const StageDecl& tjointPaperDecl() {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
 [[noreturn]] void fail(const Cloud& cloud, const std::string& problem) {
   throwInput(cloud.source.empty() ? std::string("scan") : cloud.source, "tjoint (paper method): " + problem);
 }

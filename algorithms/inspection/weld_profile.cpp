@@ -1,4 +1,5 @@
 #include "algorithms/inspection/weld_profile.h"
+#include "algorithms/core/robust_stats.h"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -11,13 +12,6 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
 
 // Least squares of the hinge y = a0 + [x < b] (c1 (b - x) + c2 (b - x)^2)
 // for any toe b in O(log n): the normal equations need only sums of x^k
@@ -147,7 +141,7 @@ ToeFit fitHinge(const std::vector<Eigen::Vector2d>& all, double x_lo, double x_h
     }
     std::vector<double> absres(res.size());
     for (std::size_t i = 0; i < res.size(); ++i) absres[i] = std::abs(res[i]);
-    const double scale = std::max(floor_sigma, 1.4826 * median(absres));
+    const double scale = std::max(floor_sigma, 1.4826 * upperMedian(absres));
     std::vector<Eigen::Vector2d> kept;
     kept.reserve(pts.size());
     for (std::size_t i = 0; i < pts.size(); ++i)
@@ -212,7 +206,7 @@ ToeFit fitSteepToe(const std::vector<Eigen::Vector2d>& pts, double toe, double p
       absres.push_back(std::abs(e_v));
       sse += e_v * e_v;
     }
-    const double scale = std::max(std::max(sigma, 1e-4), 1.4826 * median(absres));
+    const double scale = std::max(std::max(sigma, 1e-4), 1.4826 * upperMedian(absres));
     std::vector<Eigen::Vector2d> kept;
     for (std::size_t i = 0; i < face.size(); ++i)
       if (absres[i] <= 4 * scale) kept.push_back(face[i]);
@@ -389,7 +383,7 @@ FaceFit fitFace(const std::vector<Eigen::Vector2d>& all, const Eigen::Vector2d& 
       absres[i] = std::abs(e);
       sse += e * e;
     }
-    const double scale = std::max(floor_sigma, 1.4826 * median(absres));
+    const double scale = std::max(floor_sigma, 1.4826 * upperMedian(absres));
     std::vector<Sample> kept;
     kept.reserve(s.size());
     for (std::size_t i = 0; i < s.size(); ++i)

@@ -27,6 +27,7 @@
 #include <cmath>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/stopwatch.h"
 #include "algorithms/filters/pass_through_stage.h"
 #include "algorithms/filters/radius_outlier_stage.h"
 #include "algorithms/planning/mesh_planner_internal.h"
@@ -38,10 +39,6 @@ using Eigen::Vector3d;
 using nlohmann::json;
 
 namespace {
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 struct PaperLine {
   Vector3d centroid, direction;

@@ -1,4 +1,5 @@
 #include "algorithms/planning/mesh_planner.h"
+#include "algorithms/core/stopwatch.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -309,10 +310,6 @@ void meshWeldPoints(MeshCrossing& c, const Vector3d& du, const Vector3d& dl, dou
 }
 
 namespace {
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // An even stride through `idx` giving at most `max` of them.
 std::vector<int> strided(const std::vector<int>& idx, std::size_t max) {

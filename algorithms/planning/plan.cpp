@@ -1,4 +1,5 @@
 #include "algorithms/planning/plan.h"
+#include "algorithms/core/json_output.h"
 
 #include <algorithm>
 #include <cctype>
@@ -16,15 +17,7 @@ namespace {
 
 using nlohmann::json;
 
-json transformJson(const Eigen::Isometry3d& t) {
-  json m = json::array();
-  for (int r = 0; r < 4; ++r) {
-    json row = json::array();
-    for (int c = 0; c < 4; ++c) row.push_back(t.matrix()(r, c));
-    m.push_back(row);
-  }
-  return m;
-}
+json transformJson(const Eigen::Isometry3d& t) { return matrix4Json(t.matrix()); }
 
 }  // namespace
 

@@ -1,4 +1,5 @@
 #include "algorithms/planning/saddle_planner.h"
+#include "algorithms/core/stopwatch.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -134,8 +135,6 @@ const StageDecl& saddlePlannerDecl() {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
 geometry::CylinderModel cylinderOf(const PipeAxis& p) {
   geometry::CylinderModel m;
   m.point = p.point;

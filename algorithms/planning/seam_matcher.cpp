@@ -1,4 +1,7 @@
 #include "algorithms/planning/seam_matcher.h"
+#include "algorithms/core/json_output.h"
+#include "algorithms/core/robust_stats.h"
+#include "algorithms/core/stopwatch.h"
 
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
@@ -42,20 +45,7 @@ constexpr double kTukeyC = 4.685;
 constexpr double kRefineFactor = 3;
 constexpr double kRefineFloor = 0.01;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-json matrixJson(const Isometry3d& t) {
-  json m = json::array();
-  for (int r = 0; r < 4; ++r) m.push_back({t.matrix()(r, 0), t.matrix()(r, 1), t.matrix()(r, 2), t.matrix()(r, 3)});
-  return m;
-}
+json matrixJson(const Isometry3d& t) { return matrix4Json(t.matrix()); }
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr toCloud(const std::vector<Vector3d>& pts) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr c(new pcl::PointCloud<pcl::PointXYZ>);
@@ -205,9 +195,9 @@ Observation observe(const std::vector<Vector3d>& in, bool clean) {
         ys.push_back(in[k].y());
         zs.push_back(in[k].z());
       }
-      dev[i] = (in[i] - Vector3d(median(xs), median(ys), median(zs))).norm();
+      dev[i] = (in[i] - Vector3d(upperMedian(xs), upperMedian(ys), upperMedian(zs))).norm();
     }
-    const double thr = std::max(6 * median(dev), 0.1);
+    const double thr = std::max(6 * upperMedian(dev), 0.1);
     for (std::size_t i = 0; i < n; ++i)
       if (dev[i] <= thr) {
         o.kept.push_back(in[i]);
@@ -380,7 +370,7 @@ IcpOutcome icpToCurve(const ModelCurve& model, const Observation& o, const std::
     for (std::size_t k = 0; k < idx.size(); ++k)
       if (!out.feet[k].beyond && r[k] <= pair_mm) used.push_back(r[k]);
     if (used.size() < 6) break;
-    const double scale = std::max(1.4826 * median(used), kMinScaleMm);
+    const double scale = std::max(1.4826 * upperMedian(used), kMinScaleMm);
     const double cut = kTukeyC * scale;
     Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();

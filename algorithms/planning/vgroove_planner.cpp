@@ -1,4 +1,5 @@
 #include "algorithms/planning/vgroove_planner.h"
+#include "algorithms/core/stopwatch.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
@@ -316,8 +317,6 @@ std::vector<double> smoothPolynomial(const std::vector<double>& s, const std::ve
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
 double cross2(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 double percentile(std::vector<double> v, double f) {

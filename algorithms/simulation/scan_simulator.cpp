@@ -1,4 +1,5 @@
 #include "algorithms/simulation/scan_simulator.h"
+#include "algorithms/core/json_output.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,11 +24,7 @@ namespace sim {
 
 nlohmann::json jvec(const Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
-nlohmann::json jmatrix(const Eigen::Matrix4d& m) {
-  nlohmann::json j = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) j.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
-  return j;
-}
+nlohmann::json jmatrix(const Eigen::Matrix4d& m) { return matrix4Json(m); }
 
 nlohmann::json ScanFrame::jpoint(const Vector3d& p) const { return jvec(point(p)); }
 nlohmann::json ScanFrame::jdir(const Vector3d& v) const { return jvec(dir(v).normalized()); }

@@ -1,4 +1,5 @@
 #include "algorithms/vision/seam_lift.h"
+#include "algorithms/core/stopwatch.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -11,13 +12,6 @@ namespace wb::vision {
 namespace {
 
 using Eigen::Vector3d;
-
-double elapsedMs(std::chrono::steady_clock::time_point& t) {
-  const auto now = std::chrono::steady_clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(now - t).count();
-  t = now;
-  return ms;
-}
 
 // Least-squares line b = m a + c over samples [i0, i1) from prefix sums.
 struct Sums {
@@ -272,12 +266,12 @@ MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std:
     chainOptions.roi = (options.chains.roi & whole) - crop.tl();
   }
   const EdgeMap map = detectEdges(frame.image(crop), options.edges);
-  out.timing_ms["edges"] = elapsedMs(t);
+  out.timing_ms["edges"] = lapMs(t);
   std::vector<EdgeChain> chains = linkEdgeChains(map.edges, map.direction_deg, chainOptions);
   for (EdgeChain& c : chains)
     for (cv::Point& p : c.pixels) p += crop.tl();
   out.candidate_chains = chains.size();
-  out.timing_ms["chains"] = elapsedMs(t);
+  out.timing_ms["chains"] = lapMs(t);
   if (chains.empty())
     throwInput(source, "no edge chain of at least " + std::to_string(options.chains.min_length_px) +
                            " px in the region of interest");
@@ -329,7 +323,7 @@ MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std:
     }
     out.chains.push_back(std::move(chain));
   }
-  out.timing_ms["lift"] = elapsedMs(t);
+  out.timing_ms["lift"] = lapMs(t);
   if (out.chains.empty())
     throwInput(source, "no seam in the region of interest: none of its " + std::to_string(out.candidate_chains) +
                            " edge chains lies on a groove of the depth map");
@@ -360,7 +354,7 @@ MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std:
   out.length_mm = out.fit.curve.length();
   const auto count = static_cast<std::size_t>(std::max(2.0, std::round(out.length_mm / options.spacing_mm) + 1));
   out.points = traj::sampleEqualArcLength(out.fit.curve, count);
-  out.timing_ms["fit"] = elapsedMs(t);
+  out.timing_ms["fit"] = lapMs(t);
   return out;
 }
 

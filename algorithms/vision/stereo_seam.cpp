@@ -1,4 +1,6 @@
 #include "algorithms/vision/stereo_seam.h"
+#include "algorithms/core/robust_stats.h"
+#include "algorithms/core/stopwatch.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -16,18 +18,6 @@ namespace wb::vision {
 namespace {
 
 using Eigen::Vector3d;
-
-double elapsedMs(std::chrono::steady_clock::time_point& t) {
-  const auto now = std::chrono::steady_clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(now - t).count();
-  t = now;
-  return ms;
-}
-
-double median(std::vector<double>& v) {
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
 
 // An image with the mean and standard deviation of its (2 half + 1)^2 window at every pixel (box filters), so
 // that Eq. 7 is (sum of products - n mean_a mean_b) / (n sd_a sd_b) and only the products are summed per d.
@@ -295,7 +285,7 @@ StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& optio
     roi = cv::boundingRect(rmask);
     if (roi.empty()) throwInput(source, "the region of interest lies outside the rectified left image");
   }
-  out.timing_ms["rectify"] = elapsedMs(t);
+  out.timing_ms["rectify"] = lapMs(t);
 
   const int margin = static_cast<int>(std::ceil(4 * options.edges.sigma_px)) + 3;
   const cv::Rect crop = cv::Rect(roi.x - margin, roi.y - margin, roi.width + 2 * margin, roi.height + 2 * margin) &
@@ -303,7 +293,7 @@ StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& optio
   ChainOptions chainOptions = options.chains;
   chainOptions.roi = roi - crop.tl();
   EdgeMap map = detectEdges(left(crop), options.edges);
-  out.timing_ms["edges"] = elapsedMs(t);
+  out.timing_ms["edges"] = lapMs(t);
   // Only edge pixels beside a narrow dark line are chained: a plate's border (dark on one side) is not, and
   // so cannot join the seam's edges where they meet it.
   cv::Mat smooth;
@@ -329,7 +319,7 @@ StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& optio
   for (EdgeChain& c : chains)
     for (cv::Point& p : c.pixels) p += crop.tl();
   out.candidate_chains = chains.size();
-  out.timing_ms["chains"] = elapsedMs(t);
+  out.timing_ms["chains"] = lapMs(t);
   if (edgePixels == 0) throwInput(source, "no edge pixel in the region of interest");
   if (chains.empty())
     throwInput(source, "no seam in the region of interest: no chain of at least " +
@@ -408,12 +398,12 @@ StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& optio
         ds.clear();
         for (std::size_t j = i > kWindow ? i - kWindow : 0; j < std::min(cs.size(), i + kWindow + 1); ++j)
           if (cs[j].ok) ds.push_back(cs[j].d);
-        keep[i] = ds.size() >= 3 && std::abs(cs[i].d - median(ds)) <= options.max_disparity_dev_px;
+        keep[i] = ds.size() >= 3 && std::abs(cs[i].d - upperMedian(ds)) <= options.max_disparity_dev_px;
       }
       for (std::size_t i = 0; i < cs.size(); ++i) cs[i].ok = cs[i].ok && keep[i];
     }
   }
-  out.timing_ms["match"] = elapsedMs(t);
+  out.timing_ms["match"] = lapMs(t);
 
   // Triangulation into the left camera's frame, and the filter along each chain.
   Eigen::Matrix3d R1;
@@ -438,7 +428,7 @@ StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& optio
       xs.clear(), ys.clear(), zs.clear();
       for (std::size_t b = a > kWindow ? a - kWindow : 0; b < std::min(idx.size(), a + kWindow + 1); ++b)
         xs.push_back(pts[idx[b]].x()), ys.push_back(pts[idx[b]].y()), zs.push_back(pts[idx[b]].z());
-      const Vector3d m(median(xs), median(ys), median(zs));
+      const Vector3d m(upperMedian(xs), upperMedian(ys), upperMedian(zs));
       if (xs.size() >= 3 && (pts[idx[a]] - m).norm() <= options.max_deviation_mm)
         lifted.push_back(pts[idx[a]]);
       else
@@ -446,7 +436,7 @@ StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& optio
     }
   }
   out.triangulated = lifted;
-  out.timing_ms["triangulate"] = elapsedMs(t);
+  out.timing_ms["triangulate"] = lapMs(t);
   if (lifted.size() < 2)
     throwInput(source, "only " + std::to_string(lifted.size()) + " of the seam's " + std::to_string(out.candidates) +
                            " chain pixels found a match in the right image");
@@ -476,7 +466,7 @@ StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& optio
   out.length_mm = out.fit.curve.length();
   const auto count = static_cast<std::size_t>(std::max(2.0, std::round(out.length_mm / options.spacing_mm) + 1));
   out.points = traj::sampleEqualArcLength(out.fit.curve, count);
-  out.timing_ms["fit"] = elapsedMs(t);
+  out.timing_ms["fit"] = lapMs(t);
   return out;
 }
 

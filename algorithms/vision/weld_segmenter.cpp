@@ -1,4 +1,5 @@
 #include "algorithms/vision/weld_segmenter.h"
+#include "algorithms/core/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,10 +17,6 @@ extern const char kShippedWeldModel[];
 extern const std::size_t kShippedWeldModelSize;
 
 namespace {
-
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 cv::Mat grey8(const cv::Mat& image) {
   cv::Mat g;

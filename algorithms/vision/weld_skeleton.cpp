@@ -1,4 +1,5 @@
 #include "algorithms/vision/weld_skeleton.h"
+#include "algorithms/core/stopwatch.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -16,13 +17,6 @@
 
 namespace wb::vision {
 namespace {
-
-double elapsedMs(std::chrono::steady_clock::time_point& t) {
-  const auto now = std::chrono::steady_clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(now - t).count();
-  t = now;
-  return ms;
-}
 
 void checkMask(const cv::Mat& mask, const std::string& source) {
   if (mask.empty()) throwInput(source, "the mask is empty");
@@ -386,18 +380,18 @@ WeldSkeleton extractWeldSkeleton(const cv::Mat& mask, const Frame* frame, const 
   cv::compare(mask(box), 0, padded(cv::Rect(1, 1, box.width, box.height)), cv::CMP_GT);
   const cv::Mat skeleton = zhangSuenThinningSparse(padded, source);
   out.skeleton_px = static_cast<std::size_t>(cv::countNonZero(skeleton));
-  out.timing_ms["thinning"] = elapsedMs(t);
+  out.timing_ms["thinning"] = lapMs(t);
 
   const cv::Point offset = box.tl() - cv::Point(1, 1);
   out.path = skeletonMainPath(skeleton, &out.path_length_px);
   for (auto& p : out.path) p += offset;
-  out.timing_ms["main_path"] = elapsedMs(t);
+  out.timing_ms["main_path"] = lapMs(t);
   if (out.path.size() < 2 || out.path_length_px < o.min_path_px || !(out.path_length_px > 0))
     throwInput(source, refusal + " (its main path is " + formatNumber(out.path_length_px) + " px)");
 
   std::vector<cv::Point2d> path(out.path.begin(), out.path.end());
   out.samples = smoothPath(path, o.samples, o.method);
-  out.timing_ms["smoothing"] = elapsedMs(t);
+  out.timing_ms["smoothing"] = lapMs(t);
 
   if (frame) {
     out.points.reserve(out.samples.size());
@@ -411,7 +405,7 @@ WeldSkeleton extractWeldSkeleton(const cv::Mat& mask, const Frame* frame, const 
       out.points.push_back(frame->intrinsics.backProject(s.x, s.y, z));
       out.point_sample.push_back(i);
     }
-    out.timing_ms["lifting"] = elapsedMs(t);
+    out.timing_ms["lifting"] = lapMs(t);
   }
   return out;
 }

@@ -1,4 +1,5 @@
 #include "calibration/handeye/handeye.h"
+#include "algorithms/core/robust_stats.h"
 
 #include "calibration/handeye/handeye_ceres.h"
 
@@ -31,15 +32,6 @@ constexpr double kChi2Median6 = 5.348;
 // (robust) noise: the given noise is a floor, so that a low median on a few
 // poses, or noise-free data, does not flag ordinary poses.
 constexpr double kMinNoiseScale = 1.0;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  const std::size_t n = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + n, v.end());
-  if (v.size() % 2 == 1) return v[n];
-  const double hi = v[n];
-  return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + n));
-}
 
 std::string fmt(double v, int digits = 3) {
   char buf[64];

@@ -1,4 +1,5 @@
 #include "calibration/pose/rigid.h"
+#include "algorithms/core/json_output.h"
 
 #include <Eigen/SVD>
 #include <cmath>
@@ -51,16 +52,7 @@ Eigen::Matrix3d meanRotation(const std::vector<Eigen::Matrix3d>& rotations) {
   return orthonormalize(sum);
 }
 
-nlohmann::json poseToJson(const Pose& p) {
-  nlohmann::json rows = nlohmann::json::array();
-  const Eigen::Matrix4d m = p.matrix();
-  for (int r = 0; r < 4; ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < 4; ++c) row.push_back(m(r, c));
-    rows.push_back(row);
-  }
-  return rows;
-}
+nlohmann::json poseToJson(const Pose& p) { return matrix4Json(p.matrix()); }
 
 std::string rigidProblem(const Eigen::Matrix4d& m, double tol) {
   if (!m.allFinite()) return "has a value that is not a finite number";

@@ -13,6 +13,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/math_constants.h"
+#include "algorithms/core/robust_stats.h"
 #include "calibration/handeye/handeye_ceres.h"  // silenceSolverLog
 #include "calibration/ucs/cone_fit.h"
 
@@ -65,13 +66,6 @@ class ConeResidual final : public ceres::SizedCostFunction<1, 3, 3, 1> {
   Eigen::Vector3d p_;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  const std::size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + mid, v.end());
-  return v[mid];
-}
-
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * double(v.size() - 1)));
@@ -84,7 +78,7 @@ double quantile(std::vector<double> v, double q) {
 double robustSigma(const std::vector<double>& d) {
   std::vector<double> a(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) a[i] = std::abs(d[i]);
-  return 1.4826 * median(std::move(a));
+  return 1.4826 * upperMedian(std::move(a));
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "calibration/ucs/ucs_calibration.h"
+#include "algorithms/core/json_output.h"
 
 #include <algorithm>
 #include <chrono>
@@ -189,15 +190,7 @@ std::string where(const Eigen::Vector3d& p) {
          formatNumber(std::round(p.z() * 10) / 10) + ")";
 }
 nlohmann::json jvec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-nlohmann::json jmat(const Eigen::Isometry3d& t) {
-  nlohmann::json m = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < 4; ++c) row.push_back(t.matrix()(r, c));
-    m.push_back(row);
-  }
-  return m;
-}
+nlohmann::json jmat(const Eigen::Isometry3d& t) { return matrix4Json(t.matrix()); }
 double ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }

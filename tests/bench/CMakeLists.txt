@@ -115,3 +115,10 @@ if(PCL_REGISTRATION_FOUND)
   add_test(NAME bench_match COMMAND bench_match)
   set_tests_properties(bench_match PROPERTIES LABELS bench)
 endif()
+
+# The segmentation network's accuracy on the validation frames (a report: the tables in algorithms/vision/README.md).
+add_executable(segment_accuracy segment_accuracy.cpp)
+target_link_libraries(segment_accuracy PRIVATE weldbench_vision weldbench_simulation weldbench_warnings)
+target_compile_definitions(segment_accuracy PRIVATE WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME segment_accuracy COMMAND segment_accuracy)
+set_tests_properties(segment_accuracy PROPERTIES LABELS bench)

@@ -1,13 +1,16 @@
 // Edges and edge chains on a 5 MP rendered frame (DESIGN §6: edges and chains <= 60 ms on one core), beside
 // cv::Canny on the same smoothed image and thresholds; the stereo seam (seed 004 §3) on the simulator's S seam
 // pair beside cv::StereoSGBM over the same disparity range on the same rectified pair; the weld skeleton
-// (seed 003 §2.1.3: thinning, main path, smoothing, 3x3 median depth) of a 1920 x 1200 weld mask.
+// (seed 003 §2.1.3: thinning, main path, smoothing, 3x3 median depth) of a 1920 x 1200 weld mask; the
+// segmentation network (DESIGN §6: <= 150 ms on 1920 x 1200, one core) beside the edge-chain seam on the same frame.
 #include <benchmark/benchmark.h>
 
 #include "algorithms/simulation/frame_simulator.h"
 #include "algorithms/vision/edge_chains.h"
 #include "algorithms/vision/edges.h"
+#include "algorithms/vision/seam_lift.h"
 #include "algorithms/vision/stereo_seam.h"
+#include "algorithms/vision/weld_segmenter.h"
 #include "algorithms/vision/weld_skeleton.h"
 
 #include <opencv2/calib3d.hpp>
@@ -146,6 +149,47 @@ void BM_WeldSkeletonPaper003(benchmark::State& state) { weldSkeleton(state, wb::
 
 }  // namespace
 
+// A curved V-groove seen at 0.1 mm per pixel through a 192 x 120 mm field: 1920 x 1200, seed 003's camera.
+const wb::SimulatedFrame& groove1920() {
+  static const wb::SimulatedFrame f = wb::simulateFrame(
+      "curved-vgroove", {{"seed", 1}, {"spacing_mm", 0.1}, {"fov_width_mm", 192}, {"fov_height_mm", 120}});
+  return f;
+}
+
+void BM_WeldSegmenter(benchmark::State& state) {
+  const wb::vision::WeldSegmenter net;
+  const cv::Mat& im = groove1920().frame.image;
+  std::size_t pixels = 0;
+  for (auto _ : state) pixels = net.segment(im).mask_pixels;
+  state.counters["megapixels"] = im.total() / 1e6;
+  state.counters["mask_pixels"] = static_cast<double>(pixels);
+}
+
+void BM_WeldSegmenterAndSkeleton(benchmark::State& state) {
+  const wb::vision::WeldSegmenter net;
+  const auto& f = groove1920();
+  for (auto _ : state) {
+    const auto seg = net.segment(f.frame.image);
+    benchmark::DoNotOptimize(wb::vision::extractWeldSkeleton(seg.mask, &f.frame, {}, "bench"));
+  }
+}
+
+// The peer on the same frame: the edge-chain seam (seed 001), whole image, no ROI.
+void BM_MonoSeamSameFrame(benchmark::State& state) {
+  const auto& f = groove1920();
+  for (auto _ : state) {
+    try {
+      benchmark::DoNotOptimize(wb::vision::findMonoSeam(f.frame, wb::vision::SeamOptions{}, "bench"));
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      break;
+    }
+  }
+}
+
+BENCHMARK(BM_WeldSegmenter)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_WeldSegmenterAndSkeleton)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_MonoSeamSameFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_StereoSeamDefault)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_StereoSeamPaper004)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_StereoSGBM)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();

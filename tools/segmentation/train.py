@@ -70,15 +70,17 @@ def augment(rng, image, weld):
 
 
 def loss_fn(p, t):
-    """Seed 003: 0.5 Dice + 0.25 Focal(alpha 0.25, gamma 2) + 0.25 weighted IoU (soft targets)."""
+    """Seed 003: 0.5 Dice + 0.25 Focal(alpha 0.25, gamma 2) + 0.25 weighted IoU (soft targets).
+    Dice and IoU over the whole batch: per crop, a crop without weld would score 1 unless every
+    pixel were exactly 0, and would drown the crops that hold the weld."""
     eps = 1e-6
-    dims = (1, 2, 3)
+    dims = (0, 1, 2, 3)
     inter = (p * t).sum(dims)
     dice = 1 - (2 * inter + 1) / (p.sum(dims) + t.sum(dims) + 1)
     pc = p.clamp(eps, 1 - eps)
     pt = t * pc + (1 - t) * (1 - pc)
     alpha = t * 0.25 + (1 - t) * 0.75
-    focal = (-alpha * (1 - pt) ** 2 * torch.log(pt)).mean(dims)
+    focal = (-alpha * (1 - pt) ** 2 * torch.log(pt)).mean()
     # Weighted IoU: pixels at the weld's boundary (where the target changes) count five times.
     w = 1 + 4 * torch.abs(torch.nn.functional.avg_pool2d(t, 7, 1, 3) - t)
     wiou = 1 - ((w * p * t).sum(dims) + 1) / ((w * (p + t - p * t)).sum(dims) + 1)
@@ -152,6 +154,8 @@ def main():
     ap.add_argument("--channels", type=int, default=6)
     ap.add_argument("--seed", type=int, default=19)
     ap.add_argument("--reference-images", nargs="*", default=[])
+    ap.add_argument("--init", help="start from these weights (a .pt state dict from an earlier run)")
+    ap.add_argument("--max-lr", type=float, default=3e-3)
     a = ap.parse_args()
     torch.set_num_threads(2)
     torch.manual_seed(a.seed)
@@ -160,8 +164,10 @@ def main():
     train = load(os.path.join(a.data, "train"))
     print(f"{len(train)} training frames", flush=True)
     model = WeldNet(a.channels)
-    opt = torch.optim.Adam(model.parameters(), lr=2e-3)
-    sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=3e-3, total_steps=a.iterations, pct_start=0.1)
+    if a.init:
+        model.load_state_dict(torch.load(a.init))
+    opt = torch.optim.Adam(model.parameters(), lr=a.max_lr)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=a.max_lr, total_steps=a.iterations, pct_start=0.1)
     start = time.time()
     running = None
     for it in range(a.iterations):
@@ -184,7 +190,7 @@ def main():
             print(f"iteration {it}: loss {running:.4f} ({time.time() - start:.0f} s)", flush=True)
     model.eval()
     os.makedirs(a.out, exist_ok=True)
-    torch.save(model.state_dict(), os.path.join(a.data, "weld_unet.pt"))
+    torch.save(model.state_dict(), os.path.join(a.out, "weld_unet.pt"))
     onnx_path = os.path.join(a.out, "weld_unet.onnx")
     export_onnx(model, onnx_path)
     val = metrics(model, os.path.join(a.data, "validation"))
@@ -200,8 +206,8 @@ def main():
         "model": "weld_unet.onnx",
         "sha256": hashlib.sha256(open(onnx_path, "rb").read()).hexdigest(),
         "script_commit": commit,
-        "command": "tools/segmentation/train.py --iterations %d --batch %d --channels %d --seed %d" % (
-            a.iterations, a.batch, a.channels, a.seed),
+        "command": "tools/segmentation/train.py --iterations %d --batch %d --channels %d --seed %d --max-lr %g%s" % (
+            a.iterations, a.batch, a.channels, a.seed, a.max_lr, " --init " + a.init if a.init else ""),
         "training_frames": len(train),
         "training_seeds": "1-%d per shape family (render_data.py --split train)" % (len(train) // 5),
         "validation_seeds": "1000000 up (render_data.py --split validation)",
@@ -211,6 +217,13 @@ def main():
         "validation": val["pooled"],
         "validation_frames": val["frames"],
     }
+    if a.init:  # the run it continues, as that run described itself
+        earlier = os.path.join(os.path.dirname(a.init), "weld_unet.json")
+        if os.path.exists(earlier):
+            with open(earlier) as f:
+                prev = json.load(f)
+            prev.pop("validation_frames", None)
+            provenance["continues"] = prev
     with open(os.path.join(a.out, "weld_unet.json"), "w") as f:
         json.dump(provenance, f, indent=1)
     with open(os.path.join(a.out, "weld_validation_frames.json"), "w") as f:

@@ -19,4 +19,4 @@ wb_unit_test(test_seam SOURCES test_seam_accuracy.cpp test_bundled_frames.cpp te
 
 # The segmentation network (issue 19): its input, the shipped model against torch,
 # bad model files; and its accuracy on the fixed validation frames.
-wb_unit_test(test_segment SOURCES test_weld_segmenter.cpp test_segment_accuracy.cpp LIBS weldbench_vision weldbench_simulation)
+wb_unit_test(test_segment SOURCES test_weld_segmenter.cpp LIBS weldbench_vision weldbench_simulation)

@@ -81,10 +81,12 @@ TEST(WeldSegmenter, ShippedNetworkMatchesTorchOnTheReferenceImages) {
     EXPECT_EQ(scaled.height, r["scaled_size"][1].get<int>());
     EXPECT_EQ(blob.size[3], r["input_size"][0].get<int>());
     EXPECT_EQ(blob.size[2], r["input_size"][1].get<int>());
-    // The same pixels in (a sum over ~300k values, in double on both sides).
+    // The same pixels in (a sum over up to ~400k values, in double on both sides).
     double sum = 0;
     for (std::size_t i = 0; i < blob.total(); ++i) sum += blob.ptr<float>()[i];
-    EXPECT_NEAR(sum, r["input_sum"].get<double>(), 1e-3);
+    // numpy divides in float32, convertTo multiplies by 1/255 in double and rounds: each value may differ
+    // by one float rounding (6e-8 of at most 1).
+    EXPECT_NEAR(sum, r["input_sum"].get<double>(), 6e-8 * static_cast<double>(blob.total()));
     const cv::Mat prob = net.networkOutput(image);
     double worst = 0;
     for (const auto& s : r["samples"]) {
