@@ -52,8 +52,10 @@ cv::Mat weldNetworkInput(const cv::Mat& image, cv::Size* scaled) {
     cv::resize(g, small, size, 0, 0, cv::INTER_AREA);
   const int W16 = (size.width + kNetworkMultiple - 1) / kNetworkMultiple * kNetworkMultiple;
   const int H16 = (size.height + kNetworkMultiple - 1) / kNetworkMultiple * kNetworkMultiple;
-  cv::Mat padded(H16, W16, CV_32F, cv::Scalar(0));
-  small.convertTo(padded(cv::Rect(0, 0, size.width, size.height)), CV_32F, 1.0 / 255.0);
+  // The last row and column repeated: a zero border is an edge the network never saw in training.
+  cv::Mat grown, padded;
+  cv::copyMakeBorder(small, grown, 0, H16 - size.height, 0, W16 - size.width, cv::BORDER_REPLICATE);
+  grown.convertTo(padded, CV_32F, 1.0 / 255.0);
   if (scaled) *scaled = size;
   const int dims[] = {1, 1, H16, W16};
   cv::Mat blob(4, dims, CV_32F);

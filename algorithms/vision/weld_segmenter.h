@@ -2,8 +2,8 @@
 // The weld segmentation network's inference (issue 19, seed 003 §2.1) through
 // OpenCV DNN: the image -> the network's input (exactly as
 // tools/segmentation/preprocess.py makes it for training: grey 8-bit, scaled
-// by s = min(1, sqrt(kNetworkArea / (w h))) with INTER_AREA, zero-padded on the
-// right and bottom to multiples of 16, / 255) -> the weld probability at that
+// by s = min(1, sqrt(kNetworkArea / (w h))) with INTER_AREA, padded on the
+// right and bottom to multiples of 16 by repeating the last row and column, / 255) -> the weld probability at that
 // scale -> bilinearly up to the image's size -> the mask (p >= threshold).
 //
 // The ROI: seed 003 finds it with a second network (YOLOv8, confidence > 0.85,

@@ -6,6 +6,7 @@
 // rendered again here (the simulator is deterministic). Truth: the renderer's
 // per-pixel labels (weld = PixelClass::Weld).
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -77,6 +78,11 @@ void skeletonTable(bool truthMask) {
     const std::string shape = f["shape"].get<std::string>();
     const wb::SimulatedFrame sim = wb::simulateFrame(shape, f["params"]);
     if (sim.truth["seams"].empty()) continue;  // the T-joint's bead has no seam line in the truth
+    {
+      // The curved V-groove's truth seam is its root, which the camera does not see: nothing to compare with.
+      const auto vis = sim.truth["seams"][0]["visible"].get<std::vector<int>>();
+      if (std::count(vis.begin(), vis.end(), 1) < 2) continue;
+    }
     const auto& seam = sim.truth["seams"][0];
     std::vector<Eigen::Vector2d> truth_px;
     std::vector<Eigen::Vector3d> truth_mm;

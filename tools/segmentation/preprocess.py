@@ -1,6 +1,7 @@
 """The network's input, exactly as algorithms/vision/weld_segmenter.cpp makes it (a test
 compares the two): grey 8-bit, scaled by s = min(1, sqrt(AREA / (w h))) with INTER_AREA
-to round(w s) x round(h s), padded with zeros on the right and bottom to multiples of 16,
+to round(w s) x round(h s), padded on the right and bottom to multiples of 16 by repeating the last row and column (a
+zero border would be an edge the network never saw in training),
 divided by 255."""
 import math
 
@@ -36,7 +37,7 @@ def scale(image, interpolation=cv2.INTER_AREA):
 def pad(image):
     h, w = image.shape[:2]
     ph, pw = -h % MULTIPLE, -w % MULTIPLE
-    return cv2.copyMakeBorder(image, 0, ph, 0, pw, cv2.BORDER_CONSTANT, value=0)
+    return cv2.copyMakeBorder(image, 0, ph, 0, pw, cv2.BORDER_REPLICATE)
 
 
 def network_input(image):

@@ -131,9 +131,9 @@ def reference(model, image_path, out_path):
     with torch.no_grad():
         prob = model(torch.from_numpy(x)).numpy()[0, 0]
     H16, W16 = prob.shape
-    pts = [(u, v) for v in range(0, h, 7) for u in range(0, w, 7)]
+    pts = [(u, v) for v in range(0, h, 12) for u in range(0, w, 12)]
     ys, xs = np.nonzero(prob[:h, :w] > 0.05)
-    for k in range(0, len(xs), max(1, len(xs) // 400)):
+    for k in range(0, len(xs), max(1, len(xs) // 300)):
         pts.append((int(xs[k]), int(ys[k])))
     entry = {"image": os.path.relpath(image_path, out_path)}
     options = image_path[:-len(".png")] + "_options.json"

@@ -37,8 +37,16 @@ TEST(WeldNetworkInput, ScaledPaddedAndDividedBy255) {
   const cv::Mat plane(480, 784, CV_32F, const_cast<float*>(blob.ptr<float>()));
   EXPECT_NEAR(plane.at<float>(0, 0), 200.0f / 255.0f, 1e-6);
   EXPECT_NEAR(plane.at<float>(469, 783), 200.0f / 255.0f, 1e-6);
-  EXPECT_EQ(plane.at<float>(470, 0), 0.0f);  // the padding
-  EXPECT_EQ(plane.at<float>(479, 783), 0.0f);
+  EXPECT_NEAR(plane.at<float>(479, 783), 200.0f / 255.0f, 1e-6);  // the padding repeats the last row
+  cv::Mat ramp(600, 1000, CV_8U);
+  for (int v = 0; v < 600; ++v) ramp.row(v).setTo(v < 599 ? 0 : 255);  // a bright last row
+  const cv::Mat rb = weldNetworkInput(ramp);
+  const cv::Mat rp(480, 784, CV_32F, const_cast<float*>(rb.ptr<float>()));
+  // INTER_AREA: scaled row 469 covers source rows 598.72-600 (600 / 470 = 1.2766 rows each), 1 / 1.2766 = 0.783
+  // of it the bright row 599: 0.783 * 255 = 199.7 -> 200.
+  EXPECT_NEAR(rp.at<float>(469, 10), 200.0f / 255.0f, 1.5f / 255.0f);
+  EXPECT_EQ(rp.at<float>(479, 10), rp.at<float>(469, 10));
+  EXPECT_EQ(rp.at<float>(0, 10), 0.0f);
 }
 
 TEST(WeldNetworkInput, SmallImagesAreNotEnlarged) {
@@ -48,7 +56,7 @@ TEST(WeldNetworkInput, SmallImagesAreNotEnlarged) {
   EXPECT_EQ(scaled, cv::Size(50, 100));
   EXPECT_EQ(blob.size[2], 112);
   EXPECT_EQ(blob.size[3], 64);
-  EXPECT_NEAR(blob.ptr<float>()[0], 0.2f, 1e-6);
+  for (std::size_t i = 0; i < blob.total(); ++i) ASSERT_NEAR(blob.ptr<float>()[i], 0.2f, 1e-6) << i;
 }
 
 TEST(WeldNetworkInput, SixteenBitAndColourBecomeEightBitGrey) {
