@@ -583,6 +583,21 @@ std::shared_ptr<Cloud> frameCloud(const Frame& frame) {
   return cloud;
 }
 
+Indices roiPointIndices(const Cloud& cloud, const cv::Rect& roi, const cv::Mat& mask) {
+  Indices out;
+  if (!cloud.isOrganised()) return out;
+  const bool useMask = !mask.empty();
+  if (useMask && (mask.type() != CV_8UC1 || mask.cols != static_cast<int>(cloud.width) ||
+                  mask.rows != static_cast<int>(cloud.height)))
+    throwInput("ROI mask", "must be CV_8UC1 and the cloud's size (" + std::to_string(cloud.width) + " x " +
+                               std::to_string(cloud.height) + ")");
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const int u = static_cast<int>(cloud.pixel[i] % cloud.width), v = static_cast<int>(cloud.pixel[i] / cloud.width);
+    if (roi.contains(cv::Point(u, v)) && (!useMask || mask.at<std::uint8_t>(v, u))) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
 pcl::PointCloud<pcl::PointXYZ> organisedPoints(const Cloud& cloud) {
   if (!cloud.isOrganised()) throwInput(cloud.source, "the cloud is not organised (HEIGHT 1): no pixel grid");
   pcl::PointCloud<pcl::PointXYZ> grid(cloud.width, cloud.height, pcl::PointXYZ(kNan, kNan, kNan));

@@ -77,5 +77,9 @@ void writeFrame(const std::string& prefix, const Frame& frame);
 // The frame's points as a Cloud (NaNs dropped, organised: each point keeps its pixel) and back.
 std::shared_ptr<Cloud> frameCloud(const Frame& frame);
 pcl::PointCloud<pcl::PointXYZ> organisedPoints(const Cloud& cloud);
+// The points of an organised cloud (frameCloud) whose pixel lies inside `roi` and, when `mask` is not
+// empty (CV_8UC1, the grid's size; InputError otherwise), where it is non-zero; in the cloud's order.
+// An unorganised cloud has none.
+Indices roiPointIndices(const Cloud& cloud, const cv::Rect& roi, const cv::Mat& mask = cv::Mat());
 
 }  // namespace wb::vision

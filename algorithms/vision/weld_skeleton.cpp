@@ -337,28 +337,6 @@ double medianDepth3x3(const pcl::PointCloud<pcl::PointXYZ>& cloud, double u, dou
   return n % 2 ? z[n / 2] : 0.5 * (z[n / 2 - 1] + z[n / 2]);
 }
 
-pcl::PointCloud<pcl::PointXYZ> cropCloud(const pcl::PointCloud<pcl::PointXYZ>& cloud, const cv::Rect& roi,
-                                         const cv::Mat& mask) {
-  pcl::PointCloud<pcl::PointXYZ> out;
-  if (!cloud.isOrganized()) return out;
-  const cv::Rect r = roi & cv::Rect(0, 0, static_cast<int>(cloud.width), static_cast<int>(cloud.height));
-  const bool useMask = !mask.empty();
-  if (useMask && (mask.type() != CV_8UC1 || mask.cols != static_cast<int>(cloud.width) ||
-                  mask.rows != static_cast<int>(cloud.height)))
-    throwInput("crop mask", "must be CV_8UC1 and the cloud's size (" + std::to_string(cloud.width) + " x " +
-                                std::to_string(cloud.height) + ")");
-  for (int y = r.y; y < r.y + r.height; ++y)
-    for (int x = r.x; x < r.x + r.width; ++x) {
-      if (useMask && !mask.at<std::uint8_t>(y, x)) continue;
-      const auto& p = cloud.at(x, y);
-      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) out.push_back(p);
-    }
-  out.width = static_cast<std::uint32_t>(out.size());
-  out.height = 1;
-  out.is_dense = true;
-  return out;
-}
-
 WeldSkeleton extractWeldSkeleton(const cv::Mat& mask, const Frame* frame, const WeldSkeletonOptions& o,
                                  const std::string& source) {
   checkMask(mask, source);

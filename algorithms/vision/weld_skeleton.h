@@ -95,12 +95,6 @@ void fitCubicArcLength(const std::vector<cv::Point2d>& points, const std::vector
 // cloud is not organised.
 double medianDepth3x3(const pcl::PointCloud<pcl::PointXYZ>& organised, double u, double v);
 
-// The finite points of an organised cloud inside `roi` (clipped to the cloud)
-// and, when `mask` is not empty (CV_8UC1, the cloud's size), where it is
-// non-zero; as an unorganised cloud in row order.
-pcl::PointCloud<pcl::PointXYZ> cropCloud(const pcl::PointCloud<pcl::PointXYZ>& organised, const cv::Rect& roi,
-                                         const cv::Mat& mask = cv::Mat());
-
 struct WeldSkeleton {
   std::size_t skeleton_px = 0;              // pixels of the thinned mask
   std::vector<cv::Point> path;              // the main path, end to end

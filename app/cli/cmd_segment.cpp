@@ -104,12 +104,7 @@ int runSegment(const Args& args) {
     j["points"] = skel.points.size();
     j["no_depth"] = skel.no_depth;
     const auto cloud = vision::frameCloud(frame);
-    Indices inside;
-    for (std::size_t i = 0; i < cloud->size(); ++i) {
-      const int u = static_cast<int>(cloud->pixel[i] % cloud->width),
-                v = static_cast<int>(cloud->pixel[i] / cloud->width);
-      if (seg.roi.contains(cv::Point(u, v))) inside.push_back(static_cast<int>(i));
-    }
+    const Indices inside = vision::roiPointIndices(*cloud, seg.roi);
     j["roi_points"] = inside.size();
     if (args.has("roi_cloud")) {
       std::ostringstream pcd;

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "algorithms/core/error.h"
+#include "algorithms/vision/frame_io.h"
 #include "algorithms/vision/weld_skeleton.h"
 
 namespace wb::vision {
@@ -361,20 +362,23 @@ TEST(WeldSkeleton, MedianDepthOfTheValidNeighbours) {
 }
 
 TEST(WeldSkeleton, CropCountsTheFinitePointsInTheRectangle) {
-  const auto c = handCloud();
+  Frame frame;
+  frame.points = handCloud();
+  const auto c = frameCloud(frame);  // the finite points, each with its pixel
   // Columns 1-3, rows 1-3: nine pixels less the NaN at (1,1), (2,1), (3,3) = 6 (z = 0 at (1,2) is a finite point).
-  EXPECT_EQ(cropCloud(c, cv::Rect(1, 1, 3, 3)).size(), 6u);
+  EXPECT_EQ(roiPointIndices(*c, cv::Rect(1, 1, 3, 3)).size(), 6u);
   // Clipped to the cloud: columns 3-4, rows 3-4 less (3,3) and (4,4) = 2: z 134 and 143.
-  const auto corner = cropCloud(c, cv::Rect(3, 3, 10, 10));
-  ASSERT_EQ(corner.size(), 2u);
-  EXPECT_FLOAT_EQ(corner[0].z, 134);
-  EXPECT_FLOAT_EQ(corner[1].z, 143);
-  EXPECT_EQ(corner.height, 1u);
+  const auto corner = c->subset(roiPointIndices(*c, cv::Rect(3, 3, 10, 10)));
+  ASSERT_EQ(corner->size(), 2u);
+  EXPECT_FLOAT_EQ((*corner->points)[0].z, 134);
+  EXPECT_FLOAT_EQ((*corner->points)[1].z, 143);
+  EXPECT_EQ(corner->points->height, 1u);
   // With a mask of row 2 only: five points, all finite.
   cv::Mat mask = cv::Mat::zeros(5, 5, CV_8UC1);
   mask.row(2).setTo(255);
-  EXPECT_EQ(cropCloud(c, cv::Rect(0, 0, 5, 5), mask).size(), 5u);
-  EXPECT_EQ(cropCloud(c, cv::Rect(10, 10, 2, 2)).size(), 0u);
+  EXPECT_EQ(roiPointIndices(*c, cv::Rect(0, 0, 5, 5), mask).size(), 5u);
+  EXPECT_EQ(roiPointIndices(*c, cv::Rect(10, 10, 2, 2)).size(), 0u);
+  EXPECT_THROW(roiPointIndices(*c, cv::Rect(0, 0, 5, 5), cv::Mat::zeros(4, 5, CV_8UC1)), wb::InputError);
 }
 
 // A plane at z = 250 mm seen by fx 500, fy 400, cx 20, cy 15 (40 x 30 px): pixel (u, v) sees

@@ -391,10 +391,7 @@ void SegmentPage::run() {
     if (withFrame) {
       progress.setStep(lifting);
       auto cloud = vision::frameCloud(frame);
-      for (std::size_t i = 0; i < cloud->size(); ++i) {
-        const int u = int(cloud->pixel[i] % cloud->width), v = int(cloud->pixel[i] / cloud->width);
-        if (r->segmentation.roi.contains(cv::Point(u, v))) ++r->roiPoints;
-      }
+      r->roiPoints = vision::roiPointIndices(*cloud, r->segmentation.roi).size();
       colours = frameColours(*cloud, r->segmentation.mask, r->segmentation.roi);
       r->cloud = cloud;
       if (!cloud->empty()) geometry = CloudView::prepare(cloud);
