@@ -151,13 +151,17 @@ void WeldSegmenter::check() {
     throwInput(source_, "the network's output is not one probability per input pixel");
 }
 
-cv::Mat WeldSegmenter::networkOutput(const cv::Mat& image) const {
-  cv::Size scaled;
-  const cv::Mat blob = weldNetworkInput(image, &scaled);
+cv::Mat WeldSegmenter::forward(const cv::Mat& blob, cv::Size scaled) const {
   net_.setInput(blob);
   const cv::Mat out = net_.forward();
   const cv::Mat prob(out.size[2], out.size[3], CV_32F, const_cast<float*>(out.ptr<float>()));
   return prob(cv::Rect(0, 0, scaled.width, scaled.height)).clone();
+}
+
+cv::Mat WeldSegmenter::networkOutput(const cv::Mat& image) const {
+  cv::Size scaled;
+  const cv::Mat blob = weldNetworkInput(image, &scaled);
+  return forward(blob, scaled);
 }
 
 WeldSegmentation WeldSegmenter::segment(const cv::Mat& image, const WeldSegmenterOptions& o) const {
@@ -168,12 +172,9 @@ WeldSegmentation WeldSegmenter::segment(const cv::Mat& image, const WeldSegmente
   r.network_input = cv::Size(blob.size[3], blob.size[2]);
   r.timing_ms["preprocess"] = msSince(t0);
   t0 = std::chrono::steady_clock::now();
-  net_.setInput(blob);
-  const cv::Mat out = net_.forward();
+  const cv::Mat small = forward(blob, scaled);
   r.timing_ms["network"] = msSince(t0);
   t0 = std::chrono::steady_clock::now();
-  const cv::Mat small = cv::Mat(out.size[2], out.size[3], CV_32F,
-                                const_cast<float*>(out.ptr<float>()))(cv::Rect(0, 0, scaled.width, scaled.height));
 
   // Components at the network's scale (cheap), the small ones dropped.
   cv::Mat small_mask = small >= o.threshold;

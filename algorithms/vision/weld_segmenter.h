@@ -67,6 +67,8 @@ class WeldSegmenter {
 
  private:
   void check();
+  // The probabilities of the scaled image's part of the padded input `blob`.
+  cv::Mat forward(const cv::Mat& blob, cv::Size scaled) const;
   mutable cv::dnn::Net net_;
   std::string source_;
 };
