@@ -4963,6 +4963,34 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Not applied, kept the previous value: %1</source>
         <translation>Nicht übernommen, der vorige Wert bleibt: %1</translation>
     </message>
+    <message>
+        <source>x </source>
+        <translation>x </translation>
+    </message>
+    <message>
+        <source>y </source>
+        <translation>y </translation>
+    </message>
+    <message>
+        <source>z </source>
+        <translation>z </translation>
+    </message>
+    <message>
+        <source>W </source>
+        <translation>W </translation>
+    </message>
+    <message>
+        <source>P </source>
+        <translation>P </translation>
+    </message>
+    <message>
+        <source>R </source>
+        <translation>R </translation>
+    </message>
+    <message>
+        <source>x, y, z: the translation; W, P, R: degrees about the fixed X, Y, Z axes, R = Rz(R)·Ry(P)·Rx(W).</source>
+        <translation>x, y, z: die Verschiebung; W, P, R: Grad um die festen Achsen X, Y, Z, R = Rz(R)·Ry(P)·Rx(W).</translation>
+    </message>
 </context>
 <context>
     <name>wb::StagePresetBar</name>
@@ -5836,6 +5864,22 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Saved layer %1 (%2 points) to %3</source>
         <translation>Layer %1 (%2 Punkte) nach %3 gespeichert</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Stops the preview; change a value to run it again.</source>
+        <translation>Hält die Vorschau an; ändern Sie einen Wert, um sie erneut zu starten.</translation>
+    </message>
+    <message>
+        <source>Computing the preview</source>
+        <translation>Die Vorschau wird berechnet</translation>
+    </message>
+    <message>
+        <source>Preview cancelled; change a value to run it again.</source>
+        <translation>Vorschau abgebrochen; ändern Sie einen Wert, um sie erneut zu starten.</translation>
     </message>
 </context>
 </TS>

@@ -4961,6 +4961,34 @@ Save it anyway, with the warning in its header?</source>
         <source>Not applied, kept the previous value: %1</source>
         <translation>未应用，保留先前的值：%1</translation>
     </message>
+    <message>
+        <source>x </source>
+        <translation>x </translation>
+    </message>
+    <message>
+        <source>y </source>
+        <translation>y </translation>
+    </message>
+    <message>
+        <source>z </source>
+        <translation>z </translation>
+    </message>
+    <message>
+        <source>W </source>
+        <translation>W </translation>
+    </message>
+    <message>
+        <source>P </source>
+        <translation>P </translation>
+    </message>
+    <message>
+        <source>R </source>
+        <translation>R </translation>
+    </message>
+    <message>
+        <source>x, y, z: the translation; W, P, R: degrees about the fixed X, Y, Z axes, R = Rz(R)·Ry(P)·Rx(W).</source>
+        <translation>x、y、z：平移；W、P、R：绕固定 X、Y、Z 轴的角度（度），R = Rz(R)·Ry(P)·Rx(W)。</translation>
+    </message>
 </context>
 <context>
     <name>wb::StagePresetBar</name>
@@ -5830,6 +5858,22 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Saved layer %1 (%2 points) to %3</source>
         <translation>已将图层 %1（%2 个点）保存到 %3</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Stops the preview; change a value to run it again.</source>
+        <translation>停止预览；修改任一数值即可重新运行。</translation>
+    </message>
+    <message>
+        <source>Computing the preview</source>
+        <translation>正在计算预览</translation>
+    </message>
+    <message>
+        <source>Preview cancelled; change a value to run it again.</source>
+        <translation>预览已取消；修改任一数值即可重新运行。</translation>
     </message>
 </context>
 </TS>

@@ -11,6 +11,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QStackedLayout>
 #include <QUndoCommand>
@@ -18,6 +19,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "algorithms/core/error.h"
 #include "algorithms/io/cloud_io.h"
@@ -74,6 +76,20 @@ bool isModelStage(const std::string& type) {
 }
 double inlierThreshold(const StageDecl& decl, const nlohmann::json& params) {
   return params[roleKey(decl, ParamRole::InlierThreshold)].get<double>();
+}
+
+// The finite values' range of `field` over the cloud; false when it has none.
+bool fieldRange(const Cloud& cloud, const std::string& field, double& lo, double& hi) {
+  if (!cloud.hasField(field)) return false;
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const double v = cloud.field(field, i);
+    if (!std::isfinite(v)) continue;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  return lo <= hi;
 }
 
 // A stack as tall as its current page: QStackedLayout takes its tallest
@@ -204,6 +220,38 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
   countsLabel_->setObjectName(QStringLiteral("previewCounts"));
   countsLabel_->setWordWrap(true);
   outer->addWidget(countsLabel_);
+  // Issue 21 item 5: a long preview (SOR on millions of points) says so and can be cancelled.
+  busyRow_ = new QWidget(this);
+  busyRow_->setObjectName(QStringLiteral("previewBusyRow"));
+  auto* busyLayout = new QHBoxLayout(busyRow_);
+  busyLayout->setContentsMargins(0, 0, 0, 0);
+  busyBar_ = new QProgressBar(busyRow_);
+  busyBar_->setObjectName(QStringLiteral("previewProgress"));
+  busyBar_->setTextVisible(false);
+  busyLayout->addWidget(busyBar_, 1);
+  cancelPreviewButton_ = new QPushButton(busyRow_);
+  cancelPreviewButton_->setObjectName(QStringLiteral("cancelPreviewButton"));
+  busyLayout->addWidget(cancelPreviewButton_);
+  // Kept in the layout while hidden so that the buttons below do not move as previews come and go.
+  QSizePolicy keep = busyRow_->sizePolicy();
+  keep.setRetainSizeWhenHidden(true);
+  busyRow_->setSizePolicy(keep);
+  busyRow_->hide();
+  outer->addWidget(busyRow_);
+  busyDelay_.setSingleShot(true);
+  busyDelay_.setInterval(kBusyDelayMs);
+  connect(&busyDelay_, &QTimer::timeout, this, [this] {
+    if (previewJobs_.isBusy()) busyRow_->show();
+  });
+  connect(&previewJobs_, &JobRunner::progressChanged, this, [this](int permille) {
+    // Busy (no progress known) until the stage reports some.
+    if (permille > 0 && busyBar_->maximum() == 0) busyBar_->setRange(0, 1000);
+    if (busyBar_->maximum() > 0) busyBar_->setValue(permille);
+  });
+  connect(&previewJobs_, &JobRunner::busyChanged, this, [this](bool busy) {
+    if (!busy) previewEnded();
+  });
+  connect(cancelPreviewButton_, &QPushButton::clicked, this, &Workbench::cancelPreview);
   colourBar_ = new ColourBar(this);
   colourBar_->hide();
   outer->addWidget(colourBar_);
@@ -242,6 +290,7 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
   debounce_.setInterval(kPreviewDelayMs);
   connect(&debounce_, &QTimer::timeout, this, &Workbench::startPreview);
   connect(stageCombo_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int index) {
+    countsLabel_->clear();  // the stage before's counts (issue 21 item 5)
     panels_->setCurrentIndex(index);
     panels_->invalidate();
     showModelDetails();  // the old stage's model, colour bar and clusters go
@@ -308,6 +357,9 @@ void Workbench::retranslate() {
       tr("Off: the histogram spans %1 times the threshold on each side of the model, the band itself; the points "
          "beyond are counted above it. On: the histogram spans every distance.")
           .arg(HistogramWidget::kZoom));
+  cancelPreviewButton_->setText(tr("Cancel"));
+  cancelPreviewButton_->setToolTip(tr("Stops the preview; change a value to run it again."));
+  busyBar_->setToolTip(tr("Computing the preview"));
   suggestButton_->setText(tr("Suggest threshold"));
   suggestButton_->setToolTip(
       tr("3 × the robust sigma (1.4826 · MAD) of the distances near the plane, or the valley of the histogram "
@@ -347,8 +399,57 @@ void Workbench::setScan(CloudPtr cloud, const QString& name) {
   layers_.clear();
   shown_ = -1;
   if (cloud) layers_.push_back(Layer{name, cloud, {}, true});
+  // Limits, boxes and thresholds of the scan before (and a suggestion made
+  // for it) do not belong to this one (issue 21 item 3).
+  for (StagePanel* panel : panelList_) {
+    panel->forgetUserValues();
+    panel->setStatus(QString());
+    if (cloud) applyDataDefaults(panel, *cloud);
+  }
   refreshLayerList();
   if (cloud) showLayer(0);
+}
+
+bool Workbench::applyDataDefaults(StagePanel* panel, const Cloud& cloud, bool rangeOnly) {
+  const StageDecl& decl = panel->decl();
+  nlohmann::json values = nlohmann::json::object();
+  const nlohmann::json defaults = decl.defaults();
+  const nlohmann::json& p = panel->params();
+  auto unlessUserSet = [&](ParamRole role, const nlohmann::json& value) {
+    const ParamDecl* param = decl.findRole(role);
+    if (param && !panel->userSet(param->key)) values[param->key] = value;
+  };
+  double lo = 0, hi = 0;
+  if (isRangeStage(decl) && fieldRange(cloud, p[roleKey(decl, ParamRole::RangeField)].get<std::string>(), lo, hi)) {
+    // Both limits or neither: one end of the data's range beside one of the user's is neither's.
+    if (!panel->userSet(roleKey(decl, ParamRole::RangeMin)) && !panel->userSet(roleKey(decl, ParamRole::RangeMax))) {
+      values[roleKey(decl, ParamRole::RangeMin)] = lo;
+      values[roleKey(decl, ParamRole::RangeMax)] = hi;
+    }
+  }
+  if (!rangeOnly) {
+    if (decl.findRole(ParamRole::BoxMin) && decl.findRole(ParamRole::BoxMax) && cloud.size() > 0) {
+      const std::string &minKey = roleKey(decl, ParamRole::BoxMin), &maxKey = roleKey(decl, ParamRole::BoxMax),
+                        &poseKey = roleKey(decl, ParamRole::BoxPose);
+      // The box around the data, in the cloud's frame.
+      if (!panel->userSet(minKey) && !panel->userSet(maxKey) && (poseKey.empty() || !panel->userSet(poseKey))) {
+        double box[6];
+        bool any = true;
+        for (int axis = 0; axis < 3 && any; ++axis)
+          any = fieldRange(cloud, std::string(1, char('x' + axis)), box[axis], box[3 + axis]);
+        if (any) {
+          values[minKey] = {box[0], box[1], box[2]};
+          values[maxKey] = {box[3], box[4], box[5]};
+          if (!poseKey.empty()) values[poseKey] = defaults[poseKey];
+        }
+      }
+    }
+    if (const ParamDecl* t = decl.findRole(ParamRole::InlierThreshold))
+      unlessUserSet(ParamRole::InlierThreshold, defaults[t->key]);
+  }
+  if (values.empty()) return false;
+  panel->setDataDefaults(values);
+  return true;
 }
 
 void Workbench::showLayer(int index) {
@@ -521,8 +622,12 @@ void Workbench::onParamsChanged() {
   const nlohmann::json& p = panel->params();
   const StageDecl& decl = panel->decl();
   if (isRangeStage(decl)) {
-    if (QString::fromStdString(p[roleKey(decl, ParamRole::RangeField)].get<std::string>()) != histogramField_)
+    if (QString::fromStdString(p[roleKey(decl, ParamRole::RangeField)].get<std::string>()) != histogramField_) {
       updateHistogramValues();
+      // Another field: its limits start at its data's range, unless the same change set them (a preset).
+      const CloudPtr cloud = workingCloud();
+      if (cloud && applyDataDefaults(panel, *cloud, true)) return;  // that change came back here
+    }
     histogram_->setRange(p[roleKey(decl, ParamRole::RangeMin)].get<double>(),
                          p[roleKey(decl, ParamRole::RangeMax)].get<double>());
   } else if (isModelStage(decl.type)) {
@@ -588,6 +693,10 @@ void Workbench::startPreview() {
   outcome->params = panel->params();
   outcome->cloud = cloud;
   auto height = heightColours_;
+  // The counts shown are of the values before: greyed until the new ones come.
+  countsLabel_->setEnabled(false);
+  busyBar_->setRange(0, 0);
+  busyDelay_.start();
   previewJobs_.start(QString(), [this, outcome, height](Progress& progress) -> JobRunner::Finish {
     QElapsedTimer timer;
     timer.start();
@@ -649,6 +758,24 @@ void Workbench::startPreview() {
   });
 }
 
+void Workbench::cancelPreview() {
+  if (!previewJobs_.isBusy()) return;
+  ++generation_;  // whatever the job still delivers is dropped
+  previewJobs_.cancel();
+  debounce_.stop();
+  pending_ = false;
+  last_.reset();
+  busyRow_->hide();
+  countsLabel_->setEnabled(true);
+  countsLabel_->setText(tr("Preview cancelled; change a value to run it again."));
+}
+
+void Workbench::previewEnded() {
+  busyDelay_.stop();
+  busyRow_->hide();
+  countsLabel_->setEnabled(true);
+}
+
 void Workbench::onPointsMade(std::shared_ptr<Outcome> outcome, std::shared_ptr<StageResult> made,
                              const QString& error) {
   if (outcome != last_) return;  // a newer preview (or none) is shown
@@ -697,6 +824,7 @@ void Workbench::showCounts(const Outcome& o) {
     text = tr("Kept %1, removed %2").arg(num(out), num(n - out));
   }
   countsLabel_->setText(text + QStringLiteral(" · ") + time);
+  countsLabel_->setEnabled(true);
 }
 
 void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome) {

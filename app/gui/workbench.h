@@ -21,6 +21,7 @@
 class QCheckBox;
 class QComboBox;
 class QLabel;
+class QProgressBar;
 class QPushButton;
 class QStackedLayout;
 class QUndoStack;
@@ -41,6 +42,9 @@ class Workbench : public QWidget {
  public:
   // Debounce of the preview after the last change.
   static constexpr int kPreviewDelayMs = 150;
+  // A preview running this long shows its progress bar and Cancel (a quicker
+  // one would only flicker them); its old counts are greyed from the start.
+  static constexpr int kBusyDelayMs = 250;
 
   // Edits the layers of `document` (which outlives it).
   Workbench(CloudView* view, QUndoStack* undo, Document* document, QWidget* parent = nullptr, bool persist = true);
@@ -124,11 +128,18 @@ class Workbench : public QWidget {
   // For a preview_only result the job goes on making the points (previewBusy() stays true).
   void onPreviewDone(std::shared_ptr<Outcome> outcome);
   void showCounts(const Outcome& outcome);
+  void cancelPreview();
+  void previewEnded();  // the busy row goes, the counts are the shown preview's
   void onPointsMade(std::shared_ptr<Outcome> outcome, std::shared_ptr<StageResult> made, const QString& error);
   void updateHistogramValues();
   void showCropBox();
   void refreshLayerList();
   void showLayer(int index);
+  // The data's range for a range stage's limits (of its field), the data's
+  // box for a box stage, the declared inlier threshold: each unless the user
+  // set it for this scan (issue 21 item 3). `rangeOnly`: a field change.
+  // False when nothing changed.
+  bool applyDataDefaults(StagePanel* panel, const Cloud& cloud, bool rangeOnly = false);
   void showBaseColours();                           // height or single colour of the shown layer, without a preview
   void showPreviewColours(const Outcome& outcome);  // its classes through their table, else the height colours
   void suggestThreshold();
@@ -149,6 +160,10 @@ class Workbench : public QWidget {
   ColourBar* colourBar_ = nullptr;
   QLabel* modelLabel_ = nullptr;
   ClusterTable* clusterTable_ = nullptr;
+  QWidget* busyRow_ = nullptr;  // a running preview's progress bar and Cancel
+  QProgressBar* busyBar_ = nullptr;
+  QPushButton* cancelPreviewButton_ = nullptr;
+  QTimer busyDelay_;
   QPushButton* applyButton_ = nullptr;
   QLabel* layersCaption_ = nullptr;
   LayerTree* layerTree_ = nullptr;

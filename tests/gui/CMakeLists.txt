@@ -44,6 +44,9 @@ wb_gui_test_executable(test_gui_workbench test_workbench.cpp gui_test_support.cp
 target_compile_definitions(test_gui_workbench PRIVATE WB_CLI_PATH="$<TARGET_FILE:weldbench-cli>")
 add_dependencies(test_gui_workbench weldbench-cli)
 wb_add_gui_test(gui_workbench $<TARGET_FILE:test_gui_workbench>)
+# Limits, boxes and thresholds that follow the scan (issue 21 item 3).
+wb_gui_test_executable(test_gui_data_defaults test_data_defaults.cpp gui_test_support.cpp gui_test_support.h)
+wb_add_gui_test(gui_data_defaults $<TARGET_FILE:test_gui_data_defaults>)
 # RANSAC models (lines in a row, cylinder) on a simulated mesh, the colour bar, the cluster table.
 wb_gui_test_executable(test_gui_workbench_models test_workbench_models.cpp gui_test_support.cpp gui_test_support.h
                        view_projection.h)

@@ -7,6 +7,10 @@
 // takes 0.035 mm typed (in English and in German), its arrow keys step by about
 // a tenth of the value (0.06 -> 0.065, not 0.16), and the slider is logarithmic
 // over 0.01 .. 100 mm, following the typed value without changing it.
+// Issue 21 item 10, the crop box's corners and pose: a spin box per component
+// (x, y, z; the pose as x, y, z and W, P, R in degrees) instead of a line of
+// JSON, typed into as a hand does; a pose given exactly (from the view's box or
+// a session) stays exact although the spin boxes round it.
 #include <QtTest/qtestspontaneevent.h>
 #include <QApplication>
 #include <QComboBox>
@@ -23,6 +27,7 @@
 #include <QtTest>
 #include <cmath>
 
+#include "algorithms/filters/crop_box_stage.h"
 #include "algorithms/segmentation/ransac_shape_stage.h"
 #include "app/gui/gui_setup.h"
 #include "widgets/params/stage_panel.h"
@@ -197,6 +202,53 @@ class StagePanelInputTest : public QObject {
     const double v = 0.01 * std::pow(10.0, position / 250.0);
     QCOMPARE(t, v < 1 ? std::round(100 * v) / 100 : std::round(10 * v) / 10);
     QCOMPARE(spin->value(), t);
+  }
+
+  void cropBoxCornersAndPoseAreNumbers() {
+    static const wb::CropBoxStage stage;
+    wb::StagePanel panel(stage.decl(), nullptr, /*persist=*/false);
+    panel.resize(380, 600);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    panel.setParams({{"min", {0, 0, 0}}, {"max", {100, 50, 20}}});
+    // The corners: three spin boxes each; y of the minimum typed.
+    const auto minParts = panel.editor("min")->findChildren<QDoubleSpinBox*>();
+    QCOMPARE(minParts.size(), 3);
+    QCOMPARE(minParts[0]->prefix(), QStringLiteral("x "));
+    typeInto(minParts[1], QStringLiteral("12.5"));
+    QCOMPARE(panel.params()["min"], nlohmann::json({0.0, 12.5, 0.0}));
+    QCOMPARE(panel.params()["max"], nlohmann::json({100.0, 50.0, 20.0}));
+    // A minimum above the maximum: the status names the problem, the last valid box stays.
+    typeInto(minParts[2], QStringLiteral("30"));
+    QVERIFY(!panel.isValid());
+    QCOMPARE(panel.params()["min"], nlohmann::json({0.0, 12.5, 0.0}));
+    typeInto(minParts[2], QStringLiteral("5"));
+    QVERIFY(panel.isValid());
+
+    // The pose: x, y, z in mm and W, P, R in degrees; W = 90 typed is Rx(90°) (by hand: y -> z, z -> -y).
+    const auto poseParts = panel.editor("pose")->findChildren<QDoubleSpinBox*>();
+    QCOMPARE(poseParts.size(), 6);
+    QCOMPARE(poseParts[3]->prefix(), QStringLiteral("W "));
+    typeInto(poseParts[0], QStringLiteral("10"));
+    typeInto(poseParts[3], QStringLiteral("90"));
+    const nlohmann::json pose = panel.params()["pose"];
+    const double expected[4][4] = {{1, 0, 0, 10}, {0, 0, -1, 0}, {0, 1, 0, 0}, {0, 0, 0, 1}};
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c)
+        QVERIFY2(std::fabs(pose[r][c].get<double>() - expected[r][c]) < 1e-12, pose.dump().c_str());
+
+    // A pose given exactly (a rotation of 1/3 rad about z, a translation of 1/3 mm) is shown rounded, kept exact.
+    const double a = 1.0 / 3.0, c = std::cos(a), sn = std::sin(a);
+    const nlohmann::json exact = {{c, -sn, 0, a}, {sn, c, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+    panel.setParams({{"pose", exact}});
+    QCOMPARE(panel.params()["pose"], exact);
+    QCOMPARE(poseParts[5]->value(), std::round(a * 180 / M_PI * 1000) / 1000);  // R, three decimals
+    // Editing one component keeps the others' exact values: y typed, x still 1/3 mm and R still 1/3 rad.
+    typeInto(poseParts[1], QStringLiteral("2"));
+    const nlohmann::json edited = panel.params()["pose"];
+    QVERIFY2(std::fabs(edited[0][3].get<double>() - a) < 1e-12 && edited[1][3].get<double>() == 2.0,
+             edited.dump().c_str());
+    QVERIFY2(std::fabs(edited[1][0].get<double>() - sn) < 1e-12, edited.dump().c_str());
   }
 
   void germanNumbersInAndOut() {

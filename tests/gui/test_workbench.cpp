@@ -19,14 +19,17 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QProcess>
+#include <QProgressBar>
 #include <QProxyStyle>
 #include <QPushButton>
 #include <QScopeGuard>
+#include <QSemaphore>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStyleOptionMenuItem>
 #include <QTemporaryDir>
+#include <QThreadPool>
 #include <QUndoStack>
 #include <QtTest>
 #include <algorithm>
@@ -40,6 +43,7 @@
 #include "tests/gui/gui_test_settings.h"
 #include "tests/gui/gui_test_support.h"
 #include "widgets/charts/histogram_widget.h"
+#include "widgets/job_runner.h"
 #include "widgets/params/stage_panel.h"
 #include "widgets/view/cloud_view.h"
 
@@ -161,7 +165,8 @@ class WorkbenchTest : public QObject {
     QVERIFY(qobject_cast<QSpinBox*>(panel.editor("max_iterations")));
     QVERIFY(qobject_cast<QComboBox*>(panel.editor("keep")));
     QCOMPARE(qobject_cast<QComboBox*>(panel.editor("keep"))->count(), 2);
-    QVERIFY(qobject_cast<QLineEdit*>(panel.editor("viewpoint")));
+    // A Vector3: a spin box per component (issue 21 item 10), its value the declared default.
+    QCOMPARE(panel.editor("viewpoint")->findChildren<QDoubleSpinBox*>().size(), 3);
     QCOMPARE(panel.params()["distance_mm"].get<double>(), 1.0);  // the declared default
     QSignalSpy changed(&panel, &wb::StagePanel::paramsChanged);
     panel.setValue("distance_mm", 2.5);
@@ -203,9 +208,16 @@ class WorkbenchTest : public QObject {
     window_->findChild<QAction*>(QStringLiteral("topViewAction"))->trigger();
     const int greyBefore = greyPixels(window_->view()->renderToImage());
 
-    // The min handle sits at the left edge (the default -1e6 mm is clamped there): drag it to z = 8 mm.
+    // The limits start at the grid's z range, 0 .. 0.2 (kNx - 1) mm, rounded outwards to the
+    // spin box's 0.01 mm (issue 21 item 3), not at the declared ±1e6 mm.
+    const double zTop = 0.2 * (kNx - 1);
+    QVERIFY2(panel->params()["min"].get<double>() <= 0 && panel->params()["min"].get<double>() > -0.011,
+             panel->params().dump().c_str());
+    QVERIFY2(panel->params()["max"].get<double>() >= zTop - 1e-6 && panel->params()["max"].get<double>() < zTop + 0.011,
+             panel->params().dump().c_str());
+    // Drag the min handle to z = 8 mm.
     wb::HistogramWidget* histogram = bench->histogram();
-    drag(histogram, histogram->xOf(-1e6), histogram->xOf(8.0));
+    drag(histogram, histogram->xOf(panel->params()["min"].get<double>()), histogram->xOf(8.0));
     const double lo = panel->params()["min"].get<double>();
     QVERIFY2(std::fabs(lo - 8.0) < 0.5, qPrintable(QString::number(lo)));
     QCOMPARE(histogram->rangeLo(), lo);
@@ -231,8 +243,12 @@ class WorkbenchTest : public QObject {
     QVERIFY(bench->selectStage("pass_through"));
     wb::StagePanel* panel = bench->currentPanel();
     panel->setValue("field", "z");
+    // The grid was opened again: its limits start at its z range (issue 21 item 3); cut at 8 mm.
+    const double minOnZ = 8.0;
+    panel->setValue("min", minOnZ);
     QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kTimeoutMs);
     const qulonglong keptOnZ = counts(*window_)->property("kept").toULongLong();
+    QVERIFY(keptOnZ < qulonglong(kNx * kNy));
     auto* edit = qobject_cast<QLineEdit*>(panel->editor("field"));
     QVERIFY(edit && edit->completer());
     // The drop-down lists the cloud's own fields (the grid has x, y, z only).
@@ -265,9 +281,13 @@ class WorkbenchTest : public QObject {
     // The histogram now shows y: the grid's y runs over 0 .. kNy - 1 = 50 mm, the axis
     // 5 % beyond (z would end at 0.2 (kNx - 1) = 20 mm).
     QTRY_VERIFY(bench->histogram()->axisMax() >= kNy - 1 && bench->histogram()->axisMax() <= 1.1 * (kNy - 1));
-    // Back to z for the tests after this one, with its preview shown.
+    // Back to z, with its preview shown: z's limits start again at its range (issue 21 item 3), so every point is
+    // kept. Then 8 mm again for the tests after this one.
     panel->setValue("field", "z");
     QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy() && bench->histogram()->axisMax() < 0.3 * kNx, kTimeoutMs);
+    QTRY_COMPARE_WITH_TIMEOUT(counts(*window_)->property("kept").toULongLong(), qulonglong(kNx * kNy), kTimeoutMs);
+    panel->setValue("min", minOnZ);
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kTimeoutMs);
     QTRY_COMPARE_WITH_TIMEOUT(counts(*window_)->property("kept").toULongLong(), keptOnZ, kTimeoutMs);
   }
 
@@ -499,6 +519,61 @@ class WorkbenchTest : public QObject {
     wb::test::saveScreenshot(window_->grabWindowImage(), QStringLiteral("workbench_voxel_applied.png"));
     window_->undoStack()->undo();
     QCOMPARE(int(bench->layers().size()), 1);
+  }
+
+  // Issue 21 item 5: a preview that takes long shows a progress bar and Cancel, its stale counts are
+  // greyed at once, another stage's counts are cleared at once, and a cancelled preview lands nothing.
+  void previewShowsItsWorkAndCancels() {
+    open(grid_);
+    wb::Workbench* bench = window_->workbench();
+    QVERIFY(bench->selectStage("statistical_outlier"));
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kTimeoutMs);
+    QLabel* label = counts(*window_);
+    QTRY_VERIFY(label->text().startsWith(QStringLiteral("Kept")));
+    auto* row = window_->findChild<QWidget*>(QStringLiteral("previewBusyRow"));
+    QVERIFY(row && !row->isVisible());
+
+    // Every worker of the pool held: the next preview waits as a long one would (no clock involved).
+    QThreadPool& pool = wb::JobRunner::pool();
+    const int workers = pool.maxThreadCount();
+    QSemaphore holding, release;
+    for (int k = 0; k < workers; ++k)
+      pool.start([&holding, &release] {
+        holding.release();
+        release.acquire();
+      });
+    auto unhold = qScopeGuard([&release, workers] { release.release(workers); });
+    QTRY_COMPARE(holding.available(), workers);
+
+    // A changed value: the counts shown are of the values before, greyed until the new ones come.
+    bench->currentPanel()->setValue("k", bench->currentPanel()->params()["k"].get<int>() + 1);
+    QTRY_VERIFY(bench->previewBusy() && !label->isEnabled());
+    QVERIFY(label->text().startsWith(QStringLiteral("Kept")));
+    // Another stage chosen in the list: SOR's counts go at once.
+    auto* combo = window_->findChild<QComboBox*>(QStringLiteral("stageCombo"));
+    combo->setCurrentIndex(combo->findData(QStringLiteral("radius_outlier")));
+    QVERIFY2(label->text().isEmpty(), qPrintable(label->text()));
+    // The preview still runs: its progress bar and Cancel appear.
+    QTRY_VERIFY_WITH_TIMEOUT(row->isVisible(), kTimeoutMs);
+    QVERIFY(window_->findChild<QProgressBar*>(QStringLiteral("previewProgress"))->isVisible());
+    auto* cancel = window_->findChild<QPushButton*>(QStringLiteral("cancelPreviewButton"));
+    QVERIFY(cancel->isVisible() && cancel->isEnabled());
+    QTest::mouseClick(cancel, Qt::LeftButton);
+    QVERIFY(!row->isVisible());
+    QVERIFY2(label->text().contains(QStringLiteral("cancelled")), qPrintable(label->text()));
+    QVERIFY(label->isEnabled());
+    QVERIFY(!bench->apply());  // nothing to apply from a cancelled preview
+
+    // The pool free again: the cancelled job winds down and lands nothing.
+    unhold.dismiss();
+    release.release(workers);
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy(), kTimeoutMs);
+    QTest::qWait(2 * wb::Workbench::kPreviewDelayMs);
+    QVERIFY2(label->text().contains(QStringLiteral("cancelled")), qPrintable(label->text()));
+    // A value changed runs the preview again.
+    bench->currentPanel()->setValue("min_neighbors", 1);
+    QTRY_VERIFY_WITH_TIMEOUT(label->text().startsWith(QStringLiteral("Kept")), kTimeoutMs);
+    QVERIFY(!row->isVisible());
   }
 
  private:

@@ -27,6 +27,7 @@
 #include <cmath>
 
 #include "algorithms/core/error.h"
+#include "algorithms/core/pose_convention.h"
 #include "widgets/decimal_spin_box.h"
 #include "widgets/message_label.h"
 #include "widgets/params/stage_presets.h"
@@ -130,11 +131,29 @@ void guardWheel(QWidget* editor, QObject* guard) {
   editor->installEventFilter(guard);
 }
 
-QString vectorText(const nlohmann::json& v) {
-  QStringList parts;
-  if (v.is_array())
-    for (const auto& x : v) parts << QString::number(x.get<double>(), 'g', 10);
-  return parts.join(QStringLiteral(", "));
+// A Vector3's or a pose's number editor: the declared unit and decimals, no keyboard tracking.
+DecimalSpinBox* partSpinBox(QWidget* parent, int decimals, double lo, double hi, double step, const QString& unit) {
+  auto* spin = new DecimalSpinBox(parent);
+  spin->setDecimals(decimals);
+  spin->setRange(lo, hi);
+  spin->setSingleStep(step);
+  spin->setKeyboardTracking(false);
+  if (!unit.isEmpty()) spin->setSuffix(QStringLiteral(" ") + unit);
+  return spin;
+}
+
+// A rigid 4x4 as x, y, z (mm) and the rpy angles W, P, R (R = Rz(R)·Ry(P)·Rx(W), degrees):
+// poseToValues' convention, as a teach pendant shows it. False for a value that is no rigid transform.
+bool poseParts(const nlohmann::json& value, std::vector<double>& parts) {
+  try {
+    std::vector<double> m;
+    for (const auto& r : value)
+      for (const auto& x : r) m.push_back(x.get<double>());
+    parts = poseToValues(poseFromValues(m, PoseConvention::Matrix, "pose"), PoseConvention::Rpy);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 }  // namespace
@@ -175,6 +194,7 @@ StagePanel::StagePanel(const StageDecl& decl, QWidget* parent, bool persist)
   if (persist_) {
     QSettings settings;
     for (const ParamDecl& p : decl.params) {
+      if (followsData(p)) continue;  // the last scan's limits are not this one's
       const QString stored = settings.value(settingsKey(p)).toString();
       if (stored.isEmpty()) continue;
       const auto value = nlohmann::json::parse(stored.toStdString(), nullptr, false);
@@ -244,21 +264,47 @@ void StagePanel::buildRow(const ParamDecl& p, int index) {
       editor = combo;
       break;
     }
-    case ParamType::Text:
-    case ParamType::Vector3:
-    case ParamType::Matrix4: {
+    case ParamType::Text: {
       auto* edit = new QLineEdit(this);
       connect(edit, &QLineEdit::editingFinished, this, [this] { onEdited(); });
       editor = edit;
+      break;
+    }
+    case ParamType::Vector3:
+    case ParamType::Matrix4: {
+      // Issue 21 item 10: a number editor per component (x, y, z; a pose's x, y, z and W, P, R), not a line of
+      // JSON. The value itself is kept exact in the row (a box pose from the view or a session is not rounded to
+      // what the spin boxes show); an edit replaces only the component edited.
+      editor = new QWidget(this);
+      auto* parts = new QGridLayout(editor);
+      parts->setContentsMargins(0, 0, 0, 0);
+      parts->setHorizontalSpacing(4);
+      const bool pose = p.type == ParamType::Matrix4;
+      const QString unit = QString::fromStdString(p.unit);
+      const int count = pose ? 6 : 3;
+      for (int k = 0; k < count; ++k) {
+        const bool angle = pose && k >= 3;
+        DecimalSpinBox* spin = angle ? partSpinBox(editor, 3, -180, 180, 1, QStringLiteral("\u00B0"))
+                                     : partSpinBox(editor, decimalsFor(p), pose ? -kMaxPoseTranslationMm : lo,
+                                                   pose ? kMaxPoseTranslationMm : hi, p.step > 0 ? p.step : 0.1, unit);
+        if (angle) spin->setWrapping(true);
+        spin->setObjectName(QStringLiteral("param_%1_%2").arg(name).arg(k));
+        parts->addWidget(spin, k / 3, k % 3);
+        connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+                [this, index, k](double v) { onPartEdited(rows_[std::size_t(index)], k, v); });
+      }
+      editor->setFocusProxy(parts->itemAt(0)->widget());
       break;
     }
   }
   editor->setObjectName(QStringLiteral("param_") + name);
   row.editor = editor;
   if (!wheelGuard_) wheelGuard_ = new WheelOnlyWhenFocused(this);
-  if (p.type != ParamType::Boolean && p.type != ParamType::Text && p.type != ParamType::Vector3 &&
-      p.type != ParamType::Matrix4)
+  if (p.type == ParamType::Vector3 || p.type == ParamType::Matrix4) {
+    for (auto* spin : editor->findChildren<QDoubleSpinBox*>()) guardWheel(spin, wheelGuard_);
+  } else if (p.type != ParamType::Boolean && p.type != ParamType::Text) {
     guardWheel(editor, wheelGuard_);
+  }
   if (p.type == ParamType::Real || p.type == ParamType::Integer) {
     row.slider = new QSlider(Qt::Horizontal, this);
     row.slider->setObjectName(QStringLiteral("slider_") + name);
@@ -292,6 +338,10 @@ void StagePanel::buildRow(const ParamDecl& p, int index) {
     grid->addWidget(row.label, 2 * index, 0);
     grid->addWidget(editor, 2 * index, 1);
     grid->addWidget(row.slider, 2 * index + 1, 0, 1, 2);
+  } else if (p.type == ParamType::Vector3 || p.type == ParamType::Matrix4) {
+    // The components under their label, over the panel's width.
+    grid->addWidget(row.label, 2 * index, 0, 1, 2);
+    grid->addWidget(editor, 2 * index + 1, 0, 1, 2);
   } else {
     grid->addWidget(row.label, 2 * index, 0);
     grid->addWidget(editor, 2 * index, 1);
@@ -313,16 +363,8 @@ nlohmann::json StagePanel::editorValue(const Row& row) const {
     case ParamType::Text:
       return static_cast<QLineEdit*>(row.editor)->text().trimmed().toStdString();
     case ParamType::Vector3:
-    case ParamType::Matrix4: {
-      const std::string text = static_cast<QLineEdit*>(row.editor)->text().toStdString();
-      if (p.type == ParamType::Matrix4) {
-        auto v = nlohmann::json::parse(text, nullptr, false);
-        if (v.is_discarded())
-          throwInput(paramText(p.label).toStdString(), "expected a 4x4 JSON array, got '" + text + "'");
-        return v;
-      }
-      return parseParamText(p, text, paramText(p.label).toStdString());
-    }
+    case ParamType::Matrix4:
+      return row.exact;
   }
   return nullptr;
 }
@@ -348,13 +390,48 @@ void StagePanel::showValue(Row& row, const nlohmann::json& value) {
       static_cast<QLineEdit*>(row.editor)->setText(QString::fromStdString(value.get<std::string>()));
       break;
     case ParamType::Vector3:
-      static_cast<QLineEdit*>(row.editor)->setText(vectorText(value));
+    case ParamType::Matrix4: {
+      std::vector<double> parts;
+      if (p.type == ParamType::Vector3) {
+        if (!value.is_array() || value.size() != 3) throw std::invalid_argument("not a vector3");
+        for (const auto& x : value) parts.push_back(x.get<double>());
+      } else if (!value.is_array() || !poseParts(value, parts)) {
+        // Not rigid: kept as given, so that validation names the problem in the status line.
+        parts.clear();
+      }
+      row.exact = value;
+      const auto spins = row.editor->findChildren<QDoubleSpinBox*>();
+      const bool was = updating_;
+      updating_ = true;
+      for (std::size_t k = 0; k < parts.size() && k < std::size_t(spins.size()); ++k) {
+        spins[int(k)]->setValue(parts[k]);
+      }
+      updating_ = was;
       break;
-    case ParamType::Matrix4:
-      static_cast<QLineEdit*>(row.editor)->setText(QString::fromStdString(value.dump()));
-      break;
+    }
   }
   syncSlider(row);
+}
+
+void StagePanel::onPartEdited(Row& row, int part, double v) {
+  if (updating_) return;
+  if (row.decl->type == ParamType::Vector3) {
+    nlohmann::json value = row.exact.is_array() && row.exact.size() == 3 ? row.exact : nlohmann::json::array({0, 0, 0});
+    value[std::size_t(part)] = v;
+    row.exact = value;
+  } else {
+    std::vector<double> parts;
+    if (!poseParts(row.exact, parts)) {
+      // The shown values stand for the pose (a pose that was not rigid is replaced by them).
+      for (auto* spin : row.editor->findChildren<QDoubleSpinBox*>()) parts.push_back(spin->value());
+    }
+    parts[std::size_t(part)] = v;
+    const Eigen::Matrix4d m = poseFromValues(parts, PoseConvention::Rpy, "pose").matrix();
+    nlohmann::json value = nlohmann::json::array();
+    for (int r = 0; r < 4; ++r) value.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+    row.exact = value;
+  }
+  onEdited();
 }
 
 double StagePanel::sliderValue(const Row& row, int position) {
@@ -381,6 +458,7 @@ void StagePanel::onEdited() {
   for (std::size_t i = 0; i < rows_.size(); ++i)
     if (int(i) != sliderSource_) syncSlider(rows_[i]);
   nlohmann::json given = nlohmann::json::object();
+  const nlohmann::json before = params_;
   try {
     for (const Row& row : rows_) given[row.decl->key] = editorValue(row);
     params_ = validateParams(decl_, given, paramText(decl_.label).toStdString());
@@ -391,10 +469,11 @@ void StagePanel::onEdited() {
     return;
   }
   valid_ = true;
+  noteUserValues(before);
   if (persist_) {
     QSettings settings;
     for (const ParamDecl& p : decl_.params)
-      settings.setValue(settingsKey(p), QString::fromStdString(params_[p.key].dump()));
+      if (!followsData(p)) settings.setValue(settingsKey(p), QString::fromStdString(params_[p.key].dump()));
   }
   emit paramsChanged(QString::fromStdString(params_.dump()));
 }
@@ -449,6 +528,74 @@ bool StagePanel::showIfValid(Row& row, const nlohmann::json& value, QStringList&
 void StagePanel::reportRefused(const QStringList& refused) {
   if (!refused.isEmpty())
     setStatus(tr("Not applied, kept the previous value: %1").arg(refused.join(QStringLiteral("; "))), true);
+}
+
+bool StagePanel::followsData(const ParamDecl& p) {
+  switch (p.role) {
+    case ParamRole::RangeMin:
+    case ParamRole::RangeMax:
+    case ParamRole::BoxMin:
+    case ParamRole::BoxMax:
+    case ParamRole::BoxPose:
+    case ParamRole::InlierThreshold:
+      return true;
+    case ParamRole::None:
+    case ParamRole::RangeField:
+      return false;
+  }
+  return false;
+}
+
+void StagePanel::noteUserValues(const nlohmann::json& before) {
+  bool fieldChanged = false;
+  for (const Row& row : rows_)
+    if (row.decl->role == ParamRole::RangeField &&
+        before.value(row.decl->key, nlohmann::json()) != params_[row.decl->key])
+      fieldChanged = true;
+  for (Row& row : rows_) {
+    if (!followsData(*row.decl)) continue;
+    const std::string& key = row.decl->key;
+    if (before.value(key, nlohmann::json()) != params_[key])
+      row.userSet = !dataDefaulting_;
+    else if (fieldChanged && (row.decl->role == ParamRole::RangeMin || row.decl->role == ParamRole::RangeMax))
+      row.userSet = false;  // limits of the field before
+  }
+}
+
+void StagePanel::setDataDefaults(const nlohmann::json& values) {
+  nlohmann::json shown = values;
+  for (const Row& row : rows_) {
+    const std::string& key = row.decl->key;
+    if (!shown.contains(key)) continue;
+    const ParamRole role = row.decl->role;
+    const bool lower = role == ParamRole::RangeMin || role == ParamRole::BoxMin,
+               upper = role == ParamRole::RangeMax || role == ParamRole::BoxMax;
+    if (!lower && !upper) continue;
+    // Outwards to what the editor can show: a spin box rounds to its decimals.
+    const double unit = std::pow(10.0, -decimalsFor(*row.decl));
+    auto outwards = [&](double v) { return (lower ? std::floor(v / unit) : std::ceil(v / unit)) * unit; };
+    if (shown[key].is_number()) {
+      shown[key] = outwards(shown[key].get<double>());
+    } else if (shown[key].is_array()) {
+      for (auto& x : shown[key])
+        if (x.is_number()) x = outwards(x.get<double>());
+    }
+  }
+  dataDefaulting_ = true;
+  setParams(shown);
+  dataDefaulting_ = false;
+  for (Row& row : rows_)
+    if (shown.contains(row.decl->key)) row.userSet = false;
+}
+
+void StagePanel::forgetUserValues() {
+  for (Row& row : rows_) row.userSet = false;
+}
+
+bool StagePanel::userSet(const std::string& key) const {
+  for (const Row& row : rows_)
+    if (row.decl->key == key) return row.userSet;
+  return false;
 }
 
 void StagePanel::setSliderRange(const std::string& key, double lo, double hi) {
@@ -543,6 +690,19 @@ void StagePanel::retranslate() {
     const QString tip = paramText(p.help) + QStringLiteral("\n") + QString::fromStdString(p.describeRange());
     row.label->setToolTip(tip);
     row.editor->setToolTip(tip);
+    if (p.type == ParamType::Vector3 || p.type == ParamType::Matrix4) {
+      // The components' names as prefixes: x, y, z and for a pose the rpy angles (a teach pendant's W, P, R).
+      static const char* const names[6] = {QT_TR_NOOP("x "), QT_TR_NOOP("y "), QT_TR_NOOP("z "),
+                                           QT_TR_NOOP("W "), QT_TR_NOOP("P "), QT_TR_NOOP("R ")};
+      const QString poseTip =
+          tip + QStringLiteral("\n") +
+          tr("x, y, z: the translation; W, P, R: degrees about the fixed X, Y, Z axes, R = Rz(R)·Ry(P)·Rx(W).");
+      const auto spins = row.editor->findChildren<QDoubleSpinBox*>();
+      for (int k = 0; k < spins.size() && k < 6; ++k) {
+        spins[k]->setPrefix(tr(names[k]));
+        spins[k]->setToolTip(p.type == ParamType::Matrix4 ? poseTip : tip);
+      }
+    }
     if (row.slider) row.slider->setToolTip(tip);
   }
 }
