@@ -13,8 +13,8 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
-#include <QLineEdit>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
@@ -93,13 +93,17 @@ int whitePixels(const QImage& source, const QRect& area) {
 
 QLabel* counts(MainWindow& w) { return w.findChild<QLabel*>(QStringLiteral("previewCounts")); }
 
-// Types `text` into a panel's line edit and commits it, as a user would.
-void typeInto(QLineEdit* edit, const QString& text) {
-  edit->setFocus();
-  edit->selectAll();
-  QTest::keyClick(edit, Qt::Key_Backspace);
-  QTest::keyClicks(edit, text);
-  QTest::keyClick(edit, Qt::Key_Return);
+// Types a vector into a panel's Vector3 editor, one spin box per component (param_<key>_0 .. 2), as a user would.
+void typeVector(wb::StagePanel* panel, const char* key, const Eigen::Vector3d& v) {
+  for (int k = 0; k < 3; ++k) {
+    auto* spin = panel->findChild<QDoubleSpinBox*>(QStringLiteral("param_%1_%2").arg(key).arg(k));
+    QVERIFY(spin);
+    spin->setFocus();
+    spin->selectAll();
+    QTest::keyClick(spin, Qt::Key_Backspace);
+    QTest::keyClicks(spin, QString::number(v[k]));
+    QTest::keyClick(spin, Qt::Key_Return);
+  }
 }
 
 // The panel's vector as numbers ("1, 2, 3").
@@ -259,8 +263,9 @@ class ViewComfortTest : public QObject {
 
     // The panel's box, in the view: z up to 25 mm is cut to the grid's z
     // range 0..20 grown by 5 % + 1 mm = 22 mm (the handles stay in reach).
-    typeInto(panel->findChild<QLineEdit*>(QStringLiteral("param_min")), QStringLiteral("10, 5, -1"));
-    typeInto(panel->findChild<QLineEdit*>(QStringLiteral("param_max")), QStringLiteral("60, 30, 25"));
+    typeVector(panel, "max", Eigen::Vector3d(60, 30, 25));
+    typeVector(panel, "min", Eigen::Vector3d(10, 5, -1));
+    QVERIFY(near(vectorIn(*panel, "min"), Eigen::Vector3d(10, 5, -1)));
     QVERIFY(near(vectorIn(*panel, "max"), Eigen::Vector3d(60, 30, 25)));
     double* b = box->representation()->GetBounds();
     QVERIFY2(near(Eigen::Vector3d(b[0], b[2], b[4]), Eigen::Vector3d(10, 5, -1)) &&
@@ -301,11 +306,17 @@ class ViewComfortTest : public QObject {
     // x 18..42 (25 columns) times y 13..32 (20 rows).
     QTRY_COMPARE_WITH_TIMEOUT(counts(*window_)->property("kept").toULongLong(), qulonglong(25 * 20), kTimeoutMs);
 
-    // The panel edited again moves the box: back to no rotation.
-    typeInto(panel->findChild<QLineEdit*>(QStringLiteral("param_pose")),
-             QStringLiteral("[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"));
-    typeInto(panel->findChild<QLineEdit*>(QStringLiteral("param_min")), QStringLiteral("0, 0, -1"));
-    typeInto(panel->findChild<QLineEdit*>(QStringLiteral("param_max")), QStringLiteral("50, 10, 21"));
+    // The panel edited again moves the box: back to no rotation (the pose's R, its rotation about z, typed 0).
+    auto* yaw = panel->findChild<QDoubleSpinBox*>(QStringLiteral("param_pose_5"));
+    QVERIFY(yaw);
+    QCOMPARE(yaw->value(), 90.0);
+    yaw->setFocus();
+    yaw->selectAll();
+    QTest::keyClick(yaw, Qt::Key_Backspace);
+    QTest::keyClicks(yaw, QStringLiteral("0"));
+    QTest::keyClick(yaw, Qt::Key_Return);
+    typeVector(panel, "min", Eigen::Vector3d(0, 0, -1));
+    typeVector(panel, "max", Eigen::Vector3d(50, 10, 21));
     b = box->representation()->GetBounds();
     QVERIFY2(near(Eigen::Vector3d(b[0], b[2], b[4]), Eigen::Vector3d(0, 0, -1)) &&
                  near(Eigen::Vector3d(b[1], b[3], b[5]), Eigen::Vector3d(50, 10, 21)),
