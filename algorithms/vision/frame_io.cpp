@@ -165,6 +165,18 @@ Eigen::Matrix3d readMatrix3(const cv::FileNode& root, const char* key, const std
   return K;
 }
 
+template <int Rows, int Cols>
+Eigen::Matrix<double, Rows, Cols> readMatrixOf(const cv::FileNode& root, const char* key, const std::string& source) {
+  const Numbers m = readNumbers(root, key, source);
+  if (m.rows != Rows || m.cols != Cols)
+    throwInput(source, std::string(key) + " must be a " + std::to_string(Rows) + " x " + std::to_string(Cols) +
+                           " matrix, found " + sizeText(m.rows, m.cols) + " (rows x cols)");
+  Eigen::Matrix<double, Rows, Cols> out;
+  for (int r = 0; r < Rows; ++r)
+    for (int c = 0; c < Cols; ++c) out(r, c) = m.at(r, c);
+  return out;
+}
+
 std::vector<double> readVector(const cv::FileNode& root, const char* key, const std::string& source) {
   const Numbers m = readNumbers(root, key, source);
   if (m.rows > 1 && m.cols > 1)
@@ -356,10 +368,42 @@ void checkTiff(std::string_view bytes, const std::string& source) {
   checkPixelCount(w, h, source);
 }
 
+// A JPEG's size from its first start-of-frame segment (SOF0-SOF15 but DHT, JPG and DAC), walked
+// segment by segment from SOI; a file without one, or whose segments run past its end, is refused.
+void checkJpeg(std::string_view bytes, const std::string& source) {
+  const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+  std::size_t at = 2;
+  while (at + 4 <= bytes.size()) {
+    if (b[at] != 0xFF) throwInput(source, "corrupt JPEG: no segment marker where one must be");
+    const unsigned marker = b[at + 1];
+    if (marker == 0xFF) {  // fill byte
+      ++at;
+      continue;
+    }
+    if (marker == 0xD8 || (marker >= 0xD0 && marker <= 0xD7) || marker == 0x01) {
+      at += 2;
+      continue;
+    }
+    const std::size_t length = std::size_t(b[at + 2]) << 8 | b[at + 3];
+    if (length < 2 || at + 2 + length > bytes.size()) throwInput(source, "truncated JPEG: a segment runs past the end");
+    const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+    if (sof) {
+      if (length < 7) throwInput(source, "corrupt JPEG: its frame header is too short");
+      const std::uint64_t h = std::uint64_t(b[at + 5]) << 8 | b[at + 6], w = std::uint64_t(b[at + 7]) << 8 | b[at + 8];
+      if (w == 0 || h == 0) throwInput(source, "JPEG without a width and height in its frame header");
+      checkPixelCount(w, h, source);
+      return;
+    }
+    if (marker == 0xD9 || marker == 0xDA) break;  // end of image, or scan data before any frame header
+    at += 2 + length;
+  }
+  throwInput(source, "corrupt JPEG: no frame header (SOF) before its image data");
+}
+
 cv::Mat decodeRaw(std::string_view bytes, const std::string& source) {
   if (bytes.empty()) throwInput(source, "file is empty");
-  // PNG and TIFF only: their sizes are checked before decoding, and OpenCV's
-  // other decoders (PxM, EXR, HDR, ...) are kept away from user files.
+  // PNG, TIFF and JPEG only: their sizes are checked before decoding, and
+  // OpenCV's other decoders (PxM, EXR, HDR, ...) are kept away from user files.
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
   std::string pixelChunks;
   if (bytes.size() >= 8 && std::memcmp(b, "\x89PNG\r\n\x1a\n", 8) == 0) {
@@ -368,8 +412,10 @@ cv::Mat decodeRaw(std::string_view bytes, const std::string& source) {
     if (!pixelChunks.empty()) bytes = pixelChunks;
   } else if (bytes.size() >= 4 && (std::memcmp(b, "II", 2) == 0 || std::memcmp(b, "MM", 2) == 0)) {
     checkTiff(bytes, source);
+  } else if (bytes.size() >= 4 && b[0] == 0xFF && b[1] == 0xD8) {
+    checkJpeg(bytes, source);  // calibration images are often JPEG
   } else {
-    throwInput(source, "not a PNG or TIFF file");
+    throwInput(source, "not a PNG, TIFF or JPEG file");
   }
   if (bytes.size() > std::size_t(std::numeric_limits<int>::max()))
     throwInput(source, "image file of " + std::to_string(bytes.size()) + " bytes is larger than 2 GB");
@@ -458,6 +504,15 @@ StereoCalibration parseStereo(std::string_view text, const std::string& source) 
     const std::vector<double> T = readVector(root, "T", source);
     if (T.size() != 3) throwInput(source, "T must hold 3 values (mm), found " + std::to_string(T.size()));
     s.T = Eigen::Vector3d(T[0], T[1], T[2]);
+    if (!root["R1"].empty() || !root["P1"].empty()) {
+      StereoRectification r;
+      r.R1 = readMatrix3(root, "R1", source);
+      r.R2 = readMatrix3(root, "R2", source);
+      r.P1 = readMatrixOf<3, 4>(root, "P1", source);
+      r.P2 = readMatrixOf<3, 4>(root, "P2", source);
+      r.Q = readMatrixOf<4, 4>(root, "Q", source);
+      s.rectification = r;
+    }
     validateStereo(s, source);
     return s;
   });
@@ -465,7 +520,6 @@ StereoCalibration parseStereo(std::string_view text, const std::string& source) 
 
 StereoCalibration readStereo(const std::string& path) { return parseStereo(readFile(path), path); }
 
-namespace {
 std::string stereoText(const StereoCalibration& s, const std::string& path) {
   validateStereo(s, path);
   return fileStorageText(path, [&](cv::FileStorage& fs) {
@@ -473,9 +527,13 @@ std::string stereoText(const StereoCalibration& s, const std::string& path) {
     fs << "K1" << toMat(s.left.K) << "D1" << distortionMat(s.left.distortion);
     fs << "K2" << toMat(s.right.K) << "D2" << distortionMat(s.right.distortion);
     fs << "R" << toMat(s.R) << "T" << toMat(s.T);
+    if (s.rectification) {
+      const StereoRectification& r = *s.rectification;
+      fs << "R1" << toMat(r.R1) << "R2" << toMat(r.R2) << "P1" << toMat(r.P1) << "P2" << toMat(r.P2) << "Q"
+         << toMat(r.Q);
+    }
   });
 }
-}  // namespace
 
 void writeStereo(const StereoCalibration& stereo, const std::string& path) {
   writeFileAtomically(path, stereoText(stereo, path));
@@ -511,6 +569,13 @@ cv::Mat decodeImage(std::string_view bytes, const std::string& source) {
 }
 
 cv::Mat readImage(const std::string& path) { return decodeImage(readFile(path), path); }
+
+cv::Mat readGreyImage(const std::string& path) {
+  cv::Mat image = readImage(path);
+  if (image.channels() == 3) cv::cvtColor(image, image, cv::COLOR_BGR2GRAY);
+  if (image.depth() == CV_16U) image.convertTo(image, CV_8U, 1.0 / 257);
+  return image;
+}
 
 cv::Mat readDepth(const std::string& path, const CameraIntrinsics& intrinsics) {
   const cv::Mat raw = decodeRaw(readFile(path), path);

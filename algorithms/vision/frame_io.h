@@ -16,6 +16,7 @@
 //               float TIFF (mm); 0 or NaN = no depth
 //   points      organised PCD (WIDTH x HEIGHT = the image's size, NaN = none)
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -34,14 +35,26 @@ CameraIntrinsics readIntrinsics(const std::string& path);
 CameraIntrinsics parseIntrinsics(std::string_view text, const std::string& source);
 void writeIntrinsics(const CameraIntrinsics& intrinsics, const std::string& path);
 
+// Bouguet's rectification of a pair (cv::stereoRectify), as stereo-calibrate
+// writes it beside K1 D1 K2 D2 R T: readers that rectify themselves (the
+// stereo seam) need not read it.
+struct StereoRectification {
+  Eigen::Matrix3d R1 = Eigen::Matrix3d::Identity(), R2 = Eigen::Matrix3d::Identity();  // rectifying rotations
+  Eigen::Matrix<double, 3, 4> P1 = Eigen::Matrix<double, 3, 4>::Zero(), P2 = Eigen::Matrix<double, 3, 4>::Zero();
+  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();  // disparity-to-depth
+};
+
 struct StereoCalibration {
-  CameraIntrinsics left, right;                     // K1 D1 and K2 D2; both of the pair's image size
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // right_T_left's rotation
-  Eigen::Vector3d T = Eigen::Vector3d::Zero();      // right_T_left's translation, mm
+  CameraIntrinsics left, right;                      // K1 D1 and K2 D2; both of the pair's image size
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();   // right_T_left's rotation
+  Eigen::Vector3d T = Eigen::Vector3d::Zero();       // right_T_left's translation, mm
+  std::optional<StereoRectification> rectification;  // R1 R2 P1 P2 Q when the file has them (all five)
 };
 StereoCalibration readStereo(const std::string& path);
 StereoCalibration parseStereo(std::string_view text, const std::string& source);
 void writeStereo(const StereoCalibration& stereo, const std::string& path);
+// The YAML writeStereo writes, for an AtomicFileSet (validated; `path` names it in messages).
+std::string stereoText(const StereoCalibration& stereo, const std::string& path);
 
 struct StereoPair {
   cv::Mat left, right;  // as readImage returns them, both of the calibration's size
@@ -58,6 +71,8 @@ std::string encodeImage(const cv::Mat& m, const std::string& ext, const std::str
 
 // CV_8UC1, CV_16UC1 or CV_8UC3 (BGR; an alpha channel is dropped).
 cv::Mat readImage(const std::string& path);
+// The same as 8-bit grey (colour converted, 16-bit scaled by 1/257), as target detection takes it.
+cv::Mat readGreyImage(const std::string& path);
 cv::Mat decodeImage(std::string_view bytes, const std::string& source);
 
 // A depth image as depth in mm (CV_32FC1, NaN where there is no depth).

@@ -12,6 +12,7 @@ add_executable(weldbench-cli
   cmd_mesh.cpp
   cmd_ucs.cpp
   cmd_seam.cpp
+  cmd_stereo_calibrate.cpp
   cmd_saddle.cpp
   cmd_vgroove.cpp
   cmd_match.cpp

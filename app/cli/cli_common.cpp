@@ -75,6 +75,17 @@ bool isFlagOption(std::string key) {
   return std::find(flags.begin(), flags.end(), key) != flags.end();
 }
 
+bool parseBoolOption(const Args& args, const std::string& key, bool fallback) {
+  if (!args.has(key)) return fallback;
+  std::string v = args.get(key);
+  std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (v == "true" || v == "1" || v == "yes" || v == "on") return true;
+  if (v == "false" || v == "0" || v == "no" || v == "off") return false;
+  std::string flag = key;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  throwInput(args.command, "--" + flag + " '" + args.get(key) + "' is not true or false");
+}
+
 bool Args::flag(const std::string& key) const {
   const auto it = options.find(key);
   if (it == options.end()) return false;

@@ -40,6 +40,10 @@ struct Args {
   nlohmann::json validatedValues(const StageDecl& decl, const std::string& source) const;
 };
 
+// An option that takes true/false (also 1/0, yes/no, on/off): `fallback` when
+// absent, InputError "--skip-undetected 'x' is not true or false" otherwise.
+bool parseBoolOption(const Args& args, const std::string& key, bool fallback);
+
 // Options that take no value ("--drop-zeros"); "--key=false" still works.
 bool isFlagOption(std::string key);
 

@@ -16,17 +16,6 @@ namespace wb::cli {
 
 namespace {
 
-bool parseBool(const Args& args, const std::string& key, bool fallback) {
-  if (!args.has(key)) return fallback;
-  std::string v = args.get(key);
-  std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (v == "true" || v == "1" || v == "yes" || v == "on") return true;
-  if (v == "false" || v == "0" || v == "no" || v == "off") return false;
-  std::string flag = key;
-  std::replace(flag.begin(), flag.end(), '_', '-');
-  throwInput(args.command, "--" + flag + " '" + args.get(key) + "' is not true or false");
-}
-
 // "DEG,MM" -> (deg, mm), both >= 0 (target noise > 0).
 std::pair<double, double> parseNoise(const Args& args, const std::string& key, std::pair<double, double> fallback,
                                      bool positive) {
@@ -163,8 +152,8 @@ int runHandeye(const Args& args) {
                                             options.method) == calib::closedFormNames().end())
     throwInput("--method", "unknown method '" + args.get("method") +
                                "' (expected auto, tsai, park, horaud, andreff, daniilidis, shah or li)");
-  options.refine = parseBool(args, "refine", options.refine);
-  options.reject_outliers = parseBool(args, "reject_outliers", options.reject_outliers);
+  options.refine = parseBoolOption(args, "refine", options.refine);
+  options.reject_outliers = parseBoolOption(args, "reject_outliers", options.reject_outliers);
   const calib::PoseNoise& n0 = options.noise;
   const auto rn = parseNoise(args, "robot_noise", {n0.robot_rotation_deg, n0.robot_translation_mm}, false);
   const auto tn = parseNoise(args, "target_noise", {n0.target_rotation_deg, n0.target_translation_mm}, true);
@@ -220,7 +209,7 @@ int runHandeye(const Args& args) {
     data.image_paths = calib::readImageList(list, &data.list_lines);
     data.grid = *grid;
     data.intrinsics = intrinsics;
-    data.skip_undetected = parseBool(args, "skip_undetected", false);
+    data.skip_undetected = parseBoolOption(args, "skip_undetected", false);
     data.source = list;
     const calib::ImageHandEyeResult r = calib::solveHandEyeFromImages(data, options);
     result = r.result;

@@ -38,6 +38,8 @@ int runUcs(const Args&);
 std::string helpUcs();
 int runSeam(const Args&);
 std::string helpSeam();
+int runStereoCalibrate(const Args&);
+std::string helpStereoCalibrate();
 int runSaddle(const Args&);
 std::string helpSaddle();
 int runVGroove(const Args&);

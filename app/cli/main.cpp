@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <pcl/console/print.h>
+#include <algorithm>
 #include <cerrno>
 #include <iostream>
 #include <opencv2/core/utils/logger.hpp>
@@ -30,6 +31,8 @@ const std::vector<wb::cli::Command>& commands() {
       {"mesh", "steel-mesh crossings: bars, gaps, spot/arc, welding points, plan", runMesh, helpMesh},
       {"seam", "seam from one frame (image + organised cloud) or a stereo pair: edges, chains, 3-D points, B-spline",
        runSeam, helpSeam},
+      {"stereo-calibrate", "a stereo pair's calibration from target image pairs: stereo.yaml with the rectification",
+       runStereoCalibrate, helpStereoCalibrate},
       {"saddle", "pipe intersection: both pipes, the kind, the intersection curve, torch path, plan", runSaddle,
        helpSaddle},
       {"vgroove", "V-groove multi-layer, multi-bead plan: sections, Pt1-Pt4, equal-area beads, speeds", runVGroove,
@@ -45,9 +48,11 @@ const std::vector<wb::cli::Command>& commands() {
 
 std::string usage() {
   std::string u = "usage: weldbench-cli COMMAND [ARGS] [--json FILE|-]\n\ncommands:\n";
+  std::size_t width = 0;
+  for (const auto& c : commands()) width = std::max(width, std::string(c.name).size() + 2);
   for (const auto& c : commands()) {
     std::string n = c.name;
-    n.resize(12, ' ');
+    n.resize(width, ' ');  // the summaries in one column, however long a name
     u += "  " + n + c.summary + "\n";
   }
   return u +

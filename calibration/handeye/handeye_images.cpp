@@ -10,6 +10,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/vision/frame_io.h"
 #include "calibration/handeye/handeye_ceres.h"
 
 namespace wb::calib {
@@ -323,8 +324,13 @@ ImageHandEyeResult solveHandEyeFromImages(const ImageHandEyeData& data, const Ha
     const std::string where =
         data.list_lines.size() == n ? " (line " + std::to_string(data.list_lines[i]) + " of " + data.source + ")" : "";
     if (!std::filesystem::exists(path)) throwInput(path, "cannot open the image" + where);
-    const cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
-    if (image.empty()) throwInput(path, "not an image OpenCV can read" + where);
+    // Size-checked before decoding: a 389 KB PNG claiming 20000 x 20000 pixels ran past a minute at 2.3 GB.
+    cv::Mat image;
+    try {
+      image = vision::readGreyImage(path);
+    } catch (const InputError& e) {
+      throw InputError(std::string(e.what()) + where);
+    }
     if (width == 0) {
       width = image.cols, height = image.rows;
     } else if (image.cols != width || image.rows != height) {

@@ -301,6 +301,24 @@ TEST_F(HandEyeCli, BadInputsGiveExit2OneLineAndNoOutput) {
   expectBadInput(cli(base + "--robot " + p("robot.csv") + " --images " + p("images.txt") +
                      " --grid modified:10x10:25.4 --intrinsics 550,550,320,240"),
                  p("img0.png") + ": no modified 10x10 target found (line 1 of " + p("images.txt") + ")", out);
+  // Issue 20 §3: an image whose PNG header claims 20000 x 20000 pixels (a decompression bomb: the run took
+  // minutes and gigabytes) is refused before it is decoded, naming the file and its line.
+  {
+    std::ifstream in(p("img0.png"), std::ios::binary);
+    std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const unsigned char big[8] = {0, 0, 0x4e, 0x20, 0, 0, 0x4e, 0x20};  // IHDR width and height, by hand
+    png.replace(16, 8, reinterpret_cast<const char*>(big), 8);
+    std::ofstream(p("img1.png"), std::ios::binary) << png;
+    std::string bombList = "img1.png\n";  // as many images as images.txt, the bomb first
+    for (int i = 0; i < 10; ++i)
+      if (i != 1) bombList += "img" + std::to_string(i) + ".png\n";
+    write("bomb.txt", bombList);
+    expectBadInput(cli(base + "--robot " + p("robot.csv") + " --images " + p("bomb.txt") +
+                       " --grid modified:10x10:25.4 --intrinsics 550,550,320,240"),
+                   p("img1.png") + ": image of 20000 x 20000 pixels is larger than 100 megapixels (line 1 of " +
+                       p("bomb.txt") + ")",
+                   out);
+  }
   expectBadInput(cli(base + "--robot " + p("robot.csv") + " --images " + p("images.txt") + " --grid hex:3x3:1"),
                  "unknown kind 'hex'", out);
   expectBadInput(cli(base + "--robot " + p("robot.csv") + " --images " + p("images.txt")), "--images needs --grid",

@@ -238,7 +238,7 @@ TEST(Images, TypesDecompressionBombsAndTruncation) {
   expectOneLine(inputErrorOf([&] { readImage(dir.file("cut.png")); }), dir.file("cut.png") + ": truncated PNG");
   writeBytes(dir.file("junk.png"), "not an image at all");
   expectOneLine(inputErrorOf([&] { readImage(dir.file("junk.png")); }),
-                dir.file("junk.png") + ": not a PNG or TIFF file");
+                dir.file("junk.png") + ": not a PNG, TIFF or JPEG file");
   // A PNG whose pixel data is damaged: its CRC no longer matches.
   std::string garbled = png;
   const std::size_t idat = garbled.find("IDAT");
@@ -249,7 +249,28 @@ TEST(Images, TypesDecompressionBombsAndTruncation) {
                 "damaged PNG: the IDAT chunk at byte " + std::to_string(idat - 4) + " fails its CRC check");
   // PGM and the other formats OpenCV knows are not read (a PGM header can claim any size).
   writeBytes(dir.file("huge.pgm"), "P5\n30000 30000\n255\n");
-  expectOneLine(inputErrorOf([&] { readImage(dir.file("huge.pgm")); }), "not a PNG or TIFF file");
+  expectOneLine(inputErrorOf([&] { readImage(dir.file("huge.pgm")); }), "not a PNG, TIFF or JPEG file");
+  // JPEG (calibration images often are): read; its frame header's size checked before decoding, as a PNG's.
+  ASSERT_TRUE(cv::imwrite(dir.file("g.jpg"), cv::Mat(30, 40, CV_8UC1, cv::Scalar(90))));
+  const cv::Mat jpeg = readImage(dir.file("g.jpg"));
+  EXPECT_EQ(jpeg.cols, 40);
+  EXPECT_EQ(jpeg.rows, 30);
+  EXPECT_EQ(readGreyImage(dir.file("g.jpg")).type(), CV_8UC1);
+  std::string jbomb = readFile(dir.file("g.jpg"));
+  std::size_t sof = std::string::npos;
+  for (std::size_t i = 2; i + 1 < jbomb.size(); ++i)
+    if (static_cast<unsigned char>(jbomb[i]) == 0xFF && static_cast<unsigned char>(jbomb[i + 1]) == 0xC0) {
+      sof = i;
+      break;
+    }
+  ASSERT_NE(sof, std::string::npos);
+  const unsigned char huge[4] = {0xEA, 0x60, 0xEA, 0x60};  // 60000 x 60000, by hand
+  jbomb.replace(sof + 5, 4, reinterpret_cast<const char*>(huge), 4);
+  writeBytes(dir.file("bomb.jpg"), jbomb);
+  expectOneLine(inputErrorOf([&] { readImage(dir.file("bomb.jpg")); }),
+                "image of 60000 x 60000 pixels is larger than 100 megapixels");
+  writeBytes(dir.file("cut.jpg"), jbomb.substr(0, sof + 4));
+  expectOneLine(inputErrorOf([&] { readImage(dir.file("cut.jpg")); }), dir.file("cut.jpg") + ": truncated JPEG");
   writeBytes(dir.file("empty.png"), "");
   expectOneLine(inputErrorOf([&] { readImage(dir.file("empty.png")); }), "empty");
 }
