@@ -46,8 +46,11 @@ LayerTree::LayerTree(const Document* document, QWidget* parent) : QWidget(parent
   tree_->header()->setStretchLastSection(false);
   tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
   tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+  // Between 80 and 220 px, as much as the space left for it gives: the view's
+  // own 192 px hint took that space from the stage panel above it in a low window.
   tree_->setMinimumHeight(80);
   tree_->setMaximumHeight(220);
+  tree_->setSizePolicy(tree_->sizePolicy().horizontalPolicy(), QSizePolicy::Ignored);
   outer->addWidget(tree_);
 
   auto* row = new QHBoxLayout;

@@ -51,7 +51,6 @@
 #include "app/gui/layer_tree.h"
 #include "app/gui/session.h"
 #include "app/gui/workbench.h"
-#include "widgets/panel_scroll_area.h"
 #include "widgets/retranslate.h"
 #include "widgets/save_path.h"
 #include "widgets/view/cloud_view.h"
@@ -350,26 +349,23 @@ void MainWindow::createInfoPanel() {
     unitWarning_->hide();
   });
   outer->addWidget(unitWarning_);
-  outer->addStretch();
 
-  panel->setMinimumWidth(300);
+  // Above the workbench and no taller than its rows (issue 21, item 6): a
+  // column of its own on the left took 300 px of a 1024 px wide window from
+  // the 3-D view, and mostly showed empty space.
+  panel->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
   infoDock_->setWidget(panel);
-  addDockWidget(Qt::LeftDockWidgetArea, infoDock_);
+  addDockWidget(Qt::RightDockWidgetArea, infoDock_);
 }
 
 void MainWindow::createWorkbench() {
   workbenchDock_ = new QDockWidget(this);
   workbenchDock_->setObjectName(QStringLiteral("workbenchDock"));
   workbenchDock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  // The workbench scrolls its stage panel itself, between the stage list and Apply.
   workbench_ = new Workbench(view_, undoStack_, document_, workbenchDock_);
-  // Scrolls when the panel, the model values and the cluster table outgrow the window.
-  auto* workbenchScroll = new PanelScrollArea(workbenchDock_);
-  workbenchScroll->setWidgetResizable(true);
-  workbenchScroll->setFrameShape(QFrame::NoFrame);
-  workbenchScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  workbenchScroll->setWidget(workbench_);
-  workbenchDock_->setWidget(workbenchScroll);
-  addDockWidget(Qt::RightDockWidgetArea, workbenchDock_);
+  workbenchDock_->setWidget(workbench_);
+  addDockWidget(Qt::RightDockWidgetArea, workbenchDock_);  // under the Scan dock
   connect(workbench_, &Workbench::layerShown, this, [this] { updateInfo(); });
 }
 

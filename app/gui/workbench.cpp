@@ -29,6 +29,7 @@
 #include "widgets/charts/cluster_table.h"
 #include "widgets/charts/colour_bar.h"
 #include "widgets/charts/histogram_widget.h"
+#include "widgets/panel_scroll_area.h"
 #include "widgets/params/stage_panel.h"
 #include "widgets/save_path.h"
 #include "widgets/view/cloud_colours.h"
@@ -184,6 +185,17 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
   stageCombo_ = new QComboBox(this);
   stageCombo_->setObjectName(QStringLiteral("stageCombo"));
   outer->addWidget(stageCombo_);
+  // The stage's panel and its preview scroll under the stage list when they
+  // outgrow the dock; Apply and the layers below stay in sight (issue 21,
+  // item 6: a long panel such as RANSAC's put them below the fold).
+  auto* scroll = new PanelScrollArea(this);
+  scroll->setObjectName(QStringLiteral("stageScroll"));
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  auto* scrolled = new QWidget(scroll);
+  auto* column = new QVBoxLayout(scrolled);
+  column->setContentsMargins(0, 0, 0, 0);
   auto* panelHost = new QWidget(this);
   panels_ = new CurrentPageLayout(panelHost);
   panels_->setContentsMargins(0, 0, 0, 0);
@@ -204,22 +216,22 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
       countsLabel_->clear();
     });
   }
-  outer->addWidget(panelHost);
+  column->addWidget(panelHost);
 
   histogram_ = new HistogramWidget(this);
-  outer->addWidget(histogram_);
+  column->addWidget(histogram_);
   // The distance histogram shows the band (±HistogramWidget::kZoom × the threshold) unless this is checked.
   showAllDistances_ = new QCheckBox(this);
   showAllDistances_->setObjectName(QStringLiteral("showAllDistances"));
-  outer->addWidget(showAllDistances_);
+  column->addWidget(showAllDistances_);
   connect(showAllDistances_, &QCheckBox::toggled, histogram_, &HistogramWidget::setShowAll);
   suggestButton_ = new QPushButton(this);
   suggestButton_->setObjectName(QStringLiteral("suggestButton"));
-  outer->addWidget(suggestButton_);
+  column->addWidget(suggestButton_);
   countsLabel_ = new QLabel(this);
   countsLabel_->setObjectName(QStringLiteral("previewCounts"));
   countsLabel_->setWordWrap(true);
-  outer->addWidget(countsLabel_);
+  column->addWidget(countsLabel_);
   // Issue 21 item 5: a long preview (SOR on millions of points) says so and can be cancelled.
   busyRow_ = new QWidget(this);
   busyRow_->setObjectName(QStringLiteral("previewBusyRow"));
@@ -237,7 +249,7 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
   keep.setRetainSizeWhenHidden(true);
   busyRow_->setSizePolicy(keep);
   busyRow_->hide();
-  outer->addWidget(busyRow_);
+  column->addWidget(busyRow_);
   busyDelay_.setSingleShot(true);
   busyDelay_.setInterval(kBusyDelayMs);
   connect(&busyDelay_, &QTimer::timeout, this, [this] {
@@ -254,18 +266,21 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
   connect(cancelPreviewButton_, &QPushButton::clicked, this, &Workbench::cancelPreview);
   colourBar_ = new ColourBar(this);
   colourBar_->hide();
-  outer->addWidget(colourBar_);
+  column->addWidget(colourBar_);
   modelLabel_ = new QLabel(this);
   modelLabel_->setObjectName(QStringLiteral("modelValues"));
   modelLabel_->setWordWrap(true);
   modelLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   modelLabel_->hide();
-  outer->addWidget(modelLabel_);
+  column->addWidget(modelLabel_);
   clusterTable_ = new ClusterTable(this);
   clusterTable_->setMaximumHeight(180);
   clusterTable_->hide();
-  outer->addWidget(clusterTable_);
+  column->addWidget(clusterTable_);
   connect(clusterTable_, &ClusterTable::clusterActivated, this, &Workbench::highlightCluster);
+  column->addStretch(1);  // spare height goes here, not into the panels
+  scroll->setWidget(scrolled);
+  outer->addWidget(scroll, 3);
   applyButton_ = new QPushButton(this);
   applyButton_->setObjectName(QStringLiteral("applyButton"));
   outer->addWidget(applyButton_);
@@ -283,8 +298,7 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
   connect(layerTree_, &LayerTree::renameRequested, this, [this](int at, const QString& before, const QString& name) {
     undo_->push(new RenameLayerCommand(this, at, before, name));
   });
-  outer->addWidget(layerTree_);
-  outer->addStretch(1);  // spare height goes here, not into the panels
+  outer->addWidget(layerTree_, 1);  // a quarter of the spare height, up to its maximum
 
   debounce_.setSingleShot(true);
   debounce_.setInterval(kPreviewDelayMs);

@@ -10,12 +10,17 @@ endif()
 set(WB_GUI_SCREENSHOT_DIR ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
 file(MAKE_DIRECTORY ${WB_GUI_SCREENSHOT_DIR})
 
-# Runs a command under its own Xvfb server (-a: a free display number).
+# Runs a command under its own Xvfb server (-a: a free display number), of
+# 1600 x 1000 unless SCREEN <width>x<height> says otherwise.
 function(wb_add_gui_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 GUI "" "SCREEN" "")
+  if(NOT GUI_SCREEN)
+    set(GUI_SCREEN 1600x1000)
+  endif()
   if(XVFB_RUN)
-    add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${ARGN})
+    add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 ${GUI_SCREEN}x24" ${GUI_UNPARSED_ARGUMENTS})
   else()
-    add_test(NAME ${name} COMMAND ${ARGN})
+    add_test(NAME ${name} COMMAND ${GUI_UNPARSED_ARGUMENTS})
   endif()
   # xvfb-run -a picks a free display, but two starting at once can pick the
   # same one: the GUI tests take turns (other tests still run beside them).
@@ -123,6 +128,11 @@ wb_gui_test_executable(test_gui_stage_panel_input test_stage_panel_input.cpp)
 wb_add_gui_test(gui_stage_panel_input $<TARGET_FILE:test_gui_stage_panel_input>)
 wb_gui_test_executable(test_gui_view_comfort test_view_comfort.cpp gui_test_support.cpp gui_test_support.h view_projection.h)
 wb_add_gui_test(gui_view_comfort $<TARGET_FILE:test_gui_view_comfort>)
+
+# The main window at 1024 x 700, 1280 x 800 and 1920 x 1080 (issue 21, item 6): the view's share of the width, the
+# Scan dock no larger than its content, Apply and the layer list in sight with the RANSAC plane panel chosen.
+wb_gui_test_executable(test_gui_layouts test_layouts.cpp gui_test_support.cpp gui_test_support.h)
+wb_add_gui_test(gui_layouts $<TARGET_FILE:test_gui_layouts> SCREEN 1920x1200)
 
 # Image regression tests: the main window's view directions and each tool page against
 # tests/gui/baselines/*.png (refresh on purpose with tests/gui/update-baselines).
