@@ -669,7 +669,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>%1: %2 of %3 slices measured along %4 mm of weld in %5 ms.</source>
-        <translation>%1: %2 von %3 Schnitten gemessen entlang %4 mm Naht in %5 ms.</translation>
+        <translation type="vanished">%1: %2 von %3 Schnitten gemessen entlang %4 mm Naht in %5 ms.</translation>
     </message>
     <message>
         <source>not graded</source>
@@ -730,6 +730,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>root line</source>
         <translation>Wurzellinie</translation>
+    </message>
+    <message>
+        <source>%1: %2 of %3 slices measured along %4 mm of weld in %5 ms (the inspection itself %6 ms).</source>
+        <translation>%1: %2 von %3 Schnitten gemessen entlang %4 mm Naht in %5 ms (davon die Prüfung selbst %6 ms).</translation>
     </message>
 </context>
 <context>

@@ -667,7 +667,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>%1: %2 of %3 slices measured along %4 mm of weld in %5 ms.</source>
-        <translation>%1：沿 %4 mm 焊缝测量了 %3 个切片中的 %2 个，用时 %5 ms。</translation>
+        <translation type="vanished">%1：沿 %4 mm 焊缝测量了 %3 个切片中的 %2 个，用时 %5 ms。</translation>
     </message>
     <message>
         <source>not graded</source>
@@ -728,6 +728,10 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>root line</source>
         <translation>根部线</translation>
+    </message>
+    <message>
+        <source>%1: %2 of %3 slices measured along %4 mm of weld in %5 ms (the inspection itself %6 ms).</source>
+        <translation>%1：沿 %4 mm 焊缝测量了 %3 个切片中的 %2 个，用时 %5 ms（其中检测本身 %6 ms）。</translation>
     </message>
 </context>
 <context>

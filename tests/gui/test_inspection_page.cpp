@@ -11,6 +11,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QPushButton>
@@ -20,6 +21,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 #include <algorithm>
 #include <random>
@@ -420,6 +422,94 @@ class InspectionPageTest : public QObject {
     QVERIFY(std::isfinite(shownMm(page.findChild<QLabel*>("value_h"))));
     QCOMPARE(page.findChild<QLabel*>("value_convexity")->text(), QString("not measured"));
     QVERIFY(QFile::exists(wb::test::saveScreenshot(page.renderToImage(), "inspection_paper.png")));
+  }
+
+  // Issue 21 item 5: Run, Cancel and the status line say "running" from the
+  // click to the turn of the event loop in which the result is shown, and at
+  // no turn one thing while the others say another; the time given is the
+  // wait from Run to the result (the test's own clock around it, give or take
+  // the rounding and the click's delivery), with the inspection's own time beside it.
+  void runStateAndTimeAreTheJobs() {
+    wb::InspectionPage page;
+    page.resize(1500, 950);
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    page.setScan(varying_.cloud, QStringLiteral("varying"));
+    auto* run = page.findChild<QPushButton*>("runButton");
+    auto* cancel = page.findChild<QPushButton*>("cancelButton");
+    auto* h = page.findChild<QLabel*>("value_h");
+    QVERIFY(run && cancel && h);
+    QVERIFY(run->isEnabled() && !cancel->isEnabled());
+    const QRegularExpression running(QStringLiteral("^Inspecting"));
+
+    // What each turn of the event loop shows, sampled by a 0 ms timer, until the run has ended.
+    struct Seen {
+      bool runEnabled, cancelEnabled, saysRunning, resultShown;
+    };
+    std::vector<Seen> seen;
+    auto look = [&] {
+      seen.push_back({run->isEnabled(), cancel->isEnabled(), page.statusText().contains(running),
+                      page.result() != nullptr && std::isfinite(shownMm(h))});
+    };
+    QTimer everyTurn;
+    everyTurn.setInterval(0);
+    connect(&everyTurn, &QTimer::timeout, &page, look);
+    // At the finished signal, in the turn the result appears.
+    bool atFinish = false;
+    Seen whenFinished{};
+    qint64 elapsedAtFinish = 0;
+    QElapsedTimer clock;
+    connect(&page, &wb::InspectionPage::finished, this, [&] {
+      elapsedAtFinish = clock.nsecsElapsed();
+      atFinish = true;
+      look();
+      whenFinished = seen.back();
+    });
+
+    // From the click, i.e. its release (the button paints itself pressed before that, and again on the release).
+    connect(run, &QPushButton::released, this, [&] { clock.start(); });
+    QTest::mouseClick(run, Qt::LeftButton);
+    QVERIFY(clock.isValid());
+    // Right after the click, while it runs.
+    QVERIFY(page.isRunning());
+    QVERIFY(!run->isEnabled());
+    QVERIFY(cancel->isEnabled());
+    QVERIFY2(page.statusText().contains(running), qPrintable(page.statusText()));
+    everyTurn.start();
+    QTRY_VERIFY_WITH_TIMEOUT(atFinish, kTimeoutMs);
+    everyTurn.stop();
+    const double testMs = double(elapsedAtFinish) / 1e6;
+
+    QVERIFY(whenFinished.resultShown);
+    QVERIFY(whenFinished.runEnabled);
+    QVERIFY(!whenFinished.cancelEnabled);
+    QVERIFY2(!whenFinished.saysRunning, qPrintable(page.statusText()));
+    QVERIFY(!page.isRunning());
+    QVERIFY(seen.size() >= 2);
+    int runningTurns = 0;
+    for (const Seen& s : seen) {
+      const bool runningState = !s.runEnabled && s.cancelEnabled && s.saysRunning && !s.resultShown;
+      const bool doneState = s.runEnabled && !s.cancelEnabled && !s.saysRunning && s.resultShown;
+      QVERIFY2(runningState || doneState, qPrintable(QStringLiteral("a turn with Run %1, Cancel %2, %3, result %4")
+                                                         .arg(s.runEnabled ? "enabled" : "disabled")
+                                                         .arg(s.cancelEnabled ? "enabled" : "disabled")
+                                                         .arg(s.saysRunning ? "running" : "not running")
+                                                         .arg(s.resultShown ? "shown" : "not shown")));
+      runningTurns += runningState;
+    }
+    QVERIFY(runningTurns >= 1);
+
+    // "... in 1234 ms (the inspection itself 456 ms)."
+    const QString status = page.statusText();
+    const QRegularExpressionMatch m =
+        QRegularExpression(QStringLiteral(" in (\\d+) ms \\(the inspection itself (\\d+) ms\\)")).match(status);
+    QVERIFY2(m.hasMatch(), qPrintable(status));
+    const double shownMs = m.captured(1).toDouble(), inspectionMs = m.captured(2).toDouble();
+    const QString times = QStringLiteral("%1 (the test measured %2 ms)").arg(status).arg(testMs, 0, 'f', 1);
+    qInfo("%s; %d turns sampled", qPrintable(times), int(seen.size()));
+    // The page's clock starts just after the test's and stops just before it; the page rounds up.
+    QVERIFY2(shownMs >= testMs - 2 && shownMs <= testMs + 1, qPrintable(times));
+    QVERIFY2(inspectionMs <= shownMs, qPrintable(times));
   }
 
   void cancelStopsTheRun() {

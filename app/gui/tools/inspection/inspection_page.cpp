@@ -372,8 +372,12 @@ void InspectionPage::buildUi() {
   connect(runButton_, &QPushButton::clicked, this, &InspectionPage::run);
   connect(cancelButton_, &QPushButton::clicked, this, &InspectionPage::cancel);
   connect(&jobs_, &JobRunner::progressChanged, progress_, &QProgressBar::setValue);
-  connect(&jobs_, &JobRunner::stepChanged, this,
-          [this](const QString& step) { statusLabel_->setText(tr("Inspecting: %1…").arg(step)); });
+  // The controls and the status line say "running" from the job's start to the
+  // turn its outcome is shown, never longer: a step reported at the end does not outlive it.
+  connect(&jobs_, &JobRunner::started, this, [this] { showRunning(true); });
+  connect(&jobs_, &JobRunner::stepChanged, this, [this](const QString& step) {
+    if (jobs_.isBusy()) setStatus(tr("Inspecting: %1…").arg(step), false);
+  });
   connect(&jobs_, &JobRunner::failed, this, [this](const QString& message) { onFinished(nullptr, message); });
   connect(&jobs_, &JobRunner::cancelled, this, [this] { onFinished(nullptr, tr("Cancelled."), true); });
   connect(sliceSlider_, &QSlider::valueChanged, this, &InspectionPage::showSlice);
@@ -501,6 +505,7 @@ void InspectionPage::openScan(const QString& path) {
 
 void InspectionPage::run() {
   if (jobs_.isBusy() || loader_.isBusy()) return;
+  runClock_.start();  // the time the status line gives: from Run to the result shown
   if (!cloud_) {
     setStatus(tr("No scan: open a scan of a T-joint first."), true);
     emit finished(false);
@@ -522,12 +527,7 @@ void InspectionPage::run() {
   CloudPtr cloud = cloud_;
   // Messages name the scan the user opened.
   std::string source = scanName_.toStdString();
-  runButton_->setEnabled(false);
-  openButton_->setEnabled(false);
-  cancelButton_->setEnabled(true);
   progress_->setValue(0);
-  setStatus(tr("Inspecting %1…").arg(scanName_), false);
-
   jobs_.start(tr("Inspecting %1…").arg(scanName_),
               [this, cloud, params, paper, source](Progress& progress) -> JobRunner::Finish {
                 std::shared_ptr<TJointResult> result;
@@ -550,31 +550,42 @@ void InspectionPage::run() {
 
 void InspectionPage::cancel() { jobs_.cancel(); }
 
+void InspectionPage::showRunning(bool running) {
+  runButton_->setEnabled(!running);
+  openButton_->setEnabled(!running);
+  cancelButton_->setEnabled(running);
+  if (running) setStatus(tr("Inspecting %1…").arg(scanName_), false);
+}
+
 void InspectionPage::onFinished(std::shared_ptr<TJointResult> result, QString error, bool cancelled) {
-  runButton_->setEnabled(true);
-  openButton_->setEnabled(true);
-  cancelButton_->setEnabled(false);
+  // The outcome first, then the controls and the status line, in this one turn of the event loop.
   progress_->setValue(result ? 1000 : 0);
   if (!result) {
     if (!cancelled) clearResult();  // no numbers for a scan that could not be measured
+    showRunning(false);
     setStatus(cancelled ? tr("Cancelled; the last result stays.") : tr("Not measured: %1").arg(error), !cancelled);
     emit finished(false);
     return;
   }
   result_ = std::move(result);
+  showResult();
   int valid = 0;
   for (const auto& s : result_->slices) valid += s.valid;
-  double total = 0;
+  double inspection = 0;
   for (const auto& [step, ms] : result_->timing_ms)
-    if (step == "total") total = ms;
-  setStatus(tr("%1: %2 of %3 slices measured along %4 mm of weld in %5 ms.")
+    if (step == "total") inspection = ms;
+  // The wait the user had, from Run to this result on the screen (the copy of
+  // the scan, the thread's start, drawing the result), and the library's own share of it.
+  const double wall = double(runClock_.nsecsElapsed()) / 1e6;
+  showRunning(false);
+  setStatus(tr("%1: %2 of %3 slices measured along %4 mm of weld in %5 ms (the inspection itself %6 ms).")
                 .arg(scanName_)
                 .arg(valid)
                 .arg(result_->slices.size())
                 .arg(fixedText(result_->weld_length_mm, 1))
-                .arg(fixedText(total, 0)),
+                .arg(fixedText(std::ceil(wall), 0))
+                .arg(fixedText(inspection, 0)),
             false);
-  showResult();
   emit finished(true);
 }
 

@@ -9,6 +9,7 @@
 // export the HTML and PDF reports. Grading options (level, standard, nominal
 // sizes) regrade the last result at once; method and slice step need a run.
 // Self-contained: the main window only opens it.
+#include <QElapsedTimer>
 #include <QImage>
 #include <QWidget>
 #include <map>
@@ -91,6 +92,8 @@ class InspectionPage : public QWidget {
   void buildUi();
   void browseScan();
   void onFinished(std::shared_ptr<TJointResult> result, QString error, bool cancelled = false);
+  // Run, Open and Cancel (and the status line, when running) for a job running or not.
+  void showRunning(bool running);
   void regrade();
   void showResult();
   void clearResult();
@@ -134,8 +137,9 @@ class InspectionPage : public QWidget {
   QString scanName_;
   // "<scan folder>/<scan>_report.<extension>", where the export dialogs start.
   QString proposedReportPath(const QString& extension) const;
-  JobRunner jobs_;    // the inspection
-  JobRunner loader_;  // reading a scan
+  JobRunner jobs_;          // the inspection
+  QElapsedTimer runClock_;  // started by Run
+  JobRunner loader_;        // reading a scan
   std::shared_ptr<TJointResult> result_;
   std::shared_ptr<TJointGrades> grades_;
 };
