@@ -9,6 +9,9 @@
 // is saved to be looked at. Run on an Xvfb screen of 1920 x 1200 so that the
 // largest window fits on it.
 #include <QDockWidget>
+#include <QFile>
+#include <QFileInfo>
+#include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -146,6 +149,33 @@ class LayoutTest : public QObject {
 
     const QString name = QStringLiteral("layout_%1x%2.png").arg(size.width()).arg(size.height());
     wb::test::saveScreenshot(window.grabWindowImage(), name);
+  }
+
+  // A long file name wraps in the Scan panel, which grows by the lines it takes: no row is cut off.
+  void aLongFileNameWraps() {
+    const QString path = dir_.filePath(
+        QStringLiteral("scan of the T-joint from station three of the welding line on the morning shift.pcd"));
+    QVERIFY(QFile::copy(wb::findSampleScan(), path));
+    MainWindow window;
+    window.setPersistSettings(false);
+    window.setShowErrorDialogs(false);
+    window.showNormal();
+    window.resize(1024, 700);
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSignalSpy shown(&window, &MainWindow::cloudShown);
+    window.openFile(path);
+    QTRY_COMPARE_WITH_TIMEOUT(shown.count(), 1, kTimeoutMs);
+    settle();
+    auto* file = window.findChild<QLabel*>(QStringLiteral("fileLabel"));
+    auto* dropped = window.findChild<QLabel*>(QStringLiteral("droppedLabel"));
+    QVERIFY(file && dropped);
+    QCOMPARE(file->text(), QFileInfo(path).fileName());
+    QVERIFY2(file->height() >= file->heightForWidth(file->width()),
+             qPrintable(QStringLiteral("%1 px for %2").arg(file->height()).arg(file->heightForWidth(file->width()))));
+    QString why;
+    for (const QWidget* widget : {static_cast<QWidget*>(file), static_cast<QWidget*>(dropped)})
+      QVERIFY2(wholly(widget, &why), qPrintable(why));
+    wb::test::saveScreenshot(window.grabWindowImage(), QStringLiteral("layout_long_name.png"));
   }
 
  private:

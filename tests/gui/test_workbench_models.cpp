@@ -352,10 +352,11 @@ class WorkbenchModelsTest : public QObject {
     const int without = whitePixels(window_->view()->renderToImage());
     window_->view()->setOverlayVisible(kModel, true);
     QVERIFY2(withCylinder > without + 300, qPrintable(QStringLiteral("%1 vs %2").arg(withCylinder).arg(without)));
-    // The dock scrolls: bring the colour bar and the fitted values into view for the screenshot.
-    if (auto* scroll =
-            qobject_cast<QScrollArea*>(bench->parentWidget() ? bench->parentWidget()->parentWidget() : nullptr))
+    // The stage panel scrolls: bring the colour bar and the fitted values into view for the screenshot.
+    if (auto* scroll = bench->findChild<QScrollArea*>(QStringLiteral("stageScroll"))) {
+      QCoreApplication::processEvents();  // the panel's new height (the values shown) reaches the scroll bar
       scroll->verticalScrollBar()->setValue(scroll->verticalScrollBar()->maximum());
+    }
     wb::test::saveScreenshot(window_->grabWindowImage(), QStringLiteral("workbench_ransac_cylinder.png"));
 
     // Another stage: the model, its colour bar and its values go.
@@ -406,9 +407,10 @@ class WorkbenchModelsTest : public QObject {
         changed += std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
                              std::abs(qBlue(a) - qBlue(b))}) > 40;
       }
-    if (auto* scroll =
-            qobject_cast<QScrollArea*>(bench->parentWidget() ? bench->parentWidget()->parentWidget() : nullptr))
+    if (auto* scroll = bench->findChild<QScrollArea*>(QStringLiteral("stageScroll"))) {
+      QCoreApplication::processEvents();  // the panel's new height (the values shown) reaches the scroll bar
       scroll->verticalScrollBar()->setValue(scroll->verticalScrollBar()->maximum());
+    }
     wb::test::saveScreenshot(window_->grabWindowImage(), QStringLiteral("workbench_ransac_cone.png"));
     // The cone's opening (12 mm radius) spans a large part of the view: tens of thousands of pixels.
     QVERIFY2(changed > 20000, qPrintable(QString::number(changed)));
