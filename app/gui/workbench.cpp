@@ -244,12 +244,9 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
   cancelPreviewButton_ = new QPushButton(busyRow_);
   cancelPreviewButton_->setObjectName(QStringLiteral("cancelPreviewButton"));
   busyLayout->addWidget(cancelPreviewButton_);
-  // Kept in the layout while hidden so that the buttons below do not move as previews come and go.
-  QSizePolicy keep = busyRow_->sizePolicy();
-  keep.setRetainSizeWhenHidden(true);
-  busyRow_->setSizePolicy(keep);
-  busyRow_->hide();
-  column->addWidget(busyRow_);
+  // Not kept in the layout while hidden: a small window needs the height for the panel (at 1024 x 700 the
+  // panel's viewport would drop below 180 px). Only a preview of more than kBusyDelayMs shows it.
+  busyRow_->hide();  // pinned above Apply (below), in sight however far the panel is scrolled
   busyDelay_.setSingleShot(true);
   busyDelay_.setInterval(kBusyDelayMs);
   connect(&busyDelay_, &QTimer::timeout, this, [this] {
@@ -281,6 +278,7 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
   column->addStretch(1);  // spare height goes here, not into the panels
   scroll->setWidget(scrolled);
   outer->addWidget(scroll, 3);
+  outer->addWidget(busyRow_);
   applyButton_ = new QPushButton(this);
   applyButton_->setObjectName(QStringLiteral("applyButton"));
   outer->addWidget(applyButton_);
