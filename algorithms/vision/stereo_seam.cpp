@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <set>
@@ -19,21 +20,20 @@ namespace {
 
 using Eigen::Vector3d;
 
-// An image with the mean and standard deviation of its (2 half + 1)^2 window at every pixel (box filters), so
-// that Eq. 7 is (sum of products - n mean_a mean_b) / (n sd_a sd_b) and only the products are summed per d.
+// A CV_32F image for Eq. 7's windows of (2 half + 1)^2 pixels. The windows' means and deviations are summed
+// where a match needs them (along the searched part of a row) rather than box-filtered over the whole image:
+// a seam's few thousand chain pixels need a sliver of it, and the box filters cost more than all the matching.
 struct NccImage {
-  cv::Mat image, mean, sd;  // CV_32F
+  cv::Mat image;  // CV_32F
   int half = 0;
 };
 NccImage nccImage(const cv::Mat& image, int half) {
   NccImage n;
-  image.convertTo(n.image, CV_32F);
+  if (image.type() == CV_32F)
+    n.image = image;  // shared, read only
+  else
+    image.convertTo(n.image, CV_32F);
   n.half = half;
-  const cv::Size k(2 * half + 1, 2 * half + 1);
-  cv::Mat sq;
-  cv::boxFilter(n.image, n.mean, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
-  cv::boxFilter(n.image.mul(n.image), sq, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
-  cv::sqrt(cv::max(sq - n.mean.mul(n.mean), 0), n.sd);
   return n;
 }
 
@@ -46,7 +46,15 @@ std::vector<float> nccRow(const NccImage& a, const NccImage& b, cv::Point p, int
   if (out.empty() || p.x - half < 0 || p.y - half < 0 || p.x + half >= cols || p.y + half >= rows ||
       p.y + half >= b.image.rows)
     return out;
-  const float meanA = a.mean.at<float>(p), sdA = a.sd.at<float>(p);
+  const int side = 2 * half + 1;
+  const double n = double(side) * side;
+  // a's window: its mean and deviation.
+  double sa = 0, ssa = 0;
+  for (int r = -half; r <= half; ++r) {
+    const float* ra = a.image.ptr<float>(p.y + r) + p.x;
+    for (int c = -half; c <= half; ++c) sa += ra[c], ssa += double(ra[c]) * ra[c];
+  }
+  const float meanA = float(sa / n), sdA = float(std::sqrt(std::max(0.0, ssa / n - (sa / n) * (sa / n))));
   if (sdA < 1e-2f) return out;
   // Centres in b: x = p.x - sign d over the range, clipped to where the window fits.
   int x0 = sign > 0 ? p.x - dmax : p.x + dmin, x1 = sign > 0 ? p.x - dmin : p.x + dmax;
@@ -54,6 +62,8 @@ std::vector<float> nccRow(const NccImage& a, const NccImage& b, cv::Point p, int
   if (x0 > x1) return out;
   const int m = x1 - x0 + 1;
   std::vector<float> acc(static_cast<std::size_t>(m), 0.0f);
+  // b's column sums over the window's rows, for the columns the windows at x0 .. x1 cover.
+  std::vector<double> colSum(static_cast<std::size_t>(m + 2 * half), 0.0), colSq(colSum.size(), 0.0);
   for (int r = -half; r <= half; ++r) {
     const float* ra = a.image.ptr<float>(p.y + r) + p.x;
     const float* rb = b.image.ptr<float>(p.y + r) + x0;
@@ -63,13 +73,18 @@ std::vector<float> nccRow(const NccImage& a, const NccImage& b, cv::Point p, int
       float* __restrict out = acc.data();
       for (int k = 0; k < m; ++k) out[k] += va * q[k];
     }
+    const float* rbw = rb - half;
+    for (std::size_t k = 0; k < colSum.size(); ++k) colSum[k] += rbw[k], colSq[k] += double(rbw[k]) * rbw[k];
   }
-  const float n = static_cast<float>((2 * half + 1) * (2 * half + 1));
-  const float* mb = b.mean.ptr<float>(p.y) + x0;
-  const float* sb = b.sd.ptr<float>(p.y) + x0;
+  double sb = 0, ssb = 0;
+  for (int k = 0; k < side - 1; ++k) sb += colSum[std::size_t(k)], ssb += colSq[std::size_t(k)];
   for (int k = 0; k < m; ++k) {
-    if (sb[k] < 1e-2f) continue;
-    const float v = (acc[static_cast<std::size_t>(k)] / n - meanA * mb[k]) / (sdA * sb[k]);
+    // The window at x0 + k spans columns k .. k + 2 half of the sums.
+    sb += colSum[std::size_t(k + side - 1)], ssb += colSq[std::size_t(k + side - 1)];
+    const double meanB = sb / n, sdB = std::sqrt(std::max(0.0, ssb / n - meanB * meanB));
+    sb -= colSum[std::size_t(k)], ssb -= colSq[std::size_t(k)];
+    if (sdB < 1e-2) continue;
+    const float v = float((acc[static_cast<std::size_t>(k)] / n - meanA * meanB) / (sdA * sdB));
     const int x = x0 + k, d = sign > 0 ? p.x - x : x - p.x;
     out[static_cast<std::size_t>(d - dmin)] = std::clamp(v, -1.0f, 1.0f);
   }
@@ -214,7 +229,39 @@ StereoSeamOptions stereoSeamOptionsFrom(const nlohmann::json& p, const nlohmann:
   return o;
 }
 
+namespace {
+// The last calibration's rectification: a cell's pair keeps its calibration from one part to the next, and
+// initUndistortRectifyMap over both images costs more than the matching (about 20 ms a megapixel pair).
+struct RectificationCache {
+  std::mutex mutex;
+  bool valid = false;
+  StereoCalibration calibration;
+  cv::Size size;
+  Rectification rectification;
+};
+bool sameCalibration(const StereoCalibration& a, const StereoCalibration& b) {
+  auto same = [](const CameraIntrinsics& x, const CameraIntrinsics& y) {
+    return x.K == y.K && x.distortion == y.distortion && x.width == y.width && x.height == y.height;
+  };
+  return same(a.left, b.left) && same(a.right, b.right) && a.R == b.R && a.T == b.T;
+}
+Rectification computeRectification(const StereoCalibration& c, cv::Size size, const std::string& source);
+}  // namespace
+
 Rectification rectifyStereo(const StereoCalibration& c, cv::Size size, const std::string& source) {
+  static RectificationCache cache;
+  {
+    std::lock_guard<std::mutex> lock(cache.mutex);
+    if (cache.valid && cache.size == size && sameCalibration(cache.calibration, c)) return cache.rectification;
+  }
+  Rectification r = computeRectification(c, size, source);
+  std::lock_guard<std::mutex> lock(cache.mutex);
+  cache.valid = true, cache.size = size, cache.calibration = c, cache.rectification = r;
+  return r;
+}
+
+namespace {
+Rectification computeRectification(const StereoCalibration& c, cv::Size size, const std::string& source) {
   const double b = c.T.norm();
   if (!(b > 1e-6)) throwInput(source, "the baseline |T| is zero: the pair cannot be rectified");
   if (std::abs(c.T.x()) < std::max(std::abs(c.T.y()), std::abs(c.T.z())))
@@ -243,6 +290,7 @@ Rectification rectifyStereo(const StereoCalibration& c, cv::Size size, const std
   cv::initUndistortRectifyMap(K2, D2, r.R2, r.P2, size, CV_32FC1, r.map2x, r.map2y);
   return r;
 }
+}  // namespace
 
 std::vector<float> nccAlongRow(const cv::Mat& left, const cv::Mat& right, cv::Point p, int dmin, int dmax, int half) {
   return nccRow(nccImage(left, half), nccImage(right, half), p, dmin, dmax, +1);
@@ -292,15 +340,19 @@ StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& optio
                         cv::Rect(0, 0, size.width, size.height);
   ChainOptions chainOptions = options.chains;
   chainOptions.roi = roi - crop.tl();
-  EdgeMap map = detectEdges(left(crop), options.edges);
+  // The crop smoothed once, for the edges and for the dark line's centre.
+  cv::Mat smooth;
+  if (options.edges.sigma_px > 0)
+    cv::GaussianBlur(left(crop), smooth, cv::Size(0, 0), options.edges.sigma_px, options.edges.sigma_px,
+                     cv::BORDER_REPLICATE);
+  else
+    smooth = left(crop).clone();
+  EdgeOptions edgeOptions = options.edges;
+  edgeOptions.sigma_px = 0;  // smoothed already
+  EdgeMap map = detectEdges(smooth, edgeOptions);
   out.timing_ms["edges"] = lapMs(t);
   // Only edge pixels beside a narrow dark line are chained: a plate's border (dark on one side) is not, and
   // so cannot join the seam's edges where they meet it.
-  cv::Mat smooth;
-  if (options.edges.sigma_px > 0)
-    cv::GaussianBlur(left, smooth, cv::Size(), options.edges.sigma_px);
-  else
-    smooth = left;
   cv::Mat centre(size, CV_64F, cv::Scalar(std::nan("")));
   std::size_t edgePixels = 0;
   for (int y = 0; y < map.edges.rows; ++y) {
@@ -308,9 +360,9 @@ StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& optio
     for (int x = 0; x < map.edges.cols; ++x) {
       if (!e[x]) continue;
       ++edgePixels;
-      const double c = lineCentre(smooth, x + crop.x, y + crop.y, options.line_width_px, options.min_line_contrast);
+      const double c = lineCentre(smooth, x, y, options.line_width_px, options.min_line_contrast);
       if (std::isfinite(c))
-        centre.at<double>(y + crop.y, x + crop.x) = c;
+        centre.at<double>(y + crop.y, x + crop.x) = c + crop.x;
       else
         e[x] = 0;
     }
@@ -345,23 +397,45 @@ StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& optio
   const int half = options.ncc_window_px / 2;
   const NccImage nccLeft = nccImage(left, half), nccRight = nccImage(right, half);
   const int dmin = out.min_disparity_px, dmax = out.max_disparity_px;
-  for (std::size_t c = 0; c < out.chains.size(); ++c)
+  // Ours searches a chain pixel's disparity near its chain neighbour's (a seam's disparity changes by a
+  // fraction of a pixel from one chain pixel to the next) and the whole range only where that finds nothing
+  // or its best lies on the window's edge: 2 kGuide + 1 disparities instead of several hundred. The paper's
+  // method searches the whole range at every pixel (seed 004 §3.3).
+  constexpr int kGuide = 8;
+  for (std::size_t c = 0; c < out.chains.size(); ++c) {
+    double guide = std::nan("");  // the disparity of the chain's last match
     for (Candidate& k : perChain[c]) {
       const cv::Point p = out.chains[c].pixels[k.index];
       if (!paper && !std::isfinite(k.centre)) continue;
       ++out.candidates;
-      const std::vector<float> s = nccRow(nccLeft, nccRight, p, dmin, dmax, +1);
-      const Best b = bestOf(s, dmin);
+      int lo = dmin, hi = dmax;
+      if (!paper && std::isfinite(guide)) {
+        lo = std::max(dmin, static_cast<int>(std::lround(guide)) - kGuide);
+        hi = std::min(dmax, static_cast<int>(std::lround(guide)) + kGuide);
+      }
+      std::vector<float> s = nccRow(nccLeft, nccRight, p, lo, hi, +1);
+      Best b = bestOf(s, lo);
+      const bool onEdge = b.ok && ((b.d == lo && lo > dmin) || (b.d == hi && hi < dmax));
+      if ((lo > dmin || hi < dmax) && (!b.ok || b.score < options.min_ncc || onEdge)) {
+        lo = dmin, hi = dmax;
+        s = nccRow(nccLeft, nccRight, p, lo, hi, +1);
+        b = bestOf(s, lo);
+      }
       if (!b.ok || b.score < options.min_ncc) continue;
       const int xr = p.x - b.d;
-      const Best back = bestOf(nccRow(nccRight, nccLeft, {xr, p.y}, dmin, dmax, -1), dmin);
+      // The left-right check over the range searched (the whole range where the match was searched so).
+      const int backLo = lo > dmin || hi < dmax ? std::max(dmin, b.d - kGuide) : dmin;
+      const int backHi = lo > dmin || hi < dmax ? std::min(dmax, b.d + kGuide) : dmax;
+      const Best back = bestOf(nccRow(nccRight, nccLeft, {xr, p.y}, backLo, backHi, -1), backLo);
       if (!back.ok || std::abs(back.d - b.d) > options.lr_tolerance_px) continue;
-      const std::size_t i = static_cast<std::size_t>(b.d - dmin);
+      const std::size_t i = static_cast<std::size_t>(b.d - lo);
       double sub = 0;
       if (i > 0 && i + 1 < s.size() && std::isfinite(s[i - 1]) && std::isfinite(s[i + 1]))
         sub = parabola(s[i - 1], s[i], s[i + 1]);
       k.d = b.d + sub, k.cost = 1 - b.score, k.xr = xr, k.ok = true;
+      guide = k.d;
     }
+  }
   if (paper) {
     // Seed 004 rule 1: of a chain's pixels adjacent on one row, the lowest cost only.
     for (std::size_t c = 0; c < out.chains.size(); ++c) {
