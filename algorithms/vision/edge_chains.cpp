@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
+
+#include "algorithms/core/error.h"
 
 namespace wb::vision {
 namespace {
@@ -90,6 +93,31 @@ std::vector<EdgeChain> linkEdgeChains(const cv::Mat& edges, const cv::Mat& direc
   std::stable_sort(chains.begin(), chains.end(),
                    [](const EdgeChain& a, const EdgeChain& b) { return a.length() > b.length(); });
   return chains;
+}
+
+cv::Rect darkRegionRoi(const cv::Mat& image, double threshold, int margin_px, const std::string& source,
+                       cv::Rect within) {
+  const cv::Rect all(0, 0, image.cols, image.rows);
+  within = within.empty() ? all : within & all;
+  if (within.empty()) throwInput(source, "the region searched for the seam's dark region lies outside the image");
+  const cv::Mat grey = greyFloat(image(within));
+  cv::Mat dark = grey < threshold;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(dark, labels, stats, centroids, 8, CV_32S);
+  int best = 0;
+  double span = -1;
+  for (int k = 1; k < n; ++k) {
+    const double w = stats.at<int>(k, cv::CC_STAT_WIDTH), h = stats.at<int>(k, cv::CC_STAT_HEIGHT);
+    if (std::hypot(w, h) > span) span = std::hypot(w, h), best = k;
+  }
+  if (best == 0)
+    throwInput(source, "no pixel darker than " + std::to_string(threshold).substr(0, 5) +
+                           " for the seam's region of interest (is the image taken at high exposure?)");
+  const cv::Rect r(stats.at<int>(best, cv::CC_STAT_LEFT) + within.x - margin_px,
+                   stats.at<int>(best, cv::CC_STAT_TOP) + within.y - margin_px,
+                   stats.at<int>(best, cv::CC_STAT_WIDTH) + 2 * margin_px,
+                   stats.at<int>(best, cv::CC_STAT_HEIGHT) + 2 * margin_px);
+  return r & all;
 }
 
 }  // namespace wb::vision

@@ -8,6 +8,7 @@
 // end: each step goes to the nearest linked pixel not yet taken. Chains
 // shorter than min_length_px, and edge pixels outside the ROI, are dropped.
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "algorithms/vision/edges.h"
@@ -31,5 +32,16 @@ struct EdgeChain {
 // Chains of `edges` (CV_8U, non-zero = edge) with gradient directions
 // `direction_deg` (CV_32F, degrees), longest first.
 std::vector<EdgeChain> linkEdgeChains(const cv::Mat& edges, const cv::Mat& direction_deg, const ChainOptions& options);
+
+// The region of interest by seed 004's grey-level rule (§3.1.2): in an image
+// taken at high exposure the plates saturate while the seam stays dark; the
+// image binarised below `threshold` (the paper's tau = 80), of its 8-connected
+// dark regions the one spanning the longest distance (its bounding box's
+// diagonal) is the seam's, and its bounding box grown by `margin_px` on each
+// side (clipped to the image) is the ROI. `within` (empty: the whole image)
+// bounds the search, as the paper's right half of the left image. Throws
+// InputError naming `source` when no pixel is darker than the threshold.
+cv::Rect darkRegionRoi(const cv::Mat& image, double threshold, int margin_px, const std::string& source,
+                       cv::Rect within = {});
 
 }  // namespace wb::vision

@@ -15,6 +15,35 @@
 namespace wb::cli {
 namespace {
 
+cv::Rect parseRoi(const std::string& text, const cv::Size& image);
+
+// The grey-level rule's margin round the dark region (the seam's edges lie beside it).
+constexpr int kDarkRoiMarginPx = 10;
+
+// --roi x,y,w,h (pixels) or --roi grey[:TAU] (seed 004 §3.1.2 on `image`, or on --roi-image, the left image
+// taken at high exposure).
+cv::Rect parseRoi(const Args& args, const cv::Mat& image, const std::string& imagePath) {
+  const std::string text = args.get("roi");
+  if (text == "grey" || text.rfind("grey:", 0) == 0) {
+    double tau = 80;  // seed 004's threshold
+    if (text.size() > 5) {
+      char* end = nullptr;
+      tau = std::strtod(text.c_str() + 5, &end);
+      if (*end != '\0' || !(tau > 0 && tau <= 255))
+        throwInput("--roi", "'" + text.substr(5) + "' is not a grey threshold in (0, 255] (expected grey or grey:80)");
+    }
+    if (!args.has("roi_image")) return vision::darkRegionRoi(image, tau, kDarkRoiMarginPx, imagePath);
+    const std::string high = args.get("roi_image");
+    const cv::Mat bright = vision::readImage(high);
+    if (bright.size() != image.size())
+      throwInput(high, "is " + std::to_string(bright.cols) + " x " + std::to_string(bright.rows) + " but " + imagePath +
+                           " is " + std::to_string(image.cols) + " x " + std::to_string(image.rows));
+    return vision::darkRegionRoi(bright, tau, kDarkRoiMarginPx, high);
+  }
+  if (args.has("roi_image")) throwInput("--roi-image", "is used with --roi grey (the grey-level rule) only");
+  return parseRoi(text, image.size());
+}
+
 cv::Rect parseRoi(const std::string& text, const cv::Size& image) {
   std::vector<int> v;
   std::istringstream in(text);
@@ -55,8 +84,14 @@ void seamKeys(nlohmann::json& j, const std::vector<vision::EdgeChain>& chainList
   j["timing_ms"] = timing;
 }
 
+// The ROI searched, [x, y, w, h] in the (left) image's pixels; the whole image when none was given.
+nlohmann::json roiJson(const cv::Rect& roi, const cv::Size& image) {
+  const cv::Rect r = roi.empty() ? cv::Rect(0, 0, image.width, image.height) : roi;
+  return {r.x, r.y, r.width, r.height};
+}
+
 int runStereoSeam(const Args& args) {
-  std::vector<std::string> allowed = {"left", "right", "stereo", "roi", "output"};
+  std::vector<std::string> allowed = {"left", "right", "stereo", "roi", "roi_image", "output"};
   for (const auto* d : {&vision::stereoSeamDecl(), &traj::bsplineFitDecl()})
     for (const auto& p : d->params) allowed.push_back(p.key);
   args.checkKnownOptions(allowed);
@@ -72,7 +107,8 @@ int runStereoSeam(const Args& args) {
 
   const vision::StereoPair pair = vision::readStereoPair(args.get("left"), args.get("right"), args.get("stereo"));
   vision::StereoSeamOptions options = vision::stereoSeamOptionsFrom(params, fitParams);
-  if (args.has("roi")) options.chains.roi = parseRoi(args.get("roi"), pair.left.size());
+  if (args.has("roi_image") && !args.has("roi")) throwInput("--roi-image", "needs --roi grey (the grey-level rule)");
+  if (args.has("roi")) options.chains.roi = parseRoi(args, pair.left, args.get("left"));
   // Rectification problems are the calibration's; the seam's are the left image's.
   const vision::StereoSeam seam = vision::findStereoSeam(pair, options, args.get("left"), args.get("stereo"));
   AtomicFileSet files;
@@ -87,6 +123,7 @@ int runStereoSeam(const Args& args) {
   j["disparity_range_px"] = {seam.min_disparity_px, seam.max_disparity_px};
   j["candidate_chains"] = seam.candidate_chains;
   j["triangulated"] = seam.triangulated.size();
+  j["roi"] = roiJson(options.chains.roi, pair.left.size());
   j["rejected"] = seam.rejected;
   seamKeys(j, seam.chains, seam.fit, seam.length_mm, seam.timing_ms);
   emitJson(args, j, files);
@@ -97,9 +134,9 @@ int runStereoSeam(const Args& args) {
 
 std::string helpSeam() {
   return "usage: weldbench-cli seam --image I.png --cloud ORG.pcd --intrinsics CAM.yaml [--method default|paper001]\n"
-         "                          [--roi x,y,w,h] -o SEAM.csv [--json FILE|-]\n"
+         "                          [--roi x,y,w,h|grey[:TAU] [--roi-image HIGH.png]] -o SEAM.csv [--json FILE|-]\n"
          "       weldbench-cli seam --left L.png --right R.png --stereo STEREO.yaml [--method default|paper004]\n"
-         "                          [--roi x,y,w,h] -o SEAM.csv [--json FILE|-]\n\n"
+         "                          [--roi x,y,w,h|grey[:TAU] [--roi-image HIGH.png]] -o SEAM.csv [--json FILE|-]\n\n"
          "The seam from one frame (seed 001 §4.1-4.2): edges (two-class non-maximum suppression, hysteresis),\n"
          "edge chains (Eq. 11), each chain pixel lifted to 3-D through the organised cloud where the depth\n"
          "profile across it has its groove, a least-squares B-spline. Writes SEAM.csv (x,y,z in mm, camera frame,\n"
@@ -117,7 +154,11 @@ std::string helpSeam() {
          "  --intrinsics <file>            the camera's YAML (camera_matrix, distortion_coefficients, size)\n"
          "  --left <file>, --right <file>  the stereo pair's images\n"
          "  --stereo <file>                the pair's calibration (K1 D1 K2 D2 R T, as cv::stereoCalibrate)\n"
-         "  --roi <x,y,w,h>                the region of interest in pixels (default: the whole image)\n"
+         "  --roi <x,y,w,h|grey[:TAU]>     the region of interest in pixels (default: the whole image), or by seed\n"
+         "                                 004's grey-level rule (§3.1.2): the image binarised below TAU (default\n"
+         "                                 80), the dark region spanning the longest distance, its box + 10 px\n"
+         "  --roi-image <file>             with --roi grey: the (left) image taken at high exposure, where the\n"
+         "                                 plates saturate and the seam stays dark, to apply the rule to\n"
          "  --output, -o <file>            the seam points, CSV x,y,z (required)\n"
          "  --json <file|->                the JSON result (default: stdout)\n\n"
          "one frame:\n" +
@@ -131,7 +172,7 @@ int runSeam(const Args& args) {
       throwInput("seam", "give --image (one frame) or --left/--right/--stereo (a stereo pair), not both");
     return runStereoSeam(args);
   }
-  std::vector<std::string> allowed = {"image", "cloud", "intrinsics", "roi", "output"};
+  std::vector<std::string> allowed = {"image", "cloud", "intrinsics", "roi", "roi_image", "output"};
   for (const auto* d : {&vision::monoSeamDecl(), &traj::bsplineFitDecl()})
     for (const auto& p : d->params) allowed.push_back(p.key);
   args.checkKnownOptions(allowed);
@@ -146,7 +187,8 @@ int runSeam(const Args& args) {
 
   const vision::Frame frame = vision::readFrame(args.get("image"), args.get("cloud"), args.get("intrinsics"));
   vision::SeamOptions options = vision::seamOptionsFrom(params, fitParams);
-  if (args.has("roi")) options.chains.roi = parseRoi(args.get("roi"), frame.image.size());
+  if (args.has("roi_image") && !args.has("roi")) throwInput("--roi-image", "needs --roi grey (the grey-level rule)");
+  if (args.has("roi")) options.chains.roi = parseRoi(args, frame.image, args.get("image"));
   const vision::MonoSeam seam = vision::findMonoSeam(frame, options, args.get("image"));
   AtomicFileSet files;  // the seam and the JSON, or neither
   files.add(out, calib::formatPointsCsv(seam.points));
@@ -157,6 +199,7 @@ int runSeam(const Args& args) {
   j["points"] = seam.points.size();
   j["candidate_chains"] = seam.candidate_chains;
   j["lifted"] = seam.lifted.size();
+  j["roi"] = roiJson(options.chains.roi, frame.image.size());
   j["interpolated"] = seam.interpolated;
   j["rejected"] = seam.rejected;
   seamKeys(j, seam.chains, seam.fit, seam.length_mm, seam.timing_ms);

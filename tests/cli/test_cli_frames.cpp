@@ -222,7 +222,33 @@ TEST_F(CliTest, SeamFromAStereoPair) {
     EXPECT_LE(j["length_mm"].get<double>(), 0.7 * 159);
   }
 
+  // Seed 004's grey-level ROI (§3.1.2) on the left image taken again at high exposure: it holds every visible
+  // true seam pixel, and the seam found in it is the whole seam's.
+  {
+    std::filesystem::create_directories(dir_ / "bright");
+    json(cli("simulate narrow-seam --path s_curve --seed 3 --exposure 2.5 --stereo " + p("bright") + "/"));
+    const auto j = json(
+        cli("seam" + pair + " --roi grey --roi-image " + p("bright/left.png") + " -o " + p("grey.csv") + " --json -"));
+    const auto& roi = j["roi"];
+    ASSERT_EQ(roi.size(), 4u);
+    const cv::Rect r(roi[0].get<int>(), roi[1].get<int>(), roi[2].get<int>(), roi[3].get<int>());
+    EXPECT_LT(r.area(), 827 * 1133);
+    const auto& seam = truth["seams"][0];
+    for (std::size_t i = 0; i < seam["pixels_left"].size(); ++i)
+      if (seam["visible_left"][i].get<int>())
+        EXPECT_TRUE(r.contains(cv::Point(int(std::lround(seam["pixels_left"][i][0].get<double>())),
+                                         int(std::lround(seam["pixels_left"][i][1].get<double>())))))
+            << i;
+    EXPECT_GE(j["length_mm"].get<double>(), 0.9 * 159);
+  }
+
   // Bad inputs: exit 2, one line naming the file and the problem, no output.
+  expectBadInput(cli("seam" + pair + " --roi grey:300 -o " + p("a.csv")), "not a grey threshold", p("a.csv"));
+  expectBadInput(cli("seam" + pair + " --roi-image " + p("bright/left.png") + " -o " + p("a.csv")), "needs --roi grey",
+                 p("a.csv"));
+  expectBadInput(cli("seam" + pair + " --roi 0,0,40,40 --roi-image " + p("bright/left.png") + " -o " + p("a.csv")),
+                 "--roi grey", p("a.csv"));
+  expectBadInput(cli("seam" + pair + " --roi grey:0 -o " + p("a.csv")), "not a grey threshold", p("a.csv"));
   expectBadInput(cli("seam" + pair + " --roi 0,0,40,40 -o " + p("a.csv")),
                  p("pair/left.png") + ": no seam in the region of interest", p("a.csv"));
   expectBadInput(cli("seam" + pair + " --roi 800,0,100,40 -o " + p("a.csv")), "not inside the 827 x 1133 image",

@@ -155,3 +155,50 @@ TEST(StereoSeamAccuracy, NarrowSeamPairsAgainstTruth) {
 
 }  // namespace
 }  // namespace wb::vision
+
+namespace wb::vision {
+namespace {
+
+// Seed 004 §3.1.2's grey-level ROI on a drawn image: a bright plate (250) with a dark diagonal seam (30, 3 px
+// wide, x 20..180, rows 9..91), a dark blob of 10 x 10 px and a short dark dash; the seam spans the longest
+// distance, so the ROI is its bounding box, 10 px wider on each side, clipped (by hand: x 10..190, y 0..101).
+TEST(DarkRegionRoi, TheDarkRegionSpanningTheLongestDistanceByHand) {
+  cv::Mat image(110, 200, CV_8U, cv::Scalar(250));
+  for (int x = 20; x <= 180; ++x)  // y = 10 + (x - 20) / 2, rows y - 1 .. y + 1
+    for (int dy = -1; dy <= 1; ++dy) image.at<std::uint8_t>(10 + (x - 20) / 2 + dy, x) = 30;
+  image(cv::Rect(5, 95, 10, 10)).setTo(20);
+  cv::line(image, {150, 20}, {190, 20}, cv::Scalar(40), 1, cv::LINE_8);
+  const cv::Rect roi = darkRegionRoi(image, 80, 10, "drawn.png");
+  EXPECT_EQ(roi, cv::Rect(10, 0, 181, 102)) << roi;
+  // Within the right half only (the paper's search region), the seam's part there.
+  const cv::Rect right = darkRegionRoi(image, 80, 0, "drawn.png", cv::Rect(100, 0, 100, 110));
+  EXPECT_EQ(right, cv::Rect(100, 49, 81, 43)) << right;  // x 100..180, rows 49..91
+  // No pixel darker than the threshold: an input error naming the image.
+  try {
+    darkRegionRoi(cv::Mat(50, 50, CV_8U, cv::Scalar(200)), 80, 10, "bright.png");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("bright.png: no pixel darker than 80", 0), 0u) << e.what();
+  }
+}
+
+// On a pair rendered at high exposure (the plates saturate, the seam stays dark) the rule's ROI holds every
+// visible pixel of the true seam in the left image, and the seam found inside it is the whole seam's.
+TEST(DarkRegionRoi, HoldsTheRenderedSeam) {
+  const SimulatedStereo bright = simulateStereo("narrow-seam", {{"path", "s_curve"}, {"seed", 1}, {"exposure", 2.5}});
+  const cv::Rect roi = darkRegionRoi(bright.left.frame.image, 80, 10, "left.png");
+  const auto& seam = bright.truth["seams"][0];
+  std::size_t inside = 0, visible = 0;
+  for (std::size_t i = 0; i < seam["pixels_left"].size(); ++i) {
+    if (!seam["visible_left"][i].get<int>()) continue;
+    ++visible;
+    const cv::Point2d px(seam["pixels_left"][i][0].get<double>(), seam["pixels_left"][i][1].get<double>());
+    inside += roi.contains(cv::Point(int(std::lround(px.x)), int(std::lround(px.y))));
+  }
+  ASSERT_GT(visible, 100u);
+  EXPECT_EQ(inside, visible) << roi;
+  EXPECT_LT(roi.area(), bright.left.frame.image.size().area());
+}
+
+}  // namespace
+}  // namespace wb::vision
