@@ -347,6 +347,8 @@ void Workbench::setScan(CloudPtr cloud, const QString& name) {
   layers_.clear();
   shown_ = -1;
   if (cloud) layers_.push_back(Layer{name, cloud, {}, true});
+  // A new scan frames itself (the main window has shown it already when it read the file).
+  if (cloud && view_->cloud() != cloud) view_->setCloud(cloud);
   refreshLayerList();
   if (cloud) showLayer(0);
 }
@@ -356,7 +358,9 @@ void Workbench::showLayer(int index) {
   shown_ = index;
   const Layer& layer = layers_[std::size_t(index)];
   const CloudPtr cloud = layer.cloud;
-  if (view_->cloud() != cloud) view_->setCloud(cloud);
+  // A layer is (a part of) the scan the user is looking at: the camera stays
+  // where they put it (issue 21 item 4: every Apply lost "look along the normal").
+  if (view_->cloud() != cloud) view_->setCloud(cloud, CloudView::Camera::Keep);
   if (view_->pointSize() != layer.pointSize) view_->setPointSize(layer.pointSize);
   // The view's own height colours (made once, with the points): the base of
   // the mask previews and the Height colouring.

@@ -121,6 +121,12 @@ wb_add_gui_test(gui_stage_panel_input $<TARGET_FILE:test_gui_stage_panel_input>)
 wb_gui_test_executable(test_gui_view_comfort test_view_comfort.cpp gui_test_support.cpp gui_test_support.h view_projection.h)
 wb_add_gui_test(gui_view_comfort $<TARGET_FILE:test_gui_view_comfort>)
 
+# Issue 21's leftovers as a new user meets them: the camera kept over Apply, undo and layer changes; the
+# first Apply after choosing a field; the dock that a click by the scroll bar floated; a scan framed on its
+# principal axes; the drag sample's colours.
+wb_gui_test_executable(test_gui_first_use test_first_use.cpp gui_test_support.cpp gui_test_support.h)
+wb_add_gui_test(gui_first_use $<TARGET_FILE:test_gui_first_use>)
+
 # Image regression tests: the main window's view directions and each tool page against
 # tests/gui/baselines/*.png (refresh on purpose with tests/gui/update-baselines).
 wb_gui_test_executable(test_gui_baselines test_baselines.cpp gui_test_support.cpp gui_test_support.h)

@@ -328,9 +328,9 @@ std::shared_ptr<CloudGeometry> CloudView::prepare(CloudPtr cloud) {
   return g;
 }
 
-void CloudView::setCloud(CloudPtr cloud) { setGeometry(prepare(std::move(cloud))); }
+void CloudView::setCloud(CloudPtr cloud, Camera camera) { setGeometry(prepare(std::move(cloud)), camera); }
 
-void CloudView::setGeometry(std::shared_ptr<CloudGeometry> geometry) {
+void CloudView::setGeometry(std::shared_ptr<CloudGeometry> geometry, Camera camera) {
   fullCloudTimer_.stop();
   geometry_ = std::move(geometry);
   if (geometry_) {
@@ -344,8 +344,13 @@ void CloudView::setGeometry(std::shared_ptr<CloudGeometry> geometry) {
   showingHeight_ = geometry_ != nullptr;  // prepare coloured it by height
   vtk_->fullActor->SetVisibility(geometry_ != nullptr);
   if (!picks_.empty()) clearPicks();  // they belonged to the previous cloud
-  // A new cloud starts in the isometric view: plates, ribs and beads all show.
-  setViewDirection(Direction::Isometric);
+  if (camera == Camera::Keep && framed_) {
+    render();
+  } else {
+    // A new cloud starts in the isometric view: plates, ribs and beads all show.
+    setViewDirection(Direction::Isometric);
+    framed_ = framed_ || geometry_ != nullptr;
+  }
   emit cloudChanged();
 }
 

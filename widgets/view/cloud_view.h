@@ -55,9 +55,14 @@ class CloudView : public QVTKOpenGLNativeWidget {
   // loader calls it on its worker thread and hands the result to setGeometry.
   static std::shared_ptr<CloudGeometry> prepare(CloudPtr cloud);
 
-  // Shows a cloud (null clears the view) and fits the camera to it, in the isometric view.
-  void setCloud(CloudPtr cloud);
-  void setGeometry(std::shared_ptr<CloudGeometry> geometry);
+  // What a new cloud does to the camera: Frame fits it to the cloud, in the
+  // isometric view (a new scan); KeepCamera leaves it where the user put it
+  // (a layer of the scan shown: an Apply, an undo, another layer chosen), and
+  // frames only when the view has shown no cloud yet.
+  enum class Camera { Frame, Keep };
+  // Shows a cloud (null clears the view).
+  void setCloud(CloudPtr cloud, Camera camera = Camera::Frame);
+  void setGeometry(std::shared_ptr<CloudGeometry> geometry, Camera camera = Camera::Frame);
   CloudPtr cloud() const;
 
   std::size_t pointCount() const;
@@ -192,6 +197,7 @@ class CloudView : public QVTKOpenGLNativeWidget {
   std::shared_ptr<CloudGeometry> geometry_;
   QTimer fullCloudTimer_;  // draws the whole cloud a moment after the camera stops
   bool showingSample_ = false;
+  bool framed_ = false;       // the camera was fitted to a cloud at least once
   bool interacting_ = false;  // the camera is being moved
   QAction* scaleBarAction_ = nullptr;
   QAction* lookAlongNormalAction_ = nullptr;

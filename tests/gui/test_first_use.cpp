@@ -1,0 +1,140 @@
+// Issue 21's leftovers, the GUI as a new user finds it, in the real
+// MainWindow under Xvfb and driven by mouse and keys.
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTreeWidget>
+#include <QtTest>
+#include <cmath>
+
+#include "algorithms/io/cloud_io.h"
+#include "app/gui/layer_tree.h"
+#include "app/gui/main_window.h"
+#include "app/gui/workbench.h"
+#include "tests/gui/gui_test_settings.h"
+#include "tests/gui/gui_test_support.h"
+#include "widgets/params/stage_panel.h"
+#include "widgets/view/cloud_view.h"
+
+using wb::MainWindow;
+
+namespace {
+
+constexpr int kTimeoutMs = 60000;
+// The grid: x = i (0..100), y = j (0..50), z = 0.2 x, 1 mm spacing.
+constexpr int kNx = 101, kNy = 51;
+
+QLabel* counts(MainWindow& w) { return w.findChild<QLabel*>(QStringLiteral("previewCounts")); }
+
+bool sameCamera(const wb::CameraState& a, const wb::CameraState& b) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(a.position[k] - b.position[k]) > 1e-6 || std::abs(a.focalPoint[k] - b.focalPoint[k]) > 1e-6 ||
+        std::abs(a.viewUp[k] - b.viewUp[k]) > 1e-6)
+      return false;
+  return a.parallel == b.parallel && std::abs(a.parallelScale - b.parallelScale) < 1e-6;
+}
+
+// A left drag with the mouse, in steps.
+void drag(QWidget* w, const QPoint& from, const QPoint& to) {
+  QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, from);
+  for (int k = 1; k <= 6; ++k) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(from + (to - from) * k / 6), Qt::LeftButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(w, &move);
+  }
+  QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, to);
+}
+
+}  // namespace
+
+class FirstUseTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    QVERIFY(wb::test::useTemporarySettings(dir_.path(), /*firstStartDone=*/true));
+    grid_ = dir_.filePath(QStringLiteral("grid.pcd"));
+    wb::writePcd(*wb::test::makeGrid(kNx, kNy, 1.0f, 0.2f), grid_.toStdString());
+    window_ = std::make_unique<MainWindow>();
+    window_->setShowErrorDialogs(false);
+    window_->resize(1500, 950);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+  }
+
+  void cleanupTestCase() { window_.reset(); }
+
+  // Item 4: every Apply reset the camera (and lost "look along the normal").
+  void applyUndoRedoAndLayerChoiceKeepTheCamera() {
+    open(grid_);
+    wb::Workbench* bench = window_->workbench();
+    wb::CloudView* view = window_->view();
+    // The user turns the view with the mouse.
+    const QPoint from(view->width() / 2, view->height() / 2);
+    drag(view, from, from + QPoint(60, 35));
+    view->renderToImage();
+    const wb::CameraState turned = view->camera();
+    window_->findChild<QAction*>(QStringLiteral("isometricViewAction"))->trigger();
+    QVERIFY2(!sameCamera(view->camera(), turned), "the drag did not turn the view");
+    view->setCamera(turned);
+
+    selectStage("pass_through");
+    wb::StagePanel* panel = bench->currentPanel();
+    panel->setValue("field", "x");
+    panel->setValue("min", 10.0);
+    panel->setValue("max", 60.0);
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy() && !counts(*window_)->text().isEmpty(), kTimeoutMs);
+    QTest::mouseClick(window_->findChild<QPushButton*>(QStringLiteral("applyButton")), Qt::LeftButton);
+    QCOMPARE(int(bench->layers().size()), 2);
+    QCOMPARE(view->pointCount(), std::size_t(51 * kNy));  // x 10..60
+    QVERIFY2(sameCamera(view->camera(), turned), "Apply moved the camera");
+
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(int(bench->layers().size()), 1);
+    QCOMPARE(view->pointCount(), std::size_t(kNx * kNy));
+    QVERIFY2(sameCamera(view->camera(), turned), "Undo moved the camera");
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(int(bench->layers().size()), 2);
+    QVERIFY2(sameCamera(view->camera(), turned), "Redo moved the camera");
+
+    // The scan's layer clicked in the layer tree.
+    QTreeWidget* tree = bench->layerTree()->tree();
+    QTest::mouseClick(tree->viewport(), Qt::LeftButton, Qt::NoModifier,
+                      tree->visualItemRect(bench->layerTree()->itemOf(0)).center());
+    QCOMPARE(bench->shownLayer(), 0);
+    QCOMPARE(view->pointCount(), std::size_t(kNx * kNy));
+    QVERIFY2(sameCamera(view->camera(), turned), "choosing a layer moved the camera");
+  }
+
+ private:
+  // The stage chosen in the workbench's combo box with the mouse and keys.
+  void selectStage(const char* type) {
+    auto* combo = window_->workbench()->findChild<QComboBox*>(QStringLiteral("stageCombo"));
+    const int index = combo->findData(QString::fromLatin1(type));
+    QVERIFY(index >= 0);
+    combo->setFocus();
+    while (combo->currentIndex() < index) QTest::keyClick(combo, Qt::Key_Down);
+    while (combo->currentIndex() > index) QTest::keyClick(combo, Qt::Key_Up);
+    QCOMPARE(combo->currentIndex(), index);
+  }
+
+  void open(const QString& path) {
+    QSignalSpy shown(window_.get(), &MainWindow::cloudShown);
+    window_->openFile(path);
+    QTRY_COMPARE_WITH_TIMEOUT(shown.count(), 1, kTimeoutMs);
+  }
+
+  QTemporaryDir dir_;
+  QString grid_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+QTEST_MAIN(FirstUseTest)
+#include "test_first_use.moc"
