@@ -5837,5 +5837,9 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Saved layer %1 (%2 points) to %3</source>
         <translation>Layer %1 (%2 Punkte) nach %3 gespeichert</translation>
     </message>
+    <message>
+        <source>Applying as soon as the preview is ready…</source>
+        <translation>Wird angewendet, sobald die Vorschau fertig ist…</translation>
+    </message>
 </context>
 </TS>

@@ -5831,5 +5831,9 @@ Save it anyway, with the warning in its header?</source>
         <source>Saved layer %1 (%2 points) to %3</source>
         <translation>已将图层 %1（%2 个点）保存到 %3</translation>
     </message>
+    <message>
+        <source>Applying as soon as the preview is ready…</source>
+        <translation>预览就绪后立即应用…</translation>
+    </message>
 </context>
 </TS>

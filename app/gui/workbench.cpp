@@ -181,6 +181,7 @@ Workbench::Workbench(CloudView* view, QUndoStack* undo, Document* document, QWid
     });
     connect(panel, &StagePanel::paramsInvalid, this, [this] {
       // A stale preview must not land after the error message.
+      applyRequest_.reset();
       ++generation_;
       previewJobs_.cancel();
       debounce_.stop();
@@ -524,6 +525,10 @@ void Workbench::onParamsChanged() {
   if (!panel) return;
   const nlohmann::json& p = panel->params();
   const StageDecl& decl = panel->decl();
+  if (applyRequest_ && (applyRequest_->panel != panel || applyRequest_->params != p)) {
+    applyRequest_->panel->setStatus(QString());  // Apply was clicked for other values
+    applyRequest_.reset();
+  }
   if (isRangeStage(decl)) {
     if (QString::fromStdString(p[roleKey(decl, ParamRole::RangeField)].get<std::string>()) != histogramField_)
       updateHistogramValues();
@@ -657,13 +662,25 @@ void Workbench::onPointsMade(std::shared_ptr<Outcome> outcome, std::shared_ptr<S
                              const QString& error) {
   if (outcome != last_) return;  // a newer preview (or none) is shown
   if (!error.isEmpty()) {
+    applyRequest_.reset();
     if (StagePanel* panel = currentPanel()) panel->setStatus(error, true);
     return;
   }
   if (!made) return;
   made->diagnostics["preview_ms"] = outcome->ms;
   outcome->result = std::move(*made);  // apply now has the points
+  applyIfRequested();
   emit previewFinished();
+}
+
+void Workbench::applyIfRequested() {
+  if (!applyRequest_ || previewBusy()) return;  // a preview_only result: the points are still being made
+  const ApplyRequest request = *applyRequest_;
+  applyRequest_.reset();
+  request.panel->setStatus(QString());
+  // Only for what was on the panel when Apply was clicked.
+  if (request.panel == currentPanel() && request.cloud == workingCloud() && request.params == request.panel->params())
+    apply();
 }
 
 // The preview's counts and time, in the UI language and its locale (again after a language change).
@@ -708,6 +725,7 @@ void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome) {
   StagePanel* panel = currentPanel();
   if (!panel || outcome->stage != currentStage() || outcome->cloud != workingCloud()) return;
   if (!outcome->error.isEmpty()) {
+    applyRequest_.reset();
     last_.reset();
     countsLabel_->clear();
     panel->setStatus(outcome->error, true);
@@ -728,6 +746,7 @@ void Workbench::onPreviewDone(std::shared_ptr<Outcome> outcome) {
   if (previewColours && view_->cloud() == outcome->cloud) showPreviewColours(*outcome);
   showModelDetails();
   if (isModelStage(outcome->stage->decl().type)) updateHistogramValues();
+  applyIfRequested();
   emit previewFinished();
 }
 
@@ -799,8 +818,15 @@ bool Workbench::apply() {
   StagePanel* panel = currentPanel();
   if (!panel) return false;
   if (!panel->isValid()) return false;  // the status line already says why
-  if (!last_ || previewBusy() || last_->result.preview_only || last_->cloud != workingCloud() ||
-      last_->stage != currentStage() || last_->params != panel->params()) {
+  if (previewBusy()) {
+    // The preview of these values is on its way (the counts shown may be the
+    // previous values'): apply when it lands instead of refusing the click.
+    applyRequest_ = ApplyRequest{panel, workingCloud(), panel->params()};
+    panel->setStatus(tr("Applying as soon as the preview is ready…"));
+    return false;
+  }
+  if (!last_ || last_->result.preview_only || last_->cloud != workingCloud() || last_->stage != currentStage() ||
+      last_->params != panel->params()) {
     panel->setStatus(tr("The preview is not ready yet; apply again when the counts are shown."), true);
     return false;
   }

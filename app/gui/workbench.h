@@ -11,6 +11,7 @@
 #include <QWidget>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "algorithms/core/stage.h"
@@ -64,7 +65,12 @@ class Workbench : public QWidget {
 
   // Makes a layer from the current preview's kept points (an undoable command).
   // False, with the reason in the status line, when there is nothing to apply.
+  // While the preview of the panel's values is still on its way (a field just
+  // chosen, a value just typed), the request is kept and done when that preview
+  // lands: the first click applies (issue 21 item 4), and false is returned now.
   bool apply();
+  // An Apply is waiting for the preview (see apply()).
+  bool applyPending() const { return applyRequest_.has_value(); }
   bool saveRecipeTo(const QString& path);  // the shown layer's recipe
 
   // Save layer as cloud (issue 21, item 7): layer `at`'s points with every
@@ -124,6 +130,7 @@ class Workbench : public QWidget {
   // For a preview_only result the job goes on making the points (previewBusy() stays true).
   void onPreviewDone(std::shared_ptr<Outcome> outcome);
   void showCounts(const Outcome& outcome);
+  void applyIfRequested();  // a finished preview does the Apply clicked while it ran
   void onPointsMade(std::shared_ptr<Outcome> outcome, std::shared_ptr<StageResult> made, const QString& error);
   void updateHistogramValues();
   void showCropBox();
@@ -166,6 +173,12 @@ class Workbench : public QWidget {
   int generation_ = 0;
   bool pending_ = false;
   std::shared_ptr<Outcome> last_;  // the newest finished preview
+  struct ApplyRequest {
+    StagePanel* panel = nullptr;  // says "Applying as soon as the preview is ready"
+    CloudPtr cloud;
+    nlohmann::json params;
+  };
+  std::optional<ApplyRequest> applyRequest_;  // Apply clicked before the preview of these values was ready
   QString histogramField_;
 };
 

@@ -3,10 +3,15 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QToolButton>
 #include <QTreeWidget>
 #include <QtTest>
 #include <cmath>
@@ -111,6 +116,46 @@ class FirstUseTest : public QObject {
     QCOMPARE(bench->shownLayer(), 0);
     QCOMPARE(view->pointCount(), std::size_t(kNx * kNy));
     QVERIFY2(sameCamera(view->camera(), turned), "choosing a layer moved the camera");
+  }
+
+  // Item 4: the first click on Apply after a field chosen from the list was lost:
+  // the preview of the new field was still on its way, and Apply refused.
+  void firstApplyClickAfterChoosingAFieldApplies() {
+    open(grid_);
+    wb::Workbench* bench = window_->workbench();
+    selectStage("pass_through");
+    wb::StagePanel* panel = bench->currentPanel();
+    panel->setValue("field", "z");
+    panel->setValue("min", -1000.0);
+    panel->setValue("max", 30.0);
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy() && !counts(*window_)->text().isEmpty(), kTimeoutMs);
+    auto* edit = qobject_cast<QLineEdit*>(panel->editor("field"));
+    QVERIFY(edit);
+    // A click into the field first (to see what it takes), then the arrow at its end.
+    QTest::mouseClick(edit, Qt::LeftButton, Qt::NoModifier, QPoint(10, edit->height() / 2));
+    QToolButton* arrow = nullptr;
+    for (QToolButton* b : edit->findChildren<QToolButton*>())
+      if (b->defaultAction() && b->defaultAction()->objectName() == QLatin1String("suggestions_field")) arrow = b;
+    QVERIFY(arrow && arrow->isVisible());
+    QTest::mouseClick(arrow, Qt::LeftButton);
+    QMenu* menu = nullptr;
+    QTRY_VERIFY((menu = edit->findChild<QMenu*>(QStringLiteral("suggestionsMenu"))) && menu->isVisible());
+    QAction* y = nullptr;
+    for (QAction* a : menu->actions())
+      if (a->text() == QLatin1String("y")) y = a;
+    QVERIFY(y);
+    QTest::mouseClick(menu, Qt::LeftButton, Qt::NoModifier, menu->actionGeometry(y).center());
+    QCOMPARE(QString::fromStdString(panel->params()["field"].get<std::string>()), QStringLiteral("y"));
+    // Straight on to Apply, as a hand does: the preview of y has not landed yet
+    // (the counts still show z's).
+    QVERIFY(bench->previewBusy());
+    QTest::mouseClick(window_->findChild<QPushButton*>(QStringLiteral("applyButton")), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy() && !bench->applyPending(), kTimeoutMs);
+    QVERIFY2(!panel->property("statusIsError").toBool(), qPrintable(panel->statusText()));
+    QCOMPARE(int(bench->layers().size()), 2);
+    const wb::Layer& layer = bench->layers().back();
+    QCOMPARE(QString::fromStdString(layer.recipe.back().params["field"].get<std::string>()), QStringLiteral("y"));
+    QCOMPARE(layer.cloud->size(), std::size_t(kNx * 31));  // y in [-1000, 30]: rows 0..30
   }
 
  private:
