@@ -360,7 +360,9 @@ void MainWindow::createInfoPanel() {
 void MainWindow::createWorkbench() {
   workbenchDock_ = new QDockWidget(this);
   workbenchDock_->setObjectName(QStringLiteral("workbenchDock"));
-  workbenchDock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  // Not floatable: its float button sat right above the panel's scroll bar, and one click
+  // meant for the bar's arrow undocked the panel (issue 21 item 4). It still moves between the sides.
+  workbenchDock_->setFeatures(QDockWidget::DockWidgetMovable);
   workbench_ = new Workbench(view_, undoStack_, document_, workbenchDock_);
   // Scrolls when the panel, the model values and the cluster table outgrow the window.
   auto* workbenchScroll = new PanelScrollArea(workbenchDock_);

@@ -1,5 +1,6 @@
 // Issue 21's leftovers, the GUI as a new user finds it, in the real
 // MainWindow under Xvfb and driven by mouse and keys.
+#include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -8,6 +9,7 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -41,6 +43,13 @@ bool sameCamera(const wb::CameraState& a, const wb::CameraState& b) {
         std::abs(a.viewUp[k] - b.viewUp[k]) > 1e-6)
       return false;
   return a.parallel == b.parallel && std::abs(a.parallelScale - b.parallelScale) < 1e-6;
+}
+
+// A click where a hand would click: on whatever widget is at `pos` of `w`.
+void clickAt(QWidget* w, const QPoint& pos) {
+  QWidget* target = w->childAt(pos);
+  if (!target) target = w;
+  QTest::mouseClick(target, Qt::LeftButton, Qt::NoModifier, target->mapFrom(w, pos));
 }
 
 // A left drag with the mouse, in steps.
@@ -156,6 +165,36 @@ class FirstUseTest : public QObject {
     const wb::Layer& layer = bench->layers().back();
     QCOMPARE(QString::fromStdString(layer.recipe.back().params["field"].get<std::string>()), QStringLiteral("y"));
     QCOMPARE(layer.cloud->size(), std::size_t(kNx * 31));  // y in [-1000, 30]: rows 0..30
+  }
+
+  // Item 4: the dock's float button sat right above the scroll bar's arrow,
+  // and one click meant for the arrow undocked the panel.
+  void aClickAtTheTopOfTheScrollBarDoesNotFloatTheDock() {
+    open(grid_);
+    auto* dock = window_->findChild<QDockWidget*>(QStringLiteral("workbenchDock"));
+    QVERIFY(dock && !dock->isFloating());
+    auto* scroll = qobject_cast<QScrollArea*>(dock->widget());
+    QVERIFY(scroll);
+    // A window short enough that the panel scrolls.
+    window_->resize(1500, 600);
+    QTRY_VERIFY(scroll->verticalScrollBar()->isVisible());
+    QScrollBar* bar = scroll->verticalScrollBar();
+    const QPoint barTop = bar->mapTo(dock, QPoint(bar->width() / 2, 0));
+    // The title bar's right end, just above the bar: where the float button was.
+    const QPoint title(barTop.x(), scroll->mapTo(dock, QPoint()).y() / 2);
+    auto* floatButton = dock->findChild<QAbstractButton*>(QStringLiteral("qt_dockwidget_floatbutton"));
+    QVERIFY(!floatButton || !floatButton->isVisible());
+    clickAt(dock, title);
+    QVERIFY2(!dock->isFloating(), "a click at the top of the dock, over the scroll bar, undocked it");
+    QTest::mouseDClick(dock, Qt::LeftButton, Qt::NoModifier, QPoint(dock->width() / 3, title.y()));
+    QTest::qWait(50);  // a dock floats on the double click's release, in an event of its own
+    QVERIFY2(!dock->isFloating(), "a double click on the title undocked it");
+    // The bar's own arrow still scrolls.
+    const int before = bar->value();
+    QTest::mouseClick(bar, Qt::LeftButton, Qt::NoModifier, QPoint(bar->width() / 2, bar->height() - 4));
+    QTRY_VERIFY(bar->value() > before);
+    QVERIFY(!dock->isFloating());
+    window_->resize(1500, 950);
   }
 
  private:
