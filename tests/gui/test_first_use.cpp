@@ -197,6 +197,45 @@ class FirstUseTest : public QObject {
     window_->resize(1500, 950);
   }
 
+  // Item 10: the Kinect scan opened edge-on. A plate tilted out of every
+  // world plane, 500 mm off the origin as in a depth camera's frame, opens
+  // seen along its normal with its long side across the screen.
+  void aTiltedPlateOpensFaceOn() {
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(25 * M_PI / 180, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(35 * M_PI / 180, Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(-15 * M_PI / 180, Eigen::Vector3d::UnitY()))
+                                  .toRotationMatrix();
+    const Eigen::Vector3d offset(40, -30, 500);
+    auto cloud = std::make_shared<wb::Cloud>();
+    for (int i = 0; i <= 200; ++i)
+      for (int j = 0; j <= 80; ++j) {
+        // 200 x 80 mm, 0.3 mm of deterministic roughness.
+        const double bump = 0.3 * std::sin(0.7 * i) * std::cos(1.3 * j);
+        const Eigen::Vector3d p = R * Eigen::Vector3d(i - 100.0, j - 40.0, bump) + offset;
+        cloud->points->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
+      }
+    cloud->points->width = std::uint32_t(cloud->points->size());
+    cloud->points->height = 1;
+    const QString path = dir_.filePath(QStringLiteral("tilted_plate.pcd"));
+    wb::writePcd(*cloud, path.toStdString());
+    open(path);
+
+    const wb::CameraState c = window_->view()->camera();
+    const Eigen::Vector3d viewDir = (Eigen::Vector3d(c.focalPoint[0], c.focalPoint[1], c.focalPoint[2]) -
+                                     Eigen::Vector3d(c.position[0], c.position[1], c.position[2]))
+                                        .normalized();
+    const Eigen::Vector3d normal = R.col(2), longSide = R.col(0);
+    const double offNormalDeg = std::acos(std::min(1.0, std::abs(viewDir.dot(normal)))) * 180 / M_PI;
+    QVERIFY2(offNormalDeg < 3.0,
+             qPrintable(QString("the view is %1 degrees off the plate's normal").arg(offNormalDeg)));
+    // The long side across the screen: square to the view's up.
+    Eigen::Vector3d up(c.viewUp[0], c.viewUp[1], c.viewUp[2]);
+    up = (up - up.dot(viewDir) * viewDir).normalized();
+    const double tiltDeg = std::asin(std::min(1.0, std::abs(up.dot(longSide)))) * 180 / M_PI;
+    QVERIFY2(tiltDeg < 3.0, qPrintable(QString("the long side is %1 degrees off the horizontal").arg(tiltDeg)));
+    wb::test::saveScreenshot(window_->grabWindowImage(), QStringLiteral("first_use_tilted_plate.png"));
+  }
+
  private:
   // The stage chosen in the workbench's combo box with the mouse and keys.
   void selectStage(const char* type) {

@@ -31,6 +31,7 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <Eigen/Eigenvalues>
 #include <QCoreApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -44,6 +45,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "algorithms/geometry/plane_model.h"
 #include "widgets/number_text.h"
 #include "widgets/view/cloud_colours.h"
 #include "widgets/view/cloud_overlay_vtk.h"
@@ -57,6 +59,11 @@ struct CloudGeometry {
   double fitBounds[6] = {0, 0, 0, 0, 0, 0};  // what fitView frames: the bounds without far outliers
   Indices sample;  // ascending indices of the interaction sample; empty = the sample is the whole cloud
   std::shared_ptr<const std::vector<std::uint8_t>> heightRgb;
+  // The principal axes of the points (of the sample), columns by ascending
+  // variance; none for fewer than three points or a line.
+  bool hasAxes = false;
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d axisVariance = Eigen::Vector3d::Zero();
   vtkSmartPointer<vtkPolyData> full;
   vtkSmartPointer<vtkUnsignedCharArray> fullColours;
   vtkSmartPointer<vtkPolyData> sampled;  // null when the cloud is small enough to draw whole
@@ -121,6 +128,27 @@ void robustBounds(const Cloud& cloud, const Indices& sample, double out[6]) {
     out[2 * axis] = a - margin;
     out[2 * axis + 1] = b + margin;
   }
+}
+
+// The principal axes of the points (of the sample, when there is one): the
+// eigenvectors of their covariance about the middle of their bounds.
+void principalAxes(const Cloud& cloud, const Indices& sample, CloudGeometry& g) {
+  const auto& pts = *cloud.points;
+  const Eigen::Vector3d origin = 0.5 * (g.bounds.min + g.bounds.max).cast<double>();
+  geometry::PlaneMoments moments;
+  const std::size_t n = sample.empty() ? pts.size() : sample.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& p = pts[sample.empty() ? k : std::size_t(sample[k])];
+    moments.add(Eigen::Vector3d(p.x, p.y, p.z) - origin);
+  }
+  geometry::PlaneModel plane;
+  Eigen::Matrix3d cov;
+  if (!geometry::planeFromMoments(moments, plane, nullptr, &cov)) return;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(cov);  // ascending eigenvalues
+  if (eigen.info() != Eigen::Success) return;
+  g.axes = eigen.eigenvectors();
+  g.axisVariance = eigen.eigenvalues();
+  g.hasAxes = true;
 }
 
 void gatherColours(const std::vector<std::uint8_t>& rgb, const Indices& sample, vtkUnsignedCharArray* out) {
@@ -305,6 +333,7 @@ std::shared_ptr<CloudGeometry> CloudView::prepare(CloudPtr cloud) {
   if (n > kInteractionSample) g->sample = randomSample(n, kInteractionSample);
   g->heightRange = robustHeightRange(*cloud, g->sample);
   robustBounds(*cloud, g->sample, g->fitBounds);
+  principalAxes(*cloud, g->sample, *g);
   g->heightRgb = std::make_shared<const std::vector<std::uint8_t>>(wb::heightColours(*cloud, g->heightRange));
 
   g->fullColours = makeColourArray(static_cast<vtkIdType>(n));
@@ -347,8 +376,7 @@ void CloudView::setGeometry(std::shared_ptr<CloudGeometry> geometry, Camera came
   if (camera == Camera::Keep && framed_) {
     render();
   } else {
-    // A new cloud starts in the isometric view: plates, ribs and beads all show.
-    setViewDirection(Direction::Isometric);
+    viewPrincipalAxes();
     framed_ = framed_ || geometry_ != nullptr;
   }
   emit cloudChanged();
@@ -459,6 +487,37 @@ void CloudView::setViewDirection(Direction direction) {
   camera->SetPosition(dir);
   camera->SetViewUp(up);
   fitView();
+}
+
+void CloudView::viewPrincipalAxes() {
+  if (!geometry_ || !geometry_->hasAxes) {
+    setViewDirection(Direction::Isometric);
+    return;
+  }
+  // Columns: the smallest, middle and largest axis, each signed along the
+  // world axis it lies most along, and that axis itself when within
+  // kSnapDeg of it (a part scanned square to the axes: the sample's noise
+  // would tilt its view by a fraction of a degree).
+  constexpr double kSnapDeg = 2.0;
+  Eigen::Matrix3d a = geometry_->axes;
+  Eigen::Index world[3] = {0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    a.col(k).cwiseAbs().maxCoeff(&world[k]);
+    if (a(world[k], k) < 0) a.col(k) = -a.col(k);
+    if (a(world[k], k) > std::cos(kSnapDeg * M_PI / 180)) a.col(k) = Eigen::Vector3d::Unit(world[k]);
+  }
+  const Eigen::Vector3d& variance = geometry_->axisVariance;
+  if (variance(0) < kFlatVarianceRatio * variance(1)) {
+    setViewFrom(a.col(0), a.col(1));  // face on; the middle axis up, so the largest runs across
+    return;
+  }
+  if (world[0] == world[1] || world[1] == world[2] || world[0] == world[2]) {
+    setViewDirection(Direction::Isometric);  // two axes between the same world axes: no naming
+    return;
+  }
+  Eigen::Vector3d along[3];  // the principal axis named after world x, y, z
+  for (int k = 0; k < 3; ++k) along[world[k]] = a.col(k);
+  setViewFrom(along[0] - along[1] + along[2], along[2]);  // as Direction::Isometric: from (1, -1, 1), z up
 }
 
 void CloudView::setViewFrom(const Eigen::Vector3d& towardsViewer, const Eigen::Vector3d& up) {

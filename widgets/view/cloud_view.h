@@ -55,8 +55,8 @@ class CloudView : public QVTKOpenGLNativeWidget {
   // loader calls it on its worker thread and hands the result to setGeometry.
   static std::shared_ptr<CloudGeometry> prepare(CloudPtr cloud);
 
-  // What a new cloud does to the camera: Frame fits it to the cloud, in the
-  // isometric view (a new scan); KeepCamera leaves it where the user put it
+  // What a new cloud does to the camera: Frame fits it to the cloud on its
+  // principal axes (a new scan, see viewPrincipalAxes); Keep leaves it where the user put it
   // (a layer of the scan shown: an Apply, an undo, another layer chosen), and
   // frames only when the view has shown no cloud yet.
   enum class Camera { Frame, Keep };
@@ -97,6 +97,18 @@ class CloudView : public QVTKOpenGLNativeWidget {
   // part it is on), looking from the current direction.
   void fitViewTo(const Bounds& box);
   void setViewDirection(Direction direction);
+  // The first view of a new cloud, on the principal axes of its points (issue
+  // 21 item 10: a Kinect scan in its camera's frame opened edge-on). A mostly
+  // flat cloud (variance along its smallest axis under kFlatVarianceRatio of
+  // the middle one's) is seen face on, along its normal, with its largest
+  // axis across the screen; another (a T-joint, a pipe) gets the isometric
+  // view (1, -1, 1) of the principal axes, each signed and named after the
+  // world axis it lies most along (that axis itself within 2 degrees), so
+  // that an axis-aligned part looks as it does in View > Isometric. Each axis
+  // points to the positive side of its world axis (a plate on a table is seen
+  // from above).
+  void viewPrincipalAxes();
+  static constexpr double kFlatVarianceRatio = 0.1;
   // Looks at the cloud from `towardsViewer` (from the focal point to the
   // camera, any length) with `up` upwards on screen, then fits the view:
   // e.g. into the cone blocks along their axes.
