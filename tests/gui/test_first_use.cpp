@@ -45,6 +45,22 @@ bool sameCamera(const wb::CameraState& a, const wb::CameraState& b) {
   return a.parallel == b.parallel && std::abs(a.parallelScale - b.parallelScale) < 1e-6;
 }
 
+// Pixels of the removed points' grey (110, 110, 110) and of clear colours (the kept points).
+struct Shares {
+  int grey = 0, coloured = 0;
+};
+Shares shares(const QImage& source) {
+  const QImage image = source.convertToFormat(QImage::Format_RGB32);
+  Shares s;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QRgb p = image.pixel(x, y);
+      if (std::abs(qRed(p) - 110) <= 3 && std::abs(qGreen(p) - 110) <= 3 && std::abs(qBlue(p) - 110) <= 3) ++s.grey;
+      if (std::max({qRed(p), qGreen(p), qBlue(p)}) - std::min({qRed(p), qGreen(p), qBlue(p)}) > 60) ++s.coloured;
+    }
+  return s;
+}
+
 // A click where a hand would click: on whatever widget is at `pos` of `w`.
 void clickAt(QWidget* w, const QPoint& pos) {
   QWidget* target = w->childAt(pos);
@@ -234,6 +250,51 @@ class FirstUseTest : public QObject {
     const double tiltDeg = std::asin(std::min(1.0, std::abs(up.dot(longSide)))) * 180 / M_PI;
     QVERIFY2(tiltDeg < 3.0, qPrintable(QString("the long side is %1 degrees off the horizontal").arg(tiltDeg)));
     wb::test::saveScreenshot(window_->grabWindowImage(), QStringLiteral("first_use_tilted_plate.png"));
+  }
+
+  // Item 10: the sample drawn while the camera is dragged left out the grey
+  // removed points, so the look changed when the view came to rest.
+  void theDragSampleShowsTheRemovedPointsGrey() {
+    const QString path = dir_.filePath(QStringLiteral("tjoint.pcd"));
+    wb::writePcd(*wb::test::makeTJoint(), path.toStdString());
+    open(path);
+    wb::Workbench* bench = window_->workbench();
+    wb::CloudView* view = window_->view();
+    QVERIFY(view->pointCount() > wb::CloudView::kInteractionSample);
+    // The base plate (z = 0) removed: grey; the rib kept in its height colours.
+    selectStage("pass_through");
+    wb::StagePanel* panel = bench->currentPanel();
+    panel->setValue("field", "z");
+    panel->setValue("min", 1.0);
+    panel->setValue("max", 1000.0);
+    QTRY_VERIFY_WITH_TIMEOUT(!bench->previewBusy() && counts(*window_)->property("kept").toULongLong() == 321 * 197,
+                             kTimeoutMs);
+    window_->findChild<QAction*>(QStringLiteral("isometricViewAction"))->trigger();
+    const Shares rest = shares(view->renderToImage());
+    wb::test::saveScreenshot(view->renderToImage(), QStringLiteral("first_use_drag_rest.png"));
+
+    // A drag under way: press and move, not yet released.
+    const QPoint from(view->width() / 2, view->height() / 2);
+    QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, from);
+    for (int k = 1; k <= 3; ++k) {
+      QMouseEvent move(QEvent::MouseMove, QPointF(from + QPoint(k, 0)), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(view, &move);
+    }
+    QVERIFY(view->isShowingSample());
+    const QImage dragged = view->grabFramebuffer();
+    QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, from + QPoint(3, 0));
+    wb::test::saveScreenshot(dragged, QStringLiteral("first_use_drag_sample.png"));
+    const Shares moving = shares(dragged);
+    // The same look: the removed grey is about the same share of the drawn points
+    // (the sample is uniform, so it thins both alike).
+    const double restShare = double(rest.grey) / (rest.grey + rest.coloured);
+    const double movingShare = double(moving.grey) / std::max(1, moving.grey + moving.coloured);
+    QVERIFY2(moving.grey > 1000 && std::abs(movingShare - restShare) < 0.15,
+             qPrintable(QString("grey %1 of %2 point pixels while dragging, %3 of %4 at rest")
+                            .arg(moving.grey)
+                            .arg(moving.grey + moving.coloured)
+                            .arg(rest.grey)
+                            .arg(rest.grey + rest.coloured)));
   }
 
  private:
