@@ -127,6 +127,11 @@ wb_add_gui_test(gui_view_comfort $<TARGET_FILE:test_gui_view_comfort>)
 wb_gui_test_executable(test_gui_first_use test_first_use.cpp gui_test_support.cpp gui_test_support.h)
 wb_add_gui_test(gui_first_use $<TARGET_FILE:test_gui_first_use>)
 
+# The T-joint PDF report: the chart's legend lists every limit it draws; no heading ends a page (issue 21 item 10).
+wb_gui_test_executable(test_gui_tjoint_pdf test_tjoint_pdf.cpp gui_test_support.cpp gui_test_support.h)
+target_link_libraries(test_gui_tjoint_pdf PRIVATE weldbench_simulation)
+wb_add_gui_test(gui_tjoint_pdf $<TARGET_FILE:test_gui_tjoint_pdf>)
+
 # Image regression tests: the main window's view directions and each tool page against
 # tests/gui/baselines/*.png (refresh on purpose with tests/gui/update-baselines).
 wb_gui_test_executable(test_gui_baselines test_baselines.cpp gui_test_support.cpp gui_test_support.h)

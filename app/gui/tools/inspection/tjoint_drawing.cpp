@@ -243,6 +243,9 @@ void paintCrossSection(QPainter& p, const QRectF& area, const TJointResult& r, c
 
 // ---- The size chart ----------------------------------------------------------
 
+// The height of a legend row; the plot's top margin holds two.
+constexpr double kLegendRow = 18;
+
 QRectF sizeChartPlotRect(const QRectF& area) { return area.adjusted(52, 40, -14, -34); }
 
 bool sizeChartSRange(const TJointResult& r, double& s0, double& s1) {
@@ -353,23 +356,28 @@ void paintSizeChart(QPainter& p, const QRectF& area, const TJointResult& r, cons
         p.drawEllipse(QPointF(X(sl.s_mm), Y(sl.*se.field)), 4, 4);
       }
   }
-  // Legend above the plot: the series, then the limits.
-  double lx = plot.left();
+  // Legend above the plot: the series, then the limits; an entry that does
+  // not fit on the row goes on to the next (issue 21 item 10: "a min" was
+  // dropped), then the note.
+  double lx = plot.left(), row = area.top();
   const QFontMetricsF fm(base);
   auto legend = [&](const QString& name, const QColor& colour, bool dashed) {
     const double w = 24 + 6 + fm.horizontalAdvance(name) + 16;
-    if (lx + w > area.right()) return;
+    if (lx + w > area.right() && lx > plot.left()) {
+      lx = plot.left();
+      row += kLegendRow;
+    }
     p.setPen(QPen(colour, 2, dashed ? Qt::DashLine : Qt::SolidLine));
-    p.drawLine(QPointF(lx, area.top() + 12), QPointF(lx + 24, area.top() + 12));
+    p.drawLine(QPointF(lx, row + 12), QPointF(lx + 24, row + 12));
     p.setPen(QColor(34, 34, 34));
-    p.drawText(QPointF(lx + 30, area.top() + 16), name);
+    p.drawText(QPointF(lx + 30, row + 16), name);
     lx += w;
   };
   for (const auto& se : series) legend(se.name, se.colour, false);
   for (const auto& l : limits) legend(QStringLiteral("%1 %2").arg(l.name, mm(l.value_mm)), l.colour, true);
   if (!note.isEmpty()) {
     p.setPen(QColor(110, 110, 110));
-    p.drawText(QRectF(plot.left(), area.top() + 20, plot.width(), 16), Qt::AlignLeft | Qt::AlignVCenter, note);
+    p.drawText(QRectF(plot.left(), row + 20, plot.width(), 16), Qt::AlignLeft | Qt::AlignVCenter, note);
   }
   p.restore();
 }

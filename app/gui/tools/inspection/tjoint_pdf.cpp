@@ -27,11 +27,16 @@ constexpr double kPageW = 800, kPageH = 800 * 297.0 / 210.0, kMargin = 42;
 // Lays text and pictures down the pages, starting a new page when one is full.
 class PageFlow {
  public:
-  PageFlow(QPdfWriter& writer, QPainter& painter) : writer_(writer), p_(painter) { begin(); }
+  PageFlow(QPdfWriter& writer, QPainter& painter, std::vector<PdfBlock>* layout)
+      : writer_(writer), p_(painter), layout_(layout) {
+    begin();
+  }
 
   QPainter& painter() { return p_; }
   double y() const { return y_; }
   void advance(double dy) { y_ += dy; }
+  // Content from `top` down to the current position (a table row, a chart, a picture).
+  void laid(double top) { record(QString(), top); }
   double width() const { return kPageW - 2 * kMargin; }
   double left() const { return kMargin; }
 
@@ -63,23 +68,37 @@ class PageFlow {
     need(r.height());
     p_.setPen(colour);
     p_.drawText(QRectF(x, y_, w, r.height() + 2), Qt::TextWordWrap, t);
+    const double top = y_;
     y_ += r.height() + 2;
+    if (!inHeading_) laid(top);
   }
-  void heading(const QString& t) {
-    need(60);
+  // A heading kept with the first `next` units of what follows it: never
+  // the last thing on a page (issue 21 item 10).
+  void heading(const QString& t, double next = 48) {
+    need(kHeadingHeight + next);
+    const double top = y_;
     y_ += 12;
     font(15, true);
+    inHeading_ = true;
     text(t);
+    inHeading_ = false;
     p_.setPen(QColor(216, 216, 224));
     p_.drawLine(QPointF(left(), y_), QPointF(left() + width(), y_));
     y_ += 6;
     font(11);
+    record(t, top);
   }
 
  private:
+  // 12 above, the 15 px bold line and 6 below.
+  static constexpr double kHeadingHeight = 12 + 20 + 6;
+
   void begin() {
     ++page_;
     y_ = kMargin;
+  }
+  void record(const QString& heading, double top) {
+    if (layout_) layout_->push_back({page_, heading, top, y_});
   }
   void footer() {
     QFont f = p_.font();
@@ -95,8 +114,10 @@ class PageFlow {
 
   QPdfWriter& writer_;
   QPainter& p_;
+  std::vector<PdfBlock>* layout_;
   double y_ = kMargin;
   int page_ = 0;
+  bool inHeading_ = false;
 };
 
 // A pass/fail badge at (x, y); returns its width.
@@ -136,7 +157,9 @@ void table(PageFlow& f, const std::vector<QStringList>& rows, const std::vector<
     }
     font.setBold(false);
     p.setFont(font);
+    const double top = f.y();
     f.advance(h);
+    f.laid(top);
   };
   if (rows.empty()) return;
   f.need(2 * h);
@@ -149,7 +172,7 @@ void table(PageFlow& f, const std::vector<QStringList>& rows, const std::vector<
 
 void levelsBlock(PageFlow& f, const nlohmann::json& summary, const QString& title) {
   QPainter& p = f.painter();
-  f.heading(title);
+  f.heading(title, 60);  // the standard's line and the first level
   f.font(10, false, true);
   f.text(qs(summary.value("standard", "")) + ": " + qs(summary.value("title", "")), QColor(80, 80, 80));
   f.font(11);
@@ -172,7 +195,8 @@ void levelsBlock(PageFlow& f, const nlohmann::json& summary, const QString& titl
 
 }  // namespace
 
-QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const ReportInfo& info, bool aws) {
+QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const ReportInfo& info, bool aws,
+                           std::vector<PdfBlock>* layout) {
   QByteArray bytes;
   QBuffer buffer(&bytes);
   buffer.open(QIODevice::WriteOnly);
@@ -186,7 +210,7 @@ QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const R
     QPainter p(&writer);
     p.setRenderHint(QPainter::Antialiasing);
     p.scale(writer.width() / kPageW, writer.width() / kPageW);
-    PageFlow f(writer, p);
+    PageFlow f(writer, p, layout);
 
     const std::string level = g.options.level;
     const nlohmann::json& iso = g.iso.summary;
@@ -263,10 +287,13 @@ QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const R
     // The chart.
     QString note;
     const std::vector<ChartLimit> limits = sizeChartLimits(g, aws, aws ? "statically loaded" : level, &note);
-    f.heading(QCoreApplication::translate("wb::TJointPdf", "Leg height h, leg width b and throat a along the weld"));
+    f.heading(QCoreApplication::translate("wb::TJointPdf", "Leg height h, leg width b and throat a along the weld"),
+              250);
     f.need(250);
+    const double chartTop = f.y();
     paintSizeChart(p, QRectF(f.left(), f.y(), f.width(), 240), r, limits, -1, note);
     f.advance(248);
+    f.laid(chartTop);
 
     // Grading.
     levelsBlock(f, iso, QCoreApplication::translate("wb::TJointPdf", "ISO 5817 quality levels"));
@@ -279,7 +306,7 @@ QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const R
       if (s.valid) shown = &s;
     }
     if (shown) {
-      f.heading(QCoreApplication::translate("wb::TJointPdf", "One cross-section (the middle of the weld)"));
+      f.heading(QCoreApplication::translate("wb::TJointPdf", "One cross-section (the middle of the weld)"), 380);
       f.need(380);
       const double top = f.y();
       paintCrossSection(p, QRectF(f.left(), top, 380, 370), r, *shown);
@@ -308,6 +335,7 @@ QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const R
              QColor(110, 110, 110), x, f.width() - 400);
       f.font(11);
       f.advance(std::max(0.0, top + 378 - f.y()));
+      f.laid(top);  // the picture
     }
 
     // Every slice.
