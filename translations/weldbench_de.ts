@@ -2202,7 +2202,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>T-joint inspection, seed 002</source>
-        <translation>T-Stoß-Prüfung, Seed 002</translation>
+        <translation type="vanished">T-Stoß-Prüfung, Seed 002</translation>
     </message>
     <message>
         <source>Seed 002&apos;s pipeline with its published values: pass-through, 1 mm voxel grid, region growing, FPFH weld line, RANSAC planes, thin slices with farthest-point endpoints.</source>
@@ -2578,7 +2578,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: pass-through field</source>
-        <translation>Paper: Durchlassfeld</translation>
+        <translation type="vanished">Paper: Durchlassfeld</translation>
     </message>
     <message>
         <source>paper method: the field its pass-through cuts (seed 000: x).</source>
@@ -2586,7 +2586,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: pass-through minimum</source>
-        <translation>Paper: Durchlass-Minimum</translation>
+        <translation type="vanished">Paper: Durchlass-Minimum</translation>
     </message>
     <message>
         <source>paper method: pass-through lower limit (seed 000: -10).</source>
@@ -2594,7 +2594,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: pass-through maximum</source>
-        <translation>Paper: Durchlass-Maximum</translation>
+        <translation type="vanished">Paper: Durchlass-Maximum</translation>
     </message>
     <message>
         <source>paper method: pass-through upper limit (seed 000: 140).</source>
@@ -2602,7 +2602,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: plane threshold</source>
-        <translation>Paper: Ebenenschwelle</translation>
+        <translation type="vanished">Paper: Ebenenschwelle</translation>
     </message>
     <message>
         <source>paper method: RANSAC plane threshold, the outliers are kept (seed 000: 6).</source>
@@ -2610,7 +2610,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: plane iterations</source>
-        <translation>Paper: Ebeneniterationen</translation>
+        <translation type="vanished">Paper: Ebeneniterationen</translation>
     </message>
     <message>
         <source>paper method: RANSAC plane iterations.</source>
@@ -2618,7 +2618,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: line threshold</source>
-        <translation>Paper: Linienschwelle</translation>
+        <translation type="vanished">Paper: Linienschwelle</translation>
     </message>
     <message>
         <source>paper method: RANSAC line clustering threshold (seed 000: 10).</source>
@@ -2626,7 +2626,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: line iterations</source>
-        <translation>Paper: Linieniterationen</translation>
+        <translation type="vanished">Paper: Linieniterationen</translation>
     </message>
     <message>
         <source>paper method: RANSAC line iterations per bar.</source>
@@ -2634,7 +2634,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: outlier radius</source>
-        <translation>Paper: Ausreißerradius</translation>
+        <translation type="vanished">Paper: Ausreißerradius</translation>
     </message>
     <message>
         <source>paper method: radius outlier removal radius per bar (seed 000: 2.5).</source>
@@ -2642,7 +2642,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: outlier neighbours</source>
-        <translation>Paper: Ausreißernachbarn</translation>
+        <translation type="vanished">Paper: Ausreißernachbarn</translation>
     </message>
     <message>
         <source>paper method: radius outlier removal minimum neighbours (seed 000: 12).</source>
@@ -2814,7 +2814,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Scan to paper frame</source>
-        <translation>Scan ins Koordinatensystem der Veröffentlichung</translation>
+        <translation type="vanished">Scan ins Koordinatensystem der Veröffentlichung</translation>
     </message>
     <message>
         <source>Rigid transform (4x4, row-major) from the scan into the paper&apos;s frame (weld along x, base towards +y, z up) applied before the pass-through; results are given back in the scan frame.</source>
@@ -3346,7 +3346,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Seed 002 pipeline (for comparison)</source>
-        <translation>Seed-002-Pipeline (zum Vergleich)</translation>
+        <translation type="vanished">Seed-002-Pipeline (zum Vergleich)</translation>
     </message>
     <message>
         <source>Vendor (KUKA, Fanuc, Yaskawa)</source>
@@ -3354,7 +3354,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper (seed 003)</source>
-        <translation>Paper (Seed 003)</translation>
+        <translation type="vanished">Paper (Seed 003)</translation>
     </message>
     <message>
         <source>Origin PA, X towards PB, Z = (PB−PA) × (PC−PA), Y = Z × X: the robot&apos;s three-point user frame.</source>
@@ -3378,7 +3378,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Seed 001 (orthogonal, plane normals; for comparison)</source>
-        <translation>Seed 001 (orthogonal, Ebenennormalen; zum Vergleich)</translation>
+        <translation type="vanished">Seed 001 (orthogonal, Ebenennormalen; zum Vergleich)</translation>
     </message>
     <message>
         <source>default: the general intersection curve of any kind, torch normals from the local points corrected by the pipes&apos; curvature; paper001: seed 001&apos;s Eqs. 4-7 (orthogonal pipes only) and the local points&apos; plane normals.</source>
@@ -3462,7 +3462,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Seed 003 (improved RANSAC, polynomials; for comparison)</source>
-        <translation>Seed 003 (verbessertes RANSAC, Polynome; zum Vergleich)</translation>
+        <translation type="vanished">Seed 003 (verbessertes RANSAC, Polynome; zum Vergleich)</translation>
     </message>
     <message>
         <source>default: B-spline centreline re-centred on the sections, robust fits of the four lines (the bevels from a RANSAC start), the bevels&apos; ends on the points moved along their rays, cross-validated smoothing, the layout per section; paper003: seed 003&apos;s cubic centreline, improved RANSAC, 7th-order polynomials and the affine-mapped planar model.</source>
@@ -3879,6 +3879,98 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>A mask whose skeleton&apos;s main path is shorter is refused.</source>
         <translation>Eine Maske, deren Skelett-Hauptpfad kürzer ist, wird abgelehnt.</translation>
+    </message>
+    <message>
+        <source>Region growing and FPFH (for comparison)</source>
+        <translation>Regionenwachstum und FPFH (zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>T-joint inspection, region growing and FPFH</source>
+        <translation>T-Stoß-Prüfung, Regionenwachstum und FPFH</translation>
+    </message>
+    <message>
+        <source>Scan to method frame</source>
+        <translation>Scan ins Koordinatensystem des Verfahrens</translation>
+    </message>
+    <message>
+        <source>Default (bars fitted as cylinders)</source>
+        <translation>Standard (Stäbe als Zylinder angepasst)</translation>
+    </message>
+    <message>
+        <source>RANSAC line clustering (for comparison)</source>
+        <translation>RANSAC-Liniengruppierung (zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>Line clustering: pass-through field</source>
+        <translation>Liniengruppierung: Durchlassfeld</translation>
+    </message>
+    <message>
+        <source>Line clustering: pass-through minimum</source>
+        <translation>Liniengruppierung: Durchlass-Minimum</translation>
+    </message>
+    <message>
+        <source>Line clustering: pass-through maximum</source>
+        <translation>Liniengruppierung: Durchlass-Maximum</translation>
+    </message>
+    <message>
+        <source>Line clustering: plane threshold</source>
+        <translation>Liniengruppierung: Ebenenschwelle</translation>
+    </message>
+    <message>
+        <source>Line clustering: plane iterations</source>
+        <translation>Liniengruppierung: Ebeneniterationen</translation>
+    </message>
+    <message>
+        <source>Line clustering: line threshold</source>
+        <translation>Liniengruppierung: Linienschwelle</translation>
+    </message>
+    <message>
+        <source>Line clustering: line iterations</source>
+        <translation>Liniengruppierung: Linieniterationen</translation>
+    </message>
+    <message>
+        <source>Line clustering: outlier radius</source>
+        <translation>Liniengruppierung: Ausreißerradius</translation>
+    </message>
+    <message>
+        <source>Line clustering: outlier neighbours</source>
+        <translation>Liniengruppierung: Ausreißernachbarn</translation>
+    </message>
+    <message>
+        <source>Orthogonal pipes, plane normals (for comparison)</source>
+        <translation>Orthogonale Rohre, Ebenennormalen (zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>Improved RANSAC and polynomials (for comparison)</source>
+        <translation>Verbessertes RANSAC und Polynome (zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>Default (where two fitted lines meet)</source>
+        <translation>Standard (Schnitt zweier angepasster Geraden)</translation>
+    </message>
+    <message>
+        <source>Deepest pixel (for comparison)</source>
+        <translation>Tiefstes Pixel (zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>Default (median disparity, line centre)</source>
+        <translation>Standard (Median-Disparität, Linienmitte)</translation>
+    </message>
+    <message>
+        <source>NCC edge matching (for comparison)</source>
+        <translation>NCC-Kantenzuordnung (zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>Default (least-squares B-spline)</source>
+        <translation>Standard (B-Spline nach kleinsten Quadraten)</translation>
+    </message>
+    <message>
+        <source>Regularised cubic (for comparison)</source>
+        <translation>Regularisiertes kubisches Polynom (zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>Z flipped (Z = (PC−PA) × (PB−PA))</source>
+        <translation>Z umgedreht (Z = (PC−PA) × (PB−PA))</translation>
     </message>
 </context>
 <context>
@@ -4325,7 +4417,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Seed 003 values</source>
-        <translation>Werte aus Seed 003</translation>
+        <translation type="vanished">Werte aus Seed 003</translation>
     </message>
     <message>
         <source>Seed 003&apos;s values: its method, 13.0 mm² beads at 6.0 mm/s, 3 layers of 1, 2 and 3 beads, torch angle 10°, sections every 2 mm, openings 40-50° and depths 8-12 mm.</source>
@@ -4389,7 +4481,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Seed 003&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
-        <translation>Die Werte aus Seed 003 stehen in den Parametern der Fugenplanung: planen Sie, um sie zu verwenden.</translation>
+        <translation type="vanished">Die Werte aus Seed 003 stehen in den Parametern der Fugenplanung: planen Sie, um sie zu verwenden.</translation>
     </message>
     <message>
         <source>beads&apos; torch paths by layer: %1 … &amp;nbsp; %2 centreline &amp;nbsp; %3 top edges (Pt1, Pt4) &amp;nbsp; torch frames: x red, y green, z blue (towards the work); cone: the torch at each bead&apos;s start</source>
@@ -4614,6 +4706,14 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Match to CAD (observed seam to model seams)</source>
         <translation>Abgleich mit CAD (beobachtete Naht zu Modellnähten)</translation>
+    </message>
+    <message>
+        <source>Li et al. 2025 values</source>
+        <translation>Werte aus Li et al. 2025</translation>
+    </message>
+    <message>
+        <source>Li et al. 2025&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
+        <translation>Die Werte aus Li et al. 2025 stehen in den Parametern der Fugenplanung: planen Sie, um sie zu verwenden.</translation>
     </message>
 </context>
 <context>
@@ -5138,7 +5238,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>seed 002 pipeline (for comparison)</source>
-        <translation>Seed-002-Pipeline (zum Vergleich)</translation>
+        <translation type="vanished">Seed-002-Pipeline (zum Vergleich)</translation>
     </message>
     <message>
         <source>default (WeldBench)</source>
@@ -5332,6 +5432,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Limits: %1 (%2) and %3 (%4). The tables are data files; check them against the editions on the drawing. Generated by %5 on %6.</source>
         <translation>Grenzwerte: %1 (%2) und %3 (%4). Die Tabellen sind Datendateien; prüfen Sie sie gegen die Ausgaben auf der Zeichnung. Erstellt von %5 am %6.</translation>
     </message>
+    <message>
+        <source>region growing and FPFH (for comparison)</source>
+        <translation>Regionenwachstum und FPFH (zum Vergleich)</translation>
+    </message>
 </context>
 <context>
     <name>wb::UcsPage</name>
@@ -5505,7 +5609,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>&lt;b&gt;Residuals and checkpoints&lt;/b&gt; (user frame, camera − robot, as seed 003 table 2)</source>
-        <translation>&lt;b&gt;Residuen und Kontrollpunkte&lt;/b&gt; (Benutzerkoordinatensystem, Kamera − Roboter, wie Seed 003, Tabelle 2)</translation>
+        <translation type="vanished">&lt;b&gt;Residuen und Kontrollpunkte&lt;/b&gt; (Benutzerkoordinatensystem, Kamera − Roboter, wie Seed 003, Tabelle 2)</translation>
     </message>
     <message>
         <source>Z = (PC−PA) × (PB−PA), as seed 003 writes it: the vendor frame turned 180° about X (Z and Y flipped).</source>
@@ -5643,6 +5747,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Saved %1.</source>
         <translation>%1 gespeichert.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Residuals and checkpoints&lt;/b&gt; (user frame, camera − robot, as in Li et al. 2025, table 2)</source>
+        <translation>&lt;b&gt;Residuen und Kontrollpunkte&lt;/b&gt; (Benutzerkoordinatensystem, Kamera − Roboter, wie bei Li et al. 2025, Tabelle 2)</translation>
     </message>
 </context>
 <context>

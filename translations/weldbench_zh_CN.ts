@@ -2200,7 +2200,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>T-joint inspection, seed 002</source>
-        <translation>T 形接头检测，seed 002</translation>
+        <translation type="vanished">T 形接头检测，seed 002</translation>
     </message>
     <message>
         <source>Seed 002&apos;s pipeline with its published values: pass-through, 1 mm voxel grid, region growing, FPFH weld line, RANSAC planes, thin slices with farthest-point endpoints.</source>
@@ -2576,7 +2576,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: pass-through field</source>
-        <translation>论文：直通滤波字段</translation>
+        <translation type="vanished">论文：直通滤波字段</translation>
     </message>
     <message>
         <source>paper method: the field its pass-through cuts (seed 000: x).</source>
@@ -2584,7 +2584,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: pass-through minimum</source>
-        <translation>论文：直通滤波最小值</translation>
+        <translation type="vanished">论文：直通滤波最小值</translation>
     </message>
     <message>
         <source>paper method: pass-through lower limit (seed 000: -10).</source>
@@ -2592,7 +2592,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: pass-through maximum</source>
-        <translation>论文：直通滤波最大值</translation>
+        <translation type="vanished">论文：直通滤波最大值</translation>
     </message>
     <message>
         <source>paper method: pass-through upper limit (seed 000: 140).</source>
@@ -2600,7 +2600,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: plane threshold</source>
-        <translation>论文：平面阈值</translation>
+        <translation type="vanished">论文：平面阈值</translation>
     </message>
     <message>
         <source>paper method: RANSAC plane threshold, the outliers are kept (seed 000: 6).</source>
@@ -2608,7 +2608,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: plane iterations</source>
-        <translation>论文：平面迭代次数</translation>
+        <translation type="vanished">论文：平面迭代次数</translation>
     </message>
     <message>
         <source>paper method: RANSAC plane iterations.</source>
@@ -2616,7 +2616,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: line threshold</source>
-        <translation>论文：直线阈值</translation>
+        <translation type="vanished">论文：直线阈值</translation>
     </message>
     <message>
         <source>paper method: RANSAC line clustering threshold (seed 000: 10).</source>
@@ -2624,7 +2624,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: line iterations</source>
-        <translation>论文：直线迭代次数</translation>
+        <translation type="vanished">论文：直线迭代次数</translation>
     </message>
     <message>
         <source>paper method: RANSAC line iterations per bar.</source>
@@ -2632,7 +2632,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: outlier radius</source>
-        <translation>论文：离群点半径</translation>
+        <translation type="vanished">论文：离群点半径</translation>
     </message>
     <message>
         <source>paper method: radius outlier removal radius per bar (seed 000: 2.5).</source>
@@ -2640,7 +2640,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: outlier neighbours</source>
-        <translation>论文：离群点邻点数</translation>
+        <translation type="vanished">论文：离群点邻点数</translation>
     </message>
     <message>
         <source>paper method: radius outlier removal minimum neighbours (seed 000: 12).</source>
@@ -2812,7 +2812,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Scan to paper frame</source>
-        <translation>扫描到论文坐标系</translation>
+        <translation type="vanished">扫描到论文坐标系</translation>
     </message>
     <message>
         <source>Rigid transform (4x4, row-major) from the scan into the paper&apos;s frame (weld along x, base towards +y, z up) applied before the pass-through; results are given back in the scan frame.</source>
@@ -3344,7 +3344,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Seed 002 pipeline (for comparison)</source>
-        <translation>seed 002 流程（用于对比）</translation>
+        <translation type="vanished">seed 002 流程（用于对比）</translation>
     </message>
     <message>
         <source>Vendor (KUKA, Fanuc, Yaskawa)</source>
@@ -3352,7 +3352,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper (seed 003)</source>
-        <translation>论文 (seed 003)</translation>
+        <translation type="vanished">论文 (seed 003)</translation>
     </message>
     <message>
         <source>Origin PA, X towards PB, Z = (PB−PA) × (PC−PA), Y = Z × X: the robot&apos;s three-point user frame.</source>
@@ -3376,7 +3376,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Seed 001 (orthogonal, plane normals; for comparison)</source>
-        <translation>Seed 001（正交，平面法向；用于对比）</translation>
+        <translation type="vanished">Seed 001（正交，平面法向；用于对比）</translation>
     </message>
     <message>
         <source>default: the general intersection curve of any kind, torch normals from the local points corrected by the pipes&apos; curvature; paper001: seed 001&apos;s Eqs. 4-7 (orthogonal pipes only) and the local points&apos; plane normals.</source>
@@ -3460,7 +3460,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Seed 003 (improved RANSAC, polynomials; for comparison)</source>
-        <translation>Seed 003（改进 RANSAC、多项式；用于对比）</translation>
+        <translation type="vanished">Seed 003（改进 RANSAC、多项式；用于对比）</translation>
     </message>
     <message>
         <source>default: B-spline centreline re-centred on the sections, robust fits of the four lines (the bevels from a RANSAC start), the bevels&apos; ends on the points moved along their rays, cross-validated smoothing, the layout per section; paper003: seed 003&apos;s cubic centreline, improved RANSAC, 7th-order polynomials and the affine-mapped planar model.</source>
@@ -3877,6 +3877,98 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>A mask whose skeleton&apos;s main path is shorter is refused.</source>
         <translation>骨架主路径比此更短的掩膜将被拒绝。</translation>
+    </message>
+    <message>
+        <source>Region growing and FPFH (for comparison)</source>
+        <translation>区域生长与 FPFH（用于对比）</translation>
+    </message>
+    <message>
+        <source>T-joint inspection, region growing and FPFH</source>
+        <translation>T 形接头检测，区域生长与 FPFH</translation>
+    </message>
+    <message>
+        <source>Scan to method frame</source>
+        <translation>扫描到方法坐标系</translation>
+    </message>
+    <message>
+        <source>Default (bars fitted as cylinders)</source>
+        <translation>默认（钢筋拟合为圆柱）</translation>
+    </message>
+    <message>
+        <source>RANSAC line clustering (for comparison)</source>
+        <translation>RANSAC 直线聚类（用于对比）</translation>
+    </message>
+    <message>
+        <source>Line clustering: pass-through field</source>
+        <translation>直线聚类：直通滤波字段</translation>
+    </message>
+    <message>
+        <source>Line clustering: pass-through minimum</source>
+        <translation>直线聚类：直通滤波最小值</translation>
+    </message>
+    <message>
+        <source>Line clustering: pass-through maximum</source>
+        <translation>直线聚类：直通滤波最大值</translation>
+    </message>
+    <message>
+        <source>Line clustering: plane threshold</source>
+        <translation>直线聚类：平面阈值</translation>
+    </message>
+    <message>
+        <source>Line clustering: plane iterations</source>
+        <translation>直线聚类：平面迭代次数</translation>
+    </message>
+    <message>
+        <source>Line clustering: line threshold</source>
+        <translation>直线聚类：直线阈值</translation>
+    </message>
+    <message>
+        <source>Line clustering: line iterations</source>
+        <translation>直线聚类：直线迭代次数</translation>
+    </message>
+    <message>
+        <source>Line clustering: outlier radius</source>
+        <translation>直线聚类：离群点半径</translation>
+    </message>
+    <message>
+        <source>Line clustering: outlier neighbours</source>
+        <translation>直线聚类：离群点邻点数</translation>
+    </message>
+    <message>
+        <source>Orthogonal pipes, plane normals (for comparison)</source>
+        <translation>正交管道，平面法向（用于对比）</translation>
+    </message>
+    <message>
+        <source>Improved RANSAC and polynomials (for comparison)</source>
+        <translation>改进 RANSAC 与多项式（用于对比）</translation>
+    </message>
+    <message>
+        <source>Default (where two fitted lines meet)</source>
+        <translation>默认（两条拟合直线的交点）</translation>
+    </message>
+    <message>
+        <source>Deepest pixel (for comparison)</source>
+        <translation>最深像素（用于对比）</translation>
+    </message>
+    <message>
+        <source>Default (median disparity, line centre)</source>
+        <translation>默认（视差中位数，线中心）</translation>
+    </message>
+    <message>
+        <source>NCC edge matching (for comparison)</source>
+        <translation>NCC 边缘匹配（用于对比）</translation>
+    </message>
+    <message>
+        <source>Default (least-squares B-spline)</source>
+        <translation>默认（最小二乘 B 样条）</translation>
+    </message>
+    <message>
+        <source>Regularised cubic (for comparison)</source>
+        <translation>正则化三次多项式（用于对比）</translation>
+    </message>
+    <message>
+        <source>Z flipped (Z = (PC−PA) × (PB−PA))</source>
+        <translation>Z 翻转（Z = (PC−PA) × (PB−PA)）</translation>
     </message>
 </context>
 <context>
@@ -4323,7 +4415,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Seed 003 values</source>
-        <translation>Seed 003 参数</translation>
+        <translation type="vanished">Seed 003 参数</translation>
     </message>
     <message>
         <source>Seed 003&apos;s values: its method, 13.0 mm² beads at 6.0 mm/s, 3 layers of 1, 2 and 3 beads, torch angle 10°, sections every 2 mm, openings 40-50° and depths 8-12 mm.</source>
@@ -4387,7 +4479,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Seed 003&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
-        <translation>Seed 003 的参数已填入坡口规划参数：点击规划以使用。</translation>
+        <translation type="vanished">Seed 003 的参数已填入坡口规划参数：点击规划以使用。</translation>
     </message>
     <message>
         <source>beads&apos; torch paths by layer: %1 … &amp;nbsp; %2 centreline &amp;nbsp; %3 top edges (Pt1, Pt4) &amp;nbsp; torch frames: x red, y green, z blue (towards the work); cone: the torch at each bead&apos;s start</source>
@@ -4612,6 +4704,14 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Match to CAD (observed seam to model seams)</source>
         <translation>匹配 CAD（观测焊缝对模型焊缝）</translation>
+    </message>
+    <message>
+        <source>Li et al. 2025 values</source>
+        <translation>Li 等 2025 参数</translation>
+    </message>
+    <message>
+        <source>Li et al. 2025&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
+        <translation>Li 等 2025 的参数已填入坡口规划参数：点击规划以使用。</translation>
     </message>
 </context>
 <context>
@@ -5136,7 +5236,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>seed 002 pipeline (for comparison)</source>
-        <translation>seed 002 流程（用于对比）</translation>
+        <translation type="vanished">seed 002 流程（用于对比）</translation>
     </message>
     <message>
         <source>default (WeldBench)</source>
@@ -5330,6 +5430,10 @@ Save it anyway, with the warning in its header?</source>
         <source>Limits: %1 (%2) and %3 (%4). The tables are data files; check them against the editions on the drawing. Generated by %5 on %6.</source>
         <translation>限值：%1 (%2) 和 %3 (%4)。这些表格是数据文件；请对照图纸上的标准版本进行核对。由 %5 于 %6 生成。</translation>
     </message>
+    <message>
+        <source>region growing and FPFH (for comparison)</source>
+        <translation>区域生长与 FPFH（用于对比）</translation>
+    </message>
 </context>
 <context>
     <name>wb::UcsPage</name>
@@ -5503,7 +5607,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>&lt;b&gt;Residuals and checkpoints&lt;/b&gt; (user frame, camera − robot, as seed 003 table 2)</source>
-        <translation>&lt;b&gt;残差和检查点&lt;/b&gt;（用户坐标系，相机 − 机器人，同 seed 003 表 2）</translation>
+        <translation type="vanished">&lt;b&gt;残差和检查点&lt;/b&gt;（用户坐标系，相机 − 机器人，同 seed 003 表 2）</translation>
     </message>
     <message>
         <source>Z = (PC−PA) × (PB−PA), as seed 003 writes it: the vendor frame turned 180° about X (Z and Y flipped).</source>
@@ -5638,6 +5742,10 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Saved %1.</source>
         <translation>已保存 %1。</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Residuals and checkpoints&lt;/b&gt; (user frame, camera − robot, as in Li et al. 2025, table 2)</source>
+        <translation>&lt;b&gt;残差和检查点&lt;/b&gt;（用户坐标系，相机 − 机器人，同 Li 等 2025 表 2）</translation>
     </message>
 </context>
 <context>

@@ -25,7 +25,7 @@ const ParamDecl& method() {
       Param::choice("method", {"default", "paper"})
           .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
           .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default (no hand-set ranges)"),
-                         QT_TRANSLATE_NOOP("wb::Params", "Seed 002 pipeline (for comparison)")})
+                         QT_TRANSLATE_NOOP("wb::Params", "Region growing and FPFH (for comparison)")})
           .byDefault("default")
           .help(QT_TRANSLATE_NOOP("wb::Params",
                                   "default: plates found in any camera frame, every slice along the weld; paper: seed "

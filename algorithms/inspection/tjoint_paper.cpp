@@ -38,13 +38,13 @@ const ParamDecl& paperSliceStep() {
 const StageDecl& tjointPaperDecl() {
   static const StageDecl d{
       "tjoint_paper",
-      QT_TRANSLATE_NOOP("wb::Params", "T-joint inspection, seed 002"),
+      QT_TRANSLATE_NOOP("wb::Params", "T-joint inspection, region growing and FPFH"),
       QT_TRANSLATE_NOOP("wb::Params",
                         "Seed 002's pipeline with its published values: pass-through, 1 mm voxel grid, region "
                         "growing, FPFH weld line, RANSAC planes, thin slices with farthest-point endpoints."),
       {
           Param::matrix4("pose")
-              .label(QT_TRANSLATE_NOOP("wb::Params", "Scan to paper frame"))
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Scan to method frame"))
               .unit("mm")
               .help(QT_TRANSLATE_NOOP("wb::Params",
                                       "Rigid transform (4x4, row-major) from the scan into the paper's frame (weld "

@@ -44,7 +44,7 @@ const StageDecl& saddlePlannerDecl() {
         Param::choice("method", {"default", "paper001"})
             .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
             .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default (any kind, local normals corrected)"),
-                           QT_TRANSLATE_NOOP("wb::Params", "Seed 001 (orthogonal, plane normals; for comparison)")})
+                           QT_TRANSLATE_NOOP("wb::Params", "Orthogonal pipes, plane normals (for comparison)")})
             .byDefault("default")
             .help(QT_TRANSLATE_NOOP("wb::Params",
                                     "default: the general intersection curve of any kind, torch normals from the local "

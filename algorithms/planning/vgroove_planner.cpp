@@ -47,7 +47,7 @@ const StageDecl& vgroovePlannerDecl() {
         Param::choice("method", {"default", "paper003"})
             .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
             .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default (robust line fits, ray-projected ends)"),
-                           QT_TRANSLATE_NOOP("wb::Params", "Seed 003 (improved RANSAC, polynomials; for comparison)")})
+                           QT_TRANSLATE_NOOP("wb::Params", "Improved RANSAC and polynomials (for comparison)")})
             .byDefault("default")
             .help(QT_TRANSLATE_NOOP(
                 "wb::Params",

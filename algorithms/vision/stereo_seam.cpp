@@ -123,6 +123,8 @@ const StageDecl& stereoSeamDecl() {
                                "point filtering and a B-spline (seed 004 §3).");
     s.params.push_back(Param::choice("method", {"default", "paper004"})
                            .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
+                           .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default (median disparity, line centre)"),
+                                          QT_TRANSLATE_NOOP("wb::Params", "NCC edge matching (for comparison)")})
                            .help(QT_TRANSLATE_NOOP("wb::Params",
                                                    "default: matches off the chain's median disparity dropped, the "
                                                    "dark line's centre triangulated; paper004: seed 004's rules "

@@ -39,7 +39,7 @@ const ParamDecl& zRule() {
       Param::choice("z_rule", {"vendor", "paper"})
           .label(QT_TRANSLATE_NOOP("wb::Params", "Z rule"))
           .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Vendor (KUKA, Fanuc, Yaskawa)"),
-                         QT_TRANSLATE_NOOP("wb::Params", "Paper (seed 003)")})
+                         QT_TRANSLATE_NOOP("wb::Params", "Z flipped (Z = (PC−PA) × (PB−PA))")})
           .choiceHelp({QT_TRANSLATE_NOOP("wb::Params",
                                          "Origin PA, X towards PB, Z = (PB−PA) × (PC−PA), Y = Z × X: "
                                          "the robot's three-point user frame."),

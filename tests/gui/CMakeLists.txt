@@ -132,6 +132,11 @@ wb_gui_test_executable(test_gui_tjoint_pdf test_tjoint_pdf.cpp gui_test_support.
 target_link_libraries(test_gui_tjoint_pdf PRIVATE weldbench_simulation)
 wb_add_gui_test(gui_tjoint_pdf $<TARGET_FILE:test_gui_tjoint_pdf>)
 
+# No label of a declaration names a paper ("paper", "seed 003"): the method's name, the citation in the help (issue 21 item 10).
+wb_gui_test_executable(test_gui_labels test_labels.cpp)
+target_link_libraries(test_gui_labels PRIVATE weldbench_simulation)
+wb_add_gui_test(gui_labels $<TARGET_FILE:test_gui_labels>)
+
 # Image regression tests: the main window's view directions and each tool page against
 # tests/gui/baselines/*.png (refresh on purpose with tests/gui/update-baselines).
 wb_gui_test_executable(test_gui_baselines test_baselines.cpp gui_test_support.cpp gui_test_support.h)

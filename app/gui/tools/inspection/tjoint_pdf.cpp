@@ -221,7 +221,7 @@ QByteArray tjointPdfReport(const TJointResult& r, const TJointGrades& g, const R
                .arg(qs(info.scan_name), qs(info.date))
                .arg(r.points_in)
                .arg(r.method == "paper"
-                        ? QCoreApplication::translate("wb::TJointPdf", "seed 002 pipeline (for comparison)")
+                        ? QCoreApplication::translate("wb::TJointPdf", "region growing and FPFH (for comparison)")
                         : QCoreApplication::translate("wb::TJointPdf", "default (WeldBench)")));
     f.text(QCoreApplication::translate("wb::TJointPdf",
                                        "Weld length: %1 mm in %2 slices    Nominal throat a: %3    Nominal leg: %4")

@@ -207,7 +207,7 @@ void PlanningPage::buildUi() {
     paramStack_->addWidget(paramsScroll);
   }
   meshLayout->addWidget(paramStack_, 1);
-  seedPresetButton_ = new QPushButton(tr("Seed 003 values"), meshGroup);
+  seedPresetButton_ = new QPushButton(tr("Li et al. 2025 values"), meshGroup);
   seedPresetButton_->setObjectName(QStringLiteral("seedPresetButton"));
   seedPresetButton_->setToolTip(
       tr("Seed 003's values: its method, 13.0 mm² beads at 6.0 mm/s, 3 layers of 1, 2 and 3 beads, torch angle 10°, "
@@ -594,7 +594,7 @@ StagePanel* PlanningPage::activeParams() const {
 
 void PlanningPage::applyVGroovePaperPreset() {
   vgrooveParams_->setParams(vgroovePaperPreset());
-  setStatus(tr("Seed 003's values in the groove planner's parameters: plan to use them."), false);
+  setStatus(tr("Li et al. 2025's values in the groove planner's parameters: plan to use them."), false);
 }
 
 void PlanningPage::showLegend() {

@@ -238,8 +238,8 @@ void UcsPage::buildUi() {
   leftLayout->addWidget(transforms_, 1);
 
   auto* conesCaption = new QLabel(tr("<b>Fitted cones</b> (scan frame)"), this);
-  auto* residualCaption =
-      new QLabel(tr("<b>Residuals and checkpoints</b> (user frame, camera − robot, as seed 003 table 2)"), this);
+  auto* residualCaption = new QLabel(
+      tr("<b>Residuals and checkpoints</b> (user frame, camera − robot, as in Li et al. 2025, table 2)"), this);
   auto* tables = new QWidget(this);
   auto* tablesLayout = new QVBoxLayout(tables);
   tablesLayout->setContentsMargins(0, 0, 0, 0);
