@@ -3893,50 +3893,6 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <translation>Scan ins Koordinatensystem des Verfahrens</translation>
     </message>
     <message>
-        <source>Default (bars fitted as cylinders)</source>
-        <translation>Standard (Stäbe als Zylinder angepasst)</translation>
-    </message>
-    <message>
-        <source>RANSAC line clustering (for comparison)</source>
-        <translation>RANSAC-Liniengruppierung (zum Vergleich)</translation>
-    </message>
-    <message>
-        <source>Line clustering: pass-through field</source>
-        <translation>Liniengruppierung: Durchlassfeld</translation>
-    </message>
-    <message>
-        <source>Line clustering: pass-through minimum</source>
-        <translation>Liniengruppierung: Durchlass-Minimum</translation>
-    </message>
-    <message>
-        <source>Line clustering: pass-through maximum</source>
-        <translation>Liniengruppierung: Durchlass-Maximum</translation>
-    </message>
-    <message>
-        <source>Line clustering: plane threshold</source>
-        <translation>Liniengruppierung: Ebenenschwelle</translation>
-    </message>
-    <message>
-        <source>Line clustering: plane iterations</source>
-        <translation>Liniengruppierung: Ebeneniterationen</translation>
-    </message>
-    <message>
-        <source>Line clustering: line threshold</source>
-        <translation>Liniengruppierung: Linienschwelle</translation>
-    </message>
-    <message>
-        <source>Line clustering: line iterations</source>
-        <translation>Liniengruppierung: Linieniterationen</translation>
-    </message>
-    <message>
-        <source>Line clustering: outlier radius</source>
-        <translation>Liniengruppierung: Ausreißerradius</translation>
-    </message>
-    <message>
-        <source>Line clustering: outlier neighbours</source>
-        <translation>Liniengruppierung: Ausreißernachbarn</translation>
-    </message>
-    <message>
         <source>Orthogonal pipes, plane normals (for comparison)</source>
         <translation>Orthogonale Rohre, Ebenennormalen (zum Vergleich)</translation>
     </message>
@@ -3945,32 +3901,64 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <translation>Verbessertes RANSAC und Polynome (zum Vergleich)</translation>
     </message>
     <message>
-        <source>Default (where two fitted lines meet)</source>
-        <translation>Standard (Schnitt zweier angepasster Geraden)</translation>
-    </message>
-    <message>
-        <source>Deepest pixel (for comparison)</source>
-        <translation>Tiefstes Pixel (zum Vergleich)</translation>
-    </message>
-    <message>
-        <source>Default (median disparity, line centre)</source>
-        <translation>Standard (Median-Disparität, Linienmitte)</translation>
-    </message>
-    <message>
-        <source>NCC edge matching (for comparison)</source>
-        <translation>NCC-Kantenzuordnung (zum Vergleich)</translation>
-    </message>
-    <message>
-        <source>Default (least-squares B-spline)</source>
-        <translation>Standard (B-Spline nach kleinsten Quadraten)</translation>
-    </message>
-    <message>
-        <source>Regularised cubic (for comparison)</source>
-        <translation>Regularisiertes kubisches Polynom (zum Vergleich)</translation>
-    </message>
-    <message>
         <source>Z flipped (Z = (PC−PA) × (PB−PA))</source>
         <translation>Z umgedreht (Z = (PC−PA) × (PB−PA))</translation>
+    </message>
+    <message>
+        <source>Lines: pass-through field</source>
+        <translation>Linien: Durchlassfeld</translation>
+    </message>
+    <message>
+        <source>Lines: pass-through minimum</source>
+        <translation>Linien: Durchlass-Minimum</translation>
+    </message>
+    <message>
+        <source>Lines: pass-through maximum</source>
+        <translation>Linien: Durchlass-Maximum</translation>
+    </message>
+    <message>
+        <source>Lines: plane threshold</source>
+        <translation>Linien: Ebenenschwelle</translation>
+    </message>
+    <message>
+        <source>Lines: plane iterations</source>
+        <translation>Linien: Ebeneniterationen</translation>
+    </message>
+    <message>
+        <source>Lines: line threshold</source>
+        <translation>Linien: Linienschwelle</translation>
+    </message>
+    <message>
+        <source>Lines: line iterations</source>
+        <translation>Linien: Linieniterationen</translation>
+    </message>
+    <message>
+        <source>Lines: outlier radius</source>
+        <translation>Linien: Ausreißerradius</translation>
+    </message>
+    <message>
+        <source>Lines: outlier neighbours</source>
+        <translation>Linien: Ausreißernachbarn</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>Standard</translation>
+    </message>
+    <message>
+        <source>Line clustering</source>
+        <translation>Liniengruppierung</translation>
+    </message>
+    <message>
+        <source>Deepest pixel</source>
+        <translation>Tiefstes Pixel</translation>
+    </message>
+    <message>
+        <source>NCC matching</source>
+        <translation>NCC-Zuordnung</translation>
+    </message>
+    <message>
+        <source>Regularised cubic</source>
+        <translation>Regularisiertes kubisches Polynom</translation>
     </message>
 </context>
 <context>

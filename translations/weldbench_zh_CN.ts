@@ -3891,50 +3891,6 @@ Save it anyway, with the warning in its header?</source>
         <translation>扫描到方法坐标系</translation>
     </message>
     <message>
-        <source>Default (bars fitted as cylinders)</source>
-        <translation>默认（钢筋拟合为圆柱）</translation>
-    </message>
-    <message>
-        <source>RANSAC line clustering (for comparison)</source>
-        <translation>RANSAC 直线聚类（用于对比）</translation>
-    </message>
-    <message>
-        <source>Line clustering: pass-through field</source>
-        <translation>直线聚类：直通滤波字段</translation>
-    </message>
-    <message>
-        <source>Line clustering: pass-through minimum</source>
-        <translation>直线聚类：直通滤波最小值</translation>
-    </message>
-    <message>
-        <source>Line clustering: pass-through maximum</source>
-        <translation>直线聚类：直通滤波最大值</translation>
-    </message>
-    <message>
-        <source>Line clustering: plane threshold</source>
-        <translation>直线聚类：平面阈值</translation>
-    </message>
-    <message>
-        <source>Line clustering: plane iterations</source>
-        <translation>直线聚类：平面迭代次数</translation>
-    </message>
-    <message>
-        <source>Line clustering: line threshold</source>
-        <translation>直线聚类：直线阈值</translation>
-    </message>
-    <message>
-        <source>Line clustering: line iterations</source>
-        <translation>直线聚类：直线迭代次数</translation>
-    </message>
-    <message>
-        <source>Line clustering: outlier radius</source>
-        <translation>直线聚类：离群点半径</translation>
-    </message>
-    <message>
-        <source>Line clustering: outlier neighbours</source>
-        <translation>直线聚类：离群点邻点数</translation>
-    </message>
-    <message>
         <source>Orthogonal pipes, plane normals (for comparison)</source>
         <translation>正交管道，平面法向（用于对比）</translation>
     </message>
@@ -3943,32 +3899,64 @@ Save it anyway, with the warning in its header?</source>
         <translation>改进 RANSAC 与多项式（用于对比）</translation>
     </message>
     <message>
-        <source>Default (where two fitted lines meet)</source>
-        <translation>默认（两条拟合直线的交点）</translation>
-    </message>
-    <message>
-        <source>Deepest pixel (for comparison)</source>
-        <translation>最深像素（用于对比）</translation>
-    </message>
-    <message>
-        <source>Default (median disparity, line centre)</source>
-        <translation>默认（视差中位数，线中心）</translation>
-    </message>
-    <message>
-        <source>NCC edge matching (for comparison)</source>
-        <translation>NCC 边缘匹配（用于对比）</translation>
-    </message>
-    <message>
-        <source>Default (least-squares B-spline)</source>
-        <translation>默认（最小二乘 B 样条）</translation>
-    </message>
-    <message>
-        <source>Regularised cubic (for comparison)</source>
-        <translation>正则化三次多项式（用于对比）</translation>
-    </message>
-    <message>
         <source>Z flipped (Z = (PC−PA) × (PB−PA))</source>
         <translation>Z 翻转（Z = (PC−PA) × (PB−PA)）</translation>
+    </message>
+    <message>
+        <source>Lines: pass-through field</source>
+        <translation>直线法：直通滤波字段</translation>
+    </message>
+    <message>
+        <source>Lines: pass-through minimum</source>
+        <translation>直线法：直通滤波最小值</translation>
+    </message>
+    <message>
+        <source>Lines: pass-through maximum</source>
+        <translation>直线法：直通滤波最大值</translation>
+    </message>
+    <message>
+        <source>Lines: plane threshold</source>
+        <translation>直线法：平面阈值</translation>
+    </message>
+    <message>
+        <source>Lines: plane iterations</source>
+        <translation>直线法：平面迭代次数</translation>
+    </message>
+    <message>
+        <source>Lines: line threshold</source>
+        <translation>直线法：直线阈值</translation>
+    </message>
+    <message>
+        <source>Lines: line iterations</source>
+        <translation>直线法：直线迭代次数</translation>
+    </message>
+    <message>
+        <source>Lines: outlier radius</source>
+        <translation>直线法：离群点半径</translation>
+    </message>
+    <message>
+        <source>Lines: outlier neighbours</source>
+        <translation>直线法：离群点邻点数</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>默认</translation>
+    </message>
+    <message>
+        <source>Line clustering</source>
+        <translation>直线聚类</translation>
+    </message>
+    <message>
+        <source>Deepest pixel</source>
+        <translation>最深像素</translation>
+    </message>
+    <message>
+        <source>NCC matching</source>
+        <translation>NCC 匹配</translation>
+    </message>
+    <message>
+        <source>Regularised cubic</source>
+        <translation>正则化三次多项式</translation>
     </message>
 </context>
 <context>

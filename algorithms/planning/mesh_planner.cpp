@@ -41,8 +41,8 @@ const StageDecl& meshPlannerDecl() {
       {
           Param::choice("method", {"default", "paper"})
               .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
-              .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default (bars fitted as cylinders)"),
-                             QT_TRANSLATE_NOOP("wb::Params", "RANSAC line clustering (for comparison)")})
+              .choiceLabels(
+                  {QT_TRANSLATE_NOOP("wb::Params", "Default"), QT_TRANSLATE_NOOP("wb::Params", "Line clustering")})
               .byDefault("default")
               .help(
                   QT_TRANSLATE_NOOP("wb::Params",
@@ -170,49 +170,49 @@ const StageDecl& meshPlannerDecl() {
               .help(
                   QT_TRANSLATE_NOOP("wb::Params", "Seed of the random samples (the same seed gives the same result).")),
           pass.take("field", "paper_pass_field")
-              .label(QT_TRANSLATE_NOOP("wb::Params", "Line clustering: pass-through field"))
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Lines: pass-through field"))
               .byDefault("x")
               .help(QT_TRANSLATE_NOOP("wb::Params", "paper method: the field its pass-through cuts (seed 000: x).")),
           pass.take("min", "paper_pass_min")
-              .label(QT_TRANSLATE_NOOP("wb::Params", "Line clustering: pass-through minimum"))
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Lines: pass-through minimum"))
               .step(1)
               .byDefault(-10)
               .help(QT_TRANSLATE_NOOP("wb::Params", "paper method: pass-through lower limit (seed 000: -10).")),
           pass.take("max", "paper_pass_max")
-              .label(QT_TRANSLATE_NOOP("wb::Params", "Line clustering: pass-through maximum"))
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Lines: pass-through maximum"))
               .step(1)
               .byDefault(140)
               .help(QT_TRANSLATE_NOOP("wb::Params", "paper method: pass-through upper limit (seed 000: 140).")),
           plane.take("distance_mm", "paper_plane_distance_mm")
               .role(ParamRole::None)
-              .label(QT_TRANSLATE_NOOP("wb::Params", "Line clustering: plane threshold"))  // ransacParams' log scale
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Lines: plane threshold"))  // ransacParams' log scale
               .byDefault(6)
               .help(QT_TRANSLATE_NOOP("wb::Params",
                                       "paper method: RANSAC plane threshold, the outliers are kept (seed 000: 6).")),
           plane.take("max_iterations", "paper_plane_iterations")
-              .label(QT_TRANSLATE_NOOP("wb::Params", "Line clustering: plane iterations"))
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Lines: plane iterations"))
               .step(1)
               .byDefault(1000)
               .help(QT_TRANSLATE_NOOP("wb::Params", "paper method: RANSAC plane iterations.")),
           Param::real("paper_line_distance_mm")
-              .label(QT_TRANSLATE_NOOP("wb::Params", "Line clustering: line threshold"))
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Lines: line threshold"))
               .unit("mm")
               .range(0, 1000, Bound::Exclusive)
               .step(0.5)
               .byDefault(10)
               .help(QT_TRANSLATE_NOOP("wb::Params", "paper method: RANSAC line clustering threshold (seed 000: 10).")),
           Param::integer("paper_line_iterations")
-              .label(QT_TRANSLATE_NOOP("wb::Params", "Line clustering: line iterations"))
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Lines: line iterations"))
               .range(1, 1e7)
               .byDefault(1000)
               .help(QT_TRANSLATE_NOOP("wb::Params", "paper method: RANSAC line iterations per bar.")),
           radius.take("radius_mm", "paper_radius_mm")
-              .label(QT_TRANSLATE_NOOP("wb::Params", "Line clustering: outlier radius"))
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Lines: outlier radius"))
               .byDefault(2.5)
               .help(QT_TRANSLATE_NOOP("wb::Params",
                                       "paper method: radius outlier removal radius per bar (seed 000: 2.5).")),
           radius.take("min_neighbors", "paper_min_neighbors")
-              .label(QT_TRANSLATE_NOOP("wb::Params", "Line clustering: outlier neighbours"))
+              .label(QT_TRANSLATE_NOOP("wb::Params", "Lines: outlier neighbours"))
               .byDefault(12)
               .help(QT_TRANSLATE_NOOP("wb::Params",
                                       "paper method: radius outlier removal minimum neighbours (seed 000: 12).")),

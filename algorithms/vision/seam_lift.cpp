@@ -37,8 +37,8 @@ const StageDecl& monoSeamDecl() {
         "wb::Params", "Edges, edge chains and lifting to 3-D through the organised cloud (seed 001 §4.1-4.2).");
     s.params.push_back(Param::choice("method", {"default", "paper001"})
                            .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
-                           .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default (where two fitted lines meet)"),
-                                          QT_TRANSLATE_NOOP("wb::Params", "Deepest pixel (for comparison)")})
+                           .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default"),
+                                          QT_TRANSLATE_NOOP("wb::Params", "Deepest pixel")})
                            .help(QT_TRANSLATE_NOOP("wb::Params",
                                                    "default: the seam point where two lines fitted to the depth "
                                                    "profile meet; paper001: the deepest pixel of the profile.")));

@@ -121,14 +121,14 @@ const StageDecl& stereoSeamDecl() {
     s.help = QT_TRANSLATE_NOOP("wb::Params",
                                "Rectification, edge chains, sparse NCC matching along the rows, triangulation, "
                                "point filtering and a B-spline (seed 004 §3).");
-    s.params.push_back(Param::choice("method", {"default", "paper004"})
-                           .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
-                           .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default (median disparity, line centre)"),
-                                          QT_TRANSLATE_NOOP("wb::Params", "NCC edge matching (for comparison)")})
-                           .help(QT_TRANSLATE_NOOP("wb::Params",
-                                                   "default: matches off the chain's median disparity dropped, the "
-                                                   "dark line's centre triangulated; paper004: seed 004's rules "
-                                                   "(lowest cost per row of a chain, each right pixel once).")));
+    s.params.push_back(
+        Param::choice("method", {"default", "paper004"})
+            .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
+            .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default"), QT_TRANSLATE_NOOP("wb::Params", "NCC matching")})
+            .help(QT_TRANSLATE_NOOP("wb::Params",
+                                    "default: matches off the chain's median disparity dropped, the "
+                                    "dark line's centre triangulated; paper004: seed 004's rules "
+                                    "(lowest cost per row of a chain, each right pixel once).")));
     for (const char* k :
          {"sigma_px", "low_gradient", "high_gradient", "link_dx_px", "link_dy_px", "link_angle_deg", "min_chain_px"})
       s.params.push_back(Param::from(mono.at(k)));

@@ -98,8 +98,8 @@ const StageDecl& weldSkeletonDecl() {
                                "samples and their 3x3 median depth (seed 003 §2.1.3).");
     s.params.push_back(Param::choice("method", {"default", "paper003"})
                            .label(QT_TRANSLATE_NOOP("wb::Params", "Method"))
-                           .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default (least-squares B-spline)"),
-                                          QT_TRANSLATE_NOOP("wb::Params", "Regularised cubic (for comparison)")})
+                           .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Default"),
+                                          QT_TRANSLATE_NOOP("wb::Params", "Regularised cubic")})
                            .help(QT_TRANSLATE_NOOP("wb::Params",
                                                    "default: a least-squares cubic B-spline along the main path; "
                                                    "paper003: one cubic polynomial over the normalised arc "
