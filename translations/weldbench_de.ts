@@ -2206,7 +2206,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>T-joint inspection, seed 002</source>
-        <translation>T-Stoß-Prüfung, Seed 002</translation>
+        <translation type="vanished">T-Stoß-Prüfung, Seed 002</translation>
     </message>
     <message>
         <source>Seed 002&apos;s pipeline with its published values: pass-through, 1 mm voxel grid, region growing, FPFH weld line, RANSAC planes, thin slices with farthest-point endpoints.</source>
@@ -2582,7 +2582,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: pass-through field</source>
-        <translation>Paper: Durchlassfeld</translation>
+        <translation type="vanished">Paper: Durchlassfeld</translation>
     </message>
     <message>
         <source>paper method: the field its pass-through cuts (seed 000: x).</source>
@@ -2590,7 +2590,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: pass-through minimum</source>
-        <translation>Paper: Durchlass-Minimum</translation>
+        <translation type="vanished">Paper: Durchlass-Minimum</translation>
     </message>
     <message>
         <source>paper method: pass-through lower limit (seed 000: -10).</source>
@@ -2598,7 +2598,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: pass-through maximum</source>
-        <translation>Paper: Durchlass-Maximum</translation>
+        <translation type="vanished">Paper: Durchlass-Maximum</translation>
     </message>
     <message>
         <source>paper method: pass-through upper limit (seed 000: 140).</source>
@@ -2606,7 +2606,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: plane threshold</source>
-        <translation>Paper: Ebenenschwelle</translation>
+        <translation type="vanished">Paper: Ebenenschwelle</translation>
     </message>
     <message>
         <source>paper method: RANSAC plane threshold, the outliers are kept (seed 000: 6).</source>
@@ -2614,7 +2614,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: plane iterations</source>
-        <translation>Paper: Ebeneniterationen</translation>
+        <translation type="vanished">Paper: Ebeneniterationen</translation>
     </message>
     <message>
         <source>paper method: RANSAC plane iterations.</source>
@@ -2622,7 +2622,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: line threshold</source>
-        <translation>Paper: Linienschwelle</translation>
+        <translation type="vanished">Paper: Linienschwelle</translation>
     </message>
     <message>
         <source>paper method: RANSAC line clustering threshold (seed 000: 10).</source>
@@ -2630,7 +2630,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: line iterations</source>
-        <translation>Paper: Linieniterationen</translation>
+        <translation type="vanished">Paper: Linieniterationen</translation>
     </message>
     <message>
         <source>paper method: RANSAC line iterations per bar.</source>
@@ -2638,7 +2638,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: outlier radius</source>
-        <translation>Paper: Ausreißerradius</translation>
+        <translation type="vanished">Paper: Ausreißerradius</translation>
     </message>
     <message>
         <source>paper method: radius outlier removal radius per bar (seed 000: 2.5).</source>
@@ -2646,7 +2646,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper: outlier neighbours</source>
-        <translation>Paper: Ausreißernachbarn</translation>
+        <translation type="vanished">Paper: Ausreißernachbarn</translation>
     </message>
     <message>
         <source>paper method: radius outlier removal minimum neighbours (seed 000: 12).</source>
@@ -2818,7 +2818,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Scan to paper frame</source>
-        <translation>Scan ins Koordinatensystem der Veröffentlichung</translation>
+        <translation type="vanished">Scan ins Koordinatensystem der Veröffentlichung</translation>
     </message>
     <message>
         <source>Rigid transform (4x4, row-major) from the scan into the paper&apos;s frame (weld along x, base towards +y, z up) applied before the pass-through; results are given back in the scan frame.</source>
@@ -3350,7 +3350,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Seed 002 pipeline (for comparison)</source>
-        <translation>Seed-002-Pipeline (zum Vergleich)</translation>
+        <translation type="vanished">Seed-002-Pipeline (zum Vergleich)</translation>
     </message>
     <message>
         <source>Vendor (KUKA, Fanuc, Yaskawa)</source>
@@ -3358,7 +3358,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Paper (seed 003)</source>
-        <translation>Paper (Seed 003)</translation>
+        <translation type="vanished">Paper (Seed 003)</translation>
     </message>
     <message>
         <source>Origin PA, X towards PB, Z = (PB−PA) × (PC−PA), Y = Z × X: the robot&apos;s three-point user frame.</source>
@@ -3382,7 +3382,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Seed 001 (orthogonal, plane normals; for comparison)</source>
-        <translation>Seed 001 (orthogonal, Ebenennormalen; zum Vergleich)</translation>
+        <translation type="vanished">Seed 001 (orthogonal, Ebenennormalen; zum Vergleich)</translation>
     </message>
     <message>
         <source>default: the general intersection curve of any kind, torch normals from the local points corrected by the pipes&apos; curvature; paper001: seed 001&apos;s Eqs. 4-7 (orthogonal pipes only) and the local points&apos; plane normals.</source>
@@ -3466,7 +3466,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Seed 003 (improved RANSAC, polynomials; for comparison)</source>
-        <translation>Seed 003 (verbessertes RANSAC, Polynome; zum Vergleich)</translation>
+        <translation type="vanished">Seed 003 (verbessertes RANSAC, Polynome; zum Vergleich)</translation>
     </message>
     <message>
         <source>default: B-spline centreline re-centred on the sections, robust fits of the four lines (the bevels from a RANSAC start), the bevels&apos; ends on the points moved along their rays, cross-validated smoothing, the layout per section; paper003: seed 003&apos;s cubic centreline, improved RANSAC, 7th-order polynomials and the affine-mapped planar model.</source>
@@ -3883,6 +3883,86 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>A mask whose skeleton&apos;s main path is shorter is refused.</source>
         <translation>Eine Maske, deren Skelett-Hauptpfad kürzer ist, wird abgelehnt.</translation>
+    </message>
+    <message>
+        <source>Region growing and FPFH (for comparison)</source>
+        <translation>Regionenwachstum und FPFH (zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>T-joint inspection, region growing and FPFH</source>
+        <translation>T-Stoß-Prüfung, Regionenwachstum und FPFH</translation>
+    </message>
+    <message>
+        <source>Scan to method frame</source>
+        <translation>Scan ins Koordinatensystem des Verfahrens</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>Standard</translation>
+    </message>
+    <message>
+        <source>Line clustering</source>
+        <translation>Liniengruppierung</translation>
+    </message>
+    <message>
+        <source>Lines: pass-through field</source>
+        <translation>Linien: Durchlassfeld</translation>
+    </message>
+    <message>
+        <source>Lines: pass-through minimum</source>
+        <translation>Linien: Durchlass-Minimum</translation>
+    </message>
+    <message>
+        <source>Lines: pass-through maximum</source>
+        <translation>Linien: Durchlass-Maximum</translation>
+    </message>
+    <message>
+        <source>Lines: plane threshold</source>
+        <translation>Linien: Ebenenschwelle</translation>
+    </message>
+    <message>
+        <source>Lines: plane iterations</source>
+        <translation>Linien: Ebeneniterationen</translation>
+    </message>
+    <message>
+        <source>Lines: line threshold</source>
+        <translation>Linien: Linienschwelle</translation>
+    </message>
+    <message>
+        <source>Lines: line iterations</source>
+        <translation>Linien: Linieniterationen</translation>
+    </message>
+    <message>
+        <source>Lines: outlier radius</source>
+        <translation>Linien: Ausreißerradius</translation>
+    </message>
+    <message>
+        <source>Lines: outlier neighbours</source>
+        <translation>Linien: Ausreißernachbarn</translation>
+    </message>
+    <message>
+        <source>Orthogonal pipes, plane normals (for comparison)</source>
+        <translation>Orthogonale Rohre, Ebenennormalen (zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>Improved RANSAC and polynomials (for comparison)</source>
+        <translation>Verbessertes RANSAC und Polynome (zum Vergleich)</translation>
+    </message>
+    <message>
+        <source>Deepest pixel</source>
+        <translation>Tiefstes Pixel</translation>
+    </message>
+    <message>
+        <source>NCC matching</source>
+        <translation>NCC-Zuordnung</translation>
+    </message>
+    <message>
+        <source>Regularised cubic</source>
+        <translation>Regularisiertes kubisches Polynom</translation>
+    </message>
+    <message>
+        <source>Z flipped (Z = (PC−PA) × (PB−PA))</source>
+        <translation>Z umgedreht (Z = (PC−PA) × (PB−PA))</translation>
     </message>
 </context>
 <context>
@@ -4329,7 +4409,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Seed 003 values</source>
-        <translation>Werte aus Seed 003</translation>
+        <translation type="vanished">Werte aus Seed 003</translation>
     </message>
     <message>
         <source>Seed 003&apos;s values: its method, 13.0 mm² beads at 6.0 mm/s, 3 layers of 1, 2 and 3 beads, torch angle 10°, sections every 2 mm, openings 40-50° and depths 8-12 mm.</source>
@@ -4393,7 +4473,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Seed 003&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
-        <translation>Die Werte aus Seed 003 stehen in den Parametern der Fugenplanung: planen Sie, um sie zu verwenden.</translation>
+        <translation type="vanished">Die Werte aus Seed 003 stehen in den Parametern der Fugenplanung: planen Sie, um sie zu verwenden.</translation>
     </message>
     <message>
         <source>beads&apos; torch paths by layer: %1 … &amp;nbsp; %2 centreline &amp;nbsp; %3 top edges (Pt1, Pt4) &amp;nbsp; torch frames: x red, y green, z blue (towards the work); cone: the torch at each bead&apos;s start</source>
@@ -4618,6 +4698,14 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Match to CAD (observed seam to model seams)</source>
         <translation>Abgleich mit CAD (beobachtete Naht zu Modellnähten)</translation>
+    </message>
+    <message>
+        <source>Li et al. 2025 values</source>
+        <translation>Werte aus Li et al. 2025</translation>
+    </message>
+    <message>
+        <source>Li et al. 2025&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
+        <translation>Die Werte aus Li et al. 2025 stehen in den Parametern der Fugenplanung: planen Sie, um sie zu verwenden.</translation>
     </message>
 </context>
 <context>
@@ -5170,7 +5258,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>seed 002 pipeline (for comparison)</source>
-        <translation>Seed-002-Pipeline (zum Vergleich)</translation>
+        <translation type="vanished">Seed-002-Pipeline (zum Vergleich)</translation>
     </message>
     <message>
         <source>default (WeldBench)</source>
@@ -5364,6 +5452,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Limits: %1 (%2) and %3 (%4). The tables are data files; check them against the editions on the drawing. Generated by %5 on %6.</source>
         <translation>Grenzwerte: %1 (%2) und %3 (%4). Die Tabellen sind Datendateien; prüfen Sie sie gegen die Ausgaben auf der Zeichnung. Erstellt von %5 am %6.</translation>
     </message>
+    <message>
+        <source>region growing and FPFH (for comparison)</source>
+        <translation>Regionenwachstum und FPFH (zum Vergleich)</translation>
+    </message>
 </context>
 <context>
     <name>wb::UcsPage</name>
@@ -5537,7 +5629,7 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>&lt;b&gt;Residuals and checkpoints&lt;/b&gt; (user frame, camera − robot, as seed 003 table 2)</source>
-        <translation>&lt;b&gt;Residuen und Kontrollpunkte&lt;/b&gt; (Benutzerkoordinatensystem, Kamera − Roboter, wie Seed 003, Tabelle 2)</translation>
+        <translation type="vanished">&lt;b&gt;Residuen und Kontrollpunkte&lt;/b&gt; (Benutzerkoordinatensystem, Kamera − Roboter, wie Seed 003, Tabelle 2)</translation>
     </message>
     <message>
         <source>Z = (PC−PA) × (PB−PA), as seed 003 writes it: the vendor frame turned 180° about X (Z and Y flipped).</source>
@@ -5675,6 +5767,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Saved %1.</source>
         <translation>%1 gespeichert.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Residuals and checkpoints&lt;/b&gt; (user frame, camera − robot, as in Li et al. 2025, table 2)</source>
+        <translation>&lt;b&gt;Residuen und Kontrollpunkte&lt;/b&gt; (Benutzerkoordinatensystem, Kamera − Roboter, wie bei Li et al. 2025, Tabelle 2)</translation>
     </message>
 </context>
 <context>
@@ -5884,6 +5980,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Preview cancelled; change a value to run it again.</source>
         <translation>Vorschau abgebrochen; ändern Sie einen Wert, um sie erneut zu starten.</translation>
+    </message>
+    <message>
+        <source>Applying as soon as the preview is ready…</source>
+        <translation>Wird angewendet, sobald die Vorschau fertig ist…</translation>
     </message>
 </context>
 </TS>

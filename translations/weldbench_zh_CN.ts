@@ -2204,7 +2204,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>T-joint inspection, seed 002</source>
-        <translation>T 形接头检测，seed 002</translation>
+        <translation type="vanished">T 形接头检测，seed 002</translation>
     </message>
     <message>
         <source>Seed 002&apos;s pipeline with its published values: pass-through, 1 mm voxel grid, region growing, FPFH weld line, RANSAC planes, thin slices with farthest-point endpoints.</source>
@@ -2580,7 +2580,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: pass-through field</source>
-        <translation>论文：直通滤波字段</translation>
+        <translation type="vanished">论文：直通滤波字段</translation>
     </message>
     <message>
         <source>paper method: the field its pass-through cuts (seed 000: x).</source>
@@ -2588,7 +2588,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: pass-through minimum</source>
-        <translation>论文：直通滤波最小值</translation>
+        <translation type="vanished">论文：直通滤波最小值</translation>
     </message>
     <message>
         <source>paper method: pass-through lower limit (seed 000: -10).</source>
@@ -2596,7 +2596,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: pass-through maximum</source>
-        <translation>论文：直通滤波最大值</translation>
+        <translation type="vanished">论文：直通滤波最大值</translation>
     </message>
     <message>
         <source>paper method: pass-through upper limit (seed 000: 140).</source>
@@ -2604,7 +2604,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: plane threshold</source>
-        <translation>论文：平面阈值</translation>
+        <translation type="vanished">论文：平面阈值</translation>
     </message>
     <message>
         <source>paper method: RANSAC plane threshold, the outliers are kept (seed 000: 6).</source>
@@ -2612,7 +2612,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: plane iterations</source>
-        <translation>论文：平面迭代次数</translation>
+        <translation type="vanished">论文：平面迭代次数</translation>
     </message>
     <message>
         <source>paper method: RANSAC plane iterations.</source>
@@ -2620,7 +2620,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: line threshold</source>
-        <translation>论文：直线阈值</translation>
+        <translation type="vanished">论文：直线阈值</translation>
     </message>
     <message>
         <source>paper method: RANSAC line clustering threshold (seed 000: 10).</source>
@@ -2628,7 +2628,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: line iterations</source>
-        <translation>论文：直线迭代次数</translation>
+        <translation type="vanished">论文：直线迭代次数</translation>
     </message>
     <message>
         <source>paper method: RANSAC line iterations per bar.</source>
@@ -2636,7 +2636,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: outlier radius</source>
-        <translation>论文：离群点半径</translation>
+        <translation type="vanished">论文：离群点半径</translation>
     </message>
     <message>
         <source>paper method: radius outlier removal radius per bar (seed 000: 2.5).</source>
@@ -2644,7 +2644,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper: outlier neighbours</source>
-        <translation>论文：离群点邻点数</translation>
+        <translation type="vanished">论文：离群点邻点数</translation>
     </message>
     <message>
         <source>paper method: radius outlier removal minimum neighbours (seed 000: 12).</source>
@@ -2816,7 +2816,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Scan to paper frame</source>
-        <translation>扫描到论文坐标系</translation>
+        <translation type="vanished">扫描到论文坐标系</translation>
     </message>
     <message>
         <source>Rigid transform (4x4, row-major) from the scan into the paper&apos;s frame (weld along x, base towards +y, z up) applied before the pass-through; results are given back in the scan frame.</source>
@@ -3348,7 +3348,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Seed 002 pipeline (for comparison)</source>
-        <translation>seed 002 流程（用于对比）</translation>
+        <translation type="vanished">seed 002 流程（用于对比）</translation>
     </message>
     <message>
         <source>Vendor (KUKA, Fanuc, Yaskawa)</source>
@@ -3356,7 +3356,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Paper (seed 003)</source>
-        <translation>论文 (seed 003)</translation>
+        <translation type="vanished">论文 (seed 003)</translation>
     </message>
     <message>
         <source>Origin PA, X towards PB, Z = (PB−PA) × (PC−PA), Y = Z × X: the robot&apos;s three-point user frame.</source>
@@ -3380,7 +3380,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Seed 001 (orthogonal, plane normals; for comparison)</source>
-        <translation>Seed 001（正交，平面法向；用于对比）</translation>
+        <translation type="vanished">Seed 001（正交，平面法向；用于对比）</translation>
     </message>
     <message>
         <source>default: the general intersection curve of any kind, torch normals from the local points corrected by the pipes&apos; curvature; paper001: seed 001&apos;s Eqs. 4-7 (orthogonal pipes only) and the local points&apos; plane normals.</source>
@@ -3464,7 +3464,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Seed 003 (improved RANSAC, polynomials; for comparison)</source>
-        <translation>Seed 003（改进 RANSAC、多项式；用于对比）</translation>
+        <translation type="vanished">Seed 003（改进 RANSAC、多项式；用于对比）</translation>
     </message>
     <message>
         <source>default: B-spline centreline re-centred on the sections, robust fits of the four lines (the bevels from a RANSAC start), the bevels&apos; ends on the points moved along their rays, cross-validated smoothing, the layout per section; paper003: seed 003&apos;s cubic centreline, improved RANSAC, 7th-order polynomials and the affine-mapped planar model.</source>
@@ -3881,6 +3881,86 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>A mask whose skeleton&apos;s main path is shorter is refused.</source>
         <translation>骨架主路径比此更短的掩膜将被拒绝。</translation>
+    </message>
+    <message>
+        <source>Region growing and FPFH (for comparison)</source>
+        <translation>区域生长与 FPFH（用于对比）</translation>
+    </message>
+    <message>
+        <source>T-joint inspection, region growing and FPFH</source>
+        <translation>T 形接头检测，区域生长与 FPFH</translation>
+    </message>
+    <message>
+        <source>Scan to method frame</source>
+        <translation>扫描到方法坐标系</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>默认</translation>
+    </message>
+    <message>
+        <source>Line clustering</source>
+        <translation>直线聚类</translation>
+    </message>
+    <message>
+        <source>Lines: pass-through field</source>
+        <translation>直线法：直通滤波字段</translation>
+    </message>
+    <message>
+        <source>Lines: pass-through minimum</source>
+        <translation>直线法：直通滤波最小值</translation>
+    </message>
+    <message>
+        <source>Lines: pass-through maximum</source>
+        <translation>直线法：直通滤波最大值</translation>
+    </message>
+    <message>
+        <source>Lines: plane threshold</source>
+        <translation>直线法：平面阈值</translation>
+    </message>
+    <message>
+        <source>Lines: plane iterations</source>
+        <translation>直线法：平面迭代次数</translation>
+    </message>
+    <message>
+        <source>Lines: line threshold</source>
+        <translation>直线法：直线阈值</translation>
+    </message>
+    <message>
+        <source>Lines: line iterations</source>
+        <translation>直线法：直线迭代次数</translation>
+    </message>
+    <message>
+        <source>Lines: outlier radius</source>
+        <translation>直线法：离群点半径</translation>
+    </message>
+    <message>
+        <source>Lines: outlier neighbours</source>
+        <translation>直线法：离群点邻点数</translation>
+    </message>
+    <message>
+        <source>Orthogonal pipes, plane normals (for comparison)</source>
+        <translation>正交管道，平面法向（用于对比）</translation>
+    </message>
+    <message>
+        <source>Improved RANSAC and polynomials (for comparison)</source>
+        <translation>改进 RANSAC 与多项式（用于对比）</translation>
+    </message>
+    <message>
+        <source>Deepest pixel</source>
+        <translation>最深像素</translation>
+    </message>
+    <message>
+        <source>NCC matching</source>
+        <translation>NCC 匹配</translation>
+    </message>
+    <message>
+        <source>Regularised cubic</source>
+        <translation>正则化三次多项式</translation>
+    </message>
+    <message>
+        <source>Z flipped (Z = (PC−PA) × (PB−PA))</source>
+        <translation>Z 翻转（Z = (PC−PA) × (PB−PA)）</translation>
     </message>
 </context>
 <context>
@@ -4327,7 +4407,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Seed 003 values</source>
-        <translation>Seed 003 参数</translation>
+        <translation type="vanished">Seed 003 参数</translation>
     </message>
     <message>
         <source>Seed 003&apos;s values: its method, 13.0 mm² beads at 6.0 mm/s, 3 layers of 1, 2 and 3 beads, torch angle 10°, sections every 2 mm, openings 40-50° and depths 8-12 mm.</source>
@@ -4391,7 +4471,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Seed 003&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
-        <translation>Seed 003 的参数已填入坡口规划参数：点击规划以使用。</translation>
+        <translation type="vanished">Seed 003 的参数已填入坡口规划参数：点击规划以使用。</translation>
     </message>
     <message>
         <source>beads&apos; torch paths by layer: %1 … &amp;nbsp; %2 centreline &amp;nbsp; %3 top edges (Pt1, Pt4) &amp;nbsp; torch frames: x red, y green, z blue (towards the work); cone: the torch at each bead&apos;s start</source>
@@ -4616,6 +4696,14 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Match to CAD (observed seam to model seams)</source>
         <translation>匹配 CAD（观测焊缝对模型焊缝）</translation>
+    </message>
+    <message>
+        <source>Li et al. 2025 values</source>
+        <translation>Li 等 2025 参数</translation>
+    </message>
+    <message>
+        <source>Li et al. 2025&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
+        <translation>Li 等 2025 的参数已填入坡口规划参数：点击规划以使用。</translation>
     </message>
 </context>
 <context>
@@ -5168,7 +5256,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>seed 002 pipeline (for comparison)</source>
-        <translation>seed 002 流程（用于对比）</translation>
+        <translation type="vanished">seed 002 流程（用于对比）</translation>
     </message>
     <message>
         <source>default (WeldBench)</source>
@@ -5362,6 +5450,10 @@ Save it anyway, with the warning in its header?</source>
         <source>Limits: %1 (%2) and %3 (%4). The tables are data files; check them against the editions on the drawing. Generated by %5 on %6.</source>
         <translation>限值：%1 (%2) 和 %3 (%4)。这些表格是数据文件；请对照图纸上的标准版本进行核对。由 %5 于 %6 生成。</translation>
     </message>
+    <message>
+        <source>region growing and FPFH (for comparison)</source>
+        <translation>区域生长与 FPFH（用于对比）</translation>
+    </message>
 </context>
 <context>
     <name>wb::UcsPage</name>
@@ -5535,7 +5627,7 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>&lt;b&gt;Residuals and checkpoints&lt;/b&gt; (user frame, camera − robot, as seed 003 table 2)</source>
-        <translation>&lt;b&gt;残差和检查点&lt;/b&gt;（用户坐标系，相机 − 机器人，同 seed 003 表 2）</translation>
+        <translation type="vanished">&lt;b&gt;残差和检查点&lt;/b&gt;（用户坐标系，相机 − 机器人，同 seed 003 表 2）</translation>
     </message>
     <message>
         <source>Z = (PC−PA) × (PB−PA), as seed 003 writes it: the vendor frame turned 180° about X (Z and Y flipped).</source>
@@ -5670,6 +5762,10 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Saved %1.</source>
         <translation>已保存 %1。</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Residuals and checkpoints&lt;/b&gt; (user frame, camera − robot, as in Li et al. 2025, table 2)</source>
+        <translation>&lt;b&gt;残差和检查点&lt;/b&gt;（用户坐标系，相机 − 机器人，同 Li 等 2025 表 2）</translation>
     </message>
 </context>
 <context>
@@ -5878,6 +5974,10 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Preview cancelled; change a value to run it again.</source>
         <translation>预览已取消；修改任一数值即可重新运行。</translation>
+    </message>
+    <message>
+        <source>Applying as soon as the preview is ready…</source>
+        <translation>预览就绪后立即应用…</translation>
     </message>
 </context>
 </TS>
