@@ -39,6 +39,8 @@ void ImageOverlayView::setImage(const QImage& image) {
   mask_ = QImage();
   path_.clear();
   rect_ = QRect();
+  lines_.clear();
+  marker_.reset();
   imageItem_->setPixmap(QPixmap::fromImage(image));
   maskItem_->setPixmap(QPixmap());
   scene()->setSceneRect(QRectF(QPointF(0, 0), QSizeF(image.size())));
@@ -81,6 +83,24 @@ void ImageOverlayView::setRectangle(const QRect& rect, const QColor& colour) {
   rect_ = rect;
   rectColour_ = colour;
   viewport()->update();
+}
+
+void ImageOverlayView::setLines(const QVector<QLineF>& lines, const QColor& colour) {
+  lines_ = lines;
+  linesColour_ = colour;
+  viewport()->update();
+}
+
+void ImageOverlayView::setMarker(const std::optional<QPointF>& pixel, const QColor& colour) {
+  marker_ = pixel;
+  markerColour_ = colour;
+  viewport()->update();
+}
+
+QPointF ImageOverlayView::pixelAt(const QPoint& viewportPos) const {
+  // Scene units are image pixels with the image's corner at 0, 0; mapToScene(QPoint) maps a pixel's corner.
+  const QTransform toScene = viewportTransform().inverted();
+  return toScene.map(QPointF(viewportPos) + QPointF(0.5, 0.5)) - QPointF(0.5, 0.5);
 }
 
 void ImageOverlayView::clear(const QString& text) {
@@ -154,6 +174,30 @@ void ImageOverlayView::drawForeground(QPainter* painter, const QRectF& rect) {
     dots.setCosmetic(true);
     painter->setPen(dots);
     painter->drawPoints(centres);
+  }
+  if (!lines_.isEmpty()) {
+    QPen pen(linesColour_, 1);
+    pen.setCosmetic(true);
+    painter->setPen(pen);
+    painter->drawLines(lines_);
+  }
+  if (marker_) {
+    // A ring and a cross of a fixed size on screen about the pixel's centre.
+    const QPointF centre = *marker_ + QPointF(0.5, 0.5);
+    const double r = 8 / std::max(1e-9, transform().m11());  // 8 screen pixels in image pixels
+    QPen halo(QColor(0, 0, 0, 160), 4);
+    halo.setCosmetic(true);
+    QPen pen(markerColour_, 2);
+    pen.setCosmetic(true);
+    for (const QPen& p : {halo, pen}) {
+      painter->setPen(p);
+      painter->setBrush(Qt::NoBrush);
+      painter->drawEllipse(centre, r, r);
+      painter->drawLine(centre - QPointF(2 * r, 0), centre - QPointF(r / 2, 0));
+      painter->drawLine(centre + QPointF(r / 2, 0), centre + QPointF(2 * r, 0));
+      painter->drawLine(centre - QPointF(0, 2 * r), centre - QPointF(0, r / 2));
+      painter->drawLine(centre + QPointF(0, r / 2), centre + QPointF(0, 2 * r));
+    }
   }
   painter->restore();
 }

@@ -7,9 +7,12 @@
 #include <QColor>
 #include <QGraphicsView>
 #include <QImage>
+#include <QLineF>
 #include <QPolygonF>
 #include <QRect>
 #include <QString>
+#include <QVector>
+#include <optional>
 
 class QGraphicsPixmapItem;
 
@@ -29,6 +32,10 @@ class ImageOverlayView : public QGraphicsView {
   void setPath(const QPolygonF& points, const QColor& colour = QColor(40, 230, 255));
   // An empty rectangle hides it.
   void setRectangle(const QRect& rect, const QColor& colour = QColor(255, 210, 0));
+  // Lines across the image (e.g. epipolar lines), in the same pixel coordinates; empty hides them.
+  void setLines(const QVector<QLineF>& lines, const QColor& colour = QColor(80, 255, 120));
+  // A cross-hair on one pixel (OpenCV coordinates, sub-pixel); nullopt hides it.
+  void setMarker(const std::optional<QPointF>& pixel, const QColor& colour = QColor(255, 60, 60));
   // The image, the mask and the overlays gone; `text` shown in their place.
   void clear(const QString& text = QString());
   void setEmptyText(const QString& text);
@@ -40,6 +47,10 @@ class ImageOverlayView : public QGraphicsView {
   QImage maskOverlay() const;
   QPolygonF path() const { return path_; }
   QRect rectangle() const { return rect_; }
+  QVector<QLineF> lines() const { return lines_; }
+  std::optional<QPointF> marker() const { return marker_; }
+  // The image position (OpenCV coordinates: pixel (u, v) spans u ± 0.5, v ± 0.5) under the centre of a viewport pixel.
+  QPointF pixelAt(const QPoint& viewportPos) const;
   // Image pixels per screen pixel relative to fitting: 1 when fitted.
   double zoomFactor() const { return zoom_; }
   void fitImage();
@@ -54,6 +65,9 @@ class ImageOverlayView : public QGraphicsView {
   QImage image_, mask_;
   QPolygonF path_;
   QRect rect_;
+  QVector<QLineF> lines_;
+  std::optional<QPointF> marker_;
+  QColor linesColour_, markerColour_;
   QColor maskColour_;
   double maskOpacity_ = 0.45;
   QString emptyText_;

@@ -14,6 +14,9 @@ add_library(weldbench_tools STATIC
   # The weld seam in a camera image: the segmentation network, its skeleton, the 3-D seam (issue 19).
   segment/segment_page.cpp
   segment/segment_page.h
+  # Camera images for the screen (the segment page, the frame view).
+  frame/frame_image.cpp
+  frame/frame_image.h
   # The cone-block user frame (issue 5).
   ucs/ucs_page.cpp
   ucs/ucs_page.h

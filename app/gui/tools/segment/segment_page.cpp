@@ -14,11 +14,11 @@
 #include <QSplitter>
 #include <QVBoxLayout>
 #include <algorithm>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "algorithms/core/error.h"
 #include "algorithms/vision/frame_io.h"
+#include "app/gui/tools/frame/frame_image.h"
 #include "widgets/message_label.h"
 #include "widgets/number_text.h"
 #include "widgets/panel_scroll_area.h"
@@ -35,30 +35,6 @@ namespace {
 const QColor kMaskColour(255, 40, 200), kSkeletonColour(40, 230, 255), kRoiColour(255, 210, 0);
 // The frame's points in 3-D: outside the ROI, inside it.
 const QColor kFramePointColour(105, 108, 118), kRoiPointColour(175, 178, 190);
-
-// The image as 8-bit for the screen: grey stays grey, 16-bit is stretched
-// over its own range, colour is BGR.
-QImage displayImage(const cv::Mat& image) {
-  if (image.empty()) return QImage();
-  cv::Mat shown;
-  if (image.type() == CV_16UC1) {
-    double lo = 0, hi = 0;
-    cv::minMaxLoc(image, &lo, &hi);
-    image.convertTo(shown, CV_8U, hi > lo ? 255.0 / (hi - lo) : 1.0, hi > lo ? -lo * 255.0 / (hi - lo) : 0.0);
-  } else {
-    shown = image;
-  }
-  if (shown.type() == CV_8UC3) {
-    cv::Mat rgb;
-    cv::cvtColor(shown, rgb, cv::COLOR_BGR2RGB);
-    return QImage(rgb.data, rgb.cols, rgb.rows, int(rgb.step), QImage::Format_RGB888).copy();
-  }
-  return QImage(shown.data, shown.cols, shown.rows, int(shown.step), QImage::Format_Grayscale8).copy();
-}
-
-QImage maskImage(const cv::Mat& mask) {
-  return QImage(mask.data, mask.cols, mask.rows, int(mask.step), QImage::Format_Grayscale8).copy();
-}
 
 // The frame's points: dark grey, those in the ROI lighter, those in the mask in the mask's colour.
 std::vector<std::uint8_t> frameColours(const Cloud& cloud, const cv::Mat& mask, const cv::Rect& roi) {
