@@ -32,6 +32,7 @@ add_library(weldbench_gui STATIC
   layer_tree.h
   main_window.cpp
   main_window.h
+  main_window_frame.cpp
   session.cpp
   session.h
   workbench.cpp

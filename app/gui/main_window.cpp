@@ -99,6 +99,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createInfoPanel();
   createStatusBar();
   createWorkbench();
+  createFrameDock();
   session_ = new SessionManager(this, document_, workbench_, view_);
   session_->addToFileMenu(fileMenu_, saveRecipeAction_);
   connect(session_, &SessionManager::scanRestored, this, &MainWindow::showLoadedScan);
@@ -799,7 +800,14 @@ void MainWindow::dropEvent(QDropEvent* event) {
   // The question (if any) after the drop has ended, not inside it.
   const QString path = urls.first().toLocalFile();
   QMetaObject::invokeMethod(
-      this, [this, path] { openFileAsking(path); }, Qt::QueuedConnection);
+      this,
+      [this, path] {
+        if (QFileInfo(path).isDir())
+          openFrame(path);  // a folder holding a frame or a stereo pair
+        else
+          openFileAsking(path);
+      },
+      Qt::QueuedConnection);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

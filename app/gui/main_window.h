@@ -30,6 +30,7 @@ class CloudView;
 class Document;
 class Workbench;
 class ExportDialog;
+class FrameDock;
 class PlanningPage;
 class SessionManager;
 struct LoadedCloud;
@@ -70,6 +71,12 @@ class MainWindow : public QMainWindow {
   // recipe's results), first asks "Open … and drop the N layers of …?"
   // (Yes/Cancel); Cancel keeps everything. False when the user cancelled.
   bool openFileAsking(const QString& path);
+  // File > Open frame… (app/gui/main_window_frame.cpp): a frame's image, cloud or depth image and intrinsics found
+  // by name from any of them or their folder (asked for when missing); the frame's organised cloud becomes the scan
+  // as File > Open would make it, and its image is shown in the frame dock. A stereo pair (stereo.yaml, left.png,
+  // right.png) is shown in the dock only.
+  void openFrame(const QString& path);
+  FrameDock* frameDock() const { return frameDock_; }
   // The bundled sample T-joint scan (see findSampleScan).
   void openSample();
   // At start-up: opens `scanArgument` when given; otherwise the sample scan,
@@ -125,6 +132,8 @@ class MainWindow : public QMainWindow {
   void createInfoPanel();
   void createStatusBar();
   void createWorkbench();
+  void createFrameDock();
+  void openFrameDialog();
   void saveRecipeDialog();
   // The question of openFileAsking; true to go on.
   bool confirmDropLayers(const QString& path);
@@ -152,6 +161,7 @@ class MainWindow : public QMainWindow {
   Workbench* workbench_ = nullptr;
   SessionManager* session_ = nullptr;
   QDockWidget* workbenchDock_ = nullptr;
+  FrameDock* frameDock_ = nullptr;
   QUndoStack* undoStack_ = nullptr;
   QMenu* editMenu_ = nullptr;
   QAction* undoAction_ = nullptr;

@@ -14,9 +14,15 @@ add_library(weldbench_tools STATIC
   # The weld seam in a camera image: the segmentation network, its skeleton, the 3-D seam (issue 19).
   segment/segment_page.cpp
   segment/segment_page.h
-  # Camera images for the screen (the segment page, the frame view).
+  # A camera frame or stereo pair beside the 3-D view, linked to it (issue 14 item 5).
+  frame/frame_dock.cpp
+  frame/frame_dock.h
+  frame/frame_files.cpp
+  frame/frame_files.h
   frame/frame_image.cpp
   frame/frame_image.h
+  frame/frame_view.cpp
+  frame/frame_view.h
   # The cone-block user frame (issue 5).
   ucs/ucs_page.cpp
   ucs/ucs_page.h
