@@ -53,7 +53,10 @@ void MainWindow::openFrame(const QString& path) {
     if (!file.isEmpty()) return true;
     if (showErrorDialogs_) file = QFileDialog::getOpenFileName(this, what, folder, filter);
     if (file.isEmpty())
-      statusBar()->showMessage(tr("%1 not opened: %2 missing").arg(QFileInfo(path).fileName(), what), 10000);
+      statusBar()->showMessage(tr("%1 not opened: a part of the frame was not found by name (NAME.png, NAME.pcd or "
+                                  "NAME_depth.png, NAME.yaml) and none was chosen.")
+                                   .arg(QFileInfo(path).fileName()),
+                               10000);
     return !file.isEmpty();
   };
   if (!ask(files.image, tr("The frame's image"), tr("Images (*.png *.tif *.tiff *.jpg *.bmp);;All files (*)")) ||
