@@ -193,6 +193,72 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
 </context>
 <context>
+    <name>wb::FrameDock</name>
+    <message>
+        <source>Frame</source>
+        <translation>Frame</translation>
+    </message>
+    <message>
+        <source>Open &amp;frame…</source>
+        <translation>&amp;Frame öffnen…</translation>
+    </message>
+    <message>
+        <source>A camera frame (image, organised cloud or depth image, intrinsics) or a stereo pair, shown beside the 3-D view; the frame&apos;s cloud becomes the scan</source>
+        <translation>Ein Kamera-Frame (Bild, organisierte Punktwolke oder Tiefenbild, Intrinsik) oder ein Stereopaar, neben der 3-D-Ansicht gezeigt; die Punktwolke des Frames wird zum Scan</translation>
+    </message>
+</context>
+<context>
+    <name>wb::FrameView</name>
+    <message>
+        <source>Rectifying…</source>
+        <translation>Rektifiziere…</translation>
+    </message>
+    <message>
+        <source>Rectified</source>
+        <translation>Rektifiziert</translation>
+    </message>
+    <message>
+        <source>Both images remapped through the pair&apos;s calibration (cv::stereoRectify), with horizontal lines every %1 px: a point lies on the same line in both images when the rectification is right</source>
+        <translation>Beide Bilder über die Kalibrierung des Paars umgerechnet (cv::stereoRectify), mit waagerechten Linien alle %1 px: Ist die Rektifizierung richtig, liegt ein Punkt in beiden Bildern auf derselben Linie</translation>
+    </message>
+    <message>
+        <source>Open a frame (File &gt; Open frame…) or drop a folder holding one.</source>
+        <translation>Öffnen Sie einen Frame (Datei &gt; Frame öffnen…) oder ziehen Sie einen Ordner mit einem Frame hierher.</translation>
+    </message>
+    <message>
+        <source>Left image: u %1, v %2</source>
+        <translation>Linkes Bild: u %1, v %2</translation>
+    </message>
+    <message>
+        <source>Right image: u %1, v %2</source>
+        <translation>Rechtes Bild: u %1, v %2</translation>
+    </message>
+    <message>
+        <source>Rectified pair: a point lies on the same green line in both images.</source>
+        <translation>Rektifiziertes Paar: Ein Punkt liegt in beiden Bildern auf derselben grünen Linie.</translation>
+    </message>
+    <message>
+        <source>Stereo pair as read; tick Rectified to check the calibration.</source>
+        <translation>Stereopaar wie gelesen; „Rektifiziert“ ankreuzen, um die Kalibrierung zu prüfen.</translation>
+    </message>
+    <message>
+        <source>3-D point (%1, %2, %3) mm at pixel u %4, v %5</source>
+        <translation>3-D-Punkt (%1, %2, %3) mm bei Pixel u %4, v %5</translation>
+    </message>
+    <message>
+        <source>Hover over a pixel for its 3-D point; click to mark it in the 3-D view.</source>
+        <translation>Zeigen Sie auf ein Pixel für seinen 3-D-Punkt; ein Klick markiert ihn in der 3-D-Ansicht.</translation>
+    </message>
+    <message>
+        <source>u %1, v %2: no depth</source>
+        <translation>u %1, v %2: keine Tiefe</translation>
+    </message>
+    <message>
+        <source>u %1, v %2: x %3, y %4, z %5 mm</source>
+        <translation>u %1, v %2: x %3, y %4, z %5 mm</translation>
+    </message>
+</context>
+<context>
     <name>wb::GrooveSectionView</name>
     <message>
         <source>x across (mm)   ·   z up from the top surface (mm)   ·   equal scale</source>
@@ -1212,6 +1278,42 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Find weld seam in image</source>
         <translation>Schweißnaht im Bild finden</translation>
+    </message>
+    <message>
+        <source>Open frame</source>
+        <translation>Frame öffnen</translation>
+    </message>
+    <message>
+        <source>Frames and stereo pairs (*.png *.pcd *.yaml *.tif *.tiff);;All files (*)</source>
+        <translation>Frames und Stereopaare (*.png *.pcd *.yaml *.tif *.tiff);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>The frame&apos;s image</source>
+        <translation>Das Bild des Frames</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.tif *.tiff *.jpg *.bmp);;All files (*)</source>
+        <translation>Bilder (*.png *.tif *.tiff *.jpg *.bmp);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>The frame&apos;s organised cloud or depth image</source>
+        <translation>Die organisierte Punktwolke oder das Tiefenbild des Frames</translation>
+    </message>
+    <message>
+        <source>Organised clouds and depth images (*.pcd *.png *.tif *.tiff);;All files (*)</source>
+        <translation>Organisierte Punktwolken und Tiefenbilder (*.pcd *.png *.tif *.tiff);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>The frame&apos;s intrinsics</source>
+        <translation>Die Intrinsik des Frames</translation>
+    </message>
+    <message>
+        <source>Intrinsics (*.yaml *.yml *.xml *.json);;All files (*)</source>
+        <translation>Intrinsik (*.yaml *.yml *.xml *.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>%1 not opened: a part of the frame was not found by name (NAME.png, NAME.pcd or NAME_depth.png, NAME.yaml) and none was chosen.</source>
+        <translation>%1 nicht geöffnet: Ein Teil des Frames wurde nicht über den Namen gefunden (NAME.png, NAME.pcd oder NAME_depth.png, NAME.yaml), und keiner wurde gewählt.</translation>
     </message>
 </context>
 <context>

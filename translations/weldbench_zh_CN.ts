@@ -193,6 +193,72 @@ Save it anyway, with the warning in its header?</source>
     </message>
 </context>
 <context>
+    <name>wb::FrameDock</name>
+    <message>
+        <source>Frame</source>
+        <translation>帧</translation>
+    </message>
+    <message>
+        <source>Open &amp;frame…</source>
+        <translation>打开帧(&amp;F)…</translation>
+    </message>
+    <message>
+        <source>A camera frame (image, organised cloud or depth image, intrinsics) or a stereo pair, shown beside the 3-D view; the frame&apos;s cloud becomes the scan</source>
+        <translation>相机帧（图像、有序点云或深度图、内参）或立体图像对，显示在三维视图旁；帧的点云成为扫描</translation>
+    </message>
+</context>
+<context>
+    <name>wb::FrameView</name>
+    <message>
+        <source>Rectifying…</source>
+        <translation>正在校正…</translation>
+    </message>
+    <message>
+        <source>Rectified</source>
+        <translation>已校正</translation>
+    </message>
+    <message>
+        <source>Both images remapped through the pair&apos;s calibration (cv::stereoRectify), with horizontal lines every %1 px: a point lies on the same line in both images when the rectification is right</source>
+        <translation>两幅图像按该图像对的标定重映射（cv::stereoRectify），每 %1 像素画一条水平线：校正正确时，一个点在两幅图像中位于同一条线上</translation>
+    </message>
+    <message>
+        <source>Open a frame (File &gt; Open frame…) or drop a folder holding one.</source>
+        <translation>请打开一帧（文件 &gt; 打开帧…）或拖入包含帧的文件夹。</translation>
+    </message>
+    <message>
+        <source>Left image: u %1, v %2</source>
+        <translation>左图：u %1，v %2</translation>
+    </message>
+    <message>
+        <source>Right image: u %1, v %2</source>
+        <translation>右图：u %1，v %2</translation>
+    </message>
+    <message>
+        <source>Rectified pair: a point lies on the same green line in both images.</source>
+        <translation>已校正的图像对：一个点在两幅图像中位于同一条绿线上。</translation>
+    </message>
+    <message>
+        <source>Stereo pair as read; tick Rectified to check the calibration.</source>
+        <translation>按读取原样显示的立体图像对；勾选“已校正”以检查标定。</translation>
+    </message>
+    <message>
+        <source>3-D point (%1, %2, %3) mm at pixel u %4, v %5</source>
+        <translation>三维点 (%1, %2, %3) mm，位于像素 u %4，v %5</translation>
+    </message>
+    <message>
+        <source>Hover over a pixel for its 3-D point; click to mark it in the 3-D view.</source>
+        <translation>将鼠标悬停在像素上可查看其三维点；单击可在三维视图中标记。</translation>
+    </message>
+    <message>
+        <source>u %1, v %2: no depth</source>
+        <translation>u %1，v %2：无深度</translation>
+    </message>
+    <message>
+        <source>u %1, v %2: x %3, y %4, z %5 mm</source>
+        <translation>u %1，v %2：x %3，y %4，z %5 mm</translation>
+    </message>
+</context>
+<context>
     <name>wb::GrooveSectionView</name>
     <message>
         <source>x across (mm)   ·   z up from the top surface (mm)   ·   equal scale</source>
@@ -1210,6 +1276,42 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Find weld seam in image</source>
         <translation>在图像中查找焊缝</translation>
+    </message>
+    <message>
+        <source>Open frame</source>
+        <translation>打开帧</translation>
+    </message>
+    <message>
+        <source>Frames and stereo pairs (*.png *.pcd *.yaml *.tif *.tiff);;All files (*)</source>
+        <translation>帧和立体图像对 (*.png *.pcd *.yaml *.tif *.tiff);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>The frame&apos;s image</source>
+        <translation>帧的图像</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.tif *.tiff *.jpg *.bmp);;All files (*)</source>
+        <translation>图像 (*.png *.tif *.tiff *.jpg *.bmp);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>The frame&apos;s organised cloud or depth image</source>
+        <translation>帧的有序点云或深度图</translation>
+    </message>
+    <message>
+        <source>Organised clouds and depth images (*.pcd *.png *.tif *.tiff);;All files (*)</source>
+        <translation>有序点云和深度图 (*.pcd *.png *.tif *.tiff);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>The frame&apos;s intrinsics</source>
+        <translation>帧的内参</translation>
+    </message>
+    <message>
+        <source>Intrinsics (*.yaml *.yml *.xml *.json);;All files (*)</source>
+        <translation>内参 (*.yaml *.yml *.xml *.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>%1 not opened: a part of the frame was not found by name (NAME.png, NAME.pcd or NAME_depth.png, NAME.yaml) and none was chosen.</source>
+        <translation>未打开 %1：未能按名称找到帧的某个部分（NAME.png、NAME.pcd 或 NAME_depth.png、NAME.yaml），且未选择任何文件。</translation>
     </message>
 </context>
 <context>
