@@ -257,6 +257,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>u %1, v %2: x %3, y %4, z %5 mm</source>
         <translation>u %1, v %2: x %3, y %4, z %5 mm</translation>
     </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
 </context>
 <context>
     <name>wb::GrooveSectionView</name>

@@ -257,6 +257,10 @@ Save it anyway, with the warning in its header?</source>
         <source>u %1, v %2: x %3, y %4, z %5 mm</source>
         <translation>u %1，v %2：x %3，y %4，z %5 mm</translation>
     </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
 </context>
 <context>
     <name>wb::GrooveSectionView</name>

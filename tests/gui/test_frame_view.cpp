@@ -23,6 +23,7 @@
 #include <QMenu>
 #include <QMimeData>
 #include <QProcess>
+#include <QProgressBar>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QUrl>
@@ -263,12 +264,43 @@ class FrameViewTest : public QObject {
       QCOMPARE(lines[k].y2(), lines[k].y1());
       QVERIFY(lines[k].x1() <= 0 && lines[k].x2() >= 2 * size.width - 1);
     }
+    QVERIFY(!frameView_->progressBar()->isVisible());  // the job has ended
     wb::test::saveScreenshot(window_->grabWindowImage(), QStringLiteral("frame_view_stereo.png"));
 
     QTest::mouseClick(frameView_->rectifiedBox(), Qt::LeftButton);
     QVERIFY(!frameView_->showsRectified());
     QCOMPARE(frameView_->imageView()->image(), raw);
     QCOMPARE(frameView_->epipolarLineCount(), 0);
+
+    // A calibration with no baseline cannot be rectified: a message naming it, the raw pair stays.
+    const QString bad = dir_.filePath(QStringLiteral("bad"));
+    QVERIFY(QDir().mkpath(bad));
+    for (const QString& name : {QStringLiteral("left.png"), QStringLiteral("right.png")})
+      QVERIFY(QFile::copy(pair + "/" + name, bad + "/" + name));
+    QFile in(pair + QStringLiteral("/stereo.yaml"));
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QString yaml = QString::fromUtf8(in.readAll());
+    const int t = yaml.indexOf(QStringLiteral("\nT: "));
+    QVERIFY(t > 0);
+    const int open = yaml.indexOf('[', t), close = yaml.indexOf(']', t);
+    yaml.replace(open, close - open + 1, QStringLiteral("[ 0., 0., 0. ]"));
+    QFile out(bad + QStringLiteral("/stereo.yaml"));
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(yaml.toUtf8());
+    out.close();
+    frameView_->clear();
+    window_->openFrame(bad);  // the folder
+    QTRY_VERIFY_WITH_TIMEOUT(frameView_->isStereo(), 60000);
+    const QImage badRaw = frameView_->imageView()->image();
+    QSignalSpy failed(window_.get(), &wb::MainWindow::loadFailed);
+    QTest::mouseClick(frameView_->rectifiedBox(), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 60000);
+    const QString message = failed.first().at(1).toString();
+    QVERIFY2(message.contains(bad + QStringLiteral("/stereo.yaml")) && message.contains(QStringLiteral("baseline")),
+             qPrintable(message));
+    QVERIFY(!frameView_->rectifiedBox()->isChecked());
+    QVERIFY(!frameView_->showsRectified());
+    QCOMPARE(frameView_->imageView()->image(), badRaw);
   }
 
  private:

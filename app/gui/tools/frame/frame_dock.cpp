@@ -28,6 +28,8 @@ FrameDock::FrameDock(CloudView* cloudView, QWidget* parent) : QDockWidget(parent
   openAction_ = new QAction(this);
   openAction_->setObjectName(QStringLiteral("openFrameAction"));
   jobs_ = new JobRunner(this);
+  frameView_->followJobs(jobs_);
+  connect(frameView_, &FrameView::failed, this, &FrameDock::failed);
 
   // A pixel clicked in the image: its point marked in the 3-D view.
   connect(frameView_, &FrameView::pointClicked, this, [this](const Eigen::Vector3d& p) {
@@ -88,13 +90,14 @@ void FrameDock::showFrame(std::shared_ptr<const vision::Frame> frame) {
 void FrameDock::openStereo(const FrameFiles& files) {
   const std::string left = files.left.toStdString(), right = files.right.toStdString(),
                     stereo = files.stereo.toStdString();
-  jobs_->start(files.stereo, [this, left, right, stereo](Progress& progress) -> JobRunner::Finish {
+  const QString calibration = files.stereo;
+  jobs_->start(files.stereo, [this, left, right, stereo, calibration](Progress& progress) -> JobRunner::Finish {
     progress.setStep("reading the stereo pair");
     auto pair = std::make_shared<vision::StereoPair>(vision::readStereoPair(left, right, stereo));
     progress.setProgress(1);
-    return [this, pair] {
+    return [this, pair, calibration] {
       cloudView_->removeOverlay(QLatin1String(kPixelOverlay));
-      frameView_->setStereo(*pair);
+      frameView_->setStereo(*pair, calibration);
       showDock();
     };
   });

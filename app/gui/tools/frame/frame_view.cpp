@@ -6,6 +6,8 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QProgressBar>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -58,8 +60,23 @@ FrameView::FrameView(QWidget* parent) : QWidget(parent) {
   rectifiedBox_->setObjectName(QStringLiteral("rectifiedBox"));
   rectifiedBox_->hide();
   row->addWidget(rectifiedBox_);
+  progress_ = new QProgressBar(this);
+  progress_->setObjectName(QStringLiteral("frameProgress"));
+  progress_->setRange(0, 1000);
+  progress_->setMaximumWidth(160);
+  progress_->setFormat(QStringLiteral("%p%"));
+  progress_->hide();
+  row->addWidget(progress_);
+  cancelButton_ = new QToolButton(this);
+  cancelButton_->setObjectName(QStringLiteral("frameCancelButton"));
+  cancelButton_->hide();
+  connect(cancelButton_, &QToolButton::clicked, this, [this] {
+    if (busyRunner_) busyRunner_->cancel();
+  });
+  row->addWidget(cancelButton_);
   layout->addLayout(row);
   jobs_ = new JobRunner(this);
+  followJobs(jobs_);
   connect(rectifiedBox_, &QCheckBox::toggled, this, [this](bool on) {
     if (!stereo_) return;
     if (!on) {
@@ -76,16 +93,36 @@ FrameView::FrameView(QWidget* parent) : QWidget(parent) {
     const QSignalBlocker block(rectifiedBox_);
     rectifiedBox_->setChecked(false);
     setMessage(readout_, message, MessageTone::Error);
-    emit failed(message);
+    emit failed(jobs_->what(), message);
   });
-  connect(jobs_, &JobRunner::cancelled, this, [this] { showReadout(); });
+  connect(jobs_, &JobRunner::cancelled, this, [this] {
+    const QSignalBlocker block(rectifiedBox_);
+    rectifiedBox_->setChecked(showsRectified_);
+    showReadout();
+  });
   retranslate();
 }
 
 FrameView::~FrameView() = default;
 
+void FrameView::followJobs(JobRunner* runner) {
+  connect(runner, &JobRunner::busyChanged, this, [this, runner](bool busy) {
+    if (busy) busyRunner_ = runner;
+    if (busyRunner_ != runner) return;
+    progress_->setVisible(busy);
+    cancelButton_->setVisible(busy);
+    if (busy) progress_->setValue(0);
+  });
+  connect(runner, &JobRunner::progressChanged, this, [this, runner](int permille) {
+    if (busyRunner_ == runner) progress_->setValue(permille);
+  });
+  // The library's step names are English: the tooltip only, as in the main window's status bar.
+  connect(runner, &JobRunner::stepChanged, progress_, &QProgressBar::setToolTip);
+}
+
 void FrameView::retranslate() {
   rectifiedBox_->setText(tr("Rectified"));
+  cancelButton_->setText(tr("Cancel"));
   rectifiedBox_->setToolTip(
       tr("Both images remapped through the pair's calibration (cv::stereoRectify), with horizontal lines every %1 px: "
          "a point lies on the same line in both images when the rectification is right")
@@ -116,9 +153,10 @@ void FrameView::setFrame(std::shared_ptr<const vision::Frame> frame) {
   showReadout();
 }
 
-void FrameView::setStereo(const vision::StereoPair& pair) {
+void FrameView::setStereo(const vision::StereoPair& pair, const QString& calibrationFile) {
   setFrame(nullptr);
   stereo_ = std::make_shared<const vision::StereoPair>(pair);
+  calibrationFile_ = calibrationFile;
   {
     const QSignalBlocker block(rectifiedBox_);
     rectifiedBox_->setChecked(false);
@@ -148,9 +186,10 @@ void FrameView::showStereo(bool rectified) {
 
 void FrameView::rectify() {
   const std::shared_ptr<const vision::StereoPair> pair = stereo_;
-  jobs_->start(QString::fromStdString(pair->source), [this, pair](Progress& progress) -> JobRunner::Finish {
+  const std::string source = calibrationFile_.toStdString();
+  jobs_->start(calibrationFile_, [this, pair, source](Progress& progress) -> JobRunner::Finish {
     progress.setStep("rectifying");
-    const vision::Rectification r = vision::rectifyStereo(pair->calibration, pair->left.size(), pair->source);
+    const vision::Rectification r = vision::rectifyStereo(pair->calibration, pair->left.size(), source);
     progress.checkCancelled();
     progress.setProgress(0.5);
     cv::Mat left, right;

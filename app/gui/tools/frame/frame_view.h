@@ -25,6 +25,8 @@
 
 class QCheckBox;
 class QLabel;
+class QProgressBar;
+class QToolButton;
 
 namespace wb {
 
@@ -42,8 +44,8 @@ class FrameView : public QWidget {
 
   // A frame: its image shown and fitted, the marks gone.
   void setFrame(std::shared_ptr<const vision::Frame> frame);
-  // A stereo pair, as read (not rectified).
-  void setStereo(const vision::StereoPair& pair);
+  // A stereo pair, as read (not rectified); `calibrationFile` (its stereo.yaml) names it when it does not rectify.
+  void setStereo(const vision::StereoPair& pair, const QString& calibrationFile);
   void clear();
 
   ImageOverlayView* imageView() const { return view_; }
@@ -71,11 +73,15 @@ class FrameView : public QWidget {
   bool showsRectified() const { return showsRectified_; }
   int epipolarLineCount() const;
 
+  // A progress bar and Cancel under the image while `runner` (the view's own, or the dock's reading) is busy.
+  void followJobs(JobRunner* runner);
+  QProgressBar* progressBar() const { return progress_; }
+
  signals:
   // A click on a pixel with depth: its point (camera frame, mm).
   void pointClicked(const Eigen::Vector3d& point);
   // A stereo rectification failed (the calibration does not rectify); the raw pair stays.
-  void failed(const QString& message);
+  void failed(const QString& what, const QString& message);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -91,8 +97,12 @@ class FrameView : public QWidget {
   QLabel* readout_ = nullptr;
   QCheckBox* rectifiedBox_ = nullptr;
   JobRunner* jobs_ = nullptr;
+  JobRunner* busyRunner_ = nullptr;  // the runner the progress bar shows
+  QProgressBar* progress_ = nullptr;
+  QToolButton* cancelButton_ = nullptr;
   std::shared_ptr<const vision::Frame> frame_;
   std::shared_ptr<const vision::StereoPair> stereo_;
+  QString calibrationFile_;
   cv::Mat rectifiedLeft_, rectifiedRight_;
   bool showsRectified_ = false;
   std::optional<QPoint> shownPixel_;
