@@ -11,7 +11,8 @@
 // `weldbench-cli simulate narrow-seam --stereo` shows side by side; ticking
 // Rectified shows other images with horizontal lines every 40 px across
 // both. A folder dropped on the window opens the first frame in it; a folder
-// without a frame is refused with a message naming it, and nothing changes.
+// without a frame is refused with a message naming it, and nothing changes. A
+// depth image NAME_depth.png is found by name in place of a PCD.
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -31,6 +32,7 @@
 #include <cmath>
 #include <map>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "algorithms/io/cloud_io.h"
 #include "app/gui/gui_setup.h"
@@ -229,6 +231,34 @@ class FrameViewTest : public QObject {
     QVERIFY2(message.contains(empty.path()) && message.contains(QStringLiteral("holds no frame")), qPrintable(message));
     QCOMPARE(frameView_->frame(), frame);
     QCOMPARE(window_->view()->pointCount(), points);
+  }
+
+  void aDepthImageFoundByName() {
+    // The pipe frame with a 16-bit depth image (whole millimetres) in place of its PCD: NAME_depth.png.
+    const QString depthDir = dir_.filePath(QStringLiteral("depth"));
+    QVERIFY(QDir().mkpath(depthDir));
+    QVERIFY(QFile::copy(kPrefix + QStringLiteral(".png"), depthDir + QStringLiteral("/d.png")));
+    QVERIFY(QFile::copy(kPrefix + QStringLiteral(".yaml"), depthDir + QStringLiteral("/d.yaml")));
+    const int w = int(reference_->width), h = int(reference_->height);
+    cv::Mat depth(h, w, CV_16UC1, cv::Scalar(0));
+    for (std::size_t i = 0; i < reference_->size(); ++i)
+      depth.at<std::uint16_t>(int(reference_->pixel[i]) / w, int(reference_->pixel[i]) % w) =
+          std::uint16_t(std::lround((*reference_->points)[i].z));
+    QVERIFY(cv::imwrite((depthDir + QStringLiteral("/d_depth.png")).toStdString(), depth));
+    QSignalSpy shown(window_.get(), &wb::MainWindow::cloudShown);
+    window_->openFrame(depthDir + QStringLiteral("/d.png"));
+    QVERIFY(shown.wait(60000));
+    QCOMPARE(QFileInfo(shown.first().first().toString()), QFileInfo(depthDir + QStringLiteral("/d_depth.png")));
+    QCOMPARE(window_->view()->pointCount(), reference_->size());
+    // The point at a pixel is the depth back-projected through K by hand (no distortion): x = (u - cx) z / fx.
+    const std::size_t i = reference_->size() / 3;
+    const int u = int(reference_->pixel[i]) % w, v = int(reference_->pixel[i]) / w;
+    const double z = depth.at<std::uint16_t>(v, u);
+    const auto p = frameView_->pointAt(u, v);
+    QVERIFY(p.has_value());
+    QVERIFY(std::abs(p->x() - (u - K_.at<double>(0, 2)) * z / K_.at<double>(0, 0)) < 1e-3);
+    QVERIFY(std::abs(p->y() - (v - K_.at<double>(1, 2)) * z / K_.at<double>(1, 1)) < 1e-3);
+    QCOMPARE(double(p->z()), z);
   }
 
   void stereoPairRectifiedWithEpipolarLines() {
