@@ -1,5 +1,6 @@
 #pragma once
 // Internal helpers of the cloud readers and writers; not part of the public API.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -107,15 +108,25 @@ inline char lineTerminator(std::string_view text) {
   return '\n';
 }
 
+// The longest line a text cloud, an ASCII PCD/PLY body or a header may have: far beyond any point's or
+// header's line, and what keeps a file without line breaks (a 100 MB "line" took 12 s and 1.2 GB to be
+// refused, issue 20 §3) from being split into tokens at all.
+constexpr std::size_t kMaxTextLineBytes = std::size_t(1) << 20;
+
 class LineReader {
  public:
-  explicit LineReader(std::string_view text, std::size_t firstLineNumber = 1)
-      : text_(text), terminator_(lineTerminator(text)), nextNumber_(firstLineNumber) {}
+  // `source` names the file in the message of a line longer than kMaxTextLineBytes.
+  explicit LineReader(std::string_view text, std::size_t firstLineNumber = 1, std::string source = {})
+      : text_(text), terminator_(lineTerminator(text)), nextNumber_(firstLineNumber), source_(std::move(source)) {}
   bool next(std::string_view& line) {
     if (pos_ >= text_.size()) return false;
     const char* begin = text_.data() + pos_;
     const std::size_t rest = text_.size() - pos_;
-    const void* nl = std::memchr(begin, terminator_, rest);
+    const void* nl = std::memchr(begin, terminator_, std::min(rest, kMaxTextLineBytes + 2));
+    if (!nl && rest > kMaxTextLineBytes + 1)
+      throwInput(source_.empty() ? std::string("input") : source_,
+                 "line " + std::to_string(nextNumber_) + " is longer than " + std::to_string(kMaxTextLineBytes >> 20) +
+                     " MiB: not a text cloud or header (a binary file, or a file without line breaks)");
     std::size_t len = nl ? std::size_t(static_cast<const char*>(nl) - begin) : rest;
     pos_ += nl ? len + 1 : len;
     if (len > 0 && begin[len - 1] == '\r') --len;
@@ -133,6 +144,7 @@ class LineReader {
   std::size_t pos_ = 0;
   std::size_t number_ = 0;
   std::size_t nextNumber_;
+  std::string source_;
 };
 
 // Calls progress every 2^20 items (about 1 M points), as the stages do.

@@ -118,7 +118,7 @@ const char* const kKeywords = "VERSION, FIELDS, SIZE, TYPE, COUNT, WIDTH, HEIGHT
 
 PcdHeader parseHeader(std::string_view bytes, const std::string& source) {
   PcdHeader h;
-  LineReader lines(bytes);
+  LineReader lines(bytes, 1, source);
   std::string_view line;
   std::vector<std::string_view> tok;
   std::vector<std::string> names;
@@ -623,7 +623,7 @@ void readCompressed(std::string_view bytes, const PcdHeader& h, const PcdRoles& 
 void readAscii(std::string_view bytes, const PcdHeader& h, const PcdRoles& roles, const std::string& source,
                Cloud& cloud, Progress& progress) {
   const std::string_view body = bytes.substr(h.dataOffset);
-  LineReader lines(body, h.lastHeaderLine + 1);
+  LineReader lines(body, h.lastHeaderLine + 1, source);
   const bool wantI = roles.intensity >= 0, wantPacked = roles.rgb >= 0;
   const bool wantChannels = !wantPacked && roles.hasChannels(), wantN = roles.hasNormals();
   const bool wantL = roles.label >= 0, wantD = roles.distance >= 0;

@@ -137,7 +137,7 @@ struct PlyHeader {
 
 PlyHeader parseHeader(std::string_view bytes, const std::string& source) {
   PlyHeader h;
-  LineReader lines(bytes);
+  LineReader lines(bytes, 1, source);
   std::string_view line;
   std::vector<std::string_view> tok;
   auto fail = [&](const std::string& what) {
@@ -391,7 +391,7 @@ void readBinary(std::string_view bytes, const PlyHeader& h, const std::string& s
 
 void readAscii(std::string_view bytes, const PlyHeader& h, const std::string& source, Cloud& cloud,
                Progress& progress) {
-  LineReader lines(bytes.substr(h.dataOffset), h.lastHeaderLine + 1);
+  LineReader lines(bytes.substr(h.dataOffset), h.lastHeaderLine + 1, source);
   std::string_view line;
   std::vector<std::string_view> tok;
   std::vector<std::size_t> tokenOf;

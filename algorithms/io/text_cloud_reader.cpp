@@ -161,7 +161,7 @@ std::shared_ptr<Cloud> parseTextCloud(std::string_view text, const std::string& 
   // ---- delimiter ----
   char delimiter = options.delimiter;
   if (delimiter == 0) {
-    LineReader probe(text);
+    LineReader probe(text, 1, source);
     std::string_view line, headerCandidate;
     std::vector<std::string_view> tok;
     for (int looked = 0; looked < 1000 && probe.next(line);) {
@@ -195,7 +195,7 @@ std::shared_ptr<Cloud> parseTextCloud(std::string_view text, const std::string& 
   auto& pts = cloud->points->points;
   std::vector<float> ambiguous[3];
 
-  LineReader lines(text);
+  LineReader lines(text, 1, source);
   std::string_view line;
   std::vector<std::string_view> fields;
   std::vector<float> values;

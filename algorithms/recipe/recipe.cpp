@@ -10,12 +10,19 @@
 namespace wb {
 
 Recipe parseRecipe(const std::string& text, const std::string& source, const StageRegistry& registry) {
+  if (text.size() > Recipe::kMaxBytes)
+    throwInput(source, "is " + std::to_string(text.size() >> 20) + " MiB; a recipe is at most " +
+                           std::to_string(Recipe::kMaxBytes >> 20) + " MiB (" + std::to_string(Recipe::kMaxStages) +
+                           " stages)");
   nlohmann::json j = parseJson(text, source);
   if (!j.is_object()) throwInput(source, "a recipe must be a JSON object with \"version\" and \"stages\"");
   if (!j.contains("version")) throwInput(source, "missing \"version\" (expected 1)");
   if (!j["version"].is_number_integer() || j["version"].get<long long>() != Recipe::kVersion)
     throwInput(source, "unsupported recipe version " + j["version"].dump() + " (expected 1)");
   if (!j.contains("stages") || !j["stages"].is_array()) throwInput(source, "missing \"stages\" array");
+  if (j["stages"].size() > Recipe::kMaxStages)
+    throwInput(source, "has " + std::to_string(j["stages"].size()) + " stages; a recipe holds at most " +
+                           std::to_string(Recipe::kMaxStages));
   for (auto it = j.begin(); it != j.end(); ++it)
     if (it.key() != "version" && it.key() != "stages" && it.key() != "name" && it.key() != "description")
       throwInput(source, "unknown top-level key '" + it.key() + "' (expected version, stages, name, description)");

@@ -17,6 +17,10 @@ struct RecipeStep {
 
 struct Recipe {
   static constexpr int kVersion = 1;
+  // Far beyond any recipe a cell runs (a few to a few dozen stages); a file of 2 M stages (52 MB) ran for 16
+  // minutes and aborted at 2.7 GB (issue 20 §3). The file itself is refused beyond kMaxBytes before parsing.
+  static constexpr std::size_t kMaxStages = 1000;
+  static constexpr std::size_t kMaxBytes = std::size_t(16) << 20;
   std::vector<RecipeStep> stages;
 };
 

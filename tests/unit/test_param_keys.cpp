@@ -69,6 +69,7 @@ const std::vector<Allowed> kAllowed = {
     {"app/cli/cmd_handeye.cpp", "method", "hand-eye's --method option and its output JSON"},
     {"app/cli/cmd_info.cpp", "baseline_mm", "info's output JSON for a stereo pair"},
     {"app/cli/cmd_info.cpp", "spacing_mm", "info's output JSON"},
+    {"app/cli/cmd_stereo_calibrate.cpp", "baseline_mm", "stereo-calibrate's output JSON (issue 14 item 3)"},
     {"app/cli/plan_frame_options.cpp", "pose", "the planners' --pose option (the shooting pose)"},
     {"app/cli/cmd_transform.cpp", "pose", "transform's --pose option"},
     {"app/cli/cmd_seam.cpp", "method", "seam's output JSON"},

@@ -39,6 +39,17 @@ TEST(Recipe, BadRecipesNameTheProblem) {
   EXPECT_NE(unknown.find("pass_through"), std::string::npos);
   EXPECT_NE(errorOf(R"({"version":1,"stages":[{"type":"pass_through","min":"a"}]})").find("key 'min'"),
             std::string::npos);
+  // Issue 20 §3: 1,001 stages (a 2 M stage file ran 16 minutes to an abort at 2.7 GB) and a file beyond 16 MiB
+  // are refused before any stage is read; 1,000 stages are a recipe.
+  auto stages = [](std::size_t n) {
+    std::string t = R"({"version":1,"stages":[)";
+    for (std::size_t i = 0; i < n; ++i) t += std::string(i ? "," : "") + R"({"type":"voxel_grid"})";
+    return t + "]}";
+  };
+  EXPECT_NE(errorOf(stages(1001)).find("r.json: has 1001 stages; a recipe holds at most 1000"), std::string::npos);
+  EXPECT_EQ(wb::parseRecipe(stages(1000), "r.json", wb::builtinStages()).stages.size(), 1000u);
+  EXPECT_NE(errorOf(std::string(17u << 20, ' ')).find("r.json: is 17 MiB; a recipe is at most 16 MiB"),
+            std::string::npos);
 }
 
 TEST(Recipe, RunNarrowsByMasks) {

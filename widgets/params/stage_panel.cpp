@@ -149,7 +149,7 @@ bool poseParts(const nlohmann::json& value, std::vector<double>& parts) {
     std::vector<double> m;
     for (const auto& r : value)
       for (const auto& x : r) m.push_back(x.get<double>());
-    parts = poseToValues(poseFromValues(m, PoseConvention::Matrix, "pose"), PoseConvention::Rpy);
+    parts = poseToValues(poseFromValues(m, PoseConvention::Matrix, "the pose editor"), PoseConvention::Rpy);
     return true;
   } catch (const std::exception&) {
     return false;
@@ -426,7 +426,7 @@ void StagePanel::onPartEdited(Row& row, int part, double v) {
       for (auto* spin : row.editor->findChildren<QDoubleSpinBox*>()) parts.push_back(spin->value());
     }
     parts[std::size_t(part)] = v;
-    const Eigen::Matrix4d m = poseFromValues(parts, PoseConvention::Rpy, "pose").matrix();
+    const Eigen::Matrix4d m = poseFromValues(parts, PoseConvention::Rpy, "the pose editor").matrix();
     nlohmann::json value = nlohmann::json::array();
     for (int r = 0; r < 4; ++r) value.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
     row.exact = value;

@@ -193,6 +193,16 @@ TEST(CloudIoErrors, TextProblemsNameLineAndText) {
   EXPECT_CONTAINS(inputErrorOf([&] { parseTextCloud("x y y z\n", "t.txt"); }), "column y appears twice");
   EXPECT_CONTAINS(inputErrorOf([&] { parseTextCloud("# only a comment\n\n", "t.txt"); }), "no points");
   EXPECT_CONTAINS(inputErrorOf([&] { parseTextCloud("", "t.txt"); }), "t.txt: file is empty");
+  // A line beyond 1 MiB (a file without line breaks: 100 MB of "1 " took 12 s and 1.2 GB to be refused) is refused
+  // before it is split; one of exactly 1 MiB is read (issue 20 §3). Also in a PCD or PLY header.
+  const std::string big = "1 2 3\n" + std::string((std::size_t(1) << 20) + 10, ' ') + "4 5 6\n";
+  EXPECT_CONTAINS(inputErrorOf([&] { parseTextCloud(big, "t.xyz"); }),
+                  "t.xyz: line 2 is longer than 1 MiB: not a text cloud or header");
+  const std::string longest = "1 2 3\n4 5 6" + std::string((std::size_t(1) << 20) - 5, ' ') + "\n";
+  EXPECT_EQ(parseTextCloud(longest, "t.xyz")->size(), 2u);
+  EXPECT_CONTAINS(
+      inputErrorOf([&] { parsePly("ply\nformat ascii 1.0\ncomment " + std::string(2 << 20, 'a'), "h.ply"); }),
+      "h.ply: line 3 is longer than 1 MiB");
 }
 
 TEST(CloudIoErrors, FailedWritesLeaveNoFile) {
