@@ -154,17 +154,6 @@ Numbers readNumbers(const cv::FileNode& root, const char* key, const std::string
   return m;
 }
 
-Eigen::Matrix3d readMatrix3(const cv::FileNode& root, const char* key, const std::string& source) {
-  const Numbers m = readNumbers(root, key, source);
-  if (m.rows != 3 || m.cols != 3)
-    throwInput(source,
-               std::string(key) + " must be a 3 x 3 matrix, found " + sizeText(m.rows, m.cols) + " (rows x cols)");
-  Eigen::Matrix3d K;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) K(r, c) = m.at(r, c);
-  return K;
-}
-
 template <int Rows, int Cols>
 Eigen::Matrix<double, Rows, Cols> readMatrixOf(const cv::FileNode& root, const char* key, const std::string& source) {
   const Numbers m = readNumbers(root, key, source);
@@ -175,6 +164,10 @@ Eigen::Matrix<double, Rows, Cols> readMatrixOf(const cv::FileNode& root, const c
   for (int r = 0; r < Rows; ++r)
     for (int c = 0; c < Cols; ++c) out(r, c) = m.at(r, c);
   return out;
+}
+
+Eigen::Matrix3d readMatrix3(const cv::FileNode& root, const char* key, const std::string& source) {
+  return readMatrixOf<3, 3>(root, key, source);
 }
 
 std::vector<double> readVector(const cv::FileNode& root, const char* key, const std::string& source) {

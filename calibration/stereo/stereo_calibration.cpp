@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>  // after Eigen (opencv issue 17366)
 #include <opencv2/imgproc.hpp>
 
 #include "algorithms/core/error.h"
@@ -12,22 +13,13 @@ namespace wb::calib {
 
 namespace {
 
-Eigen::MatrixXd toEigen(const cv::Mat& m) {
-  cv::Mat d;
-  m.convertTo(d, CV_64F);
-  Eigen::MatrixXd out(d.rows, d.cols);
-  for (int r = 0; r < d.rows; ++r)
-    for (int c = 0; c < d.cols; ++c) out(r, c) = d.at<double>(r, c);
-  return out;
-}
-
 cv::Mat cameraMatrix(const Intrinsics& k) { return (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1); }
 
 cv::Mat distortion(const Intrinsics& k) { return cv::Mat(1, 5, CV_64F, const_cast<double*>(k.dist)).clone(); }
 
 vision::CameraIntrinsics visionCamera(const cv::Mat& K, const cv::Mat& D, int width, int height) {
   vision::CameraIntrinsics c;
-  c.K = toEigen(K);
+  cv::cv2eigen(K, c.K);
   cv::Mat d;
   D.convertTo(d, CV_64F);
   c.distortion.assign(d.ptr<double>(), d.ptr<double>() + d.total());
@@ -116,14 +108,14 @@ StereoCalibrationResult calibrateStereoFromDetections(const std::vector<TargetDe
 
   out.stereo.left = visionCamera(K1, D1, width, height);
   out.stereo.right = visionCamera(K2, D2, width, height);
-  out.stereo.R = toEigen(R);
-  out.stereo.T = toEigen(T).col(0);
+  cv::cv2eigen(R, out.stereo.R);
+  cv::cv2eigen(T, out.stereo.T);
   cv::Mat R1, R2, P1, P2, Q;
   cv::stereoRectify(K1, D1, K2, D2, size, R, T, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0);
   vision::StereoRectification rect;
-  rect.R1 = toEigen(R1), rect.R2 = toEigen(R2);
-  rect.P1 = toEigen(P1), rect.P2 = toEigen(P2);
-  rect.Q = toEigen(Q);
+  cv::cv2eigen(R1, rect.R1), cv::cv2eigen(R2, rect.R2);
+  cv::cv2eigen(P1, rect.P1), cv::cv2eigen(P2, rect.P2);
+  cv::cv2eigen(Q, rect.Q);
   out.stereo.rectification = rect;
   for (int v = 0; v < perView.rows; ++v) {
     StereoViewError e;

@@ -19,6 +19,8 @@
 #include "calibration/stereo/stereo_calibration.h"
 #include "tests/unit/calibration/stereo_rig_sim.h"
 
+#include <opencv2/core/eigen.hpp>  // after Eigen (opencv issue 17366)
+
 namespace wb::calib {
 namespace {
 
@@ -28,18 +30,13 @@ double angleDeg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle() * 180 / M_PI;
 }
 
-cv::Mat toCv(const Eigen::MatrixXd& m) {
-  cv::Mat out(int(m.rows()), int(m.cols()), CV_64F);
-  for (int r = 0; r < m.rows(); ++r)
-    for (int c = 0; c < m.cols(); ++c) out.at<double>(r, c) = m(r, c);
-  return out;
-}
-
 // The rectified pixel of a camera's pixel, through that camera's estimated intrinsics and its R_i, P_i.
 cv::Point2d rectified(const cv::Point2d& px, const vision::CameraIntrinsics& c, const Eigen::Matrix3d& Ri,
                       const Eigen::Matrix<double, 3, 4>& Pi) {
   std::vector<cv::Point2d> in{px}, out;
-  cv::undistortPoints(in, out, toCv(c.K), cv::Mat(c.distortion), toCv(Ri), toCv(Pi));
+  cv::Mat K, R, P;
+  cv::eigen2cv(c.K, K), cv::eigen2cv(Ri, R), cv::eigen2cv(Pi, P);
+  cv::undistortPoints(in, out, K, cv::Mat(c.distortion), R, P);
   return out[0];
 }
 
