@@ -448,15 +448,10 @@ bool Workbench::applyDataDefaults(StagePanel* panel, const Cloud& cloud, bool ra
                         &poseKey = roleKey(decl, ParamRole::BoxPose);
       // The box around the data, in the cloud's frame.
       if (!panel->userSet(minKey) && !panel->userSet(maxKey) && (poseKey.empty() || !panel->userSet(poseKey))) {
-        double box[6];
-        bool any = true;
-        for (int axis = 0; axis < 3 && any; ++axis)
-          any = fieldRange(cloud, std::string(1, char('x' + axis)), box[axis], box[3 + axis]);
-        if (any) {
-          values[minKey] = {box[0], box[1], box[2]};
-          values[maxKey] = {box[3], box[4], box[5]};
-          if (!poseKey.empty()) values[poseKey] = defaults[poseKey];
-        }
+        const Bounds b = computeBounds(cloud);
+        values[minKey] = {double(b.min.x()), double(b.min.y()), double(b.min.z())};
+        values[maxKey] = {double(b.max.x()), double(b.max.y()), double(b.max.z())};
+        if (!poseKey.empty()) values[poseKey] = defaults[poseKey];
       }
     }
     if (const ParamDecl* t = decl.findRole(ParamRole::InlierThreshold))
