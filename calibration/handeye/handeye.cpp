@@ -145,6 +145,22 @@ Pose fromCv(const cv::Mat& R, const cv::Mat& t) {
   return makePose(orthonormalize(r), v);
 }
 
+// OpenCV's pairwise closed forms (Tsai, Park, Horaud, Andreff, Daniilidis)
+// take every pair of poses: 1,000 poses were 500,000 motions, 27 s and 1.5 GB.
+// They are only starts for Ceres, which uses every pose, so they see at most
+// this many poses spread evenly over the list (robots are taught in order, so
+// even spacing keeps the rotations' variety); the pose-set checks pair each
+// pose with as many anchors. Both keep everything linear in the pose count.
+constexpr std::size_t kClosedFormPoses = 48;
+
+// min(n, k) indices spread evenly over 0..n-1, ascending; all of them when n <= k.
+std::vector<int> spreadIndices(std::size_t n, std::size_t k) {
+  std::vector<int> idx;
+  const std::size_t c = std::min(n, k);
+  for (std::size_t j = 0; j < c; ++j) idx.push_back(static_cast<int>(c == n ? j : j * (n - 1) / (c - 1)));
+  return idx;
+}
+
 MotionSet subset(const MotionSet& m, const std::vector<int>& idx) {
   MotionSet s;
   for (int i : idx) {
@@ -204,8 +220,10 @@ Pose worldFromHandEye(const MotionSet& m, const Pose& X, const std::vector<int>&
   std::vector<Eigen::Matrix3d> rotations;
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
   int n = 0;
+  std::vector<bool> in(m.M.size(), use.empty());
+  for (int i : use) in[static_cast<std::size_t>(i)] = true;
   for (std::size_t i = 0; i < m.M.size(); ++i) {
-    if (!use.empty() && std::find(use.begin(), use.end(), static_cast<int>(i)) == use.end()) continue;
+    if (!in[i]) continue;
     const Pose Zi = m.M[i] * X * m.B[i];
     rotations.push_back(Zi.linear());
     t += Zi.translation();
@@ -226,7 +244,8 @@ void runClosedForm(const std::string& method, const MotionSet& m, Pose& X, Pose&
   cv::Mat R, t;
   if (auto it = hand_eye.find(method); it != hand_eye.end()) {
     // calibrateHandEye: gripper2base = M, target2cam = B, result cam2gripper = X.
-    cv::calibrateHandEye(toCvR(m.M), toCvT(m.M), toCvR(m.B), toCvT(m.B), R, t, it->second);
+    const MotionSet few = m.M.size() > kClosedFormPoses ? subset(m, spreadIndices(m.M.size(), kClosedFormPoses)) : m;
+    cv::calibrateHandEye(toCvR(few.M), toCvT(few.M), toCvR(few.B), toCvT(few.B), R, t, it->second);
     X = fromCv(R, t);
     Z = worldFromHandEye(m, X);
   } else if (auto it2 = robot_world.find(method); it2 != robot_world.end()) {
@@ -337,8 +356,14 @@ std::vector<std::string> checkPoseSet(const HandEyeData& data) {
   double max_angle = 0;
   Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
   std::vector<double> mismatch;
+  // Each pose against the anchors (every pair once when all poses are anchors).
+  const std::vector<int> anchors = spreadIndices(n, kClosedFormPoses);
+  std::vector<bool> is_anchor(n, false);
+  for (int a : anchors) is_anchor[static_cast<std::size_t>(a)] = true;
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
+    for (int aj : anchors) {
+      const auto j = static_cast<std::size_t>(aj);
+      if (j == i || (is_anchor[i] && j < i)) continue;
       const Eigen::Vector3d w = logRotation(m.M[i].linear().transpose() * m.M[j].linear());
       const double a = w.norm();
       max_angle = std::max(max_angle, a);

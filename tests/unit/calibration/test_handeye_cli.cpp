@@ -159,6 +159,26 @@ TEST_F(HandEyeCli, EyeInHandFromPoseFilesWithOneBadPose) {
   EXPECT_LT((Eigen::Vector3d(x, y, z) - s.truth.world.translation()).norm(), 2.0);
 }
 
+// Issue 20 §3: 1,000 poses took 27 s and 1.5 GB (OpenCV's closed forms and the
+// pose-set checks took every pair of poses); 3 x 10^4 now run in a 1.5 GB
+// address space, which the pairs alone (4.5 x 10^8 of them) would exceed.
+TEST_F(HandEyeCli, ThirtyThousandPosesInBoundedMemory) {
+  std::mt19937 rng(23);
+  const auto s = sim::industrial(rng, HandEyeSetup::kEyeInHand, 30000, PoseNoise{});
+  write("robot.csv", quatCsv(s.data.base_T_gripper));
+  write("target.csv", quatCsv(s.data.camera_T_target));
+  const std::string cmd = "ulimit -v 1500000; " + std::string(WB_CLI) + " handeye --setup eye-in-hand --robot " +
+                          p("robot.csv") + " --target " + p("target.csv") + " --json " + p("he.json") + " 2>" +
+                          p("err.txt");
+  const int status = std::system(("bash -c '" + cmd + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(p("err.txt"));
+  const nlohmann::json j = nlohmann::json::parse(slurp(p("he.json")));
+  EXPECT_EQ(j["residuals"].size(), 30000u);
+  const Pose X = jsonPose(j["gripper_T_camera"]);
+  EXPECT_LT(rotationDistanceDeg(X.linear(), s.truth.hand_eye.linear()), 0.01);
+  EXPECT_LT((X.translation() - s.truth.hand_eye.translation()).norm(), 0.05);
+}
+
 TEST_F(HandEyeCli, EyeToHandWithKukaRobotAndMatrixTargets) {
   std::mt19937 rng(22);
   const auto s = sim::industrial(rng, HandEyeSetup::kEyeToHand, 15, PoseNoise{});
