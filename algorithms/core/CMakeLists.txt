@@ -3,6 +3,7 @@ add_library(weldbench_core STATIC
   cloud.cpp
   error.cpp
   json_input.cpp
+  json_output.cpp
   number_text.cpp
   params.cpp
   pose_convention.cpp

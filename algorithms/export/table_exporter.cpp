@@ -12,6 +12,7 @@
 // radians. Approach and retreat points are the program's business, not the table's.
 #include <sstream>
 
+#include "algorithms/core/json_output.h"
 #include "algorithms/core/pose_convention.h"
 #include "algorithms/export/export_common.h"
 
@@ -114,7 +115,7 @@ class JsonExporter : public Exporter {
     j.erase("welds");
     if (!notes.empty()) j["warnings"] = headerNotes(notes, 0);
     j["poses"] = poses;
-    out.files.push_back({".json", j.dump(2) + "\n"});
+    out.files.push_back({".json", dumpJson(j) + "\n"});
     return out;
   }
 };

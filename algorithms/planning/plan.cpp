@@ -161,7 +161,7 @@ json planToJson(const Plan& plan) {
 }
 
 void savePlan(const Plan& plan, const std::string& path, AtomicFileSet& files) {
-  files.add(path, planToJson(plan).dump(2) + "\n");
+  files.add(path, dumpJson(planToJson(plan)) + "\n");
 }
 
 void savePlan(const Plan& plan, const std::string& path) {

@@ -6,6 +6,7 @@
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
 #include "algorithms/core/json_input.h"
+#include "algorithms/core/json_output.h"
 
 namespace wb {
 
@@ -56,7 +57,7 @@ nlohmann::json recipeToJson(const Recipe& recipe) {
 }
 
 void saveRecipe(const Recipe& recipe, const std::string& path) {
-  writeFileAtomically(path, recipeToJson(recipe).dump(2) + "\n");
+  writeFileAtomically(path, dumpJson(recipeToJson(recipe)) + "\n");
 }
 
 void requirePointsLeft(const StageRun& run, std::size_t number, const std::string& source,

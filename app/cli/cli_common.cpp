@@ -9,6 +9,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/json_output.h"
 #include "algorithms/core/param_flags.h"
 
 namespace wb::cli {
@@ -139,7 +140,7 @@ void printStdout(const std::string& text) {
 }
 
 void emitJson(const Args& args, const nlohmann::json& result, AtomicFileSet& outputs) {
-  const std::string text = result.dump(2) + "\n";
+  const std::string text = dumpJson(result) + "\n";
   const std::string target = args.get("json", "-");
   if (target == "-")
     printStdout(text);

@@ -4,6 +4,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/json_output.h"
 #include "algorithms/planning/seam_matcher.h"
 #include "app/cli/commands.h"
 #include "calibration/pose/pose_csv.h"
@@ -42,7 +43,7 @@ int addModel(const Args& args) {
   lib.models.push_back(m);
   AtomicFileSet files;
   checkOutputs(args, {{lib_path, "--models"}});
-  files.add(lib_path, seamModelLibraryToJson(lib).dump(2) + "\n");
+  files.add(lib_path, dumpJson(seamModelLibraryToJson(lib)) + "\n");
   nlohmann::json j = {{"models", lib_path},
                       {"added", name},
                       {"points", m.points.size()},

@@ -5,6 +5,7 @@
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
+#include "algorithms/core/json_output.h"
 #include "algorithms/core/param_flags.h"
 #include "algorithms/io/cloud_io.h"
 #include "algorithms/simulation/frame_simulator.h"
@@ -84,7 +85,7 @@ int runSimulate(const Args& args) {
     const SimulatedScan scan = namingFlags({&decl}, [&] { return simulate(shape, params); });
     AtomicFileSet files;  // the scan, its truth and the JSON, or none of them
     writeCloud(*scan.cloud, out, files);
-    files.add(truthPath, scan.truth.dump(2) + "\n");
+    files.add(truthPath, dumpJson(scan.truth) + "\n");
     nlohmann::json j = {
         {"shape", shape}, {"output", out}, {"truth", truthPath}, {"points", scan.cloud->size()}, {"params", params}};
     emitJson(args, j, files);
@@ -121,7 +122,7 @@ int runSimulate(const Args& args) {
     pair.truth["labels_images"] = {{"left", baseName(files[3])}, {"right", baseName(files[4])}};
     staged.add(files[3], png(pair.left.labels, files[3]));
     staged.add(files[4], png(pair.right.labels, files[4]));
-    staged.add(truthPath, pair.truth.dump(1) + "\n");
+    staged.add(truthPath, dumpJson(pair.truth, 1) + "\n");
     vision::StereoPair out;
     out.left = pair.left.frame.image;
     out.right = pair.right.frame.image;
@@ -140,7 +141,7 @@ int runSimulate(const Args& args) {
     frame.truth["image"] = baseName(files[0]);
     frame.truth["labels_image"] = baseName(files[3]);
     staged.add(files[3], png(frame.labels, files[3]));
-    staged.add(truthPath, frame.truth.dump(1) + "\n");
+    staged.add(truthPath, dumpJson(frame.truth, 1) + "\n");
     j["points"] = frame.truth["points"];
     j["image_size"] = frame.truth["image_size"];
     j["render"] = frame.truth["render"];

@@ -9,6 +9,7 @@
 
 #include <csignal>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "tests/cli/cli_fixture.h"
@@ -77,6 +78,20 @@ TEST_F(CliOutputs, SymlinkOutputIsFollowed) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::is_symlink(dir_ / "link.json"));
   expectPoints(slurp(p("real/result.json")));
+}
+
+// A Linux file name is bytes; JSON is Unicode. Before, `filter` wrote its cloud and then failed in the JSON
+// writer with exit 1 (issue 20 §3).
+TEST_F(CliOutputs, FileNameThatIsNotUtf8IsEscapedInTheJson) {
+  const std::string name = "bad\xFF\xFEname";
+  fs::copy_file(p("scan.pcd"), p(name + ".pcd"));
+  write("voxel.json", R"({"version": 1, "stages": [{"type": "voxel_grid", "leaf_mm": 2}]})");
+  const CliRun r = cli("filter '" + p(name + ".pcd") + "' --recipe " + p("voxel.json") + " -o '" +
+                       p(name + ".out.pcd") + "' --json " + p("filter.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(p(name + ".out.pcd")));
+  const nlohmann::json j = nlohmann::json::parse(slurp(p("filter.json")));
+  EXPECT_EQ(j["output"].get<std::string>(), p("bad\\xFF\\xFEname.out.pcd"));
 }
 
 TEST_F(CliOutputs, ExistingFileKeepsItsMode) {

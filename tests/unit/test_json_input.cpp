@@ -3,6 +3,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/json_input.h"
+#include "algorithms/core/json_output.h"
 
 namespace wb {
 namespace {
@@ -44,3 +45,24 @@ TEST(JsonInput, InvalidJsonNamesTheSource) {
 
 }  // namespace
 }  // namespace wb
+
+// Each byte that is not part of a valid UTF-8 sequence becomes the text \xHH (RFC 3629's rules, by hand).
+TEST(JsonOutput, TextThatIsNotUtf8IsEscaped) {
+  EXPECT_EQ(wb::validUtf8("plain"), "plain");
+  EXPECT_EQ(wb::validUtf8("Gr\xC3\xBC\xC3\x9F \xE6\xB5\x8B \xF0\x9F\x94\xA5"),
+            "Gr\xC3\xBC\xC3\x9F \xE6\xB5\x8B \xF0\x9F\x94\xA5");
+  EXPECT_EQ(wb::validUtf8("a\xFF" "b"), "a\\xFF" "b");  // split: \xFFb would be one escape
+  EXPECT_EQ(wb::validUtf8("\xC0\x80"), "\\xC0\\x80");                    // overlong NUL
+  EXPECT_EQ(wb::validUtf8("\xED\xA0\x80"), "\\xED\\xA0\\x80");           // a surrogate
+  EXPECT_EQ(wb::validUtf8("\xF4\x90\x80\x80"), "\\xF4\\x90\\x80\\x80");  // beyond U+10FFFF
+  EXPECT_EQ(wb::validUtf8("x\xE6\xB5"), "x\\xE6\\xB5");                  // cut short
+  nlohmann::json j;
+  j["file"] = "a\xFE";
+  j["list"] = {"ok", "\x80"};
+  j["k\xFF"] = 1;
+  EXPECT_THROW((void)j.dump(), nlohmann::json::type_error);
+  const nlohmann::json back = nlohmann::json::parse(wb::dumpJson(j));
+  EXPECT_EQ(back["file"], "a\\xFE");
+  EXPECT_EQ(back["list"][1], "\\x80");
+  EXPECT_EQ(back["k\\xFF"], 1);
+}
