@@ -422,4 +422,61 @@ Grade gradeWeld(const TJointResult& res, const LimitTable& table, const GradingO
   return g;
 }
 
+SpecLimits specLimits(const LimitTable& table, const std::string& quantity, const std::string& level,
+                      const GradingOptions& opt) {
+  const auto& d = table.data;
+  const auto& levels = d["levels"];
+  if (std::find(levels.begin(), levels.end(), level) == levels.end())
+    throwInput(table.source, "no level \"" + level + "\" (levels: " + levels.dump() + ")");
+  // The options a limit's basis may be: nothing of a slice's own.
+  std::map<std::string, double> basis;
+  if (opt.nominal_throat_mm > 0) basis["nominal_throat_mm"] = opt.nominal_throat_mm;
+  if (opt.nominal_leg_mm > 0) basis["nominal_leg_mm"] = opt.nominal_leg_mm;
+  const bool leg = quantity == "leg_height_mm" || quantity == "leg_width_mm";
+  SpecLimits out;
+  const std::string who = d.value("standard", table.source);
+  for (const auto& c : d["checks"]) {
+    const std::string q = c["quantity"].get<std::string>(), id = c.value("id", q);
+    const bool ge = c.value("compare", "le") == "ge";
+    // The check's quantity as an offset about a nominal: value = nominal + sign x checked quantity.
+    double nominal = 0, sign = 0;
+    const char* needs = nullptr;
+    if (q == quantity) {
+      sign = 1;
+    } else if (quantity == "throat_mm" && (q == "throat_excess_mm" || q == "throat_deficit_mm")) {
+      sign = q == "throat_excess_mm" ? 1 : -1;
+      nominal = opt.nominal_throat_mm;
+      needs = "nominal_throat_mm";
+    } else if (leg && q == "leg_undersize_mm") {
+      sign = -1;
+      nominal = opt.nominal_leg_mm;
+      needs = "nominal_leg_mm";
+    } else {
+      continue;
+    }
+    if (!c["limits"].contains(level)) continue;
+    const std::string where = who + " " + id + " (" + level + ")";
+    if (needs && !(nominal > 0)) {
+      out.notes.push_back(where + ": needs " + needs);
+      continue;
+    }
+    const Limit lm = evalLimit(c["limits"][level], basis);
+    if (lm.kind == Limit::Unlimited) continue;
+    if (lm.kind == Limit::NotChecked) {
+      out.notes.push_back(where + ": the limit depends on each slice's " +
+                          c["limits"][level].value("basis", std::string("measurement")));
+      continue;
+    }
+    const double limit = lm.kind == Limit::NotPermitted ? (ge ? 0.0 : opt.tolerance_mm) : lm.value;
+    const double value = nominal + sign * limit;
+    // An upper limit on the checked quantity bounds the measured one above when it grows with it.
+    const bool upper = (sign > 0) != ge;
+    auto& slot = upper ? out.upper : out.lower;
+    if (!slot || (upper ? value < *slot : value > *slot)) slot = value;
+    out.sources.push_back(where + ": " + (upper ? "upper " : "lower ") + num(value) +
+                          (lm.formula.empty() ? "" : " (" + lm.formula + ")"));
+  }
+  return out;
+}
+
 }  // namespace wb

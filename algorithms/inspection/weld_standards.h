@@ -20,6 +20,7 @@
 // below nominal_throat_mm), leg_undersize_mm (nominal_leg_mm minus the
 // smaller leg); bases may also be nominal_throat_mm and nominal_leg_mm.
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,5 +73,22 @@ struct Grade {
 // empty (no overall verdict) or one of the table's levels.
 Grade gradeWeld(const TJointResult& result, const LimitTable& table, const GradingOptions& options,
                 const std::string& required_level = "");
+
+// The specification limits a table sets on one measured quantity at one
+// level, for process capability (issue 22): throat_mm from the checks on
+// throat_deficit_mm / throat_excess_mm about nominal_throat_mm, leg_height_mm
+// and leg_width_mm from leg_undersize_mm about nominal_leg_mm, and any
+// quantity the table checks directly ("le" an upper limit, "ge" a lower). A
+// "not permitted" deficit or excess is the grading's tolerance_mm; a limit
+// whose basis is each slice's own measurement (convexity by face width) has
+// no one value and is left out with a note, as is a check needing an option
+// not given. InputError when the table has no such level.
+struct SpecLimits {
+  std::optional<double> lower, upper;
+  std::vector<std::string> sources;  // e.g. "ISO 5817 5213 (C): nominal 5 - 0.80"
+  std::vector<std::string> notes;    // limits left out, and why
+};
+SpecLimits specLimits(const LimitTable& table, const std::string& quantity, const std::string& level,
+                      const GradingOptions& options);
 
 }  // namespace wb

@@ -230,4 +230,45 @@ TEST(LimitTables, BadTablesAreRejectedWithTheEntryNamed) {
   EXPECT_EQ(wb::awsD11FilletTable().data["checks"].size(), 2u);
 }
 
+// Specification limits for SPC's capability, read off the tables by hand.
+TEST(SpecLimits, ThroatAboutTheNominalAtEachLevel) {
+  wb::GradingOptions o;
+  o.nominal_throat_mm = 5;
+  // C: deficit min(0.3 + 0.1 x 5, 1.0) = 0.8, excess min(1 + 0.2 x 5, 4) = 2.0.
+  auto c = wb::specLimits(wb::iso5817FilletTable(), "throat_mm", "C", o);
+  ASSERT_TRUE(c.lower && c.upper);
+  EXPECT_NEAR(*c.lower, 4.2, 1e-12);
+  EXPECT_NEAR(*c.upper, 7.0, 1e-12);
+  EXPECT_EQ(c.sources.size(), 2u);
+  // B: a deficit is not permitted (the tolerance, 0.1), excess min(1 + 0.15 x 5, 3) = 1.75.
+  auto b = wb::specLimits(wb::iso5817FilletTable(), "throat_mm", "B", o);
+  EXPECT_NEAR(*b.lower, 4.9, 1e-12);
+  EXPECT_NEAR(*b.upper, 6.75, 1e-12);
+  // D: the excess is unlimited.
+  auto d = wb::specLimits(wb::iso5817FilletTable(), "throat_mm", "D", o);
+  EXPECT_NEAR(*d.lower, 4.2, 1e-12);
+  EXPECT_FALSE(d.upper.has_value());
+  // Without a nominal there is nothing to measure the throat against.
+  auto none = wb::specLimits(wb::iso5817FilletTable(), "throat_mm", "C", {});
+  EXPECT_FALSE(none.lower || none.upper);
+  EXPECT_EQ(none.notes.size(), 2u);
+}
+
+TEST(SpecLimits, DirectChecksAndSliceBasedOnes) {
+  auto toe = wb::specLimits(wb::iso5817FilletTable(), "toe_angle_min_deg", "C", {});
+  EXPECT_NEAR(*toe.lower, 100.0, 1e-12);
+  EXPECT_FALSE(toe.upper.has_value());
+  // Convexity's limit grows with each slice's face width: no one value.
+  auto cv = wb::specLimits(wb::iso5817FilletTable(), "convexity_mm", "C", {});
+  EXPECT_FALSE(cv.lower || cv.upper);
+  ASSERT_EQ(cv.notes.size(), 1u);
+  EXPECT_NE(cv.notes[0].find("face_width_mm"), std::string::npos);
+  // AWS D1.1 undersize for a 6 mm leg: the step "under 8 mm" allows 2.5.
+  wb::GradingOptions o;
+  o.nominal_leg_mm = 6;
+  auto leg = wb::specLimits(wb::awsD11FilletTable(), "leg_height_mm", "statically loaded", o);
+  EXPECT_NEAR(*leg.lower, 3.5, 1e-12);
+  EXPECT_THROW(wb::specLimits(wb::iso5817FilletTable(), "throat_mm", "A", o), wb::InputError);
+}
+
 }  // namespace
