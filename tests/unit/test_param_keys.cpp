@@ -1,7 +1,7 @@
 // The GUI and the CLI bind to parameter declarations (their roles, their
 // named ParamDecl handles), never to a key spelled a second time: this test
-// reads every declaration's key from the sources of algorithms/ and
-// calibration/ and fails when one appears as a string literal in app/ or
+// reads every declaration's key from the sources of algorithms/,
+// calibration/ and production/ and fails when one appears as a string literal in app/ or
 // widgets/.
 #include <gtest/gtest.h>
 
@@ -116,7 +116,7 @@ const fs::path kRoot = WB_SOURCE_DIR;
 
 std::set<std::string> allDeclaredKeys() {
   std::set<std::string> keys;
-  for (const char* dir : {"algorithms", "calibration"})
+  for (const char* dir : {"algorithms", "calibration", "production"})
     for (const auto& path : sources(kRoot / dir)) {
       const auto k = declaredKeys(readText(path));
       keys.insert(k.begin(), k.end());

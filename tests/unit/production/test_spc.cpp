@@ -11,6 +11,7 @@
 
 #include "algorithms/core/error.h"
 #include "production/spc.h"
+#include "production/spc_report.h"
 
 using namespace wb::production;
 
@@ -207,4 +208,61 @@ TEST(RunRules, DescribedAndRefused) {
   EXPECT_EQ(v[0].description(), "1 point beyond 3 sigma");
   EXPECT_THROW(findRuleViolations({1, 2}, 0, 0, RuleSet::Nelson), wb::InputError);
   EXPECT_THROW(findRuleViolations({1, INFINITY}, 0, 1, RuleSet::Nelson), wb::InputError);
+}
+
+// The shared evaluation (CLI and page): a baseline of 20 points repeating 10.1 10.2 9.9 9.8 (mean 10; moving
+// ranges 0.1 0.3 ..., ten of 0.1 and nine of 0.3: MR-bar 3.7 / 19, sigma 0.17264), then a shift to 10.3, 1.74
+// sigma above. 10.2 and 9.8 are beyond 1 sigma, so the baseline breaks nothing. 1-based: 4 of 5 beyond 1 sigma
+// above completes at point 24 (points 20-24: 9.8 and four 10.3), 8 in a row beyond 1 sigma at 27 (9.8 at point
+// 20 is beyond, below), 9 on one side at 29 (points 21-29).
+TEST(SpcReport, ShiftAfterTheBaselineIsFlaggedWhereTheRulesSay) {
+  std::vector<double> x;
+  const double pattern[4] = {10.1, 10.2, 9.9, 9.8};
+  for (int i = 0; i < 20; ++i) x.push_back(pattern[i % 4]);
+  for (int i = 0; i < 12; ++i) x.push_back(10.3);
+  SpcOptions o;
+  o.baseline_count = 20;
+  o.standard = "iso5817";
+  o.grading.nominal_throat_mm = 10;  // level C: deficit min(0.3 + 0.1 x 10, 1.0) = 1.0, excess min(1 + 2, 4) = 3
+  const SpcReport r = evaluateSpc("throat_mm", x, o);
+  const double sigma = (3.7 / 19) / 1.128;
+  EXPECT_NEAR(r.limits.center, 10.0, kTol);
+  EXPECT_NEAR(r.limits.upper, 10.0 + 3 * sigma, kTol);
+  EXPECT_EQ(r.baseline_begin, 0u);
+  EXPECT_EQ(r.baseline_end, 20u);
+  std::set<std::pair<std::string, std::size_t>> first;  // each rule's first firing, 1-based
+  std::set<std::string> seen;
+  for (const auto& v : r.violations)
+    if (seen.insert(v.name()).second) first.insert({v.name(), v.index + 1});
+  using P = std::set<std::pair<std::string, std::size_t>>;
+  EXPECT_EQ(first, (P{{"nelson_6", 24}, {"nelson_8", 27}, {"nelson_2", 29}}));
+  ASSERT_TRUE(r.spec.lower && r.spec.upper);
+  EXPECT_NEAR(*r.spec.lower, 9.0, kTol);
+  EXPECT_NEAR(*r.spec.upper, 13.0, kTol);
+  ASSERT_TRUE(r.capability);
+  const double mean = (10.0 * 20 + 10.3 * 12) / 32;
+  EXPECT_NEAR(*r.capability->cpk, (mean - 9.0) / (3 * sigma), kTol);
+  EXPECT_EQ(rulesPerPoint(r)[23], "nelson_6");
+  // A given limit wins over the standard's on its side.
+  o.lsl = 9.5;
+  EXPECT_NEAR(*evaluateSpc("throat_mm", x, o).spec.lower, 9.5, kTol);
+}
+
+TEST(SpcReport, SubgroupsAndRefusals) {
+  // Subgroups of 2: (1, 3) (2, 4) (3, 5): means 2 3 4, ranges 2 2 2; R-bar 2, sigma 2 / 1.128.
+  SpcOptions o;
+  o.chart = "xbar_r";
+  o.subgroup_size = 2;
+  const SpcReport r = evaluateSpc("q", {1, 3, 2, 4, 3, 5}, o);
+  EXPECT_EQ(r.values, (std::vector<double>{2, 3, 4}));
+  EXPECT_NEAR(r.limits.upper, 3 + 1.880 * 2, kTol);
+  EXPECT_NEAR(r.spread_limits.upper, 3.267 * 2, kTol);
+  EXPECT_FALSE(r.capability.has_value());
+  EXPECT_THROW(evaluateSpc("q", {1, 2, 3}, o), wb::InputError);  // one subgroup
+  SpcOptions flat;
+  EXPECT_THROW(evaluateSpc("q", {5, 5, 5, 5}, flat), wb::InputError);
+  flat.baseline_first = 9;
+  EXPECT_THROW(evaluateSpc("q", {1, 2, 3, 4}, flat), wb::InputError);
+  EXPECT_THROW(spcOptionsFrom({{"lsl", "4,5"}}, nlohmann::json::object(), "spc"), wb::InputError);
+  EXPECT_FALSE(spcOptionsFrom({{"lsl", " "}}, nlohmann::json::object(), "spc").lsl.has_value());
 }
