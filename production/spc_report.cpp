@@ -62,7 +62,7 @@ const StageDecl& spcDecl() {
               .byDefault("")
               .help(QT_TRANSLATE_NOOP("wb::Params",
                                       "In the quantity's unit; empty = none, or the standard's when one is chosen.")),
-          Param::choice("standard", {"none", "iso5817", "aws_d1_1"})
+          Param::choice("spec_standard", {"none", "iso5817", "aws_d1_1"})
               .label(QT_TRANSLATE_NOOP("wb::Params", "Limits from"))
               .choiceLabels({QT_TRANSLATE_NOOP("wb::Params", "Given limits only"),
                              QT_TRANSLATE_NOOP("wb::Params", "ISO 5817 at the quality level"),
@@ -98,7 +98,7 @@ SpcOptions spcOptionsFrom(const nlohmann::json& spc, const nlohmann::json& gradi
   o.baseline_count = spc.value("baseline_count", std::size_t(0));
   o.lsl = limitText(spc, "lsl", source);
   o.usl = limitText(spc, "usl", source);
-  o.standard = spc.value("standard", o.standard);
+  o.standard = spc.value("spec_standard", o.standard);
   o.grading = gradingOptionsFrom(grading);
   return o;
 }

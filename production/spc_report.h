@@ -17,7 +17,7 @@
 namespace wb::production {
 
 // Type "spc": chart, subgroup_size, rule_set, baseline_first, baseline_count,
-// lsl, usl (text: a number, or empty for none), standard (none, iso5817, aws_d1_1).
+// lsl, usl (text: a number, or empty for none), spec_standard (none, iso5817, aws_d1_1).
 const StageDecl& spcDecl();
 
 struct SpcOptions {
