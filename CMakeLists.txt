@@ -53,6 +53,7 @@ target_compile_options(weldbench_warnings INTERFACE -Wall -Wextra -Wno-unused-pa
 
 add_subdirectory(algorithms)
 add_subdirectory(calibration)
+add_subdirectory(production)
 if(WELDBENCH_BUILD_GUI)
   add_subdirectory(translations)
   add_subdirectory(widgets)

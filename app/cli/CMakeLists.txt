@@ -18,7 +18,9 @@ add_executable(weldbench-cli
   cmd_match.cpp
   cmd_segment.cpp
   plan_frame_options.cpp
+  cmd_production.cpp
 )
 target_link_libraries(weldbench-cli PRIVATE weldbench_algorithms weldbench_warnings)
-target_link_libraries(weldbench-cli PRIVATE weldbench_calibration)
+target_link_libraries(weldbench-cli PRIVATE weldbench_calibration weldbench_production)
+target_compile_definitions(weldbench-cli PRIVATE WB_VERSION="${PROJECT_VERSION}")
 install(TARGETS weldbench-cli RUNTIME DESTINATION bin)

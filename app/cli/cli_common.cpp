@@ -71,7 +71,7 @@ std::string flagsNamedIn(const std::string& message, const std::vector<const Sta
 
 bool isFlagOption(std::string key) {
   std::replace(key.begin(), key.end(), '-', '_');
-  static const std::vector<std::string> flags = {"drop_zeros", "keep_organized"};
+  static const std::vector<std::string> flags = {"drop_zeros", "keep_organized", "once"};
   return std::find(flags.begin(), flags.end(), key) != flags.end();
 }
 

@@ -18,6 +18,9 @@ struct Command {
   std::string (*help)();
 };
 
+// Every command, in the order `weldbench-cli --help` lists them.
+const std::vector<Command>& commandTable();
+
 int runInfo(const Args&);
 std::string helpInfo();
 int runFilter(const Args&);
@@ -48,6 +51,10 @@ int runMatch(const Args&);
 std::string helpMatch();
 int runSegment(const Args&);
 std::string helpSegment();
+int runRunJob(const Args&);
+std::string helpRunJob();
+int runWatch(const Args&);
+std::string helpWatch();
 
 // Options shared by every command that reads a cloud.
 std::string readOptionsHelp();

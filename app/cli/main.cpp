@@ -13,10 +13,9 @@
 #include "algorithms/core/error.h"
 #include "app/cli/commands.h"
 
-namespace {
+namespace wb::cli {
 
-const std::vector<wb::cli::Command>& commands() {
-  using namespace wb::cli;
+const std::vector<Command>& commandTable() {
   static const std::vector<Command> table = {
       {"info", "counts, bounds, fields, mean spacing, NaNs dropped, unit guess", runInfo, helpInfo},
       {"filter", "run a recipe on a scan and write the resulting cloud", runFilter, helpFilter},
@@ -42,9 +41,19 @@ const std::vector<wb::cli::Command>& commands() {
       {"segment", "weld seam pixels found by the segmentation network: mask, ROI, confidence, skeleton, 3-D points",
        runSegment, helpSegment},
       {"ucs", "cone-block user frame: cone apexes, camera_T_ucs, with taught points base_T_camera", runUcs, helpUcs},
+      {"run-job", "a production job on scans: each inspected, its report written, its record in the results database",
+       runRunJob, helpRunJob},
+      {"watch", "a production job on a folder: each new complete scan inspected, recorded, moved to done/ or failed/",
+       runWatch, helpWatch},
   };
   return table;
 }
+
+}  // namespace wb::cli
+
+namespace {
+
+const std::vector<wb::cli::Command>& commands() { return wb::cli::commandTable(); }
 
 std::string usage() {
   std::string u = "usage: weldbench-cli COMMAND [ARGS] [--json FILE|-]\n\ncommands:\n";
