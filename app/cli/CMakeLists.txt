@@ -19,6 +19,7 @@ add_executable(weldbench-cli
   cmd_segment.cpp
   plan_frame_options.cpp
   cmd_production.cpp
+  cmd_spc.cpp
 )
 target_link_libraries(weldbench-cli PRIVATE weldbench_algorithms weldbench_warnings)
 target_link_libraries(weldbench-cli PRIVATE weldbench_calibration weldbench_production)

@@ -55,6 +55,8 @@ int runRunJob(const Args&);
 std::string helpRunJob();
 int runWatch(const Args&);
 std::string helpWatch();
+int runSpc(const Args&);
+std::string helpSpc();
 
 // Options shared by every command that reads a cloud.
 std::string readOptionsHelp();

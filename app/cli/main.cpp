@@ -45,6 +45,8 @@ const std::vector<Command>& commandTable() {
        runRunJob, helpRunJob},
       {"watch", "a production job on a folder: each new complete scan inspected, recorded, moved to done/ or failed/",
        runWatch, helpWatch},
+      {"spc", "control chart, run rules and capability of one recorded quantity from the results database", runSpc,
+       helpSpc},
   };
   return table;
 }
