@@ -1,5 +1,6 @@
 #include "production/results_store.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -65,6 +66,42 @@ std::string utcNow() {
 
 bool isSliceQuantity(const std::string& quantity) {
   return quantity.find("slices[]") != std::string::npos || quantity.find("sections[]") != std::string::npos;
+}
+
+namespace {
+std::vector<std::string> sortedUnique(std::vector<std::string> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+}  // namespace
+
+std::vector<std::string> ResultsStore::partTypes() {
+  std::vector<std::string> out;
+  for (const auto& id : inspectionIds())
+    if (const auto r = inspection(id)) out.push_back(r->part_type);
+  return sortedUnique(out);
+}
+
+std::vector<std::string> ResultsStore::stationsOf(const std::string& part_type) {
+  std::vector<std::string> out;
+  for (const auto& id : inspectionIds())
+    if (const auto r = inspection(id); r && r->part_type == part_type) out.push_back(r->station);
+  return sortedUnique(out);
+}
+
+std::vector<std::string> ResultsStore::quantitiesOf(const std::string& part_type) {
+  std::vector<std::string> measured, sliced;
+  for (const auto& id : inspectionIds()) {
+    const auto r = inspection(id);
+    if (!r || r->part_type != part_type) continue;
+    for (const auto& m : r->measurements) measured.push_back(m.quantity);
+    for (const auto& s : r->slices) sliced.push_back(s.quantity);
+  }
+  measured = sortedUnique(measured);
+  sliced = sortedUnique(sliced);
+  measured.insert(measured.end(), sliced.begin(), sliced.end());
+  return measured;
 }
 
 }  // namespace wb::production

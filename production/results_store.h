@@ -115,6 +115,12 @@ class ResultsStore {
   // Every inspection id, by inspection time then id.
   virtual std::vector<std::string> inspectionIds() = 0;
   virtual std::vector<SeriesPoint> series(const SeriesQuery& q) = 0;
+  // What there is to chart (Tools > Production records' choices), sorted: the part types; a part type's
+  // stations; its quantities (measurements, then slice series such as "slices[].throat_mm"). The defaults
+  // read every inspection; a backend answers them with one query.
+  virtual std::vector<std::string> partTypes();
+  virtual std::vector<std::string> stationsOf(const std::string& part_type);
+  virtual std::vector<std::string> quantitiesOf(const std::string& part_type);
   virtual int schemaVersion() = 0;
   // Sends what a spool holds (PostgreSQL); the number of inspections still
   // waiting in it afterwards. 0 for a store without a spool.

@@ -366,4 +366,32 @@ void SqliteStore::remove(const std::string& id) {
   s.text(1, id).run();
 }
 
+std::vector<std::string> SqliteStore::partTypes() {
+  Statement s(db_, "SELECT DISTINCT part_type FROM inspections ORDER BY part_type", path_);
+  std::vector<std::string> out;
+  while (s.step()) out.push_back(s.col(0));
+  return out;
+}
+
+std::vector<std::string> SqliteStore::stationsOf(const std::string& part_type) {
+  Statement s(db_, "SELECT DISTINCT station FROM inspections WHERE part_type = ?1 ORDER BY station", path_);
+  s.text(1, part_type);
+  std::vector<std::string> out;
+  while (s.step()) out.push_back(s.col(0));
+  return out;
+}
+
+std::vector<std::string> SqliteStore::quantitiesOf(const std::string& part_type) {
+  std::vector<std::string> out;
+  for (const char* table : {"measurements", "slice_series"}) {
+    Statement s(db_,
+                std::string("SELECT DISTINCT m.quantity FROM ") + table +
+                    " m JOIN inspections i ON i.id = m.inspection_id WHERE i.part_type = ?1 ORDER BY m.quantity",
+                path_);
+    s.text(1, part_type);
+    while (s.step()) out.push_back(s.col(0));
+  }
+  return out;
+}
+
 }  // namespace wb::production

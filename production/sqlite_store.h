@@ -24,6 +24,9 @@ class SqliteStore : public ResultsStore {
   std::optional<InspectionRecord> inspection(const std::string& id) override;
   std::vector<std::string> inspectionIds() override;
   std::vector<SeriesPoint> series(const SeriesQuery& q) override;
+  std::vector<std::string> partTypes() override;
+  std::vector<std::string> stationsOf(const std::string& part_type) override;
+  std::vector<std::string> quantitiesOf(const std::string& part_type) override;
   int schemaVersion() override;
   std::string describe() const override { return "sqlite:" + path_; }
 

@@ -66,6 +66,14 @@ TEST_F(SpcCli, IndividualsChartOfARecordedSeries) {
     record(store, "T6", "cell-2", {50, 60, 70}, 100);  // another station: filtered out below
     record(store, "T8", "cell-1", {1, 2, 3}, 200);     // another part type
   }
+  {
+    // What the page offers to chart.
+    SqliteStore store(p("records.sqlite"));
+    EXPECT_EQ(store.partTypes(), (std::vector<std::string>{"T6", "T8"}));
+    EXPECT_EQ(store.stationsOf("T6"), (std::vector<std::string>{"cell-1", "cell-2"}));
+    EXPECT_EQ(store.quantitiesOf("T8"), (std::vector<std::string>{"angle_deg", "throat_mm"}));
+    EXPECT_EQ(store.ResultsStore::quantitiesOf("T8"), store.quantitiesOf("T8"));  // the generic way agrees
+  }
   const auto r = cli("spc " + p("records.sqlite") +
                      " --part-type T6 --quantity throat_mm --station cell-1 --lsl 8 --usl 16 --csv " + p("points.csv") +
                      " --json -");
