@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "algorithms/core/error.h"
 #include "algorithms/core/number_text.h"
@@ -155,6 +156,30 @@ std::vector<std::string> rulesPerPoint(const SpcReport& report) {
   for (const auto& v : report.violations)
     if (v.index < out.size()) out[v.index] += (out[v.index].empty() ? "" : ", ") + v.name();
   return out;
+}
+
+namespace {
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+}  // namespace
+
+std::string spcPointsCsv(const SpcReport& report, const std::vector<SeriesPoint>& series, const SpcOptions& o) {
+  const std::vector<std::string> rules = rulesPerPoint(report);
+  const std::size_t per_point = o.chart == "xbar_r" ? std::size_t(o.subgroup_size) : 1;
+  std::ostringstream csv;
+  csv << "point,value,inspection_id,part_id,inspected_at,station,rules\n";
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const std::size_t point = i / per_point;
+    if (point >= report.values.size()) break;
+    const auto& p = series[i];
+    csv << point + 1 << ',' << formatNumber(p.value) << ',' << p.inspection_id << ',' << csvField(p.part_id) << ','
+        << p.inspected_at << ',' << csvField(p.station) << ',' << csvField(rules[point]) << '\n';
+  }
+  return csv.str();
 }
 
 nlohmann::json spcReportJson(const SpcReport& r, const SpcOptions& o) {

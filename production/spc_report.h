@@ -12,6 +12,7 @@
 
 #include "algorithms/core/params.h"
 #include "algorithms/inspection/weld_standards.h"
+#include "production/results_store.h"
 #include "production/spc.h"
 
 namespace wb::production {
@@ -53,6 +54,10 @@ SpcReport evaluateSpc(const std::string& quantity, const std::vector<double>& va
 
 // The rules a chart point completes, joined ("nelson_2, nelson_5"), "" for none: one string per point.
 std::vector<std::string> rulesPerPoint(const SpcReport& report);
+
+// The series' points as CSV (point, value, inspection_id, part_id, inspected_at, station, rules), `point` the
+// 1-based chart point each belongs to (its subgroup for X-bar / R; a trailing partial subgroup is left out).
+std::string spcPointsCsv(const SpcReport& report, const std::vector<SeriesPoint>& series, const SpcOptions& options);
 
 // The report as the CLI's JSON (keys in README "spc").
 nlohmann::json spcReportJson(const SpcReport& report, const SpcOptions& options);

@@ -1,7 +1,6 @@
 // weldbench-cli spc: a control chart, run rules and capability of one recorded
 // quantity from the results database (issue 22 §3).
 #include <filesystem>
-#include <sstream>
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
@@ -18,13 +17,6 @@ namespace {
 const std::vector<const StageDecl*>& spcDecls() {
   static const std::vector<const StageDecl*> d = {&production::spcDecl(), &gradingDecl()};
   return d;
-}
-
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
 }
 
 }  // namespace
@@ -112,19 +104,7 @@ int runSpc(const Args& args) {
     v["inspected_at"] = p.inspected_at;
   }
   AtomicFileSet files;
-  if (args.has("csv")) {
-    const std::vector<std::string> rules = production::rulesPerPoint(report);
-    std::ostringstream csv;
-    csv << "point,value,inspection_id,part_id,inspected_at,station,rules\n";
-    for (std::size_t i = 0; i < series.size(); ++i) {
-      const std::size_t point = i / per_point;
-      if (point >= report.values.size()) break;  // a trailing partial subgroup is not charted
-      const auto& p = series[i];
-      csv << point + 1 << ',' << formatNumber(p.value) << ',' << p.inspection_id << ',' << csvField(p.part_id) << ','
-          << p.inspected_at << ',' << csvField(p.station) << ',' << csvField(rules[point]) << '\n';
-    }
-    files.add(args.get("csv"), csv.str());
-  }
+  if (args.has("csv")) files.add(args.get("csv"), production::spcPointsCsv(report, series, options));
   emitJson(args, j, files);
   return kExitOk;
 }
