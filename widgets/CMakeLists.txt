@@ -47,6 +47,8 @@ add_library(weldbench_widgets STATIC
   charts/groove_section_view.h
   charts/series_chart.cpp
   charts/series_chart.h
+  charts/control_chart.cpp
+  charts/control_chart.h
   message_label.cpp
   panel_scroll_area.cpp
   panel_scroll_area.h

@@ -473,8 +473,13 @@ SpecLimits specLimits(const LimitTable& table, const std::string& quantity, cons
     const bool upper = (sign > 0) != ge;
     auto& slot = upper ? out.upper : out.lower;
     if (!slot || (upper ? value < *slot : value > *slot)) slot = value;
-    out.sources.push_back(where + ": " + (upper ? "upper " : "lower ") + num(value) +
-                          (lm.formula.empty() ? "" : " (" + lm.formula + ")"));
+    const std::string formula = lm.kind == Limit::NotPermitted ? "not permitted beyond the tolerance " + num(limit)
+                                : lm.formula.empty()           ? num(limit)
+                                                               : lm.formula;
+    out.sources.push_back(
+        where + ": " + (upper ? "upper " : "lower ") + num(value) +
+        (needs ? std::string(" = nominal ") + num(nominal) + (sign > 0 ? " + " : " - ") + "(" + formula + ")"
+               : " (" + formula + ")"));
   }
   return out;
 }

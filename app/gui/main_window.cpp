@@ -4,6 +4,7 @@
 #include "app/gui/tools/handeye/handeye_page.h"
 #include "app/gui/tools/inspection/inspection_page.h"
 #include "app/gui/tools/planning/planning_page.h"
+#include "app/gui/tools/production/production_page.h"
 #include "app/gui/tools/segment/segment_page.h"
 #include "app/gui/tools/ucs/ucs_page.h"
 
@@ -211,6 +212,9 @@ void MainWindow::createActions() {
   inspectionAction_ = new QAction(this);
   inspectionAction_->setObjectName(QStringLiteral("inspectionAction"));
   connect(inspectionAction_, &QAction::triggered, this, &MainWindow::showInspectionPage);
+  productionAction_ = new QAction(this);
+  productionAction_->setObjectName(QStringLiteral("productionAction"));
+  connect(productionAction_, &QAction::triggered, this, &MainWindow::showProductionPage);
 
   mouseKeysAction_ = new QAction(this);
   mouseKeysAction_->setObjectName(QStringLiteral("mouseKeysAction"));
@@ -278,6 +282,7 @@ void MainWindow::createMenus() {
   toolsMenu_->addAction(segmentAction_);
   toolsMenu_->addAction(ucsAction_);
   toolsMenu_->addAction(inspectionAction_);
+  toolsMenu_->addAction(productionAction_);
 
   settingsMenu_ = menuBar()->addMenu(QString());
   settingsMenu_->setObjectName(QStringLiteral("settingsMenu"));
@@ -419,6 +424,9 @@ void MainWindow::retranslateUi() {
          "with the frame's cloud, the seam's 3-D points"));
   ucsAction_->setText(tr("&User frame from cone blocks…"));
   inspectionAction_->setText(tr("&T-joint inspection…"));
+  productionAction_->setText(tr("P&roduction records…"));
+  productionAction_->setToolTip(
+      tr("Control charts of the inspections a production job recorded: trends, run rules and capability"));
   toolsMenu_->setTitle(tr("&Tools"));
   editMenu_->setTitle(tr("&Edit"));
   workbenchDock_->setWindowTitle(tr("Workbench"));
@@ -917,6 +925,22 @@ QWidget* MainWindow::showUcsPage() {
   ucsWindow_->show();
   ucsWindow_->raise();
   return ucsWindow_;
+}
+
+QWidget* MainWindow::showProductionPage() {
+  if (!productionWindow_) {
+    auto* page = new ProductionPage(this);
+    productionWindow_ = page;
+    page->setWindowFlag(Qt::Window);
+    page->resize(1500, 950);
+    // A chart point's report (HTML, JSON or PDF) in the desktop's viewer.
+    connect(page, &ProductionPage::reportRequested, this,
+            [](const QString& path) { QDesktopServices::openUrl(QUrl::fromLocalFile(path)); });
+  }
+  productionWindow_->setWindowTitle(tr("Production records"));
+  productionWindow_->show();
+  productionWindow_->raise();
+  return productionWindow_;
 }
 
 QWidget* MainWindow::showInspectionPage() {

@@ -58,6 +58,7 @@ class MainWindow : public QMainWindow {
   QWidget* showUcsPage();
   // Tools > T-joint inspection…: the inspection page on the shown scan, in its own window.
   QWidget* showInspectionPage();
+  QWidget* showProductionPage();
   static constexpr int kMaxRecentFiles = 8;
 
   explicit MainWindow(QWidget* parent = nullptr);
@@ -184,6 +185,8 @@ class MainWindow : public QMainWindow {
   QWidget* ucsWindow_ = nullptr;
   QAction* inspectionAction_ = nullptr;
   QWidget* inspectionWindow_ = nullptr;
+  QAction* productionAction_ = nullptr;
+  QWidget* productionWindow_ = nullptr;
 
   QMenu* fileMenu_ = nullptr;
   QMenu* recentMenu_ = nullptr;

@@ -101,6 +101,13 @@ target_compile_definitions(test_gui_segment_page PRIVATE WB_CLI_PATH="$<TARGET_F
   WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_gui_segment_page weldbench-cli)
 wb_add_gui_test(gui_segment_page $<TARGET_FILE:test_gui_segment_page>)
+# Production records (issue 22 §3): the bundled drifting T-joint records charted from the Tools menu, against the
+# CLI's spc (limits, flags, capability, CSV), a flagged point's report, refusals.
+wb_gui_test_executable(test_gui_production_page test_production_page.cpp gui_test_support.cpp gui_test_support.h)
+target_compile_definitions(test_gui_production_page PRIVATE WB_CLI_PATH="$<TARGET_FILE:weldbench-cli>"
+  WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_gui_production_page weldbench-cli)
+wb_add_gui_test(gui_production_page $<TARGET_FILE:test_gui_production_page>)
 # The image view of a frame beside the 3-D view (issue 14 item 5): the pipe frame opened through the main window, a
 # clicked pixel's point against the PCD's, a picked point's pixel against K p, a simulated stereo pair rectified.
 wb_gui_test_executable(test_gui_frame_view test_frame_view.cpp gui_test_support.cpp gui_test_support.h view_projection.h)

@@ -33,8 +33,11 @@ add_library(weldbench_tools STATIC
   inspection/tjoint_drawing.h
   inspection/tjoint_pdf.cpp
   inspection/tjoint_pdf.h
+  # Production records: control charts of a results database (issue 22).
+  production/production_page.cpp
+  production/production_page.h
 )
 set_target_properties(weldbench_tools PROPERTIES AUTOMOC ON)
 target_link_libraries(weldbench_tools
-  PUBLIC weldbench_widgets weldbench_calibration
+  PUBLIC weldbench_widgets weldbench_calibration weldbench_production
   PRIVATE weldbench_warnings)
