@@ -122,3 +122,11 @@ target_link_libraries(segment_accuracy PRIVATE weldbench_vision weldbench_simula
 target_compile_definitions(segment_accuracy PRIVATE WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME segment_accuracy COMMAND segment_accuracy)
 set_tests_properties(segment_accuracy PROPERTIES LABELS bench)
+
+# The Production records chart's redraw over 100,000 records (issue 22), offscreen.
+if(TARGET weldbench_widgets)
+  add_executable(bench_control_chart bench_control_chart.cpp)
+  target_link_libraries(bench_control_chart PRIVATE weldbench_widgets benchmark::benchmark weldbench_warnings)
+  add_test(NAME bench_control_chart COMMAND bench_control_chart)
+  set_tests_properties(bench_control_chart PROPERTIES LABELS bench)
+endif()
