@@ -3,7 +3,7 @@
 # in the static library weldbench_translations (app/gui/language.cpp loads it).
 #
 # `ninja update_translations` reruns lupdate over app/gui, widgets,
-# algorithms and calibration (the QT_TRANSLATE_NOOP("wb::Params", ...) labels
+# algorithms, calibration and production (the QT_TRANSLATE_NOOP("wb::Params", ...) labels
 # of the stage declarations), adding new strings as unfinished; translate them
 # in Qt Linguist (`linguist translations/weldbench_de.ts`) or by editing the
 # XML. Unfinished strings show in English.
@@ -32,8 +32,8 @@ target_link_libraries(weldbench_translations PUBLIC Qt5::Core)
 add_custom_target(update_translations
   COMMAND Qt5::lupdate -recursive -locations none -extensions cpp,h -I ${PROJECT_SOURCE_DIR}
           ${PROJECT_SOURCE_DIR}/app/gui ${PROJECT_SOURCE_DIR}/widgets ${PROJECT_SOURCE_DIR}/algorithms
-          ${PROJECT_SOURCE_DIR}/calibration
+          ${PROJECT_SOURCE_DIR}/calibration ${PROJECT_SOURCE_DIR}/production
           -ts ${WB_TS_FILES}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  COMMENT "lupdate: app/gui, widgets, algorithms, calibration -> translations/*.ts"
+  COMMENT "lupdate: app/gui, widgets, algorithms, calibration, production -> translations/*.ts"
   VERBATIM)

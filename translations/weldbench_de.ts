@@ -102,6 +102,41 @@
     </message>
 </context>
 <context>
+    <name>wb::ControlChart</name>
+    <message>
+        <source>UCL</source>
+        <translation>OEG</translation>
+    </message>
+    <message>
+        <source>LCL</source>
+        <translation>UEG</translation>
+    </message>
+    <message>
+        <source>CL</source>
+        <translation>ML</translation>
+    </message>
+    <message>
+        <source>USL</source>
+        <translation>OSG</translation>
+    </message>
+    <message>
+        <source>LSL</source>
+        <translation>USG</translation>
+    </message>
+    <message>
+        <source>USL %1 ↑</source>
+        <translation>OSG %1 ↑</translation>
+    </message>
+    <message>
+        <source>LSL %1 ↓</source>
+        <translation>USG %1 ↓</translation>
+    </message>
+    <message>
+        <source>Point %1: %2</source>
+        <translation>Punkt %1: %2</translation>
+    </message>
+</context>
+<context>
     <name>wb::ExportDialog</name>
     <message>
         <source>Export robot program</source>
@@ -1322,6 +1357,18 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>%1 not opened: a part of the frame was not found by name (NAME.png, NAME.pcd or NAME_depth.png, NAME.yaml) and none was chosen.</source>
         <translation>%1 nicht geöffnet: Ein Teil des Frames wurde nicht über den Namen gefunden (NAME.png, NAME.pcd oder NAME_depth.png, NAME.yaml), und keiner wurde gewählt.</translation>
+    </message>
+    <message>
+        <source>P&amp;roduction records…</source>
+        <translation>P&amp;roduktionsdaten…</translation>
+    </message>
+    <message>
+        <source>Control charts of the inspections a production job recorded: trends, run rules and capability</source>
+        <translation>Regelkarten der Prüfungen, die ein Produktionsauftrag aufgezeichnet hat: Trends, Regeln und Prozessfähigkeit</translation>
+    </message>
+    <message>
+        <source>Production records</source>
+        <translation>Produktionsdaten</translation>
     </message>
 </context>
 <context>
@@ -4070,6 +4117,110 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Z flipped (Z = (PC−PA) × (PB−PA))</source>
         <translation>Z umgedreht (Z = (PC−PA) × (PB−PA))</translation>
     </message>
+    <message>
+        <source>Control chart</source>
+        <translation>Regelkarte</translation>
+    </message>
+    <message>
+        <source>A Shewhart control chart of one recorded quantity with run rules and process capability.</source>
+        <translation>Eine Shewhart-Regelkarte einer aufgezeichneten Größe mit Regeln und Prozessfähigkeit.</translation>
+    </message>
+    <message>
+        <source>Chart</source>
+        <translation>Karte</translation>
+    </message>
+    <message>
+        <source>Individuals and moving range</source>
+        <translation>Einzelwerte und gleitende Spannweite</translation>
+    </message>
+    <message>
+        <source>X-bar and R</source>
+        <translation>X-quer und R</translation>
+    </message>
+    <message>
+        <source>One point per inspection; sigma from the moving range.</source>
+        <translation>Ein Punkt je Prüfung; Sigma aus der gleitenden Spannweite.</translation>
+    </message>
+    <message>
+        <source>One point per subgroup of consecutive inspections; sigma from the mean range.</source>
+        <translation>Ein Punkt je Untergruppe aufeinanderfolgender Prüfungen; Sigma aus der mittleren Spannweite.</translation>
+    </message>
+    <message>
+        <source>Which Shewhart chart to draw.</source>
+        <translation>Welche Shewhart-Karte gezeichnet wird.</translation>
+    </message>
+    <message>
+        <source>Subgroup size</source>
+        <translation>Untergruppengröße</translation>
+    </message>
+    <message>
+        <source>Consecutive inspections per subgroup of the X-bar and R chart.</source>
+        <translation>Aufeinanderfolgende Prüfungen je Untergruppe der X-quer/R-Karte.</translation>
+    </message>
+    <message>
+        <source>Run rules</source>
+        <translation>Regeln</translation>
+    </message>
+    <message>
+        <source>Nelson (8 rules)</source>
+        <translation>Nelson (8 Regeln)</translation>
+    </message>
+    <message>
+        <source>Western Electric (4 rules)</source>
+        <translation>Western Electric (4 Regeln)</translation>
+    </message>
+    <message>
+        <source>The rules that flag a process out of control.</source>
+        <translation>Die Regeln, die einen Prozess als außer Kontrolle markieren.</translation>
+    </message>
+    <message>
+        <source>Baseline from</source>
+        <translation>Basis ab</translation>
+    </message>
+    <message>
+        <source>The first chart point (1 = the oldest) of the stretch the control limits are computed from.</source>
+        <translation>Der erste Kartenpunkt (1 = der älteste) des Abschnitts, aus dem die Eingriffsgrenzen berechnet werden.</translation>
+    </message>
+    <message>
+        <source>Baseline points</source>
+        <translation>Basispunkte</translation>
+    </message>
+    <message>
+        <source>How many chart points the control limits come from; 0 = all from the first.</source>
+        <translation>Aus wie vielen Kartenpunkten die Eingriffsgrenzen stammen; 0 = alle ab dem ersten.</translation>
+    </message>
+    <message>
+        <source>Lower specification limit</source>
+        <translation>Untere Spezifikationsgrenze</translation>
+    </message>
+    <message>
+        <source>In the quantity&apos;s unit; empty = none, or the standard&apos;s when one is chosen.</source>
+        <translation>In der Einheit der Größe; leer = keine, oder die der Norm, wenn eine gewählt ist.</translation>
+    </message>
+    <message>
+        <source>Upper specification limit</source>
+        <translation>Obere Spezifikationsgrenze</translation>
+    </message>
+    <message>
+        <source>Limits from</source>
+        <translation>Grenzen aus</translation>
+    </message>
+    <message>
+        <source>Given limits only</source>
+        <translation>Nur angegebene Grenzen</translation>
+    </message>
+    <message>
+        <source>ISO 5817 at the quality level</source>
+        <translation>ISO 5817 in der Bewertungsgruppe</translation>
+    </message>
+    <message>
+        <source>AWS D1.1 (statically loaded)</source>
+        <translation>AWS D1.1 (statisch belastet)</translation>
+    </message>
+    <message>
+        <source>Specification limits from a weld standard&apos;s table at the level and nominal sizes (throat about the nominal throat, legs about the nominal leg).</source>
+        <translation>Spezifikationsgrenzen aus der Tabelle einer Schweißnorm bei Bewertungsgruppe und Nennmaßen (Nahtdicke um die Nenn-Nahtdicke, Schenkel um den Nenn-Schenkel).</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -4812,6 +4963,209 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Li et al. 2025&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
         <translation>Die Werte aus Li et al. 2025 stehen in den Parametern der Fugenplanung: planen Sie, um sie zu verwenden.</translation>
+    </message>
+</context>
+<context>
+    <name>wb::ProductionPage</name>
+    <message>
+        <source>Database:</source>
+        <translation>Datenbank:</translation>
+    </message>
+    <message>
+        <source>an SQLite file (records.sqlite) or postgresql://user@host/db</source>
+        <translation>eine SQLite-Datei (records.sqlite) oder postgresql://user@host/db</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Open a results database</source>
+        <translation>Ergebnisdatenbank öffnen</translation>
+    </message>
+    <message>
+        <source>SQLite databases (*.sqlite *.db);;All files (*)</source>
+        <translation>SQLite-Datenbanken (*.sqlite *.db);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Öffnen</translation>
+    </message>
+    <message>
+        <source>Part type:</source>
+        <translation>Teiletyp:</translation>
+    </message>
+    <message>
+        <source>Quantity:</source>
+        <translation>Größe:</translation>
+    </message>
+    <message>
+        <source>Station:</source>
+        <translation>Station:</translation>
+    </message>
+    <message>
+        <source>Verdict:</source>
+        <translation>Urteil:</translation>
+    </message>
+    <message>
+        <source>All</source>
+        <translation>Alle</translation>
+    </message>
+    <message>
+        <source>Passed</source>
+        <translation>Bestanden</translation>
+    </message>
+    <message>
+        <source>Failed</source>
+        <translation>Nicht bestanden</translation>
+    </message>
+    <message>
+        <source>Measured, not graded</source>
+        <translation>Gemessen, nicht bewertet</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>Von</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <source>Chart</source>
+        <translation>Karte</translation>
+    </message>
+    <message>
+        <source>Specification from the standard</source>
+        <translation>Spezifikation aus der Norm</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>CSV exportieren…</translation>
+    </message>
+    <message>
+        <source>Export the chart&apos;s points</source>
+        <translation>Punkte der Karte exportieren</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Open a results database and choose what to chart</source>
+        <translation>Ergebnisdatenbank öffnen und wählen, was dargestellt wird</translation>
+    </message>
+    <message>
+        <source>Give a database: an SQLite file or a postgresql:// connection string.</source>
+        <translation>Geben Sie eine Datenbank an: eine SQLite-Datei oder eine postgresql://-Verbindung.</translation>
+    </message>
+    <message>
+        <source>%1: no such results database</source>
+        <translation>%1: keine solche Ergebnisdatenbank</translation>
+    </message>
+    <message>
+        <source>%1: part types %2</source>
+        <translation>%1: Teiletypen %2</translation>
+    </message>
+    <message>
+        <source>%1 holds no inspections yet</source>
+        <translation>%1 enthält noch keine Prüfungen</translation>
+    </message>
+    <message>
+        <source>All stations</source>
+        <translation>Alle Stationen</translation>
+    </message>
+    <message>
+        <source>Open a results database and choose a part type and a quantity.</source>
+        <translation>Ergebnisdatenbank öffnen und einen Teiletyp und eine Größe wählen.</translation>
+    </message>
+    <message>
+        <source>A chart parameter is not valid: see the red field.</source>
+        <translation>Ein Kartenparameter ist ungültig: siehe das rote Feld.</translation>
+    </message>
+    <message>
+        <source>no recorded values of %1 for part type %2 with these filters</source>
+        <translation>keine aufgezeichneten Werte von %1 für Teiletyp %2 mit diesen Filtern</translation>
+    </message>
+    <message>
+        <source>Reading the records…</source>
+        <translation>Daten werden gelesen…</translation>
+    </message>
+    <message>
+        <source>Charting</source>
+        <translation>Darstellen</translation>
+    </message>
+    <message>
+        <source>part %1, %2, %3</source>
+        <translation>Teil %1, %2, %3</translation>
+    </message>
+    <message>
+        <source>%1: subgroup means (X-bar)</source>
+        <translation>%1: Untergruppenmittel (X-quer)</translation>
+    </message>
+    <message>
+        <source>%1: individuals</source>
+        <translation>%1: Einzelwerte</translation>
+    </message>
+    <message>
+        <source>inspections in time order; the baseline shaded</source>
+        <translation>Prüfungen in zeitlicher Reihenfolge; die Basis schattiert</translation>
+    </message>
+    <message>
+        <source>%1: subgroup ranges (R)</source>
+        <translation>%1: Untergruppenspannweiten (R)</translation>
+    </message>
+    <message>
+        <source>%1: moving range</source>
+        <translation>%1: gleitende Spannweite</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1 points&lt;/b&gt; from %2</source>
+        <translation>&lt;b&gt;%1 Punkte&lt;/b&gt; aus %2</translation>
+    </message>
+    <message>
+        <source>Centre %1, control limits %2 … %3, sigma within %4</source>
+        <translation>Mitte %1, Eingriffsgrenzen %2 … %3, Sigma innerhalb %4</translation>
+    </message>
+    <message>
+        <source>Baseline: points %1 to %2</source>
+        <translation>Basis: Punkte %1 bis %2</translation>
+    </message>
+    <message>
+        <source>Specification %1 … %2: Cp %3, Cpk %4, Pp %5, Ppk %6</source>
+        <translation>Spezifikation %1 … %2: Cp %3, Cpk %4, Pp %5, Ppk %6</translation>
+    </message>
+    <message>
+        <source>No specification limit: give one, or choose a standard and its nominal.</source>
+        <translation>Keine Spezifikationsgrenze: geben Sie eine an oder wählen Sie eine Norm und ihr Nennmaß.</translation>
+    </message>
+    <message>
+        <source>No run rule is broken: the process is in control.</source>
+        <translation>Keine Regel verletzt: Der Prozess ist unter Kontrolle.</translation>
+    </message>
+    <message>
+        <source>Out of control:</source>
+        <translation>Außer Kontrolle:</translation>
+    </message>
+    <message>
+        <source>%1 (%2): first at point %3 (part %4), points flagged %5</source>
+        <translation>%1 (%2): zuerst bei Punkt %3 (Teil %4), markierte Punkte %5</translation>
+    </message>
+    <message>
+        <source>Charted %1 of %2.</source>
+        <translation>%1 von %2 dargestellt.</translation>
+    </message>
+    <message>
+        <source>Part %1 (%2) has no report file to open.</source>
+        <translation>Teil %1 (%2) hat keine Berichtsdatei zum Öffnen.</translation>
+    </message>
+    <message>
+        <source>Opening the report of part %1.</source>
+        <translation>Bericht von Teil %1 wird geöffnet.</translation>
+    </message>
+    <message>
+        <source>Wrote %1.</source>
+        <translation>%1 geschrieben.</translation>
     </message>
 </context>
 <context>

@@ -102,6 +102,41 @@
     </message>
 </context>
 <context>
+    <name>wb::ControlChart</name>
+    <message>
+        <source>UCL</source>
+        <translation>控制上限</translation>
+    </message>
+    <message>
+        <source>LCL</source>
+        <translation>控制下限</translation>
+    </message>
+    <message>
+        <source>CL</source>
+        <translation>中心线</translation>
+    </message>
+    <message>
+        <source>USL</source>
+        <translation>规格上限</translation>
+    </message>
+    <message>
+        <source>LSL</source>
+        <translation>规格下限</translation>
+    </message>
+    <message>
+        <source>USL %1 ↑</source>
+        <translation>规格上限 %1 ↑</translation>
+    </message>
+    <message>
+        <source>LSL %1 ↓</source>
+        <translation>规格下限 %1 ↓</translation>
+    </message>
+    <message>
+        <source>Point %1: %2</source>
+        <translation>点 %1：%2</translation>
+    </message>
+</context>
+<context>
     <name>wb::ExportDialog</name>
     <message>
         <source>Export robot program</source>
@@ -1320,6 +1355,18 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>%1 not opened: a part of the frame was not found by name (NAME.png, NAME.pcd or NAME_depth.png, NAME.yaml) and none was chosen.</source>
         <translation>未打开 %1：未能按名称找到帧的某个部分（NAME.png、NAME.pcd 或 NAME_depth.png、NAME.yaml），且未选择任何文件。</translation>
+    </message>
+    <message>
+        <source>P&amp;roduction records…</source>
+        <translation>生产记录(&amp;R)…</translation>
+    </message>
+    <message>
+        <source>Control charts of the inspections a production job recorded: trends, run rules and capability</source>
+        <translation>生产作业所记录检测的控制图：趋势、判异规则与过程能力</translation>
+    </message>
+    <message>
+        <source>Production records</source>
+        <translation>生产记录</translation>
     </message>
 </context>
 <context>
@@ -4068,6 +4115,110 @@ Save it anyway, with the warning in its header?</source>
         <source>Z flipped (Z = (PC−PA) × (PB−PA))</source>
         <translation>Z 翻转（Z = (PC−PA) × (PB−PA)）</translation>
     </message>
+    <message>
+        <source>Control chart</source>
+        <translation>控制图</translation>
+    </message>
+    <message>
+        <source>A Shewhart control chart of one recorded quantity with run rules and process capability.</source>
+        <translation>一个记录量的休哈特控制图，含判异规则与过程能力。</translation>
+    </message>
+    <message>
+        <source>Chart</source>
+        <translation>图表</translation>
+    </message>
+    <message>
+        <source>Individuals and moving range</source>
+        <translation>单值与移动极差</translation>
+    </message>
+    <message>
+        <source>X-bar and R</source>
+        <translation>均值与极差</translation>
+    </message>
+    <message>
+        <source>One point per inspection; sigma from the moving range.</source>
+        <translation>每次检测一个点；西格玛由移动极差求得。</translation>
+    </message>
+    <message>
+        <source>One point per subgroup of consecutive inspections; sigma from the mean range.</source>
+        <translation>每组连续检测一个点；西格玛由平均极差求得。</translation>
+    </message>
+    <message>
+        <source>Which Shewhart chart to draw.</source>
+        <translation>绘制哪种休哈特控制图。</translation>
+    </message>
+    <message>
+        <source>Subgroup size</source>
+        <translation>子组大小</translation>
+    </message>
+    <message>
+        <source>Consecutive inspections per subgroup of the X-bar and R chart.</source>
+        <translation>均值-极差图每个子组的连续检测数。</translation>
+    </message>
+    <message>
+        <source>Run rules</source>
+        <translation>判异规则</translation>
+    </message>
+    <message>
+        <source>Nelson (8 rules)</source>
+        <translation>Nelson（8 条规则）</translation>
+    </message>
+    <message>
+        <source>Western Electric (4 rules)</source>
+        <translation>Western Electric（4 条规则）</translation>
+    </message>
+    <message>
+        <source>The rules that flag a process out of control.</source>
+        <translation>标记过程失控的规则。</translation>
+    </message>
+    <message>
+        <source>Baseline from</source>
+        <translation>基线起点</translation>
+    </message>
+    <message>
+        <source>The first chart point (1 = the oldest) of the stretch the control limits are computed from.</source>
+        <translation>用于计算控制限的区段的第一个点（1 = 最早）。</translation>
+    </message>
+    <message>
+        <source>Baseline points</source>
+        <translation>基线点数</translation>
+    </message>
+    <message>
+        <source>How many chart points the control limits come from; 0 = all from the first.</source>
+        <translation>控制限取自多少个点；0 = 从起点起的全部。</translation>
+    </message>
+    <message>
+        <source>Lower specification limit</source>
+        <translation>规格下限</translation>
+    </message>
+    <message>
+        <source>In the quantity&apos;s unit; empty = none, or the standard&apos;s when one is chosen.</source>
+        <translation>以该量的单位；留空 = 无，或在选择标准时取标准的值。</translation>
+    </message>
+    <message>
+        <source>Upper specification limit</source>
+        <translation>规格上限</translation>
+    </message>
+    <message>
+        <source>Limits from</source>
+        <translation>限值来源</translation>
+    </message>
+    <message>
+        <source>Given limits only</source>
+        <translation>仅使用给定限值</translation>
+    </message>
+    <message>
+        <source>ISO 5817 at the quality level</source>
+        <translation>按质量等级的 ISO 5817</translation>
+    </message>
+    <message>
+        <source>AWS D1.1 (statically loaded)</source>
+        <translation>AWS D1.1（静载）</translation>
+    </message>
+    <message>
+        <source>Specification limits from a weld standard&apos;s table at the level and nominal sizes (throat about the nominal throat, legs about the nominal leg).</source>
+        <translation>按等级与公称尺寸取自焊接标准表格的规格限（焊喉围绕公称焊喉，焊脚围绕公称焊脚）。</translation>
+    </message>
 </context>
 <context>
     <name>wb::PlanningPage</name>
@@ -4810,6 +4961,209 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Li et al. 2025&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
         <translation>Li 等 2025 的参数已填入坡口规划参数：点击规划以使用。</translation>
+    </message>
+</context>
+<context>
+    <name>wb::ProductionPage</name>
+    <message>
+        <source>Database:</source>
+        <translation>数据库：</translation>
+    </message>
+    <message>
+        <source>an SQLite file (records.sqlite) or postgresql://user@host/db</source>
+        <translation>SQLite 文件（records.sqlite）或 postgresql://user@host/db</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <source>Open a results database</source>
+        <translation>打开结果数据库</translation>
+    </message>
+    <message>
+        <source>SQLite databases (*.sqlite *.db);;All files (*)</source>
+        <translation>SQLite 数据库 (*.sqlite *.db);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>打开</translation>
+    </message>
+    <message>
+        <source>Part type:</source>
+        <translation>零件类型：</translation>
+    </message>
+    <message>
+        <source>Quantity:</source>
+        <translation>测量量：</translation>
+    </message>
+    <message>
+        <source>Station:</source>
+        <translation>工位：</translation>
+    </message>
+    <message>
+        <source>Verdict:</source>
+        <translation>判定：</translation>
+    </message>
+    <message>
+        <source>All</source>
+        <translation>全部</translation>
+    </message>
+    <message>
+        <source>Passed</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>Failed</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <source>Measured, not graded</source>
+        <translation>已测量，未评级</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>从</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>到</translation>
+    </message>
+    <message>
+        <source>Chart</source>
+        <translation>图表</translation>
+    </message>
+    <message>
+        <source>Specification from the standard</source>
+        <translation>来自标准的规格</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>导出 CSV…</translation>
+    </message>
+    <message>
+        <source>Export the chart&apos;s points</source>
+        <translation>导出图表的点</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Open a results database and choose what to chart</source>
+        <translation>打开结果数据库并选择要绘制的内容</translation>
+    </message>
+    <message>
+        <source>Give a database: an SQLite file or a postgresql:// connection string.</source>
+        <translation>请给出数据库：SQLite 文件或 postgresql:// 连接字符串。</translation>
+    </message>
+    <message>
+        <source>%1: no such results database</source>
+        <translation>%1：没有此结果数据库</translation>
+    </message>
+    <message>
+        <source>%1: part types %2</source>
+        <translation>%1：零件类型 %2 种</translation>
+    </message>
+    <message>
+        <source>%1 holds no inspections yet</source>
+        <translation>%1 尚无检测记录</translation>
+    </message>
+    <message>
+        <source>All stations</source>
+        <translation>全部工位</translation>
+    </message>
+    <message>
+        <source>Open a results database and choose a part type and a quantity.</source>
+        <translation>请打开结果数据库并选择零件类型和测量量。</translation>
+    </message>
+    <message>
+        <source>A chart parameter is not valid: see the red field.</source>
+        <translation>某个图表参数无效：见红色字段。</translation>
+    </message>
+    <message>
+        <source>no recorded values of %1 for part type %2 with these filters</source>
+        <translation>在这些筛选条件下，零件类型 %2 没有 %1 的记录值</translation>
+    </message>
+    <message>
+        <source>Reading the records…</source>
+        <translation>正在读取记录…</translation>
+    </message>
+    <message>
+        <source>Charting</source>
+        <translation>绘图</translation>
+    </message>
+    <message>
+        <source>part %1, %2, %3</source>
+        <translation>零件 %1，%2，%3</translation>
+    </message>
+    <message>
+        <source>%1: subgroup means (X-bar)</source>
+        <translation>%1：子组均值（X-bar）</translation>
+    </message>
+    <message>
+        <source>%1: individuals</source>
+        <translation>%1：单值</translation>
+    </message>
+    <message>
+        <source>inspections in time order; the baseline shaded</source>
+        <translation>按时间顺序的检测；基线区域带阴影</translation>
+    </message>
+    <message>
+        <source>%1: subgroup ranges (R)</source>
+        <translation>%1：子组极差（R）</translation>
+    </message>
+    <message>
+        <source>%1: moving range</source>
+        <translation>%1：移动极差</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1 points&lt;/b&gt; from %2</source>
+        <translation>&lt;b&gt;%1 个点&lt;/b&gt;，来自 %2</translation>
+    </message>
+    <message>
+        <source>Centre %1, control limits %2 … %3, sigma within %4</source>
+        <translation>中心 %1，控制限 %2 … %3，组内西格玛 %4</translation>
+    </message>
+    <message>
+        <source>Baseline: points %1 to %2</source>
+        <translation>基线：第 %1 到 %2 点</translation>
+    </message>
+    <message>
+        <source>Specification %1 … %2: Cp %3, Cpk %4, Pp %5, Ppk %6</source>
+        <translation>规格 %1 … %2：Cp %3，Cpk %4，Pp %5，Ppk %6</translation>
+    </message>
+    <message>
+        <source>No specification limit: give one, or choose a standard and its nominal.</source>
+        <translation>没有规格限：请给出一个，或选择标准及其公称值。</translation>
+    </message>
+    <message>
+        <source>No run rule is broken: the process is in control.</source>
+        <translation>未违反任何判异规则：过程受控。</translation>
+    </message>
+    <message>
+        <source>Out of control:</source>
+        <translation>失控：</translation>
+    </message>
+    <message>
+        <source>%1 (%2): first at point %3 (part %4), points flagged %5</source>
+        <translation>%1（%2）：首次出现在第 %3 点（零件 %4），标记点数 %5</translation>
+    </message>
+    <message>
+        <source>Charted %1 of %2.</source>
+        <translation>已绘制 %2 的 %1。</translation>
+    </message>
+    <message>
+        <source>Part %1 (%2) has no report file to open.</source>
+        <translation>零件 %1（%2）没有可打开的报告文件。</translation>
+    </message>
+    <message>
+        <source>Opening the report of part %1.</source>
+        <translation>正在打开零件 %1 的报告。</translation>
+    </message>
+    <message>
+        <source>Wrote %1.</source>
+        <translation>已写入 %1。</translation>
     </message>
 </context>
 <context>
