@@ -51,7 +51,10 @@ TEST(JsonOutput, TextThatIsNotUtf8IsEscaped) {
   EXPECT_EQ(wb::validUtf8("plain"), "plain");
   EXPECT_EQ(wb::validUtf8("Gr\xC3\xBC\xC3\x9F \xE6\xB5\x8B \xF0\x9F\x94\xA5"),
             "Gr\xC3\xBC\xC3\x9F \xE6\xB5\x8B \xF0\x9F\x94\xA5");
-  EXPECT_EQ(wb::validUtf8("a\xFF" "b"), "a\\xFF" "b");  // split: \xFFb would be one escape
+  EXPECT_EQ(wb::validUtf8("a\xFF"
+                          "b"),
+            "a\\xFF"
+            "b");                                                        // split: \xFFb would be one escape
   EXPECT_EQ(wb::validUtf8("\xC0\x80"), "\\xC0\\x80");                    // overlong NUL
   EXPECT_EQ(wb::validUtf8("\xED\xA0\x80"), "\\xED\\xA0\\x80");           // a surrogate
   EXPECT_EQ(wb::validUtf8("\xF4\x90\x80\x80"), "\\xF4\\x90\\x80\\x80");  // beyond U+10FFFF
