@@ -13,10 +13,6 @@ namespace wb::calib {
 
 namespace {
 
-cv::Mat cameraMatrix(const Intrinsics& k) { return (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1); }
-
-cv::Mat distortion(const Intrinsics& k) { return cv::Mat(1, 5, CV_64F, const_cast<double*>(k.dist)).clone(); }
-
 vision::CameraIntrinsics visionCamera(const cv::Mat& K, const cv::Mat& D, int width, int height) {
   vision::CameraIntrinsics c;
   cv::cv2eigen(K, c.K);
@@ -91,7 +87,7 @@ StereoCalibrationResult calibrateStereoFromDetections(const std::vector<TargetDe
   progress.checkCancelled();
 
   progress.setStep("stereo pair");
-  cv::Mat K1 = cameraMatrix(kl), D1 = distortion(kl), K2 = cameraMatrix(kr), D2 = distortion(kr);
+  cv::Mat K1 = cameraMatrix(kl), D1 = distCoeffs(kl), K2 = cameraMatrix(kr), D2 = distCoeffs(kr);
   cv::Mat R, T, E, F, perView;
   const cv::Size size(width, height);
   const cv::TermCriteria criteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 200, 1e-12);

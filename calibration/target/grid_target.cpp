@@ -644,11 +644,12 @@ std::optional<TargetDetection> detectTarget(const cv::Mat& image, const GridSpec
   return std::nullopt;
 }
 
-namespace {
 cv::Mat cameraMatrix(const Intrinsics& k) { return (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1); }
 cv::Mat distCoeffs(const Intrinsics& k) {
   return (cv::Mat_<double>(1, 5) << k.dist[0], k.dist[1], k.dist[2], k.dist[3], k.dist[4]);
 }
+
+namespace {
 void toCv(const TargetDetection& d, std::vector<cv::Point3d>& obj, std::vector<cv::Point2d>& img) {
   for (std::size_t i = 0; i < d.image_points.size(); ++i) {
     obj.emplace_back(d.object_points[i].x(), d.object_points[i].y(), d.object_points[i].z());

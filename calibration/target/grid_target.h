@@ -48,6 +48,10 @@ struct Intrinsics {
   double dist[5] = {0, 0, 0, 0, 0};
 };
 
+// The intrinsics as OpenCV takes them: the 3x3 camera matrix and the 1x5 distortion (k1 k2 p1 p2 k3), CV_64F.
+cv::Mat cameraMatrix(const Intrinsics& k);
+cv::Mat distCoeffs(const Intrinsics& k);
+
 // "fx,fy,cx,cy[,k1,k2,p1,p2,k3]" or a YAML file: OpenCV FileStorage
 // (camera_matrix / distortion_coefficients, as calibrateCamera tools write) or
 // industrial_calibration's `intrinsics: {fx, fy, cx, cy}`. Throws InputError.
