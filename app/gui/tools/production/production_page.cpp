@@ -281,7 +281,8 @@ void ProductionPage::run() {
   }
   production::SpcOptions options;
   try {
-    options = production::spcOptionsFrom(spcParams_->params(), gradingParams_->params(), "chart");
+    options = production::spcOptionsFrom(spcParams_->params(), gradingParams_->params(),
+                                         tr("Production records").toStdString());
   } catch (const InputError& e) {
     setStatus(QString::fromUtf8(e.what()), true);
     emit finished(false);
