@@ -2,9 +2,11 @@
 # database (SQLite embedded, PostgreSQL for a plant). No Qt, no VTK.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WB_SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+pkg_check_modules(WB_LIBPQ REQUIRED IMPORTED_TARGET libpq)
 
 add_library(weldbench_production STATIC
   job.cpp
+  postgres_store.cpp
   result_flattening.cpp
   results_store.cpp
   scan_folder.cpp
@@ -13,4 +15,4 @@ add_library(weldbench_production STATIC
 )
 target_include_directories(weldbench_production PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(weldbench_production PUBLIC weldbench_core nlohmann_json::nlohmann_json
-                                           PRIVATE PkgConfig::WB_SQLITE3 weldbench_warnings)
+                                           PRIVATE PkgConfig::WB_SQLITE3 PkgConfig::WB_LIBPQ weldbench_warnings)

@@ -49,9 +49,9 @@ const std::vector<std::string>& jobCommands() {
 Job loadJob(const std::string& path) {
   const nlohmann::json j = parseJson(readFile(path), path);
   if (!j.is_object()) throwInput(path, "a job is a JSON object");
-  static const std::vector<std::string> known = {"version",         "command",         "options", "part_type",
-                                                 "station",         "database",        "spool",   "reports",
-                                                 "part_id_pattern", "scan_extensions", "settle_s"};
+  static const std::vector<std::string> known = {"version",         "command",         "options",  "part_type",
+                                                 "station",         "database",        "spool",    "reports",
+                                                 "part_id_pattern", "scan_extensions", "settle_s", "durability"};
   for (auto it = j.begin(); it != j.end(); ++it)
     if (std::find(known.begin(), known.end(), it.key()) == known.end())
       throwInput(path, "unknown key \"" + it.key() + "\"");
@@ -167,6 +167,11 @@ Job loadJob(const std::string& path) {
       std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
       job.scan_extensions.push_back(s);
     }
+  }
+  if (j.contains("durability")) {
+    const std::string d = j["durability"].is_string() ? j["durability"].get<std::string>() : "";
+    if (d != "full" && d != "normal") throwInput(path, "\"durability\" must be \"full\" or \"normal\"");
+    job.durability = d == "full" ? Durability::Full : Durability::Normal;
   }
   if (j.contains("settle_s")) {
     if (!j["settle_s"].is_number() || j["settle_s"].get<double>() < 0 || j["settle_s"].get<double>() > 3600)

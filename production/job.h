@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "production/results_store.h"
+
 namespace wb::production {
 
 struct Job {
@@ -23,6 +25,7 @@ struct Job {
   std::vector<std::string> report_formats;   // "json", "html", "csv", "plan"
   std::string part_id_pattern;               // ECMAScript regex on the file name; "" = the name without extension
   std::vector<std::string> scan_extensions;  // for watch, lower case with the dot
+  Durability durability = Durability::Full;  // "durability": "full" | "normal"
   double settle_s = 2.0;                     // watch: unchanged size and mtime for this long = complete
   // sha256 of the command, its options and the bytes of every input file they name (the recipe).
   std::string recipe_hash;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "production/postgres_store.h"
 #include "production/sqlite_store.h"
 
 namespace wb::production {
@@ -45,9 +46,10 @@ bool isPostgresTarget(const std::string& target) {
   return target.rfind("postgresql://", 0) == 0 || target.rfind("postgres://", 0) == 0;
 }
 
-std::unique_ptr<ResultsStore> openResultsStore(const std::string& target, const std::string& spool_path) {
-  if (isPostgresTarget(target)) throw StoreError(target + ": PostgreSQL is not supported by this build yet");
-  return std::make_unique<SqliteStore>(target);
+std::unique_ptr<ResultsStore> openResultsStore(const std::string& target, const std::string& spool_path,
+                                               Durability durability) {
+  if (isPostgresTarget(target)) return openPostgresStore(target, spool_path, durability);
+  return std::make_unique<SqliteStore>(target, durability);
 }
 
 std::string utcNow() {

@@ -119,9 +119,20 @@ class ResultsStore {
   // Sends what a spool holds (PostgreSQL); the number of inspections still
   // waiting in it afterwards. 0 for a store without a spool.
   virtual std::size_t flushSpool() { return 0; }
+  // Why the server could not be reached the last time it was tried ("" when it answered, or for SQLite).
+  virtual std::string problem() const { return ""; }
   // "sqlite:/path/results.sqlite", "postgresql://host:port/db" (no password).
   virtual std::string describe() const = 0;
 };
+
+// When a recorded inspection is safe. Full (the default): on disk when record()
+// returns (SQLite synchronous=FULL; PostgreSQL synchronous_commit=on), so that
+// a scan moved to done/ after its record survives a power cut. Normal: safe
+// from a crash of the program at once and from a power cut within a moment
+// (SQLite WAL with synchronous=NORMAL; PostgreSQL synchronous_commit=off): no
+// wait for the disk per inspection, for re-inspecting an archive, where a
+// record lost to a power cut is written again by running the job again.
+enum class Durability { Full, Normal };
 
 // The schema version this build writes and reads (migrations up to it are applied on open).
 constexpr int kSchemaVersion = 1;
@@ -132,7 +143,8 @@ bool isPostgresTarget(const std::string& target);
 // is the SQLite file that holds the records while the server is unreachable;
 // an unreachable server is not an error then. InputError naming the target
 // for a path that cannot be opened or a database newer than this build.
-std::unique_ptr<ResultsStore> openResultsStore(const std::string& target, const std::string& spool_path = "");
+std::unique_ptr<ResultsStore> openResultsStore(const std::string& target, const std::string& spool_path = "",
+                                               Durability durability = Durability::Full);
 
 // Now as inspected_at text.
 std::string utcNow();

@@ -22,7 +22,8 @@ CREATE TABLE parts (
   PRIMARY KEY (part_type, part_id)
 );
 CREATE TABLE inspections (
-  id TEXT PRIMARY KEY,
+  seq INTEGER PRIMARY KEY,
+  id TEXT NOT NULL UNIQUE,
   part_type TEXT NOT NULL,
   part_id TEXT NOT NULL,
   inspected_at TEXT NOT NULL,
@@ -40,29 +41,28 @@ CREATE TABLE inspections (
 );
 CREATE INDEX inspections_by_time ON inspections (part_type, inspected_at);
 CREATE TABLE measurements (
-  inspection_id TEXT NOT NULL REFERENCES inspections (id) ON DELETE CASCADE,
+  inspection INTEGER NOT NULL REFERENCES inspections (seq) ON DELETE CASCADE,
   quantity TEXT NOT NULL,
   weld TEXT NOT NULL,
   value REAL NOT NULL,
-  PRIMARY KEY (inspection_id, quantity, weld)
+  PRIMARY KEY (inspection, quantity, weld)
 ) WITHOUT ROWID;
-CREATE INDEX measurements_by_quantity ON measurements (quantity);
 CREATE TABLE slice_series (
-  inspection_id TEXT NOT NULL REFERENCES inspections (id) ON DELETE CASCADE,
+  inspection INTEGER NOT NULL REFERENCES inspections (seq) ON DELETE CASCADE,
   quantity TEXT NOT NULL,
   weld TEXT NOT NULL,
   slice_values BLOB NOT NULL,
-  PRIMARY KEY (inspection_id, quantity, weld)
+  PRIMARY KEY (inspection, quantity, weld)
 ) WITHOUT ROWID;
 CREATE TABLE verdicts (
-  inspection_id TEXT NOT NULL REFERENCES inspections (id) ON DELETE CASCADE,
+  inspection INTEGER NOT NULL REFERENCES inspections (seq) ON DELETE CASCADE,
   seq INTEGER NOT NULL,
   source TEXT NOT NULL,
   standard TEXT NOT NULL,
   level TEXT NOT NULL,
   verdict TEXT NOT NULL,
   reasons TEXT NOT NULL,
-  PRIMARY KEY (inspection_id, seq)
+  PRIMARY KEY (inspection, seq)
 ) WITHOUT ROWID;
 )sql",
   };
@@ -132,7 +132,7 @@ class Statement {
 
 }  // namespace
 
-SqliteStore::SqliteStore(const std::string& path) : path_(path) {
+SqliteStore::SqliteStore(const std::string& path, Durability durability) : path_(path) {
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
                       nullptr) != SQLITE_OK) {
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
@@ -143,10 +143,11 @@ SqliteStore::SqliteStore(const std::string& path) : path_(path) {
   sqlite3_busy_timeout(db_, 60000);
   try {
     // WAL: readers never block the writer; FULL: a committed inspection survives a power cut, so that a scan
-    // moved to done/ after its commit is never one the database lost.
+    // moved to done/ after its commit is never one the database lost (see Durability).
     exec("PRAGMA journal_mode=WAL");
-    exec("PRAGMA synchronous=FULL");
+    exec(durability == Durability::Full ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
     exec("PRAGMA foreign_keys=ON");
+    exec("PRAGMA cache_size=-16384");  // 16 MiB: an inspection's pages stay cached between commits
     migrate();
   } catch (const StoreError& e) {
     sqlite3_close(db_);
@@ -218,23 +219,23 @@ RecordOutcome SqliteStore::record(const InspectionRecord& r) {
       exec("ROLLBACK");  // the part row too, if it was new (it cannot be: the inspection names it)
       return RecordOutcome::AlreadyRecorded;
     }
-    Statement m(db_, "INSERT INTO measurements (inspection_id, quantity, weld, value) VALUES (?, ?, ?, ?)", path_);
-    for (const auto& x : r.measurements) m.text(1, r.id).text(2, x.quantity).text(3, x.weld).real(4, x.value).run();
-    Statement s(db_, "INSERT INTO slice_series (inspection_id, quantity, weld, slice_values) VALUES (?, ?, ?, ?)",
-                path_);
+    const std::int64_t seq = sqlite3_last_insert_rowid(db_);
+    Statement m(db_, "INSERT INTO measurements (inspection, quantity, weld, value) VALUES (?, ?, ?, ?)", path_);
+    for (const auto& x : r.measurements) m.integer(1, seq).text(2, x.quantity).text(3, x.weld).real(4, x.value).run();
+    Statement s(db_, "INSERT INTO slice_series (inspection, quantity, weld, slice_values) VALUES (?, ?, ?, ?)", path_);
     for (const auto& x : r.slices)
-      s.text(1, r.id)
+      s.integer(1, seq)
           .text(2, x.quantity)
           .text(3, x.weld)
           .blob(4, x.values.data(), x.values.size() * sizeof(double))
           .run();
     Statement v(db_,
-                "INSERT INTO verdicts (inspection_id, seq, source, standard, level, verdict, reasons) VALUES (?, ?, ?, "
+                "INSERT INTO verdicts (inspection, seq, source, standard, level, verdict, reasons) VALUES (?, ?, ?, "
                 "?, ?, ?, ?)",
                 path_);
     for (std::size_t i = 0; i < r.verdicts.size(); ++i) {
       const auto& x = r.verdicts[i];
-      v.text(1, r.id).integer(2, std::int64_t(i)).text(3, x.source).text(4, x.standard).text(5, x.level);
+      v.integer(1, seq).integer(2, std::int64_t(i)).text(3, x.source).text(4, x.standard).text(5, x.level);
       v.text(6, x.verdict).text(7, nlohmann::json(x.reasons).dump()).run();
     }
     exec("COMMIT");
@@ -257,10 +258,11 @@ std::optional<InspectionRecord> SqliteStore::inspection(const std::string& id) {
   exec("BEGIN");
   try {
     InspectionRecord r;
+    std::int64_t seq = 0;
     {
       Statement s(db_,
                   "SELECT id, part_type, part_id, inspected_at, station, job, command, recipe_hash, software_version, "
-                  "scan_path, scan_sha256, scan_bytes, report_path, verdict FROM inspections WHERE id = ?",
+                  "scan_path, scan_sha256, scan_bytes, report_path, verdict, seq FROM inspections WHERE id = ?",
                   path_);
       s.text(1, id);
       if (!s.step()) {
@@ -281,25 +283,26 @@ std::optional<InspectionRecord> SqliteStore::inspection(const std::string& id) {
       r.scan_bytes = s.colInt(11);
       r.report_path = s.col(12);
       r.verdict = s.col(13);
+      seq = s.colInt(14);
     }
     {
-      Statement s(db_, "SELECT quantity, weld, value FROM measurements WHERE inspection_id = ? ORDER BY quantity, weld",
+      Statement s(db_, "SELECT quantity, weld, value FROM measurements WHERE inspection = ? ORDER BY quantity, weld",
                   path_);
-      s.text(1, id);
+      s.integer(1, seq);
       while (s.step()) r.measurements.push_back({s.col(0), s.col(1), s.colReal(2)});
     }
     {
-      Statement s(
-          db_, "SELECT quantity, weld, slice_values FROM slice_series WHERE inspection_id = ? ORDER BY quantity, weld",
-          path_);
-      s.text(1, id);
+      Statement s(db_,
+                  "SELECT quantity, weld, slice_values FROM slice_series WHERE inspection = ? ORDER BY quantity, weld",
+                  path_);
+      s.integer(1, seq);
       while (s.step()) r.slices.push_back({s.col(0), s.col(1), s.colDoubles(2)});
     }
     {
       Statement s(db_,
-                  "SELECT source, standard, level, verdict, reasons FROM verdicts WHERE inspection_id = ? ORDER BY seq",
+                  "SELECT source, standard, level, verdict, reasons FROM verdicts WHERE inspection = ? ORDER BY seq",
                   path_);
-      s.text(1, id);
+      s.integer(1, seq);
       while (s.step())
         r.verdicts.push_back(
             {s.col(0), s.col(1), s.col(2), s.col(3), nlohmann::json::parse(s.col(4)).get<std::vector<std::string>>()});
@@ -328,7 +331,7 @@ std::vector<SeriesPoint> SqliteStore::series(const SeriesQuery& q) {
   const bool slices = isSliceQuantity(q.quantity);
   std::string sql = std::string("SELECT i.id, i.part_id, i.inspected_at, i.station, m.weld, ") +
                     (slices ? "m.slice_values FROM slice_series m" : "m.value FROM measurements m") +
-                    " JOIN inspections i ON i.id = m.inspection_id WHERE i.part_type = ?1 AND m.quantity = ?2";
+                    " JOIN inspections i ON i.seq = m.inspection WHERE i.part_type = ?1 AND m.quantity = ?2";
   if (q.weld) sql += " AND m.weld = ?3";
   if (q.station) sql += " AND i.station = ?4";
   if (q.from) sql += " AND i.inspected_at >= ?5";

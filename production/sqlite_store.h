@@ -14,7 +14,7 @@ class SqliteStore : public ResultsStore {
  public:
   // Creates the file and the schema if needed; InputError naming the path
   // when it cannot be opened or its schema is newer than this build.
-  explicit SqliteStore(const std::string& path);
+  explicit SqliteStore(const std::string& path, Durability durability = Durability::Full);
   ~SqliteStore() override;
   SqliteStore(const SqliteStore&) = delete;
   SqliteStore& operator=(const SqliteStore&) = delete;

@@ -171,19 +171,22 @@ struct Tally {
     failed += o.verdict == "error";
   }
   nlohmann::json summary(const Job& job, ResultsStore& store, double ms) const {
-    return {{"job", job.path},
-            {"command", job.command},
-            {"part_type", job.part_type},
-            {"station", job.station},
-            {"database", store.describe()},
-            {"scans", scans},
-            {"processed", scans.size()},
-            {"recorded", recorded},
-            {"already_recorded", already},
-            {"spooled", spooled},
-            {"failed", failed},
-            {"spool_pending", store.flushSpool()},
-            {"total_ms", ms}};
+    const std::size_t pending = store.flushSpool();
+    nlohmann::json j = {{"job", job.path},
+                        {"command", job.command},
+                        {"part_type", job.part_type},
+                        {"station", job.station},
+                        {"database", store.describe()},
+                        {"scans", scans},
+                        {"processed", scans.size()},
+                        {"recorded", recorded},
+                        {"already_recorded", already},
+                        {"spooled", spooled},
+                        {"failed", failed},
+                        {"spool_pending", pending},
+                        {"total_ms", ms}};
+    if (!store.problem().empty()) j["database_problem"] = store.problem();
+    return j;
   }
 };
 
@@ -220,7 +223,7 @@ int runRunJob(const Args& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const Job job = loadJob(job_path);
   makeReportsFolder(job);
-  auto store = openResultsStore(job.database, job.spool);
+  auto store = openResultsStore(job.database, job.spool, job.durability);
   Tally tally;
   std::vector<std::string> errors;
   for (std::size_t i = 1; i < args.positional.size(); ++i) {
@@ -293,7 +296,7 @@ int runWatch(const Args& args) {
   const Job job = loadJob(job_path);
   const double settle_s = number("settle_s", job.settle_s, 0, 3600);
   makeReportsFolder(job);
-  auto store = openResultsStore(job.database, job.spool);
+  auto store = openResultsStore(job.database, job.spool, job.durability);
   const std::string done = (fs::path(folder) / "done").string(), failed = (fs::path(folder) / "failed").string();
 
   // A stop request finishes the scan in hand: no half-recorded inspection, no scan left half-moved.

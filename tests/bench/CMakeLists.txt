@@ -122,3 +122,11 @@ target_link_libraries(segment_accuracy PRIVATE weldbench_vision weldbench_simula
 target_compile_definitions(segment_accuracy PRIVATE WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME segment_accuracy COMMAND segment_accuracy)
 set_tests_properties(segment_accuracy PROPERTIES LABELS bench)
+
+# Recording 1,000 T-joint inspections into SQLite and into a PostgreSQL server started by the benchmark (issue 22).
+add_executable(bench_production bench_production.cpp)
+target_include_directories(bench_production PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_production PRIVATE weldbench_production weldbench_inspection weldbench_simulation
+                                               benchmark::benchmark weldbench_warnings)
+add_test(NAME bench_production COMMAND bench_production)
+set_tests_properties(bench_production PROPERTIES LABELS bench)
