@@ -3,3 +3,15 @@
 # starts itself (pg_server.h; never skipped).
 wb_unit_test(test_production SOURCES test_production.cpp LIBS weldbench_production)
 target_include_directories(test_production PRIVATE ${PROJECT_SOURCE_DIR})
+
+# run-job and watch end to end, the real binary (label "cli").
+if(TARGET weldbench-cli)
+  add_executable(test_cli_production test_cli_production.cpp)
+  target_link_libraries(test_cli_production PRIVATE weldbench_production GTest::gtest GTest::gtest_main
+                                                    weldbench_warnings)
+  target_include_directories(test_cli_production PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(test_cli_production PRIVATE WB_CLI="$<TARGET_FILE:weldbench-cli>")
+  add_dependencies(test_cli_production weldbench-cli)
+  add_test(NAME cli_production COMMAND test_cli_production)
+  set_tests_properties(cli_production PROPERTIES LABELS cli)
+endif()
