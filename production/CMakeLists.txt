@@ -1,8 +1,8 @@
 # The production record (issue 22): jobs, the watched folder, the results
 # database (SQLite embedded, PostgreSQL for a plant). No Qt, no VTK.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(WB_SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
-pkg_check_modules(WB_LIBPQ REQUIRED IMPORTED_TARGET libpq)
+pkg_check_modules(WB_SQLITE3 REQUIRED IMPORTED_TARGET GLOBAL sqlite3)
+pkg_check_modules(WB_LIBPQ REQUIRED IMPORTED_TARGET GLOBAL libpq)
 
 add_library(weldbench_production STATIC
   job.cpp

@@ -3,6 +3,7 @@
 // SQLite and on a real PostgreSQL server (started here, never skipped), the
 // same records read back from both, and a server stopped mid-batch.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -373,8 +374,10 @@ TEST(ResultsStores, ANewerSchemaIsRefusedNamingTheFile) {
     SqliteStore s(dir / "r.sqlite");
     s.record(sampleRecord(1));
   }
-  const std::string cmd = "sqlite3 " + dir / "r.sqlite" + " \"INSERT INTO schema_version VALUES (99, 'x')\"";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((dir / "r.sqlite").c_str(), &db), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(db, "INSERT INTO schema_version VALUES (99, 'x')", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
   try {
     SqliteStore s(dir / "r.sqlite");
     FAIL() << "opened";
