@@ -153,6 +153,10 @@ SqliteStore::SqliteStore(const std::string& path, Durability durability) : path_
     sqlite3_close(db_);
     db_ = nullptr;
     throwInput(path, std::string("not a WeldBench results database (") + e.what() + ")");
+  } catch (...) {  // a newer schema: the destructor of a half-made store does not run
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
   }
 }
 
@@ -177,7 +181,6 @@ void SqliteStore::migrate() {
       if (s.step()) have = int(s.colInt(0));
     }
     if (have > kSchemaVersion) {
-      exec("ROLLBACK");
       throwInput(path_, "the results database has schema version " + std::to_string(have) + ", newer than this " +
                             "weldbench-cli's " + std::to_string(kSchemaVersion));
     }
@@ -187,7 +190,7 @@ void SqliteStore::migrate() {
       s.integer(1, v + 1).text(2, utcNow()).run();
     }
     exec("COMMIT");
-  } catch (const StoreError&) {
+  } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;
   }

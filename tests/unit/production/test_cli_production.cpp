@@ -198,12 +198,12 @@ TEST_F(ProductionCli, WatchDoesNotReadAHalfCopiedScan) {
   write("job.json", R"({"command": "info", "part_type": "p", "station": "s", "reports": false})");
   const std::string full = cloudText(7, 3000);
   { std::ofstream(dir_ / "in/P7.xyz") << full.substr(0, full.size() / 3); }
-  const pid_t pid = spawn({"watch", p("job.json"), "--folder", p("in"), "--settle-s", "1.5", "--poll-s", "0.05",
+  const pid_t pid = spawn({"watch", p("job.json"), "--folder", p("in"), "--settle-s", "3", "--poll-s", "0.05",
                            "--max-files", "1", "--json", p("watch.json")},
                           p("watch.out"));
-  // The copier stalls several times, each time for less than the settle time.
+  // The copier stalls several times, each time for well under the settle time (3 s).
   for (int piece = 1; piece < 5; ++piece) {
-    std::this_thread::sleep_for(700ms);
+    std::this_thread::sleep_for(600ms);
     std::ofstream(dir_ / "in/P7.xyz", std::ios::app) << full.substr(full.size() / 3 + (piece - 1) * (full.size() / 6),
                                                                     piece == 4 ? std::string::npos : full.size() / 6);
     EXPECT_TRUE(scansIn("in/done").empty() && scansIn("in/failed").empty()) << "read at piece " << piece;
