@@ -46,8 +46,10 @@ const std::vector<std::string>& jobCommands() {
   return c;
 }
 
-Job loadJob(const std::string& path) {
-  const nlohmann::json j = parseJson(readFile(path), path);
+Job loadJob(const std::string& path) { return parseJob(readFile(path), path); }
+
+Job parseJob(const std::string& text, const std::string& path) {
+  const nlohmann::json j = parseJson(text, path);
   if (!j.is_object()) throwInput(path, "a job is a JSON object");
   static const std::vector<std::string> known = {"version",         "command",         "options",  "part_type",
                                                  "station",         "database",        "spool",    "reports",
@@ -149,6 +151,8 @@ Job loadJob(const std::string& path) {
 
   if (j.contains("part_id_pattern")) {
     job.part_id_pattern = requireString(j, "part_id_pattern", path);
+    // std::regex compiles and matches by recursion: a bound keeps a hostile pattern from exhausting the stack.
+    if (job.part_id_pattern.size() > 256) throwInput(path, "\"part_id_pattern\" is longer than 256 characters");
     try {
       std::regex re(job.part_id_pattern);
     } catch (const std::regex_error& e) {

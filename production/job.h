@@ -33,6 +33,8 @@ struct Job {
 
 // Reads and checks the job; InputError "<path>: <key>: <problem>" for the first problem.
 Job loadJob(const std::string& path);
+// The same from the file's text (`path` names it and places its relative paths).
+Job parseJob(const std::string& text, const std::string& path);
 
 // The inspection's idempotency key: the same job (command, options, recipe
 // bytes, part type, station) on the same scan bytes gives the same id.

@@ -447,6 +447,18 @@ class SpooledPostgresStore : public ResultsStore {
     return out;
   }
 
+  std::vector<std::string> quantities(const std::string& part_type) override {
+    std::vector<std::string> out;
+    for (const char* table : {"measurements", "slice_series"}) {
+      auto r = pg_.exec(std::string("SELECT DISTINCT quantity COLLATE \"C\" AS q FROM ") + table +
+                            " WHERE inspection = (SELECT seq FROM inspections WHERE part_type = $1 ORDER BY "
+                            "inspected_at DESC, seq DESC LIMIT 1) ORDER BY q",
+                        {part_type});
+      for (int i = 0; i < r->rows(); ++i) out.push_back(r->at(i, 0));
+    }
+    return out;
+  }
+
   int schemaVersion() override { return pg_.schemaVersion(); }
 
   std::size_t flushSpool() override {

@@ -115,6 +115,9 @@ class ResultsStore {
   // Every inspection id, by inspection time then id.
   virtual std::vector<std::string> inspectionIds() = 0;
   virtual std::vector<SeriesPoint> series(const SeriesQuery& q) = 0;
+  // The quantities (measurements, then slice series, each sorted) that the latest inspection of `part_type`
+  // recorded: what a series query may ask for (for a message naming the known ones). Empty for an unknown type.
+  virtual std::vector<std::string> quantities(const std::string& part_type) = 0;
   virtual int schemaVersion() = 0;
   // Sends what a spool holds (PostgreSQL); the number of inspections still
   // waiting in it afterwards. 0 for a store without a spool.

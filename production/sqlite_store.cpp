@@ -367,6 +367,20 @@ std::vector<SeriesPoint> SqliteStore::series(const SeriesQuery& q) {
   return out;
 }
 
+std::vector<std::string> SqliteStore::quantities(const std::string& part_type) {
+  std::vector<std::string> out;
+  for (const char* table : {"measurements", "slice_series"}) {
+    Statement s(db_,
+                std::string("SELECT DISTINCT quantity FROM ") + table +
+                    " WHERE inspection = (SELECT seq FROM inspections WHERE part_type = ? ORDER BY inspected_at DESC, "
+                    "seq DESC LIMIT 1) ORDER BY quantity",
+                path_);
+    s.text(1, part_type);
+    while (s.step()) out.push_back(s.col(0));
+  }
+  return out;
+}
+
 void SqliteStore::remove(const std::string& id) {
   Statement s(db_, "DELETE FROM inspections WHERE id = ?", path_);
   s.text(1, id).run();

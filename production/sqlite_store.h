@@ -24,6 +24,7 @@ class SqliteStore : public ResultsStore {
   std::optional<InspectionRecord> inspection(const std::string& id) override;
   std::vector<std::string> inspectionIds() override;
   std::vector<SeriesPoint> series(const SeriesQuery& q) override;
+  std::vector<std::string> quantities(const std::string& part_type) override;
   int schemaVersion() override;
   std::string describe() const override { return "sqlite:" + path_; }
 

@@ -21,3 +21,5 @@ target_sources(fuzz_pose_csv PRIVATE ${PROJECT_SOURCE_DIR}/calibration/pose/pose
                                      ${PROJECT_SOURCE_DIR}/calibration/pose/rigid.cpp)
 # Intrinsics and stereo YAML, image headers (issue 14).
 wb_fuzz_target(fuzz_frame_files weldbench_vision)
+# The production job file (issue 22).
+wb_fuzz_target(fuzz_job_file weldbench_production)

@@ -346,6 +346,21 @@ TEST_P(StoreTest, SeriesOfOneQuantityInTimeOrderWithFilters) {
   EXPECT_TRUE(store_->series(q).empty());
 }
 
+TEST_P(StoreTest, QuantitiesOfThePartTypesLatestInspection) {
+  store_->record(sampleRecord(1));
+  InspectionRecord later = sampleRecord(2);
+  later.measurements.push_back({"extra_mm", "", 1.0});
+  store_->record(later);
+  const auto q = store_->quantities("bracket");
+  // By hand from sampleRecord's JSON: throat, leg height and two gaps (one quantity) outside the slices, 5 slice
+  // series (s_mm, throat_mm, root[0..2]), and the later one's extra_mm.
+  const std::vector<std::string> expected = {"crossings[].gap_mm", "extra_mm",         "leg_height_mm",
+                                             "throat_mm",          "slices[].root[0]", "slices[].root[1]",
+                                             "slices[].root[2]",   "slices[].s_mm",    "slices[].throat_mm"};
+  EXPECT_EQ(q, expected);
+  EXPECT_TRUE(store_->quantities("other").empty());
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, StoreTest, ::testing::Values(Backend::Sqlite, Backend::Postgres),
                          [](const auto& info) { return info.param == Backend::Sqlite ? "Sqlite" : "Postgres"; });
 
