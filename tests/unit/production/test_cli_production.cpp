@@ -160,6 +160,37 @@ TEST_F(ProductionCli, RunJobRecordsWhatTheCommandReports) {
   EXPECT_EQ(store.inspectionCount(), 2u);
 }
 
+TEST_F(ProductionCli, AMeshJobRecordsEachCrossingAsAWeldAndWritesThePlan) {
+  ASSERT_EQ(
+      cli("simulate mesh --seed 1 -o " + p("in/M1.pcd") + " --truth " + p("truth.json") + " --json /dev/null").code, 0);
+  write("job.json", R"({"command": "mesh", "part_type": "mesh", "station": "s",
+                        "reports": {"folder": "out", "formats": ["json", "plan"]}})");
+  const auto r = cli("run-job " + p("job.json") + " " + p("in/M1.pcd") + " --json -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto scan = nlohmann::json::parse(r.out)["scans"][0];
+  const std::string base = p("out/M1-" + scan["id"].get<std::string>().substr(0, 12));
+  ASSERT_TRUE(fs::exists(base + ".plan.json"));
+  const auto reported = nlohmann::json::parse(wb::test::slurp(base + ".json"));
+  ASSERT_FALSE(reported["crossings"].empty());
+  SqliteStore store(p("results.sqlite"));
+  const auto rec = store.inspection(scan["id"]);
+  ASSERT_TRUE(rec);
+  EXPECT_EQ(rec->verdict, "measured");  // mesh grades nothing
+  std::map<std::string, double> gaps;
+  for (const auto& m : rec->measurements)
+    if (m.quantity == "crossings[].gap_mm") gaps[m.weld] = m.value;
+  ASSERT_EQ(gaps.size(), reported["crossings"].size());
+  for (std::size_t i = 0; i < gaps.size(); ++i)
+    EXPECT_EQ(gaps.at(std::to_string(i)), reported["crossings"][i]["gap_mm"].get<double>()) << i;
+  SeriesQuery q;
+  q.part_type = "mesh";
+  q.quantity = "crossings[].gap_mm";
+  q.weld = "1";
+  const auto series = store.series(q);
+  ASSERT_EQ(series.size(), 1u);
+  EXPECT_EQ(series[0].value, reported["crossings"][1]["gap_mm"].get<double>());
+}
+
 TEST_F(ProductionCli, RunJobBadInput) {
   write("in/a.xyz", cloudText(1));
   write("bad.json", R"({"command": "info", "part_type": "p", "station": "s", "reprots": "r"})");
