@@ -2,6 +2,7 @@
 
 #include <libpq-fe.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -157,6 +158,11 @@ class PostgresConnection {
   void connect() {
     if (conn_ && PQstatus(conn_) == CONNECTION_OK) return;
     if (conn_) PQfinish(conn_);
+    conn_ = nullptr;
+    // A server that did not answer for seconds (a host gone from the network, not a refusal) is not asked again
+    // for a while, unless a flush insists: a station does not wait connect_timeout for every scan.
+    const auto started = std::chrono::steady_clock::now();
+    if (!insist_ && started < quiet_until_) throw ConnectionLost(withoutPassword(conninfo_) + ": " + problem_);
     // connect_timeout first, so that one in the URI wins.
     const char* keys[] = {"connect_timeout", "application_name", "dbname", nullptr};
     const char* values[] = {"5", "weldbench", conninfo_.c_str(), nullptr};
@@ -165,8 +171,11 @@ class PostgresConnection {
       problem_ = oneLine(PQerrorMessage(conn_));
       PQfinish(conn_);
       conn_ = nullptr;
+      const auto now = std::chrono::steady_clock::now();
+      if (now - started > std::chrono::seconds(1)) quiet_until_ = now + std::chrono::seconds(30);
       throw ConnectionLost(withoutPassword(conninfo_) + ": " + problem_);
     }
+    quiet_until_ = {};
     problem_.clear();
     PQsetNoticeProcessor(
         conn_, [](void*, const char*) {}, nullptr);  // "relation ... already exists, skipping"
@@ -176,6 +185,8 @@ class PostgresConnection {
   }
 
   const std::string& problem() const { return problem_; }
+  // While set, connect() tries even within the quiet time (an explicit flush of the spool).
+  bool insist_ = false;
 
   // Runs sql with text parameters; throws ConnectionLost or StoreError.
   std::unique_ptr<Result> exec(const std::string& sql, const std::vector<std::string>& params = {}) {
@@ -243,6 +254,7 @@ class PostgresConnection {
   }
 
   Durability durability_;
+  std::chrono::steady_clock::time_point quiet_until_{};
   PGconn* conn_ = nullptr;
   std::string problem_;
 };
@@ -370,7 +382,7 @@ class SpooledPostgresStore : public ResultsStore {
   }
 
   RecordOutcome record(const InspectionRecord& r) override {
-    if (spool_ && spool_->inspectionCount() && flushSpool()) return spoolRecord(r);  // keep the order
+    if (spool_ && spool_->inspectionCount() && flush(false)) return spoolRecord(r);  // keep the order
     try {
       return recordIn(pg_, r);
     } catch (const ConnectionLost&) {
@@ -461,9 +473,21 @@ class SpooledPostgresStore : public ResultsStore {
 
   int schemaVersion() override { return pg_.schemaVersion(); }
 
-  std::size_t flushSpool() override {
+  std::size_t flushSpool() override { return flush(true); }
+
+  std::string describe() const override { return withoutPassword(pg_.conninfo_); }
+  std::string problem() const override { return pg_.problem(); }
+
+ private:
+  // Sends the spool, oldest first; `insist`: also when the server was slow to refuse a moment ago.
+  std::size_t flush(bool insist) {
     if (!spool_ && std::filesystem::exists(spool_path_)) spool_ = std::make_unique<SqliteStore>(spool_path_);
     if (!spool_) return 0;
+    struct Insist {
+      PostgresConnection& pg;
+      ~Insist() { pg.insist_ = false; }
+    } reset{pg_};
+    pg_.insist_ = insist;
     try {
       for (const auto& id : spool_->inspectionIds()) {
         const auto r = spool_->inspection(id);
@@ -475,10 +499,6 @@ class SpooledPostgresStore : public ResultsStore {
     return spool_->inspectionCount();
   }
 
-  std::string describe() const override { return withoutPassword(pg_.conninfo_); }
-  std::string problem() const override { return pg_.problem(); }
-
- private:
   RecordOutcome spoolRecord(const InspectionRecord& r) {
     if (!spool_) spool_ = std::make_unique<SqliteStore>(spool_path_);
     return spool_->record(r) == RecordOutcome::Recorded ? RecordOutcome::Spooled : RecordOutcome::AlreadyRecorded;
