@@ -136,10 +136,14 @@ ScanOutcome inspectScan(const Job& job, ResultsStore& store, const std::string& 
     if (!json_is_report) fs::remove(json_path);
     r.report_path = args.has("report") ? args.get("report") : json_is_report ? json_path : "";
   } catch (const InputError& e) {
+    // The job's problem: an option refused (the command names itself) or an input file of the job refused (a
+    // recipe that does not parse), the same for every scan; except a recipe stage that left none of this scan's
+    // points, which is this scan's.
     const std::string msg = e.what();
     bool jobs = startsWith(msg, job.command + ":");
     for (const auto& [k, v] : job.options)
-      if (fs::is_regular_file(v) && startsWith(msg, v + ":")) jobs = true;
+      if (fs::is_regular_file(v) && startsWith(msg, v + ":") && msg.find(") left no points") == std::string::npos)
+        jobs = true;
     if (jobs) throwInput(job.path, "options: " + msg);
     error = msg;
   } catch (const std::exception& e) {

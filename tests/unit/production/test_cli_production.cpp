@@ -191,6 +191,33 @@ TEST_F(ProductionCli, AMeshJobRecordsEachCrossingAsAWeldAndWritesThePlan) {
   EXPECT_EQ(series[0].value, reported["crossings"][1]["gap_mm"].get<double>());
 }
 
+TEST_F(ProductionCli, ARecipeThatDoesNotParseIsTheJobsProblemOneThatLeavesNoPointsTheScans) {
+  ASSERT_EQ(
+      cli("simulate tjoint --seed 1 -o " + p("in/P1.pcd") + " --truth " + p("truth.json") + " --json /dev/null").code,
+      0);
+  write("bad_recipe.json", R"({"version": 1, "stages": [{"type": "no_such_stage"}]})");
+  write("job.json", R"({"command": "tjoint", "options": {"recipe": "bad_recipe.json"}, "part_type": "p",
+                        "station": "s"})");
+  auto r = cli("run-job " + p("job.json") + " " + p("in/P1.pcd"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind("weldbench-cli run-job: " + p("job.json") + ": options: " + p("bad_recipe.json"), 0), 0u)
+      << r.err;
+  EXPECT_EQ(SqliteStore(p("results.sqlite")).inspectionCount(), 0u);
+  // Nothing of this scan lies between z = 1000 and 2000 mm: the scan fails, the watch goes on.
+  write("empty_recipe.json",
+        R"({"version": 1, "stages": [{"type": "pass_through", "field": "z", "min": 1000, "max": 2000}]})");
+  write("job.json", R"({"command": "tjoint", "options": {"recipe": "empty_recipe.json"}, "part_type": "p",
+                        "station": "s"})");
+  r = cli("watch " + p("job.json") + " --folder " + p("in") + " --once --settle-s 0 --json -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(scansIn("in/failed"), std::vector<std::string>{"P1.pcd"});
+  const std::string reason = wb::test::slurp(p("in/failed/P1.reason.txt"));
+  EXPECT_NE(reason.find("left no points"), std::string::npos) << reason;
+  SqliteStore store(p("results.sqlite"));
+  ASSERT_EQ(store.inspectionCount(), 1u);
+  EXPECT_EQ(store.inspection(store.inspectionIds()[0])->verdict, "error");
+}
+
 TEST_F(ProductionCli, RunJobBadInput) {
   write("in/a.xyz", cloudText(1));
   write("bad.json", R"({"command": "info", "part_type": "p", "station": "s", "reprots": "r"})");
