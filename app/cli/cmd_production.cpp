@@ -6,6 +6,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -68,7 +69,11 @@ bool startsWith(const std::string& s, const std::string& prefix) { return s.comp
 // Runs the job's command on one scan in this process, as `weldbench-cli COMMAND SCAN OPTIONS --json FILE` would,
 // and records what it reported. A scan the command refuses is recorded with the verdict "error" and its reason;
 // a refusal that is the job's (an unknown option, a bad recipe) is thrown as InputError naming the job.
-ScanOutcome inspectScan(const Job& job, ResultsStore& store, const std::string& scan, const nlohmann::json& sidecar) {
+// With `attempts_path` (watch), a scan whose inspection was begun `max_attempts` times without finishing (the
+// process killed or crashed in it each time) is refused, not inspected again: a scan that crashes the command
+// must not stop the line.
+ScanOutcome inspectScan(const Job& job, ResultsStore& store, const std::string& scan, const nlohmann::json& sidecar,
+                        const std::string& attempts_path = "", int max_attempts = 0) {
   const auto t0 = std::chrono::steady_clock::now();
   ScanOutcome out;
   out.scan = scan;
@@ -99,6 +104,18 @@ ScanOutcome inspectScan(const Job& job, ResultsStore& store, const std::string& 
         out.error = rec->verdicts[0].reasons[0];
     }
     return done("already_recorded");
+  }
+  if (!attempts_path.empty()) {
+    int n = 0;
+    {
+      std::ifstream in(attempts_path);
+      in >> n;
+    }
+    if (n >= max_attempts)
+      throwInput(scan, "not inspected: " + std::to_string(n) +
+                           " earlier attempts did not finish (the watch was stopped or crashed during each); move it "
+                           "back into the folder to try again");
+    std::ofstream(attempts_path) << n + 1 << "\n";
   }
 
   std::string error;
@@ -253,6 +270,7 @@ int runRunJob(const Args& args) {
 
 std::string helpWatch() {
   return "usage: weldbench-cli watch JOB.json --folder IN/ [--settle-s S] [--poll-s S] [--once] [--max-files N]\n"
+         "       [--max-attempts N]\n"
          "       [--json FILE|-]\n\n"
          "Watches IN/ for scans (the job's scan_extensions; hidden files ignored). A scan is complete when a\n"
          "sidecar NAME.json or NAME.done lies beside it, or when its size and modification time have not changed\n"
@@ -267,11 +285,13 @@ std::string helpWatch() {
          "  --poll-s <number>              seconds between looks at the folder (default 0.5)\n"
          "  --once                         process the scans there now (once complete), then exit\n"
          "  --max-files <n>                exit after this many scans\n"
+         "  --max-attempts <n>             a scan whose inspection was begun this often without finishing (the\n"
+         "                                 watch killed or crashed during it) goes to failed/ unrecorded (default 3)\n"
          "JSON keys (at exit): as run-job's, each scan with moved_to.\n";
 }
 
 int runWatch(const Args& args) {
-  args.checkKnownOptions({"folder", "settle_s", "poll_s", "once", "max_files"});
+  args.checkKnownOptions({"folder", "settle_s", "poll_s", "once", "max_files", "max_attempts"});
   const std::string job_path = args.requirePositional(0, "JOB.json");
   args.checkPositionalCount(1);
   if (!args.has("folder")) throwInput("watch", "missing --folder IN/ (see weldbench-cli watch --help)");
@@ -295,6 +315,7 @@ int runWatch(const Args& args) {
   const bool once = args.flag("once");
   const double poll_s = number("poll_s", 0.5, 0.01, 60);
   const std::size_t max_files = std::size_t(number("max_files", 0, 0, 1e9));
+  const int max_attempts = int(number("max_attempts", 3, 1, 1000));
   checkOutputs(args);
   const auto t0 = std::chrono::steady_clock::now();
   const Job job = loadJob(job_path);
@@ -318,16 +339,20 @@ int runWatch(const Args& args) {
     for (const auto& scan : complete) {
       if (g_stop || (max_files && tally.scans.size() >= max_files)) break;
       ScanOutcome o;
+      const std::string attempts =
+          (fs::path(folder) / ("." + fs::path(scan).filename().string() + ".attempts")).string();
       try {
-        o = inspectScan(job, *store, scan, sidecarJson(scan));
+        o = inspectScan(job, *store, scan, sidecarJson(scan), attempts, max_attempts);
       } catch (const InputError& e) {
         if (startsWith(e.what(), job.path + ":")) throw;
-        o.scan = scan;  // unreadable or a bad sidecar: moved aside with the reason, not recorded
+        o.scan = scan;  // unreadable, a bad sidecar, too many attempts: moved aside with the reason, not recorded
         o.verdict = "error";
         o.outcome = "not_recorded";
         o.error = e.what();
       }
       o.moved_to = o.verdict == "error" ? moveScan(scan, failed, o.error) : moveScan(scan, done);
+      std::error_code ec;
+      fs::remove(attempts, ec);
       watched.forget(scan);
       tally.add(o);
     }

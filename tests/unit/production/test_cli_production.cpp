@@ -318,25 +318,28 @@ TEST_F(ProductionCli, AScanAlreadyRecordedIsOnlyMoved) {
 
 TEST_F(ProductionCli, AWatchKilledMidBatchAndRestartedLosesAndDuplicatesNothing) {
   write("job.json", R"({"command": "info", "part_type": "p", "station": "s"})");
-  const int n = 40;
+  const int n = 50;
   std::set<std::string> checksums;
   for (int i = 0; i < n; ++i) {
-    const std::string text = cloudText(100 + i, 2000);
+    const std::string text = cloudText(100 + i, 20000);
     write("in/S" + std::to_string(100 + i) + ".xyz", text);
     checksums.insert(sha256Hex(text));
   }
   std::mt19937 rng(5);
-  int kills = 0;
+  int kills = 0, mid_batch = 0;
   for (int round = 0; round < 60 && !scansIn("in").empty(); ++round) {
-    const pid_t pid =
-        spawn({"watch", p("job.json"), "--folder", p("in"), "--settle-s", "0", "--poll-s", "0.05"}, p("watch.out"));
-    // Killed at a random moment: inside an inspection, a record, a move.
-    std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(40, 400)(rng)));
+    const std::size_t before = scansIn("in/done").size();
+    const pid_t pid = spawn(
+        {"watch", p("job.json"), "--folder", p("in"), "--settle-s", "0", "--poll-s", "0.05", "--max-attempts", "1000"},
+        p("watch.out"));
+    // Killed at a random moment after its start (about 0.25 s here): inside an inspection, a record, a move.
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(250, 700)(rng)));
     ::kill(pid, SIGKILL);
     EXPECT_EQ(wait(pid), -SIGKILL);
     ++kills;
+    mid_batch += scansIn("in/done").size() > before && !scansIn("in").empty();
   }
-  ASSERT_GE(kills, 3) << "the batch ended before the watch was killed a few times";
+  ASSERT_GE(mid_batch, 3) << "fewer than 3 of " << kills << " kills fell in the middle of the batch";
   const auto r = cli("watch " + p("job.json") + " --folder " + p("in") + " --once --settle-s 0 --json -");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(scansIn("in").empty());
@@ -349,6 +352,25 @@ TEST_F(ProductionCli, AWatchKilledMidBatchAndRestartedLosesAndDuplicatesNothing)
   for (const auto& id : store.inspectionIds()) recorded.insert(store.inspection(id)->scan_sha256);
   EXPECT_EQ(recorded, checksums);
   for (const auto& name : done) EXPECT_TRUE(checksums.count(sha256File(p("in/done/" + name)))) << name;
+}
+
+TEST_F(ProductionCli, AScanWhoseInspectionNeverFinishesIsSetAsideUnrecorded) {
+  // What three watches that died inside P1's inspection (a crash in the command) leave: the attempt count.
+  write("job.json", R"({"command": "info", "part_type": "p", "station": "s"})");
+  write("in/P1.xyz", cloudText(1));
+  write("in/.P1.xyz.attempts", "3\n");
+  write("in/P2.xyz", cloudText(2));
+  write("in/.P2.xyz.attempts", "2\n");  // under the limit: inspected
+  const auto r = cli("watch " + p("job.json") + " --folder " + p("in") + " --once --settle-s 0 --json -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(scansIn("in/failed"), std::vector<std::string>{"P1.xyz"});
+  EXPECT_NE(wb::test::slurp(p("in/failed/P1.reason.txt")).find("3 earlier attempts did not finish"), std::string::npos);
+  EXPECT_EQ(scansIn("in/done"), std::vector<std::string>{"P2.xyz"});
+  EXPECT_FALSE(fs::exists(p("in/.P1.xyz.attempts")));
+  EXPECT_FALSE(fs::exists(p("in/.P2.xyz.attempts")));
+  SqliteStore store(p("results.sqlite"));
+  ASSERT_EQ(store.inspectionCount(), 1u);  // P2 only: P1 was not inspected, so it has no record
+  EXPECT_EQ(store.inspection(store.inspectionIds()[0])->scan_sha256, sha256Hex(cloudText(2)));
 }
 
 TEST_F(ProductionCli, WatchStopsCleanlyOnSigterm) {
