@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "production/postgres_store.h"
 #include "production/sqlite_store.h"
 
 namespace wb::production {
@@ -46,9 +47,10 @@ bool isPostgresTarget(const std::string& target) {
   return target.rfind("postgresql://", 0) == 0 || target.rfind("postgres://", 0) == 0;
 }
 
-std::unique_ptr<ResultsStore> openResultsStore(const std::string& target, const std::string& spool_path) {
-  if (isPostgresTarget(target)) throw StoreError(target + ": PostgreSQL is not supported by this build yet");
-  return std::make_unique<SqliteStore>(target);
+std::unique_ptr<ResultsStore> openResultsStore(const std::string& target, const std::string& spool_path,
+                                               Durability durability) {
+  if (isPostgresTarget(target)) return openPostgresStore(target, spool_path, durability);
+  return std::make_unique<SqliteStore>(target, durability);
 }
 
 std::string utcNow() {
@@ -88,20 +90,6 @@ std::vector<std::string> ResultsStore::stationsOf(const std::string& part_type) 
   for (const auto& id : inspectionIds())
     if (const auto r = inspection(id); r && r->part_type == part_type) out.push_back(r->station);
   return sortedUnique(out);
-}
-
-std::vector<std::string> ResultsStore::quantitiesOf(const std::string& part_type) {
-  std::vector<std::string> measured, sliced;
-  for (const auto& id : inspectionIds()) {
-    const auto r = inspection(id);
-    if (!r || r->part_type != part_type) continue;
-    for (const auto& m : r->measurements) measured.push_back(m.quantity);
-    for (const auto& s : r->slices) sliced.push_back(s.quantity);
-  }
-  measured = sortedUnique(measured);
-  sliced = sortedUnique(sliced);
-  measured.insert(measured.end(), sliced.begin(), sliced.end());
-  return measured;
 }
 
 }  // namespace wb::production

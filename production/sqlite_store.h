@@ -14,7 +14,7 @@ class SqliteStore : public ResultsStore {
  public:
   // Creates the file and the schema if needed; InputError naming the path
   // when it cannot be opened or its schema is newer than this build.
-  explicit SqliteStore(const std::string& path);
+  explicit SqliteStore(const std::string& path, Durability durability = Durability::Full);
   ~SqliteStore() override;
   SqliteStore(const SqliteStore&) = delete;
   SqliteStore& operator=(const SqliteStore&) = delete;
@@ -24,9 +24,9 @@ class SqliteStore : public ResultsStore {
   std::optional<InspectionRecord> inspection(const std::string& id) override;
   std::vector<std::string> inspectionIds() override;
   std::vector<SeriesPoint> series(const SeriesQuery& q) override;
+  std::vector<std::string> quantities(const std::string& part_type) override;
   std::vector<std::string> partTypes() override;
   std::vector<std::string> stationsOf(const std::string& part_type) override;
-  std::vector<std::string> quantitiesOf(const std::string& part_type) override;
   int schemaVersion() override;
   std::string describe() const override { return "sqlite:" + path_; }
 

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -68,7 +69,11 @@ bool startsWith(const std::string& s, const std::string& prefix) { return s.comp
 // Runs the job's command on one scan in this process, as `weldbench-cli COMMAND SCAN OPTIONS --json FILE` would,
 // and records what it reported. A scan the command refuses is recorded with the verdict "error" and its reason;
 // a refusal that is the job's (an unknown option, a bad recipe) is thrown as InputError naming the job.
-ScanOutcome inspectScan(const Job& job, ResultsStore& store, const std::string& scan, const nlohmann::json& sidecar) {
+// With `attempts_path` (watch), a scan whose inspection was begun `max_attempts` times without finishing (the
+// process killed or crashed in it each time) is refused, not inspected again: a scan that crashes the command
+// must not stop the line.
+ScanOutcome inspectScan(const Job& job, ResultsStore& store, const std::string& scan, const nlohmann::json& sidecar,
+                        const std::string& attempts_path = "", int max_attempts = 0) {
   const auto t0 = std::chrono::steady_clock::now();
   ScanOutcome out;
   out.scan = scan;
@@ -99,6 +104,18 @@ ScanOutcome inspectScan(const Job& job, ResultsStore& store, const std::string& 
         out.error = rec->verdicts[0].reasons[0];
     }
     return done("already_recorded");
+  }
+  if (!attempts_path.empty()) {
+    int n = 0;
+    {
+      std::ifstream in(attempts_path);
+      in >> n;
+    }
+    if (n >= max_attempts)
+      throwInput(scan, "not inspected: " + std::to_string(n) +
+                           " earlier attempts did not finish (the watch was stopped or crashed during each); move it "
+                           "back into the folder to try again");
+    std::ofstream(attempts_path) << n + 1 << "\n";
   }
 
   std::string error;
@@ -136,10 +153,14 @@ ScanOutcome inspectScan(const Job& job, ResultsStore& store, const std::string& 
     if (!json_is_report) fs::remove(json_path);
     r.report_path = args.has("report") ? args.get("report") : json_is_report ? json_path : "";
   } catch (const InputError& e) {
+    // The job's problem: an option refused (the command names itself) or an input file of the job refused (a
+    // recipe that does not parse), the same for every scan; except a recipe stage that left none of this scan's
+    // points, which is this scan's.
     const std::string msg = e.what();
     bool jobs = startsWith(msg, job.command + ":");
     for (const auto& [k, v] : job.options)
-      if (fs::is_regular_file(v) && startsWith(msg, v + ":")) jobs = true;
+      if (fs::is_regular_file(v) && startsWith(msg, v + ":") && msg.find(") left no points") == std::string::npos)
+        jobs = true;
     if (jobs) throwInput(job.path, "options: " + msg);
     error = msg;
   } catch (const std::exception& e) {
@@ -171,19 +192,22 @@ struct Tally {
     failed += o.verdict == "error";
   }
   nlohmann::json summary(const Job& job, ResultsStore& store, double ms) const {
-    return {{"job", job.path},
-            {"command", job.command},
-            {"part_type", job.part_type},
-            {"station", job.station},
-            {"database", store.describe()},
-            {"scans", scans},
-            {"processed", scans.size()},
-            {"recorded", recorded},
-            {"already_recorded", already},
-            {"spooled", spooled},
-            {"failed", failed},
-            {"spool_pending", store.flushSpool()},
-            {"total_ms", ms}};
+    const std::size_t pending = store.flushSpool();
+    nlohmann::json j = {{"job", job.path},
+                        {"command", job.command},
+                        {"part_type", job.part_type},
+                        {"station", job.station},
+                        {"database", store.describe()},
+                        {"scans", scans},
+                        {"processed", scans.size()},
+                        {"recorded", recorded},
+                        {"already_recorded", already},
+                        {"spooled", spooled},
+                        {"failed", failed},
+                        {"spool_pending", pending},
+                        {"total_ms", ms}};
+    if (!store.problem().empty()) j["database_problem"] = store.problem();
+    return j;
   }
 };
 
@@ -220,7 +244,7 @@ int runRunJob(const Args& args) {
   const auto t0 = std::chrono::steady_clock::now();
   const Job job = loadJob(job_path);
   makeReportsFolder(job);
-  auto store = openResultsStore(job.database, job.spool);
+  auto store = openResultsStore(job.database, job.spool, job.durability);
   Tally tally;
   std::vector<std::string> errors;
   for (std::size_t i = 1; i < args.positional.size(); ++i) {
@@ -246,6 +270,7 @@ int runRunJob(const Args& args) {
 
 std::string helpWatch() {
   return "usage: weldbench-cli watch JOB.json --folder IN/ [--settle-s S] [--poll-s S] [--once] [--max-files N]\n"
+         "       [--max-attempts N]\n"
          "       [--json FILE|-]\n\n"
          "Watches IN/ for scans (the job's scan_extensions; hidden files ignored). A scan is complete when a\n"
          "sidecar NAME.json or NAME.done lies beside it, or when its size and modification time have not changed\n"
@@ -260,11 +285,13 @@ std::string helpWatch() {
          "  --poll-s <number>              seconds between looks at the folder (default 0.5)\n"
          "  --once                         process the scans there now (once complete), then exit\n"
          "  --max-files <n>                exit after this many scans\n"
+         "  --max-attempts <n>             a scan whose inspection was begun this often without finishing (the\n"
+         "                                 watch killed or crashed during it) goes to failed/ unrecorded (default 3)\n"
          "JSON keys (at exit): as run-job's, each scan with moved_to.\n";
 }
 
 int runWatch(const Args& args) {
-  args.checkKnownOptions({"folder", "settle_s", "poll_s", "once", "max_files"});
+  args.checkKnownOptions({"folder", "settle_s", "poll_s", "once", "max_files", "max_attempts"});
   const std::string job_path = args.requirePositional(0, "JOB.json");
   args.checkPositionalCount(1);
   if (!args.has("folder")) throwInput("watch", "missing --folder IN/ (see weldbench-cli watch --help)");
@@ -288,12 +315,13 @@ int runWatch(const Args& args) {
   const bool once = args.flag("once");
   const double poll_s = number("poll_s", 0.5, 0.01, 60);
   const std::size_t max_files = std::size_t(number("max_files", 0, 0, 1e9));
+  const int max_attempts = int(number("max_attempts", 3, 1, 1000));
   checkOutputs(args);
   const auto t0 = std::chrono::steady_clock::now();
   const Job job = loadJob(job_path);
   const double settle_s = number("settle_s", job.settle_s, 0, 3600);
   makeReportsFolder(job);
-  auto store = openResultsStore(job.database, job.spool);
+  auto store = openResultsStore(job.database, job.spool, job.durability);
   const std::string done = (fs::path(folder) / "done").string(), failed = (fs::path(folder) / "failed").string();
 
   // A stop request finishes the scan in hand: no half-recorded inspection, no scan left half-moved.
@@ -311,16 +339,20 @@ int runWatch(const Args& args) {
     for (const auto& scan : complete) {
       if (g_stop || (max_files && tally.scans.size() >= max_files)) break;
       ScanOutcome o;
+      const std::string attempts =
+          (fs::path(folder) / ("." + fs::path(scan).filename().string() + ".attempts")).string();
       try {
-        o = inspectScan(job, *store, scan, sidecarJson(scan));
+        o = inspectScan(job, *store, scan, sidecarJson(scan), attempts, max_attempts);
       } catch (const InputError& e) {
         if (startsWith(e.what(), job.path + ":")) throw;
-        o.scan = scan;  // unreadable or a bad sidecar: moved aside with the reason, not recorded
+        o.scan = scan;  // unreadable, a bad sidecar, too many attempts: moved aside with the reason, not recorded
         o.verdict = "error";
         o.outcome = "not_recorded";
         o.error = e.what();
       }
       o.moved_to = o.verdict == "error" ? moveScan(scan, failed, o.error) : moveScan(scan, done);
+      std::error_code ec;
+      fs::remove(attempts, ec);
       watched.forget(scan);
       tally.add(o);
     }

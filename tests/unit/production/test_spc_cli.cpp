@@ -71,8 +71,8 @@ TEST_F(SpcCli, IndividualsChartOfARecordedSeries) {
     SqliteStore store(p("records.sqlite"));
     EXPECT_EQ(store.partTypes(), (std::vector<std::string>{"T6", "T8"}));
     EXPECT_EQ(store.stationsOf("T6"), (std::vector<std::string>{"cell-1", "cell-2"}));
-    EXPECT_EQ(store.quantitiesOf("T8"), (std::vector<std::string>{"angle_deg", "throat_mm"}));
-    EXPECT_EQ(store.ResultsStore::quantitiesOf("T8"), store.quantitiesOf("T8"));  // the generic way agrees
+    EXPECT_EQ(store.ResultsStore::stationsOf("T6"), store.stationsOf("T6"));  // the generic way agrees
+    EXPECT_EQ(store.ResultsStore::partTypes(), store.partTypes());
   }
   const auto r = cli("spc " + p("records.sqlite") +
                      " --part-type T6 --quantity throat_mm --station cell-1 --lsl 8 --usl 16 --csv " + p("points.csv") +

@@ -230,7 +230,7 @@ void ProductionPage::fillChoices() {
     const std::string part = partType_->currentText().toStdString();
     const QString keepQuantity = quantity_->currentText(), keepStation = station_->currentData().toString();
     quantity_->clear();
-    for (const auto& name : store->quantitiesOf(part)) quantity_->addItem(q(name));
+    for (const auto& name : store->quantities(part)) quantity_->addItem(q(name));
     // The throat is what a fillet weld's QA charts first.
     const int throat = quantity_->findText(QStringLiteral("throat_mm"));
     const int keep = quantity_->findText(keepQuantity);
