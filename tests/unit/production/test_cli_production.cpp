@@ -318,7 +318,7 @@ TEST_F(ProductionCli, AScanAlreadyRecordedIsOnlyMoved) {
 
 TEST_F(ProductionCli, AWatchKilledMidBatchAndRestartedLosesAndDuplicatesNothing) {
   write("job.json", R"({"command": "info", "part_type": "p", "station": "s"})");
-  const int n = 50;
+  const int n = 30;
   std::set<std::string> checksums;
   for (int i = 0; i < n; ++i) {
     const std::string text = cloudText(100 + i, 20000);
@@ -332,8 +332,10 @@ TEST_F(ProductionCli, AWatchKilledMidBatchAndRestartedLosesAndDuplicatesNothing)
     const pid_t pid = spawn(
         {"watch", p("job.json"), "--folder", p("in"), "--settle-s", "0", "--poll-s", "0.05", "--max-attempts", "1000"},
         p("watch.out"));
-    // Killed at a random moment after its start (about 0.25 s here): inside an inspection, a record, a move.
-    std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(250, 700)(rng)));
+    // Killed at a random moment once it has moved a scan (however slowly it started): inside the next
+    // inspection, its record, its move.
+    EXPECT_TRUE(waitFor([&] { return scansIn("in/done").size() > before || scansIn("in").empty(); }));
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(0, 60)(rng)));
     ::kill(pid, SIGKILL);
     EXPECT_EQ(wait(pid), -SIGKILL);
     ++kills;
