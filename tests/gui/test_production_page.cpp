@@ -180,12 +180,11 @@ class ProductionPageTest : public QObject {
     // The report opens in the desktop's viewer, which a test must not start: intercept the request.
     disconnect(page_, &wb::ProductionPage::reportRequested, window_.get(), nullptr);
     QTest::mouseClick(const_cast<wb::ControlChart*>(chart), Qt::LeftButton, Qt::NoModifier, at);
-    // The bundled records were made without reports: the page says so instead of asking.
-    if (asked.isEmpty()) {
-      QVERIFY2(page_->statusText().contains(QStringLiteral("has no report")), qPrintable(page_->statusText()));
-    } else {
-      QCOMPARE(asked.at(0).at(1).toString().toStdString(), page_->shown()->series[std::size_t(flagged)].inspection_id);
-    }
+    // The bundled records were made without reports ("reports": false): the page says so instead of asking.
+    QVERIFY(asked.isEmpty());
+    QVERIFY2(page_->statusText().contains(QStringLiteral("has no report")), qPrintable(page_->statusText()));
+    const std::string part = page_->shown()->series[std::size_t(flagged)].part_id;
+    QVERIFY2(page_->statusText().contains(QString::fromStdString(part)), qPrintable(page_->statusText()));
   }
 
   void refusalsKeepTheChart() {

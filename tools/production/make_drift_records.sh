@@ -14,7 +14,7 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 cat > job.json <<'JOB'
-{"version": 1, "command": "tjoint", "options": {"level": "C", "nominal_throat_mm": 4.2, "slice_step_mm": 5},
+{"version": 1, "command": "tjoint", "options": {"level": "C", "nominal_throat_mm": 4.2, "slice_step_mm": 5}, "reports": false,
  "part_type": "bracket-T6", "station": "cell-1", "database": "records.sqlite"}
 JOB
 for i in $(seq 1 40); do
