@@ -128,6 +128,8 @@ add_dependencies(test_gui_session weldbench-cli)
 wb_add_gui_test(gui_session $<TARGET_FILE:test_gui_session>)
 # The T-joint inspection page: simulated welds with known legs, scrubbed and graded; reports written.
 wb_gui_test_executable(test_gui_inspection_page test_inspection_page.cpp gui_test_support.cpp gui_test_support.h)
+target_compile_definitions(test_gui_inspection_page PRIVATE WB_CLI_PATH="$<TARGET_FILE:weldbench-cli>")
+add_dependencies(test_gui_inspection_page weldbench-cli)
 wb_add_gui_test(gui_inspection_page $<TARGET_FILE:test_gui_inspection_page>)
 
 # Issue 21, item 7: save a layer as a cloud, ask before a new scan drops the

@@ -14,6 +14,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
+#include <QProcess>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
@@ -24,8 +25,11 @@
 #include <QTimer>
 #include <QtTest>
 #include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 
+#include "algorithms/core/error.h"
 #include "algorithms/io/cloud_io.h"
 #include "algorithms/simulation/scan_simulator.h"
 #include "app/gui/gui_setup.h"
@@ -328,6 +332,50 @@ class InspectionPageTest : public QObject {
     QVERIFY(std::abs(limits[2].value_mm - 4.4) < 1e-9);
     QTest::qWait(100);
     QVERIFY(QFile::exists(wb::test::saveScreenshot(page.renderToImage(), "inspection_fail_b.png")));
+  }
+
+  // Issue 22 item 1: the page's settings saved as a production job; the real run-job with it records exactly what
+  // the page measured on the same scan (the mean throat over the slices, the verdict at the level), and a job the
+  // CLI would refuse (no part type) is refused on the page without a file.
+  void savesAJobThatRunJobRuns() {
+    wb::InspectionPage page;
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    QSignalSpy loaded(&page, &wb::InspectionPage::scanLoaded);
+    page.openScan(unequalPath_);
+    QVERIFY(loaded.wait(kTimeoutMs));
+    page.setLevel(QStringLiteral("B"));
+    page.setSliceStep(2.0);
+    page.setNominalThroat(4.5);
+    QSignalSpy done(&page, &wb::InspectionPage::finished);
+    QTest::mouseClick(page.findChild<QPushButton*>("runButton"), Qt::LeftButton);
+    QVERIFY(done.wait(kTimeoutMs));
+    QVERIFY(done.takeFirst().at(0).toBool());
+    QVERIFY(page.result() && page.grades());
+
+    const QString job = dir_.filePath(QStringLiteral("station.json"));
+    QVERIFY(page.findChild<QPushButton*>("saveJobButton") != nullptr);
+    QVERIFY_EXCEPTION_THROWN(page.saveJob(job, QString(), QStringLiteral("cell-1"), QStringLiteral("r.sqlite")),
+                             wb::InputError);
+    QVERIFY(!QFile::exists(job));
+    page.saveJob(job, QStringLiteral("bracket-8x5"), QStringLiteral("cell-1"), QStringLiteral("records.sqlite"));
+    QVERIFY(QFile::exists(job));
+
+    QProcess cli;
+    cli.start(QStringLiteral(WB_CLI_PATH),
+              {QStringLiteral("run-job"), job, unequalPath_, QStringLiteral("--json"), QStringLiteral("-")});
+    QVERIFY(cli.waitForFinished(kTimeoutMs));
+    QCOMPARE(cli.exitCode(), 0);
+    const auto summary = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+    QCOMPARE(summary["recorded"].get<int>(), 1);
+    // The page fails B on this weld (asymmetry, test above): so does the record.
+    QCOMPARE(QString::fromStdString(summary["scans"][0]["verdict"].get<std::string>()), QStringLiteral("fail"));
+    const std::string report = summary["scans"][0]["report"].get<std::string>();
+    std::ifstream in(report.substr(0, report.rfind('.')) + ".json");
+    QVERIFY(in.good());
+    const nlohmann::json recorded = nlohmann::json::parse(in);
+    QCOMPARE(recorded["slices"].size(), page.result()->slices.size());
+    QCOMPARE(recorded["throat_mm"].get<double>(), page.result()->summary.at("throat_mm").mean);
   }
 
   // Issue 21 item 2, 4: the verdicts, the passing reason and ISO 5817's imperfection names are shown in the UI

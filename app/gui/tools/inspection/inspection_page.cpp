@@ -3,6 +3,8 @@
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDateTime>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFileDialog>
@@ -12,13 +14,16 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QSysInfo>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -31,6 +36,7 @@
 #include "algorithms/io/cloud_io.h"
 #include "app/gui/tools/inspection/tjoint_drawing.h"
 #include "app/gui/tools/inspection/tjoint_pdf.h"
+#include "production/job.h"
 #include "widgets/decimal_spin_box.h"
 #include "widgets/message_label.h"
 #include "widgets/number_text.h"
@@ -234,12 +240,18 @@ void InspectionPage::buildUi() {
   pdfButton_->setObjectName(QStringLiteral("exportPdfButton"));
   htmlButton_->setEnabled(false);
   pdfButton_->setEnabled(false);
+  jobButton_ = new QPushButton(tr("Save as job…"), inputs);
+  jobButton_->setObjectName(QStringLiteral("saveJobButton"));
+  jobButton_->setToolTip(
+      tr("These settings as a production job: weldbench-cli run-job or watch inspects every scan "
+         "of a station with them and records the results"));
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(runButton_);
   buttons->addWidget(cancelButton_);
   buttons->addWidget(progress_, 1);
   buttons->addWidget(htmlButton_);
   buttons->addWidget(pdfButton_);
+  buttons->addWidget(jobButton_);
   grid->addLayout(buttons, 2, 4, 1, 5);
   grid->setColumnStretch(8, 1);
 
@@ -414,8 +426,69 @@ void InspectionPage::buildUi() {
       setStatus(QString::fromStdString(e.what()), true);
     }
   });
+  connect(jobButton_, &QPushButton::clicked, this, &InspectionPage::saveJobDialog);
   clearResult();
   setStatus(tr("Open a scan of a T-joint and press Run."), false);
+}
+
+void InspectionPage::saveJob(const QString& path, const QString& partType, const QString& station,
+                             const QString& database) const {
+  const bool paper = isPaperMethod(methodBox_->currentData().toString().toStdString());
+  nlohmann::json options;
+  options[tjoint_params::method().key] = methodBox_->currentData().toString().toStdString();
+  options[(paper ? tjoint_params::paperSliceStep() : tjoint_params::sliceStep()).key] = stepSpin_->value();
+  options[grading_params::level().key] = levelBox_->currentText().toStdString();
+  if (throatSpin_->value() > 0) options[grading_params::nominalThroat().key] = throatSpin_->value();
+  if (legSpin_->value() > 0) options[grading_params::nominalLeg().key] = legSpin_->value();
+  const nlohmann::json job = {{"version", 1},
+                              {"command", "tjoint"},
+                              {"options", options},
+                              {"part_type", partType.trimmed().toStdString()},
+                              {"station", station.trimmed().toStdString()},
+                              {"database", database.trimmed().toStdString()}};
+  const std::string text = job.dump(2) + "\n";
+  production::parseJob(text, path.toStdString());  // what run-job would refuse, refused before writing
+  writeFileAtomically(path.toStdString(), text);
+}
+
+void InspectionPage::saveJobDialog() {
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Save as job"));
+  auto* form = new QFormLayout(&dialog);
+  auto* part = new QLineEdit(QSettings().value(QStringLiteral("inspectionPage/jobPartType")).toString(), &dialog);
+  part->setPlaceholderText(tr("e.g. bracket-T6"));
+  auto* station = new QLineEdit(
+      QSettings().value(QStringLiteral("inspectionPage/jobStation"), QSysInfo::machineHostName()).toString(), &dialog);
+  auto* database = new QLineEdit(
+      QSettings().value(QStringLiteral("inspectionPage/jobDatabase"), QStringLiteral("results.sqlite")).toString(),
+      &dialog);
+  database->setToolTip(tr("An SQLite file (relative to the job) or a postgresql:// connection string"));
+  form->addRow(tr("Part type:"), part);
+  form->addRow(tr("Station:"), station);
+  form->addRow(tr("Database:"), database);
+  auto* box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  connect(box, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(box, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  form->addRow(box);
+  if (dialog.exec() != QDialog::Accepted) return;
+  QString path = QFileDialog::getSaveFileName(
+      this, tr("Save the job"),
+      proposedSavePath(cloud_ ? QString::fromStdString(cloud_->source) : QString(), QStringLiteral("job.json")),
+      tr("Jobs (*.json)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
+  try {
+    saveJob(path, part->text(), station->text(), database->text());
+  } catch (const std::exception& e) {
+    setStatus(QString::fromStdString(e.what()), true);
+    return;
+  }
+  QSettings().setValue(QStringLiteral("inspectionPage/jobPartType"), part->text());
+  QSettings().setValue(QStringLiteral("inspectionPage/jobStation"), station->text());
+  QSettings().setValue(QStringLiteral("inspectionPage/jobDatabase"), database->text());
+  setStatus(tr("Job written to %1: weldbench-cli run-job %2 SCAN… or watch %2 --folder IN/")
+                .arg(path, QFileInfo(path).fileName()),
+            false);
 }
 
 // ---- Inputs -------------------------------------------------------------------------

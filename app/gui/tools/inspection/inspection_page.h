@@ -76,6 +76,11 @@ class InspectionPage : public QWidget {
   // Writes the reports atomically; throw InputError naming the file.
   void exportHtml(const QString& path) const;
   void exportPdf(const QString& path) const;
+  // The inputs as a production job (README "Production jobs") for `weldbench-cli run-job` and `watch`: the command
+  // tjoint with this page's method, slice step, level and nominal sizes, for `partType` at `station`, recorded into
+  // `database` (an SQLite file relative to the job, or postgresql://...). Checked as run-job reads it, then written
+  // atomically; throws InputError naming the file and the problem (nothing written).
+  void saveJob(const QString& path, const QString& partType, const QString& station, const QString& database) const;
 
   // The page as shown, with the 3D view's OpenGL content.
   QImage renderToImage();
@@ -91,6 +96,7 @@ class InspectionPage : public QWidget {
  private:
   void buildUi();
   void browseScan();
+  void saveJobDialog();
   void onFinished(std::shared_ptr<TJointResult> result, QString error, bool cancelled = false);
   // Run, Open and Cancel (and the status line, when running) for a job running or not.
   void showRunning(bool running);
@@ -117,6 +123,7 @@ class InspectionPage : public QWidget {
   QPushButton* cancelButton_ = nullptr;
   QPushButton* htmlButton_ = nullptr;
   QPushButton* pdfButton_ = nullptr;
+  QPushButton* jobButton_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* statusLabel_ = nullptr;
   CloudView* view_ = nullptr;
