@@ -41,6 +41,10 @@ std::vector<EdgeChain> linkEdgeChains(const cv::Mat& edges, const cv::Mat& direc
 // side (clipped to the image) is the ROI. `within` (empty: the whole image)
 // bounds the search, as the paper's right half of the left image. Throws
 // InputError naming `source` when no pixel is darker than the threshold.
+// Seed 004's threshold tau, and the margin round the dark region (the seam's edges lie beside it) that
+// `seam --roi grey` and the seam page use.
+constexpr double kDarkRoiThreshold = 80;
+constexpr int kDarkRoiMarginPx = 10;
 cv::Rect darkRegionRoi(const cv::Mat& image, double threshold, int margin_px, const std::string& source,
                        cv::Rect within = {});
 

@@ -252,40 +252,58 @@ bool liftEdgePixel(const Frame& frame, cv::Point p, double direction_deg, const 
   return true;
 }
 
-MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std::string& source) {
-  MonoSeam out;
+SeamEdges findSeamEdges(const cv::Mat& image, const EdgeOptions& edges, const ChainOptions& chains) {
+  SeamEdges out;
   auto t = std::chrono::steady_clock::now();
-  // Edges only round the ROI: the margin keeps the smoothing and the suppression at the ROI's border as on
-  // the whole image (hysteresis may miss a weak edge tied to a strong one only beyond the margin).
-  const cv::Rect whole(0, 0, frame.image.cols, frame.image.rows);
-  cv::Rect crop = whole;
-  ChainOptions chainOptions = options.chains;
-  if (!options.chains.roi.empty()) {
-    const int margin = static_cast<int>(std::ceil(4 * options.edges.sigma_px)) + 3;
-    crop = cv::Rect(options.chains.roi.x - margin, options.chains.roi.y - margin, options.chains.roi.width + 2 * margin,
-                    options.chains.roi.height + 2 * margin) &
-           whole;
-    chainOptions.roi = (options.chains.roi & whole) - crop.tl();
+  const cv::Rect whole(0, 0, image.cols, image.rows);
+  out.crop = whole;
+  ChainOptions chainOptions = chains;
+  if (!chains.roi.empty()) {
+    const int margin = static_cast<int>(std::ceil(4 * edges.sigma_px)) + 3;
+    out.crop = cv::Rect(chains.roi.x - margin, chains.roi.y - margin, chains.roi.width + 2 * margin,
+                        chains.roi.height + 2 * margin) &
+               whole;
+    chainOptions.roi = (chains.roi & whole) - out.crop.tl();
   }
-  const EdgeMap map = detectEdges(frame.image(crop), options.edges);
-  out.timing_ms["edges"] = lapMs(t);
-  std::vector<EdgeChain> chains = linkEdgeChains(map.edges, map.direction_deg, chainOptions);
-  for (EdgeChain& c : chains)
-    for (cv::Point& p : c.pixels) p += crop.tl();
+  if (out.crop.empty()) return out;  // an ROI wholly outside the image: no edges, no chains
+  out.map = detectEdges(image(out.crop), edges);
+  out.edges_ms = lapMs(t);
+  out.chains = linkEdgeChains(out.map.edges, out.map.direction_deg, chainOptions);
+  for (EdgeChain& c : out.chains)
+    for (cv::Point& p : c.pixels) p += out.crop.tl();
+  out.chains_ms = lapMs(t);
+  return out;
+}
+
+MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std::string& source, Progress& progress) {
+  MonoSeam out;
+  SeamEdges found = findSeamEdges(frame.image, options.edges, options.chains);
+  auto t = std::chrono::steady_clock::now();
+  out.timing_ms["edges"] = found.edges_ms;
+  out.timing_ms["chains"] = found.chains_ms;
+  std::vector<EdgeChain> chains = std::move(found.chains);
   out.candidate_chains = chains.size();
-  out.timing_ms["chains"] = lapMs(t);
+  progress.setProgress(0.2);
+  progress.checkCancelled();
   if (chains.empty())
     throwInput(source, "no edge chain of at least " + std::to_string(options.chains.min_length_px) +
                            " px in the region of interest");
 
+  std::size_t done = 0;
   for (EdgeChain& chain : chains) {
+    progress.setProgress(0.2 + 0.6 * double(done++) / double(chains.size()));
+    progress.checkCancelled();
     const std::size_t n = chain.length();
     std::vector<Vector3d> pts(n);
     std::vector<char> ok(n, 0);
     std::size_t lifted = 0;
     for (std::size_t i = 0; i < n; ++i)
       if (liftEdgePixel(frame, chain.pixels[i], chain.direction_deg[i], options, pts[i])) ok[i] = 1, ++lifted;
-    if (lifted < options.min_seam_fraction * static_cast<double>(n) || lifted < 2) continue;
+    if (lifted < options.min_seam_fraction * static_cast<double>(n) || lifted < 2) {
+      out.rejected_groove_px.push_back(lifted);
+      out.rejected_chains.push_back(std::move(chain));
+      continue;
+    }
     // A point far from the median of its lifted neighbours along the chain is a false groove (the
     // chain running onto another feature); interpolating from it would spread the error.
     constexpr int kWindow = 15;
@@ -344,19 +362,26 @@ MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std:
     ordered.assign(all.begin() + static_cast<std::ptrdiff_t>(best0), all.begin() + static_cast<std::ptrdiff_t>(best1));
     out.rejected += all.size() - ordered.size();
   }
+  progress.setProgress(0.85);
+  progress.checkCancelled();
   out.fit = traj::fitBSpline(ordered, options.fit, source);
+  out.fitted = ordered;
   if (options.method == SeamMethod::Default) {
     const double limit = std::max(3 * out.fit.rms_mm, 0.1);
     std::vector<Vector3d> kept;
     for (std::size_t i = 0; i < ordered.size(); ++i)  // the fit's parameters are the points' feet on the curve
       if ((out.fit.curve.eval(out.fit.parameters[i]) - ordered[i]).norm() <= limit) kept.push_back(ordered[i]);
     out.rejected += ordered.size() - kept.size();
-    if (kept.size() < ordered.size()) out.fit = traj::fitBSpline(kept, options.fit, source);
+    if (kept.size() < ordered.size()) {
+      out.fit = traj::fitBSpline(kept, options.fit, source);
+      out.fitted = std::move(kept);
+    }
   }
   out.length_mm = out.fit.curve.length();
   const auto count = static_cast<std::size_t>(std::max(2.0, std::round(out.length_mm / options.spacing_mm) + 1));
   out.points = traj::sampleEqualArcLength(out.fit.curve, count);
   out.timing_ms["fit"] = lapMs(t);
+  progress.setProgress(1.0);
   return out;
 }
 

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "algorithms/core/params.h"
+#include "algorithms/core/progress.h"
 #include "algorithms/planning/trajectory/bspline.h"
 #include "algorithms/vision/edge_chains.h"
 #include "algorithms/vision/edges.h"
@@ -71,19 +72,40 @@ SeamOptions seamOptionsFrom(const nlohmann::json& validated, const nlohmann::jso
 bool liftEdgePixel(const Frame& frame, cv::Point p, double direction_deg, const SeamOptions& options,
                    Eigen::Vector3d& seam);
 
+// The edges and edge chains a seam starts from (the first two steps of
+// findMonoSeam, and the GUI's live preview of them): with an ROI, edges are
+// computed on `crop`, the ROI grown by a margin that keeps the smoothing and
+// the suppression at the ROI's border as on the whole image (hysteresis may
+// miss a weak edge tied to a strong one only beyond the margin), and only
+// chains inside the ROI are kept.
+struct SeamEdges {
+  cv::Rect crop;                  // the part of the image the edges were computed on
+  EdgeMap map;                    // of image(crop)
+  std::vector<EdgeChain> chains;  // longest first, in the whole image's pixels
+  double edges_ms = 0, chains_ms = 0;
+};
+SeamEdges findSeamEdges(const cv::Mat& image, const EdgeOptions& edges, const ChainOptions& chains);
+
 struct MonoSeam {
-  std::vector<EdgeChain> chains;        // the seam chains
-  std::size_t candidate_chains = 0;     // chains in the ROI before the seam test
+  std::vector<EdgeChain> chains;     // the seam chains
+  std::size_t candidate_chains = 0;  // chains in the ROI before the seam test
+  // The chains in the ROI that failed the seam test, and how many of each one's pixels lifted to a groove
+  // (a seam chain needs min_seam_fraction of them, and at least 2).
+  std::vector<EdgeChain> rejected_chains;
+  std::vector<std::size_t> rejected_groove_px;
   std::vector<Eigen::Vector3d> lifted;  // the seam chains' points (mm, camera frame), before the fit
   std::size_t interpolated = 0;         // of which interpolated along a chain
   std::size_t rejected = 0;             // dropped by the default method's refit
   traj::BSplineFit fit;
+  std::vector<Eigen::Vector3d> fitted;  // the points the curve was fitted to, in order (fit.parameters are theirs)
   double length_mm = 0;
   std::vector<Eigen::Vector3d> points;  // at equal arc length along the curve, spacing_mm apart
   std::map<std::string, double> timing_ms;
 };
 
 // Throws InputError naming `source` when no seam chain is found (in the ROI).
-MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std::string& source);
+// Reports progress over the chains and the fit; Cancelled when `progress` is cancelled.
+MonoSeam findMonoSeam(const Frame& frame, const SeamOptions& options, const std::string& source,
+                      Progress& progress = Progress::none());
 
 }  // namespace wb::vision

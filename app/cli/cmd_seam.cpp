@@ -17,28 +17,25 @@ namespace {
 
 cv::Rect parseRoi(const std::string& text, const cv::Size& image);
 
-// The grey-level rule's margin round the dark region (the seam's edges lie beside it).
-constexpr int kDarkRoiMarginPx = 10;
-
 // --roi x,y,w,h (pixels) or --roi grey[:TAU] (seed 004 §3.1.2 on `image`, or on --roi-image, the left image
 // taken at high exposure).
 cv::Rect parseRoi(const Args& args, const cv::Mat& image, const std::string& imagePath) {
   const std::string text = args.get("roi");
   if (text == "grey" || text.rfind("grey:", 0) == 0) {
-    double tau = 80;  // seed 004's threshold
+    double tau = vision::kDarkRoiThreshold;
     if (text.size() > 5) {
       char* end = nullptr;
       tau = std::strtod(text.c_str() + 5, &end);
       if (*end != '\0' || !(tau > 0 && tau <= 255))
         throwInput("--roi", "'" + text.substr(5) + "' is not a grey threshold in (0, 255] (expected grey or grey:80)");
     }
-    if (!args.has("roi_image")) return vision::darkRegionRoi(image, tau, kDarkRoiMarginPx, imagePath);
+    if (!args.has("roi_image")) return vision::darkRegionRoi(image, tau, vision::kDarkRoiMarginPx, imagePath);
     const std::string high = args.get("roi_image");
     const cv::Mat bright = vision::readImage(high);
     if (bright.size() != image.size())
       throwInput(high, "is " + std::to_string(bright.cols) + " x " + std::to_string(bright.rows) + " but " + imagePath +
                            " is " + std::to_string(image.cols) + " x " + std::to_string(image.rows));
-    return vision::darkRegionRoi(bright, tau, kDarkRoiMarginPx, high);
+    return vision::darkRegionRoi(bright, tau, vision::kDarkRoiMarginPx, high);
   }
   if (args.has("roi_image")) throwInput("--roi-image", "is used with --roi grey (the grey-level rule) only");
   return parseRoi(text, image.size());
