@@ -2,10 +2,12 @@
 
 #include <QGraphicsPixmapItem>
 #include <QGraphicsScene>
+#include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPixmap>
 #include <QResizeEvent>
+#include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -40,7 +42,10 @@ void ImageOverlayView::setImage(const QImage& image) {
   path_.clear();
   rect_ = QRect();
   lines_.clear();
+  chains_.clear();
   marker_.reset();
+  dragStart_.reset();
+  dragRect_ = QRect();
   imageItem_->setPixmap(QPixmap::fromImage(image));
   maskItem_->setPixmap(QPixmap());
   scene()->setSceneRect(QRectF(QPointF(0, 0), QSizeF(image.size())));
@@ -91,6 +96,86 @@ void ImageOverlayView::setLines(const QVector<QLineF>& lines, const QColor& colo
   viewport()->update();
 }
 
+void ImageOverlayView::setChains(const QVector<ImageChain>& chains) {
+  chains_ = chains;
+  viewport()->update();
+}
+
+int ImageOverlayView::chainAt(const QPoint& viewportPos, double radiusPx) const {
+  if (image_.isNull()) return -1;
+  const QPointF p = pixelAt(viewportPos);
+  const double scale = std::max(1e-9, transform().m11());  // screen pixels per image pixel
+  const double r = radiusPx / scale;
+  int best = -1;
+  double bestD2 = r * r;
+  for (int k = 0; k < chains_.size(); ++k)
+    for (const QPointF& q : chains_[k].pixels) {
+      const QPointF d = q - p;
+      const double d2 = d.x() * d.x() + d.y() * d.y();
+      if (d2 <= bestD2) bestD2 = d2, best = k;
+    }
+  return best;
+}
+
+void ImageOverlayView::setRectangleDrawing(bool on) {
+  drawing_ = on;
+  dragStart_.reset();
+  dragRect_ = QRect();
+  setDragMode(on ? QGraphicsView::NoDrag : QGraphicsView::ScrollHandDrag);
+  viewport()->setCursor(on ? Qt::CrossCursor : Qt::OpenHandCursor);
+  viewport()->update();
+}
+
+void ImageOverlayView::mousePressEvent(QMouseEvent* event) {
+  if (drawing_ && event->button() == Qt::LeftButton && !image_.isNull()) {
+    const QPointF p = pixelAt(event->pos());
+    dragStart_ = QPoint(int(std::lround(p.x())), int(std::lround(p.y())));
+    dragRect_ = QRect();
+    event->accept();
+    return;
+  }
+  QGraphicsView::mousePressEvent(event);
+}
+
+void ImageOverlayView::mouseMoveEvent(QMouseEvent* event) {
+  if (drawing_ && dragStart_) {
+    const QPointF p = pixelAt(event->pos());
+    const QPoint q(int(std::lround(p.x())), int(std::lround(p.y())));
+    dragRect_ = QRect(*dragStart_, q).normalized() & QRect(QPoint(0, 0), image_.size());
+    viewport()->update();
+    event->accept();
+    return;
+  }
+  QGraphicsView::mouseMoveEvent(event);
+}
+
+void ImageOverlayView::mouseReleaseEvent(QMouseEvent* event) {
+  if (drawing_ && dragStart_ && event->button() == Qt::LeftButton) {
+    mouseMoveEvent(event);
+    const QRect drawn = dragRect_;
+    dragStart_.reset();
+    dragRect_ = QRect();
+    viewport()->update();
+    event->accept();
+    if (!drawn.isEmpty()) emit rectangleDrawn(drawn);
+    return;
+  }
+  QGraphicsView::mouseReleaseEvent(event);
+}
+
+bool ImageOverlayView::viewportEvent(QEvent* event) {
+  if (event->type() == QEvent::ToolTip) {
+    auto* help = static_cast<QHelpEvent*>(event);
+    const int k = chainAt(help->pos());
+    if (k >= 0 && !chains_[k].toolTip.isEmpty())
+      QToolTip::showText(help->globalPos(), chains_[k].toolTip, viewport());
+    else
+      QToolTip::hideText();
+    return true;
+  }
+  return QGraphicsView::viewportEvent(event);
+}
+
 void ImageOverlayView::setMarker(const std::optional<QPointF>& pixel, const QColor& colour) {
   marker_ = pixel;
   markerColour_ = colour;
@@ -118,6 +203,19 @@ void ImageOverlayView::fitImage() {
   zoom_ = 1;
   if (image_.isNull()) return;
   fitInView(sceneRect(), Qt::KeepAspectRatio);
+}
+
+void ImageOverlayView::zoomTo(const QRectF& pixels) {
+  if (image_.isNull() || pixels.isEmpty()) return;
+  fitImage();
+  const QRectF view = viewport()->rect();
+  const double fitted = transform().m11();  // screen pixels per image pixel when fitted
+  const double wanted = std::min(view.width() / pixels.width(), view.height() / pixels.height());
+  const double next = std::clamp(wanted / std::max(1e-9, fitted), kMinZoom, kMaxZoom);
+  scale(next, next);
+  zoom_ = next;
+  fitted_ = false;
+  centerOn(pixels.center());
 }
 
 void ImageOverlayView::wheelEvent(QWheelEvent* event) {
@@ -163,6 +261,22 @@ void ImageOverlayView::drawForeground(QPainter* painter, const QRectF& rect) {
     painter->setPen(pen);
     painter->setBrush(Qt::NoBrush);
     painter->drawRect(QRectF(rect_));
+  }
+  // Dimmed chains first, so that the others lie over them.
+  for (int pass = 0; pass < 2; ++pass)
+    for (const ImageChain& c : chains_) {
+      if (c.dimmed != (pass == 0) || c.pixels.isEmpty()) continue;
+      QPen pen(c.colour, c.dimmed ? 2 : 2.5, c.dimmed ? Qt::DashLine : Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+      pen.setCosmetic(true);
+      painter->setPen(pen);
+      painter->drawPolyline(c.pixels.translated(0.5, 0.5));
+    }
+  if (!dragRect_.isEmpty()) {
+    QPen pen(rectColour_.isValid() ? rectColour_ : QColor(255, 210, 0), 1.5, Qt::DotLine);
+    pen.setCosmetic(true);
+    painter->setPen(pen);
+    painter->setBrush(QColor(255, 210, 0, 30));
+    painter->drawRect(QRectF(dragRect_));
   }
   if (!path_.isEmpty()) {
     const QPolygonF centres = path_.translated(0.5, 0.5);

@@ -1,7 +1,10 @@
 #pragma once
 // An image with what a page found in it drawn over it (issue 19 item 6): a
-// mask as a semi-transparent colour, a polyline with a dot at each vertex and
-// a rectangle, in image pixels. The wheel zooms about the cursor, a drag pans,
+// mask as a semi-transparent colour, a polyline with a dot at each vertex,
+// chains (polylines each in its own colour, dimmed ones dashed, each with a
+// tool tip shown when the cursor is near it; issue 15 item 8) and a
+// rectangle, in image pixels. In rectangle drawing mode a left drag draws
+// the rectangle (rectangleDrawn) instead of panning. The wheel zooms about the cursor, a drag pans,
 // a double click fits the image to the view again (as does a resize until the
 // user has zoomed). A QGraphicsView, no OpenCV: the page converts its results.
 #include <QColor>
@@ -17,6 +20,14 @@
 class QGraphicsPixmapItem;
 
 namespace wb {
+
+// A chain of pixels drawn over the image.
+struct ImageChain {
+  QPolygonF pixels;  // OpenCV coordinates, in order
+  QColor colour;
+  QString toolTip;      // shown when the cursor is within a few screen pixels
+  bool dimmed = false;  // drawn thin and dashed (a rejected chain)
+};
 
 class ImageOverlayView : public QGraphicsView {
   Q_OBJECT
@@ -34,6 +45,14 @@ class ImageOverlayView : public QGraphicsView {
   void setRectangle(const QRect& rect, const QColor& colour = QColor(255, 210, 0));
   // Lines across the image (e.g. epipolar lines), in the same pixel coordinates; empty hides them.
   void setLines(const QVector<QLineF>& lines, const QColor& colour = QColor(80, 255, 120));
+  // Chains over the image (all replaced); empty hides them.
+  void setChains(const QVector<ImageChain>& chains);
+  const QVector<ImageChain>& chains() const { return chains_; }
+  // The chain nearest the viewport position within `radiusPx` screen pixels, -1 when none.
+  int chainAt(const QPoint& viewportPos, double radiusPx = 6) const;
+  // While on, a left drag draws a rectangle of whole pixels instead of panning; rectangleDrawn follows the release.
+  void setRectangleDrawing(bool on);
+  bool isRectangleDrawing() const { return drawing_; }
   // A cross-hair on one pixel (OpenCV coordinates, sub-pixel); nullopt hides it.
   void setMarker(const std::optional<QPointF>& pixel, const QColor& colour = QColor(255, 60, 60));
   // The image, the mask and the overlays gone; `text` shown in their place.
@@ -54,11 +73,21 @@ class ImageOverlayView : public QGraphicsView {
   // Image pixels per screen pixel relative to fitting: 1 when fitted.
   double zoomFactor() const { return zoom_; }
   void fitImage();
+  // Shows `pixels` (OpenCV coordinates) as large as the view allows, as the wheel would (a double click fits again).
+  void zoomTo(const QRectF& pixels);
+
+ signals:
+  // A rectangle drawn with the mouse in rectangle drawing mode (whole pixels, clipped to the image).
+  void rectangleDrawn(const QRect& rect);
 
  protected:
   void wheelEvent(QWheelEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  bool viewportEvent(QEvent* event) override;
   void drawForeground(QPainter* painter, const QRectF& rect) override;
 
  private:
@@ -66,7 +95,11 @@ class ImageOverlayView : public QGraphicsView {
   QPolygonF path_;
   QRect rect_;
   QVector<QLineF> lines_;
+  QVector<ImageChain> chains_;
   std::optional<QPointF> marker_;
+  bool drawing_ = false;             // rectangle drawing mode
+  std::optional<QPoint> dragStart_;  // the pixel a drawing drag started on
+  QRect dragRect_;                   // the rectangle being drawn
   QColor linesColour_, markerColour_;
   QColor maskColour_;
   double maskOpacity_ = 0.45;
