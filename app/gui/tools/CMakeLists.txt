@@ -14,11 +14,13 @@ add_library(weldbench_tools STATIC
   # The weld seam in a camera image: the segmentation network, its skeleton, the 3-D seam (issue 19).
   segment/segment_page.cpp
   segment/segment_page.h
-  # A camera frame or stereo pair beside the 3-D view, linked to it (issue 14 item 5).
+  # A camera frame or stereo pair beside the 3-D view, linked to it (issue 14 item 5); the frame's file fields.
   frame/frame_dock.cpp
   frame/frame_dock.h
   frame/frame_files.cpp
   frame/frame_files.h
+  frame/frame_file_rows.cpp
+  frame/frame_file_rows.h
   frame/frame_image.cpp
   frame/frame_image.h
   frame/frame_view.cpp

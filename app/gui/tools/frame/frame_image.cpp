@@ -26,4 +26,8 @@ QImage maskImage(const cv::Mat& mask) {
   return QImage(mask.data, mask.cols, mask.rows, int(mask.step), QImage::Format_Grayscale8).copy();
 }
 
+QString legendSwatch(const QColor& colour) {
+  return QStringLiteral("<span style=\"color:%1; font-size:large\">&#9632;</span>").arg(colour.name());
+}
+
 }  // namespace wb

@@ -18,6 +18,7 @@
 
 #include "algorithms/core/error.h"
 #include "algorithms/vision/frame_io.h"
+#include "app/gui/tools/frame/frame_file_rows.h"
 #include "app/gui/tools/frame/frame_image.h"
 #include "widgets/message_label.h"
 #include "widgets/number_text.h"
@@ -51,10 +52,6 @@ std::vector<std::uint8_t> frameColours(const Cloud& cloud, const cv::Mat& mask, 
   return rgb;
 }
 
-QString swatch(const QColor& c) {
-  return QStringLiteral("<span style=\"color:%1; font-size:large\">&#9632;</span>").arg(c.name());
-}
-
 }  // namespace
 
 const char* const SegmentPage::kSeamOverlay = "segment_seam";
@@ -74,41 +71,22 @@ SegmentPage::~SegmentPage() {
 void SegmentPage::buildUi() {
   auto* inputs = new QGroupBox(tr("Image and network"), this);
   auto* inputsLayout = new QVBoxLayout(inputs);
-  auto* files = new QFormLayout;
-  files->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-  const auto fileRow = [&](QLineEdit*& edit, const char* name, const QString& label, const QString& placeholder,
-                           const QString& tip, const QString& title, const QString& filter) {
-    edit = new QLineEdit(inputs);
-    edit->setObjectName(QString::fromLatin1(name));
-    edit->setPlaceholderText(placeholder);
-    edit->setToolTip(tip);
-    edit->setMinimumWidth(120);
-    auto* button = new QPushButton(tr("Browse…"), inputs);
-    button->setObjectName(QString::fromLatin1(name).replace(QStringLiteral("Edit"), QStringLiteral("BrowseButton")));
-    QLineEdit* target = edit;
-    connect(button, &QPushButton::clicked, this, [this, target, title, filter] { browse(target, title, filter); });
-    auto* row = new QHBoxLayout;
-    row->addWidget(edit, 1);
-    row->addWidget(button);
-    files->addRow(label, row);
-  };
-  const QString images = tr("Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)");
-  fileRow(imageEdit_, "segmentImageEdit", tr("Image:"), tr("grey or colour image, 8- or 16-bit"),
-          tr("The camera image the network looks at. PREFIX.pcd and PREFIX.yaml beside PREFIX.png are proposed as "
-             "its frame."),
-          tr("Open an image"), images);
-  fileRow(cloudEdit_, "segmentCloudEdit", tr("Cloud or depth:"), tr("optional: organised cloud (.pcd) or depth image"),
-          tr("The frame's organised point map (the image's size) or its depth image: the seam's samples take their "
-             "depth from it."),
-          tr("Open the frame's cloud or depth image"),
-          tr("Organised clouds and depth images (*.pcd *.png *.tif *.tiff);;All files (*)"));
-  fileRow(intrinsicsEdit_, "segmentIntrinsicsEdit", tr("Intrinsics:"), tr("optional: the camera's YAML"),
-          tr("The camera matrix that back-projects the samples to the camera frame (mm)."),
-          tr("Open the camera intrinsics"), tr("Intrinsics (*.yaml *.yml *.xml *.json);;All files (*)"));
-  fileRow(modelEdit_, "segmentModelEdit", tr("Network:"), tr("the shipped network"),
-          tr("An ONNX network of the same form as the shipped one; empty: the shipped network."),
-          tr("Open an ONNX network"), tr("ONNX networks (*.onnx);;All files (*)"));
-  inputsLayout->addLayout(files);
+  FrameFileRows::Texts texts;
+  texts.imageTip =
+      tr("The camera image the network looks at. PREFIX.pcd and PREFIX.yaml beside PREFIX.png are "
+         "proposed as its frame.");
+  texts.cloudPlaceholder = tr("optional: organised cloud (.pcd) or depth image");
+  texts.cloudTip =
+      tr("The frame's organised point map (the image's size) or its depth image: the seam's samples "
+         "take their depth from it.");
+  texts.intrinsicsPlaceholder = tr("optional: the camera's YAML");
+  texts.intrinsicsTip = tr("The camera matrix that back-projects the samples to the camera frame (mm).");
+  files_ = new FrameFileRows(QStringLiteral("segment"), texts, inputs);
+  modelEdit_ =
+      files_->addFileRow(QStringLiteral("Model"), tr("Network:"), tr("the shipped network"),
+                         tr("An ONNX network of the same form as the shipped one; empty: the shipped network."),
+                         tr("Open an ONNX network"), tr("ONNX networks (*.onnx);;All files (*)"));
+  inputsLayout->addLayout(files_->form());
 
   // The parameters, each from its declaration, in one scroll area.
   segmenterParams_ = new StagePanel(vision::weldSegmenterDecl(), inputs, /*persist=*/true);
@@ -236,56 +214,30 @@ void SegmentPage::buildUi() {
     });
     connect(panel, &StagePanel::paramsChanged, this, [this] { updateButtons(); });
   }
-  connect(imageEdit_, &QLineEdit::textChanged, this, [this](const QString& text) {
-    proposeFrameFiles(text.trimmed());
-    updateButtons();
-  });
-  for (QLineEdit* e : {cloudEdit_, intrinsicsEdit_, modelEdit_})
-    connect(e, &QLineEdit::textChanged, this, [this] { updateButtons(); });
+  connect(files_, &FrameFileRows::changed, this, [this] { updateButtons(); });
 }
 
 // The legends are made with arg(): written again after a language change.
 void SegmentPage::writeLegends() {
   legend_->setText(tr("%1 weld mask &nbsp; %2 skeleton samples &nbsp; %3 region of interest (dashed) &nbsp; wheel: "
                       "zoom, drag: pan, double click: fit")
-                       .arg(swatch(kMaskColour), swatch(kSkeletonColour), swatch(kRoiColour)));
-  viewLegend_->setText(tr("the frame's points: %1 in the mask, %2 in the region of interest; %3 the seam's 3-D "
-                          "samples (camera frame, mm)")
-                           .arg(swatch(kMaskColour), swatch(kRoiPointColour), swatch(kSkeletonColour)));
+                       .arg(legendSwatch(kMaskColour), legendSwatch(kSkeletonColour), legendSwatch(kRoiColour)));
+  viewLegend_->setText(
+      tr("the frame's points: %1 in the mask, %2 in the region of interest; %3 the seam's 3-D "
+         "samples (camera frame, mm)")
+          .arg(legendSwatch(kMaskColour), legendSwatch(kRoiPointColour), legendSwatch(kSkeletonColour)));
 }
 
 // ---- Inputs -------------------------------------------------------------------
 
-void SegmentPage::setImageFile(const QString& path) { imageEdit_->setText(path); }
-void SegmentPage::setCloudFile(const QString& path) { cloudEdit_->setText(path); }
-void SegmentPage::setIntrinsicsFile(const QString& path) { intrinsicsEdit_->setText(path); }
+void SegmentPage::setImageFile(const QString& path) { files_->setImageFile(path); }
+void SegmentPage::setCloudFile(const QString& path) { files_->setCloudFile(path); }
+void SegmentPage::setIntrinsicsFile(const QString& path) { files_->setIntrinsicsFile(path); }
 void SegmentPage::setModelFile(const QString& path) { modelEdit_->setText(path); }
-QString SegmentPage::imageFile() const { return imageEdit_->text().trimmed(); }
-QString SegmentPage::cloudFile() const { return cloudEdit_->text().trimmed(); }
-QString SegmentPage::intrinsicsFile() const { return intrinsicsEdit_->text().trimmed(); }
+QString SegmentPage::imageFile() const { return files_->imageFile(); }
+QString SegmentPage::cloudFile() const { return files_->cloudFile(); }
+QString SegmentPage::intrinsicsFile() const { return files_->intrinsicsFile(); }
 QString SegmentPage::modelFile() const { return modelEdit_->text().trimmed(); }
-
-void SegmentPage::proposeFrameFiles(const QString& imagePath) {
-  // Only fields the user has not typed into: empty, or the previous proposal.
-  const bool cloudFree = cloudFile().isEmpty() || cloudFile() == proposedCloud_;
-  const bool intrinsicsFree = intrinsicsFile().isEmpty() || intrinsicsFile() == proposedIntrinsics_;
-  if (!cloudFree || !intrinsicsFree) return;
-  const QFileInfo info(imagePath);
-  const QString prefix = info.dir().filePath(info.completeBaseName());
-  const QString cloud = prefix + QStringLiteral(".pcd"), intrinsics = prefix + QStringLiteral(".yaml");
-  const bool both =
-      !imagePath.isEmpty() && info.isFile() && QFileInfo(cloud).isFile() && QFileInfo(intrinsics).isFile();
-  proposedCloud_ = both ? cloud : QString();
-  proposedIntrinsics_ = both ? intrinsics : QString();
-  cloudEdit_->setText(proposedCloud_);
-  intrinsicsEdit_->setText(proposedIntrinsics_);
-}
-
-void SegmentPage::browse(QLineEdit* edit, const QString& title, const QString& filter) {
-  const QString start = edit->text().isEmpty() ? QFileInfo(imageFile()).absolutePath() : edit->text();
-  const QString path = QFileDialog::getOpenFileName(this, title, start, filter);
-  if (!path.isEmpty()) edit->setText(path);
-}
 
 void SegmentPage::updateButtons() {
   const bool busy = jobs_.isBusy();
@@ -295,7 +247,7 @@ void SegmentPage::updateButtons() {
   mainViewButton_->setEnabled(!busy && result_ &&
                               result_->cloudPath.endsWith(QStringLiteral(".pcd"), Qt::CaseInsensitive) &&
                               !seamOverlay().empty());
-  for (QLineEdit* e : {imageEdit_, cloudEdit_, intrinsicsEdit_, modelEdit_}) e->setReadOnly(busy);
+  files_->setReadOnly(busy);
 }
 
 QString SegmentPage::statusText() const { return status_->text(); }

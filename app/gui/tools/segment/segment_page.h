@@ -29,6 +29,7 @@ class QPushButton;
 namespace wb {
 
 class CloudView;
+class FrameFileRows;
 class ImageOverlayView;
 class StagePanel;
 
@@ -103,14 +104,10 @@ class SegmentPage : public QWidget {
   void setStatus(const QString& text, bool error);
   void onFinished(std::shared_ptr<SegmentResult> result, const QString& error);
   void showResult();
-  void proposeFrameFiles(const QString& imagePath);
-  void browse(QLineEdit* edit, const QString& title, const QString& filter);
   void writeLegends();
   void writeSummary();
 
-  QLineEdit* imageEdit_ = nullptr;
-  QLineEdit* cloudEdit_ = nullptr;
-  QLineEdit* intrinsicsEdit_ = nullptr;
+  FrameFileRows* files_ = nullptr;
   QLineEdit* modelEdit_ = nullptr;
   StagePanel* segmenterParams_ = nullptr;
   StagePanel* skeletonParams_ = nullptr;
@@ -129,7 +126,6 @@ class SegmentPage : public QWidget {
 
   JobRunner jobs_;
   std::shared_ptr<SegmentResult> result_;
-  QString proposedCloud_, proposedIntrinsics_;  // what proposeFrameFiles last filled in
 };
 
 }  // namespace wb
