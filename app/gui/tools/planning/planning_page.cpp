@@ -667,6 +667,7 @@ void PlanningPage::openScanFile(const QString& path) { startScanJob(path, nullpt
 // thread; a newer scan makes an older job's result stale.
 void PlanningPage::startScanJob(const QString& path, CloudPtr cloud) {
   const int generation = ++scanGeneration_;
+  observedSeam_.clear();  // it was found for the previous scan
   if (!cloud && path.isEmpty()) {
     scan_.reset();
     view_->setCloud(nullptr);
@@ -761,10 +762,11 @@ void PlanningPage::run() {
     return;
   }
   if (planner() == Planner::Saddle) {
-    jobs_.start(tr("Planning…"), [this, params, cloud, generation](Progress& progress) -> JobRunner::Finish {
+    const std::vector<Eigen::Vector3d> seam = observedSeam_;
+    jobs_.start(tr("Planning…"), [this, params, cloud, seam, generation](Progress& progress) -> JobRunner::Finish {
       progress.checkCancelled();
       const std::string source = cloud->source.empty() ? "scan" : cloud->source;
-      auto saddle = std::make_shared<SaddleResult>(planSaddle(*cloud, params, {}, source, progress));
+      auto saddle = std::make_shared<SaddleResult>(planSaddle(*cloud, params, seam, source, progress));
       // The plan in the scan's (camera) frame; placeShownPlan() puts it into the chosen frame.
       auto plan = std::make_shared<Plan>(saddlePlan(*saddle, params, PlanFrame()));
       return [this, saddle, plan, generation] {
@@ -793,6 +795,16 @@ void PlanningPage::run() {
 }
 
 void PlanningPage::cancel() { jobs_.cancel(); }
+
+void PlanningPage::setObservedSeam(std::vector<Eigen::Vector3d> seam, const QString& name) {
+  observedSeam_ = std::move(seam);
+  if (!observedSeam_.empty())
+    setStatus(tr("The pipe-intersection planner will use the seam found in %1 (%2 points) as the observed seam: "
+                 "Plan runs it.")
+                  .arg(name)
+                  .arg(observedSeam_.size()),
+              false);
+}
 
 void PlanningPage::onPlanned(Planned planned, QString error, bool cancelled) {
   const bool made = planned.mesh || planned.saddle || planned.vgroove || planned.match;

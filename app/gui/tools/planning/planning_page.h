@@ -85,6 +85,12 @@ class PlanningPage : public QWidget {
   // the library's message and changes nothing; returns false then.
   bool openPlanFile(const QString& path);
 
+  // The seam found in the camera images (the seam page's "Make plan…", camera frame of the scan, mm): the
+  // pipe-intersection planner compares the model curve with it instead of the seam observed in the cloud, as
+  // `saddle SCAN --seam SEAM.csv` does. A new scan drops it; empty: the cloud's own.
+  void setObservedSeam(std::vector<Eigen::Vector3d> seam, const QString& name);
+  const std::vector<Eigen::Vector3d>& observedSeam() const { return observedSeam_; }
+
   // Chooses the planner (the combo box at the top); the shown plan stays.
   void setPlanner(Planner planner);
   Planner planner() const;
@@ -295,7 +301,8 @@ class PlanningPage : public QWidget {
   std::shared_ptr<const SeamMatchResult> match_;
   std::shared_ptr<const SeamModelLibrary> matchLibrary_;
   std::vector<Eigen::Vector3d> matchObserved_;
-  std::shared_ptr<const Plan> plan_;      // as saved and exported: in the plan's frame
+  std::vector<Eigen::Vector3d> observedSeam_;  // setObservedSeam's (the saddle planner's --seam)
+  std::shared_ptr<const Plan> plan_;           // as saved and exported: in the plan's frame
   std::shared_ptr<const Plan> scanPlan_;  // the same in the camera frame of the scan (null: a plan file in its own)
   PlanFrame frame_;
   QString frameDescription_;  // how frame_ was made (file, setup, pose)
