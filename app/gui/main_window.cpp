@@ -1,9 +1,12 @@
 #include "app/gui/main_window.h"
 
+#include "algorithms/core/error.h"
 #include "app/gui/tools/export/export_dialog.h"
+#include "app/gui/tools/frame/frame_files.h"
 #include "app/gui/tools/handeye/handeye_page.h"
 #include "app/gui/tools/inspection/inspection_page.h"
 #include "app/gui/tools/planning/planning_page.h"
+#include "app/gui/tools/seam/seam_page.h"
 #include "app/gui/tools/segment/segment_page.h"
 #include "app/gui/tools/ucs/ucs_page.h"
 
@@ -205,6 +208,9 @@ void MainWindow::createActions() {
   segmentAction_ = new QAction(this);
   segmentAction_->setObjectName(QStringLiteral("segmentAction"));
   connect(segmentAction_, &QAction::triggered, this, &MainWindow::showSegmentPage);
+  seamAction_ = new QAction(this);
+  seamAction_->setObjectName(QStringLiteral("seamAction"));
+  connect(seamAction_, &QAction::triggered, this, &MainWindow::showSeamPage);
   ucsAction_ = new QAction(this);
   ucsAction_->setObjectName(QStringLiteral("ucsAction"));
   connect(ucsAction_, &QAction::triggered, this, &MainWindow::showUcsPage);
@@ -276,6 +282,7 @@ void MainWindow::createMenus() {
   toolsMenu_->addAction(vgrooveAction_);
   toolsMenu_->addAction(matchAction_);
   toolsMenu_->addAction(segmentAction_);
+  toolsMenu_->addAction(seamAction_);
   toolsMenu_->addAction(ucsAction_);
   toolsMenu_->addAction(inspectionAction_);
 
@@ -417,6 +424,10 @@ void MainWindow::retranslateUi() {
   segmentAction_->setToolTip(
       tr("The segmentation network on a camera image: the weld's mask, its skeleton and, "
          "with the frame's cloud, the seam's 3-D points"));
+  seamAction_->setText(tr("S&eam from images…"));
+  seamAction_->setToolTip(
+      tr("The seam of a camera frame: edges and edge chains in the image, lifted to 3-D through the frame's "
+         "organised cloud, and the B-spline through them"));
   ucsAction_->setText(tr("&User frame from cone blocks…"));
   inspectionAction_->setText(tr("&T-joint inspection…"));
   toolsMenu_->setTitle(tr("&Tools"));
@@ -904,6 +915,44 @@ QWidget* MainWindow::showSegmentPage() {
   segmentWindow_->show();
   segmentWindow_->raise();
   return segmentWindow_;
+}
+
+QWidget* MainWindow::showSeamPage() {
+  auto* page = qobject_cast<SeamPage*>(seamWindow_);
+  if (!page) {
+    // Its own window beside the scan, like the segment page; it reads its own files.
+    page = new SeamPage(this);
+    seamWindow_ = page;
+    page->setWindowFlag(Qt::Window);
+    page->resize(1500, 950);
+    // "Make plan…": the pipe-intersection planner on the frame's cloud with the seam from the images.
+    connect(page, &SeamPage::planRequested, this,
+            [this, page](const QString&, const std::vector<Eigen::Vector3d>& seam) {
+              const SeamPageResult* r = page->result();
+              if (!r || !r->cloud) return;
+              PlanningPage* planning = showSaddlePage();
+              planning->setScan(r->cloud);
+              planning->setObservedSeam(seam, QFileInfo(r->imagePath).fileName());
+            });
+  }
+  // Offered the frame shown here, unless the page has a frame of its own or is busy.
+  if (page->imageFile().isEmpty() && !page->isRunning() && !currentFile().isEmpty()) {
+    try {
+      const FrameFiles files = findFrameFiles(currentFile());
+      if (!files.isStereo() && !files.image.isEmpty() && QFileInfo(files.cloud) == QFileInfo(currentFile()) &&
+          !files.intrinsics.isEmpty()) {
+        page->setImageFile(files.image);
+        page->setCloudFile(files.cloud);
+        page->setIntrinsicsFile(files.intrinsics);
+      }
+    } catch (const InputError&) {
+      // Not a frame: the page starts empty.
+    }
+  }
+  page->setWindowTitle(tr("Seam from images"));
+  page->show();
+  page->raise();
+  return page;
 }
 
 QWidget* MainWindow::showUcsPage() {

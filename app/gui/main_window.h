@@ -54,6 +54,8 @@ class MainWindow : public QMainWindow {
   PlanningPage* showMatchPage();
   // Tools > Find weld seam in image…: the segmentation network's page in its own window.
   QWidget* showSegmentPage();
+  // Tools > Seam from images…: the mono + depth seam page in its own window, offered the frame shown here.
+  QWidget* showSeamPage();
   // Tools > User frame from cone blocks…: the UCS page in its own window, offered the loaded scan.
   QWidget* showUcsPage();
   // Tools > T-joint inspection…: the inspection page on the shown scan, in its own window.
@@ -176,6 +178,8 @@ class MainWindow : public QMainWindow {
   QAction* matchAction_ = nullptr;
   QAction* segmentAction_ = nullptr;
   QWidget* segmentWindow_ = nullptr;
+  QAction* seamAction_ = nullptr;
+  QWidget* seamWindow_ = nullptr;
   QMenu* toolsMenu_ = nullptr;
   ExportDialog* exportDialog_ = nullptr;
   QWidget* handEyeWindow_ = nullptr;

@@ -101,6 +101,14 @@ target_compile_definitions(test_gui_segment_page PRIVATE WB_CLI_PATH="$<TARGET_F
   WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_gui_segment_page weldbench-cli)
 wb_add_gui_test(gui_segment_page $<TARGET_FILE:test_gui_segment_page>)
+# Tools > Seam from images (issue 15 item 8): a rendered pipe frame opened in the main window, the seam found on the
+# page against weldbench-cli seam (whole image, a drawn rectangle, the grey rule, paper001), the live edge preview,
+# refusals, the CSV and the hand-off to the pipe-intersection planner against saddle --seam.
+wb_gui_test_executable(test_gui_seam_page test_seam_page.cpp gui_test_support.cpp gui_test_support.h)
+target_compile_definitions(test_gui_seam_page PRIVATE WB_CLI_PATH="$<TARGET_FILE:weldbench-cli>"
+  WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_gui_seam_page weldbench-cli)
+wb_add_gui_test(gui_seam_page $<TARGET_FILE:test_gui_seam_page>)
 # The image view of a frame beside the 3-D view (issue 14 item 5): the pipe frame opened through the main window, a
 # clicked pixel's point against the PCD's, a picked point's pixel against K p, a simulated stereo pair rectified.
 wb_gui_test_executable(test_gui_frame_view test_frame_view.cpp gui_test_support.cpp gui_test_support.h view_projection.h)

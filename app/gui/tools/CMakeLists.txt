@@ -14,6 +14,9 @@ add_library(weldbench_tools STATIC
   # The weld seam in a camera image: the segmentation network, its skeleton, the 3-D seam (issue 19).
   segment/segment_page.cpp
   segment/segment_page.h
+  # The mono + depth seam of a camera frame: edges and chains with live preview, the 3-D seam (issue 15 item 8).
+  seam/seam_page.cpp
+  seam/seam_page.h
   # A camera frame or stereo pair beside the 3-D view, linked to it (issue 14 item 5); the frame's file fields.
   frame/frame_dock.cpp
   frame/frame_dock.h

@@ -1,0 +1,179 @@
+#pragma once
+// Tools > Seam from images (issue 15 item 8): the mono + depth seam of one
+// camera frame (algorithms/vision/seam_lift.h), as `weldbench-cli seam
+// --image --cloud --intrinsics` finds it. Choose the frame (PREFIX.pcd and
+// PREFIX.yaml beside PREFIX.png are proposed; the main window offers the
+// frame it shows), the region of interest (the whole image, a rectangle drawn
+// on the image with the mouse, or seed 004's grey-level rule, as the CLI's
+// --roi x,y,w,h and --roi grey), and the parameters from monoSeamDecl() and
+// bsplineFitDecl(), the method (default | paper001) among them.
+//
+// Live preview: every change of an edge or chain parameter or of the ROI
+// recomputes the edges and the chains (vision::findSeamEdges, the seam's own
+// first two steps) on a worker thread; while one preview runs, further
+// changes are collected and only the latest is computed next, so a dragged
+// slider never queues work and never blocks the event loop. The image shows
+// the edge pixels, each chain in its own colour and the ROI.
+//
+// "Find the seam" runs vision::findMonoSeam through the JobRunner (progress,
+// Cancel): the seam chains are drawn in their colours, the chains it rejected
+// grey and dashed with the reason in their tool tip; the 3-D view shows the
+// frame's cloud with the lifted seam points and the B-spline; a chart shows
+// each fitted point's distance to the curve along the seam. "Save seam…"
+// writes the points as CSV x,y,z (atomically, as `seam -o`); "Make plan…"
+// hands them to the planning page's pipe-intersection planner with the
+// frame's cloud (as `saddle SCAN --seam SEAM.csv`). A refusal (no chain or no
+// seam in the ROI, an ROI outside the image, a file that cannot be read)
+// shows its message and keeps the shown seam.
+#include <QImage>
+#include <QRect>
+#include <QWidget>
+#include <memory>
+
+#include "algorithms/core/cloud.h"
+#include "algorithms/vision/seam_lift.h"
+#include "widgets/job_runner.h"
+#include "widgets/view/cloud_overlay.h"
+
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QToolButton;
+
+namespace wb {
+
+class CloudView;
+class FrameFileRows;
+class ImageOverlayView;
+class SeriesChart;
+class StagePanel;
+
+// One run's outcome, as the page shows it.
+struct SeamPageResult {
+  QString imagePath, cloudPath, intrinsicsPath;
+  cv::Rect roi;  // searched (empty: the whole image)
+  vision::SeamMethod method = vision::SeamMethod::Default;
+  double minSeamShare = 0;  // the run's min_seam_fraction (the rejected chains' reason)
+  vision::MonoSeam seam;
+  std::vector<double> residualsMm;  // of seam.fitted to the curve, in order along it
+  CloudPtr cloud;                   // the frame's points
+};
+
+class SeamPage : public QWidget {
+  Q_OBJECT
+
+ public:
+  // How the region of interest is chosen.
+  enum class RoiMode { WholeImage, Drawn, GreyRule };
+
+  explicit SeamPage(QWidget* parent = nullptr);
+  ~SeamPage() override;
+
+  // The frame's files, as the fields hold them (setting the image proposes its PREFIX.pcd and PREFIX.yaml).
+  void setImageFile(const QString& path);
+  void setCloudFile(const QString& path);
+  void setIntrinsicsFile(const QString& path);
+  QString imageFile() const;
+  QString cloudFile() const;
+  QString intrinsicsFile() const;
+
+  // The region of interest: the mode, and the rectangle (drawn, set here, or the grey rule's; empty for the
+  // whole image). setRoi chooses RoiMode::Drawn, as drawing does.
+  void setRoiMode(RoiMode mode);
+  RoiMode roiMode() const;
+  void setRoi(const QRect& pixels);
+  QRect roi() const;
+
+  StagePanel* seamParameters() const { return seamParams_; }
+  StagePanel* fitParameters() const { return fitParams_; }
+  ImageOverlayView* imageView() const { return imageView_; }
+  CloudView* view() const { return view_; }
+  SeriesChart* residualChart() const { return residualChart_; }
+  QToolButton* drawRoiButton() const { return drawButton_; }
+
+  // Starts the seam on a worker thread; finished() follows.
+  void run();
+  void cancel();
+  bool isRunning() const;
+  // The live preview: whether one is computing or waiting, and how many have been shown.
+  bool isPreviewing() const;
+  int previewCount() const { return previewsShown_; }
+  // The edge pixels of the last preview (over the whole image, CV_8U) and its chains' count.
+  const cv::Mat& previewEdges() const { return previewEdges_; }
+  std::size_t previewChainCount() const { return previewChains_; }
+
+  // The shown seam (null before the first success); a failure keeps it.
+  const SeamPageResult* result() const { return result_.get(); }
+  QString statusText() const;
+  QString summaryText() const;
+  QString previewText() const;
+  // The numbers as the summary shows them (the same formatting), for the tests' comparison with the CLI.
+  static QString chainCountText(std::size_t chains);
+  static QString rmsText(double rmsMm);
+
+  // Writes the seam's points (CSV x,y,z) atomically; false and the message in the status line on error.
+  bool saveSeamTo(const QString& path);
+
+  // The page as shown, with the 3-D view's OpenGL content.
+  QImage renderToImage();
+
+ signals:
+  void finished(bool ok);
+  void previewShown();
+  // "Make plan…": plan on the frame's cloud with the seam's points (camera frame, mm).
+  void planRequested(const QString& cloudPath, const std::vector<Eigen::Vector3d>& seam);
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void buildUi();
+  void updateButtons();
+  void setStatus(const QString& text, bool error);
+  void schedulePreview();
+  void startPreview();
+  void onFinished(std::shared_ptr<SeamPageResult> result, const QString& error);
+  void showResult();
+  void showRoi();
+  void writeLegends();
+  void writeSummary();
+  void browseSave();
+  // The ROI a run or preview uses on an image of `size`, or a message why there is none.
+  bool roiFor(const cv::Size& size, cv::Rect& roi, QString& why) const;
+
+  FrameFileRows* files_ = nullptr;
+  QComboBox* roiCombo_ = nullptr;
+  QToolButton* drawButton_ = nullptr;
+  QLabel* roiLabel_ = nullptr;
+  StagePanel* seamParams_ = nullptr;
+  StagePanel* fitParams_ = nullptr;
+  QPushButton* runButton_ = nullptr;
+  QPushButton* cancelButton_ = nullptr;
+  QPushButton* saveButton_ = nullptr;
+  QPushButton* planButton_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QLabel* status_ = nullptr;
+  QLabel* summary_ = nullptr;
+  QLabel* preview_ = nullptr;
+  QLabel* legend_ = nullptr;
+  QLabel* viewLegend_ = nullptr;
+  ImageOverlayView* imageView_ = nullptr;
+  CloudView* view_ = nullptr;
+  SeriesChart* residualChart_ = nullptr;
+
+  JobRunner jobs_;         // the seam
+  JobRunner previewJobs_;  // the live preview
+  bool previewPending_ = false;
+  int previewsShown_ = 0;
+  std::shared_ptr<const cv::Mat> image_;  // the image the preview last read, and its path
+  QString imagePath_;
+  QRect drawnRoi_;     // drawn or set (RoiMode::Drawn)
+  QRect greyRoi_;      // the grey rule's on image_ (RoiMode::GreyRule; empty until computed)
+  QString greyError_;  // why the grey rule found none
+  cv::Mat previewEdges_;
+  std::size_t previewChains_ = 0;
+  std::shared_ptr<SeamPageResult> result_;
+};
+
+}  // namespace wb
