@@ -259,13 +259,18 @@ SeamEdges findSeamEdges(const cv::Mat& image, const EdgeOptions& edges, const Ch
   out.crop = whole;
   ChainOptions chainOptions = chains;
   if (!chains.roi.empty()) {
+    const cv::Rect inside = chains.roi & whole;
+    if (inside.empty()) {  // an ROI wholly outside the image: no edges, no chains
+      out.crop = cv::Rect();
+      return out;
+    }
     const int margin = static_cast<int>(std::ceil(4 * edges.sigma_px)) + 3;
     out.crop = cv::Rect(chains.roi.x - margin, chains.roi.y - margin, chains.roi.width + 2 * margin,
                         chains.roi.height + 2 * margin) &
                whole;
-    chainOptions.roi = (chains.roi & whole) - out.crop.tl();
+    chainOptions.roi = inside - out.crop.tl();
   }
-  if (out.crop.empty()) return out;  // an ROI wholly outside the image: no edges, no chains
+  if (out.crop.empty()) return out;  // an empty image
   out.map = detectEdges(image(out.crop), edges);
   out.edges_ms = lapMs(t);
   out.chains = linkEdgeChains(out.map.edges, out.map.direction_deg, chainOptions);

@@ -119,5 +119,59 @@ TEST(SeamAccuracy, NoSeamInAnEmptyRoiIsAnInputError) {
   EXPECT_THROW(findMonoSeam(f.frame, o, "pipe frame"), InputError);
 }
 
+// What the seam page draws and charts (issue 15 item 8): every chain in the ROI is a seam chain or a rejected one;
+// a rejected chain's groove count is the number of its pixels that liftEdgePixel lifts, which is under the seam
+// chain share (a seam chain's is not); the fitted points' distances to the curve give the fit's RMS; the edges
+// and chains of findSeamEdges are detectEdges' and linkEdgeChains' on the ROI's crop.
+TEST(SeamAccuracy, RejectedChainsFittedPointsAndTheEdgesStep) {
+  const SimulatedFrame f = simulateFrame("pipe", {{"seed", 1}});
+  SeamOptions o;
+  o.chains.roi = truthOf(f).roi;
+  const MonoSeam seam = findMonoSeam(f.frame, o, "pipe frame");
+  ASSERT_FALSE(seam.chains.empty());
+  ASSERT_FALSE(seam.rejected_chains.empty());
+  EXPECT_EQ(seam.chains.size() + seam.rejected_chains.size(), seam.candidate_chains);
+  ASSERT_EQ(seam.rejected_groove_px.size(), seam.rejected_chains.size());
+  auto grooves = [&](const EdgeChain& c) {
+    std::size_t n = 0;
+    Vector3d p;
+    for (std::size_t i = 0; i < c.length(); ++i) n += liftEdgePixel(f.frame, c.pixels[i], c.direction_deg[i], o, p);
+    return n;
+  };
+  for (std::size_t k = 0; k < seam.rejected_chains.size(); ++k) {
+    const EdgeChain& c = seam.rejected_chains[k];
+    EXPECT_EQ(seam.rejected_groove_px[k], grooves(c)) << k;
+    EXPECT_TRUE(double(seam.rejected_groove_px[k]) < o.min_seam_fraction * double(c.length()) ||
+                seam.rejected_groove_px[k] < 2)
+        << k;
+  }
+  for (const EdgeChain& c : seam.chains) EXPECT_GE(double(grooves(c)), o.min_seam_fraction * double(c.length()));
+  ASSERT_EQ(seam.fitted.size(), seam.fit.parameters.size());
+  double ss = 0;
+  for (std::size_t i = 0; i < seam.fitted.size(); ++i)
+    ss += (seam.fit.curve.eval(seam.fit.parameters[i]) - seam.fitted[i]).squaredNorm();
+  EXPECT_NEAR(std::sqrt(ss / double(seam.fitted.size())), seam.fit.rms_mm, 1e-12);
+
+  const SeamEdges edges = findSeamEdges(f.frame.image, o.edges, o.chains);
+  const int margin = static_cast<int>(std::ceil(4 * o.edges.sigma_px)) + 3;
+  const cv::Rect crop(o.chains.roi.x - margin, o.chains.roi.y - margin, o.chains.roi.width + 2 * margin,
+                      o.chains.roi.height + 2 * margin);
+  EXPECT_EQ(edges.crop, crop);
+  const EdgeMap map = detectEdges(f.frame.image(crop), o.edges);
+  EXPECT_EQ(cv::countNonZero(map.edges != edges.map.edges), 0);
+  ChainOptions inCrop = o.chains;
+  inCrop.roi = o.chains.roi - crop.tl();
+  EXPECT_EQ(linkEdgeChains(map.edges, map.direction_deg, inCrop).size(), seam.candidate_chains);
+  EXPECT_EQ(edges.chains.size(), seam.candidate_chains);
+  // An ROI wholly outside the image, far or within the smoothing margin of its border: nothing, and no crash.
+  for (int beyond : {10, 1}) {
+    ChainOptions outside = o.chains;
+    outside.roi = cv::Rect(f.frame.image.cols + beyond, 0, 50, f.frame.image.rows);
+    const SeamEdges none = findSeamEdges(f.frame.image, o.edges, outside);
+    EXPECT_TRUE(none.crop.empty()) << beyond;
+    EXPECT_TRUE(none.chains.empty()) << beyond;
+  }
+}
+
 }  // namespace
 }  // namespace wb::vision
