@@ -11,7 +11,7 @@
 // the grey-level rule, and the paper001 method. A rejected chain's tool tip
 // says why. Moving the upper gradient threshold redraws the edges (the
 // preview's edges are findSeamEdges' for the final value, however many
-// values the slider passed through). An ROI outside the image, an ROI
+// values the slider passed through). A run cancelled keeps the shown seam. An ROI outside the image, an ROI
 // without a chain and the bundled frame (no seam) are refused with the
 // CLI's reason, and the shown seam stays.
 #include <QAction>
@@ -249,6 +249,26 @@ class SeamPageTest : public QObject {
     page_->seamParameters()->resetToDefaults();
     QTRY_VERIFY_WITH_TIMEOUT(!page_->isPreviewing(), 30000);
     QCOMPARE(cv::countNonZero(page_->previewEdges()), before);
+  }
+
+  void cancelsARunAndKeepsTheShownSeam() {
+    const wb::SeamPageResult* shown = page_->result();
+    QVERIFY(shown != nullptr);
+    const QString summary = page_->summaryText();
+    auto* run = page_->findChild<QPushButton*>(QStringLiteral("seamRunButton"));
+    auto* cancel = page_->findChild<QPushButton*>(QStringLiteral("seamCancelButton"));
+    QVERIFY(!cancel->isEnabled());
+    QSignalSpy done(page_, &wb::SeamPage::finished);
+    QTest::mouseClick(run, Qt::LeftButton);
+    QVERIFY(page_->isRunning());
+    QVERIFY(cancel->isEnabled() && !run->isEnabled());
+    QTest::mouseClick(cancel, Qt::LeftButton);  // before the frame is read: the job stops at its next check
+    QVERIFY(done.wait(60000));
+    QCOMPARE(done.takeFirst().at(0).toBool(), false);
+    QCOMPARE(page_->statusText(), QStringLiteral("Cancelled; the shown seam is unchanged."));
+    QCOMPARE(page_->result(), shown);
+    QCOMPARE(page_->summaryText(), summary);
+    QVERIFY(run->isEnabled() && !cancel->isEnabled());
   }
 
   void refusesAnRoiOutsideTheImage() {
