@@ -46,6 +46,38 @@ void BM_EdgesAndChains(benchmark::State& state) {
   state.counters["chains"] = static_cast<double>(chains);
 }
 
+// The seam page's live preview (issue 15 item 8: edges within 100 ms on a 2 MP image while a threshold slider
+// moves): vision::findSeamEdges, the step the page runs on its worker thread for each new value (edges and chains,
+// default thresholds), on the pipe frame at the simulator's default 0.15 mm pixels (1467 x 1467 = 2.15 MP), over
+// the whole image and in the ROI round the seam that gui_seam_page draws (508, 716, 451 x 226); cv::Canny on the
+// whole image beside it. The page adds a copy of the edges into an image-sized mask and its QImage (not timed here).
+const cv::Mat& image2mp() {
+  static const cv::Mat im = wb::simulateFrame("pipe", {{"seed", 1}}).frame.image;
+  return im;
+}
+
+void seamPreview(benchmark::State& state, cv::Rect roi) {
+  const wb::vision::EdgeOptions e;
+  wb::vision::ChainOptions c;
+  c.roi = roi;
+  std::size_t chains = 0, edgePixels = 0;
+  for (auto _ : state) {
+    const auto found = wb::vision::findSeamEdges(image2mp(), e, c);
+    chains = found.chains.size();
+    edgePixels = static_cast<std::size_t>(cv::countNonZero(found.map.edges));
+  }
+  state.counters["megapixels"] = image2mp().total() / 1e6;
+  state.counters["chains"] = static_cast<double>(chains);
+  state.counters["edge_px"] = static_cast<double>(edgePixels);
+}
+void BM_SeamPreview2MP(benchmark::State& state) { seamPreview(state, cv::Rect()); }
+void BM_SeamPreview2MP_Roi(benchmark::State& state) { seamPreview(state, cv::Rect(508, 716, 451, 226)); }
+void BM_SeamPreview2MP_Canny(benchmark::State& state) {
+  const wb::vision::EdgeOptions o;
+  for (auto _ : state) benchmark::DoNotOptimize(wb::vision::cannyEdges(image2mp(), o));
+  state.counters["megapixels"] = image2mp().total() / 1e6;
+}
+
 // The S seam pair as simulate narrow-seam --path s_curve --stereo renders it (827 x 1133 each).
 const wb::vision::StereoPair& pair() {
   static const wb::vision::StereoPair p = [] {
@@ -196,6 +228,9 @@ BENCHMARK(BM_StereoSGBM)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()
 BENCHMARK(BM_EdgesOurs)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EdgesCanny)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EdgesAndChains)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SeamPreview2MP)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_SeamPreview2MP_Roi)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_SeamPreview2MP_Canny)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_WeldSkeleton)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_WeldSkeletonPaper003)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK_MAIN();
