@@ -94,13 +94,23 @@ cv::Mat smooth(const cv::Mat& grey, double sigma) {
 }
 }  // namespace
 
-EdgeMap detectEdges(const cv::Mat& image, const EdgeOptions& options) {
+EdgeMap edgeGradients(const cv::Mat& image, double sigma_px) {
   EdgeMap map;
-  sobelGradients(smooth(greyFloat(image), options.sigma_px), map);
-  map.edges = hysteresis(suppressNonMaxima(map.gx, map.gy, map.magnitude, static_cast<float>(options.low_gradient)),
-                         map.magnitude, options.low_gradient, options.high_gradient);
+  sobelGradients(smooth(greyFloat(image), sigma_px), map);
+  return map;
+}
+
+EdgeMap edgesFromGradients(const EdgeMap& gradients, double low, double high) {
+  EdgeMap map;
+  map.gx = gradients.gx, map.gy = gradients.gy, map.magnitude = gradients.magnitude;  // shared, only read
+  map.edges =
+      hysteresis(suppressNonMaxima(map.gx, map.gy, map.magnitude, static_cast<float>(low)), map.magnitude, low, high);
   edgeDirections(map);
   return map;
+}
+
+EdgeMap detectEdges(const cv::Mat& image, const EdgeOptions& options) {
+  return edgesFromGradients(edgeGradients(image, options.sigma_px), options.low_gradient, options.high_gradient);
 }
 
 cv::Mat cannyEdges(const cv::Mat& image, const EdgeOptions& options) {

@@ -35,6 +35,12 @@ cv::Mat suppressNonMaxima(const cv::Mat& gx, const cv::Mat& gy, const cv::Mat& m
 cv::Mat hysteresis(const cv::Mat& candidates, const cv::Mat& magnitude, double low, double high);
 
 EdgeMap detectEdges(const cv::Mat& image, const EdgeOptions& options);
+// detectEdges in its two halves: the gradients (grey values, smoothing, Sobel, magnitude; `edges` and
+// `direction_deg` empty), which a change of the thresholds alone leaves as they were, and the edges and their
+// directions from them (non-maximum suppression, hysteresis). detectEdges(image, o) is
+// edgesFromGradients(edgeGradients(image, o.sigma_px), o.low_gradient, o.high_gradient).
+EdgeMap edgeGradients(const cv::Mat& image, double sigma_px);
+EdgeMap edgesFromGradients(const EdgeMap& gradients, double low, double high);
 // The comparison method: cv::Canny (L2 magnitude, 3x3 Sobel) on the same smoothed image and thresholds.
 cv::Mat cannyEdges(const cv::Mat& image, const EdgeOptions& options);
 

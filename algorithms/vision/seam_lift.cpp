@@ -252,7 +252,8 @@ bool liftEdgePixel(const Frame& frame, cv::Point p, double direction_deg, const 
   return true;
 }
 
-SeamEdges findSeamEdges(const cv::Mat& image, const EdgeOptions& edges, const ChainOptions& chains) {
+SeamEdges findSeamEdges(const cv::Mat& image, const EdgeOptions& edges, const ChainOptions& chains,
+                        const SeamEdges* previous) {
   SeamEdges out;
   auto t = std::chrono::steady_clock::now();
   const cv::Rect whole(0, 0, image.cols, image.rows);
@@ -271,7 +272,11 @@ SeamEdges findSeamEdges(const cv::Mat& image, const EdgeOptions& edges, const Ch
     chainOptions.roi = inside - out.crop.tl();
   }
   if (out.crop.empty()) return out;  // an empty image
-  out.map = detectEdges(image(out.crop), edges);
+  out.sigma_px = edges.sigma_px;
+  out.reused_gradients = previous && previous->crop == out.crop && previous->sigma_px == edges.sigma_px &&
+                         previous->map.magnitude.size() == out.crop.size();
+  out.map = edgesFromGradients(out.reused_gradients ? previous->map : edgeGradients(image(out.crop), edges.sigma_px),
+                               edges.low_gradient, edges.high_gradient);
   out.edges_ms = lapMs(t);
   out.chains = linkEdgeChains(out.map.edges, out.map.direction_deg, chainOptions);
   for (EdgeChain& c : out.chains)

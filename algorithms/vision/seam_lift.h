@@ -78,13 +78,20 @@ bool liftEdgePixel(const Frame& frame, cv::Point p, double direction_deg, const 
 // the suppression at the ROI's border as on the whole image (hysteresis may
 // miss a weak edge tied to a strong one only beyond the margin), and only
 // chains inside the ROI are kept.
+//
+// `previous` (optional): an earlier result on the same image. When its crop and smoothing are this call's, its
+// gradients are reused (only the thresholds, the linking or the ROI within the same crop changed: a threshold
+// slider moving) and only the suppression, hysteresis and chains are computed again; the result is the same.
 struct SeamEdges {
   cv::Rect crop;                  // the part of the image the edges were computed on
+  double sigma_px = 0;            // the smoothing of map's gradients
   EdgeMap map;                    // of image(crop)
   std::vector<EdgeChain> chains;  // longest first, in the whole image's pixels
+  bool reused_gradients = false;  // taken from `previous`
   double edges_ms = 0, chains_ms = 0;
 };
-SeamEdges findSeamEdges(const cv::Mat& image, const EdgeOptions& edges, const ChainOptions& chains);
+SeamEdges findSeamEdges(const cv::Mat& image, const EdgeOptions& edges, const ChainOptions& chains,
+                        const SeamEdges* previous = nullptr);
 
 struct MonoSeam {
   std::vector<EdgeChain> chains;     // the seam chains

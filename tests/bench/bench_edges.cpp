@@ -72,6 +72,22 @@ void seamPreview(benchmark::State& state, cv::Rect roi) {
 }
 void BM_SeamPreview2MP(benchmark::State& state) { seamPreview(state, cv::Rect()); }
 void BM_SeamPreview2MP_Roi(benchmark::State& state) { seamPreview(state, cv::Rect(508, 716, 451, 226)); }
+// A threshold slider moving: the upper threshold changes, the smoothing and the crop stay, so the gradients of the
+// preview before are reused (as the page does) and only the suppression, hysteresis and chains run again.
+void BM_SeamPreview2MP_ThresholdMoved(benchmark::State& state) {
+  wb::vision::EdgeOptions e;
+  const wb::vision::ChainOptions c;
+  const auto previous = wb::vision::findSeamEdges(image2mp(), e, c);
+  int step = 0;
+  std::size_t chains = 0;
+  for (auto _ : state) {
+    e.high_gradient = 20 + (step++ % 10);
+    const auto found = wb::vision::findSeamEdges(image2mp(), e, c, &previous);
+    if (!found.reused_gradients) state.SkipWithError("the gradients were not reused");
+    chains = found.chains.size();
+  }
+  state.counters["chains"] = static_cast<double>(chains);
+}
 void BM_SeamPreview2MP_Canny(benchmark::State& state) {
   const wb::vision::EdgeOptions o;
   for (auto _ : state) benchmark::DoNotOptimize(wb::vision::cannyEdges(image2mp(), o));
@@ -229,6 +245,7 @@ BENCHMARK(BM_EdgesOurs)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EdgesCanny)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EdgesAndChains)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SeamPreview2MP)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_SeamPreview2MP_ThresholdMoved)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_SeamPreview2MP_Roi)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_SeamPreview2MP_Canny)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_WeldSkeleton)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();

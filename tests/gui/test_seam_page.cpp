@@ -236,6 +236,7 @@ class SeamPageTest : public QObject {
     const int after = cv::countNonZero(page_->previewEdges());
     qInfo("edge pixels %d -> %d, %d previews for 25 slider values", before, after, page_->previewCount() - previews);
     QVERIFY(after < before);                         // a higher upper threshold keeps fewer edges
+    QVERIFY(page_->previewReusedGradients());        // the smoothing and the image stayed: only the thresholds moved
     QVERIFY(page_->previewCount() - previews < 25);  // later values replaced earlier ones while a preview ran
     // The edges shown are the library's for the values the panel holds now (the latest).
     wb::vision::EdgeOptions e;

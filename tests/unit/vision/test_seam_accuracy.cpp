@@ -163,6 +163,21 @@ TEST(SeamAccuracy, RejectedChainsFittedPointsAndTheEdgesStep) {
   inCrop.roi = o.chains.roi - crop.tl();
   EXPECT_EQ(linkEdgeChains(map.edges, map.direction_deg, inCrop).size(), seam.candidate_chains);
   EXPECT_EQ(edges.chains.size(), seam.candidate_chains);
+  // A moved threshold with the same smoothing and crop reuses the gradients and gives what a fresh call gives.
+  EdgeOptions higher = o.edges;
+  higher.high_gradient = 35;
+  const SeamEdges reused = findSeamEdges(f.frame.image, higher, o.chains, &edges);
+  const SeamEdges fresh = findSeamEdges(f.frame.image, higher, o.chains);
+  EXPECT_TRUE(reused.reused_gradients);
+  EXPECT_FALSE(fresh.reused_gradients);
+  EXPECT_EQ(cv::countNonZero(reused.map.edges != fresh.map.edges), 0);
+  EXPECT_LT(cv::countNonZero(reused.map.edges), cv::countNonZero(edges.map.edges));
+  ASSERT_EQ(reused.chains.size(), fresh.chains.size());
+  for (std::size_t k = 0; k < fresh.chains.size(); ++k) EXPECT_EQ(reused.chains[k].pixels, fresh.chains[k].pixels);
+  // Another smoothing does not reuse them.
+  EdgeOptions smoother = o.edges;
+  smoother.sigma_px = 1.5;
+  EXPECT_FALSE(findSeamEdges(f.frame.image, smoother, o.chains, &edges).reused_gradients);
   // An ROI wholly outside the image, far or within the smoothing margin of its border: nothing, and no crash.
   for (int beyond : {10, 1}) {
     ChainOptions outside = o.chains;

@@ -434,6 +434,7 @@ void SeamPage::startPreview() {
   vision::ChainOptions chains;
   vision::edgeChainOptionsFrom(seamParams_->params(), edges, chains);
   const std::shared_ptr<const cv::Mat> known = path == imagePath_ ? image_ : nullptr;
+  const std::shared_ptr<const vision::SeamEdges> previous = known ? lastEdges_ : nullptr;
   const RoiMode mode = roiMode();
   const QRect drawn = drawnRoi_;
   const std::string source = path.toStdString();
@@ -462,7 +463,7 @@ void SeamPage::startPreview() {
     if (!outside && !noRoi) {
       vision::ChainOptions inRoi = chains;
       inRoi.roi = roi;
-      *shown = vision::findSeamEdges(*image, edges, inRoi);
+      *shown = vision::findSeamEdges(*image, edges, inRoi, previous.get());
       if (!shown->crop.empty()) shown->map.edges.copyTo(edgeMask(shown->crop));
     }
     const QImage mask = maskImage(edgeMask);
@@ -481,6 +482,7 @@ void SeamPage::startPreview() {
         greyError_ = greyError;
       }
       showRoi();
+      lastEdges_ = shown->crop.empty() ? nullptr : shown;
       previewEdges_ = edgeMask;
       previewChains_ = shown->chains.size();
       imageView_->setMask(mask, kEdgeColour, 0.6);

@@ -99,6 +99,9 @@ class SeamPage : public QWidget {
   // The live preview: whether one is computing or waiting, and how many have been shown.
   bool isPreviewing() const;
   int previewCount() const { return previewsShown_; }
+  // Whether the last preview reused the gradients of the one before (only a threshold, the linking or the ROI
+  // within the same crop changed).
+  bool previewReusedGradients() const { return lastEdges_ && lastEdges_->reused_gradients; }
   // The edge pixels of the last preview (over the whole image, CV_8U) and its chains' count.
   const cv::Mat& previewEdges() const { return previewEdges_; }
   std::size_t previewChainCount() const { return previewChains_; }
@@ -171,6 +174,7 @@ class SeamPage : public QWidget {
   QRect drawnRoi_;     // drawn or set (RoiMode::Drawn)
   QRect greyRoi_;      // the grey rule's on image_ (RoiMode::GreyRule; empty until computed)
   QString greyError_;  // why the grey rule found none
+  std::shared_ptr<const vision::SeamEdges> lastEdges_;  // the last preview's, on image_ (its gradients are reused)
   cv::Mat previewEdges_;
   std::size_t previewChains_ = 0;
   std::shared_ptr<SeamPageResult> result_;
