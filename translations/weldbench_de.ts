@@ -5138,6 +5138,30 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Saved %1 seam points to %2.</source>
         <translation>%1 Nahtpunkte in %2 gespeichert.</translation>
     </message>
+    <message>
+        <source>High exposure:</source>
+        <translation>Hohe Belichtung:</translation>
+    </message>
+    <message>
+        <source>optional: the image at high exposure, for the grey rule</source>
+        <translation>optional: das Bild bei hoher Belichtung, für die Grauwertregel</translation>
+    </message>
+    <message>
+        <source>With the grey-level rule: the same view taken at high exposure, where the plates saturate and the seam stays dark; the rule is applied to it instead of the frame&apos;s image (the CLI&apos;s --roi-image).</source>
+        <translation>Mit der Grauwertregel: dieselbe Ansicht bei hoher Belichtung aufgenommen, in der die Bleche sättigen und die Naht dunkel bleibt; die Regel wird auf sie statt auf das Bild des Frames angewandt (--roi-image der CLI).</translation>
+    </message>
+    <message>
+        <source>Open the image taken at high exposure</source>
+        <translation>Bild bei hoher Belichtung öffnen</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)</source>
+        <translation>Bilder (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>is %1 but %2 is %3</source>
+        <translation>ist %1, aber %2 ist %3</translation>
+    </message>
 </context>
 <context>
     <name>wb::SegmentPage</name>

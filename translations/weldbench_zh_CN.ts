@@ -5136,6 +5136,30 @@ Save it anyway, with the warning in its header?</source>
         <source>Saved %1 seam points to %2.</source>
         <translation>已将 %1 个焊缝点保存到 %2。</translation>
     </message>
+    <message>
+        <source>High exposure:</source>
+        <translation>高曝光：</translation>
+    </message>
+    <message>
+        <source>optional: the image at high exposure, for the grey rule</source>
+        <translation>可选：高曝光图像，用于灰度规则</translation>
+    </message>
+    <message>
+        <source>With the grey-level rule: the same view taken at high exposure, where the plates saturate and the seam stays dark; the rule is applied to it instead of the frame&apos;s image (the CLI&apos;s --roi-image).</source>
+        <translation>使用灰度规则时：以高曝光拍摄的同一视图，其中板材饱和而焊缝保持黑暗；规则应用于该图像而不是帧的图像（CLI 的 --roi-image）。</translation>
+    </message>
+    <message>
+        <source>Open the image taken at high exposure</source>
+        <translation>打开高曝光图像</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)</source>
+        <translation>图像 (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>is %1 but %2 is %3</source>
+        <translation>尺寸为 %1，但 %2 的尺寸为 %3</translation>
+    </message>
 </context>
 <context>
     <name>wb::SegmentPage</name>

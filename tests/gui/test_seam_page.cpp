@@ -8,7 +8,8 @@
 // page shows, its CSV and its hand-off to the pipe-intersection planner, are
 // those of the real `weldbench-cli seam --json -` (and `saddle --seam`) on the
 // same files and options: the whole image, a rectangle drawn with the mouse,
-// the grey-level rule, and the paper001 method. A rejected chain's tool tip
+// the grey-level rule (on the image, and on the view rendered at high exposure: --roi-image; one of another size
+// is refused as the CLI refuses it), and the paper001 method. A rejected chain's tool tip
 // says why. Moving the upper gradient threshold redraws the edges (the
 // preview's edges are findSeamEdges' for the final value, however many
 // values the slider passed through). A run cancelled keeps the shown seam. An ROI outside the image, an ROI
@@ -95,6 +96,12 @@ class SeamPageTest : public QObject {
         runCli({QStringLiteral("simulate"), QStringLiteral("pipe"), QStringLiteral("--seed"), QStringLiteral("1"),
                 QStringLiteral("--frame"), prefix_, QStringLiteral("--json"), QStringLiteral("-")});
     QCOMPARE(sim.exitCode, 0);
+    // The same view at high exposure, for the grey-level rule's --roi-image.
+    const CliRun bright =
+        runCli({QStringLiteral("simulate"), QStringLiteral("pipe"), QStringLiteral("--seed"), QStringLiteral("1"),
+                QStringLiteral("--exposure"), QStringLiteral("2.5"), QStringLiteral("--frame"),
+                dir_.filePath(QStringLiteral("bright")), QStringLiteral("--json"), QStringLiteral("-")});
+    QCOMPARE(bright.exitCode, 0);
     window_ = std::make_unique<wb::MainWindow>();
     window_->setPersistSettings(false);
     window_->setShowErrorDialogs(false);
@@ -218,6 +225,26 @@ class SeamPageTest : public QObject {
     if (QTest::currentTestFailed()) return;
     QCOMPARE(roiArgument(page_->roi()), roiArgument(QRect(cli_["roi"][0].get<int>(), cli_["roi"][1].get<int>(),
                                                           cli_["roi"][2].get<int>(), cli_["roi"][3].get<int>())));
+    const QRect onImage = page_->roi();
+
+    // On the view taken at high exposure (--roi-image): another region, the CLI's.
+    const QString bright = dir_.filePath(QStringLiteral("bright.png"));
+    page_->setRoiImageFile(bright);
+    QTRY_VERIFY_WITH_TIMEOUT(!page_->isPreviewing() && page_->roi() != onImage, 30000);
+    compareWithCli({QStringLiteral("--roi"), QStringLiteral("grey"), QStringLiteral("--roi-image"), bright});
+    if (QTest::currentTestFailed()) return;
+    QCOMPARE(roiArgument(page_->roi()), roiArgument(QRect(cli_["roi"][0].get<int>(), cli_["roi"][1].get<int>(),
+                                                          cli_["roi"][2].get<int>(), cli_["roi"][3].get<int>())));
+    // One of another size is refused, as the CLI refuses it.
+    const QString small = kBundled + QStringLiteral(".png");
+    page_->setRoiImageFile(small);
+    QTRY_VERIFY_WITH_TIMEOUT(!page_->isPreviewing(), 30000);
+    const CliRun cli =
+        runCli(cliArgs({QStringLiteral("--roi"), QStringLiteral("grey"), QStringLiteral("--roi-image"), small}));
+    QCOMPARE(cli.exitCode, 2);
+    QVERIFY(cli.stderrText.contains(QStringLiteral("is 440 x 440 but")));
+    runExpectingRefusal(cli, page_->result());
+    page_->setRoiImageFile(QString());
   }
 
   void movingAThresholdRedrawsTheEdges() {

@@ -67,6 +67,24 @@ bool insideImage(const cv::Rect& roi, const cv::Size& size) {
   return (roi & cv::Rect(0, 0, size.width, size.height)) == roi;
 }
 
+// The grey-level rule's ROI (seed 004 §3.1.2) as seam --roi grey [--roi-image HIGH] finds it: on `image`, or on the
+// image at high exposure `highPath` (of the same size; `sizeMessage` says otherwise, with %1 its size, %2 the
+// image's path and %3 its size).
+cv::Rect greyRuleRoi(const cv::Mat& image, const std::string& imagePath, const QString& highPath,
+                     const QString& sizeMessage) {
+  if (highPath.isEmpty())
+    return vision::darkRegionRoi(image, vision::kDarkRoiThreshold, vision::kDarkRoiMarginPx, imagePath);
+  const std::string high = highPath.toStdString();
+  const cv::Mat bright = vision::readImage(high);
+  if (bright.size() != image.size())
+    throwInput(high,
+               sizeMessage
+                   .arg(QStringLiteral("%1 x %2").arg(bright.cols).arg(bright.rows), QString::fromStdString(imagePath),
+                        QStringLiteral("%1 x %2").arg(image.cols).arg(image.rows))
+                   .toStdString());
+  return vision::darkRegionRoi(bright, vision::kDarkRoiThreshold, vision::kDarkRoiMarginPx, high);
+}
+
 // The frame's points: dark grey, those in the ROI lighter.
 std::vector<std::uint8_t> frameColours(const Cloud& cloud, const cv::Rect& roi) {
   std::vector<std::uint8_t> rgb(3 * cloud.size());
@@ -135,6 +153,11 @@ void SeamPage::buildUi() {
   roiRow->addWidget(drawButton_);
   files_->form()->addRow(tr("Region:"), roiRow);
   files_->form()->addRow(QString(), roiLabel_);
+  roiImageEdit_ = files_->addFileRow(
+      QStringLiteral("RoiImage"), tr("High exposure:"), tr("optional: the image at high exposure, for the grey rule"),
+      tr("With the grey-level rule: the same view taken at high exposure, where the plates saturate and the seam "
+         "stays dark; the rule is applied to it instead of the frame's image (the CLI's --roi-image)."),
+      tr("Open the image taken at high exposure"), tr("Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)"));
 
   // The parameters, each from its declaration, in one scroll area: the method is the seam's first.
   seamParams_ = new StagePanel(vision::monoSeamDecl(), inputs, /*persist=*/true);
@@ -260,6 +283,7 @@ void SeamPage::buildUi() {
 
   writeLegends();
   showRoi();
+  roiImageEdit_->setEnabled(false);  // the grey rule's
 
   connect(runButton_, &QPushButton::clicked, this, &SeamPage::run);
   connect(cancelButton_, &QPushButton::clicked, this, &SeamPage::cancel);
@@ -295,7 +319,11 @@ void SeamPage::buildUi() {
     updateButtons();
     if (imageFile() != imagePath_) schedulePreview();
   });
+  connect(roiImageEdit_, &QLineEdit::textChanged, this, [this] {
+    if (roiMode() == RoiMode::GreyRule) schedulePreview();
+  });
   connect(roiCombo_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+    roiImageEdit_->setEnabled(roiMode() == RoiMode::GreyRule);
     if (roiMode() != RoiMode::Drawn) drawButton_->setChecked(false);
     showRoi();
     schedulePreview();
@@ -332,6 +360,9 @@ void SeamPage::setIntrinsicsFile(const QString& path) { files_->setIntrinsicsFil
 QString SeamPage::imageFile() const { return files_->imageFile(); }
 QString SeamPage::cloudFile() const { return files_->cloudFile(); }
 QString SeamPage::intrinsicsFile() const { return files_->intrinsicsFile(); }
+
+void SeamPage::setRoiImageFile(const QString& path) { roiImageEdit_->setText(path); }
+QString SeamPage::roiImageFile() const { return roiImageEdit_->text().trimmed(); }
 
 void SeamPage::setRoiMode(RoiMode mode) { roiCombo_->setCurrentIndex(int(mode)); }
 SeamPage::RoiMode SeamPage::roiMode() const { return RoiMode(std::max(0, roiCombo_->currentIndex())); }
@@ -439,6 +470,8 @@ void SeamPage::startPreview() {
   const QRect drawn = drawnRoi_;
   const std::string source = path.toStdString();
   const QString notYet = tr("chain %1: %2 px, not yet tested against the depth map (Find the seam)");
+  const QString highPath = roiImageFile();
+  const QString sizeMessage = tr("is %1 but %2 is %3");
   previewJobs_.start(tr("Edges"), [=](Progress& progress) -> JobRunner::Finish {
     auto image = known ? known : std::make_shared<const cv::Mat>(vision::readImage(source));
     progress.checkCancelled();
@@ -448,7 +481,7 @@ void SeamPage::startPreview() {
     bool outside = false;
     if (mode == RoiMode::GreyRule) {
       try {
-        roi = vision::darkRegionRoi(*image, vision::kDarkRoiThreshold, vision::kDarkRoiMarginPx, source);
+        roi = greyRuleRoi(*image, source, highPath, sizeMessage);
       } catch (const InputError& e) {
         greyError = QString::fromStdString(e.what());
       }
@@ -544,6 +577,8 @@ void SeamPage::run() {
   const std::string reading = tr("reading the frame").toStdString(), seam = tr("the seam").toStdString(),
                     preparing = tr("the 3-D view").toStdString();
   const QString outside = tr("the region of interest x %1, y %2, %3 × %4 px is not inside the %5 × %6 image");
+  const QString highPath = roiImageFile();
+  const QString sizeMessage = tr("is %1 but %2 is %3");
   progress_->setValue(0);
   setStatus(tr("Finding the seam…"), false);
   jobs_.start(tr("Finding the seam…"), [=](Progress& progress) mutable -> JobRunner::Finish {
@@ -553,8 +588,7 @@ void SeamPage::run() {
     progress.setProgress(0.1);
     progress.checkCancelled();
     if (mode == RoiMode::GreyRule)
-      options.chains.roi = vision::darkRegionRoi(frame.image, vision::kDarkRoiThreshold, vision::kDarkRoiMarginPx,
-                                                 imagePath.toStdString());
+      options.chains.roi = greyRuleRoi(frame.image, imagePath.toStdString(), highPath, sizeMessage);
     else if (mode == RoiMode::Drawn) {
       if (!insideImage(drawn, frame.image.size()))
         throwInput(imagePath.toStdString(), outside.arg(drawn.x)

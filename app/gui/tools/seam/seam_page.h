@@ -4,8 +4,9 @@
 // --image --cloud --intrinsics` finds it. Choose the frame (PREFIX.pcd and
 // PREFIX.yaml beside PREFIX.png are proposed; the main window offers the
 // frame it shows), the region of interest (the whole image, a rectangle drawn
-// on the image with the mouse, or seed 004's grey-level rule, as the CLI's
-// --roi x,y,w,h and --roi grey), and the parameters from monoSeamDecl() and
+// on the image with the mouse, or seed 004's grey-level rule on the image or
+// on the view taken at high exposure, as the CLI's --roi x,y,w,h, --roi grey
+// and --roi-image), and the parameters from monoSeamDecl() and
 // bsplineFitDecl(), the method (default | paper001) among them.
 //
 // Live preview: every change of an edge or chain parameter or of the ROI
@@ -36,6 +37,7 @@
 #include "widgets/view/cloud_overlay.h"
 
 class QComboBox;
+class QLineEdit;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -84,6 +86,9 @@ class SeamPage : public QWidget {
   RoiMode roiMode() const;
   void setRoi(const QRect& pixels);
   QRect roi() const;
+  // The grey-level rule's image taken at high exposure (the CLI's --roi-image; empty: the frame's image itself).
+  void setRoiImageFile(const QString& path);
+  QString roiImageFile() const;
 
   StagePanel* seamParameters() const { return seamParams_; }
   StagePanel* fitParameters() const { return fitParams_; }
@@ -147,6 +152,7 @@ class SeamPage : public QWidget {
 
   FrameFileRows* files_ = nullptr;
   QComboBox* roiCombo_ = nullptr;
+  QLineEdit* roiImageEdit_ = nullptr;
   QToolButton* drawButton_ = nullptr;
   QLabel* roiLabel_ = nullptr;
   StagePanel* seamParams_ = nullptr;
