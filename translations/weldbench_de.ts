@@ -5162,6 +5162,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>is %1 but %2 is %3</source>
         <translation>ist %1, aber %2 ist %3</translation>
     </message>
+    <message>
+        <source>No dark region for the grey-level rule: %1</source>
+        <translation>Kein dunkler Bereich für die Grauwertregel: %1</translation>
+    </message>
 </context>
 <context>
     <name>wb::SegmentPage</name>

@@ -5160,6 +5160,10 @@ Save it anyway, with the warning in its header?</source>
         <source>is %1 but %2 is %3</source>
         <translation>尺寸为 %1，但 %2 的尺寸为 %3</translation>
     </message>
+    <message>
+        <source>No dark region for the grey-level rule: %1</source>
+        <translation>灰度规则未找到暗区域：%1</translation>
+    </message>
 </context>
 <context>
     <name>wb::SegmentPage</name>

@@ -153,6 +153,10 @@ class SeamPageTest : public QObject {
     QTest::mouseClick(page_->drawRoiButton(), Qt::LeftButton);
     QVERIFY(page_->imageView()->isRectangleDrawing());
     QCOMPARE(page_->roiMode(), wb::SeamPage::RoiMode::Drawn);
+    // Nothing drawn yet: the preview says what to do, and a run would refuse.
+    QTRY_VERIFY_WITH_TIMEOUT(!page_->isPreviewing() && page_->previewText().startsWith(QStringLiteral(
+                                                           "Draw the region of interest on the image first")),
+                             30000);
     QWidget* viewport = page_->imageView()->viewport();
     const QPoint from = page_->imageView()->mapFromScene(QPointF(508.5, 716.5));
     const QPoint to = page_->imageView()->mapFromScene(QPointF(957.5, 939.5));

@@ -504,7 +504,7 @@ void SeamPage::startPreview() {
     for (std::size_t k = 0; k < shown->chains.size(); ++k)
       drawnChains.push_back({chainPolygon(shown->chains[k]), chainColour(int(k)),
                              notYet.arg(k + 1).arg(shown->chains[k].length()), false});
-    return [this, image, path, display, roi, greyError, outside, shown, edgeMask, mask, drawnChains, mode] {
+    return [this, image, path, display, roi, greyError, outside, shown, edgeMask, mask, drawnChains, mode, drawn] {
       if (!display.isNull()) {
         image_ = image;
         imagePath_ = path;
@@ -521,11 +521,13 @@ void SeamPage::startPreview() {
       imageView_->setMask(mask, kEdgeColour, 0.6);
       imageView_->setChains(drawnChains);
       const int edgePixels = cv::countNonZero(edgeMask);
-      if (outside) {
+      if (outside || (mode == RoiMode::Drawn && drawn.isEmpty())) {
         cv::Rect unused;
         QString why;
         roiFor(image->size(), unused, why);
         setMessage(preview_, why, MessageTone::Error);
+      } else if (mode == RoiMode::GreyRule && !greyError.isEmpty()) {
+        setMessage(preview_, tr("No dark region for the grey-level rule: %1").arg(greyError), MessageTone::Error);
       } else {
         setMessage(preview_,
                    tr("Preview: %1 edge pixels, %2 chains of at least the shortest chain's length; edges %3 "
