@@ -253,6 +253,38 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Browse…</source>
         <translation>Durchsuchen…</translation>
     </message>
+    <message>
+        <source>Left image:</source>
+        <translation>Linkes Bild:</translation>
+    </message>
+    <message>
+        <source>the left camera&apos;s image</source>
+        <translation>das Bild der linken Kamera</translation>
+    </message>
+    <message>
+        <source>Open the left image</source>
+        <translation>Linkes Bild öffnen</translation>
+    </message>
+    <message>
+        <source>Right image:</source>
+        <translation>Rechtes Bild:</translation>
+    </message>
+    <message>
+        <source>Open the right image</source>
+        <translation>Rechtes Bild öffnen</translation>
+    </message>
+    <message>
+        <source>Calibration:</source>
+        <translation>Kalibrierung:</translation>
+    </message>
+    <message>
+        <source>Open the stereo calibration</source>
+        <translation>Stereokalibrierung öffnen</translation>
+    </message>
+    <message>
+        <source>Stereo calibrations (*.yaml *.yml *.xml *.json);;All files (*)</source>
+        <translation>Stereokalibrierungen (*.yaml *.yml *.xml *.json);;Alle Dateien (*)</translation>
+    </message>
 </context>
 <context>
     <name>wb::FrameView</name>
@@ -5165,6 +5197,66 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>No dark region for the grey-level rule: %1</source>
         <translation>Kein dunkler Bereich für die Grauwertregel: %1</translation>
+    </message>
+    <message>
+        <source>The rectifiable pair&apos;s left image; the right image and stereo.yaml beside it are proposed. The region of interest is in this image.</source>
+        <translation>Das linke Bild des rektifizierbaren Paars; das rechte Bild und stereo.yaml daneben werden vorgeschlagen. Der interessierende Bereich liegt in diesem Bild.</translation>
+    </message>
+    <message>
+        <source>the right camera&apos;s image</source>
+        <translation>das Bild der rechten Kamera</translation>
+    </message>
+    <message>
+        <source>The pair&apos;s right image, of the left image&apos;s size.</source>
+        <translation>Das rechte Bild des Paars, in der Größe des linken.</translation>
+    </message>
+    <message>
+        <source>stereo.yaml (K1 D1 K2 D2 R T)</source>
+        <translation>stereo.yaml (K1 D1 K2 D2 R T)</translation>
+    </message>
+    <message>
+        <source>The pair&apos;s calibration as cv::stereoCalibrate writes it (T in mm).</source>
+        <translation>Die Kalibrierung des Paars, wie cv::stereoCalibrate sie schreibt (T in mm).</translation>
+    </message>
+    <message>
+        <source>One frame: image and organised cloud (mono + depth)</source>
+        <translation>Ein Frame: Bild und organisierte Punktwolke (Mono + Tiefe)</translation>
+    </message>
+    <message>
+        <source>Stereo pair: left and right images</source>
+        <translation>Stereopaar: linkes und rechtes Bild</translation>
+    </message>
+    <message>
+        <source>One frame: each chain pixel lifted through the organised cloud (seed 001; methods default and paper001). A stereo pair: the chains matched along the rectified rows and triangulated (seed 004; methods default and paper004).</source>
+        <translation>Ein Frame: jedes Kettenpixel über die organisierte Punktwolke gehoben (Seed 001; Methoden default und paper001). Ein Stereopaar: die Ketten entlang der rektifizierten Zeilen zugeordnet und trianguliert (Seed 004; Methoden default und paper004).</translation>
+    </message>
+    <message>
+        <source>Seam from:</source>
+        <translation>Naht aus:</translation>
+    </message>
+    <message>
+        <source>The stereo seam needs the left image, the right image and the pair&apos;s calibration.</source>
+        <translation>Die Stereonaht braucht das linke Bild, das rechte Bild und die Kalibrierung des Paars.</translation>
+    </message>
+    <message>
+        <source>seed 004&apos;s matching rules, the edge pixel triangulated (paper004)</source>
+        <translation>die Zuordnungsregeln von Seed 004, das Kantenpixel trianguliert (paper004)</translation>
+    </message>
+    <message>
+        <source>matches along the chain&apos;s median disparity, the dark line&apos;s centre triangulated (default)</source>
+        <translation>Zuordnungen am Median der Disparität entlang der Kette, die Mitte der dunklen Linie trianguliert (default)</translation>
+    </message>
+    <message>
+        <source>reading the pair</source>
+        <translation>Paar lesen</translation>
+    </message>
+    <message>
+        <source>seam chain %1: %2 px beside the dark line, matched in the right image</source>
+        <translation>Nahtkette %1: %2 px neben der dunklen Linie, im rechten Bild zugeordnet</translation>
+    </message>
+    <message>
+        <source>Matches: %1 of %2 chain pixels (disparities %3-%4 px); %5 triangulated, %6 dropped by the filters; %7 fitted</source>
+        <translation>Zuordnungen: %1 von %2 Kettenpixeln (Disparitäten %3-%4 px); %5 trianguliert, %6 von den Filtern verworfen; %7 angepasst</translation>
     </message>
 </context>
 <context>

@@ -253,6 +253,38 @@ Save it anyway, with the warning in its header?</source>
         <source>Browse…</source>
         <translation>浏览…</translation>
     </message>
+    <message>
+        <source>Left image:</source>
+        <translation>左图像：</translation>
+    </message>
+    <message>
+        <source>the left camera&apos;s image</source>
+        <translation>左相机的图像</translation>
+    </message>
+    <message>
+        <source>Open the left image</source>
+        <translation>打开左图像</translation>
+    </message>
+    <message>
+        <source>Right image:</source>
+        <translation>右图像：</translation>
+    </message>
+    <message>
+        <source>Open the right image</source>
+        <translation>打开右图像</translation>
+    </message>
+    <message>
+        <source>Calibration:</source>
+        <translation>标定：</translation>
+    </message>
+    <message>
+        <source>Open the stereo calibration</source>
+        <translation>打开立体标定</translation>
+    </message>
+    <message>
+        <source>Stereo calibrations (*.yaml *.yml *.xml *.json);;All files (*)</source>
+        <translation>立体标定 (*.yaml *.yml *.xml *.json);;所有文件 (*)</translation>
+    </message>
 </context>
 <context>
     <name>wb::FrameView</name>
@@ -5163,6 +5195,66 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>No dark region for the grey-level rule: %1</source>
         <translation>灰度规则未找到暗区域：%1</translation>
+    </message>
+    <message>
+        <source>The rectifiable pair&apos;s left image; the right image and stereo.yaml beside it are proposed. The region of interest is in this image.</source>
+        <translation>可校正图像对的左图像；会建议其旁边的右图像和 stereo.yaml。感兴趣区域位于此图像中。</translation>
+    </message>
+    <message>
+        <source>the right camera&apos;s image</source>
+        <translation>右相机的图像</translation>
+    </message>
+    <message>
+        <source>The pair&apos;s right image, of the left image&apos;s size.</source>
+        <translation>图像对的右图像，尺寸与左图像相同。</translation>
+    </message>
+    <message>
+        <source>stereo.yaml (K1 D1 K2 D2 R T)</source>
+        <translation>stereo.yaml（K1 D1 K2 D2 R T）</translation>
+    </message>
+    <message>
+        <source>The pair&apos;s calibration as cv::stereoCalibrate writes it (T in mm).</source>
+        <translation>图像对的标定，格式与 cv::stereoCalibrate 输出相同（T 以 mm 计）。</translation>
+    </message>
+    <message>
+        <source>One frame: image and organised cloud (mono + depth)</source>
+        <translation>单帧：图像和有序点云（单目 + 深度）</translation>
+    </message>
+    <message>
+        <source>Stereo pair: left and right images</source>
+        <translation>立体图像对：左图像和右图像</translation>
+    </message>
+    <message>
+        <source>One frame: each chain pixel lifted through the organised cloud (seed 001; methods default and paper001). A stereo pair: the chains matched along the rectified rows and triangulated (seed 004; methods default and paper004).</source>
+        <translation>单帧：每个链像素经有序点云提升（seed 001；方法 default 和 paper001）。立体图像对：沿校正后的行匹配链并三角化（seed 004；方法 default 和 paper004）。</translation>
+    </message>
+    <message>
+        <source>Seam from:</source>
+        <translation>焊缝来源：</translation>
+    </message>
+    <message>
+        <source>The stereo seam needs the left image, the right image and the pair&apos;s calibration.</source>
+        <translation>立体焊缝需要左图像、右图像和图像对的标定。</translation>
+    </message>
+    <message>
+        <source>seed 004&apos;s matching rules, the edge pixel triangulated (paper004)</source>
+        <translation>seed 004 的匹配规则，三角化边缘像素（paper004）</translation>
+    </message>
+    <message>
+        <source>matches along the chain&apos;s median disparity, the dark line&apos;s centre triangulated (default)</source>
+        <translation>沿链的视差中值筛选匹配，三角化暗线中心（default）</translation>
+    </message>
+    <message>
+        <source>reading the pair</source>
+        <translation>读取图像对</translation>
+    </message>
+    <message>
+        <source>seam chain %1: %2 px beside the dark line, matched in the right image</source>
+        <translation>焊缝链 %1：暗线旁的 %2 px，已在右图像中匹配</translation>
+    </message>
+    <message>
+        <source>Matches: %1 of %2 chain pixels (disparities %3-%4 px); %5 triangulated, %6 dropped by the filters; %7 fitted</source>
+        <translation>匹配：%2 个链像素中的 %1 个（视差 %3-%4 px）；%5 个已三角化，%6 个被滤除；%7 个参与拟合</translation>
     </message>
 </context>
 <context>

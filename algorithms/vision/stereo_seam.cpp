@@ -531,13 +531,17 @@ StereoSeam findStereoSeam(const StereoPair& pair, const StereoSeamOptions& optio
     out.rejected += all.size() - ordered.size();
   }
   out.fit = traj::fitBSpline(ordered, options.fit, source);
+  out.fitted = ordered;
   if (!paper) {
     const double limit = std::max(3 * out.fit.rms_mm, 0.1);
     std::vector<Vector3d> kept;
     for (std::size_t i = 0; i < ordered.size(); ++i)
       if ((out.fit.curve.eval(out.fit.parameters[i]) - ordered[i]).norm() <= limit) kept.push_back(ordered[i]);
     out.rejected += ordered.size() - kept.size();
-    if (kept.size() < ordered.size()) out.fit = traj::fitBSpline(kept, options.fit, source);
+    if (kept.size() < ordered.size()) {
+      out.fit = traj::fitBSpline(kept, options.fit, source);
+      out.fitted = std::move(kept);
+    }
   }
   out.length_mm = out.fit.curve.length();
   const auto count = static_cast<std::size_t>(std::max(2.0, std::round(out.length_mm / options.spacing_mm) + 1));

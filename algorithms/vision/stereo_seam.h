@@ -102,6 +102,7 @@ struct StereoSeam {
   int min_disparity_px = 0, max_disparity_px = 0;
   std::vector<Eigen::Vector3d> triangulated;  // left camera frame, before the fit
   traj::BSplineFit fit;
+  std::vector<Eigen::Vector3d> fitted;  // the points the curve was fitted to, in order (fit.parameters are theirs)
   double length_mm = 0;
   std::vector<Eigen::Vector3d> points;  // left camera frame, equal arc length, spacing_mm apart
   std::map<std::string, double> timing_ms;

@@ -9,18 +9,20 @@
 // those of the real `weldbench-cli seam --json -` (and `saddle --seam`) on the
 // same files and options: the whole image, a rectangle drawn with the mouse,
 // the grey-level rule (on the image, and on the view rendered at high exposure: --roi-image; one of another size
-// is refused as the CLI refuses it), and the paper001 method. A rejected chain's tool tip
-// says why. Moving the upper gradient threshold redraws the edges (the
-// preview's edges are findSeamEdges' for the final value, however many
-// values the slider passed through). A run cancelled keeps the shown seam. An ROI outside the image, an ROI
-// without a chain and the bundled frame (no seam) are refused with the
-// CLI's reason, and the shown seam stays.
+// is refused as the CLI refuses it), and the paper001 method; and on a stereo pair (seed 004's S seam rendered by
+// simulate narrow-seam --stereo) with the default and paper004 methods against seam --left --right --stereo. A rejected
+// chain's tool tip says why. Moving the upper gradient threshold redraws the edges (the preview's edges are
+// findSeamEdges' for the final value, however many values the slider passed through). A run cancelled keeps the shown
+// seam. An ROI outside the image, an ROI without a chain and the bundled frame (no seam) are refused with the CLI's
+// reason, and the shown seam stays.
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
 #include <QFile>
 #include <QHelpEvent>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QProcess>
@@ -102,6 +104,13 @@ class SeamPageTest : public QObject {
                 QStringLiteral("--exposure"), QStringLiteral("2.5"), QStringLiteral("--frame"),
                 dir_.filePath(QStringLiteral("bright")), QStringLiteral("--json"), QStringLiteral("-")});
     QCOMPARE(bright.exitCode, 0);
+    // A stereo pair of seed 004's S seam (827 x 1133 each), as the CLI's tests render it.
+    QVERIFY(QDir(dir_.path()).mkpath(QStringLiteral("pair")));
+    const CliRun pair = runCli({QStringLiteral("simulate"), QStringLiteral("narrow-seam"), QStringLiteral("--path"),
+                                QStringLiteral("s_curve"), QStringLiteral("--seed"), QStringLiteral("3"),
+                                QStringLiteral("--stereo"), dir_.filePath(QStringLiteral("pair")) + QLatin1Char('/'),
+                                QStringLiteral("--json"), QStringLiteral("-")});
+    QCOMPARE(pair.exitCode, 0);
     window_ = std::make_unique<wb::MainWindow>();
     window_->setPersistSettings(false);
     window_->setShowErrorDialogs(false);
@@ -401,6 +410,78 @@ class SeamPageTest : public QObject {
     QVERIFY(std::abs(planning->saddleResult()->seam_rms_mm - cliRms) <= 5e-6);
     QVERIFY(planning->saddleSummaryText().contains(
         QStringLiteral("Seam to the model: %1 mm RMS").arg(wb::fixedText(cliRms, 4))));
+  }
+
+  void findsWhatTheCliFindsOnAStereoPair() {
+    page_->setRoiMode(wb::SeamPage::RoiMode::WholeImage);
+    auto* sourceCombo = page_->findChild<QComboBox*>(QStringLiteral("seamSourceCombo"));
+    QVERIFY(sourceCombo != nullptr);
+    sourceCombo->setCurrentIndex(1);
+    QCOMPARE(page_->source(), wb::SeamPage::Source::StereoPair);
+    QVERIFY(page_->stereoParameters()->isVisible() && !page_->seamParameters()->isVisible());
+    // Typing the left image proposes the right image and the calibration beside it.
+    const QString left = dir_.filePath(QStringLiteral("pair/left.png")),
+                  right = dir_.filePath(QStringLiteral("pair/right.png")),
+                  stereo = dir_.filePath(QStringLiteral("pair/stereo.yaml"));
+    auto* leftEdit = page_->findChild<QLineEdit*>(QStringLiteral("seamLeftEdit"));
+    QVERIFY(leftEdit != nullptr && leftEdit->isVisible());
+    QTest::keyClicks(leftEdit, left);
+    QCOMPARE(page_->findChild<QLineEdit*>(QStringLiteral("seamRightEdit"))->text(), right);
+    QCOMPARE(page_->findChild<QLineEdit*>(QStringLiteral("seamStereoEdit"))->text(), stereo);
+    QTRY_VERIFY_WITH_TIMEOUT(page_->imageView()->image().width() == 827 && !page_->isPreviewing(), 60000);
+    const QStringList pairArgs = {QStringLiteral("seam"),
+                                  QStringLiteral("--left"),
+                                  left,
+                                  QStringLiteral("--right"),
+                                  right,
+                                  QStringLiteral("--stereo"),
+                                  stereo,
+                                  QStringLiteral("-o"),
+                                  cliOutput_,
+                                  QStringLiteral("--json"),
+                                  QStringLiteral("-")};
+    auto* method = qobject_cast<QComboBox*>(page_->stereoParameters()->editor("method"));
+    QVERIFY(method != nullptr);
+    for (const QString& name : {QStringLiteral("paper004"), QStringLiteral("default")}) {
+      method->setCurrentIndex(method->findData(name));
+      QCOMPARE(QString::fromStdString(page_->stereoParameters()->params()["method"].get<std::string>()), name);
+      QSignalSpy done(page_, &wb::SeamPage::finished);
+      QTest::mouseClick(page_->findChild<QPushButton*>(QStringLiteral("seamRunButton")), Qt::LeftButton);
+      QVERIFY(done.wait(120000));
+      QVERIFY2(done.takeFirst().at(0).toBool(), qPrintable(page_->statusText()));
+      const CliRun cli = runCli(pairArgs + QStringList{QStringLiteral("--method"), name});
+      QCOMPARE(cli.exitCode, 0);
+      const wb::SeamPageResult* r = page_->result();
+      QVERIFY(r != nullptr && r->stereo);
+      const std::size_t chains = cli.json["chains"].size(), matches = cli.json["matches"].get<std::size_t>();
+      const double rms = cli.json["fit_rms_mm"].get<double>();
+      qInfo("stereo %s: %zu seam chains of %zu, %zu matches, fit RMS %.6f mm", qPrintable(name), chains,
+            cli.json["candidate_chains"].get<std::size_t>(), matches, rms);
+      const QString summary = page_->summaryText();
+      QVERIFY2(summary.contains(QStringLiteral("Seam chains: %1 of %2 chains in the region")
+                                    .arg(wb::SeamPage::chainCountText(chains))
+                                    .arg(cli.json["candidate_chains"].get<std::size_t>())),
+               qPrintable(summary));
+      QVERIFY2(summary.contains(QStringLiteral("Fit RMS: %1 mm").arg(wb::SeamPage::rmsText(rms))), qPrintable(summary));
+      QVERIFY2(summary.contains(QStringLiteral("Matches: %1 of %2 chain pixels")
+                                    .arg(matches)
+                                    .arg(cli.json["match_candidates"].get<std::size_t>())),
+               qPrintable(summary));
+      QCOMPARE(r->seam.chains.size(), chains);
+      QCOMPARE(r->seam.fit.rms_mm, rms);
+      QCOMPARE(r->stereoSeam.matches, matches);
+      QCOMPARE(r->seam.points.size(), cli.json["points"].get<std::size_t>());
+      // Drawn over the rectified left image (the chains' pixels), with the residuals charted.
+      QCOMPARE(page_->imageView()->image().size(), QSize(827, 1133));
+      QCOMPARE(std::size_t(page_->imageView()->chains().size()), chains);
+      QCOMPARE(page_->residualChart()->points().size(), r->seam.fitted.size());
+      QVERIFY(page_->findChild<QPushButton*>(QStringLiteral("seamSaveButton"))->isEnabled());
+      QVERIFY(!page_->findChild<QPushButton*>(QStringLiteral("seamPlanButton"))->isEnabled());  // no cloud to plan on
+      QVERIFY(page_->summaryText().contains(QStringLiteral("(%1)").arg(name)));
+    }
+    page_->resize(1500, 950);
+    QTest::qWait(300);
+    wb::test::saveScreenshot(page_->renderToImage(), "seam_page_stereo.png");
   }
 
  private:

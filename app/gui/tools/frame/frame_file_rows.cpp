@@ -10,11 +10,23 @@
 
 namespace wb {
 
-FrameFileRows::FrameFileRows(const QString& namePrefix, const Texts& texts, QWidget* parent)
-    : QObject(parent), parent_(parent), prefix_(namePrefix) {
+FrameFileRows::FrameFileRows(const QString& namePrefix, const Texts& texts, QWidget* parent, Kind kind)
+    : QObject(parent), parent_(parent), prefix_(namePrefix), kind_(kind) {
   form_ = new QFormLayout;
   form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
   const QString images = tr("Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)");
+  if (kind == Kind::StereoPair) {
+    imageEdit_ = addFileRow(QStringLiteral("Left"), tr("Left image:"), tr("the left camera's image"), texts.imageTip,
+                            tr("Open the left image"), images);
+    cloudEdit_ = addFileRow(QStringLiteral("Right"), tr("Right image:"), texts.cloudPlaceholder, texts.cloudTip,
+                            tr("Open the right image"), images);
+    intrinsicsEdit_ = addFileRow(QStringLiteral("Stereo"), tr("Calibration:"), texts.intrinsicsPlaceholder,
+                                 texts.intrinsicsTip, tr("Open the stereo calibration"),
+                                 tr("Stereo calibrations (*.yaml *.yml *.xml *.json);;All files (*)"));
+    connect(imageEdit_, &QLineEdit::textChanged, this,
+            [this](const QString& text) { proposeFrameFiles(text.trimmed()); });
+    return;
+  }
   imageEdit_ = addFileRow(QStringLiteral("Image"), tr("Image:"), tr("grey or colour image, 8- or 16-bit"),
                           texts.imageTip, tr("Open an image"), images);
   cloudEdit_ = addFileRow(QStringLiteral("Cloud"), tr("Cloud or depth:"), texts.cloudPlaceholder, texts.cloudTip,
@@ -28,7 +40,8 @@ FrameFileRows::FrameFileRows(const QString& namePrefix, const Texts& texts, QWid
 }
 
 QLineEdit* FrameFileRows::addFileRow(const QString& field, const QString& label, const QString& placeholder,
-                                     const QString& tip, const QString& dialogTitle, const QString& filter) {
+                                     const QString& tip, const QString& dialogTitle, const QString& filter,
+                                     QFormLayout* form) {
   auto* edit = new QLineEdit(parent_);
   edit->setObjectName(prefix_ + field + QStringLiteral("Edit"));
   edit->setPlaceholderText(placeholder);
@@ -42,7 +55,7 @@ QLineEdit* FrameFileRows::addFileRow(const QString& field, const QString& label,
   auto* row = new QHBoxLayout;
   row->addWidget(edit, 1);
   row->addWidget(button);
-  form_->addRow(label, row);
+  (form ? form : form_)->addRow(label, row);
   edits_ << edit;
   return edit;
 }
@@ -64,10 +77,17 @@ void FrameFileRows::proposeFrameFiles(const QString& imagePath) {
   const bool intrinsicsFree = intrinsicsFile().isEmpty() || intrinsicsFile() == proposedIntrinsics_;
   if (!cloudFree || !intrinsicsFree) return;
   const QFileInfo info(imagePath);
-  const QString prefix = info.dir().filePath(info.completeBaseName());
-  const QString cloud = prefix + QStringLiteral(".pcd"), intrinsics = prefix + QStringLiteral(".yaml");
-  const bool both =
-      !imagePath.isEmpty() && info.isFile() && QFileInfo(cloud).isFile() && QFileInfo(intrinsics).isFile();
+  QString prefix = info.dir().filePath(info.completeBaseName());
+  QString cloud = prefix + QStringLiteral(".pcd"), intrinsics = prefix + QStringLiteral(".yaml");
+  if (kind_ == Kind::StereoPair) {
+    // left.png: right.png and stereo.yaml; PREFIX_left.png: PREFIX_right.png and PREFIX_stereo.yaml.
+    const QString base = info.completeBaseName();
+    const QString stem = base.endsWith(QStringLiteral("left")) ? base.left(base.size() - 4) : QString();
+    cloud = stem.isNull() ? QString() : info.dir().filePath(stem + QStringLiteral("right.") + info.suffix());
+    intrinsics = stem.isNull() ? QString() : info.dir().filePath(stem + QStringLiteral("stereo.yaml"));
+  }
+  const bool both = !imagePath.isEmpty() && info.isFile() && !cloud.isEmpty() && QFileInfo(cloud).isFile() &&
+                    QFileInfo(intrinsics).isFile();
   proposedCloud_ = both ? cloud : QString();
   proposedIntrinsics_ = both ? intrinsics : QString();
   cloudEdit_->setText(proposedCloud_);

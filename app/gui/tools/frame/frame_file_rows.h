@@ -7,6 +7,14 @@
 // typed). A page adds its own file rows (the segment page's network) with
 // addFileRow. Object names are the page's prefix and the field:
 // "<prefix>ImageEdit", "<prefix>ImageBrowseButton", "<prefix>CloudEdit", ...
+//
+// Kind::StereoPair holds a stereo pair's files instead (the seam page's
+// stereo form): the left image, the right image and the calibration
+// (stereo.yaml), fields "Left", "Right" and "Stereo"; setting the left image
+// proposes the right image and the calibration beside it as the simulator
+// and File > Open frame name them (left.png: right.png and stereo.yaml;
+// PREFIX_left.png: PREFIX_right.png and PREFIX_stereo.yaml). imageFile(),
+// cloudFile() and intrinsicsFile() are then the left, right and calibration.
 #include <QObject>
 #include <QString>
 
@@ -27,12 +35,14 @@ class FrameFileRows : public QObject {
     QString intrinsicsPlaceholder, intrinsicsTip;
   };
 
-  FrameFileRows(const QString& namePrefix, const Texts& texts, QWidget* parent);
+  enum class Kind { Frame, StereoPair };
+
+  FrameFileRows(const QString& namePrefix, const Texts& texts, QWidget* parent, Kind kind = Kind::Frame);
 
   QFormLayout* form() const { return form_; }
-  // Another file row in the same form; `field` names it ("Model": "<prefix>ModelEdit").
+  // Another file row, in this form or in `form`; `field` names it ("Model": "<prefix>ModelEdit").
   QLineEdit* addFileRow(const QString& field, const QString& label, const QString& placeholder, const QString& tip,
-                        const QString& dialogTitle, const QString& filter);
+                        const QString& dialogTitle, const QString& filter, QFormLayout* form = nullptr);
 
   void setImageFile(const QString& path);
   void setCloudFile(const QString& path);
@@ -53,6 +63,7 @@ class FrameFileRows : public QObject {
 
   QWidget* parent_ = nullptr;
   QString prefix_;
+  Kind kind_ = Kind::Frame;
   QFormLayout* form_ = nullptr;
   QLineEdit* imageEdit_ = nullptr;
   QLineEdit* cloudEdit_ = nullptr;

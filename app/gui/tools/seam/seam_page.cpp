@@ -12,11 +12,13 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSplitter>
+#include <QStackedWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <opencv2/imgproc.hpp>
 
 #include "algorithms/core/atomic_file.h"
 #include "algorithms/core/error.h"
@@ -85,6 +87,26 @@ cv::Rect greyRuleRoi(const cv::Mat& image, const std::string& imagePath, const Q
   return vision::darkRegionRoi(bright, vision::kDarkRoiThreshold, vision::kDarkRoiMarginPx, high);
 }
 
+// The arc length along `curve` (mm) at each parameter of `ts`: a table of 2000 chords, interpolated.
+std::vector<double> arcLengthsAt(const traj::BSpline& curve, const std::vector<double>& ts) {
+  constexpr int kSteps = 2000;
+  std::vector<double> table(kSteps + 1, 0.0);
+  Eigen::Vector3d previous = curve.eval(0);
+  for (int k = 1; k <= kSteps; ++k) {
+    const Eigen::Vector3d p = curve.eval(double(k) / kSteps);
+    table[k] = table[k - 1] + (p - previous).norm();
+    previous = p;
+  }
+  std::vector<double> out;
+  out.reserve(ts.size());
+  for (double t : ts) {
+    const double u = std::clamp(t, 0.0, 1.0) * kSteps;
+    const int k = std::min(kSteps - 1, int(u));
+    out.push_back(table[k] + (u - k) * (table[k + 1] - table[k]));
+  }
+  return out;
+}
+
 // The frame's points: dark grey, those in the ROI lighter.
 std::vector<std::uint8_t> frameColours(const Cloud& cloud, const cv::Rect& roi) {
   std::vector<std::uint8_t> rgb(3 * cloud.size());
@@ -129,7 +151,39 @@ void SeamPage::buildUi() {
   texts.intrinsicsPlaceholder = tr("the camera's YAML");
   texts.intrinsicsTip = tr("The camera matrix that back-projects the seam points to the camera frame (mm).");
   files_ = new FrameFileRows(QStringLiteral("seam"), texts, inputs);
-  inputsLayout->addLayout(files_->form());
+  FrameFileRows::Texts pairTexts;
+  pairTexts.imageTip =
+      tr("The rectifiable pair's left image; the right image and stereo.yaml beside it are proposed. "
+         "The region of interest is in this image.");
+  pairTexts.cloudPlaceholder = tr("the right camera's image");
+  pairTexts.cloudTip = tr("The pair's right image, of the left image's size.");
+  pairTexts.intrinsicsPlaceholder = tr("stereo.yaml (K1 D1 K2 D2 R T)");
+  pairTexts.intrinsicsTip = tr("The pair's calibration as cv::stereoCalibrate writes it (T in mm).");
+  stereoFiles_ = new FrameFileRows(QStringLiteral("seam"), pairTexts, inputs, FrameFileRows::Kind::StereoPair);
+  sourceCombo_ = new QComboBox(inputs);
+  sourceCombo_->setObjectName(QStringLiteral("seamSourceCombo"));
+  sourceCombo_->addItem(tr("One frame: image and organised cloud (mono + depth)"));
+  sourceCombo_->addItem(tr("Stereo pair: left and right images"));
+  sourceCombo_->setToolTip(
+      tr("One frame: each chain pixel lifted through the organised cloud (seed 001; methods "
+         "default and paper001). A stereo pair: the chains matched along the rectified rows "
+         "and triangulated (seed 004; methods default and paper004)."));
+  auto* sourceForm = new QFormLayout;
+  sourceForm->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  sourceForm->addRow(tr("Seam from:"), sourceCombo_);
+  inputsLayout->addLayout(sourceForm);
+  fileStack_ = new QStackedWidget(inputs);
+  for (FrameFileRows* rows : {files_, stereoFiles_}) {
+    auto* page = new QWidget(fileStack_);
+    rows->form()->setContentsMargins(0, 0, 0, 0);
+    page->setLayout(rows->form());
+    fileStack_->addWidget(page);
+  }
+  fileStack_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum);
+  inputsLayout->addWidget(fileStack_);
+  auto* roiForm = new QFormLayout;
+  roiForm->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  inputsLayout->addLayout(roiForm);
 
   // The region of interest, as the CLI's --roi: none, a rectangle, or the grey-level rule.
   roiCombo_ = new QComboBox(inputs);
@@ -151,23 +205,28 @@ void SeamPage::buildUi() {
   auto* roiRow = new QHBoxLayout;
   roiRow->addWidget(roiCombo_, 1);
   roiRow->addWidget(drawButton_);
-  files_->form()->addRow(tr("Region:"), roiRow);
-  files_->form()->addRow(QString(), roiLabel_);
+  roiForm->addRow(tr("Region:"), roiRow);
+  roiForm->addRow(QString(), roiLabel_);
   roiImageEdit_ = files_->addFileRow(
       QStringLiteral("RoiImage"), tr("High exposure:"), tr("optional: the image at high exposure, for the grey rule"),
       tr("With the grey-level rule: the same view taken at high exposure, where the plates saturate and the seam "
          "stays dark; the rule is applied to it instead of the frame's image (the CLI's --roi-image)."),
-      tr("Open the image taken at high exposure"), tr("Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)"));
+      tr("Open the image taken at high exposure"), tr("Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)"),
+      roiForm);
 
   // The parameters, each from its declaration, in one scroll area: the method is the seam's first.
   seamParams_ = new StagePanel(vision::monoSeamDecl(), inputs, /*persist=*/true);
   seamParams_->setObjectName(QStringLiteral("seamParams"));
+  stereoParams_ = new StagePanel(vision::stereoSeamDecl(), inputs, /*persist=*/true);
+  stereoParams_->setObjectName(QStringLiteral("seamStereoParams"));
+  stereoParams_->hide();  // shown with the stereo form (hidden, it takes no room, unlike a stacked page)
   fitParams_ = new StagePanel(traj::bsplineFitDecl(), inputs, /*persist=*/true);
   fitParams_->setObjectName(QStringLiteral("seamFitParams"));
   auto* paramsBox = new QWidget(inputs);
   auto* paramsLayout = new QVBoxLayout(paramsBox);
   paramsLayout->setContentsMargins(0, 0, 0, 0);
   paramsLayout->addWidget(seamParams_);
+  paramsLayout->addWidget(stereoParams_);
   paramsLayout->addWidget(fitParams_);
   paramsLayout->addStretch(1);
   auto* paramsScroll = new PanelScrollArea(inputs);
@@ -305,7 +364,7 @@ void SeamPage::buildUi() {
   connect(&previewJobs_, &JobRunner::cancelled, this, [this] {
     if (previewPending_) startPreview();
   });
-  for (StagePanel* panel : {seamParams_, fitParams_}) {
+  for (StagePanel* panel : {seamParams_, stereoParams_, fitParams_}) {
     connect(panel, &StagePanel::paramsInvalid, this, [this](const QString& why) {
       setStatus(why, true);
       updateButtons();
@@ -314,10 +373,23 @@ void SeamPage::buildUi() {
   }
   // Only the edge and chain parameters change the preview; every change of the seam's panel schedules one
   // (the others cost a preview of the same edges, which is cheap and keeps the page free of key names).
-  connect(seamParams_, &StagePanel::paramsChanged, this, [this] { schedulePreview(); });
-  connect(files_, &FrameFileRows::changed, this, [this] {
+  connect(seamParams_, &StagePanel::paramsChanged, this, [this] {
+    if (source() == Source::Frame) schedulePreview();
+  });
+  connect(stereoParams_, &StagePanel::paramsChanged, this, [this] {
+    if (source() == Source::StereoPair) schedulePreview();
+  });
+  for (FrameFileRows* rows : {files_, stereoFiles_})
+    connect(rows, &FrameFileRows::changed, this, [this] {
+      updateButtons();
+      if (previewImageFile() != imagePath_) schedulePreview();
+    });
+  connect(sourceCombo_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int index) {
+    fileStack_->setCurrentIndex(index);
+    seamParams_->setVisible(index == int(Source::Frame));
+    stereoParams_->setVisible(index == int(Source::StereoPair));
     updateButtons();
-    if (imageFile() != imagePath_) schedulePreview();
+    schedulePreview();
   });
   connect(roiImageEdit_, &QLineEdit::textChanged, this, [this] {
     if (roiMode() == RoiMode::GreyRule) schedulePreview();
@@ -360,6 +432,18 @@ void SeamPage::setIntrinsicsFile(const QString& path) { files_->setIntrinsicsFil
 QString SeamPage::imageFile() const { return files_->imageFile(); }
 QString SeamPage::cloudFile() const { return files_->cloudFile(); }
 QString SeamPage::intrinsicsFile() const { return files_->intrinsicsFile(); }
+
+void SeamPage::setSource(Source source) { sourceCombo_->setCurrentIndex(int(source)); }
+SeamPage::Source SeamPage::source() const { return Source(std::max(0, sourceCombo_->currentIndex())); }
+void SeamPage::setStereoFiles(const QString& left, const QString& right, const QString& stereo) {
+  stereoFiles_->setImageFile(left);
+  stereoFiles_->setCloudFile(right);
+  stereoFiles_->setIntrinsicsFile(stereo);
+}
+QString SeamPage::previewImageFile() const {
+  return source() == Source::StereoPair ? stereoFiles_->imageFile() : files_->imageFile();
+}
+StagePanel* SeamPage::activeParams() const { return source() == Source::StereoPair ? stereoParams_ : seamParams_; }
 
 void SeamPage::setRoiImageFile(const QString& path) { roiImageEdit_->setText(path); }
 QString SeamPage::roiImageFile() const { return roiImageEdit_->text().trimmed(); }
@@ -425,13 +509,16 @@ bool SeamPage::roiFor(const cv::Size& size, cv::Rect& roi, QString& why) const {
 
 void SeamPage::updateButtons() {
   const bool busy = jobs_.isBusy();
-  const bool files = !imageFile().isEmpty() && !cloudFile().isEmpty() && !intrinsicsFile().isEmpty();
-  runButton_->setEnabled(!busy && files && seamParams_->isValid() && fitParams_->isValid());
+  const FrameFileRows* rows = source() == Source::StereoPair ? stereoFiles_ : files_;
+  const bool files = !rows->imageFile().isEmpty() && !rows->cloudFile().isEmpty() && !rows->intrinsicsFile().isEmpty();
+  runButton_->setEnabled(!busy && files && activeParams()->isValid() && fitParams_->isValid());
   cancelButton_->setEnabled(busy);
   const bool seam = result_ && !result_->seam.points.empty();
   saveButton_->setEnabled(!busy && seam);
   planButton_->setEnabled(!busy && seam && result_->cloudPath.endsWith(QStringLiteral(".pcd"), Qt::CaseInsensitive));
   files_->setReadOnly(busy);
+  stereoFiles_->setReadOnly(busy);
+  sourceCombo_->setEnabled(!busy);
 }
 
 QString SeamPage::statusText() const { return status_->text(); }
@@ -459,11 +546,11 @@ void SeamPage::schedulePreview() {
 
 void SeamPage::startPreview() {
   previewPending_ = false;
-  const QString path = imageFile();
-  if (!QFileInfo(path).isFile() || !seamParams_->isValid()) return;  // nothing to show yet (a path being typed)
+  const QString path = previewImageFile();
+  if (!QFileInfo(path).isFile() || !activeParams()->isValid()) return;  // nothing to show yet (a path being typed)
   vision::EdgeOptions edges;
   vision::ChainOptions chains;
-  vision::edgeChainOptionsFrom(seamParams_->params(), edges, chains);
+  vision::edgeChainOptionsFrom(activeParams()->params(), edges, chains);
   const std::shared_ptr<const cv::Mat> known = path == imagePath_ ? image_ : nullptr;
   const std::shared_ptr<const vision::SeamEdges> previous = known ? lastEdges_ : nullptr;
   const RoiMode mode = roiMode();
@@ -508,8 +595,10 @@ void SeamPage::startPreview() {
       if (!display.isNull()) {
         image_ = image;
         imagePath_ = path;
-        imageView_->setImage(display);
+        previewDisplay_ = display;
       }
+      // The image as read (a stereo result shows the rectified left image instead).
+      if (imageView_->image().cacheKey() != previewDisplay_.cacheKey()) imageView_->setImage(previewDisplay_);
       if (mode == RoiMode::GreyRule) {
         greyRoi_ = greyError.isEmpty() ? toQRect(roi) : QRect();
         greyError_ = greyError;
@@ -547,6 +636,10 @@ void SeamPage::startPreview() {
 // ---- The run ------------------------------------------------------------------
 
 void SeamPage::run() {
+  if (source() == Source::StereoPair) {
+    runStereo();
+    return;
+  }
   if (jobs_.isBusy() || !seamParams_->isValid() || !fitParams_->isValid()) return;
   const QString imagePath = imageFile(), cloudPath = cloudFile(), intrinsicsPath = intrinsicsFile();
   if (imagePath.isEmpty() || cloudPath.isEmpty() || intrinsicsPath.isEmpty()) {
@@ -572,6 +665,9 @@ void SeamPage::run() {
   r->intrinsicsPath = intrinsicsPath;
   vision::SeamOptions options = vision::seamOptionsFrom(seamParams_->params(), fitParams_->params());
   r->method = options.method;
+  r->methodText = options.method == vision::SeamMethod::Paper001
+                      ? tr("deepest pixel of the depth profile (paper001)")
+                      : tr("two lines fitted to the depth profile (default)");
   r->minSeamShare = options.min_seam_fraction;
   const RoiMode mode = roiMode();
   const cv::Rect drawn = toCvRect(drawnRoi_);
@@ -630,6 +726,93 @@ void SeamPage::run() {
   updateButtons();
 }
 
+// The stereo form, as `seam --left --right --stereo`: findStereoSeam on the pair (rectification inside), the
+// chains drawn over the rectified left image, the triangulated points and the curve in 3-D (no cloud).
+void SeamPage::runStereo() {
+  if (jobs_.isBusy() || !stereoParams_->isValid() || !fitParams_->isValid()) return;
+  const QString left = stereoFiles_->imageFile(), right = stereoFiles_->cloudFile(),
+                calibration = stereoFiles_->intrinsicsFile();
+  if (left.isEmpty() || right.isEmpty() || calibration.isEmpty()) {
+    setStatus(tr("The stereo seam needs the left image, the right image and the pair's calibration."), true);
+    emit finished(false);
+    return;
+  }
+  if (roiMode() == RoiMode::Drawn && drawnRoi_.isEmpty()) {
+    cv::Rect roi;
+    QString why;
+    roiFor(cv::Size(), roi, why);
+    setStatus(why, true);
+    emit finished(false);
+    return;
+  }
+  auto r = std::make_shared<SeamPageResult>();
+  r->stereo = true;
+  r->imagePath = left;
+  r->intrinsicsPath = calibration;
+  vision::StereoSeamOptions options = vision::stereoSeamOptionsFrom(stereoParams_->params(), fitParams_->params());
+  r->methodText = options.method == vision::StereoSeamMethod::Paper004
+                      ? tr("seed 004's matching rules, the edge pixel triangulated (paper004)")
+                      : tr("matches along the chain's median disparity, the dark line's centre triangulated (default)");
+  const RoiMode mode = roiMode();
+  const cv::Rect drawn = toCvRect(drawnRoi_);
+  const std::string reading = tr("reading the pair").toStdString(), seam = tr("the seam").toStdString();
+  const QString outside = tr("the region of interest x %1, y %2, %3 × %4 px is not inside the %5 × %6 image");
+  const QString highPath = roiImageFile();
+  const QString sizeMessage = tr("is %1 but %2 is %3");
+  progress_->setValue(0);
+  setStatus(tr("Finding the seam…"), false);
+  jobs_.start(tr("Finding the seam…"), [=](Progress& progress) mutable -> JobRunner::Finish {
+    progress.setStep(reading);
+    const vision::StereoPair pair =
+        vision::readStereoPair(left.toStdString(), right.toStdString(), calibration.toStdString());
+    progress.setProgress(0.1);
+    progress.checkCancelled();
+    if (mode == RoiMode::GreyRule)
+      options.chains.roi = greyRuleRoi(pair.left, left.toStdString(), highPath, sizeMessage);
+    else if (mode == RoiMode::Drawn) {
+      if (!insideImage(drawn, pair.left.size()))
+        throwInput(left.toStdString(), outside.arg(drawn.x)
+                                           .arg(drawn.y)
+                                           .arg(drawn.width)
+                                           .arg(drawn.height)
+                                           .arg(pair.left.cols)
+                                           .arg(pair.left.rows)
+                                           .toStdString());
+      options.chains.roi = drawn;
+    }
+    r->roi = options.chains.roi;
+    progress.setStep(seam);
+    r->stereoSeam = vision::findStereoSeam(pair, options, left.toStdString(), calibration.toStdString());
+    progress.setProgress(0.8);
+    progress.checkCancelled();
+    // The chains are in the rectified left image's pixels: that image is what they are drawn over.
+    const vision::Rectification rect =
+        vision::rectifyStereo(pair.calibration, pair.left.size(), calibration.toStdString());
+    cv::Mat rectified;
+    cv::remap(pair.left, rectified, rect.map1x, rect.map1y, cv::INTER_LINEAR);
+    r->rectifiedLeft = displayImage(rectified);
+    // The common view of a seam: chains, points before the fit, fit, output points.
+    const vision::StereoSeam& st = r->stereoSeam;
+    r->seam.chains = st.chains;
+    r->seam.candidate_chains = st.candidate_chains;
+    r->seam.lifted = st.triangulated;
+    r->seam.rejected = st.rejected;
+    r->seam.fit = st.fit;
+    r->seam.fitted = st.fitted;
+    r->seam.length_mm = st.length_mm;
+    r->seam.points = st.points;
+    r->seam.timing_ms = st.timing_ms;
+    for (std::size_t i = 0; i < st.fitted.size() && i < st.fit.parameters.size(); ++i)
+      r->residualsMm.push_back((st.fit.curve.eval(st.fit.parameters[i]) - st.fitted[i]).norm());
+    progress.setProgress(1.0);
+    return [this, r] {
+      view_->setCloud(nullptr);
+      onFinished(r, QString());
+    };
+  });
+  updateButtons();
+}
+
 void SeamPage::onFinished(std::shared_ptr<SeamPageResult> result, const QString& error) {
   updateButtons();
   if (!result) {
@@ -668,12 +851,18 @@ void SeamPage::showResult() {
   }
   for (std::size_t k = 0; k < s.chains.size(); ++k)
     chains.push_back({chainPolygon(s.chains[k]), chainColour(int(k)),
-                      tr("seam chain %1: %2 px, lifted to 3-D").arg(k + 1).arg(s.chains[k].length()), false});
+                      (r.stereo ? tr("seam chain %1: %2 px beside the dark line, matched in the right image")
+                                : tr("seam chain %1: %2 px, lifted to 3-D"))
+                          .arg(k + 1)
+                          .arg(s.chains[k].length()),
+                      false});
+  if (r.stereo) imageView_->setImage(r.rectifiedLeft);  // the chains' pixels are the rectified image's
   imageView_->setChains(chains);
   if (roiMode() == RoiMode::GreyRule) greyRoi_ = toQRect(r.roi), greyError_.clear();
   showRoi();
+  if (r.stereo) imageView_->setRectangle(QRect());  // the ROI is in the left image as read, not the rectified one
   // The region searched as large as the view allows, with a quarter of it round it (a double click shows all).
-  if (!r.roi.empty()) {
+  if (!r.roi.empty() && !r.stereo) {
     const QRectF region(r.roi.x, r.roi.y, r.roi.width, r.roi.height);
     imageView_->zoomTo(
         region.adjusted(-region.width() / 4, -region.height() / 4, region.width() / 4, region.height() / 4));
@@ -695,7 +884,7 @@ void SeamPage::showResult() {
   o.on_top = true;
   view_->setOverlay(QLatin1String(kSeamOverlay), o);
   // From near the camera (a little to the side, so that the seam's depth shows), image up, framing the seam.
-  if (r.cloud && !r.cloud->empty() && !s.points.empty()) {
+  if ((r.stereo || (r.cloud && !r.cloud->empty())) && !s.points.empty()) {
     Eigen::Vector3d lo = s.points.front(), hi = lo;
     for (const Eigen::Vector3d& p : s.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     const Eigen::Vector3d centre = 0.5 * (lo + hi);
@@ -704,14 +893,14 @@ void SeamPage::showResult() {
                   std::max(10.0, 0.9 * (hi - lo).norm()));
   }
 
-  // The residuals along the seam.
+  // The residuals along the seam: against the arc length of each point's foot on the curve (a gap in the points
+  // is a gap in the line).
   std::vector<QPointF> series;
-  double along = 0;
-  for (std::size_t i = 0; i < r.residualsMm.size(); ++i) {
-    if (i > 0) along += (s.fitted[i] - s.fitted[i - 1]).norm();
-    series.emplace_back(along, r.residualsMm[i]);
-  }
-  residualChart_->setSeries(std::move(series), kLiftedColour.darker(120));
+  const std::vector<double> along = arcLengthsAt(s.fit.curve, s.fit.parameters);
+  for (std::size_t i = 0; i < r.residualsMm.size() && i < along.size(); ++i)
+    series.emplace_back(along[i], r.residualsMm[i]);
+  std::stable_sort(series.begin(), series.end(), [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
+  residualChart_->setSeries(std::move(series), kLiftedColour.darker(120), 3.0);
 
   writeSummary();
   setStatus(tr("Found the seam in %1.").arg(QFileInfo(r.imagePath).fileName()), false);
@@ -732,9 +921,7 @@ void SeamPage::writeSummary() {
     steps << QStringLiteral("%1 %2").arg(QString::fromStdString(k), fixedText(v, 1));
   }
   QStringList lines;
-  lines << tr("Method: %1")
-               .arg(r.method == vision::SeamMethod::Paper001 ? tr("deepest pixel of the depth profile (paper001)")
-                                                             : tr("two lines fitted to the depth profile (default)"))
+  lines << tr("Method: %1").arg(r.methodText)
         << (r.roi.empty()
                 ? tr("Region: the whole image")
                 : tr("Region: x %1, y %2, %3 × %4 px").arg(r.roi.x).arg(r.roi.y).arg(r.roi.width).arg(r.roi.height))
@@ -742,11 +929,20 @@ void SeamPage::writeSummary() {
                .arg(chainCountText(s.chains.size()))
                .arg(s.candidate_chains)
                .arg(s.rejected_chains.size())
-        << tr("Lifted points: %1 (%2 interpolated along a chain), %3 dropped by the filters; %4 fitted")
-               .arg(s.lifted.size())
-               .arg(s.interpolated)
-               .arg(s.rejected)
-               .arg(s.fitted.size())
+        << (r.stereo ? tr("Matches: %1 of %2 chain pixels (disparities %3-%4 px); %5 triangulated, %6 dropped by the "
+                          "filters; %7 fitted")
+                           .arg(r.stereoSeam.matches)
+                           .arg(r.stereoSeam.candidates)
+                           .arg(r.stereoSeam.min_disparity_px)
+                           .arg(r.stereoSeam.max_disparity_px)
+                           .arg(s.lifted.size())
+                           .arg(s.rejected)
+                           .arg(s.fitted.size())
+                     : tr("Lifted points: %1 (%2 interpolated along a chain), %3 dropped by the filters; %4 fitted")
+                           .arg(s.lifted.size())
+                           .arg(s.interpolated)
+                           .arg(s.rejected)
+                           .arg(s.fitted.size()))
         << tr("Fit RMS: %1 mm, largest %2 mm (%3 control points, degree %4)")
                .arg(rmsText(s.fit.rms_mm), fixedText(s.fit.max_mm, 4))
                .arg(s.fit.curve.control().size())

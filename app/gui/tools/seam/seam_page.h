@@ -1,7 +1,10 @@
 #pragma once
 // Tools > Seam from images (issue 15 item 8): the mono + depth seam of one
 // camera frame (algorithms/vision/seam_lift.h), as `weldbench-cli seam
-// --image --cloud --intrinsics` finds it. Choose the frame (PREFIX.pcd and
+// --image --cloud --intrinsics` finds it, or the seam of a stereo pair
+// (stereo_seam.h), as `seam --left --right --stereo` does (its chains drawn
+// over the rectified left image, its triangulated points and curve in 3-D
+// without a cloud; the preview shows the left image's edges as read). Choose the frame (PREFIX.pcd and
 // PREFIX.yaml beside PREFIX.png are proposed; the main window offers the
 // frame it shows), the region of interest (the whole image, a rectangle drawn
 // on the image with the mouse, or seed 004's grey-level rule on the image or
@@ -33,10 +36,12 @@
 
 #include "algorithms/core/cloud.h"
 #include "algorithms/vision/seam_lift.h"
+#include "algorithms/vision/stereo_seam.h"
 #include "widgets/job_runner.h"
 #include "widgets/view/cloud_overlay.h"
 
 class QComboBox;
+class QStackedWidget;
 class QLineEdit;
 class QLabel;
 class QProgressBar;
@@ -56,6 +61,12 @@ struct SeamPageResult {
   QString imagePath, cloudPath, intrinsicsPath;
   cv::Rect roi;  // searched (empty: the whole image)
   vision::SeamMethod method = vision::SeamMethod::Default;
+  QString methodText;  // as the summary names it
+  // A stereo pair's seam (imagePath the left image, cloudPath the right, intrinsicsPath the calibration): `seam`
+  // holds its chains (rectified left pixels), triangulated points (as `lifted`), fit and points; no cloud.
+  bool stereo = false;
+  vision::StereoSeam stereoSeam;
+  QImage rectifiedLeft;     // the image the chains are drawn over
   double minSeamShare = 0;  // the run's min_seam_fraction (the rejected chains' reason)
   vision::MonoSeam seam;
   std::vector<double> residualsMm;  // of seam.fitted to the curve, in order along it
@@ -66,6 +77,9 @@ class SeamPage : public QWidget {
   Q_OBJECT
 
  public:
+  // What the seam is found in: one frame (image, organised cloud, intrinsics; seed 001) or a stereo pair (left,
+  // right, stereo.yaml; seed 004), as `seam --image` or `seam --left --right --stereo`.
+  enum class Source { Frame, StereoPair };
   // How the region of interest is chosen.
   enum class RoiMode { WholeImage, Drawn, GreyRule };
 
@@ -79,6 +93,10 @@ class SeamPage : public QWidget {
   QString imageFile() const;
   QString cloudFile() const;
   QString intrinsicsFile() const;
+  // The form, and a stereo pair's files (left, right, stereo.yaml; the left proposes the other two).
+  void setSource(Source source);
+  Source source() const;
+  void setStereoFiles(const QString& left, const QString& right, const QString& stereo);
 
   // The region of interest: the mode, and the rectangle (drawn, set here, or the grey rule's; empty for the
   // whole image). setRoi chooses RoiMode::Drawn, as drawing does.
@@ -90,7 +108,8 @@ class SeamPage : public QWidget {
   void setRoiImageFile(const QString& path);
   QString roiImageFile() const;
 
-  StagePanel* seamParameters() const { return seamParams_; }
+  StagePanel* seamParameters() const { return seamParams_; }      // the frame's (monoSeamDecl)
+  StagePanel* stereoParameters() const { return stereoParams_; }  // the pair's (stereoSeamDecl)
   StagePanel* fitParameters() const { return fitParams_; }
   ImageOverlayView* imageView() const { return imageView_; }
   CloudView* view() const { return view_; }
@@ -149,8 +168,17 @@ class SeamPage : public QWidget {
   void browseSave();
   // The ROI a run or preview uses on an image of `size`, or a message why there is none.
   bool roiFor(const cv::Size& size, cv::Rect& roi, QString& why) const;
+  // The image the preview and the ROI are on (the frame's, or the pair's left) and the source's parameters.
+  QString previewImageFile() const;
+  StagePanel* activeParams() const;
+  void runStereo();
 
   FrameFileRows* files_ = nullptr;
+  FrameFileRows* stereoFiles_ = nullptr;
+  QComboBox* sourceCombo_ = nullptr;
+  QStackedWidget* fileStack_ = nullptr;
+  StagePanel* stereoParams_ = nullptr;
+  QImage previewDisplay_;  // the preview's image as shown (the view may show a rectified left image instead)
   QComboBox* roiCombo_ = nullptr;
   QLineEdit* roiImageEdit_ = nullptr;
   QToolButton* drawButton_ = nullptr;
