@@ -482,6 +482,14 @@ class SeamPageTest : public QObject {
     page_->resize(1500, 950);
     QTest::qWait(300);
     wb::test::saveScreenshot(page_->renderToImage(), "seam_page_stereo.png");
+
+    // A region without the seam is refused with the CLI's reason; the shown seam stays.
+    page_->setRoi(QRect(0, 0, 40, 40));
+    QTRY_VERIFY_WITH_TIMEOUT(!page_->isPreviewing(), 30000);
+    const CliRun cli = runCli(pairArgs + QStringList{QStringLiteral("--roi"), QStringLiteral("0,0,40,40")});
+    QCOMPARE(cli.exitCode, 2);
+    QVERIFY(cli.stderrText.contains(QStringLiteral("no seam in the region of interest")));
+    runExpectingRefusal(cli, page_->result());
   }
 
  private:
