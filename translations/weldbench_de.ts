@@ -243,6 +243,85 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
 </context>
 <context>
+    <name>wb::FrameFileRows</name>
+    <message>
+        <source>Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)</source>
+        <translation>Bilder (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Left image:</source>
+        <translation>Linkes Bild:</translation>
+    </message>
+    <message>
+        <source>the left camera&apos;s image</source>
+        <translation>das Bild der linken Kamera</translation>
+    </message>
+    <message>
+        <source>Open the left image</source>
+        <translation>Linkes Bild öffnen</translation>
+    </message>
+    <message>
+        <source>Right image:</source>
+        <translation>Rechtes Bild:</translation>
+    </message>
+    <message>
+        <source>Open the right image</source>
+        <translation>Rechtes Bild öffnen</translation>
+    </message>
+    <message>
+        <source>Calibration:</source>
+        <translation>Kalibrierung:</translation>
+    </message>
+    <message>
+        <source>Open the stereo calibration</source>
+        <translation>Stereokalibrierung öffnen</translation>
+    </message>
+    <message>
+        <source>Stereo calibrations (*.yaml *.yml *.xml *.json);;All files (*)</source>
+        <translation>Stereokalibrierungen (*.yaml *.yml *.xml *.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Image:</source>
+        <translation>Bild:</translation>
+    </message>
+    <message>
+        <source>grey or colour image, 8- or 16-bit</source>
+        <translation>Grau- oder Farbbild, 8 oder 16 Bit</translation>
+    </message>
+    <message>
+        <source>Open an image</source>
+        <translation>Bild öffnen</translation>
+    </message>
+    <message>
+        <source>Cloud or depth:</source>
+        <translation>Wolke oder Tiefe:</translation>
+    </message>
+    <message>
+        <source>Open the frame&apos;s cloud or depth image</source>
+        <translation>Punktwolke oder Tiefenbild des Frames öffnen</translation>
+    </message>
+    <message>
+        <source>Organised clouds and depth images (*.pcd *.png *.tif *.tiff);;All files (*)</source>
+        <translation>Organisierte Punktwolken und Tiefenbilder (*.pcd *.png *.tif *.tiff);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Intrinsics:</source>
+        <translation>Intrinsik:</translation>
+    </message>
+    <message>
+        <source>Open the camera intrinsics</source>
+        <translation>Kamera-Intrinsik öffnen</translation>
+    </message>
+    <message>
+        <source>Intrinsics (*.yaml *.yml *.xml *.json);;All files (*)</source>
+        <translation>Intrinsik (*.yaml *.yml *.xml *.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+</context>
+<context>
     <name>wb::FrameView</name>
     <message>
         <source>Rectifying…</source>
@@ -840,6 +919,50 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>%1: %2 of %3 slices measured along %4 mm of weld in %5 ms (the inspection itself %6 ms).</source>
         <translation>%1: %2 von %3 Schnitten gemessen entlang %4 mm Naht in %5 ms (davon die Prüfung selbst %6 ms).</translation>
     </message>
+    <message>
+        <source>Save as job…</source>
+        <translation>Als Auftrag speichern…</translation>
+    </message>
+    <message>
+        <source>These settings as a production job: weldbench-cli run-job or watch inspects every scan of a station with them and records the results</source>
+        <translation>Diese Einstellungen als Produktionsauftrag: weldbench-cli run-job oder watch prüft damit jeden Scan einer Station und zeichnet die Ergebnisse auf</translation>
+    </message>
+    <message>
+        <source>Save as job</source>
+        <translation>Als Auftrag speichern</translation>
+    </message>
+    <message>
+        <source>e.g. bracket-T6</source>
+        <translation>z. B. bracket-T6</translation>
+    </message>
+    <message>
+        <source>An SQLite file (relative to the job) or a postgresql:// connection string</source>
+        <translation>Eine SQLite-Datei (relativ zum Auftrag) oder eine postgresql://-Verbindung</translation>
+    </message>
+    <message>
+        <source>Part type:</source>
+        <translation>Teiletyp:</translation>
+    </message>
+    <message>
+        <source>Station:</source>
+        <translation>Station:</translation>
+    </message>
+    <message>
+        <source>Database:</source>
+        <translation>Datenbank:</translation>
+    </message>
+    <message>
+        <source>Save the job</source>
+        <translation>Auftrag speichern</translation>
+    </message>
+    <message>
+        <source>Jobs (*.json)</source>
+        <translation>Aufträge (*.json)</translation>
+    </message>
+    <message>
+        <source>Job written to %1: weldbench-cli run-job %2 SCAN… or watch %2 --folder IN/</source>
+        <translation>Auftrag in %1 geschrieben: weldbench-cli run-job %2 SCAN… oder watch %2 --folder IN/</translation>
+    </message>
 </context>
 <context>
     <name>wb::LayerTree</name>
@@ -1369,6 +1492,18 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     <message>
         <source>Production records</source>
         <translation>Produktionsdaten</translation>
+    </message>
+    <message>
+        <source>S&amp;eam from images…</source>
+        <translation>&amp;Naht aus Bildern…</translation>
+    </message>
+    <message>
+        <source>The seam of a camera frame: edges and edge chains in the image, lifted to 3-D through the frame&apos;s organised cloud, and the B-spline through them</source>
+        <translation>Die Naht eines Kamera-Frames: Kanten und Kantenketten im Bild, über die organisierte Punktwolke des Frames in 3-D gehoben, und der B-Spline durch sie</translation>
+    </message>
+    <message>
+        <source>Seam from images</source>
+        <translation>Naht aus Bildern</translation>
     </message>
 </context>
 <context>
@@ -4964,6 +5099,10 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Li et al. 2025&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
         <translation>Die Werte aus Li et al. 2025 stehen in den Parametern der Fugenplanung: planen Sie, um sie zu verwenden.</translation>
     </message>
+    <message>
+        <source>The pipe-intersection planner will use the seam found in %1 (%2 points) as the observed seam: Plan runs it.</source>
+        <translation>Der Rohrverschneidungs-Planer verwendet die in %1 gefundene Naht (%2 Punkte) als beobachtete Naht: Planen startet ihn.</translation>
+    </message>
 </context>
 <context>
     <name>wb::ProductionPage</name>
@@ -5167,12 +5306,359 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Wrote %1.</source>
         <translation>%1 geschrieben.</translation>
     </message>
+    <message>
+        <source>Production records</source>
+        <translation>Produktionsdaten</translation>
+    </message>
 </context>
 <context>
     <name>wb::ResidualChart</name>
     <message>
         <source>Translation residual per pose (mm); outliers in red</source>
         <translation>Translationsresiduum pro Pose (mm); Ausreißer in Rot</translation>
+    </message>
+</context>
+<context>
+    <name>wb::SeamPage</name>
+    <message>
+        <source>Choose a frame (image, organised cloud and intrinsics), the region of interest and the parameters, then find the seam.</source>
+        <translation>Wählen Sie einen Frame (Bild, organisierte Punktwolke und Intrinsik), den interessierenden Bereich und die Parameter, dann suchen Sie die Naht.</translation>
+    </message>
+    <message>
+        <source>Frame and region of interest</source>
+        <translation>Frame und interessierender Bereich</translation>
+    </message>
+    <message>
+        <source>The camera image the edges are found in. PREFIX.pcd and PREFIX.yaml beside PREFIX.png are proposed as its frame.</source>
+        <translation>Das Kamerabild, in dem die Kanten gesucht werden. PREFIX.pcd und PREFIX.yaml neben PREFIX.png werden als sein Frame vorgeschlagen.</translation>
+    </message>
+    <message>
+        <source>organised cloud (.pcd) or depth image</source>
+        <translation>organisierte Punktwolke (.pcd) oder Tiefenbild</translation>
+    </message>
+    <message>
+        <source>The frame&apos;s organised point map (the image&apos;s size) or its depth image: each chain pixel is lifted to 3-D through it.</source>
+        <translation>Die organisierte Punktkarte des Frames (in Bildgröße) oder sein Tiefenbild: jedes Kettenpixel wird über sie in 3-D gehoben.</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s YAML</source>
+        <translation>die YAML-Datei der Kamera</translation>
+    </message>
+    <message>
+        <source>The camera matrix that back-projects the seam points to the camera frame (mm).</source>
+        <translation>Die Kameramatrix, die die Nahtpunkte ins Kamerakoordinatensystem (mm) zurückprojiziert.</translation>
+    </message>
+    <message>
+        <source>The rectifiable pair&apos;s left image; the right image and stereo.yaml beside it are proposed. The region of interest is in this image.</source>
+        <translation>Das linke Bild des rektifizierbaren Paars; das rechte Bild und stereo.yaml daneben werden vorgeschlagen. Der interessierende Bereich liegt in diesem Bild.</translation>
+    </message>
+    <message>
+        <source>the right camera&apos;s image</source>
+        <translation>das Bild der rechten Kamera</translation>
+    </message>
+    <message>
+        <source>The pair&apos;s right image, of the left image&apos;s size.</source>
+        <translation>Das rechte Bild des Paars, in der Größe des linken.</translation>
+    </message>
+    <message>
+        <source>stereo.yaml (K1 D1 K2 D2 R T)</source>
+        <translation>stereo.yaml (K1 D1 K2 D2 R T)</translation>
+    </message>
+    <message>
+        <source>The pair&apos;s calibration as cv::stereoCalibrate writes it (T in mm).</source>
+        <translation>Die Kalibrierung des Paars, wie cv::stereoCalibrate sie schreibt (T in mm).</translation>
+    </message>
+    <message>
+        <source>One frame: image and organised cloud (mono + depth)</source>
+        <translation>Ein Frame: Bild und organisierte Punktwolke (Mono + Tiefe)</translation>
+    </message>
+    <message>
+        <source>Stereo pair: left and right images</source>
+        <translation>Stereopaar: linkes und rechtes Bild</translation>
+    </message>
+    <message>
+        <source>One frame: each chain pixel lifted through the organised cloud (seed 001; methods default and paper001). A stereo pair: the chains matched along the rectified rows and triangulated (seed 004; methods default and paper004).</source>
+        <translation>Ein Frame: jedes Kettenpixel über die organisierte Punktwolke gehoben (Seed 001; Methoden default und paper001). Ein Stereopaar: die Ketten entlang der rektifizierten Zeilen zugeordnet und trianguliert (Seed 004; Methoden default und paper004).</translation>
+    </message>
+    <message>
+        <source>Seam from:</source>
+        <translation>Naht aus:</translation>
+    </message>
+    <message>
+        <source>Whole image</source>
+        <translation>Ganzes Bild</translation>
+    </message>
+    <message>
+        <source>Rectangle drawn on the image</source>
+        <translation>Im Bild gezeichnetes Rechteck</translation>
+    </message>
+    <message>
+        <source>Grey-level rule (dark region, τ = 80)</source>
+        <translation>Grauwertregel (dunkler Bereich, τ = 80)</translation>
+    </message>
+    <message>
+        <source>Where the seam is searched: the whole image; a rectangle drawn with the mouse (Draw, then drag over the image); or seed 004&apos;s grey-level rule: the image binarised below 80, the dark region spanning the longest distance, its box and 10 px round it.</source>
+        <translation>Wo die Naht gesucht wird: im ganzen Bild; in einem mit der Maus gezeichneten Rechteck (Zeichnen, dann über das Bild ziehen); oder nach der Grauwertregel von Seed 004: das Bild unter 80 binarisiert, der dunkle Bereich mit der größten Ausdehnung, sein umschließendes Rechteck und 10 px darum.</translation>
+    </message>
+    <message>
+        <source>Draw</source>
+        <translation>Zeichnen</translation>
+    </message>
+    <message>
+        <source>Drag over the image to draw the region of interest; the view pans again afterwards.</source>
+        <translation>Ziehen Sie über das Bild, um den interessierenden Bereich zu zeichnen; danach verschiebt die Ansicht wieder.</translation>
+    </message>
+    <message>
+        <source>Region:</source>
+        <translation>Bereich:</translation>
+    </message>
+    <message>
+        <source>High exposure:</source>
+        <translation>Hohe Belichtung:</translation>
+    </message>
+    <message>
+        <source>optional: the image at high exposure, for the grey rule</source>
+        <translation>optional: das Bild bei hoher Belichtung, für die Grauwertregel</translation>
+    </message>
+    <message>
+        <source>With the grey-level rule: the same view taken at high exposure, where the plates saturate and the seam stays dark; the rule is applied to it instead of the frame&apos;s image (the CLI&apos;s --roi-image).</source>
+        <translation>Mit der Grauwertregel: dieselbe Ansicht bei hoher Belichtung aufgenommen, in der die Bleche sättigen und die Naht dunkel bleibt; die Regel wird auf sie statt auf das Bild des Frames angewandt (--roi-image der CLI).</translation>
+    </message>
+    <message>
+        <source>Open the image taken at high exposure</source>
+        <translation>Bild bei hoher Belichtung öffnen</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)</source>
+        <translation>Bilder (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Find the seam</source>
+        <translation>Naht finden</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Seam</source>
+        <translation>Naht</translation>
+    </message>
+    <message>
+        <source>No seam yet.</source>
+        <translation>Noch keine Naht.</translation>
+    </message>
+    <message>
+        <source>Save seam…</source>
+        <translation>Naht speichern…</translation>
+    </message>
+    <message>
+        <source>Writes the seam&apos;s points, 1 point per output spacing along the curve, as CSV x,y,z (mm, camera frame), as weldbench-cli seam -o does.</source>
+        <translation>Schreibt die Punkte der Naht, ein Punkt je Ausgabeabstand entlang der Kurve, als CSV x,y,z (mm, Kamerakoordinaten), wie weldbench-cli seam -o.</translation>
+    </message>
+    <message>
+        <source>Make plan…</source>
+        <translation>Plan erstellen…</translation>
+    </message>
+    <message>
+        <source>Opens the planning page&apos;s pipe-intersection planner on the frame&apos;s cloud with this seam as the observed seam (weldbench-cli saddle SCAN --seam SEAM.csv).</source>
+        <translation>Öffnet den Rohrverschneidungs-Planer der Planungsseite auf der Punktwolke des Frames mit dieser Naht als beobachteter Naht (weldbench-cli saddle SCAN --seam SEAM.csv).</translation>
+    </message>
+    <message>
+        <source>Choose a frame to see its image with the edges and chains found in it.</source>
+        <translation>Wählen Sie einen Frame, um sein Bild mit den darin gefundenen Kanten und Ketten zu sehen.</translation>
+    </message>
+    <message>
+        <source>The fitted points&apos; distances to the B-spline appear here.</source>
+        <translation>Hier erscheinen die Abstände der angepassten Punkte zum B-Spline.</translation>
+    </message>
+    <message>
+        <source>Finding the seam… %1</source>
+        <translation>Suche die Naht… %1</translation>
+    </message>
+    <message>
+        <source>%1 edge pixels &amp;nbsp; chains: a colour each (the seam&apos;s after a run), %2 rejected (dashed; hover for the reason) &amp;nbsp; %3 region of interest &amp;nbsp; wheel: zoom, drag: pan, double click: fit</source>
+        <translation>%1 Kantenpixel &amp;nbsp; Ketten: je eine Farbe (nach einem Lauf die der Naht), %2 verworfen (gestrichelt; Grund beim Überfahren) &amp;nbsp; %3 interessierender Bereich &amp;nbsp; Rad: Zoom, Ziehen: Verschieben, Doppelklick: Einpassen</translation>
+    </message>
+    <message>
+        <source>the frame&apos;s points (%1 in the region of interest); %2 lifted seam points; %3 the B-spline (camera frame, mm)</source>
+        <translation>die Punkte des Frames (%1 im interessierenden Bereich); %2 gehobene Nahtpunkte; %3 der B-Spline (Kamerakoordinaten, mm)</translation>
+    </message>
+    <message>
+        <source>Fitted points&apos; distance to the B-spline</source>
+        <translation>Abstand der angepassten Punkte zum B-Spline</translation>
+    </message>
+    <message>
+        <source>along the seam (mm)</source>
+        <translation>entlang der Naht (mm)</translation>
+    </message>
+    <message>
+        <source>residual (mm)</source>
+        <translation>Residuum (mm)</translation>
+    </message>
+    <message>
+        <source>Draw a rectangle on the image (Draw, then drag).</source>
+        <translation>Zeichnen Sie ein Rechteck ins Bild (Zeichnen, dann ziehen).</translation>
+    </message>
+    <message>
+        <source>No dark region: %1</source>
+        <translation>Kein dunkler Bereich: %1</translation>
+    </message>
+    <message>
+        <source>The whole image.</source>
+        <translation>Das ganze Bild.</translation>
+    </message>
+    <message>
+        <source>x %1, y %2, %3 × %4 px</source>
+        <translation>x %1, y %2, %3 × %4 px</translation>
+    </message>
+    <message>
+        <source>Draw the region of interest on the image first (Draw, then drag), or choose the whole image.</source>
+        <translation>Zeichnen Sie zuerst den interessierenden Bereich ins Bild (Zeichnen, dann ziehen) oder wählen Sie das ganze Bild.</translation>
+    </message>
+    <message>
+        <source>The region of interest x %1, y %2, %3 × %4 px is not inside the %5 × %6 image; nothing was changed.</source>
+        <translation>Der interessierende Bereich x %1, y %2, %3 × %4 px liegt nicht im %5 × %6-Bild; nichts wurde geändert.</translation>
+    </message>
+    <message>
+        <source>chain %1: %2 px, not yet tested against the depth map (Find the seam)</source>
+        <translation>Kette %1: %2 px, noch nicht an der Tiefenkarte geprüft (Naht finden)</translation>
+    </message>
+    <message>
+        <source>is %1 but %2 is %3</source>
+        <translation>ist %1, aber %2 ist %3</translation>
+    </message>
+    <message>
+        <source>Edges</source>
+        <translation>Kanten</translation>
+    </message>
+    <message>
+        <source>No dark region for the grey-level rule: %1</source>
+        <translation>Kein dunkler Bereich für die Grauwertregel: %1</translation>
+    </message>
+    <message>
+        <source>Preview: %1 edge pixels, %2 chains of at least the shortest chain&apos;s length; edges %3 ms, chains %4 ms</source>
+        <translation>Vorschau: %1 Kantenpixel, %2 Ketten von mindestens der kürzesten Kettenlänge; Kanten %3 ms, Ketten %4 ms</translation>
+    </message>
+    <message>
+        <source>The seam needs the frame&apos;s image, its organised cloud (or depth image) and its intrinsics.</source>
+        <translation>Die Naht braucht das Bild des Frames, seine organisierte Punktwolke (oder sein Tiefenbild) und seine Intrinsik.</translation>
+    </message>
+    <message>
+        <source>deepest pixel of the depth profile (paper001)</source>
+        <translation>tiefstes Pixel des Tiefenprofils (paper001)</translation>
+    </message>
+    <message>
+        <source>two lines fitted to the depth profile (default)</source>
+        <translation>zwei an das Tiefenprofil angepasste Geraden (default)</translation>
+    </message>
+    <message>
+        <source>reading the frame</source>
+        <translation>Frame lesen</translation>
+    </message>
+    <message>
+        <source>the seam</source>
+        <translation>die Naht</translation>
+    </message>
+    <message>
+        <source>the 3-D view</source>
+        <translation>die 3-D-Ansicht</translation>
+    </message>
+    <message>
+        <source>the region of interest x %1, y %2, %3 × %4 px is not inside the %5 × %6 image</source>
+        <translation>der interessierende Bereich x %1, y %2, %3 × %4 px liegt nicht im %5 × %6-Bild</translation>
+    </message>
+    <message>
+        <source>Finding the seam…</source>
+        <translation>Suche die Naht…</translation>
+    </message>
+    <message>
+        <source>The stereo seam needs the left image, the right image and the pair&apos;s calibration.</source>
+        <translation>Die Stereonaht braucht das linke Bild, das rechte Bild und die Kalibrierung des Paars.</translation>
+    </message>
+    <message>
+        <source>seed 004&apos;s matching rules, the edge pixel triangulated (paper004)</source>
+        <translation>die Zuordnungsregeln von Seed 004, das Kantenpixel trianguliert (paper004)</translation>
+    </message>
+    <message>
+        <source>matches along the chain&apos;s median disparity, the dark line&apos;s centre triangulated (default)</source>
+        <translation>Zuordnungen am Median der Disparität entlang der Kette, die Mitte der dunklen Linie trianguliert (default)</translation>
+    </message>
+    <message>
+        <source>reading the pair</source>
+        <translation>Paar lesen</translation>
+    </message>
+    <message>
+        <source>Cancelled; the shown seam is unchanged.</source>
+        <translation>Abgebrochen; die angezeigte Naht bleibt unverändert.</translation>
+    </message>
+    <message>
+        <source>%1 (the shown seam is unchanged)</source>
+        <translation>%1 (die angezeigte Naht bleibt unverändert)</translation>
+    </message>
+    <message>
+        <source>rejected: only %1 of its %2 pixels (%3 %) lie on a groove of the depth map; a seam chain needs %4 %</source>
+        <translation>verworfen: nur %1 seiner %2 Pixel (%3 %) liegen auf einer Rinne der Tiefenkarte; eine Nahtkette braucht %4 %</translation>
+    </message>
+    <message>
+        <source>seam chain %1: %2 px beside the dark line, matched in the right image</source>
+        <translation>Nahtkette %1: %2 px neben der dunklen Linie, im rechten Bild zugeordnet</translation>
+    </message>
+    <message>
+        <source>seam chain %1: %2 px, lifted to 3-D</source>
+        <translation>Nahtkette %1: %2 px, in 3-D gehoben</translation>
+    </message>
+    <message>
+        <source>Found the seam in %1.</source>
+        <translation>Naht in %1 gefunden.</translation>
+    </message>
+    <message>
+        <source>Method: %1</source>
+        <translation>Methode: %1</translation>
+    </message>
+    <message>
+        <source>Region: the whole image</source>
+        <translation>Bereich: das ganze Bild</translation>
+    </message>
+    <message>
+        <source>Region: x %1, y %2, %3 × %4 px</source>
+        <translation>Bereich: x %1, y %2, %3 × %4 px</translation>
+    </message>
+    <message>
+        <source>Seam chains: %1 of %2 chains in the region (%3 rejected)</source>
+        <translation>Nahtketten: %1 von %2 Ketten im Bereich (%3 verworfen)</translation>
+    </message>
+    <message>
+        <source>Matches: %1 of %2 chain pixels (disparities %3-%4 px); %5 triangulated, %6 dropped by the filters; %7 fitted</source>
+        <translation>Zuordnungen: %1 von %2 Kettenpixeln (Disparitäten %3-%4 px); %5 trianguliert, %6 von den Filtern verworfen; %7 angepasst</translation>
+    </message>
+    <message>
+        <source>Lifted points: %1 (%2 interpolated along a chain), %3 dropped by the filters; %4 fitted</source>
+        <translation>Gehobene Punkte: %1 (%2 entlang einer Kette interpoliert), %3 von den Filtern verworfen; %4 angepasst</translation>
+    </message>
+    <message>
+        <source>Fit RMS: %1 mm, largest %2 mm (%3 control points, degree %4)</source>
+        <translation>Anpassung RMS: %1 mm, größter %2 mm (%3 Kontrollpunkte, Grad %4)</translation>
+    </message>
+    <message>
+        <source>Length: %1 mm, %2 output points</source>
+        <translation>Länge: %1 mm, %2 Ausgabepunkte</translation>
+    </message>
+    <message>
+        <source>Time: %1 ms (%2)</source>
+        <translation>Zeit: %1 ms (%2)</translation>
+    </message>
+    <message>
+        <source>Save the seam</source>
+        <translation>Naht speichern</translation>
+    </message>
+    <message>
+        <source>Seam points (*.csv);;All files (*)</source>
+        <translation>Nahtpunkte (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Saved %1 seam points to %2.</source>
+        <translation>%1 Nahtpunkte in %2 gespeichert.</translation>
     </message>
 </context>
 <context>
@@ -5187,19 +5673,19 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Browse…</source>
-        <translation>Durchsuchen…</translation>
+        <translation type="vanished">Durchsuchen…</translation>
     </message>
     <message>
         <source>Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)</source>
-        <translation>Bilder (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;Alle Dateien (*)</translation>
+        <translation type="vanished">Bilder (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Image:</source>
-        <translation>Bild:</translation>
+        <translation type="vanished">Bild:</translation>
     </message>
     <message>
         <source>grey or colour image, 8- or 16-bit</source>
-        <translation>Grau- oder Farbbild, 8 oder 16 Bit</translation>
+        <translation type="vanished">Grau- oder Farbbild, 8 oder 16 Bit</translation>
     </message>
     <message>
         <source>The camera image the network looks at. PREFIX.pcd and PREFIX.yaml beside PREFIX.png are proposed as its frame.</source>
@@ -5207,11 +5693,11 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Open an image</source>
-        <translation>Bild öffnen</translation>
+        <translation type="vanished">Bild öffnen</translation>
     </message>
     <message>
         <source>Cloud or depth:</source>
-        <translation>Wolke oder Tiefe:</translation>
+        <translation type="vanished">Wolke oder Tiefe:</translation>
     </message>
     <message>
         <source>optional: organised cloud (.pcd) or depth image</source>
@@ -5223,15 +5709,15 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Open the frame&apos;s cloud or depth image</source>
-        <translation>Punktwolke oder Tiefenbild des Frames öffnen</translation>
+        <translation type="vanished">Punktwolke oder Tiefenbild des Frames öffnen</translation>
     </message>
     <message>
         <source>Organised clouds and depth images (*.pcd *.png *.tif *.tiff);;All files (*)</source>
-        <translation>Organisierte Punktwolken und Tiefenbilder (*.pcd *.png *.tif *.tiff);;Alle Dateien (*)</translation>
+        <translation type="vanished">Organisierte Punktwolken und Tiefenbilder (*.pcd *.png *.tif *.tiff);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Intrinsics:</source>
-        <translation>Intrinsik:</translation>
+        <translation type="vanished">Intrinsik:</translation>
     </message>
     <message>
         <source>optional: the camera&apos;s YAML</source>
@@ -5243,11 +5729,11 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
     </message>
     <message>
         <source>Open the camera intrinsics</source>
-        <translation>Kamera-Intrinsik öffnen</translation>
+        <translation type="vanished">Kamera-Intrinsik öffnen</translation>
     </message>
     <message>
         <source>Intrinsics (*.yaml *.yml *.xml *.json);;All files (*)</source>
-        <translation>Intrinsik (*.yaml *.yml *.xml *.json);;Alle Dateien (*)</translation>
+        <translation type="vanished">Intrinsik (*.yaml *.yml *.xml *.json);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Network:</source>

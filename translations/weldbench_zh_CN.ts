@@ -243,6 +243,85 @@ Save it anyway, with the warning in its header?</source>
     </message>
 </context>
 <context>
+    <name>wb::FrameFileRows</name>
+    <message>
+        <source>Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)</source>
+        <translation>图像 (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Left image:</source>
+        <translation>左图像：</translation>
+    </message>
+    <message>
+        <source>the left camera&apos;s image</source>
+        <translation>左相机的图像</translation>
+    </message>
+    <message>
+        <source>Open the left image</source>
+        <translation>打开左图像</translation>
+    </message>
+    <message>
+        <source>Right image:</source>
+        <translation>右图像：</translation>
+    </message>
+    <message>
+        <source>Open the right image</source>
+        <translation>打开右图像</translation>
+    </message>
+    <message>
+        <source>Calibration:</source>
+        <translation>标定：</translation>
+    </message>
+    <message>
+        <source>Open the stereo calibration</source>
+        <translation>打开立体标定</translation>
+    </message>
+    <message>
+        <source>Stereo calibrations (*.yaml *.yml *.xml *.json);;All files (*)</source>
+        <translation>立体标定 (*.yaml *.yml *.xml *.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Image:</source>
+        <translation>图像：</translation>
+    </message>
+    <message>
+        <source>grey or colour image, 8- or 16-bit</source>
+        <translation>灰度或彩色图像，8 位或 16 位</translation>
+    </message>
+    <message>
+        <source>Open an image</source>
+        <translation>打开图像</translation>
+    </message>
+    <message>
+        <source>Cloud or depth:</source>
+        <translation>点云或深度：</translation>
+    </message>
+    <message>
+        <source>Open the frame&apos;s cloud or depth image</source>
+        <translation>打开该帧的点云或深度图像</translation>
+    </message>
+    <message>
+        <source>Organised clouds and depth images (*.pcd *.png *.tif *.tiff);;All files (*)</source>
+        <translation>有序点云和深度图像 (*.pcd *.png *.tif *.tiff);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Intrinsics:</source>
+        <translation>内参：</translation>
+    </message>
+    <message>
+        <source>Open the camera intrinsics</source>
+        <translation>打开相机内参</translation>
+    </message>
+    <message>
+        <source>Intrinsics (*.yaml *.yml *.xml *.json);;All files (*)</source>
+        <translation>内参 (*.yaml *.yml *.xml *.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+</context>
+<context>
     <name>wb::FrameView</name>
     <message>
         <source>Rectifying…</source>
@@ -838,6 +917,50 @@ Save it anyway, with the warning in its header?</source>
         <source>%1: %2 of %3 slices measured along %4 mm of weld in %5 ms (the inspection itself %6 ms).</source>
         <translation>%1：沿 %4 mm 焊缝测量了 %3 个切片中的 %2 个，用时 %5 ms（其中检测本身 %6 ms）。</translation>
     </message>
+    <message>
+        <source>Save as job…</source>
+        <translation>另存为作业…</translation>
+    </message>
+    <message>
+        <source>These settings as a production job: weldbench-cli run-job or watch inspects every scan of a station with them and records the results</source>
+        <translation>将这些设置保存为生产作业：weldbench-cli run-job 或 watch 用它们检测工位的每个扫描并记录结果</translation>
+    </message>
+    <message>
+        <source>Save as job</source>
+        <translation>另存为作业</translation>
+    </message>
+    <message>
+        <source>e.g. bracket-T6</source>
+        <translation>例如 bracket-T6</translation>
+    </message>
+    <message>
+        <source>An SQLite file (relative to the job) or a postgresql:// connection string</source>
+        <translation>SQLite 文件（相对于作业）或 postgresql:// 连接字符串</translation>
+    </message>
+    <message>
+        <source>Part type:</source>
+        <translation>零件类型：</translation>
+    </message>
+    <message>
+        <source>Station:</source>
+        <translation>工位：</translation>
+    </message>
+    <message>
+        <source>Database:</source>
+        <translation>数据库：</translation>
+    </message>
+    <message>
+        <source>Save the job</source>
+        <translation>保存作业</translation>
+    </message>
+    <message>
+        <source>Jobs (*.json)</source>
+        <translation>作业 (*.json)</translation>
+    </message>
+    <message>
+        <source>Job written to %1: weldbench-cli run-job %2 SCAN… or watch %2 --folder IN/</source>
+        <translation>作业已写入 %1：weldbench-cli run-job %2 SCAN… 或 watch %2 --folder IN/</translation>
+    </message>
 </context>
 <context>
     <name>wb::LayerTree</name>
@@ -1367,6 +1490,18 @@ Save it anyway, with the warning in its header?</source>
     <message>
         <source>Production records</source>
         <translation>生产记录</translation>
+    </message>
+    <message>
+        <source>S&amp;eam from images…</source>
+        <translation>从图像提取焊缝(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>The seam of a camera frame: edges and edge chains in the image, lifted to 3-D through the frame&apos;s organised cloud, and the B-spline through them</source>
+        <translation>相机帧中的焊缝：图像中的边缘与边缘链，经该帧的有序点云提升到三维，并拟合 B 样条</translation>
+    </message>
+    <message>
+        <source>Seam from images</source>
+        <translation>从图像提取焊缝</translation>
     </message>
 </context>
 <context>
@@ -4962,6 +5097,10 @@ Save it anyway, with the warning in its header?</source>
         <source>Li et al. 2025&apos;s values in the groove planner&apos;s parameters: plan to use them.</source>
         <translation>Li 等 2025 的参数已填入坡口规划参数：点击规划以使用。</translation>
     </message>
+    <message>
+        <source>The pipe-intersection planner will use the seam found in %1 (%2 points) as the observed seam: Plan runs it.</source>
+        <translation>相贯线规划器将使用在 %1 中找到的焊缝（%2 个点）作为观测焊缝：点击“规划”运行。</translation>
+    </message>
 </context>
 <context>
     <name>wb::ProductionPage</name>
@@ -5165,12 +5304,359 @@ Save it anyway, with the warning in its header?</source>
         <source>Wrote %1.</source>
         <translation>已写入 %1。</translation>
     </message>
+    <message>
+        <source>Production records</source>
+        <translation>生产记录</translation>
+    </message>
 </context>
 <context>
     <name>wb::ResidualChart</name>
     <message>
         <source>Translation residual per pose (mm); outliers in red</source>
         <translation>各位姿的平移残差 (mm)；离群点为红色</translation>
+    </message>
+</context>
+<context>
+    <name>wb::SeamPage</name>
+    <message>
+        <source>Choose a frame (image, organised cloud and intrinsics), the region of interest and the parameters, then find the seam.</source>
+        <translation>请选择一帧（图像、有序点云和内参）、感兴趣区域和参数，然后查找焊缝。</translation>
+    </message>
+    <message>
+        <source>Frame and region of interest</source>
+        <translation>帧与感兴趣区域</translation>
+    </message>
+    <message>
+        <source>The camera image the edges are found in. PREFIX.pcd and PREFIX.yaml beside PREFIX.png are proposed as its frame.</source>
+        <translation>用于查找边缘的相机图像。PREFIX.png 旁边的 PREFIX.pcd 和 PREFIX.yaml 会被建议作为其帧。</translation>
+    </message>
+    <message>
+        <source>organised cloud (.pcd) or depth image</source>
+        <translation>有序点云（.pcd）或深度图像</translation>
+    </message>
+    <message>
+        <source>The frame&apos;s organised point map (the image&apos;s size) or its depth image: each chain pixel is lifted to 3-D through it.</source>
+        <translation>该帧的有序点图（与图像同尺寸）或其深度图像：每个链像素都经由它提升到三维。</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s YAML</source>
+        <translation>相机的 YAML 文件</translation>
+    </message>
+    <message>
+        <source>The camera matrix that back-projects the seam points to the camera frame (mm).</source>
+        <translation>将焊缝点反投影到相机坐标系（mm）的相机矩阵。</translation>
+    </message>
+    <message>
+        <source>The rectifiable pair&apos;s left image; the right image and stereo.yaml beside it are proposed. The region of interest is in this image.</source>
+        <translation>可校正图像对的左图像；会建议其旁边的右图像和 stereo.yaml。感兴趣区域位于此图像中。</translation>
+    </message>
+    <message>
+        <source>the right camera&apos;s image</source>
+        <translation>右相机的图像</translation>
+    </message>
+    <message>
+        <source>The pair&apos;s right image, of the left image&apos;s size.</source>
+        <translation>图像对的右图像，尺寸与左图像相同。</translation>
+    </message>
+    <message>
+        <source>stereo.yaml (K1 D1 K2 D2 R T)</source>
+        <translation>stereo.yaml（K1 D1 K2 D2 R T）</translation>
+    </message>
+    <message>
+        <source>The pair&apos;s calibration as cv::stereoCalibrate writes it (T in mm).</source>
+        <translation>图像对的标定，格式与 cv::stereoCalibrate 输出相同（T 以 mm 计）。</translation>
+    </message>
+    <message>
+        <source>One frame: image and organised cloud (mono + depth)</source>
+        <translation>单帧：图像和有序点云（单目 + 深度）</translation>
+    </message>
+    <message>
+        <source>Stereo pair: left and right images</source>
+        <translation>立体图像对：左图像和右图像</translation>
+    </message>
+    <message>
+        <source>One frame: each chain pixel lifted through the organised cloud (seed 001; methods default and paper001). A stereo pair: the chains matched along the rectified rows and triangulated (seed 004; methods default and paper004).</source>
+        <translation>单帧：每个链像素经有序点云提升（seed 001；方法 default 和 paper001）。立体图像对：沿校正后的行匹配链并三角化（seed 004；方法 default 和 paper004）。</translation>
+    </message>
+    <message>
+        <source>Seam from:</source>
+        <translation>焊缝来源：</translation>
+    </message>
+    <message>
+        <source>Whole image</source>
+        <translation>整幅图像</translation>
+    </message>
+    <message>
+        <source>Rectangle drawn on the image</source>
+        <translation>在图像上绘制的矩形</translation>
+    </message>
+    <message>
+        <source>Grey-level rule (dark region, τ = 80)</source>
+        <translation>灰度规则（暗区域，τ = 80）</translation>
+    </message>
+    <message>
+        <source>Where the seam is searched: the whole image; a rectangle drawn with the mouse (Draw, then drag over the image); or seed 004&apos;s grey-level rule: the image binarised below 80, the dark region spanning the longest distance, its box and 10 px round it.</source>
+        <translation>在何处查找焊缝：整幅图像；用鼠标绘制的矩形（点击“绘制”，然后在图像上拖动）；或 seed 004 的灰度规则：图像在 80 以下二值化，跨度最长的暗区域，其外接矩形及周围 10 px。</translation>
+    </message>
+    <message>
+        <source>Draw</source>
+        <translation>绘制</translation>
+    </message>
+    <message>
+        <source>Drag over the image to draw the region of interest; the view pans again afterwards.</source>
+        <translation>在图像上拖动以绘制感兴趣区域；之后视图恢复平移。</translation>
+    </message>
+    <message>
+        <source>Region:</source>
+        <translation>区域：</translation>
+    </message>
+    <message>
+        <source>High exposure:</source>
+        <translation>高曝光：</translation>
+    </message>
+    <message>
+        <source>optional: the image at high exposure, for the grey rule</source>
+        <translation>可选：高曝光图像，用于灰度规则</translation>
+    </message>
+    <message>
+        <source>With the grey-level rule: the same view taken at high exposure, where the plates saturate and the seam stays dark; the rule is applied to it instead of the frame&apos;s image (the CLI&apos;s --roi-image).</source>
+        <translation>使用灰度规则时：以高曝光拍摄的同一视图，其中板材饱和而焊缝保持黑暗；规则应用于该图像而不是帧的图像（CLI 的 --roi-image）。</translation>
+    </message>
+    <message>
+        <source>Open the image taken at high exposure</source>
+        <translation>打开高曝光图像</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)</source>
+        <translation>图像 (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Find the seam</source>
+        <translation>查找焊缝</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Seam</source>
+        <translation>焊缝</translation>
+    </message>
+    <message>
+        <source>No seam yet.</source>
+        <translation>尚无焊缝。</translation>
+    </message>
+    <message>
+        <source>Save seam…</source>
+        <translation>保存焊缝…</translation>
+    </message>
+    <message>
+        <source>Writes the seam&apos;s points, 1 point per output spacing along the curve, as CSV x,y,z (mm, camera frame), as weldbench-cli seam -o does.</source>
+        <translation>将焊缝点（沿曲线每个输出间距一个点）写为 CSV x,y,z（mm，相机坐标系），与 weldbench-cli seam -o 相同。</translation>
+    </message>
+    <message>
+        <source>Make plan…</source>
+        <translation>生成规划…</translation>
+    </message>
+    <message>
+        <source>Opens the planning page&apos;s pipe-intersection planner on the frame&apos;s cloud with this seam as the observed seam (weldbench-cli saddle SCAN --seam SEAM.csv).</source>
+        <translation>在规划页面中打开相贯线规划器，使用该帧的点云，并以此焊缝作为观测焊缝（weldbench-cli saddle SCAN --seam SEAM.csv）。</translation>
+    </message>
+    <message>
+        <source>Choose a frame to see its image with the edges and chains found in it.</source>
+        <translation>选择一帧以查看其图像及其中找到的边缘和链。</translation>
+    </message>
+    <message>
+        <source>The fitted points&apos; distances to the B-spline appear here.</source>
+        <translation>拟合点到 B 样条的距离显示在此处。</translation>
+    </message>
+    <message>
+        <source>Finding the seam… %1</source>
+        <translation>正在查找焊缝… %1</translation>
+    </message>
+    <message>
+        <source>%1 edge pixels &amp;nbsp; chains: a colour each (the seam&apos;s after a run), %2 rejected (dashed; hover for the reason) &amp;nbsp; %3 region of interest &amp;nbsp; wheel: zoom, drag: pan, double click: fit</source>
+        <translation>%1 边缘像素 &amp;nbsp; 链：每条一种颜色（运行后为焊缝链），%2 被拒绝（虚线；悬停查看原因） &amp;nbsp; %3 感兴趣区域 &amp;nbsp; 滚轮：缩放，拖动：平移，双击：适应</translation>
+    </message>
+    <message>
+        <source>the frame&apos;s points (%1 in the region of interest); %2 lifted seam points; %3 the B-spline (camera frame, mm)</source>
+        <translation>该帧的点（%1 在感兴趣区域内）；%2 提升的焊缝点；%3 B 样条（相机坐标系，mm）</translation>
+    </message>
+    <message>
+        <source>Fitted points&apos; distance to the B-spline</source>
+        <translation>拟合点到 B 样条的距离</translation>
+    </message>
+    <message>
+        <source>along the seam (mm)</source>
+        <translation>沿焊缝（mm）</translation>
+    </message>
+    <message>
+        <source>residual (mm)</source>
+        <translation>残差（mm）</translation>
+    </message>
+    <message>
+        <source>Draw a rectangle on the image (Draw, then drag).</source>
+        <translation>在图像上绘制一个矩形（点击“绘制”，然后拖动）。</translation>
+    </message>
+    <message>
+        <source>No dark region: %1</source>
+        <translation>无暗区域：%1</translation>
+    </message>
+    <message>
+        <source>The whole image.</source>
+        <translation>整幅图像。</translation>
+    </message>
+    <message>
+        <source>x %1, y %2, %3 × %4 px</source>
+        <translation>x %1，y %2，%3 × %4 px</translation>
+    </message>
+    <message>
+        <source>Draw the region of interest on the image first (Draw, then drag), or choose the whole image.</source>
+        <translation>请先在图像上绘制感兴趣区域（点击“绘制”，然后拖动），或选择整幅图像。</translation>
+    </message>
+    <message>
+        <source>The region of interest x %1, y %2, %3 × %4 px is not inside the %5 × %6 image; nothing was changed.</source>
+        <translation>感兴趣区域 x %1，y %2，%3 × %4 px 不在 %5 × %6 的图像内；未做任何更改。</translation>
+    </message>
+    <message>
+        <source>chain %1: %2 px, not yet tested against the depth map (Find the seam)</source>
+        <translation>链 %1：%2 px，尚未对照深度图检验（查找焊缝）</translation>
+    </message>
+    <message>
+        <source>is %1 but %2 is %3</source>
+        <translation>尺寸为 %1，但 %2 的尺寸为 %3</translation>
+    </message>
+    <message>
+        <source>Edges</source>
+        <translation>边缘</translation>
+    </message>
+    <message>
+        <source>No dark region for the grey-level rule: %1</source>
+        <translation>灰度规则未找到暗区域：%1</translation>
+    </message>
+    <message>
+        <source>Preview: %1 edge pixels, %2 chains of at least the shortest chain&apos;s length; edges %3 ms, chains %4 ms</source>
+        <translation>预览：%1 个边缘像素，%2 条不短于最短链长度的链；边缘 %3 ms，链 %4 ms</translation>
+    </message>
+    <message>
+        <source>The seam needs the frame&apos;s image, its organised cloud (or depth image) and its intrinsics.</source>
+        <translation>查找焊缝需要该帧的图像、其有序点云（或深度图像）及其内参。</translation>
+    </message>
+    <message>
+        <source>deepest pixel of the depth profile (paper001)</source>
+        <translation>深度剖面的最深像素（paper001）</translation>
+    </message>
+    <message>
+        <source>two lines fitted to the depth profile (default)</source>
+        <translation>对深度剖面拟合的两条直线（default）</translation>
+    </message>
+    <message>
+        <source>reading the frame</source>
+        <translation>读取帧</translation>
+    </message>
+    <message>
+        <source>the seam</source>
+        <translation>焊缝</translation>
+    </message>
+    <message>
+        <source>the 3-D view</source>
+        <translation>三维视图</translation>
+    </message>
+    <message>
+        <source>the region of interest x %1, y %2, %3 × %4 px is not inside the %5 × %6 image</source>
+        <translation>感兴趣区域 x %1，y %2，%3 × %4 px 不在 %5 × %6 的图像内</translation>
+    </message>
+    <message>
+        <source>Finding the seam…</source>
+        <translation>正在查找焊缝…</translation>
+    </message>
+    <message>
+        <source>The stereo seam needs the left image, the right image and the pair&apos;s calibration.</source>
+        <translation>立体焊缝需要左图像、右图像和图像对的标定。</translation>
+    </message>
+    <message>
+        <source>seed 004&apos;s matching rules, the edge pixel triangulated (paper004)</source>
+        <translation>seed 004 的匹配规则，三角化边缘像素（paper004）</translation>
+    </message>
+    <message>
+        <source>matches along the chain&apos;s median disparity, the dark line&apos;s centre triangulated (default)</source>
+        <translation>沿链的视差中值筛选匹配，三角化暗线中心（default）</translation>
+    </message>
+    <message>
+        <source>reading the pair</source>
+        <translation>读取图像对</translation>
+    </message>
+    <message>
+        <source>Cancelled; the shown seam is unchanged.</source>
+        <translation>已取消；显示的焊缝保持不变。</translation>
+    </message>
+    <message>
+        <source>%1 (the shown seam is unchanged)</source>
+        <translation>%1（显示的焊缝保持不变）</translation>
+    </message>
+    <message>
+        <source>rejected: only %1 of its %2 pixels (%3 %) lie on a groove of the depth map; a seam chain needs %4 %</source>
+        <translation>已拒绝：其 %2 个像素中只有 %1 个（%3 %）位于深度图的凹槽上；焊缝链需要 %4 %</translation>
+    </message>
+    <message>
+        <source>seam chain %1: %2 px beside the dark line, matched in the right image</source>
+        <translation>焊缝链 %1：暗线旁的 %2 px，已在右图像中匹配</translation>
+    </message>
+    <message>
+        <source>seam chain %1: %2 px, lifted to 3-D</source>
+        <translation>焊缝链 %1：%2 px，已提升到三维</translation>
+    </message>
+    <message>
+        <source>Found the seam in %1.</source>
+        <translation>已在 %1 中找到焊缝。</translation>
+    </message>
+    <message>
+        <source>Method: %1</source>
+        <translation>方法：%1</translation>
+    </message>
+    <message>
+        <source>Region: the whole image</source>
+        <translation>区域：整幅图像</translation>
+    </message>
+    <message>
+        <source>Region: x %1, y %2, %3 × %4 px</source>
+        <translation>区域：x %1，y %2，%3 × %4 px</translation>
+    </message>
+    <message>
+        <source>Seam chains: %1 of %2 chains in the region (%3 rejected)</source>
+        <translation>焊缝链：区域内 %2 条链中的 %1 条（%3 条被拒绝）</translation>
+    </message>
+    <message>
+        <source>Matches: %1 of %2 chain pixels (disparities %3-%4 px); %5 triangulated, %6 dropped by the filters; %7 fitted</source>
+        <translation>匹配：%2 个链像素中的 %1 个（视差 %3-%4 px）；%5 个已三角化，%6 个被滤除；%7 个参与拟合</translation>
+    </message>
+    <message>
+        <source>Lifted points: %1 (%2 interpolated along a chain), %3 dropped by the filters; %4 fitted</source>
+        <translation>提升的点：%1（其中 %2 沿链插值），%3 被滤除；%4 参与拟合</translation>
+    </message>
+    <message>
+        <source>Fit RMS: %1 mm, largest %2 mm (%3 control points, degree %4)</source>
+        <translation>拟合 RMS：%1 mm，最大 %2 mm（%3 个控制点，%4 次）</translation>
+    </message>
+    <message>
+        <source>Length: %1 mm, %2 output points</source>
+        <translation>长度：%1 mm，%2 个输出点</translation>
+    </message>
+    <message>
+        <source>Time: %1 ms (%2)</source>
+        <translation>时间：%1 ms（%2）</translation>
+    </message>
+    <message>
+        <source>Save the seam</source>
+        <translation>保存焊缝</translation>
+    </message>
+    <message>
+        <source>Seam points (*.csv);;All files (*)</source>
+        <translation>焊缝点 (*.csv);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Saved %1 seam points to %2.</source>
+        <translation>已将 %1 个焊缝点保存到 %2。</translation>
     </message>
 </context>
 <context>
@@ -5185,19 +5671,19 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Browse…</source>
-        <translation>浏览…</translation>
+        <translation type="vanished">浏览…</translation>
     </message>
     <message>
         <source>Images (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;All files (*)</source>
-        <translation>图像 (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;所有文件 (*)</translation>
+        <translation type="vanished">图像 (*.png *.tif *.tiff *.jpg *.jpeg *.bmp);;所有文件 (*)</translation>
     </message>
     <message>
         <source>Image:</source>
-        <translation>图像：</translation>
+        <translation type="vanished">图像：</translation>
     </message>
     <message>
         <source>grey or colour image, 8- or 16-bit</source>
-        <translation>灰度或彩色图像，8 位或 16 位</translation>
+        <translation type="vanished">灰度或彩色图像，8 位或 16 位</translation>
     </message>
     <message>
         <source>The camera image the network looks at. PREFIX.pcd and PREFIX.yaml beside PREFIX.png are proposed as its frame.</source>
@@ -5205,11 +5691,11 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Open an image</source>
-        <translation>打开图像</translation>
+        <translation type="vanished">打开图像</translation>
     </message>
     <message>
         <source>Cloud or depth:</source>
-        <translation>点云或深度：</translation>
+        <translation type="vanished">点云或深度：</translation>
     </message>
     <message>
         <source>optional: organised cloud (.pcd) or depth image</source>
@@ -5221,15 +5707,15 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Open the frame&apos;s cloud or depth image</source>
-        <translation>打开该帧的点云或深度图像</translation>
+        <translation type="vanished">打开该帧的点云或深度图像</translation>
     </message>
     <message>
         <source>Organised clouds and depth images (*.pcd *.png *.tif *.tiff);;All files (*)</source>
-        <translation>有序点云和深度图像 (*.pcd *.png *.tif *.tiff);;所有文件 (*)</translation>
+        <translation type="vanished">有序点云和深度图像 (*.pcd *.png *.tif *.tiff);;所有文件 (*)</translation>
     </message>
     <message>
         <source>Intrinsics:</source>
-        <translation>内参：</translation>
+        <translation type="vanished">内参：</translation>
     </message>
     <message>
         <source>optional: the camera&apos;s YAML</source>
@@ -5241,11 +5727,11 @@ Save it anyway, with the warning in its header?</source>
     </message>
     <message>
         <source>Open the camera intrinsics</source>
-        <translation>打开相机内参</translation>
+        <translation type="vanished">打开相机内参</translation>
     </message>
     <message>
         <source>Intrinsics (*.yaml *.yml *.xml *.json);;All files (*)</source>
-        <translation>内参 (*.yaml *.yml *.xml *.json);;所有文件 (*)</translation>
+        <translation type="vanished">内参 (*.yaml *.yml *.xml *.json);;所有文件 (*)</translation>
     </message>
     <message>
         <source>Network:</source>
