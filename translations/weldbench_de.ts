@@ -1505,6 +1505,14 @@ Trotzdem speichern, mit der Warnung im Programmkopf?</translation>
         <source>Seam from images</source>
         <translation>Naht aus Bildern</translation>
     </message>
+    <message>
+        <source>Save &amp;job…</source>
+        <translation>&amp;Auftrag speichern…</translation>
+    </message>
+    <message>
+        <source>The T-joint inspection&apos;s settings and this recipe as a production job for weldbench-cli run-job and watch</source>
+        <translation>Die Einstellungen der T-Stoß-Prüfung und dieses Rezept als Produktionsauftrag für weldbench-cli run-job und watch</translation>
+    </message>
 </context>
 <context>
     <name>wb::Params</name>

@@ -1503,6 +1503,14 @@ Save it anyway, with the warning in its header?</source>
         <source>Seam from images</source>
         <translation>从图像提取焊缝</translation>
     </message>
+    <message>
+        <source>Save &amp;job…</source>
+        <translation>保存作业(&amp;J)…</translation>
+    </message>
+    <message>
+        <source>The T-joint inspection&apos;s settings and this recipe as a production job for weldbench-cli run-job and watch</source>
+        <translation>将 T 形接头检测的设置和此配方保存为 weldbench-cli run-job 与 watch 的生产作业</translation>
+    </message>
 </context>
 <context>
     <name>wb::Params</name>

@@ -177,6 +177,12 @@ void MainWindow::createActions() {
   saveRecipeAction_ = new QAction(this);
   saveRecipeAction_->setObjectName(QStringLiteral("saveRecipeAction"));
   connect(saveRecipeAction_, &QAction::triggered, this, &MainWindow::saveRecipeDialog);
+  // File > Save job…: the T-joint inspection's settings with the workbench's recipe, for run-job and watch.
+  saveJobAction_ = new QAction(this);
+  saveJobAction_->setObjectName(QStringLiteral("saveJobAction"));
+  connect(saveJobAction_, &QAction::triggered, this, [this] {
+    if (auto* page = qobject_cast<InspectionPage*>(showInspectionPage())) page->saveJobDialog();
+  });
 
   // File > Save layer as cloud…: the layer selected in the layer tree.
   saveLayerAction_ = new QAction(this);
@@ -257,6 +263,7 @@ void MainWindow::createMenus() {
   recentMenu_->setObjectName(QStringLiteral("recentMenu"));
   fileMenu_->addSeparator();
   fileMenu_->addAction(saveRecipeAction_);
+  fileMenu_->addAction(saveJobAction_);
   fileMenu_->addAction(saveLayerAction_);
   fileMenu_->addAction(exportProgramAction_);
   fileMenu_->addSeparator();
@@ -417,6 +424,10 @@ void MainWindow::retranslateUi() {
   recentMenu_->setTitle(tr("&Recent files"));
   quitAction_->setText(tr("&Quit"));
   saveRecipeAction_->setText(tr("Save &recipe…"));
+  saveJobAction_->setText(tr("Save &job…"));
+  saveJobAction_->setToolTip(
+      tr("The T-joint inspection's settings and this recipe as a production job for "
+         "weldbench-cli run-job and watch"));
   saveLayerAction_->setText(tr("Save &layer as cloud…"));
   saveLayerAction_->setToolTip(tr("Writes the selected layer's points with the scan's fields as a PCD or PLY file"));
   exportProgramAction_->setText(tr("&Export robot program…"));
@@ -1000,6 +1011,9 @@ QWidget* MainWindow::showInspectionPage() {
     page->setWindowFlag(Qt::Window);
     page->resize(1500, 950);
     inspectionWindow_ = page;
+    // A job saved there runs the recipe of the layer shown here first, when it has stages.
+    page->setJobRecipeSource(
+        [this](const QString& path) { return workbench_->shownRecipeStages() > 0 && workbench_->saveRecipeTo(path); });
   }
   // Opened on the scan shown now (unless the page is busy or has it already).
   const CloudPtr cloud = view_->cloud();

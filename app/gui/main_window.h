@@ -170,6 +170,7 @@ class MainWindow : public QMainWindow {
   QAction* undoAction_ = nullptr;
   QAction* redoAction_ = nullptr;
   QAction* saveRecipeAction_ = nullptr;
+  QAction* saveJobAction_ = nullptr;
   QAction* saveLayerAction_ = nullptr;
   QAction* exportProgramAction_ = nullptr;
   QAction* handEyeAction_ = nullptr;

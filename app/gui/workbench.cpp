@@ -982,6 +982,8 @@ bool Workbench::apply() {
   return true;
 }
 
+std::size_t Workbench::shownRecipeStages() const { return shown_ < 0 ? 0 : layers_[std::size_t(shown_)].recipe.size(); }
+
 bool Workbench::saveRecipeTo(const QString& path) {
   StagePanel* panel = currentPanel();
   if (shown_ < 0) return false;

@@ -76,6 +76,7 @@ class Workbench : public QWidget {
   // An Apply is waiting for the preview (see apply()).
   bool applyPending() const { return applyRequest_.has_value(); }
   bool saveRecipeTo(const QString& path);  // the shown layer's recipe
+  std::size_t shownRecipeStages() const;   // how many stages that recipe has (0: the scan as read)
 
   // Save layer as cloud (issue 21, item 7): layer `at`'s points with every
   // field the scan has (intensity, colour, normals), by the extension of

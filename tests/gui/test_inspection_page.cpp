@@ -376,6 +376,25 @@ class InspectionPageTest : public QObject {
     const nlohmann::json recorded = nlohmann::json::parse(in);
     QCOMPARE(recorded["slices"].size(), page.result()->slices.size());
     QCOMPARE(recorded["throat_mm"].get<double>(), page.result()->summary.at("throat_mm").mean);
+
+    // With the workbench's recipe beside it (File > Save job… passes the shown layer's): named relative to the job,
+    // and run first by run-job. A recipe that keeps no point of the scan makes that scan fail, so the recipe is run.
+    QFile recipe(dir_.filePath(QStringLiteral("station2_recipe.json")));
+    QVERIFY(recipe.open(QIODevice::WriteOnly));
+    recipe.write(R"({"version": 1, "stages": [{"type": "pass_through", "field": "z", "min": 1000, "max": 2000}]})");
+    recipe.close();
+    const QString job2 = dir_.filePath(QStringLiteral("station2.json"));
+    page.saveJob(job2, QStringLiteral("bracket-8x5"), QStringLiteral("cell-2"), QStringLiteral("records.sqlite"),
+                 QStringLiteral("station2_recipe.json"));
+    QFile saved(job2);
+    QVERIFY(saved.open(QIODevice::ReadOnly));
+    QCOMPARE(nlohmann::json::parse(saved.readAll().toStdString())["options"]["recipe"], "station2_recipe.json");
+    QProcess cli2;
+    cli2.start(QStringLiteral(WB_CLI_PATH),
+               {QStringLiteral("run-job"), job2, unequalPath_, QStringLiteral("--json"), QStringLiteral("-")});
+    QVERIFY(cli2.waitForFinished(kTimeoutMs));
+    const auto summary2 = nlohmann::json::parse(cli2.readAllStandardOutput().toStdString());
+    QCOMPARE(summary2["failed"].get<int>(), 1);  // the recipe left no points: the scan failed, the job ran
   }
 
   // Issue 21 item 2, 4: the verdicts, the passing reason and ISO 5817's imperfection names are shown in the UI

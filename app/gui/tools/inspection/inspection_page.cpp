@@ -5,6 +5,7 @@
 #include <QDateTime>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFileDialog>
@@ -432,7 +433,7 @@ void InspectionPage::buildUi() {
 }
 
 void InspectionPage::saveJob(const QString& path, const QString& partType, const QString& station,
-                             const QString& database) const {
+                             const QString& database, const QString& recipe) const {
   const bool paper = isPaperMethod(methodBox_->currentData().toString().toStdString());
   nlohmann::json options;
   options[tjoint_params::method().key] = methodBox_->currentData().toString().toStdString();
@@ -440,6 +441,7 @@ void InspectionPage::saveJob(const QString& path, const QString& partType, const
   options[grading_params::level().key] = levelBox_->currentText().toStdString();
   if (throatSpin_->value() > 0) options[grading_params::nominalThroat().key] = throatSpin_->value();
   if (legSpin_->value() > 0) options[grading_params::nominalLeg().key] = legSpin_->value();
+  if (!recipe.isEmpty()) options["recipe"] = recipe.toStdString();
   const nlohmann::json job = {{"version", 1},
                               {"command", "tjoint"},
                               {"options", options},
@@ -477,8 +479,12 @@ void InspectionPage::saveJobDialog() {
       tr("Jobs (*.json)"));
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
+  // The recipe beside the job, named relative to it (the job and its recipe move together).
+  QString recipe;
+  const QString recipePath = QFileInfo(path).dir().filePath(QFileInfo(path).completeBaseName() + "_recipe.json");
+  if (jobRecipe_ && jobRecipe_(recipePath)) recipe = QFileInfo(recipePath).fileName();
   try {
-    saveJob(path, part->text(), station->text(), database->text());
+    saveJob(path, part->text(), station->text(), database->text(), recipe);
   } catch (const std::exception& e) {
     setStatus(QString::fromStdString(e.what()), true);
     return;

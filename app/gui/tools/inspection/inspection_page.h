@@ -12,6 +12,7 @@
 #include <QElapsedTimer>
 #include <QImage>
 #include <QWidget>
+#include <functional>
 #include <map>
 #include <memory>
 
@@ -80,7 +81,16 @@ class InspectionPage : public QWidget {
   // tjoint with this page's method, slice step, level and nominal sizes, for `partType` at `station`, recorded into
   // `database` (an SQLite file relative to the job, or postgresql://...). Checked as run-job reads it, then written
   // atomically; throws InputError naming the file and the problem (nothing written).
-  void saveJob(const QString& path, const QString& partType, const QString& station, const QString& database) const;
+  // `recipe` (optional): the preprocessing recipe the job runs first (tjoint --recipe), relative to the job or
+  // absolute.
+  void saveJob(const QString& path, const QString& partType, const QString& station, const QString& database,
+               const QString& recipe = QString()) const;
+  // Asks for the part type, station, database and the job's file, then saves it; with a recipe source
+  // (setJobRecipeSource) its recipe is written beside the job as NAME_recipe.json and named in it.
+  void saveJobDialog();
+  // Writes the recipe a saved job should run to the path given; false when there is none (the main window: the
+  // workbench's shown layer).
+  void setJobRecipeSource(std::function<bool(const QString& path)> source) { jobRecipe_ = std::move(source); }
 
   // The page as shown, with the 3D view's OpenGL content.
   QImage renderToImage();
@@ -96,7 +106,6 @@ class InspectionPage : public QWidget {
  private:
   void buildUi();
   void browseScan();
-  void saveJobDialog();
   void onFinished(std::shared_ptr<TJointResult> result, QString error, bool cancelled = false);
   // Run, Open and Cancel (and the status line, when running) for a job running or not.
   void showRunning(bool running);
@@ -124,6 +133,7 @@ class InspectionPage : public QWidget {
   QPushButton* htmlButton_ = nullptr;
   QPushButton* pdfButton_ = nullptr;
   QPushButton* jobButton_ = nullptr;
+  std::function<bool(const QString&)> jobRecipe_;
   QProgressBar* progress_ = nullptr;
   QLabel* statusLabel_ = nullptr;
   CloudView* view_ = nullptr;
