@@ -167,9 +167,15 @@ std::string csvField(const std::string& s) {
 }
 }  // namespace
 
+std::size_t valuesPerPoint(const SpcOptions& o) { return o.chart == "xbar_r" ? std::size_t(o.subgroup_size) : 1; }
+
+std::size_t lastValueOf(std::size_t point, const SpcOptions& o, std::size_t series_size) {
+  return std::min(series_size - 1, (point + 1) * valuesPerPoint(o) - 1);
+}
+
 std::string spcPointsCsv(const SpcReport& report, const std::vector<SeriesPoint>& series, const SpcOptions& o) {
   const std::vector<std::string> rules = rulesPerPoint(report);
-  const std::size_t per_point = o.chart == "xbar_r" ? std::size_t(o.subgroup_size) : 1;
+  const std::size_t per_point = valuesPerPoint(o);
   std::ostringstream csv;
   csv << "point,value,inspection_id,part_id,inspected_at,station,rules\n";
   for (std::size_t i = 0; i < series.size(); ++i) {

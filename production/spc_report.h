@@ -55,6 +55,11 @@ SpcReport evaluateSpc(const std::string& quantity, const std::vector<double>& va
 // The rules a chart point completes, joined ("nelson_2, nelson_5"), "" for none: one string per point.
 std::vector<std::string> rulesPerPoint(const SpcReport& report);
 
+// How many series values make one chart point: the subgroup size for X-bar / R, else 1.
+std::size_t valuesPerPoint(const SpcOptions& options);
+// The index in the series of a chart point's last value (its subgroup's last for X-bar / R), at most size - 1.
+std::size_t lastValueOf(std::size_t point, const SpcOptions& options, std::size_t series_size);
+
 // The series' points as CSV (point, value, inspection_id, part_id, inspected_at, station, rules), `point` the
 // 1-based chart point each belongs to (its subgroup for X-bar / R; a trailing partial subgroup is left out).
 std::string spcPointsCsv(const SpcReport& report, const std::vector<SeriesPoint>& series, const SpcOptions& options);

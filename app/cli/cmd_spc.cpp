@@ -90,15 +90,11 @@ int runSpc(const Args& args) {
   }
 
   // A chart point's last inspection: the point itself, or the last of its subgroup.
-  const std::size_t per_point = options.chart == "xbar_r" ? std::size_t(options.subgroup_size) : 1;
-  auto lastOf = [&](std::size_t point) -> const production::SeriesPoint& {
-    return series[std::min(series.size() - 1, (point + 1) * per_point - 1)];
-  };
   nlohmann::json j = production::spcReportJson(report, options);
   j["database"] = store->describe();
   j["part_type"] = q.part_type;
   for (auto& v : j["violations"]) {
-    const auto& p = lastOf(v["point"].get<std::size_t>() - 1);
+    const auto& p = series[production::lastValueOf(v["point"].get<std::size_t>() - 1, options, series.size())];
     v["inspection_id"] = p.inspection_id;
     v["part_id"] = p.part_id;
     v["inspected_at"] = p.inspected_at;

@@ -316,7 +316,6 @@ void ProductionPage::show(std::shared_ptr<ProductionChart> c) {
   shown_ = std::move(c);
   const production::SpcReport& r = shown_->report;
   const bool subgroups = shown_->options.chart == "xbar_r";
-  const std::size_t per_point = subgroups ? std::size_t(shown_->options.subgroup_size) : 1;
   const std::vector<std::string> rules = production::rulesPerPoint(r);
   ControlChartModel m;
   m.values = r.values;
@@ -329,7 +328,7 @@ void ProductionPage::show(std::shared_ptr<ProductionChart> c) {
   m.baseline_end = r.baseline_end;
   for (std::size_t i = 0; i < r.values.size(); ++i) {
     m.rules.push_back(q(rules[i]));
-    const auto& p = shown_->series[std::min(shown_->series.size() - 1, (i + 1) * per_point - 1)];
+    const auto& p = shown_->series[production::lastValueOf(i, shown_->options, shown_->series.size())];
     m.tips.push_back(tr("part %1, %2, %3").arg(q(p.part_id), q(p.inspected_at), q(p.station)));
   }
   const QString quantity = q(r.quantity);
@@ -374,7 +373,7 @@ void ProductionPage::show(std::shared_ptr<ProductionChart> c) {
   } else {
     text += QStringLiteral("<br><b>") + tr("Out of control:") + QStringLiteral("</b>");
     for (const auto& [name, first] : broken) {
-      const auto& p = shown_->series[std::min(shown_->series.size() - 1, (first.first + 1) * per_point - 1)];
+      const auto& p = shown_->series[production::lastValueOf(first.first, shown_->options, shown_->series.size())];
       text += QStringLiteral("<br>&nbsp;&nbsp;") + tr("%1 (%2): first at point %3 (part %4), points flagged %5")
                                                        .arg(q(name), q(described[name]).toHtmlEscaped())
                                                        .arg(first.first + 1)
@@ -389,8 +388,7 @@ void ProductionPage::show(std::shared_ptr<ProductionChart> c) {
 
 void ProductionPage::openPoint(int index) {
   if (!shown_ || index < 0) return;
-  const std::size_t per_point = shown_->options.chart == "xbar_r" ? std::size_t(shown_->options.subgroup_size) : 1;
-  const auto& p = shown_->series[std::min(shown_->series.size() - 1, (std::size_t(index) + 1) * per_point - 1)];
+  const auto& p = shown_->series[production::lastValueOf(std::size_t(index), shown_->options, shown_->series.size())];
   QString report;
   try {
     const auto store = production::openResultsStore(database_.toStdString());
